@@ -1,0 +1,124 @@
+// `gcasp bench <stage>`: times a stage on generated input and prints one
+// JSON object per line: {"stage": ..., "median_ms": ..., "runs": ...}.
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "gcasp/core/backproject.h"
+#include "gcasp/eval/box_iou.h"
+#include "gcasp/eval/chamfer.h"
+#include "gcasp/eval/map.h"
+
+namespace gcasp {
+namespace {
+
+// Runs `fn` `runs` times after one warm-up; returns the per-run times in ms.
+template <typename F>
+std::vector<double> Time(int runs, F&& fn) {
+  fn();
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    fn();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  return ms;
+}
+
+void Report(const std::string& stage, std::vector<double> ms, nlohmann::json extra = {}) {
+  std::sort(ms.begin(), ms.end());
+  nlohmann::json line = {{"stage", stage}, {"median_ms", ms[ms.size() / 2]}, {"runs", ms.size()},
+                         {"min_ms", ms.front()}, {"max_ms", ms.back()}};
+  for (auto& [key, value] : extra.items()) line[key] = value;
+  std::cout << line.dump() << std::endl;
+}
+
+Eigen::Matrix4d RandomPose(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Quaterniond q(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized());
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.topLeftCorner<3, 3>() = (0.2 + 0.1 * u(rng)) * q.toRotationMatrix();
+  m.topRightCorner<3, 1>() = Eigen::Vector3d(0.1 * u(rng), 0.1 * u(rng), 0.8 + 0.1 * u(rng));
+  return m;
+}
+
+std::vector<EvalFrame> RandomFrames(int num_frames, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<EvalFrame> frames(num_frames);
+  for (EvalFrame& f : frames) {
+    for (int k = 0; k < 5; ++k) {
+      const Category c = static_cast<Category>(1 + k % kNumCategories);
+      const Eigen::Matrix4d gt = RandomPose(rng);
+      Eigen::Matrix4d pred = gt;
+      pred.topRightCorner<3, 1>() += Eigen::Vector3d::Constant(0.02 * (u(rng) - 0.5));
+      const Eigen::Vector3d size(0.4 + 0.2 * u(rng), 0.5 + 0.2 * u(rng), 0.4 + 0.2 * u(rng));
+      f.gt_categories.push_back(c);
+      f.gt_camera_from_object.push_back(gt);
+      f.gt_sizes.push_back(size);
+      f.gt_handle_visible.push_back(true);
+      f.pred_categories.push_back(c);
+      f.pred_camera_from_object.push_back(pred);
+      f.pred_sizes.push_back(size * (0.9 + 0.2 * u(rng)));
+      f.pred_scores.push_back(u(rng));
+    }
+  }
+  return frames;
+}
+
+}  // namespace
+
+std::function<int()> RegisterBenchCommand(CLI::App& app) {
+  struct Flags {
+    std::string stage;
+    int runs = 0;
+  };
+  auto flags = std::make_shared<Flags>();
+  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "all"};
+  app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
+  app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
+  return [flags]() {
+    std::mt19937 rng(7);
+    const bool all = flags->stage == "all";
+    auto runs = [&](int fallback) { return flags->runs > 0 ? flags->runs : fallback; };
+    if (all || flags->stage == "iou") {
+      const Eigen::Matrix4d a = RandomPose(rng), b = RandomPose(rng);
+      const Eigen::Vector3d size(0.5, 0.6, 0.6);
+      for (const auto& [name, mode] : {std::pair{"iou_legacy", IouMode::kLegacy},
+                                       std::pair{"iou_exact", IouMode::kExact}}) {
+        constexpr int kPairs = 1000;
+        Report(name, Time(runs(21), [&] {
+                 double sink = 0.0;
+                 for (int i = 0; i < kPairs; ++i) sink += NocsBoxIoU(a, b, size, size, mode);
+                 if (sink < 0) std::cerr << sink;
+               }),
+               {{"pairs_per_run", kPairs}});
+      }
+    }
+    if (all || flags->stage == "map") {
+      const std::vector<EvalFrame> frames = RandomFrames(100, rng);
+      Report("map", Time(runs(5), [&] { ComputeMap(frames); }), {{"frames", 100}, {"objects_per_frame", 5}});
+    }
+    if (all || flags->stage == "chamfer") {
+      std::normal_distribution<double> n(0.0, 0.1);
+      Eigen::Matrix3Xd a(3, 1024), b(3, 1024);
+      for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = n(rng), b.data()[i] = n(rng);
+      Report("chamfer", Time(runs(51), [&] { ChamferDistance(a, b); }), {{"points", 1024}});
+    }
+    if (all || flags->stage == "backproject") {
+      const Intrinsics intrinsics = NocsRealIntrinsics();
+      cv::Mat depth(intrinsics.height, intrinsics.width, CV_32F, cv::Scalar(0.8f));
+      Report("backproject", Time(runs(51), [&] { BackprojectDepth(depth, intrinsics); }),
+             {{"pixels", intrinsics.width * intrinsics.height}});
+    }
+    return 0;
+  };
+}
+
+}  // namespace gcasp

@@ -1,0 +1,18 @@
+// Subcommands of the gcasp executable. Each registers its flags on the
+// parent app, parses them into the library's Options and calls a library
+// function; no logic of its own.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace gcasp {
+
+// Each returns the action to run when the subcommand was chosen; the action
+// returns the process exit code.
+std::function<int()> RegisterEvalCommand(CLI::App& app);
+std::function<int()> RegisterInspectCommand(CLI::App& app);
+std::function<int()> RegisterBenchCommand(CLI::App& app);
+
+}  // namespace gcasp

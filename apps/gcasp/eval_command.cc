@@ -1,0 +1,42 @@
+#include <iostream>
+#include <string>
+
+#include "commands.h"
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/eval/eval_input.h"
+#include "gcasp/eval/map.h"
+
+namespace gcasp {
+
+std::function<int()> RegisterEvalCommand(CLI::App& app) {
+  struct Flags {
+    std::string input;
+    std::string json;
+    std::string iou = "legacy";
+  };
+  auto flags = std::make_shared<Flags>();
+  app.add_option("--input", flags->input, "Frames of ground truth and predictions (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--json", flags->json, "Write the table as JSON here");
+  app.add_option("--iou", flags->iou,
+                 "3D IoU formula: legacy (the reference's, as published tables) or exact")
+      ->check(CLI::IsMember({"legacy", "exact"}));
+  return [flags]() {
+    MapOptions options;
+    options.iou_mode = flags->iou == "exact" ? IouMode::kExact : IouMode::kLegacy;
+    const std::vector<EvalFrame> frames = ReadEvalFrames(flags->input);
+    const MapResult result = ComputeMap(frames, options);
+    std::cout << "NOCS benchmark, " << frames.size() << " frames, " << flags->iou
+              << " 3D IoU (AP in %)\n"
+              << MapResultToTable(result);
+    if (!flags->json.empty()) {
+      WriteTextAtomically(flags->json, MapResultToJson(result));
+      LOG(INFO) << "wrote " << flags->json;
+    }
+    return 0;
+  };
+}
+
+}  // namespace gcasp

@@ -1,0 +1,44 @@
+// gcasp: category-level object shape and pose estimation with semantic
+// primitives, and the tools around it.
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "gcasp/core/logging.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"gcasp: object-level scene reconstruction from RGB-D frames (gCasp, CoRL 2022)"};
+  app.require_subcommand(1);
+  int verbosity = 0;
+  app.add_flag("-v,--verbose", verbosity, "More log output (repeat for more)");
+
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  auto add = [&](const char* name, const char* description, auto register_fn) {
+    CLI::App* sub = app.add_subcommand(name, description);
+    commands.emplace_back(sub, register_fn(*sub));
+  };
+  add("eval", "Score predictions against ground truth with the NOCS benchmark (mAP)",
+      gcasp::RegisterEvalCommand);
+  add("inspect", "Read a dataset (NOCS layout or capture folder) and report/visualise each object",
+      gcasp::RegisterInspectCommand);
+  add("bench", "Time a stage; prints one JSON object per line", gcasp::RegisterBenchCommand);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  gcasp::InitLogging(argv[0], verbosity);
+  try {
+    for (auto& [sub, action] : commands) {
+      if (sub->parsed()) return action();
+    }
+  } catch (const std::exception& e) {
+    LOG(ERROR) << e.what();
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,22 @@
+# All third-party packages, found once. Each module folder declares which it links.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(glog REQUIRED)
+find_package(Threads REQUIRED)
+# PCL: only the kd-tree (and what it needs); its headers stay in .cc files.
+# Not pcl_io: it drags in VTK, Qt and GL.
+find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree)
+if(NOT TARGET gcasp_pcl)
+  add_library(gcasp_pcl INTERFACE)
+  target_include_directories(gcasp_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(gcasp_pcl INTERFACE ${PCL_LIBRARIES})
+  target_compile_definitions(gcasp_pcl INTERFACE ${PCL_DEFINITIONS})
+endif()
+find_package(CLI11 2 REQUIRED)
+if(GCASP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(GCASP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

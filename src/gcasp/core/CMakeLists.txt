@@ -1,0 +1,14 @@
+gcasp_add_library(
+  NAME core
+  SRCS
+    category.cc
+    camera.cc
+    sim3.cc
+    frame.cc
+    nocs.cc
+    backproject.cc
+    file_util.cc
+    logging.cc
+    progress.cc
+  PUBLIC_DEPS Eigen3::Eigen opencv_core glog::glog
+  PRIVATE_DEPS opencv_imgcodecs)

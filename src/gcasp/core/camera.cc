@@ -1,0 +1,61 @@
+#include "gcasp/core/camera.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gcasp {
+namespace {
+
+void CheckPositive(double value, const char* field) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw std::invalid_argument(std::string("Intrinsics.") + field +
+                                " must be finite and > 0, got " +
+                                std::to_string(value));
+  }
+}
+
+void CheckFinite(double value, const char* field) {
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument(std::string("Intrinsics.") + field +
+                                " must be finite, got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+void Intrinsics::Check() const {
+  if (width <= 0) {
+    throw std::invalid_argument("Intrinsics.width must be > 0, got " +
+                                std::to_string(width));
+  }
+  if (height <= 0) {
+    throw std::invalid_argument("Intrinsics.height must be > 0, got " +
+                                std::to_string(height));
+  }
+  CheckPositive(fx, "fx");
+  CheckPositive(fy, "fy");
+  CheckFinite(cx, "cx");
+  CheckFinite(cy, "cy");
+}
+
+Eigen::Matrix3d Intrinsics::K() const {
+  Eigen::Matrix3d k;
+  k << fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0;
+  return k;
+}
+
+Intrinsics NocsCameraIntrinsics() {
+  return {.width = 640, .height = 480, .fx = 577.5, .fy = 577.5, .cx = 319.5, .cy = 239.5};
+}
+
+Intrinsics NocsRealIntrinsics() {
+  return {.width = 640,
+          .height = 480,
+          .fx = 591.0125,
+          .fy = 590.16775,
+          .cx = 322.525,
+          .cy = 244.11084};
+}
+
+}  // namespace gcasp

@@ -1,0 +1,63 @@
+#include "gcasp/core/file_util.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+void WriteAtomically(const fs::path& path,
+                     const std::function<void(const fs::path&)>& write) {
+  static std::atomic<int> counter{0};
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const fs::path temporary =
+      path.parent_path() / ("." + path.stem().string() + ".tmp" +
+                            std::to_string(::getpid()) + "-" +
+                            std::to_string(counter++) + path.extension().string());
+  try {
+    write(temporary);
+    if (!fs::exists(temporary)) {
+      throw std::runtime_error("writing " + path.string() + " produced no file");
+    }
+    fs::rename(temporary, path);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+}
+
+void WriteTextAtomically(const fs::path& path, std::string_view contents) {
+  WriteAtomically(path, [&](const fs::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    out.close();
+    if (!out) throw std::runtime_error("error writing " + path.string());
+  });
+}
+
+void WriteImageAtomically(const fs::path& path, const cv::Mat& image) {
+  WriteAtomically(path, [&](const fs::path& temporary) {
+    if (!cv::imwrite(temporary.string(), image)) {
+      throw std::runtime_error("OpenCV could not write image " + path.string());
+    }
+  });
+}
+
+std::string ReadTextFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path.string() + ": read error");
+  return buffer.str();
+}
+
+}  // namespace gcasp

@@ -1,0 +1,32 @@
+// File helpers. Every result file is written under a temporary name in its
+// destination folder and renamed when complete, so an interrupted run never
+// leaves a truncated file under the final name.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include <opencv2/core/mat.hpp>
+
+namespace gcasp {
+
+// Calls `write(temporary_path)` and renames the temporary file to `path`.
+// The temporary path keeps `path`'s extension (writers that pick the format
+// by extension work). Creates missing parent folders. If `write` throws or
+// leaves no file, the temporary is removed and the exception propagates.
+void WriteAtomically(const std::filesystem::path& path,
+                     const std::function<void(const std::filesystem::path&)>& write);
+
+// Writes `contents` to `path` atomically. Throws std::runtime_error naming
+// the file on failure.
+void WriteTextAtomically(const std::filesystem::path& path, std::string_view contents);
+
+// Writes an image with OpenCV (format from the extension) atomically.
+void WriteImageAtomically(const std::filesystem::path& path, const cv::Mat& image);
+
+// Reads a whole file. Throws std::runtime_error naming the file.
+std::string ReadTextFile(const std::filesystem::path& path);
+
+}  // namespace gcasp

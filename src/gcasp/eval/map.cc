@@ -1,0 +1,321 @@
+#include "gcasp/eval/map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "gcasp/core/logging.h"
+#include "gcasp/eval/pose_error.h"
+
+namespace gcasp {
+namespace {
+
+// The reference sorts with numpy's argsort, which for the short per-frame
+// arrays is an insertion sort (stable); "[::-1]" then reverses. This
+// reproduces its order, ties included.
+template <typename T>
+std::vector<int> ArgsortDescendingLikeNumpy(const std::vector<T>& values) {
+  std::vector<int> order(values.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return values[a] < values[b]; });
+  std::reverse(order.begin(), order.end());
+  return order;
+}
+
+template <typename T>
+std::vector<int> ArgsortAscending(const std::vector<T>& values) {
+  std::vector<int> order(values.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return values[a] < values[b]; });
+  return order;
+}
+
+// One class's instances of one frame.
+struct ClassObjects {
+  std::vector<Eigen::Matrix4d> rts;
+  std::vector<Eigen::Vector3d> sizes;
+  std::vector<bool> handle_visible;  // ground truth only
+  std::vector<double> scores;        // predictions only
+};
+
+// Matched prediction flags (per prediction, in accumulated order) and scores,
+// plus the ground-truth count, for one class and one threshold setting.
+struct ApAccumulator {
+  std::vector<char> matched;
+  std::vector<double> scores;
+  int num_gt = 0;
+};
+
+// compute_ap_and_acc of the reference, recall in float32 as there.
+double ComputeAp(const ApAccumulator& acc) {
+  const std::vector<int> order = ArgsortDescendingLikeNumpy(acc.scores);
+  const size_t n = order.size();
+  std::vector<double> precisions(n + 2, 0.0), recalls(n + 2, 0.0);
+  recalls[n + 1] = 1.0;
+  int cumulative = 0;
+  for (size_t k = 0; k < n; ++k) {
+    cumulative += acc.matched[order[k]] ? 1 : 0;
+    precisions[k + 1] = static_cast<double>(cumulative) / static_cast<double>(k + 1);
+    const float recall = static_cast<float>(cumulative) / static_cast<float>(acc.num_gt);
+    recalls[k + 1] = static_cast<double>(recall);
+  }
+  for (size_t i = n + 1; i-- > 0;) precisions[i] = std::max(precisions[i], precisions[i + 1]);
+  double ap = 0.0;
+  for (size_t i = 1; i < n + 2; ++i) {
+    if (recalls[i - 1] != recalls[i]) ap += (recalls[i] - recalls[i - 1]) * precisions[i];
+  }
+  return ap;
+}
+
+size_t IndexOf(const std::vector<double>& values, double value, const char* what) {
+  const auto it = std::find(values.begin(), values.end(), value);
+  if (it == values.end()) {
+    throw std::invalid_argument(std::string(what) + " " + std::to_string(value) +
+                                " is not among the evaluated thresholds");
+  }
+  return static_cast<size_t>(it - values.begin());
+}
+
+void CheckThresholds(const std::vector<double>& values, const char* field) {
+  if (values.empty()) throw std::invalid_argument(std::string("MapOptions.") + field + " is empty");
+  for (double v : values) {
+    if (!std::isfinite(v) || v < 0.0) {
+      throw std::invalid_argument(std::string("MapOptions.") + field +
+                                  " must hold finite values >= 0, got " + std::to_string(v));
+    }
+  }
+}
+
+}  // namespace
+
+void EvalFrame::Check() const {
+  const size_t num_gt = gt_categories.size();
+  if (gt_camera_from_object.size() != num_gt) throw std::invalid_argument("gt_RTs has " + std::to_string(gt_camera_from_object.size()) + " entries, gt_class_ids " + std::to_string(num_gt));
+  if (gt_sizes.size() != num_gt) throw std::invalid_argument("gt_scales has " + std::to_string(gt_sizes.size()) + " entries, gt_class_ids " + std::to_string(num_gt));
+  if (gt_handle_visible.size() != num_gt) throw std::invalid_argument("gt_handle_visibility has " + std::to_string(gt_handle_visible.size()) + " entries, gt_class_ids " + std::to_string(num_gt));
+  const size_t num_pred = pred_categories.size();
+  if (pred_camera_from_object.size() != num_pred) throw std::invalid_argument("pred_RTs has " + std::to_string(pred_camera_from_object.size()) + " entries, pred_class_ids " + std::to_string(num_pred));
+  if (pred_sizes.size() != num_pred) throw std::invalid_argument("pred_scales has " + std::to_string(pred_sizes.size()) + " entries, pred_class_ids " + std::to_string(num_pred));
+  if (pred_scores.size() != num_pred) throw std::invalid_argument("pred_scores has " + std::to_string(pred_scores.size()) + " entries, pred_class_ids " + std::to_string(num_pred));
+}
+
+MapOptions::MapOptions() {
+  for (int i = 0; i <= 100; ++i) iou_thresholds.push_back(i / 100.0);
+  for (int i = 0; i <= 60; ++i) degree_thresholds.push_back(i);
+  for (int i = 0; i <= 20; ++i) shift_thresholds_cm.push_back(i / 2.0);
+}
+
+void MapOptions::Check() const {
+  CheckThresholds(iou_thresholds, "iou_thresholds");
+  CheckThresholds(degree_thresholds, "degree_thresholds");
+  CheckThresholds(shift_thresholds_cm, "shift_thresholds_cm");
+  if (use_matches_for_pose &&
+      std::find(iou_thresholds.begin(), iou_thresholds.end(), iou_pose_threshold) ==
+          iou_thresholds.end()) {
+    throw std::invalid_argument("MapOptions.iou_pose_threshold " +
+                                std::to_string(iou_pose_threshold) +
+                                " must be one of iou_thresholds");
+  }
+}
+
+double MapResult::IouAp(std::optional<Category> category, double iou_threshold) const {
+  const size_t c = category ? Id(*category) - 1 : kNumCategories;
+  return iou_ap[c][IndexOf(iou_thresholds, iou_threshold, "IoU threshold")];
+}
+
+double MapResult::PoseAp(std::optional<Category> category, double degrees, double shift_cm) const {
+  const size_t c = category ? Id(*category) - 1 : kNumCategories;
+  const size_t d = IndexOf(degree_thresholds, degrees, "degree threshold");
+  const size_t s = IndexOf(shift_thresholds_cm, shift_cm, "shift threshold");
+  return pose_ap[c][d * shift_thresholds_cm.size() + s];
+}
+
+StandardMetrics GetStandardMetrics(const MapResult& result, std::optional<Category> category) {
+  StandardMetrics m;
+  m.iou25 = result.IouAp(category, 0.25);
+  m.iou50 = result.IouAp(category, 0.50);
+  m.iou75 = result.IouAp(category, 0.75);
+  m.deg5_cm2 = result.PoseAp(category, 5, 2);
+  m.deg5_cm5 = result.PoseAp(category, 5, 5);
+  m.deg10_cm2 = result.PoseAp(category, 10, 2);
+  m.deg10_cm5 = result.PoseAp(category, 10, 5);
+  return m;
+}
+
+MapResult ComputeMap(const std::vector<EvalFrame>& frames, const MapOptions& options) {
+  options.Check();
+  const std::vector<double>& iou_thresholds = options.iou_thresholds;
+  // As the reference, 360 degrees and 100 cm are appended (and not reported).
+  std::vector<double> degree_thresholds = options.degree_thresholds;
+  degree_thresholds.push_back(360.0);
+  std::vector<double> shift_thresholds = options.shift_thresholds_cm;
+  shift_thresholds.push_back(100.0);
+  const size_t num_iou = iou_thresholds.size();
+  const size_t num_degree = degree_thresholds.size();
+  const size_t num_shift = shift_thresholds.size();
+  const size_t pose_iou_index =
+      options.use_matches_for_pose
+          ? IndexOf(iou_thresholds, options.iou_pose_threshold, "iou_pose_threshold")
+          : 0;
+
+  MapResult result;
+  result.iou_thresholds = iou_thresholds;
+  result.degree_thresholds = options.degree_thresholds;
+  result.shift_thresholds_cm = options.shift_thresholds_cm;
+  std::array<std::vector<ApAccumulator>, kNumCategories> iou_acc, pose_acc;
+  for (int c = 0; c < kNumCategories; ++c) {
+    iou_acc[c].resize(num_iou);
+    pose_acc[c].resize(num_degree * num_shift);
+  }
+
+  for (const EvalFrame& frame : frames) {
+    frame.Check();
+    for (const CategoryInfo& info : AllCategories()) {
+      const Category category = info.category;
+      const int c = info.id - 1;
+      ClassObjects gt, pred;
+      for (size_t j = 0; j < frame.gt_categories.size(); ++j) {
+        if (frame.gt_categories[j] != category) continue;
+        gt.rts.push_back(frame.gt_camera_from_object[j]);
+        gt.sizes.push_back(frame.gt_sizes[j]);
+        // The reference reads handle visibility for mugs only.
+        gt.handle_visible.push_back(category == Category::kMug ? frame.gt_handle_visible[j] : true);
+      }
+      for (size_t i = 0; i < frame.pred_categories.size(); ++i) {
+        if (frame.pred_categories[i] != category) continue;
+        pred.rts.push_back(frame.pred_camera_from_object[i]);
+        pred.sizes.push_back(frame.pred_sizes[i]);
+        pred.scores.push_back(frame.pred_scores[i]);
+      }
+      const size_t num_gt = gt.rts.size();
+      result.num_gt[c] += static_cast<int>(num_gt);
+      result.num_pred[c] += static_cast<int>(pred.rts.size());
+
+      // Predictions by decreasing score.
+      {
+        const std::vector<int> order = ArgsortDescendingLikeNumpy(pred.scores);
+        ClassObjects sorted;
+        for (int i : order) {
+          sorted.rts.push_back(pred.rts[i]);
+          sorted.sizes.push_back(pred.sizes[i]);
+          sorted.scores.push_back(pred.scores[i]);
+        }
+        pred = std::move(sorted);
+      }
+      const size_t num_pred = pred.rts.size();
+
+      // IoU overlaps, stored in float32 as the reference does.
+      std::vector<std::vector<float>> overlaps(num_pred, std::vector<float>(num_gt));
+      for (size_t i = 0; i < num_pred; ++i) {
+        for (size_t j = 0; j < num_gt; ++j) {
+          overlaps[i][j] = static_cast<float>(SymmetricNocsBoxIoU(
+              pred.rts[i], gt.rts[j], pred.sizes[i], gt.sizes[j], category, category,
+              gt.handle_visible[j], options.iou_mode));
+        }
+      }
+      std::vector<std::vector<int>> iou_pred_match(num_iou, std::vector<int>(num_pred, -1));
+      std::vector<std::vector<int>> iou_gt_match(num_iou, std::vector<int>(num_gt, -1));
+      for (size_t t = 0; t < num_iou; ++t) {
+        const double threshold = iou_thresholds[t];
+        for (size_t i = 0; i < num_pred; ++i) {
+          for (int j : ArgsortDescendingLikeNumpy(overlaps[i])) {
+            if (overlaps[i][j] < 0.0f) break;  // no overlap defined
+            if (iou_gt_match[t][j] > -1) continue;
+            const double iou = overlaps[i][j];
+            if (iou < threshold) break;
+            if (iou > threshold) {
+              iou_gt_match[t][j] = static_cast<int>(i);
+              iou_pred_match[t][i] = j;
+              break;
+            }
+          }
+        }
+        ApAccumulator& acc = iou_acc[c][t];
+        for (size_t i = 0; i < num_pred; ++i) {
+          acc.matched.push_back(iou_pred_match[t][i] > -1);
+          acc.scores.push_back(pred.scores[i]);
+        }
+        acc.num_gt += static_cast<int>(num_gt);
+      }
+
+      // Pose matching among the pairs matched at the pose IoU threshold.
+      ClassObjects pose_gt, pose_pred;
+      for (size_t i = 0; i < num_pred; ++i) {
+        if (options.use_matches_for_pose && iou_pred_match[pose_iou_index][i] < 0) continue;
+        pose_pred.rts.push_back(pred.rts[i]);
+        pose_pred.scores.push_back(pred.scores[i]);
+      }
+      for (size_t j = 0; j < num_gt; ++j) {
+        if (options.use_matches_for_pose && iou_gt_match[pose_iou_index][j] < 0) continue;
+        pose_gt.rts.push_back(gt.rts[j]);
+        pose_gt.handle_visible.push_back(gt.handle_visible[j]);
+      }
+      const size_t pose_num_pred = pose_pred.rts.size();
+      const size_t pose_num_gt = pose_gt.rts.size();
+      std::vector<std::vector<PoseError>> errors(pose_num_pred, std::vector<PoseError>(pose_num_gt));
+      std::vector<std::vector<int>> candidates(pose_num_pred);
+      for (size_t i = 0; i < pose_num_pred; ++i) {
+        std::vector<double> sum(pose_num_gt);
+        for (size_t j = 0; j < pose_num_gt; ++j) {
+          errors[i][j] = ComputePoseError(pose_pred.rts[i], pose_gt.rts[j], category,
+                                          pose_gt.handle_visible[j]);
+          sum[j] = errors[i][j].rotation_deg + errors[i][j].translation_cm;
+        }
+        candidates[i] = ArgsortAscending(sum);
+      }
+      for (size_t d = 0; d < num_degree; ++d) {
+        for (size_t s = 0; s < num_shift; ++s) {
+          std::vector<int> gt_match(pose_num_gt, -1);
+          std::vector<int> pred_match(pose_num_pred, -1);
+          for (size_t i = 0; i < pose_num_pred; ++i) {
+            for (int j : candidates[i]) {
+              if (gt_match[j] > -1) continue;
+              if (errors[i][j].rotation_deg > degree_thresholds[d] ||
+                  errors[i][j].translation_cm > shift_thresholds[s]) {
+                continue;
+              }
+              gt_match[j] = static_cast<int>(i);
+              pred_match[i] = j;
+              break;
+            }
+          }
+          ApAccumulator& acc = pose_acc[c][d * num_shift + s];
+          for (size_t i = 0; i < pose_num_pred; ++i) {
+            acc.matched.push_back(pred_match[i] > -1);
+            acc.scores.push_back(pose_pred.scores[i]);
+          }
+          acc.num_gt += static_cast<int>(pose_num_gt);
+        }
+      }
+    }
+  }
+
+  // APs per class and their mean (sum, then divide, as np.mean); the
+  // appended 360/100 thresholds are dropped.
+  const size_t reported_degree = options.degree_thresholds.size();
+  const size_t reported_shift = options.shift_thresholds_cm.size();
+  result.iou_ap[kNumCategories].assign(num_iou, 0.0);
+  result.pose_ap[kNumCategories].assign(reported_degree * reported_shift, 0.0);
+  for (int c = 0; c < kNumCategories; ++c) {
+    for (size_t t = 0; t < num_iou; ++t) {
+      result.iou_ap[c].push_back(ComputeAp(iou_acc[c][t]));
+      result.iou_ap[kNumCategories][t] += result.iou_ap[c][t];
+    }
+    for (size_t d = 0; d < reported_degree; ++d) {
+      for (size_t s = 0; s < reported_shift; ++s) {
+        const double ap = ComputeAp(pose_acc[c][d * num_shift + s]);
+        result.pose_ap[c].push_back(ap);
+        result.pose_ap[kNumCategories][d * reported_shift + s] += ap;
+      }
+    }
+  }
+  for (double& ap : result.iou_ap[kNumCategories]) ap /= kNumCategories;
+  for (double& ap : result.pose_ap[kNumCategories]) ap /= kNumCategories;
+  return result;
+}
+
+}  // namespace gcasp

@@ -1,0 +1,10 @@
+gcasp_add_library(
+  NAME io
+  SRCS
+    image_io.cc
+    nocs_dataset.cc
+    capture.cc
+    dataset.cc
+    ply.cc
+  PUBLIC_DEPS gcasp::core opencv_core
+  PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -1,0 +1,47 @@
+// Datasets of RGB-D frames: the NOCS layout and the generic capture folder
+// behind one interface, so that every command runs on either.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "gcasp/core/frame.h"
+
+namespace gcasp {
+
+// One frame as read, with whatever annotation the dataset has.
+struct FrameData {
+  RgbdFrame frame;
+  // CV_32FC3 NOCS coordinate map, object coordinates + 0.5 in [0, 1]^3
+  // (x, y, z order), 0 outside objects; empty when the dataset has none.
+  cv::Mat nocs_coord;
+  // Ground-truth objects (pose, size), empty when the dataset has none.
+  std::vector<ObjectPose> ground_truth;
+  // Problems with single instances that were dropped while the rest of the
+  // frame was kept; each names the file and the problem.
+  std::vector<std::string> problems;
+};
+
+class Dataset {
+ public:
+  virtual ~Dataset() = default;
+  // "NOCS" or "capture", and the root folder.
+  virtual std::string Describe() const = 0;
+  virtual size_t NumFrames() const = 0;
+  virtual const std::string& FrameName(size_t index) const = 0;
+  // Reads one frame. Throws std::runtime_error naming the file and the
+  // problem when the frame as a whole cannot be read; the caller can go on
+  // with the next frame.
+  virtual FrameData ReadFrame(size_t index) const = 0;
+};
+
+// Opens a folder: a capture folder (has capture.json) or a NOCS-layout root
+// (has CAMERA/ or Real/ with *_meta.txt frames). Throws std::runtime_error
+// naming the folder when it is neither.
+std::unique_ptr<Dataset> OpenDataset(const std::filesystem::path& root);
+
+}  // namespace gcasp
