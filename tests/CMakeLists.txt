@@ -1,9 +1,16 @@
 include(GoogleTest)
 
-# Helpers shared by the tests: the path of ../shared and skip messages.
-add_library(gcasp_test_support STATIC support/test_data.cc)
+# Helpers shared by the tests: the path of ../shared, skip messages, and an
+# analytic SDF tabletop scene with known answers.
+add_library(gcasp_test_support STATIC support/test_data.cc support/sdf_scene.cc)
 target_include_directories(gcasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(gcasp_test_support PUBLIC gcasp::core GTest::gtest)
+target_link_libraries(gcasp_test_support PUBLIC gcasp::core GTest::gtest
+                      PRIVATE opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
+
+# Writes the bundled example capture (see assets/examples/tabletop/MANIFEST.md).
+add_executable(make_example_capture support/make_example_capture.cc)
+target_link_libraries(make_example_capture PRIVATE gcasp_test_support)
+set_target_properties(make_example_capture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 add_subdirectory(core)
 add_subdirectory(geometry)

@@ -1,1 +1,143 @@
+#include "gcasp/io/capture.h"
+
+#include <fstream>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "gcasp/core/backproject.h"
+#include "support/sdf_scene.h"
+#include "support/test_data.h"
+
+namespace gcasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ErrorOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+class CaptureTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::MakeTempDir("capture");
+    scene_ = testing::ExampleTabletop();
+    testing::WriteExampleCapture(dir_, scene_, intrinsics_, 1);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  nlohmann::json Index() const {
+    std::ifstream in(dir_ / "capture.json");
+    return nlohmann::json::parse(in);
+  }
+  void WriteIndex(const nlohmann::json& j) const { std::ofstream(dir_ / "capture.json") << j.dump(); }
+
+  fs::path dir_;
+  testing::SdfScene scene_;
+  Intrinsics intrinsics_ = {.width = 320, .height = 240, .fx = 300, .fy = 300, .cx = 160, .cy = 120};
+};
+
+TEST_F(CaptureTest, ReadsBackWhatTheSceneRendered) {
+  const CaptureDataset dataset(dir_);
+  ASSERT_EQ(dataset.NumFrames(), 1u);
+  const FrameData data = dataset.ReadFrame(0);
+  EXPECT_TRUE(data.problems.empty());
+  EXPECT_NO_THROW(data.frame.Check());
+  EXPECT_EQ(data.frame.intrinsics, intrinsics_);
+  ASSERT_EQ(data.frame.instances.size(), 4u);
+  const Sim3d camera_from_world = testing::LookAtTable(0.75, 40.0, -25.0);
+  const Sim3d world_from_camera = camera_from_world.Inverse();
+  for (size_t k = 0; k < scene_.objects().size(); ++k) {
+    const testing::SceneObject& object = scene_.objects()[k];
+    EXPECT_EQ(data.frame.instances[k].instance_id, object.instance_id);
+    EXPECT_EQ(data.frame.instances[k].category, object.category);
+    // Back-projected points lie on the object's surface: |SDF| is within the
+    // millimetre quantisation of the depth (along the ray, so a bit more).
+    const BackprojectedPoints points = BackprojectInstance(data.frame, object.instance_id);
+    ASSERT_GT(points.points_in_camera.cols(), 100);
+    double max_distance = 0.0;
+    for (Eigen::Index i = 0; i < points.points_in_camera.cols(); ++i) {
+      const double d = std::abs(scene_.ObjectDistance(k, world_from_camera * Eigen::Vector3d(points.points_in_camera.col(i))));
+      max_distance = std::max(max_distance, d);
+    }
+    EXPECT_LT(max_distance, 0.0006) << Name(object.category);
+  }
+}
+
+TEST_F(CaptureTest, UnknownCategoryAndUnlistedMaskIdAreProblemsNotFailures) {
+  nlohmann::json j = Index();
+  j["frames"][0]["instances"][1]["category"] = "teapot";
+  j["frames"][0]["instances"].erase(2);  // the bowl (id 3) is no longer listed
+  WriteIndex(j);
+  const FrameData data = CaptureDataset(dir_).ReadFrame(0);
+  ASSERT_EQ(data.frame.instances.size(), 2u);
+  EXPECT_EQ(data.frame.instances[0].instance_id, 1);
+  EXPECT_EQ(data.frame.instances[1].instance_id, 4);
+  ASSERT_EQ(data.problems.size(), 2u);
+  EXPECT_NE(data.problems[0].find("instance 2: unknown category 'teapot'"), std::string::npos) << data.problems[0];
+  EXPECT_NE(data.problems[1].find("mask id 3 has no instance entry"), std::string::npos) << data.problems[1];
+}
+
+TEST_F(CaptureTest, NonFiniteIntrinsicNamesTheField) {
+  nlohmann::json j = Index();
+  j["intrinsics"]["fy"] = -1.0;
+  WriteIndex(j);
+  const std::string error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("capture.json: intrinsics: Intrinsics.fy must be finite and > 0"), std::string::npos) << error;
+  // JSON cannot hold NaN; a string in its place is named too.
+  j["intrinsics"]["fy"] = "nan";
+  WriteIndex(j);
+  const std::string error2 = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error2.find("intrinsics.fy is missing or not a number"), std::string::npos) << error2;
+}
+
+TEST_F(CaptureTest, BadImagesNameTheFile) {
+  const CaptureDataset dataset(dir_);
+  cv::imwrite((dir_ / "depth/0000.png").string(), cv::Mat(240, 320, CV_8U, cv::Scalar(1)));
+  std::string error = ErrorOf([&] { dataset.ReadFrame(0); });
+  EXPECT_NE(error.find("depth/0000.png: depth must be 16-bit single channel"), std::string::npos) << error;
+  cv::imwrite((dir_ / "depth/0000.png").string(), cv::Mat(100, 100, CV_16U, cv::Scalar(1)));
+  error = ErrorOf([&] { dataset.ReadFrame(0); });
+  EXPECT_NE(error.find("depth/0000.png: depth image is 100x100, expected 320x240"), std::string::npos) << error;
+  cv::imwrite((dir_ / "depth/0000.png").string(), cv::Mat(240, 320, CV_16U, cv::Scalar(800)));
+  fs::remove(dir_ / "mask/0000.png");
+  error = ErrorOf([&] { dataset.ReadFrame(0); });
+  EXPECT_NE(error.find("0000.png: file not found"), std::string::npos) << error;
+}
+
+TEST_F(CaptureTest, MalformedIndexNamesTheFile) {
+  { std::ofstream(dir_ / "capture.json") << "{ not json"; }
+  std::string error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("capture.json: invalid JSON"), std::string::npos) << error;
+  nlohmann::json j = {{"frames", {{{"name", "a"}, {"depth", "d.png"}, {"mask", "m.png"}}}}};
+  WriteIndex(j);
+  error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("frames[0]: no intrinsics"), std::string::npos) << error;
+}
+
+TEST_F(CaptureTest, DepthScaleIsApplied) {
+  nlohmann::json j = Index();
+  j["depth_scale_m"] = 0.0005;  // half a millimetre per unit
+  WriteIndex(j);
+  const FrameData half = CaptureDataset(dir_).ReadFrame(0);
+  j["depth_scale_m"] = 0.001;
+  WriteIndex(j);
+  const FrameData full = CaptureDataset(dir_).ReadFrame(0);
+  cv::Mat ratio;
+  cv::divide(half.frame.depth_m, full.frame.depth_m, ratio);
+  double lo, hi;
+  cv::minMaxLoc(ratio, &lo, &hi, nullptr, nullptr, full.frame.depth_m > 0);
+  EXPECT_NEAR(lo, 0.5, 1e-6);
+  EXPECT_NEAR(hi, 0.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace gcasp

@@ -19,6 +19,8 @@ namespace {
 
 constexpr int kNocsBackgroundId = 255;
 constexpr double kMetresPerMillimetre = 1e-3;
+// CAMERA's object-only depth encodes "no surface" as 32001 mm.
+constexpr int kCameraNoDepthMillimetres = 32001;
 
 // "CAMERA/val/00000/0000" -> {"CAMERA", "val", "00000", "0000"}.
 struct FrameNameParts {
@@ -118,7 +120,8 @@ cv::Mat ReadNocsDepth(const fs::path& path, int width, int height) {
     cv::Mat g, r;
     channels[1].convertTo(g, CV_16U);
     channels[2].convertTo(r, CV_16U);
-    const cv::Mat millimetres = g * 256 + r;
+    cv::Mat millimetres = g * 256 + r;
+    millimetres.setTo(0, millimetres >= kCameraNoDepthMillimetres);
     return ToMetres(millimetres);
   }
   throw std::runtime_error(path.string() + ": depth image has OpenCV type " +

@@ -36,7 +36,8 @@ std::vector<NocsMetaEntry> ReadNocsMeta(const std::filesystem::path& path,
 // Depth in metres (CV_32FC1, 0 = invalid) from either encoding: 16-bit
 // single channel millimetres (REAL, composed CAMERA depth), or CAMERA's
 // 8-bit 3/4-channel encoding, millimetres = G * 256 + R (OpenCV's BGR
-// order: channel 1 * 256 + channel 2). Throws naming the file on other types
+// order: channel 1 * 256 + channel 2), whose background value 32001 mm
+// means "no surface" and becomes 0. Throws naming the file on other types
 // or a size other than width x height.
 cv::Mat ReadNocsDepth(const std::filesystem::path& path, int width, int height);
 
