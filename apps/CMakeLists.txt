@@ -2,6 +2,7 @@ add_executable(gcasp
   gcasp/main.cc
   gcasp/eval_command.cc
   gcasp/inspect_command.cc
-  gcasp/bench_command.cc)
-target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa CLI11::CLI11)
+  gcasp/bench_command.cc
+  gcasp/synth_command.cc)
+target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa gcasp::synth CLI11::CLI11)
 target_compile_options(gcasp PRIVATE -Wall -Wextra -Wno-unused-parameter)

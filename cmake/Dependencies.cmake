@@ -14,9 +14,24 @@ if(NOT TARGET gcasp_pcl)
   target_compile_definitions(gcasp_pcl INTERFACE ${PCL_DEFINITIONS})
 endif()
 find_package(CLI11 2 REQUIRED)
+# Meshes: assimp (I/O), CGAL (checks), VTK (marching cubes; Debian's VTK is
+# the one PCL uses). Their headers stay in src/gcasp/mesh/*.cc.
+find_package(assimp REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore)
+if(NOT TARGET gcasp_vtk)
+  add_library(gcasp_vtk INTERFACE)
+  target_link_libraries(gcasp_vtk INTERFACE VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
+endif()
+# Ray casting.
+find_package(embree 3 REQUIRED)
 if(GCASP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 if(GCASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+# Off-screen OpenGL (src/gcasp/render): OSMesa only. It exports every GL
+# entry point itself, so nothing links libGL / OpenGL::GL, and no loader.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)

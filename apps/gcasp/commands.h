@@ -14,5 +14,6 @@ namespace gcasp {
 std::function<int()> RegisterEvalCommand(CLI::App& app);
 std::function<int()> RegisterInspectCommand(CLI::App& app);
 std::function<int()> RegisterBenchCommand(CLI::App& app);
+std::function<int()> RegisterSynthCommand(CLI::App& app);
 
 }  // namespace gcasp

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -138,6 +139,55 @@ TEST(IntrinsicsTest, NocsIntrinsicsAreThoseOfTheNocsCode) {
 
   EXPECT_FALSE(camera == real);
   EXPECT_TRUE(camera == NocsCameraIntrinsics());
+}
+
+TEST(CameraLookAtTest, LookingAlongWorldZ) {
+  // From (1, 2, 3) towards +z with y up: the camera's z is world z, its y
+  // (down in the image) is world -y, its x is world -x.
+  const Eigen::Vector3d eye(1.0, 2.0, 3.0);
+  const Sim3d camera_from_world = CameraLookAt(eye, Eigen::Vector3d(1.0, 2.0, 5.0));
+  EXPECT_EQ(camera_from_world.scale, 1.0);
+  Eigen::Matrix3d expected_rotation;  // rows: camera axes in world coordinates
+  expected_rotation << -1, 0, 0,  //
+      0, -1, 0,                   //
+      0, 0, 1;
+  EXPECT_LT((camera_from_world.RotationMatrix() - expected_rotation).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((camera_from_world * eye).norm(), 1e-15);
+  EXPECT_LT((camera_from_world * Eigen::Vector3d(1.0, 2.0, 5.0) - Eigen::Vector3d(0, 0, 2)).norm(), 1e-15);
+}
+
+TEST(CameraLookAtTest, TargetOnTheOpticalAxisAndUpIsUpInTheImage) {
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> views = {
+      {{0.5, 0.4, -1.0}, {0.0, 0.0, 0.0}},
+      {{-2.0, 1.0, 0.3}, {0.1, -0.2, 0.4}},
+      {{0.0, -3.0, 0.1}, {0.0, 0.0, 0.0}},  // looking almost straight up
+  };
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  for (const auto& [eye, target] : views) {
+    const Sim3d camera_from_world = CameraLookAt(eye, target, up);
+    const Eigen::Matrix3d r = camera_from_world.RotationMatrix();
+    EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_NEAR(r.determinant(), 1.0, 1e-14);
+    // The target is straight ahead at its distance.
+    const Eigen::Vector3d t = camera_from_world * target;
+    EXPECT_LT((t - Eigen::Vector3d(0.0, 0.0, (target - eye).norm())).norm(), 1e-12) << eye.transpose();
+    // A point above the eye is above the image centre (y down): x = 0, y < 0.
+    const Eigen::Vector3d above = camera_from_world * Eigen::Vector3d(eye + up);
+    EXPECT_NEAR(above.x(), 0.0, 1e-12);
+    EXPECT_LT(above.y(), 0.0);
+    // Projected through any pinhole, the target is at the principal point.
+    const Intrinsics k = NocsCameraIntrinsics();
+    EXPECT_LT((k.Project(t) - Eigen::Vector2d(k.cx, k.cy)).norm(), 1e-9);
+  }
+}
+
+TEST(CameraLookAtTest, ThrowsOnDegenerateViews) {
+  const Eigen::Vector3d eye(0.0, 1.0, 0.0);
+  EXPECT_THROW(CameraLookAt(eye, eye), std::invalid_argument);
+  EXPECT_THROW(CameraLookAt(eye, Eigen::Vector3d(0.0, 3.0, 0.0)), std::invalid_argument);   // straight up
+  EXPECT_THROW(CameraLookAt(eye, Eigen::Vector3d(0.0, -3.0, 0.0)), std::invalid_argument);  // straight down
+  EXPECT_THROW(CameraLookAt(eye, Eigen::Vector3d(0.0, 1.0, 1.0), Eigen::Vector3d::UnitZ()), std::invalid_argument);
+  EXPECT_NO_THROW(CameraLookAt(eye, Eigen::Vector3d(0.0, 1.0, 1.0), Eigen::Vector3d::UnitY()));
 }
 
 }  // namespace

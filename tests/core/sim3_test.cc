@@ -52,7 +52,7 @@ TEST(Sim3Test, ToMatrixLayout) {
   EXPECT_LT(MaxDiff(m.topLeftCorner<3, 3>(), 2.5 * AxisAngle(0.7, {1.0, -2.0, 0.5})), 1e-15);
   EXPECT_EQ(Eigen::Vector3d(m.topRightCorner<3, 1>()), Eigen::Vector3d(0.3, -1.2, 4.0));
   EXPECT_EQ(Eigen::RowVector4d(m.row(3)), Eigen::RowVector4d(0, 0, 0, 1));
-  EXPECT_NEAR(m.topLeftCorner<3, 3>().determinant(), std::pow(2.5, 3), 1e-12);
+  EXPECT_NEAR((m.topLeftCorner<3, 3>().determinant()), std::pow(2.5, 3), 1e-12);
 }
 
 TEST(Sim3Test, FromMatrixInvertsToMatrix) {

@@ -45,6 +45,22 @@ Eigen::Matrix3d Intrinsics::K() const {
   return k;
 }
 
+Sim3d CameraLookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                   const Eigen::Vector3d& world_up) {
+  const Eigen::Vector3d forward = target - eye;
+  if (!(forward.norm() > 0.0)) throw std::invalid_argument("CameraLookAt: eye and target coincide");
+  const Eigen::Vector3d z = forward.normalized();
+  const Eigen::Vector3d x_unnormalised = z.cross(world_up);
+  if (!(x_unnormalised.norm() > 1e-9)) {
+    throw std::invalid_argument("CameraLookAt: view direction parallel to world_up");
+  }
+  const Eigen::Vector3d x = x_unnormalised.normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d world_from_camera;
+  world_from_camera << x, y, z;
+  return Sim3d(1.0, world_from_camera, eye).Inverse();
+}
+
 Intrinsics NocsCameraIntrinsics() {
   return {.width = 640, .height = 480, .fx = 577.5, .fy = 577.5, .cx = 319.5, .cy = 239.5};
 }

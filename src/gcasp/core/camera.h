@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "gcasp/core/sim3.h"
+
 namespace gcasp {
 
 struct Intrinsics {
@@ -37,6 +39,13 @@ struct Intrinsics {
 
   bool operator==(const Intrinsics&) const = default;
 };
+
+// The camera_from_world pose of a camera at `eye` looking at `target`
+// (OpenCV axes: x right, y down, z forward), with `world_up` pointing up in
+// the image. Throws std::invalid_argument when eye == target or the view
+// direction is parallel to world_up.
+Sim3d CameraLookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                   const Eigen::Vector3d& world_up = Eigen::Vector3d::UnitY());
 
 // The intrinsics of the NOCS dataset's two parts (from the NOCS code).
 Intrinsics NocsCameraIntrinsics();  // synthetic CAMERA frames, 640x480

@@ -52,6 +52,7 @@ void WriteImageAtomically(const fs::path& path, const cv::Mat& image) {
 }
 
 std::string ReadTextFile(const fs::path& path) {
+  if (fs::is_directory(path)) throw std::runtime_error(path.string() + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open file");
   std::ostringstream buffer;

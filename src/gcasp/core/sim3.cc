@@ -58,10 +58,6 @@ Sim3d Sim3d::Inverse() const {
                -(inverse_rotation * translation) / scale);
 }
 
-Eigen::Matrix3Xd Sim3d::operator*(const Eigen::Matrix3Xd& points) const {
-  return ((scale * rotation.toRotationMatrix()) * points).colwise() + translation;
-}
-
 Sim3d Sim3d::operator*(const Sim3d& other) const {
   return Sim3d(scale * other.scale, rotation * other.rotation,
                scale * (rotation * other.translation) + translation);

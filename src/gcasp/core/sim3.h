@@ -32,11 +32,14 @@ struct Sim3d {
   Sim3d Inverse() const;
   Eigen::Matrix3d RotationMatrix() const { return rotation.toRotationMatrix(); }
 
-  Eigen::Vector3d operator*(const Eigen::Vector3d& point) const {
-    return scale * (rotation * point) + translation;
+  // Applies the transform to a point or to each column of a 3xN matrix
+  // (any Eigen expression).
+  template <typename Derived>
+  Eigen::Matrix<double, 3, Derived::ColsAtCompileTime> operator*(
+      const Eigen::MatrixBase<Derived>& points) const {
+    static_assert(Derived::RowsAtCompileTime == 3, "Sim3d applies to 3-row matrices");
+    return ((scale * rotation.toRotationMatrix()) * points.template cast<double>()).colwise() + translation;
   }
-  // Applies the transform to each column.
-  Eigen::Matrix3Xd operator*(const Eigen::Matrix3Xd& points) const;
   Sim3d operator*(const Sim3d& other) const;
 };
 

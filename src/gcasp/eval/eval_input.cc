@@ -40,10 +40,10 @@ std::vector<Category> ReadClassIds(const json& frame, const char* name) {
   for (size_t i = 0; i < ids.size(); ++i) {
     const std::string where = std::string(name) + "[" + std::to_string(i) + "]";
     if (!ids[i].is_number_integer()) throw FieldError(where + " is not an integer");
-    const auto category = CategoryFromId(ids[i].get<int>());
+    const int64_t id = ids[i].get<int64_t>();
+    const auto category = id >= 1 && id <= kNumCategories ? CategoryFromId(static_cast<int>(id)) : std::nullopt;
     if (!category) {
-      throw FieldError(where + " = " + std::to_string(ids[i].get<int>()) +
-                       " is not a class id (1..6)");
+      throw FieldError(where + " = " + ids[i].dump() + " is not a class id (1..6)");
     }
     categories.push_back(*category);
   }

@@ -26,63 +26,47 @@ std::array<Plane, 6> FacePlanes(const OrientedBox& box) {
   return planes;
 }
 
-bool Inside(const std::array<Plane, 6>& planes, const Eigen::Vector3d& p, double eps) {
-  for (const Plane& plane : planes) {
-    if (plane.normal.dot(p) > plane.offset + eps) return false;
-  }
-  return true;
+// The quad of face `index` (2 * axis + (0: +, 1: -)) of a box.
+std::vector<Eigen::Vector3d> FaceQuad(const OrientedBox& box, int index) {
+  const int axis = index / 2;
+  const double sign = index % 2 == 0 ? 1.0 : -1.0;
+  const Eigen::Vector3d n = sign * box.rotation.col(axis);
+  const Eigen::Vector3d a = 0.5 * box.extents((axis + 1) % 3) * box.rotation.col((axis + 1) % 3);
+  const Eigen::Vector3d b = 0.5 * box.extents((axis + 2) % 3) * box.rotation.col((axis + 2) % 3);
+  const Eigen::Vector3d c = box.center + 0.5 * box.extents(axis) * n;
+  return {c + a + b, c - a + b, c - a - b, c + a - b};
 }
 
-// The 12 edges of a box as pairs of corner indices (corners differ in one axis).
-std::vector<std::pair<int, int>> BoxEdges() {
-  std::vector<std::pair<int, int>> edges;
-  const Eigen::Matrix<double, 3, 8> c = BoxCorners(Eigen::Vector3d::Ones());
-  for (int i = 0; i < 8; ++i) {
-    for (int j = i + 1; j < 8; ++j) {
-      if ((c.col(i) - c.col(j)).cwiseAbs().sum() == 1.0) edges.emplace_back(i, j);
-    }
-  }
-  return edges;
-}
-
-// Adds the crossings of `box`'s edges with `planes` that lie inside `other`.
-void AddEdgeCrossings(const Eigen::Matrix<double, 3, 8>& corners,
-                      const std::array<Plane, 6>& planes, double eps,
-                      std::vector<Eigen::Vector3d>* points) {
-  static const std::vector<std::pair<int, int>> kEdges = BoxEdges();
-  for (const auto& [i, j] : kEdges) {
-    const Eigen::Vector3d p = corners.col(i);
-    const Eigen::Vector3d d = corners.col(j) - p;
-    for (const Plane& plane : planes) {
-      const double denominator = plane.normal.dot(d);
-      if (std::abs(denominator) < 1e-15) continue;
-      const double t = (plane.offset - plane.normal.dot(p)) / denominator;
-      if (t < 0.0 || t > 1.0) continue;
-      const Eigen::Vector3d x = p + t * d;
-      if (Inside(planes, x, eps)) points->push_back(x);
-    }
-  }
-}
-
-// Area of the convex polygon spanned by `points` (in any order, duplicates
-// allowed), all lying in a plane with unit normal `normal`. Reorders points.
-double ConvexPolygonArea(const Eigen::Vector3d& normal, std::vector<Eigen::Vector3d>* points) {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : *points) centroid += p;
-  centroid /= static_cast<double>(points->size());
-  const Eigen::Vector3d e1 = normal.unitOrthogonal();
-  const Eigen::Vector3d e2 = normal.cross(e1);
-  auto angle = [&](const Eigen::Vector3d& p) {
-    return std::atan2((p - centroid).dot(e2), (p - centroid).dot(e1));
-  };
-  std::sort(points->begin(), points->end(),
-            [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) { return angle(p) < angle(q); });
-  Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
-  const size_t n = points->size();
+// Sutherland-Hodgman: the part of a convex polygon with normal . p <= offset.
+std::vector<Eigen::Vector3d> Clip(const std::vector<Eigen::Vector3d>& polygon, const Plane& plane) {
+  std::vector<Eigen::Vector3d> out;
+  const size_t n = polygon.size();
   for (size_t i = 0; i < n; ++i) {
-    area_vector += ((*points)[i] - centroid).cross((*points)[(i + 1) % n] - centroid);
+    const Eigen::Vector3d& p = polygon[i];
+    const Eigen::Vector3d& q = polygon[(i + 1) % n];
+    const double dp = plane.normal.dot(p) - plane.offset;
+    const double dq = plane.normal.dot(q) - plane.offset;
+    if (dp <= 0.0) out.push_back(p);
+    if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
   }
-  return 0.5 * std::abs(area_vector.dot(normal));
+  return out;
+}
+
+// Area of a planar polygon with unit normal `normal` (vertices in order).
+double PolygonArea(const std::vector<Eigen::Vector3d>& polygon, const Eigen::Vector3d& normal) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < polygon.size(); ++i) sum += polygon[i].cross(polygon[(i + 1) % polygon.size()]);
+  return 0.5 * std::abs(sum.dot(normal));
+}
+
+enum class Coplanar { kNone, kSameSide, kOppositeSide };
+
+// Whether two face planes coincide (within rounding), and how.
+Coplanar CompareFaces(const Plane& p, const Plane& q, double tolerance) {
+  const double cosine = p.normal.dot(q.normal);
+  if (cosine > 1.0 - 1e-12 && std::abs(p.offset - q.offset) <= tolerance) return Coplanar::kSameSide;
+  if (cosine < -1.0 + 1e-12 && std::abs(p.offset + q.offset) <= tolerance) return Coplanar::kOppositeSide;
+  return Coplanar::kNone;
 }
 
 }  // namespace
@@ -110,49 +94,39 @@ Eigen::Matrix<double, 3, 8> OrientedBox::Corners() const {
 
 double IntersectionVolume(const OrientedBox& a, const OrientedBox& b) {
   if (a.Volume() <= 0.0 || b.Volume() <= 0.0) return 0.0;
-  const double eps = 1e-9 * std::max(a.extents.maxCoeff(), b.extents.maxCoeff());
+  // The intersection is a convex polytope whose boundary consists of a's
+  // faces clipped to b and b's faces clipped to a; by the divergence
+  // theorem its volume is the sum of area * (offset - normal . reference) / 3
+  // over those faces. Faces lying in one plane are decided explicitly rather
+  // than by rounding: a face the two boxes share counts once (from a), and
+  // faces that meet back to back mean the boxes only touch.
+  const double tolerance = 1e-12 * std::max(a.extents.maxCoeff(), b.extents.maxCoeff());
   const std::array<Plane, 6> planes_a = FacePlanes(a);
   const std::array<Plane, 6> planes_b = FacePlanes(b);
-  const Eigen::Matrix<double, 3, 8> corners_a = a.Corners();
-  const Eigen::Matrix<double, 3, 8> corners_b = b.Corners();
-
-  // Vertices of the intersection polytope are among: corners of one box
-  // inside the other, and crossings of one box's edges with the other's faces.
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < 8; ++i) {
-    if (Inside(planes_b, corners_a.col(i), eps)) points.push_back(corners_a.col(i));
-    if (Inside(planes_a, corners_b.col(i), eps)) points.push_back(corners_b.col(i));
-  }
-  AddEdgeCrossings(corners_a, planes_b, eps, &points);
-  AddEdgeCrossings(corners_b, planes_a, eps, &points);
-  if (points.size() < 4) return 0.0;
-
-  Eigen::Vector3d interior = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : points) interior += p;
-  interior /= static_cast<double>(points.size());
-
-  // Every face of the polytope lies in one of the 12 face planes (a plane
-  // the two boxes share counts once): sum the pyramids from the interior
-  // point over the faces.
-  std::vector<Plane> planes(planes_a.begin(), planes_a.end());
-  for (const Plane& pb : planes_b) {
-    const bool shared = std::any_of(planes_a.begin(), planes_a.end(), [&](const Plane& pa) {
-      return (pa.normal - pb.normal).norm() < 1e-12 && std::abs(pa.offset - pb.offset) <= 10 * eps;
-    });
-    if (!shared) planes.push_back(pb);
-  }
+  const Eigen::Vector3d reference = a.center;
   double volume = 0.0;
-  std::vector<Eigen::Vector3d> face;
-  for (const Plane& plane : planes) {
-    face.clear();
-    for (const Eigen::Vector3d& p : points) {
-      if (std::abs(plane.normal.dot(p) - plane.offset) <= 10 * eps) face.push_back(p);
+  for (const bool from_a : {true, false}) {
+    const OrientedBox& box = from_a ? a : b;
+    const std::array<Plane, 6>& own = from_a ? planes_a : planes_b;
+    const std::array<Plane, 6>& other = from_a ? planes_b : planes_a;
+    for (int f = 0; f < 6; ++f) {
+      bool skip = false;
+      std::vector<Eigen::Vector3d> polygon = FaceQuad(box, f);
+      for (const Plane& plane : other) {
+        const Coplanar relation = CompareFaces(own[f], plane, tolerance);
+        if (relation == Coplanar::kOppositeSide) return 0.0;
+        if (relation == Coplanar::kSameSide) {
+          if (!from_a) skip = true;  // counted from a
+          continue;                  // the face lies on this plane: not clipped by it
+        }
+        polygon = Clip(polygon, plane);
+        if (polygon.size() < 3) break;
+      }
+      if (skip || polygon.size() < 3) continue;
+      volume += PolygonArea(polygon, own[f].normal) * (own[f].offset - own[f].normal.dot(reference)) / 3.0;
     }
-    if (face.size() < 3) continue;
-    const double height = plane.offset - plane.normal.dot(interior);
-    volume += ConvexPolygonArea(plane.normal, &face) * std::max(0.0, height) / 3.0;
   }
-  return volume;
+  return std::clamp(volume, 0.0, std::min(a.Volume(), b.Volume()));
 }
 
 double IntersectionOverUnion(const OrientedBox& a, const OrientedBox& b) {

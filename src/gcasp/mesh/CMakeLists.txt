@@ -1,0 +1,10 @@
+gcasp_add_library(
+  NAME mesh
+  SRCS
+    triangle_mesh.cc
+    mesh_io.cc
+    mesh_check.cc
+    marching_cubes.cc
+    sdf_grid.cc
+  PUBLIC_DEPS gcasp::core Eigen3::Eigen
+  PRIVATE_DEPS assimp::assimp CGAL::CGAL gcasp_vtk)

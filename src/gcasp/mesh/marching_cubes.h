@@ -1,0 +1,34 @@
+// Iso-surfaces of scalar fields sampled on regular grids (VTK's flying
+// edges, a marching-cubes variant producing shared, crack-free vertices).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gcasp/mesh/triangle_mesh.h"
+
+namespace gcasp {
+
+// Values at origin + spacing * (i, j, k), stored x fastest:
+// values[i + size.x() * (j + size.y() * k)].
+struct ScalarGrid {
+  Eigen::Vector3i size = Eigen::Vector3i::Zero();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double spacing = 1.0;
+  std::vector<float> values;
+
+  ScalarGrid() = default;
+  ScalarGrid(const Eigen::Vector3i& size, const Eigen::Vector3d& origin, double spacing, float fill = 0.0f);
+  float& at(int i, int j, int k) { return values[i + size.x() * (j + size.y() * static_cast<size_t>(k))]; }
+  float at(int i, int j, int k) const { return values[i + size.x() * (j + size.y() * static_cast<size_t>(k))]; }
+  Eigen::Vector3d Point(int i, int j, int k) const { return origin + spacing * Eigen::Vector3d(i, j, k); }
+};
+
+// The surface where the field equals `iso`, oriented so that normals point
+// towards larger values (outwards for a signed distance, negative inside).
+// Values exactly at `iso` are nudged off it so that the result is manifold.
+// A field whose surface reaches the grid's border gives an open mesh.
+TriangleMesh ExtractIsosurface(const ScalarGrid& grid, double iso = 0.0);
+
+}  // namespace gcasp

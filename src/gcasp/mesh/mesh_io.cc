@@ -1,0 +1,118 @@
+#include "gcasp/mesh/mesh_io.h"
+
+#include <bit>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "gcasp/core/file_util.h"
+
+namespace gcasp {
+
+static_assert(std::endian::native == std::endian::little, "PLY writer assumes little-endian");
+
+TriangleMesh ReadMesh(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": file not found");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (scene == nullptr) {
+    throw std::runtime_error(path.string() + ": cannot read mesh: " + importer.GetErrorString());
+  }
+  TriangleMesh merged;
+  bool all_colored = true;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    TriangleMesh part;
+    part.vertices.resize(3, mesh->mNumVertices);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      part.vertices.col(v) << mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z;
+    }
+    int num_triangles = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) num_triangles += mesh->mFaces[f].mNumIndices == 3;
+    part.faces.resize(3, num_triangles);
+    int k = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      part.faces.col(k++) << static_cast<int>(face.mIndices[0]), static_cast<int>(face.mIndices[1]),
+          static_cast<int>(face.mIndices[2]);
+    }
+    if (mesh->HasVertexColors(0)) {
+      part.vertex_colors.resize(3, mesh->mNumVertices);
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        const aiColor4D& c = mesh->mColors[0][v];
+        part.vertex_colors.col(v) << static_cast<uint8_t>(std::clamp(c.r, 0.0f, 1.0f) * 255.0f + 0.5f),
+            static_cast<uint8_t>(std::clamp(c.g, 0.0f, 1.0f) * 255.0f + 0.5f),
+            static_cast<uint8_t>(std::clamp(c.b, 0.0f, 1.0f) * 255.0f + 0.5f);
+      }
+    } else {
+      all_colored = false;
+    }
+    merged.Append(part);
+  }
+  if (!all_colored) merged.vertex_colors.resize(3, 0);
+  if (merged.Empty()) throw std::runtime_error(path.string() + ": mesh file has no triangles");
+  try {
+    merged.Check();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  return merged;
+}
+
+void WriteMeshPly(const std::filesystem::path& path, const TriangleMesh& mesh) {
+  mesh.Check();
+  const bool colors = mesh.vertex_colors.cols() == mesh.vertices.cols() && mesh.vertices.cols() > 0;
+  std::string header = "ply\nformat binary_little_endian 1.0\ncomment written by gcasp\n";
+  header += "element vertex " + std::to_string(mesh.NumVertices()) + "\n";
+  header += "property float x\nproperty float y\nproperty float z\n";
+  if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  header += "element face " + std::to_string(mesh.NumFaces()) + "\n";
+  header += "property list uchar int vertex_indices\nend_header\n";
+  WriteAtomically(path, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
+    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    for (int v = 0; v < mesh.NumVertices(); ++v) {
+      const float xyz[3] = {static_cast<float>(mesh.vertices(0, v)), static_cast<float>(mesh.vertices(1, v)),
+                            static_cast<float>(mesh.vertices(2, v))};
+      out.write(reinterpret_cast<const char*>(xyz), sizeof(xyz));
+      if (colors) out.write(reinterpret_cast<const char*>(mesh.vertex_colors.col(v).data()), 3);
+    }
+    for (int f = 0; f < mesh.NumFaces(); ++f) {
+      const uint8_t three = 3;
+      out.write(reinterpret_cast<const char*>(&three), 1);
+      const int32_t idx[3] = {mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f)};
+      out.write(reinterpret_cast<const char*>(idx), sizeof(idx));
+    }
+    out.close();
+    if (!out) throw std::runtime_error("error writing " + path.string());
+  });
+}
+
+void WriteMeshObj(const std::filesystem::path& path, const TriangleMesh& mesh) {
+  mesh.Check();
+  std::string text = "# written by gcasp\n";
+  text.reserve(static_cast<size_t>(mesh.NumVertices()) * 36 + static_cast<size_t>(mesh.NumFaces()) * 24);
+  char line[96];
+  for (int v = 0; v < mesh.NumVertices(); ++v) {
+    std::snprintf(line, sizeof(line), "v %.6f %.6f %.6f\n", mesh.vertices(0, v), mesh.vertices(1, v),
+                  mesh.vertices(2, v));
+    text += line;
+  }
+  for (int f = 0; f < mesh.NumFaces(); ++f) {
+    std::snprintf(line, sizeof(line), "f %d %d %d\n", mesh.faces(0, f) + 1, mesh.faces(1, f) + 1, mesh.faces(2, f) + 1);
+    text += line;
+  }
+  WriteTextAtomically(path, text);
+}
+
+}  // namespace gcasp

@@ -1,0 +1,97 @@
+#include "gcasp/mesh/sdf_grid.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace gcasp {
+
+void SdfGridOptions::Check() const {
+  if (resolution < 8) throw std::invalid_argument("SdfGridOptions.resolution must be >= 8");
+  if (coarse_factor < 1 || (coarse_factor & (coarse_factor - 1)) != 0) {
+    throw std::invalid_argument("SdfGridOptions.coarse_factor must be a power of two >= 1");
+  }
+  if (!(band_scale >= 1.0)) throw std::invalid_argument("SdfGridOptions.band_scale must be >= 1");
+  if (margin < 1) throw std::invalid_argument("SdfGridOptions.margin must be >= 1");
+}
+
+SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds,
+                            const SdfGridOptions& options) {
+  options.Check();
+  if (bounds.isEmpty()) throw std::invalid_argument("SampleSdfGrid: empty bounds");
+  const int c = options.coarse_factor;
+  const double spacing = bounds.sizes().maxCoeff() / (options.resolution - 1);
+  // Fine grid size: a multiple of the coarse factor plus one, covering the
+  // bounds and the margin on each side.
+  Eigen::Vector3i size;
+  Eigen::Vector3d origin;
+  for (int a = 0; a < 3; ++a) {
+    const int needed = static_cast<int>(std::ceil(bounds.sizes()(a) / spacing)) + 2 * options.margin;
+    const int cells = ((needed + c - 1) / c) * c;
+    size(a) = cells + 1;
+    origin(a) = bounds.center()(a) - 0.5 * cells * spacing;
+  }
+  SdfGridResult result;
+  result.grid = ScalarGrid(size, origin, spacing);
+  ScalarGrid& grid = result.grid;
+
+  // Coarse grid.
+  const Eigen::Vector3i coarse_size = (size.array() - 1) / c + 1;
+  Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(coarse_size.prod()));
+  Eigen::Index n = 0;
+  for (int k = 0; k < coarse_size.z(); ++k)
+    for (int j = 0; j < coarse_size.y(); ++j)
+      for (int i = 0; i < coarse_size.x(); ++i) points.col(n++) = grid.Point(i * c, j * c, k * c);
+  Eigen::VectorXd coarse_values(points.cols());
+  sdf(points, &coarse_values);
+  result.num_evaluations += points.cols();
+  auto coarse = [&](int i, int j, int k) {
+    return coarse_values(i + coarse_size.x() * (j + coarse_size.y() * static_cast<Eigen::Index>(k)));
+  };
+  // Fill every fine point from the coarse grid (nearest coarse point's value).
+  for (int k = 0; k < size.z(); ++k)
+    for (int j = 0; j < size.y(); ++j)
+      for (int i = 0; i < size.x(); ++i) {
+        grid.at(i, j, k) = static_cast<float>(coarse((i + c / 2) / c < coarse_size.x() ? (i + c / 2) / c : coarse_size.x() - 1,
+                                                     (j + c / 2) / c < coarse_size.y() ? (j + c / 2) / c : coarse_size.y() - 1,
+                                                     (k + c / 2) / c < coarse_size.z() ? (k + c / 2) / c : coarse_size.z() - 1));
+      }
+  if (c == 1) return result;
+
+  // Refine coarse cells near the surface: any corner within the band.
+  const double band = options.band_scale * 0.5 * std::sqrt(3.0) * c * spacing * 2.0;
+  std::vector<char> refine(static_cast<size_t>(size.x()) * size.y() * size.z(), 0);
+  for (int k = 0; k + 1 < coarse_size.z(); ++k)
+    for (int j = 0; j + 1 < coarse_size.y(); ++j)
+      for (int i = 0; i + 1 < coarse_size.x(); ++i) {
+        bool near = false;
+        for (int corner = 0; corner < 8 && !near; ++corner) {
+          near = std::abs(coarse(i + (corner & 1), j + ((corner >> 1) & 1), k + ((corner >> 2) & 1))) < band;
+        }
+        if (!near) continue;
+        for (int dk = 0; dk <= c; ++dk)
+          for (int dj = 0; dj <= c; ++dj)
+            for (int di = 0; di <= c; ++di) {
+              refine[(i * c + di) + size.x() * ((j * c + dj) + size.y() * static_cast<size_t>(k * c + dk))] = 1;
+            }
+      }
+  std::vector<size_t> indices;
+  for (size_t idx = 0; idx < refine.size(); ++idx) {
+    if (refine[idx]) indices.push_back(idx);
+  }
+  points.resize(3, static_cast<Eigen::Index>(indices.size()));
+  for (size_t q = 0; q < indices.size(); ++q) {
+    const size_t idx = indices[q];
+    const int i = static_cast<int>(idx % size.x());
+    const int j = static_cast<int>((idx / size.x()) % size.y());
+    const int k = static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y()));
+    points.col(q) = grid.Point(i, j, k);
+  }
+  Eigen::VectorXd fine(points.cols());
+  sdf(points, &fine);
+  result.num_evaluations += points.cols();
+  for (size_t q = 0; q < indices.size(); ++q) grid.values[indices[q]] = static_cast<float>(fine(q));
+  return result;
+}
+
+}  // namespace gcasp

@@ -1,0 +1,47 @@
+// Sampling a signed-distance function on a regular grid, evaluating it
+// finely only near the surface (coarse-to-fine): far from the surface the
+// coarse value's sign is all marching cubes needs.
+#pragma once
+
+#include <functional>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "gcasp/mesh/marching_cubes.h"
+
+namespace gcasp {
+
+// Evaluates the signed distance (negative inside) of every column of
+// `points` into `distances` (resized by the callee or pre-sized N).
+using BatchSdf = std::function<void(const Eigen::Matrix3Xd& points, Eigen::VectorXd* distances)>;
+
+struct SdfGridOptions {
+  // Grid points along the longest side of `bounds`; >= 8.
+  int resolution = 128;
+  // The coarse grid has resolution / coarse_factor points per side; a power
+  // of two >= 1 (1 = evaluate everywhere).
+  int coarse_factor = 4;
+  // Fine points are evaluated inside coarse cells whose |SDF| at the centre
+  // is below band_scale * the cell's half-diagonal; >= 1 (1 is exact for a
+  // true distance function; larger is safer for bounds of one).
+  double band_scale = 1.5;
+  // Empty cells of margin around `bounds` so that the surface is closed; >= 1.
+  int margin = 2;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+struct SdfGridResult {
+  ScalarGrid grid;
+  // Number of SDF evaluations made (coarse + fine).
+  long num_evaluations = 0;
+};
+
+// Samples `sdf` over `bounds` (grown by the margin). Points not evaluated
+// finely hold a value with the coarse sign and magnitude >= the band.
+SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds,
+                            const SdfGridOptions& options = {});
+
+}  // namespace gcasp

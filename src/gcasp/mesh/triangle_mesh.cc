@@ -1,0 +1,110 @@
+#include "gcasp/mesh/triangle_mesh.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gcasp {
+
+void TriangleMesh::Check() const {
+  if (!vertices.allFinite()) throw std::invalid_argument("TriangleMesh.vertices are not all finite");
+  if (faces.size() > 0 && (faces.minCoeff() < 0 || faces.maxCoeff() >= vertices.cols())) {
+    throw std::invalid_argument("TriangleMesh.faces index outside 0.." +
+                                std::to_string(vertices.cols() - 1));
+  }
+  if (vertex_colors.cols() != 0 && vertex_colors.cols() != vertices.cols()) {
+    throw std::invalid_argument("TriangleMesh.vertex_colors has " + std::to_string(vertex_colors.cols()) +
+                                " entries for " + std::to_string(vertices.cols()) + " vertices");
+  }
+}
+
+Eigen::AlignedBox3d TriangleMesh::Bounds() const {
+  Eigen::AlignedBox3d box;
+  for (Eigen::Index i = 0; i < vertices.cols(); ++i) box.extend(Eigen::Vector3d(vertices.col(i)));
+  return box;
+}
+
+double TriangleMesh::SignedVolume() const {
+  double volume = 0.0;
+  for (Eigen::Index f = 0; f < faces.cols(); ++f) {
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
+                          c = vertices.col(faces(2, f));
+    volume += a.dot(b.cross(c));
+  }
+  return volume / 6.0;
+}
+
+double TriangleMesh::SurfaceArea() const {
+  double area = 0.0;
+  for (Eigen::Index f = 0; f < faces.cols(); ++f) {
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
+                          c = vertices.col(faces(2, f));
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return area;
+}
+
+Eigen::Matrix3Xd TriangleMesh::FaceNormals() const {
+  Eigen::Matrix3Xd normals(3, faces.cols());
+  for (Eigen::Index f = 0; f < faces.cols(); ++f) {
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
+                          c = vertices.col(faces(2, f));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double length = n.norm();
+    normals.col(f) = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+  }
+  return normals;
+}
+
+TriangleMesh TriangleMesh::Transformed(const Sim3d& target_from_mesh) const {
+  TriangleMesh out = *this;
+  out.vertices = target_from_mesh * vertices;
+  return out;
+}
+
+void TriangleMesh::FlipOrientation() { faces.row(1).swap(faces.row(2)); }
+
+void TriangleMesh::Append(const TriangleMesh& other) {
+  const Eigen::Index v0 = vertices.cols(), f0 = faces.cols();
+  const bool colors = vertex_colors.cols() == v0 && other.vertex_colors.cols() == other.vertices.cols() &&
+                      (v0 > 0 || other.vertices.cols() > 0);
+  vertices.conservativeResize(3, v0 + other.vertices.cols());
+  vertices.rightCols(other.vertices.cols()) = other.vertices;
+  faces.conservativeResize(3, f0 + other.faces.cols());
+  faces.rightCols(other.faces.cols()) = other.faces.array() + static_cast<int>(v0);
+  if (colors) {
+    vertex_colors.conservativeResize(3, vertices.cols());
+    vertex_colors.rightCols(other.vertices.cols()) = other.vertex_colors;
+  } else {
+    vertex_colors.resize(3, 0);
+  }
+}
+
+Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng) const {
+  if (faces.cols() == 0) throw std::invalid_argument("SampleSurface of an empty mesh");
+  std::vector<double> cumulative(faces.cols());
+  double total = 0.0;
+  for (Eigen::Index f = 0; f < faces.cols(); ++f) {
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
+                          c = vertices.col(faces(2, f));
+    total += 0.5 * (b - a).cross(c - a).norm();
+    cumulative[f] = total;
+  }
+  if (!(total > 0.0)) throw std::invalid_argument("SampleSurface of a mesh with zero area");
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Eigen::Matrix3Xd points(3, n);
+  for (int i = 0; i < n; ++i) {
+    const double r = uniform(rng) * total;
+    const Eigen::Index f = std::min<Eigen::Index>(
+        std::lower_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin(), faces.cols() - 1);
+    double u = uniform(rng), v = uniform(rng);
+    if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
+                          c = vertices.col(faces(2, f));
+    points.col(i) = a + u * (b - a) + v * (c - a);
+  }
+  return points;
+}
+
+}  // namespace gcasp

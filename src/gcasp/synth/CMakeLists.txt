@@ -1,0 +1,10 @@
+find_package(OpenMP REQUIRED)
+gcasp_add_library(
+  NAME synth
+  SRCS
+    sdf_primitives.cc
+    shape_families.cc
+    sdf_sampling.cc
+    shape_library.cc
+  PUBLIC_DEPS gcasp::core gcasp::mesh gcasp::raycast
+  PRIVATE_DEPS OpenMP::OpenMP_CXX opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
