@@ -3,6 +3,7 @@ add_executable(gcasp
   gcasp/eval_command.cc
   gcasp/inspect_command.cc
   gcasp/bench_command.cc
-  gcasp/synth_command.cc)
-target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa gcasp::synth CLI11::CLI11)
+  gcasp/synth_command.cc
+  gcasp/render_command.cc)
+target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa gcasp::render gcasp::mesh gcasp::synth CLI11::CLI11)
 target_compile_options(gcasp PRIVATE -Wall -Wextra -Wno-unused-parameter)

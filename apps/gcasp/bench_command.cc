@@ -9,12 +9,15 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include "commands.h"
 #include "gcasp/core/backproject.h"
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/chamfer.h"
 #include "gcasp/eval/map.h"
+#include "gcasp/mesh/marching_cubes.h"
+#include "gcasp/render/renderer.h"
 
 namespace gcasp {
 namespace {
@@ -72,6 +75,44 @@ std::vector<EvalFrame> RandomFrames(int num_frames, std::mt19937& rng) {
   return frames;
 }
 
+// Five closed meshes of about 20k triangles each (a ShapeNet model's order),
+// NOCS-sized, posed 0.6 to 1 m in front of a NOCS camera: rounded boxes and
+// tori of varied proportions.
+std::vector<RenderObject> RenderBenchObjects() {
+  std::vector<RenderObject> objects;
+  for (int k = 0; k < 5; ++k) {
+    constexpr int kCells = 56;
+    const double spacing = 1.0 / (kCells - 1);
+    ScalarGrid grid(Eigen::Vector3i::Constant(kCells), Eigen::Vector3d::Constant(-0.5), spacing);
+    const Eigen::Vector3d half(0.22 + 0.04 * k, 0.3 - 0.03 * k, 0.25);
+    for (int z = 0; z < kCells; ++z) {
+      for (int y = 0; y < kCells; ++y) {
+        for (int x = 0; x < kCells; ++x) {
+          const Eigen::Vector3d p = grid.Point(x, y, z);
+          double d;
+          if (k % 2 == 0) {  // rounded box
+            const Eigen::Vector3d q = p.cwiseAbs() - half + Eigen::Vector3d::Constant(0.05);
+            d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0) - 0.05;
+          } else {  // torus about y
+            const double ring = std::hypot(p.x(), p.z()) - 0.3;
+            d = std::hypot(ring, p.y()) - 0.1;
+          }
+          grid.at(x, y, z) = static_cast<float>(d);
+        }
+      }
+    }
+    RenderObject o;
+    o.mesh = ExtractIsosurface(grid);
+    const double angle = 0.7 * k;
+    o.camera_from_mesh = Sim3d(0.25, Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 0.5).normalized())),
+                               Eigen::Vector3d(-0.24 + 0.12 * k, (k % 2 ? 0.08 : -0.08), 0.6 + 0.1 * k));
+    o.id = k;
+    o.color = Eigen::Vector3d(0.2 + 0.15 * k, 0.5, 0.8 - 0.15 * k);
+    objects.push_back(std::move(o));
+  }
+  return objects;
+}
+
 }  // namespace
 
 std::function<int()> RegisterBenchCommand(CLI::App& app) {
@@ -80,7 +121,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     int runs = 0;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "all"};
+  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   return [flags]() {
@@ -116,6 +157,30 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
       cv::Mat depth(intrinsics.height, intrinsics.width, CV_32F, cv::Scalar(0.8f));
       Report("backproject", Time(runs(51), [&] { BackprojectDepth(depth, intrinsics); }),
              {{"pixels", intrinsics.width * intrinsics.height}});
+    }
+    if (all || flags->stage == "render") {
+      // Draw + read-back of depth, ids, colour and normals at 640x480 (the
+      // scene is uploaded once, outside the timing).
+      const Intrinsics intrinsics = NocsCameraIntrinsics();
+      const std::vector<RenderObject> objects = RenderBenchObjects();
+      int triangles = 0;
+      for (const RenderObject& o : objects) triangles += o.mesh.NumFaces();
+      Renderer renderer;
+      renderer.SetScene(objects);
+      RenderedImages last;
+      const nlohmann::json extra = {{"width", intrinsics.width}, {"height", intrinsics.height},
+                                    {"objects", objects.size()},  {"triangles", triangles},
+                                    {"renderer", renderer.Describe()}};
+      const std::vector<double> ms = Time(runs(31), [&] { last = renderer.Render(intrinsics); });
+      nlohmann::json with_coverage = extra;
+      with_coverage["covered_pixels"] = cv::countNonZero(last.ids >= 0);
+      with_coverage["outputs"] = "depth, ids, colour, normals";
+      Report("render", ms, with_coverage);
+      RenderOptions depth_only;
+      depth_only.read_color = depth_only.read_normals = false;
+      nlohmann::json depth_extra = extra;
+      depth_extra["outputs"] = "depth, ids";
+      Report("render_depth_ids", Time(runs(31), [&] { renderer.Render(intrinsics, depth_only); }), depth_extra);
     }
     return 0;
   };

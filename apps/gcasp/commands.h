@@ -15,5 +15,6 @@ std::function<int()> RegisterEvalCommand(CLI::App& app);
 std::function<int()> RegisterInspectCommand(CLI::App& app);
 std::function<int()> RegisterBenchCommand(CLI::App& app);
 std::function<int()> RegisterSynthCommand(CLI::App& app);
+std::function<int()> RegisterRenderCommand(CLI::App& app);
 
 }  // namespace gcasp

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   add("inspect", "Read a dataset (NOCS layout or capture folder) and report/visualise each object",
       gcasp::RegisterInspectCommand);
   add("bench", "Time a stage; prints one JSON object per line", gcasp::RegisterBenchCommand);
+  add("render", "Render a dataset's objects (ground truth) and compare with the observed depth; export glTF/PLY",
+      gcasp::RegisterRenderCommand);
   add("synth", "Generate training data: procedural shapes and synthetic RGB-D scenes", gcasp::RegisterSynthCommand);
 
   try {

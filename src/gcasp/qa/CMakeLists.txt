@@ -3,5 +3,8 @@ gcasp_add_library(
   SRCS
     inspect.cc
     contact_sheet.cc
-  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast
+    depth_compare.cc
+    overlay.cc
+    render_qa.cc
+  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::scene gcasp::render
   PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json )

@@ -1,5 +1,6 @@
 #include "gcasp/scene/model_lookup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -104,6 +105,11 @@ ObjectModel LoadObjectModel(const fs::path& path) {
     }
   }
   return model;
+}
+
+const ObjectModel& ObjectModelCache::Load(const fs::path& path) {
+  if (auto it = models_.find(path); it != models_.end()) return it->second;
+  return models_.emplace(path, LoadObjectModel(path)).first->second;
 }
 
 }  // namespace gcasp

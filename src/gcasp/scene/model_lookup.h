@@ -10,6 +10,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,5 +45,16 @@ struct ObjectModel {
 // Reads a model (any format ReadMesh reads) and normalises it. Throws
 // std::runtime_error naming the file.
 ObjectModel LoadObjectModel(const std::filesystem::path& path);
+
+// Loads each model once (by path); frames of a dataset share models.
+class ObjectModelCache {
+ public:
+  // LoadObjectModel on first use; the reference stays valid.
+  const ObjectModel& Load(const std::filesystem::path& path);
+  size_t size() const { return models_.size(); }
+
+ private:
+  std::map<std::filesystem::path, ObjectModel> models_;
+};
 
 }  // namespace gcasp

@@ -246,6 +246,9 @@ void Augment(nlohmann::json& gltf, const Scene& scene, const GlbExportOptions& o
         {"extras", {{"fx", in.fx}, {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy},
                     {"width", in.width}, {"height", in.height}}}}});
   gltf["asset"]["extras"] = {{"written_by", "gcasp"}};
+  if (scene.objects.empty()) {  // no geometry: no (empty) buffer, no material
+    for (const char* key : {"buffers", "bufferViews", "accessors", "meshes", "materials"}) gltf.erase(key);
+  }
   gltf.erase("extensionsUsed");
   std::set<std::string> used;
   CollectExtensions(gltf, used);
@@ -274,6 +277,7 @@ void WriteSceneGlb(const fs::path& path, const Scene& scene, const GlbExportOpti
     }
     Glb glb = ParseGlb(ReadTextFile(temporary), path);
     Augment(glb.json, scene, options);
+    if (!glb.json.contains("buffers")) glb.bin.clear();
     const std::string bytes = SerializeGlb(glb);
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
