@@ -81,7 +81,7 @@ std::vector<EvalFrame> RandomFrames(int num_frames, std::mt19937& rng) {
 std::vector<RenderObject> RenderBenchObjects() {
   std::vector<RenderObject> objects;
   for (int k = 0; k < 5; ++k) {
-    constexpr int kCells = 56;
+    constexpr int kCells = 80;
     const double spacing = 1.0 / (kCells - 1);
     ScalarGrid grid(Eigen::Vector3i::Constant(kCells), Eigen::Vector3d::Constant(-0.5), spacing);
     const Eigen::Vector3d half(0.22 + 0.04 * k, 0.3 - 0.03 * k, 0.25);

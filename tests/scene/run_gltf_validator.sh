@@ -19,4 +19,4 @@ if ((${#files[@]} == 0)); then
   echo "no .glb files in $dir (the writer test did not run?)"
   exit 1
 fi
-GLTF_VALIDATOR_DIR="$package" exec node "$(dirname "${BASH_SOURCE[0]}")/validate_glb.js" "${files[@]}"
+GLTF_VALIDATOR_DIR="$(cd "$package" && pwd)" exec node "$(dirname "${BASH_SOURCE[0]}")/validate_glb.js" "${files[@]}"
