@@ -6,5 +6,6 @@ gcasp_add_library(
     mesh_check.cc
     marching_cubes.cc
     sdf_grid.cc
+    simplify.cc
   PUBLIC_DEPS gcasp::core Eigen3::Eigen
   PRIVATE_DEPS assimp::assimp CGAL::CGAL gcasp_vtk)

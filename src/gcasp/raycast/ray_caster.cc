@@ -61,6 +61,7 @@ struct RayCaster::Impl {
     TriangleMesh mesh;
     int id = -1;
     Eigen::Matrix3Xd face_normals;
+    Eigen::VectorXd face_areas;
     Eigen::Matrix3Xd vertex_normals;  // angle-weighted pseudo-normals
     std::unordered_map<uint64_t, Eigen::Vector3d> edge_normals;
   };
@@ -89,6 +90,7 @@ struct RayCaster::Impl {
     const Impl* impl;
     Eigen::Vector3d query;
     double best_squared = std::numeric_limits<double>::infinity();
+    double best_area = 0.0;
     unsigned geometry = RTC_INVALID_GEOMETRY_ID;
     int primitive = -1;
     Feature feature = Feature::kFace;
@@ -103,13 +105,22 @@ struct RayCaster::Impl {
     const Eigen::Vector3d p = ClosestOnTriangle(q->query, m.mesh.vertices.col(face(0)), m.mesh.vertices.col(face(1)),
                                                 m.mesh.vertices.col(face(2)), &feature);
     const double squared = (p - q->query).squaredNorm();
-    if (squared < q->best_squared) {
+    // Points on a shared edge or vertex are found from several triangles at
+    // the same distance; prefer the largest triangle, so that a sliver (whose
+    // normal and region test are unreliable) never decides the sign.
+    const double area = m.face_areas(args->primID);
+    const bool closer = squared < q->best_squared * (1.0 - 1e-9);
+    const bool tie = !closer && squared <= q->best_squared * (1.0 + 1e-9) + 1e-30;
+    if (closer || (tie && area > q->best_area)) {
+      q->best_area = area;
       q->best_squared = squared;
       q->geometry = args->geomID;
       q->primitive = static_cast<int>(args->primID);
       q->feature = feature;
       q->point = p;
-      args->query->radius = static_cast<float>(std::sqrt(squared)) * (1.0f + 1e-6f) + 1e-9f;
+      // Shrink the search radius, with a margin so that float rounding in
+      // Embree's traversal cannot prune a triangle that is closer in double.
+      args->query->radius = static_cast<float>(std::sqrt(squared) * (1.0 + 1e-5) + 1e-7);
       return true;
     }
     return false;
@@ -134,6 +145,13 @@ void RayCaster::AddMesh(const TriangleMesh& mesh_in_world, int id) {
   m.mesh = mesh_in_world;
   m.id = id;
   m.face_normals = mesh_in_world.FaceNormals();
+  m.face_areas.resize(mesh_in_world.NumFaces());
+  for (int f = 0; f < mesh_in_world.NumFaces(); ++f) {
+    const Eigen::Vector3i face = mesh_in_world.faces.col(f);
+    m.face_areas(f) = 0.5 * (mesh_in_world.vertices.col(face(1)) - mesh_in_world.vertices.col(face(0)))
+                                .cross(mesh_in_world.vertices.col(face(2)) - mesh_in_world.vertices.col(face(0)))
+                                .norm();
+  }
   // Pseudo-normals: vertices weighted by incident angles, edges by pi each.
   m.vertex_normals = Eigen::Matrix3Xd::Zero(3, mesh_in_world.NumVertices());
   for (int f = 0; f < mesh_in_world.NumFaces(); ++f) {
@@ -145,7 +163,8 @@ void RayCaster::AddMesh(const TriangleMesh& mesh_in_world, int id) {
       const Eigen::Vector3d e2 = (mesh_in_world.vertices.col(l) - mesh_in_world.vertices.col(i)).normalized();
       const double angle = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
       if (std::isfinite(angle)) m.vertex_normals.col(i) += angle * n;
-      m.edge_normals[EdgeKey(i, j)] += n;
+      // (Eigen vectors are not zero-initialised: insert zero explicitly.)
+      m.edge_normals.try_emplace(EdgeKey(i, j), Eigen::Vector3d::Zero()).first->second += n;
     }
   }
   for (int v = 0; v < m.vertex_normals.cols(); ++v) {

@@ -33,6 +33,13 @@ double PolylineDistance(const std::vector<Eigen::Vector2d>& v, const Eigen::Vect
 }
 
 Sdf Revolve(Profile profile, double radius_scale_x, double radius_scale_z) {
+  // A profile that starts and ends on the axis would have the axis as one
+  // of its edges, and the distance would vanish along it inside the solid:
+  // use the whole cross-section (the profile and its mirror image) instead.
+  if (profile.size() >= 3 && profile.front().x() == 0.0 && profile.back().x() == 0.0) {
+    const size_t n = profile.size();
+    for (size_t i = n - 2; i >= 1; --i) profile.push_back({-profile[i].x(), profile[i].y()});
+  }
   const double lipschitz_scale = std::min({1.0, radius_scale_x, radius_scale_z});
   return [profile = std::move(profile), radius_scale_x, radius_scale_z,
           lipschitz_scale](const Eigen::Vector3d& p) {

@@ -21,7 +21,8 @@ double PolygonDistance(const Profile& polygon, const Eigen::Vector2d& p);
 // Unsigned distance to an open 2D polyline.
 double PolylineDistance(const std::vector<Eigen::Vector2d>& polyline, const Eigen::Vector2d& p);
 
-// The solid of revolution of `profile` about the y axis. x and z may be
+// The solid of revolution of `profile` about the y axis. A profile may
+// start and end on the axis (r = 0); it is then closed through its mirror. x and z may be
 // scaled (radius_scale_x/z, e.g. for oval bottles).
 Sdf Revolve(Profile profile, double radius_scale_x = 1.0, double radius_scale_z = 1.0);
 // A box of half-extents `half` centred at `centre`, edges rounded by `radius`

@@ -7,6 +7,7 @@
 
 #include "gcasp/mesh/marching_cubes.h"
 #include "gcasp/mesh/sdf_grid.h"
+#include "gcasp/mesh/simplify.h"
 
 namespace gcasp {
 namespace {
@@ -47,6 +48,9 @@ void Append(Profile* profile, const std::vector<Eigen::Vector2d>& points) {
 }
 
 // ---------------------------------------------------------------- bottles
+// Caps must fit within the narrow side of oval (shampoo) bottles.
+double oval_guess(const std::string& variant) { return variant == "shampoo" ? 0.6 : 1.0; }
+
 void MakeBottle(Draw& d, const std::string& variant, ProceduralShape* s) {
   struct Range {
     double r0, r1, hb0, hb1, hs0, hs1, rn0, rn1, ln0, ln1;
@@ -69,7 +73,8 @@ void MakeBottle(Draw& d, const std::string& variant, ProceduralShape* s) {
   const double bevel = d.Uniform("bottom_bevel_m", 0.002, 0.25 * radius);
   const double shoulder_power = d.Uniform("shoulder_shape", 0.6, 1.8);
   const bool cap = variant != "wine" ? true : d.Chance("has_capsule", 0.5);
-  const double cap_radius = neck_radius + d.Uniform("cap_extra_radius_m", 0.0005, variant == "shampoo" || variant == "sauce" ? 0.012 : 0.003);
+  const double cap_radius = std::min(neck_radius + d.Uniform("cap_extra_radius_m", 0.0005, variant == "shampoo" || variant == "sauce" ? 0.012 : 0.003),
+                                      0.7 * radius * oval_guess(variant));
   const double cap_height = d.Uniform("cap_height_m", 0.008, variant == "shampoo" || variant == "sauce" ? 0.04 : 0.022);
   const double lip = d.Uniform("lip_m", 0.0008, 0.003);
   const double oval = variant == "shampoo" ? d.Uniform("oval_ratio", 0.45, 0.8) : 1.0;
@@ -282,7 +287,7 @@ void MakeLaptop(Draw& d, const std::string& variant, ProceduralShape* s) {
   const double width = d.Uniform("width_m", variant == "compact" ? 0.25 : 0.3, variant == "compact" ? 0.31 : 0.4);
   const double depth = width * d.Uniform("depth_ratio", 0.6, 0.74);
   const double base_thickness = d.Uniform("base_thickness_m", 0.01, 0.026);
-  const double screen_thickness = d.Uniform("screen_thickness_m", 0.004, 0.011);
+  const double screen_thickness = d.Uniform("screen_thickness_m", 0.005, 0.011);
   const double screen_height = depth * d.Uniform("screen_to_depth", 0.88, 1.0);
   const double angle = d.Uniform("opening_angle_deg", 70.0, 150.0) * kDegreesToRadians;
   const double rounding = d.Uniform("corner_radius_m", 0.002, 0.012);
@@ -409,13 +414,29 @@ CanonicalShape MeshShape(const ProceduralShape& shape, const ShapeMeshOptions& o
 #pragma omp parallel for schedule(static)
     for (Eigen::Index i = 0; i < points.cols(); ++i) (*distances)(i) = sdf(points.col(i));
   };
+  // Pass 1: a coarse grid over the family's generous bounds finds the
+  // solid's actual extent. Pass 2 meshes that extent at full resolution.
+  SdfGridOptions coarse_options;
+  coarse_options.resolution = 64;
+  coarse_options.coarse_factor = 1;
+  const SdfGridResult coarse = SampleSdfGrid(batch, shape.bounds, coarse_options);
+  Eigen::AlignedBox3d solid;
+  for (int k = 0; k < coarse.grid.size.z(); ++k)
+    for (int j = 0; j < coarse.grid.size.y(); ++j)
+      for (int i = 0; i < coarse.grid.size.x(); ++i) {
+        if (coarse.grid.at(i, j, k) < coarse.grid.spacing) solid.extend(coarse.grid.Point(i, j, k));
+      }
+  if (solid.isEmpty()) throw std::runtime_error("MeshShape: the " + std::string(Name(shape.category)) + " is empty");
+  solid.min() -= Eigen::Vector3d::Constant(coarse.grid.spacing);
+  solid.max() += Eigen::Vector3d::Constant(coarse.grid.spacing);
   SdfGridOptions grid_options;
   grid_options.resolution = options.resolution;
   grid_options.coarse_factor = 4;
   grid_options.band_scale = 1.5;
-  const SdfGridResult grid = SampleSdfGrid(batch, shape.bounds, grid_options);
+  const SdfGridResult grid = SampleSdfGrid(batch, solid, grid_options);
   TriangleMesh mesh = ExtractIsosurface(grid.grid, 0.0);
   if (mesh.Empty()) throw std::runtime_error("MeshShape: the " + std::string(Name(shape.category)) + " is empty");
+  if (options.max_faces > 0) mesh = SimplifyMesh(mesh, options.max_faces);
   CanonicalShape out;
   out.normalization = ComputeNocsNormalization(mesh.vertices);
   out.mesh = mesh.Transformed(out.normalization.nocs_from_model());

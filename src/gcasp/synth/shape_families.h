@@ -52,8 +52,13 @@ std::vector<std::string> ShapeVariants(Category category);
 ProceduralShape GenerateShape(Category category, uint64_t seed, const std::string& variant = "");
 
 struct ShapeMeshOptions {
-  // Marching-cubes grid points along the longest side; >= 32.
+  // Marching-cubes grid points along the longest side; >= 32. 160 resolves
+  // walls of 3 mm on a mug (~4 cells) and gives ~50-200k faces.
   int resolution = 160;
+  // Simplify the marching-cubes mesh by edge collapse to at most this many
+  // faces (0: keep all); 0 or >= 100. Edge collapse can make the mesh
+  // self-intersect and takes seconds, so it is off by default.
+  int max_faces = 0;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;

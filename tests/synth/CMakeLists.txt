@@ -1,0 +1,3 @@
+gcasp_add_test(NAME synth_test
+  SRCS shape_families_test.cc sdf_sampling_test.cc
+  DEPS gcasp::synth gcasp::mesh gcasp::eval)
