@@ -14,6 +14,8 @@ set_target_properties(make_example_capture PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(mesh)
+add_subdirectory(raycast)
 add_subdirectory(eval)
 add_subdirectory(io)
 add_subdirectory(qa)
