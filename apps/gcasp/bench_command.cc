@@ -18,6 +18,9 @@
 #include "gcasp/eval/map.h"
 #include "gcasp/mesh/marching_cubes.h"
 #include "gcasp/render/renderer.h"
+#include "gcasp/synth/scene_generator.h"
+#include "gcasp/synth/sdf_sampling.h"
+#include "gcasp/synth/shape_families.h"
 
 namespace gcasp {
 namespace {
@@ -121,7 +124,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     int runs = 0;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "all"};
+  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   return [flags]() {
@@ -181,6 +184,44 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
       nlohmann::json depth_extra = extra;
       depth_extra["outputs"] = "depth, ids";
       Report("render_depth_ids", Time(runs(31), [&] { renderer.Render(intrinsics, depth_only); }), depth_extra);
+    }
+    if (all || flags->stage == "sdf") {
+      // SDF training samples of one mug (default counts: 2 x 65536 near, 32768 uniform).
+      const CanonicalShape shape = MeshShape(GenerateShape(Category::kMug, 1));
+      const SdfSamplingOptions options;
+      const int n = options.num_near_coarse + options.num_near_fine + options.num_uniform;
+      const std::vector<double> ms = Time(runs(5), [&] { SampleSdf(shape.mesh, options); });
+      std::vector<double> sorted = ms;
+      std::sort(sorted.begin(), sorted.end());
+      Report("sdf_sampling", ms,
+             {{"samples", n}, {"faces", shape.mesh.NumFaces()},
+              {"samples_per_s", n / (sorted[sorted.size() / 2] / 1000.0)}});
+    }
+    if (all || flags->stage == "synth") {
+      // Frames of 5 objects at 640x480, every output written (PNGs, JSON),
+      // in parallel as `gcasp synth scenes` runs; the shape pool is built
+      // outside the timing.
+      ShapeMeshOptions mesh;
+      mesh.resolution = 160;
+      const ShapePool pool = ShapePool::Generate(4, 900, mesh);
+      SceneDatasetOptions options;
+      options.output_dir = std::filesystem::temp_directory_path() / "gcasp_bench_synth";
+      options.count = flags->runs > 0 ? flags->runs : 60;
+      options.scene.min_objects = options.scene.max_objects = 5;
+      options.scene.max_distractors = 0;
+      std::vector<double> seconds;
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        std::filesystem::remove_all(options.output_dir);
+        options.seed = 100 + repeat;
+        seconds.push_back(GenerateSceneDataset(pool, options).seconds);
+      }
+      std::filesystem::remove_all(options.output_dir);
+      std::sort(seconds.begin(), seconds.end());
+      const double median_s = seconds[1];
+      Report("synth_scenes", {1000.0 * median_s / options.count},
+             {{"frames", options.count}, {"objects_per_frame", 5}, {"width", 640}, {"height", 480},
+              {"frames_per_s", options.count / median_s}, {"repeats", 3},
+              {"note", "median_ms is wall time per frame with all cores (3 repeats)"}});
     }
     return 0;
   };

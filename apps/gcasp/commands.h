@@ -15,6 +15,8 @@ std::function<int()> RegisterEvalCommand(CLI::App& app);
 std::function<int()> RegisterInspectCommand(CLI::App& app);
 std::function<int()> RegisterBenchCommand(CLI::App& app);
 std::function<int()> RegisterSynthCommand(CLI::App& app);
+// Adds `scenes` to the synth subcommand; the action returns -1 when not chosen.
+std::function<int()> RegisterSynthScenesCommand(CLI::App& synth);
 std::function<int()> RegisterRenderCommand(CLI::App& app);
 
 }  // namespace gcasp

@@ -263,7 +263,7 @@ TEST_F(MeshIo, GarbageFilesThrowNamingThem) {
 // aiProcess_ValidateDataStructure assimp fails with "Validation failed:
 // aiMesh::mFaces[0]::mIndices[2] is out of range". The OBJ loader checks
 // indices itself (see GarbageFilesThrowNamingThem).
-TEST_F(MeshIo, DISABLED_PlyWithFaceIndexOutOfRangeThrowsNamingIt) {
+TEST_F(MeshIo, PlyWithFaceIndexOutOfRangeThrowsNamingIt) {
   const fs::path bad_index = dir_ / "bad_index.ply";
   WriteBytes(bad_index,
              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"

@@ -142,7 +142,7 @@ void ExpectCoarseToFineMatches(const PointSdf& f, const char* name, double band_
     ASSERT_EQ(b.spacing, a.spacing);
     EXPECT_EQ(calls, coarse.num_evaluations);
     // (At coarse factor 8 the band covers nearly the whole grid at this
-    // resolution; see DISABLED_RefinesOnlyTheDocumentedBand.)
+    // resolution; see RefinesOnlyTheDocumentedBand.)
     if (c <= 4) {
       EXPECT_LT(coarse.num_evaluations, full.num_evaluations);
     }
@@ -195,17 +195,10 @@ TEST(SampleSdfGrid, CoarseToFineSavesEvaluationsAtTheDefaultResolution) {
   EXPECT_LT(result.num_evaluations, all_points / 2) << result.num_evaluations << " of " << all_points;
 }
 
-// BUG (src/gcasp/mesh/sdf_grid.cc:56-67): sdf_grid.h documents that fine
-// points are evaluated inside coarse cells whose |SDF| at the centre is
-// below band_scale * the cell's half-diagonal; the code refines a cell when
-// ANY corner is within band_scale * 0.5 * sqrt(3) * c * spacing * 2.0, i.e.
-// band_scale * the FULL diagonal. A cell is then refined up to a centre
-// distance of (2 band_scale + 1) half-diagonals, 4x the documented band for
-// band_scale = 1.5 (3x for 1.0). Results are correct (a superset), but the
-// number of fine evaluations is 2.5x the documented one here (251394 vs
-// 99266), and at coarse_factor 8 on this grid more than evaluating every
-// point (box: 390017 vs 389017).
-TEST(SampleSdfGrid, DISABLED_RefinesOnlyTheDocumentedBand) {
+// sdf_grid.h: fine points are evaluated inside coarse cells with a corner
+// whose |SDF| is below band_scale * the cell's half-diagonal (a surface
+// point inside a cell is within half a diagonal of its nearest corner).
+TEST(SampleSdfGrid, RefinesOnlyTheDocumentedBand) {
   const int c = 4;
   const double band_scale = 1.5;
   const SdfGridResult result = SampleSdfGrid(Batch(Sphere), kBounds, Options(c, band_scale));
@@ -215,8 +208,12 @@ TEST(SampleSdfGrid, DISABLED_RefinesOnlyTheDocumentedBand) {
   for (int k = 0; k + c < grid.size.z(); k += c)
     for (int j = 0; j + c < grid.size.y(); j += c)
       for (int i = 0; i + c < grid.size.x(); i += c) {
-        const Eigen::Vector3d centre = grid.Point(i, j, k) + 0.5 * c * grid.spacing * Eigen::Vector3d::Ones();
-        if (std::abs(Sphere(centre)) >= band_scale * half_diagonal) continue;
+        bool near = false;
+        for (int corner = 0; corner < 8; ++corner) {
+          near = near || std::abs(Sphere(grid.Point(i + c * (corner & 1), j + c * ((corner >> 1) & 1),
+                                                    k + c * ((corner >> 2) & 1)))) < band_scale * half_diagonal;
+        }
+        if (!near) continue;
         for (int dk = 0; dk <= c; ++dk)
           for (int dj = 0; dj <= c; ++dj)
             for (int di = 0; di <= c; ++di) {

@@ -349,7 +349,7 @@ TEST(RayCaster, ClosestSignsOnACubeWithAConcavePit) { ExpectClosestMatchesBruteF
 // when sqrt(q.best_squared) <= the round's radius (else search once more
 // with that distance as the radius), or reject candidates beyond
 // args->query->radius in the callback and never grow it.
-TEST(RayCaster, DISABLED_ClosestIsTheNearestTriangleOnAnIcoSphere) {
+TEST(RayCaster, ClosestIsTheNearestTriangleOnAnIcoSphere) {
   const TriangleMesh sphere = IcoSphere(0.5, 2);
   RayCaster caster;
   caster.AddMesh(sphere, 0);

@@ -1,3 +1,3 @@
 gcasp_add_test(NAME synth_test
-  SRCS shape_families_test.cc sdf_sampling_test.cc
-  DEPS gcasp::synth gcasp::mesh gcasp::eval)
+  SRCS shape_families_test.cc sdf_sampling_test.cc coverage_test.cc
+  DEPS gcasp::synth gcasp::mesh gcasp::eval nlohmann_json::nlohmann_json)

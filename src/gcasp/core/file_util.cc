@@ -43,9 +43,9 @@ void WriteTextAtomically(const fs::path& path, std::string_view contents) {
   });
 }
 
-void WriteImageAtomically(const fs::path& path, const cv::Mat& image) {
+void WriteImageAtomically(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
   WriteAtomically(path, [&](const fs::path& temporary) {
-    if (!cv::imwrite(temporary.string(), image)) {
+    if (!cv::imwrite(temporary.string(), image, params)) {
       throw std::runtime_error("OpenCV could not write image " + path.string());
     }
   });

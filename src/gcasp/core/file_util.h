@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
@@ -23,8 +24,10 @@ void WriteAtomically(const std::filesystem::path& path,
 // the file on failure.
 void WriteTextAtomically(const std::filesystem::path& path, std::string_view contents);
 
-// Writes an image with OpenCV (format from the extension) atomically.
-void WriteImageAtomically(const std::filesystem::path& path, const cv::Mat& image);
+// Writes an image with OpenCV (format from the extension, cv::imwrite
+// `params` such as {cv::IMWRITE_PNG_COMPRESSION, 1}) atomically.
+void WriteImageAtomically(const std::filesystem::path& path, const cv::Mat& image,
+                          const std::vector<int>& params = {});
 
 // Reads a whole file. Throws std::runtime_error naming the file.
 std::string ReadTextFile(const std::filesystem::path& path);

@@ -20,7 +20,7 @@ TriangleMesh ReadMesh(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": file not found");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
-      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+      path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr) {
     throw std::runtime_error(path.string() + ": cannot read mesh: " + importer.GetErrorString());

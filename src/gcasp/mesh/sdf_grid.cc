@@ -58,8 +58,10 @@ SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& boun
       }
   if (c == 1) return result;
 
-  // Refine coarse cells near the surface: any corner within the band.
-  const double band = options.band_scale * 0.5 * std::sqrt(3.0) * c * spacing * 2.0;
+  // Refine coarse cells near the surface: a surface point inside a cell is
+  // within half the cell's diagonal of some corner, so a cell none of whose
+  // corners is within band_scale * half-diagonal holds no surface.
+  const double band = options.band_scale * 0.5 * std::sqrt(3.0) * c * spacing;
   std::vector<char> refine(static_cast<size_t>(size.x()) * size.y() * size.z(), 0);
   for (int k = 0; k + 1 < coarse_size.z(); ++k)
     for (int j = 0; j + 1 < coarse_size.y(); ++j)

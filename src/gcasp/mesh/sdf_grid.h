@@ -22,8 +22,8 @@ struct SdfGridOptions {
   // The coarse grid has resolution / coarse_factor points per side; a power
   // of two >= 1 (1 = evaluate everywhere).
   int coarse_factor = 4;
-  // Fine points are evaluated inside coarse cells whose |SDF| at the centre
-  // is below band_scale * the cell's half-diagonal; >= 1 (1 is exact for a
+  // Fine points are evaluated inside coarse cells with a corner whose |SDF|
+  // is below band_scale * the cell's half-diagonal; >= 1 (1 suffices for a
   // true distance function; larger is safer for bounds of one).
   double band_scale = 1.5;
   // Empty cells of margin around `bounds` so that the surface is closed; >= 1.

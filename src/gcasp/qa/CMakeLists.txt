@@ -3,8 +3,9 @@ gcasp_add_library(
   SRCS
     inspect.cc
     contact_sheet.cc
+    coverage_sheet.cc
     depth_compare.cc
     overlay.cc
     render_qa.cc
-  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::scene gcasp::render
+  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render
   PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json )

@@ -47,6 +47,24 @@ struct DepthImages {
   cv::Mat normals_in_camera;
 };
 
+// A mesh prepared once for ray casting (its own acceleration structure), to
+// be placed any number of times into RayCasters by AddInstance: building a
+// frame's scene then costs a top-level structure only.
+class RayCastShape {
+ public:
+  explicit RayCastShape(const TriangleMesh& mesh);
+  ~RayCastShape();
+  RayCastShape(const RayCastShape&) = delete;
+  RayCastShape& operator=(const RayCastShape&) = delete;
+  const TriangleMesh& mesh() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 class RayCaster {
  public:
   RayCaster();
@@ -57,6 +75,9 @@ class RayCaster {
   // Adds a mesh given in the world frame under `id` (ids need not be unique).
   // The mesh is copied. Invalidates the committed state.
   void AddMesh(const TriangleMesh& mesh_in_world, int id);
+  // Places `shape` by world_from_shape (a similarity) under `id`. Instances
+  // serve Intersect, CountCrossings and Render; Closest needs AddMesh.
+  void AddInstance(std::shared_ptr<const RayCastShape> shape, const Sim3d& world_from_shape, int id);
   // Builds the acceleration structure; required before queries.
   void Commit();
 
@@ -65,8 +86,11 @@ class RayCaster {
                                   double t_far = std::numeric_limits<double>::infinity()) const;
   // Number of surface crossings along the whole ray (for parity tests).
   int CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
-  // Closest surface point; nothing when the scene is empty.
-  std::optional<ClosestPoint> Closest(const Eigen::Vector3d& query) const;
+  // Closest surface point; nothing when the scene is empty. A known upper
+  // bound on the distance (e.g. to the nearest vertex) makes the search
+  // much faster for queries far from the surface.
+  std::optional<ClosestPoint> Closest(const Eigen::Vector3d& query,
+                                      double max_distance = std::numeric_limits<double>::infinity()) const;
 
   // Casts one ray per pixel centre of a camera at camera_from_world (a rigid
   // transform; scale must be 1). Parallel over rows (OpenMP).

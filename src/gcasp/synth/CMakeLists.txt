@@ -6,5 +6,7 @@ gcasp_add_library(
     shape_families.cc
     sdf_sampling.cc
     shape_library.cc
+    coverage.cc
+    scene_generator.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh gcasp::raycast
-  PRIVATE_DEPS OpenMP::OpenMP_CXX opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS gcasp::eval OpenMP::OpenMP_CXX opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

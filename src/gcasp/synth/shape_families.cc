@@ -119,31 +119,53 @@ void MakeBottle(Draw& d, const std::string& variant, ProceduralShape* s) {
 
 // ---------------------------------------------------------------- bowls
 void MakeBowl(Draw& d, const std::string& variant, ProceduralShape* s) {
+  const bool straight = variant == "straight";
   const double radius = d.Uniform("rim_radius_m", 0.05, 0.13);
-  const double depth = radius * d.Uniform("depth_ratio", variant == "deep" ? 0.6 : 0.3, variant == "deep" ? 0.95 : 0.65);
+  const double depth = radius * (variant == "deep"       ? d.Uniform("depth_ratio", 0.6, 0.95)
+                                 : straight             ? d.Uniform("depth_ratio", 0.25, 0.9)
+                                                        : d.Uniform("depth_ratio", 0.3, 0.65));
   // Outer wall: r(u) = R u, y(u) = D u^p; p ~ 1.3 conical, 2 round, 4 flat-bottomed.
   const double power = variant == "conical" ? d.Uniform("wall_power", 1.15, 1.6)
                        : variant == "flat" ? d.Uniform("wall_power", 3.0, 6.0)
+                       : straight          ? 0.0
                                            : d.Uniform("wall_power", 1.7, 3.0);
   const double thickness = d.Uniform("wall_thickness_m", 0.0035, 0.009);
-  const double flare = d.Uniform("rim_flare_m", 0.0, 0.012);
-  const bool foot = d.Chance("has_foot_ring", 0.7);
+  const double flare = straight ? 0.0 : d.Uniform("rim_flare_m", 0.0, 0.012);
+  // Straight (dishes, ramekins, pie plates): a flat bottom and near-vertical
+  // walls, the inner surface a superellipse quadrant |r/R|^n + |(D-y)/D|^n = 1
+  // (n: corner sharpness) sheared outwards by `lean` towards the rim.
+  const double exponent = straight ? d.Uniform("wall_superellipse_exponent", 2.5, 7.0) : 0.0;
+  const double lean = straight ? d.Uniform("wall_lean", 0.0, 0.15) : 0.0;
+  const bool foot = d.Chance("has_foot_ring", straight ? 0.3 : 0.7);
   const double foot_radius = radius * d.Uniform("foot_radius_ratio", 0.3, 0.55);
   const double foot_height = d.Uniform("foot_height_m", 0.004, 0.012);
   const double foot_width = d.Uniform("foot_width_m", 0.004, 0.01);
 
-  auto outer = [&](double u) {
-    // The wall rises from the centre (u = 0) to the rim (u = 1); flare bends the top outwards.
-    return Eigen::Vector2d(radius * u + flare * std::pow(u, 6.0), depth * std::pow(u, power));
+  const double inner_radius = (radius - thickness) / (1.0 + lean);
+  auto inner_straight = [&](double u) {
+    const double a = 0.5 * M_PI * std::clamp(u, 0.0, 1.0);
+    const double y = thickness + (depth - thickness) * (1.0 - std::pow(std::cos(a), 2.0 / exponent));
+    const double r = inner_radius * std::pow(std::sin(a), 2.0 / exponent);
+    return Eigen::Vector2d(r + lean * inner_radius * (y - thickness) / (depth - thickness), y);
   };
-  auto normal_in = [&](double u) {
+  // Unit normal of a profile curve, rotated +90° from its tangent: up/in.
+  auto normal_of = [](const auto& curve, double u) {
     const double h = 1e-4;
-    const Eigen::Vector2d t = (outer(std::min(1.0, u + h)) - outer(std::max(0.0, u - h))).normalized();
-    return Eigen::Vector2d(-t.y(), t.x());  // rotate tangent +90°: points up/in
+    const Eigen::Vector2d t = (curve(std::min(1.0, u + h)) - curve(std::max(0.0, u - h))).normalized();
+    return Eigen::Vector2d(-t.y(), t.x());
   };
+  auto outer = [&](double u) -> Eigen::Vector2d {
+    // The wall rises from the centre (u = 0) to the rim (u = 1); flare bends the top outwards.
+    if (!straight) return Eigen::Vector2d(radius * u + flare * std::pow(u, 6.0), depth * std::pow(u, power));
+    // Offset outwards from the (convex) inner curve, so it never folds over.
+    Eigen::Vector2d p = inner_straight(u) - thickness * normal_of(inner_straight, u);
+    if (u <= 0.0) p = {0.0, 0.0};
+    return p;
+  };
+  auto normal_in = [&](double u) { return normal_of(outer, u); };
   Profile p;
   p.push_back({0.0, 0.0});
-  Append(&p, SampleCurve(outer, 64));
+  Append(&p, SampleCurve(outer, straight ? 96 : 64));
   // Rounded rim: a half circle from the outer to the inner surface.
   const Eigen::Vector2d rim = outer(1.0), n_rim = normal_in(1.0);
   const Eigen::Vector2d wall_up = (outer(1.0) - outer(1.0 - 1e-4)).normalized();
@@ -153,12 +175,15 @@ void MakeBowl(Draw& d, const std::string& variant, ProceduralShape* s) {
          }, 8));
   Append(&p, SampleCurve([&](double t) {
            const double u = 1.0 - t;
-           return Eigen::Vector2d(outer(u) + thickness * normal_in(u));
-         }, 64));
+           return straight ? inner_straight(u) : Eigen::Vector2d(outer(u) + thickness * normal_in(u));
+         }, straight ? 96 : 64));
   p.back().x() = 0.0;
   Sdf bowl = Revolve(std::move(p));
   if (foot) {
-    const double y_at_foot = depth * std::pow(foot_radius / radius, power);
+    // Height of the outer wall at the foot radius (bisection; r grows with u).
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 50; ++i) (outer(0.5 * (lo + hi)).x() < foot_radius ? lo : hi) = 0.5 * (lo + hi);
+    const double y_at_foot = outer(hi).y();
     Profile ring = {{foot_radius - foot_width, -foot_height},
                     {foot_radius, -foot_height},
                     {foot_radius, y_at_foot + thickness * 0.5},
@@ -209,7 +234,7 @@ void MakeMug(Draw& d, const std::string& variant, ProceduralShape* s) {
   const double height = d.Uniform("height_m", 0.065, 0.125);
   const double wall = d.Uniform("wall_thickness_m", 0.003, 0.008);
   const double bottom = d.Uniform("bottom_thickness_m", 0.005, 0.012);
-  const double taper = variant == "tapered" ? d.Uniform("taper", 0.08, 0.25) : 0.0;  // top wider
+  const double taper = variant == "tapered" ? d.Uniform("taper", 0.05, 0.45) : 0.0;  // top wider
   const double bulge = variant == "barrel" ? d.Uniform("bulge", 0.06, 0.16) : 0.0;
   auto outer_r = [&](double y) {
     const double t = y / height;
@@ -241,8 +266,8 @@ void MakeMug(Draw& d, const std::string& variant, ProceduralShape* s) {
   const int kind = d.Pick(3);  // 0 round, 1 square, 2 D
   d.Record("handle_kind", kind);
   const double span = height * d.Uniform("handle_span_ratio", 0.45, 0.8);
-  const double centre_y = height * d.Uniform("handle_centre_ratio", 0.42, 0.58);
-  const double reach = d.Uniform("handle_reach_m", 0.018, 0.042);
+  const double centre_y = height * d.Uniform("handle_centre_ratio", 0.4, 0.65);
+  const double reach = d.Uniform("handle_reach_m", 0.018, 0.06);
   const double half_width = d.Uniform("handle_half_thickness_m", 0.0035, 0.007);
   const double half_z = d.Uniform("handle_half_depth_m", 0.004, 0.011);
   const double y_top = std::min(centre_y + 0.5 * span, height - half_width - 0.003);
@@ -318,12 +343,16 @@ void MakeLaptop(Draw& d, const std::string& variant, ProceduralShape* s) {
 // ---------------------------------------------------------------- cameras
 void MakeCamera(Draw& d, const std::string& variant, ProceduralShape* s) {
   const bool dslr = variant == "dslr";
-  const double width = d.Uniform("body_width_m", dslr ? 0.12 : 0.09, dslr ? 0.15 : 0.115);
-  const double height = d.Uniform("body_height_m", dslr ? 0.075 : 0.052, dslr ? 0.1 : 0.068);
-  const double depth = d.Uniform("body_depth_m", dslr ? 0.05 : 0.022, dslr ? 0.075 : 0.04);
+  const double width = d.Uniform("body_width_m", dslr ? 0.12 : 0.085, dslr ? 0.15 : 0.12);
+  const double height = d.Uniform("body_height_m", dslr ? 0.075 : 0.05, dslr ? 0.1 : 0.08);
+  const double depth = d.Uniform("body_depth_m", dslr ? 0.05 : 0.02, dslr ? 0.075 : 0.05);
   const double rounding = d.Uniform("corner_radius_m", 0.003, std::min(0.012, 0.45 * depth));
-  const double lens_radius = d.Uniform("lens_radius_m", dslr ? 0.027 : 0.012, dslr ? 0.042 : 0.024);
-  const double lens_length = d.Uniform("lens_length_m", dslr ? 0.035 : 0.006, dslr ? 0.13 : 0.03);
+  // A DSLR body without its lens keeps only the mount ring.
+  const bool body_only = dslr && d.Chance("body_only", 0.2);
+  const double lens_radius = body_only ? d.Uniform("lens_radius_m", 0.022, 0.03)
+                                       : d.Uniform("lens_radius_m", dslr ? 0.027 : 0.012, dslr ? 0.042 : 0.024);
+  const double lens_length = body_only ? d.Uniform("lens_length_m", 0.004, 0.012)
+                                       : d.Uniform("lens_length_m", dslr ? 0.035 : 0.002, dslr ? 0.13 : 0.03);
   const double lens_offset_z = d.Uniform("lens_offset_z_m", -0.2 * width, dslr ? 0.0 : 0.2 * width);
   const double lens_y = height * d.Uniform("lens_height_ratio", dslr ? 0.38 : 0.4, dslr ? 0.5 : 0.6);
   const double grip_depth = d.Uniform("grip_depth_m", dslr ? 0.015 : 0.003, dslr ? 0.035 : 0.01);
@@ -346,7 +375,7 @@ void MakeCamera(Draw& d, const std::string& variant, ProceduralShape* s) {
     d.Record("viewfinder_width_m", 0.0);
   }
   // Lens: segments of varying radius along +x.
-  const int segments = dslr ? 2 + d.Pick(2) : 1 + d.Pick(2);
+  const int segments = body_only ? 1 : dslr ? 2 + d.Pick(2) : 1 + d.Pick(2);
   d.Record("lens_segments", segments);
   double x = 0.5 * depth - 0.002;
   for (int k = 0; k < segments; ++k) {
@@ -367,7 +396,7 @@ void MakeCamera(Draw& d, const std::string& variant, ProceduralShape* s) {
 std::vector<std::string> ShapeVariants(Category category) {
   switch (category) {
     case Category::kBottle: return {"wine", "beer", "water", "soda", "sauce", "shampoo"};
-    case Category::kBowl: return {"round", "conical", "flat", "deep"};
+    case Category::kBowl: return {"round", "conical", "flat", "deep", "straight"};
     case Category::kCamera: return {"dslr", "compact"};
     case Category::kCan: return {"short", "regular", "tall"};
     case Category::kLaptop: return {"regular", "compact"};

@@ -1,0 +1,47 @@
+// `gcasp synth scenes`: synthetic tabletop RGB-D frames in the NOCS layout.
+#include <iostream>
+#include <string>
+
+#include "commands.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/synth/scene_generator.h"
+
+namespace gcasp {
+
+std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
+  auto scenes = synth.add_subcommand("scenes", "Render synthetic tabletop RGB-D frames in the NOCS layout");
+  struct Flags {
+    SceneDatasetOptions options;
+    std::string shapes;
+    int pool = 16;
+    int pool_resolution = 128;
+    bool no_noise = false;
+  };
+  auto f = std::make_shared<Flags>();
+  scenes->add_option("--out", f->options.output_dir, "Dataset root to write")->capture_default_str();
+  scenes->add_option("--count", f->options.count, "Frames to render")->capture_default_str();
+  scenes->add_option("--seed", f->options.seed, "Seed (the dataset is a function of it)")->capture_default_str();
+  scenes->add_option("--split", f->options.split, "Split name: train, val or test")->capture_default_str();
+  scenes->add_option("--shapes", f->shapes, "Shape library from `gcasp synth shapes` (default: generate a pool)");
+  scenes->add_option("--pool", f->pool, "Without --shapes: shapes generated per category")->capture_default_str();
+  scenes->add_option("--pool-resolution", f->pool_resolution, "Without --shapes: their marching-cubes resolution")
+      ->capture_default_str();
+  scenes->add_option("--max-objects", f->options.scene.max_objects, "Category objects per frame (at most)")
+      ->capture_default_str();
+  scenes->add_flag("--no-sensor-noise", f->no_noise, "Noise-free, unquantised depth");
+  return [scenes, f]() {
+    if (!scenes->parsed()) return -1;
+    f->options.scene.sensor.enabled = !f->no_noise;
+    f->options.Check();
+    ShapeMeshOptions mesh;
+    mesh.resolution = f->pool_resolution;
+    const ShapePool pool = f->shapes.empty() ? ShapePool::Generate(f->pool, f->options.seed * 1000, mesh)
+                                             : ShapePool::Load(f->shapes);
+    const SceneDatasetSummary summary = GenerateSceneDataset(pool, f->options);
+    std::cout << summary.num_frames << " frames (" << summary.num_failed << " failed), " << summary.num_objects
+              << " objects in " << summary.seconds << " s -> " << f->options.output_dir.string() << "\n";
+    return summary.num_failed == 0 ? 0 : 1;
+  };
+}
+
+}  // namespace gcasp

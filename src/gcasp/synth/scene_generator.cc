@@ -1,0 +1,689 @@
+#include "gcasp/synth/scene_generator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/core/progress.h"
+#include "gcasp/mesh/mesh_io.h"
+#include "gcasp/synth/shape_library.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kDegrees = M_PI / 180.0;
+constexpr double kMillimetresPerMetre = 1000.0;
+// Ray-caster ids of the background surfaces (not instances).
+constexpr int kTableId = 1000, kFloorId = 1001, kWallId = 1002;
+constexpr int kNocsBackgroundId = 255;
+
+// ------------------------------------------------------------- meshes
+TriangleMesh BoxMesh(const Eigen::Vector3d& half) {
+  TriangleMesh m;
+  m.vertices.resize(3, 8);
+  for (int i = 0; i < 8; ++i) {
+    m.vertices.col(i) << ((i & 1) ? half.x() : -half.x()), ((i & 2) ? half.y() : -half.y()),
+        ((i & 4) ? half.z() : -half.z());
+  }
+  m.faces.resize(3, 12);
+  m.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
+      2, 3, 5, 7, 1, 5, 3, 7, 4, 6, 5, 7,         //
+      3, 1, 7, 6, 5, 4, 7, 6, 6, 2, 7, 3;
+  // Orient every face outwards.
+  for (int f = 0; f < 12; ++f) {
+    const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)),
+                          c = m.vertices.col(m.faces(2, f));
+    if ((b - a).cross(c - a).dot((a + b + c) / 3.0) < 0.0) std::swap(m.faces(1, f), m.faces(2, f));
+  }
+  return m;
+}
+
+// A surface of revolution / parametric grid: (u, v) in [0,1]^2 -> point.
+TriangleMesh GridMesh(int nu, int nv, const std::function<Eigen::Vector3d(double, double)>& f) {
+  TriangleMesh m;
+  m.vertices.resize(3, (nu + 1) * (nv + 1));
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) m.vertices.col(j * (nu + 1) + i) = f(static_cast<double>(i) / nu, static_cast<double>(j) / nv);
+  m.faces.resize(3, 2 * nu * nv);
+  int k = 0;
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const int a = j * (nu + 1) + i, b = a + 1, c = a + nu + 1, d = c + 1;
+      m.faces.col(k++) << a, b, d;
+      m.faces.col(k++) << a, d, c;
+    }
+  return m;
+}
+
+TriangleMesh SphereMesh(double radius) {
+  return GridMesh(32, 16, [&](double u, double v) {
+    const double phi = 2 * M_PI * u, theta = M_PI * v;
+    return Eigen::Vector3d(radius * std::sin(theta) * std::cos(phi), radius * std::cos(theta),
+                           radius * std::sin(theta) * std::sin(phi));
+  });
+}
+
+TriangleMesh TorusMesh(double major, double minor) {
+  return GridMesh(32, 16, [&](double u, double v) {
+    const double phi = 2 * M_PI * u, theta = 2 * M_PI * v;
+    return Eigen::Vector3d((major + minor * std::cos(theta)) * std::cos(phi), minor * std::sin(theta),
+                           (major + minor * std::cos(theta)) * std::sin(phi));
+  });
+}
+
+TriangleMesh CylinderMesh(double radius, double height) {
+  // Side, plus caps as degenerate rings to the axis.
+  return GridMesh(32, 4, [&](double u, double v) {
+    const double phi = 2 * M_PI * u;
+    double r = radius, y;
+    if (v < 0.25) r = radius * v / 0.25, y = 0.0;
+    else if (v > 0.75) r = radius * (1.0 - v) / 0.25, y = height;
+    else y = height * (v - 0.25) / 0.5;
+    return Eigen::Vector3d(r * std::cos(phi), y - 0.5 * height, r * std::sin(phi));
+  });
+}
+
+// ------------------------------------------------------------- helpers
+double Uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+int UniformInt(std::mt19937_64& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+
+Eigen::Vector3d CategoryColor(Category category, std::mt19937_64& rng) {
+  // Plausible palettes: glass greens/browns, ceramics, metals, plastics.
+  static const std::vector<Eigen::Vector3d> bottle = {{0.15, 0.35, 0.15}, {0.35, 0.2, 0.08}, {0.75, 0.85, 0.9},
+                                                       {0.9, 0.9, 0.85}, {0.8, 0.2, 0.15}, {0.2, 0.35, 0.7}};
+  static const std::vector<Eigen::Vector3d> bowl = {{0.92, 0.9, 0.85}, {0.2, 0.35, 0.6}, {0.55, 0.35, 0.25},
+                                                     {0.85, 0.75, 0.55}, {0.3, 0.3, 0.32}};
+  static const std::vector<Eigen::Vector3d> camera = {{0.08, 0.08, 0.09}, {0.15, 0.15, 0.16}, {0.65, 0.65, 0.68}};
+  static const std::vector<Eigen::Vector3d> can = {{0.8, 0.1, 0.1}, {0.85, 0.8, 0.2}, {0.7, 0.72, 0.75},
+                                                    {0.1, 0.3, 0.7}, {0.15, 0.55, 0.25}};
+  static const std::vector<Eigen::Vector3d> laptop = {{0.7, 0.72, 0.75}, {0.2, 0.2, 0.22}, {0.1, 0.1, 0.12}};
+  static const std::vector<Eigen::Vector3d> mug = {{0.95, 0.95, 0.93}, {0.1, 0.3, 0.6}, {0.7, 0.15, 0.15},
+                                                    {0.2, 0.5, 0.3}, {0.9, 0.75, 0.3}, {0.15, 0.15, 0.15}};
+  const std::vector<Eigen::Vector3d>* palette = &bottle;
+  switch (category) {
+    case Category::kBottle: palette = &bottle; break;
+    case Category::kBowl: palette = &bowl; break;
+    case Category::kCamera: palette = &camera; break;
+    case Category::kCan: palette = &can; break;
+    case Category::kLaptop: palette = &laptop; break;
+    case Category::kMug: palette = &mug; break;
+  }
+  const Eigen::Vector3d base = (*palette)[UniformInt(rng, 0, static_cast<int>(palette->size()) - 1)];
+  return (base + Eigen::Vector3d(Uniform(rng, -0.05, 0.05), Uniform(rng, -0.05, 0.05), Uniform(rng, -0.05, 0.05)))
+      .cwiseMax(0.02)
+      .cwiseMin(1.0);
+}
+
+struct Placed {
+  int instance_id;
+  bool distractor;
+  Category category;
+  const PooledShape* pooled;  // null for distractors
+  std::shared_ptr<const RayCastShape> shape;
+  Sim3d world_from_object;
+  Eigen::Vector3d color;
+  Eigen::Vector3d label_color;
+  double label_low, label_high;  // NOCS y band of a label (bottles, cans)
+};
+
+}  // namespace
+
+void SensorModelOptions::Check() const {
+  if (noise_base_m < 0 || noise_quadratic < 0) throw std::invalid_argument("SensorModelOptions noise terms must be >= 0");
+  if (!(grazing_end_deg > grazing_start_deg)) throw std::invalid_argument("SensorModelOptions.grazing_end_deg must exceed grazing_start_deg");
+  if (edge_dropout < 0 || edge_dropout > 1) throw std::invalid_argument("SensorModelOptions.edge_dropout must be in [0, 1]");
+  if (max_holes < 0) throw std::invalid_argument("SensorModelOptions.max_holes must be >= 0");
+  if (!(max_depth_m > min_depth_m)) throw std::invalid_argument("SensorModelOptions.max_depth_m must exceed min_depth_m");
+}
+
+void MaskNoiseOptions::Check() const {
+  if (max_dilation_px < 0) throw std::invalid_argument("MaskNoiseOptions.max_dilation_px must be >= 0");
+  if (max_box_crop_px < 0) throw std::invalid_argument("MaskNoiseOptions.max_box_crop_px must be >= 0");
+  if (box_probability < 0 || box_probability > 1) throw std::invalid_argument("MaskNoiseOptions.box_probability must be in [0, 1]");
+}
+
+void SceneOptions::Check() const {
+  if (min_objects < 1) throw std::invalid_argument("SceneOptions.min_objects must be >= 1");
+  if (max_objects < min_objects) throw std::invalid_argument("SceneOptions.max_objects must be >= min_objects");
+  if (max_distractors < 0) throw std::invalid_argument("SceneOptions.max_distractors must be >= 0");
+  if (!(min_camera_distance_m > 0 && max_camera_distance_m >= min_camera_distance_m)) {
+    throw std::invalid_argument("SceneOptions camera distances must satisfy 0 < min <= max");
+  }
+  if (!(min_elevation_deg > 0 && max_elevation_deg < 90 && max_elevation_deg >= min_elevation_deg)) {
+    throw std::invalid_argument("SceneOptions elevations must satisfy 0 < min <= max < 90");
+  }
+  sensor.Check();
+  mask.Check();
+}
+
+void SceneDatasetOptions::Check() const {
+  if (output_dir.empty()) throw std::invalid_argument("SceneDatasetOptions.output_dir is empty");
+  if (split.empty() || split.find('/') != std::string::npos) throw std::invalid_argument("SceneDatasetOptions.split must be a plain name");
+  if (count < 1) throw std::invalid_argument("SceneDatasetOptions.count must be >= 1");
+  if (frames_per_scene < 1) throw std::invalid_argument("SceneDatasetOptions.frames_per_scene must be >= 1");
+  scene.Check();
+}
+
+void ShapePool::MakeDistractors() {
+  distractors_.push_back(std::make_shared<RayCastShape>(BoxMesh({0.5, 0.5, 0.5})));
+  distractors_.push_back(std::make_shared<RayCastShape>(SphereMesh(0.5)));
+  distractors_.push_back(std::make_shared<RayCastShape>(CylinderMesh(0.5, 1.0)));
+  distractors_.push_back(std::make_shared<RayCastShape>(TorusMesh(0.35, 0.15)));
+}
+
+ShapePool ShapePool::Generate(int per_category, uint64_t first_seed, const ShapeMeshOptions& mesh) {
+  if (per_category < 1) throw std::invalid_argument("ShapePool::Generate: per_category must be >= 1");
+  ShapePool pool;
+  Progress progress("shape pool", static_cast<size_t>(per_category) * kNumCategories);
+  for (const CategoryInfo& info : AllCategories()) {
+    std::vector<PooledShape> shapes(per_category);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int i = 0; i < per_category; ++i) {
+      const ProceduralShape shape = GenerateShape(info.category, first_seed + i);
+      const CanonicalShape canonical = MeshShape(shape, mesh);
+      PooledShape& p = shapes[i];
+      p.category = info.category;
+      p.variant = shape.variant;
+      p.model_id = ShapeModelId(info.category, shape.variant, first_seed + i);
+      p.metric_diagonal_m = canonical.normalization.box_diagonal;
+      p.nocs_size = canonical.normalization.nocs_size;
+      p.shape = std::make_shared<RayCastShape>(canonical.mesh);
+#pragma omp critical
+      progress.Advance(1, p.model_id);
+    }
+    pool.shapes_[info.id - 1] = std::move(shapes);
+  }
+  pool.MakeDistractors();
+  return pool;
+}
+
+ShapePool ShapePool::Load(const fs::path& library_dir) {
+  ShapePool pool;
+  for (const CategoryInfo& info : AllCategories()) {
+    const fs::path dir = library_dir / std::string(info.shapenet_synset);
+    if (!fs::is_directory(dir)) continue;
+    std::vector<fs::path> models;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (fs::exists(entry.path() / "model.obj") && fs::exists(entry.path() / "params.json")) models.push_back(entry.path());
+    }
+    std::sort(models.begin(), models.end());
+    for (const fs::path& model : models) {
+      const auto params = nlohmann::json::parse(ReadTextFile(model / "params.json"));
+      PooledShape p;
+      p.category = info.category;
+      p.model_id = model.filename().string();
+      p.variant = params.value("variant", "");
+      p.metric_diagonal_m = params.at("metric_diagonal_m").get<double>();
+      const auto& size = params.at("nocs_size");
+      p.nocs_size = Eigen::Vector3d(size[0].get<double>(), size[1].get<double>(), size[2].get<double>());
+      p.shape = std::make_shared<RayCastShape>(ReadMesh(model / "model.obj"));
+      pool.shapes_[info.id - 1].push_back(std::move(p));
+    }
+  }
+  for (const CategoryInfo& info : AllCategories()) {
+    if (pool.shapes_[info.id - 1].empty()) {
+      throw std::runtime_error(library_dir.string() + ": no " + std::string(info.name) + " shapes (" +
+                               std::string(info.shapenet_synset) + "/*/model.obj + params.json)");
+    }
+  }
+  pool.MakeDistractors();
+  return pool;
+}
+
+std::string SceneFrameName(const Intrinsics& intrinsics, const std::string& split, int scene, int frame) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "%s/%s/%05d/%04d", intrinsics == NocsRealIntrinsics() ? "Real" : "CAMERA",
+                split.c_str(), scene, frame);
+  return name;
+}
+
+namespace {
+
+std::mt19937_64 FrameRng(uint64_t seed, int index) {
+  return std::mt19937_64(seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(index) * 0xBF58476D1CE4E5B9ull + 1);
+}
+
+// Which camera a scene folder has (all its frames share it, as in NOCS).
+Intrinsics SceneIntrinsics(const SceneOptions& options, uint64_t seed, int scene) {
+  std::mt19937_64 rng(seed * 0xD6E8FEB86659FD93ull + static_cast<uint64_t>(scene) + 7);
+  return Uniform(rng, 0, 1) < options.real_intrinsics_probability ? NocsRealIntrinsics() : NocsCameraIntrinsics();
+}
+
+}  // namespace
+
+SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int index,
+                                  const Intrinsics& intrinsics) {
+  options.Check();
+  intrinsics.Check();
+  std::mt19937_64 rng = FrameRng(seed, index);
+  SyntheticFrame out;
+
+  // The table (top at y = 0), the floor and a wall.
+  const double table_half_x = Uniform(rng, 0.4, 0.8), table_half_z = Uniform(rng, 0.35, 0.6);
+  RayCaster caster;
+  caster.AddMesh(BoxMesh({table_half_x, 0.015, table_half_z}).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, -0.015, 0})), kTableId);
+  caster.AddMesh(BoxMesh({6.0, 0.01, 6.0}).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, -0.76, 0})), kFloorId);
+  const double wall_angle = Uniform(rng, 0, 2 * M_PI), wall_distance = Uniform(rng, 1.2, 3.0);
+  caster.AddMesh(BoxMesh({6.0, 3.0, 0.01}).Transformed(Sim3d(
+                     1.0, Eigen::Matrix3d(Eigen::AngleAxisd(wall_angle, Eigen::Vector3d::UnitY())),
+                     Eigen::Vector3d(wall_distance * std::sin(wall_angle), 1.0, wall_distance * std::cos(wall_angle)))),
+                 kWallId);
+
+  // Objects: category shapes, then distractors, placed without overlap.
+  const int num_objects = UniformInt(rng, options.min_objects, options.max_objects);
+  const int num_distractors = UniformInt(rng, 0, options.max_distractors);
+  std::vector<Placed> placed;
+  std::vector<std::pair<Eigen::Vector2d, double>> footprints;
+  for (int k = 0; k < num_objects + num_distractors; ++k) {
+    const bool distractor = k >= num_objects;
+    Placed p{};
+    p.instance_id = k + 1;
+    p.distractor = distractor;
+    const TriangleMesh* mesh;
+    double scale;
+    if (!distractor) {
+      p.category = static_cast<Category>(UniformInt(rng, 1, kNumCategories));
+      const std::vector<PooledShape>& shapes = pool.Of(p.category);
+      if (shapes.empty()) continue;
+      p.pooled = &shapes[UniformInt(rng, 0, static_cast<int>(shapes.size()) - 1)];
+      p.shape = p.pooled->shape;
+      mesh = &p.shape->mesh();
+      scale = p.pooled->metric_diagonal_m * Uniform(rng, 1.0 - options.size_jitter, 1.0 + options.size_jitter);
+      p.color = CategoryColor(p.category, rng);
+      p.label_color = Eigen::Vector3d(Uniform(rng, 0.1, 1), Uniform(rng, 0.1, 1), Uniform(rng, 0.1, 1));
+      const double centre = Uniform(rng, -0.2, 0.1), half = Uniform(rng, 0.05, 0.2);
+      p.label_low = centre - half;
+      p.label_high = p.category == Category::kBottle || p.category == Category::kCan ? centre + half : centre - half;
+    } else {
+      const auto& distractors = pool.distractors();
+      p.shape = distractors[UniformInt(rng, 0, static_cast<int>(distractors.size()) - 1)];
+      mesh = &p.shape->mesh();
+      scale = Uniform(rng, 0.05, 0.2);
+      p.color = Eigen::Vector3d(Uniform(rng, 0.05, 1), Uniform(rng, 0.05, 1), Uniform(rng, 0.05, 1));
+      p.label_low = p.label_high = 0;
+    }
+    // Orientation: upright with a random yaw, or tilted, or lying.
+    Eigen::Matrix3d rotation = Eigen::AngleAxisd(Uniform(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const double pose_draw = Uniform(rng, 0, 1);
+    if (pose_draw < options.lying_probability) {
+      const Eigen::Vector3d axis = Uniform(rng, 0, 1) < 0.5 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+      rotation = rotation * Eigen::AngleAxisd(M_PI / 2, axis).toRotationMatrix();
+    } else if (pose_draw < options.lying_probability + options.tilted_probability) {
+      const double a = Uniform(rng, 0, 2 * M_PI);
+      rotation = rotation * Eigen::AngleAxisd(Uniform(rng, 10, 35) * kDegrees,
+                                              Eigen::Vector3d(std::cos(a), 0, std::sin(a))).toRotationMatrix();
+    }
+    const Eigen::Matrix3Xd rotated = scale * (rotation * mesh->vertices);
+    const double lowest = rotated.row(1).minCoeff();
+    double radius = 0.0;
+    for (Eigen::Index v = 0; v < rotated.cols(); ++v) radius = std::max(radius, std::hypot(rotated(0, v), rotated(2, v)));
+    bool ok = false;
+    Eigen::Vector2d xz;
+    for (int attempt = 0; attempt < 60 && !ok; ++attempt) {
+      xz = Eigen::Vector2d(Uniform(rng, -0.75, 0.75) * (table_half_x - radius), Uniform(rng, -0.75, 0.75) * (table_half_z - radius));
+      ok = radius < std::min(table_half_x, table_half_z);
+      for (const auto& [c, r] : footprints) ok = ok && (c - xz).norm() > r + radius + 0.01;
+    }
+    if (!ok) continue;
+    footprints.push_back({xz, radius});
+    p.world_from_object = Sim3d(scale, rotation, Eigen::Vector3d(xz.x(), -lowest, xz.y()));
+    placed.push_back(p);
+  }
+  for (const Placed& p : placed) caster.AddInstance(p.shape, p.world_from_object, p.instance_id);
+  caster.Commit();
+  if (placed.empty()) throw std::runtime_error("scene " + std::to_string(index) + ": nothing could be placed");
+
+  // Camera: look at the objects from a random direction, with a small roll;
+  // retry until some category object is visible.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Placed& p : placed) centroid += p.world_from_object.translation;
+  centroid /= static_cast<double>(placed.size());
+  DepthImages images;
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const double distance = Uniform(rng, options.min_camera_distance_m, options.max_camera_distance_m);
+    const double elevation = Uniform(rng, options.min_elevation_deg, options.max_elevation_deg) * kDegrees;
+    const double azimuth = Uniform(rng, 0, 2 * M_PI);
+    const Eigen::Vector3d target = centroid + Eigen::Vector3d(Uniform(rng, -0.05, 0.05), Uniform(rng, 0.0, 0.06), Uniform(rng, -0.05, 0.05));
+    const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                                                                    std::cos(elevation) * std::cos(azimuth));
+    const Sim3d roll(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(Uniform(rng, -5, 5) * kDegrees, Eigen::Vector3d::UnitZ())),
+                     Eigen::Vector3d::Zero());
+    out.camera_from_world = roll * CameraLookAt(eye, target);
+    images = caster.Render(intrinsics, out.camera_from_world);
+    int visible = 0;
+    for (const Placed& p : placed) visible += !p.distractor && cv::countNonZero(images.ids == p.instance_id) > 200;
+    if (visible > 0) break;
+  }
+
+  // Images.
+  RgbdFrame& frame = out.frame;
+  frame.intrinsics = intrinsics;
+  const int w = intrinsics.width, h = intrinsics.height;
+  out.depth_clean_m = images.depth_m.clone();
+  frame.instance_ids = cv::Mat(h, w, CV_32S, cv::Scalar(kNoInstance));
+  out.nocs_coord = cv::Mat(h, w, CV_32FC3, cv::Scalar::all(0));
+  cv::Mat color(h, w, CV_32FC3, cv::Scalar::all(0));
+  // Instance ids are 1 + the draw index, with gaps where placement failed.
+  int max_id = 0;
+  for (const Placed& p : placed) max_id = std::max(max_id, p.instance_id);
+  std::vector<const Placed*> by_id(max_id + 1, nullptr);
+  for (const Placed& p : placed) by_id[p.instance_id] = &p;
+  std::vector<Sim3d> object_from_world(max_id + 1);
+  for (const Placed& p : placed) object_from_world[p.instance_id] = p.world_from_object.Inverse();
+  const Eigen::Vector3d light_in_world =
+      Eigen::Vector3d(Uniform(rng, -0.6, 0.6), 1.0, Uniform(rng, -0.6, 0.6)).normalized();
+  const Eigen::Vector3d light_in_camera = out.camera_from_world.RotationMatrix() * light_in_world;
+  const double ambient = Uniform(rng, 0.25, 0.45), exposure = Uniform(rng, 0.85, 1.15);
+  const Eigen::Vector3d table_color(Uniform(rng, 0.35, 0.85), Uniform(rng, 0.3, 0.7), Uniform(rng, 0.25, 0.6));
+  const Eigen::Vector3d floor_color(Uniform(rng, 0.2, 0.5), Uniform(rng, 0.2, 0.45), Uniform(rng, 0.2, 0.4));
+  const Eigen::Vector3d wall_color(Uniform(rng, 0.6, 0.95), Uniform(rng, 0.6, 0.95), Uniform(rng, 0.6, 0.9));
+  const double grain = Uniform(rng, 20, 60);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const int id = images.ids.at<int32_t>(v, u);
+      if (id < 0) continue;
+      const cv::Vec3f pw = images.points_in_world.at<cv::Vec3f>(v, u);
+      const Eigen::Vector3d p_world(pw[0], pw[1], pw[2]);
+      const cv::Vec3f nc = images.normals_in_camera.at<cv::Vec3f>(v, u);
+      Eigen::Vector3d normal(nc[0], nc[1], nc[2]);
+      const Eigen::Vector3d view = -intrinsics.Unproject(u, v, 1.0).normalized();
+      if (normal.dot(view) < 0) normal = -normal;  // inner sides (mug, bowl) face the camera
+      Eigen::Vector3d albedo;
+      double specular = 0.0;
+      if (id == kTableId) {
+        albedo = table_color * (0.85 + 0.15 * std::sin(grain * p_world.x() + 3.0 * std::sin(7.0 * p_world.z())));
+      } else if (id == kFloorId) {
+        albedo = floor_color;
+      } else if (id == kWallId) {
+        albedo = wall_color;
+      } else {
+        const Placed& p = *by_id[id];
+        frame.instance_ids.at<int32_t>(v, u) = id;
+        const Eigen::Vector3d in_object = object_from_world[id] * p_world;
+        if (!p.distractor) {
+          const Eigen::Vector3d c = in_object + Eigen::Vector3d::Constant(0.5);
+          out.nocs_coord.at<cv::Vec3f>(v, u) = cv::Vec3f(c.x(), c.y(), c.z());
+        }
+        albedo = in_object.y() > p.label_low && in_object.y() < p.label_high ? p.label_color : p.color;
+        specular = p.distractor ? 0.1 : 0.35;
+      }
+      const double diffuse = std::max(0.0, normal.dot(light_in_camera));
+      const Eigen::Vector3d half = (light_in_camera + view).normalized();
+      const double highlight = specular * std::pow(std::max(0.0, normal.dot(half)), 40.0);
+      const Eigen::Vector3d rgb = exposure * (albedo * (ambient + (1.0 - ambient) * diffuse) + Eigen::Vector3d::Constant(highlight));
+      color.at<cv::Vec3f>(v, u) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+    }
+  }
+  // Camera noise and a slight blur.
+  cv::GaussianBlur(color, color, cv::Size(3, 3), 0.6);
+  cv::Mat noise(h, w, CV_32FC3);
+  cv::randn(noise, 0.0, 0.01);
+  cv::setRNGSeed(static_cast<int>(rng() & 0x7fffffff));
+  color += noise;
+  color.convertTo(frame.color, CV_8UC3, 255.0);
+
+  // The depth sensor.
+  frame.depth_m = out.depth_clean_m.clone();
+  if (options.sensor.enabled) {
+    const SensorModelOptions& s = options.sensor;
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    cv::Mat noisy = frame.depth_m.clone();
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const float z = out.depth_clean_m.at<float>(v, u);
+        if (z <= 0.0f) continue;
+        // Grazing angle.
+        const cv::Vec3f nc = images.normals_in_camera.at<cv::Vec3f>(v, u);
+        const Eigen::Vector3d ray = intrinsics.Unproject(u, v, 1.0).normalized();
+        const double angle = std::acos(std::min(1.0, std::abs(ray.dot(Eigen::Vector3d(nc[0], nc[1], nc[2]))))) / kDegrees;
+        const double p_grazing = std::clamp((angle - s.grazing_start_deg) / (s.grazing_end_deg - s.grazing_start_deg), 0.0, 1.0);
+        // Depth edge.
+        bool edge = false;
+        for (const auto& [du, dv] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+          const int uu = u + du, vv = v + dv;
+          if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
+          const float zn = out.depth_clean_m.at<float>(vv, uu);
+          edge = edge || zn <= 0.0f || std::abs(zn - z) > s.edge_jump_m;
+        }
+        const double drop = 1.0 - (1.0 - p_grazing) * (1.0 - (edge ? s.edge_dropout : 0.0));
+        if (Uniform(rng, 0, 1) < drop) {
+          noisy.at<float>(v, u) = 0.0f;
+          continue;
+        }
+        const double sigma = s.noise_base_m + s.noise_quadratic * (z - s.noise_z0_m) * (z - s.noise_z0_m);
+        double noisy_z = z + sigma * gauss(rng);
+        if (noisy_z < s.min_depth_m || noisy_z > s.max_depth_m) noisy_z = 0.0;
+        // Millimetre quantisation, as the uint16 file stores it.
+        noisy.at<float>(v, u) = static_cast<float>(std::round(noisy_z * kMillimetresPerMetre) / kMillimetresPerMetre);
+      }
+    }
+    const int holes = UniformInt(rng, 0, s.max_holes);
+    for (int k = 0; k < holes; ++k) {
+      const cv::Point centre(UniformInt(rng, 0, w - 1), UniformInt(rng, 0, h - 1));
+      const cv::Size axes(static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px)),
+                          static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px)));
+      cv::ellipse(noisy, centre, axes, Uniform(rng, 0, 180), 0, 360, cv::Scalar(0), cv::FILLED);
+    }
+    frame.depth_m = noisy;
+  }
+
+  // Imperfect masks.
+  out.imperfect_ids = cv::Mat(h, w, CV_32S, cv::Scalar(kNoInstance));
+  for (const Placed& p : placed) {
+    const cv::Mat exact = frame.instance_ids == p.instance_id;
+    if (cv::countNonZero(exact) == 0) continue;
+    cv::Mat noisy_mask;
+    if (Uniform(rng, 0, 1) < options.mask.box_probability) {
+      cv::Rect box = cv::boundingRect(exact);
+      const int l = UniformInt(rng, 0, options.mask.max_box_crop_px), r = UniformInt(rng, 0, options.mask.max_box_crop_px);
+      const int t = UniformInt(rng, 0, options.mask.max_box_crop_px), b = UniformInt(rng, 0, options.mask.max_box_crop_px);
+      box.x += l;
+      box.y += t;
+      box.width = std::max(1, box.width - l - r);
+      box.height = std::max(1, box.height - t - b);
+      noisy_mask = cv::Mat::zeros(h, w, CV_8U);
+      noisy_mask(box & cv::Rect(0, 0, w, h)).setTo(255);
+    } else {
+      const int radius = UniformInt(rng, 0, options.mask.max_dilation_px);
+      if (radius > 0) {
+        cv::dilate(exact, noisy_mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)));
+      } else {
+        noisy_mask = exact;
+      }
+    }
+    out.imperfect_ids.setTo(p.instance_id, noisy_mask);
+  }
+
+  // Ground truth of the visible category objects.
+  for (const Placed& p : placed) {
+    if (p.distractor) {
+      if (cv::countNonZero(frame.instance_ids == p.instance_id) > 0) out.distractor_ids.push_back(p.instance_id);
+      continue;
+    }
+    const cv::Mat mask = frame.instance_ids == p.instance_id;
+    if (cv::countNonZero(mask) == 0) continue;
+    ObjectPose gt;
+    gt.instance_id = p.instance_id;
+    gt.category = p.category;
+    gt.camera_from_object = out.camera_from_world * p.world_from_object;
+    gt.nocs_size = p.pooled->nocs_size;
+    gt.model = std::string(Info(p.category).shapenet_synset) + "/" + p.pooled->model_id;
+    if (p.category == Category::kMug) {
+      // The handle is what lies beyond the round body at +x (NOCS frame).
+      const double body_radius = 0.5 * p.pooled->nocs_size.z();
+      const double body_right = -0.5 * p.pooled->nocs_size.x() + 2.0 * body_radius;
+      int handle_pixels = 0;
+      for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u)
+          if (frame.instance_ids.at<int32_t>(v, u) == p.instance_id &&
+              out.nocs_coord.at<cv::Vec3f>(v, u)[0] - 0.5 > body_right + 0.01) ++handle_pixels;
+      gt.handle_visible = handle_pixels >= 20;
+    }
+    out.ground_truth.push_back(gt);
+    out.variants.push_back(p.pooled->variant);
+  }
+  // Instances: every visible object with a category.
+  for (const ObjectPose& gt : out.ground_truth) frame.instances.push_back({gt.instance_id, gt.category, gt.model});
+  return out;
+}
+
+void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, int frame_index,
+                     const SyntheticFrame& data) {
+  const std::string name = SceneFrameName(data.frame.intrinsics, split, scene, frame_index);
+  const fs::path prefix = root / name;
+  auto file = [&](const char* suffix) { return fs::path(prefix.string() + suffix); };
+  const RgbdFrame& frame = data.frame;
+  const int w = frame.intrinsics.width, h = frame.intrinsics.height;
+  // Fast PNG compression: encoding dominates the cost of a frame.
+  auto write_png = [](const fs::path& path, const cv::Mat& image) {
+    WriteImageAtomically(path, image, {cv::IMWRITE_PNG_COMPRESSION, 1});
+  };
+  cv::Mat bgr;
+  cv::cvtColor(frame.color, bgr, cv::COLOR_RGB2BGR);
+  write_png(file("_color.png"), bgr);
+  cv::Mat depth_mm, clean_mm;
+  frame.depth_m.convertTo(depth_mm, CV_16U, kMillimetresPerMetre);
+  data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
+  write_png(file("_depth.png"), depth_mm);
+  write_png(file("_depth_clean.png"), clean_mm);
+  auto ids_to_png = [&](const cv::Mat& ids) {
+    cv::Mat mask(h, w, CV_8U, cv::Scalar(kNocsBackgroundId));
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        const int id = ids.at<int32_t>(v, u);
+        if (id != kNoInstance) mask.at<uint8_t>(v, u) = static_cast<uint8_t>(id);
+      }
+    return mask;
+  };
+  write_png(file("_mask.png"), ids_to_png(frame.instance_ids));
+  write_png(file("_mask_imperfect.png"), ids_to_png(data.imperfect_ids));
+  cv::Mat coord(h, w, CV_8UC3, cv::Scalar::all(0));
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const cv::Vec3f c = data.nocs_coord.at<cv::Vec3f>(v, u);
+      if (c == cv::Vec3f(0, 0, 0)) continue;
+      // BGR on disk: B = (1 - z), G = y, R = x, each * 255.
+      coord.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uint8_t>((1.0f - c[2]) * 255.0f + 0.5f),
+                                            cv::saturate_cast<uint8_t>(c[1] * 255.0f + 0.5f),
+                                            cv::saturate_cast<uint8_t>(c[0] * 255.0f + 0.5f));
+    }
+  write_png(file("_coord.png"), coord);
+
+  std::string meta;
+  for (const ObjectPose& gt : data.ground_truth) {
+    meta += std::to_string(gt.instance_id) + " " + std::to_string(Id(gt.category)) + " " +
+            gt.model.substr(0, gt.model.find('/')) + " " + gt.model.substr(gt.model.find('/') + 1) + "\n";
+  }
+  for (int id : data.distractor_ids) meta += std::to_string(id) + " 0 00000000 distractor_" + std::to_string(id) + "\n";
+  WriteTextAtomically(file("_meta.txt"), meta);
+
+  nlohmann::json gt = {{"gt_class_ids", nlohmann::json::array()}, {"gt_RTs", nlohmann::json::array()},
+                       {"gt_scales", nlohmann::json::array()},    {"handle_visibility", nlohmann::json::array()},
+                       {"instance_ids", nlohmann::json::array()}, {"model_ids", nlohmann::json::array()},
+                       {"variants", nlohmann::json::array()}};
+  for (size_t k = 0; k < data.ground_truth.size(); ++k) {
+    const ObjectPose& o = data.ground_truth[k];
+    const Eigen::Matrix4d m = o.camera_from_object.ToMatrix();
+    nlohmann::json rows = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+    gt["gt_class_ids"].push_back(Id(o.category));
+    gt["gt_RTs"].push_back(rows);
+    gt["gt_scales"].push_back({o.nocs_size.x(), o.nocs_size.y(), o.nocs_size.z()});
+    gt["handle_visibility"].push_back(o.handle_visible ? 1 : 0);
+    gt["instance_ids"].push_back(o.instance_id);
+    gt["model_ids"].push_back(o.model);
+    gt["variants"].push_back(k < data.variants.size() ? data.variants[k] : "");
+  }
+  const Eigen::Matrix4d cw = data.camera_from_world.ToMatrix();
+  nlohmann::json cw_rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) cw_rows.push_back({cw(r, 0), cw(r, 1), cw(r, 2), cw(r, 3)});
+  gt["camera_from_world"] = cw_rows;
+  const bool real = frame.intrinsics == NocsRealIntrinsics();
+  const std::string gt_split = real ? "real_" + split : split;
+  char stem[96];
+  std::snprintf(stem, sizeof(stem), "results_%s_%05d_%04d.json", gt_split.c_str(), scene, frame_index);
+  WriteTextAtomically(root / "gts" / gt_split / stem, gt.dump(1) + "\n");
+}
+
+SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatasetOptions& options) {
+  options.Check();
+  const auto start = std::chrono::steady_clock::now();
+  SceneDatasetSummary summary;
+  std::mutex mutex;
+  Progress progress("scenes", options.count);
+  // Shapes: written once each, under the split's obj_models folder.
+  std::set<std::string> written_models;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < options.count; ++i) {
+    const int scene = i / options.frames_per_scene, frame = i % options.frames_per_scene;
+    {
+      // Resume: a frame whose ground truth (written last) exists is complete.
+      const bool real = SceneIntrinsics(options.scene, options.seed, scene) == NocsRealIntrinsics();
+      const std::string gt_split = real ? "real_" + options.split : options.split;
+      char stem[96];
+      std::snprintf(stem, sizeof(stem), "results_%s_%05d_%04d.json", gt_split.c_str(), scene, frame);
+      if (fs::exists(options.output_dir / "gts" / gt_split / stem)) {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++summary.num_frames;
+        progress.Advance(1, "kept");
+        continue;
+      }
+    }
+    try {
+      const SyntheticFrame data =
+          GenerateSceneFrame(pool, options.scene, options.seed, i, SceneIntrinsics(options.scene, options.seed, scene));
+      WriteSceneFrame(options.output_dir, options.split, scene, frame, data);
+      const bool real = data.frame.intrinsics == NocsRealIntrinsics();
+      for (const ObjectPose& gt : data.ground_truth) {
+        const std::string key = (real ? "real_" : "") + gt.model;
+        bool first;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          first = written_models.insert(key).second;
+        }
+        if (!first) continue;
+        const fs::path dir = options.output_dir / "obj_models" / (real ? "real_" + options.split : options.split) / gt.model;
+        if (!fs::exists(dir / "model.obj")) {
+          for (const PooledShape& p : pool.Of(gt.category)) {
+            if (std::string(Info(p.category).shapenet_synset) + "/" + p.model_id != gt.model) continue;
+            WriteMeshObj(dir / "model.obj", p.shape->mesh());
+            const nlohmann::json params = {{"category", std::string(Name(p.category))}, {"variant", p.variant},
+                                           {"model_id", p.model_id}, {"metric_diagonal_m", p.metric_diagonal_m},
+                                           {"nocs_size", {p.nocs_size.x(), p.nocs_size.y(), p.nocs_size.z()}}};
+            WriteTextAtomically(dir / "params.json", params.dump(2) + "\n");
+          }
+        }
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++summary.num_frames;
+      summary.num_objects += static_cast<int>(data.ground_truth.size());
+      progress.Advance(1, SceneFrameName(data.frame.intrinsics, options.split, scene, frame));
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++summary.num_failed;
+      LOG(ERROR) << "scene frame " << i << ": " << e.what();
+      progress.Advance(1);
+    }
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json manifest = {{"generator", "gcasp synth scenes"}, {"split", options.split},
+                                   {"count", options.count}, {"seed", options.seed},
+                                   {"frames_per_scene", options.frames_per_scene},
+                                   {"num_frames", summary.num_frames}, {"num_failed", summary.num_failed}};
+  WriteTextAtomically(options.output_dir / "synth_manifest.json", manifest.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace gcasp
