@@ -1,0 +1,186 @@
+#include "gcasp/synth/scene_generator.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "gcasp/core/backproject.h"
+#include "gcasp/core/nocs.h"
+#include "gcasp/io/nocs_dataset.h"
+#include "support/test_data.h"
+
+namespace gcasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+const ShapePool& TestPool() {
+  static const ShapePool pool = [] {
+    ShapeMeshOptions mesh;
+    mesh.resolution = 96;
+    return ShapePool::Generate(2, 300, mesh);
+  }();
+  return pool;
+}
+
+const PooledShape* FindShape(const std::string& model) {
+  for (const CategoryInfo& info : AllCategories()) {
+    for (const PooledShape& p : TestPool().Of(info.category)) {
+      if (std::string(info.shapenet_synset) + "/" + p.model_id == model) return &p;
+    }
+  }
+  return nullptr;
+}
+
+SceneOptions NoiseFree() {
+  SceneOptions options;
+  options.sensor.enabled = false;
+  options.min_objects = 3;
+  options.max_objects = 5;
+  return options;
+}
+
+// Noise-free depth back-projected under the ground-truth pose lies on the
+// shape's surface, and the coord map agrees with the depth.
+TEST(SceneGenerator, DepthLiesOnTheShapesUnderTheGroundTruth) {
+  int checked = 0;
+  for (int index = 0; index < 4; ++index) {
+    const SyntheticFrame f = GenerateSceneFrame(TestPool(), NoiseFree(), 11, index, NocsRealIntrinsics());
+    ASSERT_NO_THROW(f.frame.Check());
+    for (const ObjectPose& gt : f.ground_truth) {
+      const PooledShape* shape = FindShape(gt.model);
+      ASSERT_NE(shape, nullptr) << gt.model;
+      RayCaster caster;
+      caster.AddMesh(shape->shape->mesh(), 0);
+      caster.Commit();
+      const BackprojectedPoints points = BackprojectDepth(f.depth_clean_m, f.frame.intrinsics, f.frame.InstanceMask(gt.instance_id));
+      ASSERT_GT(points.points_in_camera.cols(), 0);
+      const Sim3d object_from_camera = gt.camera_from_object.Inverse();
+      double worst_surface = 0.0, worst_coord = 0.0;
+      for (Eigen::Index i = 0; i < points.points_in_camera.cols(); ++i) {
+        const Eigen::Vector3d p = points.points_in_camera.col(i);
+        const double distance_m = caster.Closest(object_from_camera * p)->distance * gt.camera_from_object.scale;
+        worst_surface = std::max(worst_surface, distance_m);
+        const cv::Vec3f c = f.nocs_coord.at<cv::Vec3f>(points.pixels[i].y(), points.pixels[i].x());
+        const Eigen::Vector3d from_coord = gt.camera_from_object * ObjectFromNocsColor({c[0], c[1], c[2]});
+        worst_coord = std::max(worst_coord, (from_coord - p).norm());
+      }
+      EXPECT_LT(worst_surface, 0.001) << gt.model;  // the bound; float depth gives ~1e-5
+      EXPECT_LT(worst_coord, 0.001) << gt.model;
+      EXPECT_NEAR(gt.MetricSize().norm(), gt.camera_from_object.scale, 0.02 * gt.camera_from_object.scale);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 8);
+}
+
+TEST(SceneGenerator, DeterministicForTheSeed) {
+  const SyntheticFrame a = GenerateSceneFrame(TestPool(), SceneOptions(), 5, 2, NocsCameraIntrinsics());
+  const SyntheticFrame b = GenerateSceneFrame(TestPool(), SceneOptions(), 5, 2, NocsCameraIntrinsics());
+  EXPECT_EQ(cv::norm(a.frame.color, b.frame.color, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.frame.depth_m, b.frame.depth_m, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::countNonZero(a.frame.instance_ids != b.frame.instance_ids), 0);
+  const SyntheticFrame c = GenerateSceneFrame(TestPool(), SceneOptions(), 5, 3, NocsCameraIntrinsics());
+  EXPECT_GT(cv::norm(a.frame.depth_m, c.frame.depth_m, cv::NORM_INF), 0.0);
+}
+
+// The sensor model: noise grows with depth as configured, depth is in
+// millimetre steps, and pixels drop out (edges, grazing angles, holes).
+TEST(SceneGenerator, SensorModel) {
+  SceneOptions options;
+  options.sensor.max_holes = 0;
+  double sum_sq = 0.0, sum_expected = 0.0;
+  long n = 0, dropped = 0, valid_clean = 0;
+  for (int index = 0; index < 3; ++index) {
+    const SyntheticFrame f = GenerateSceneFrame(TestPool(), options, 21, index, NocsCameraIntrinsics());
+    for (int v = 0; v < f.depth_clean_m.rows; ++v) {
+      for (int u = 0; u < f.depth_clean_m.cols; ++u) {
+        const float clean = f.depth_clean_m.at<float>(v, u), noisy = f.frame.depth_m.at<float>(v, u);
+        if (clean <= 0.0f || clean > 3.0f) continue;
+        ++valid_clean;
+        if (noisy == 0.0f) {
+          ++dropped;
+          continue;
+        }
+        const double millimetres = noisy * 1000.0;
+        ASSERT_NEAR(millimetres, std::round(millimetres), 1e-3);
+        const double sigma = options.sensor.noise_base_m + options.sensor.noise_quadratic * std::pow(clean - options.sensor.noise_z0_m, 2);
+        sum_sq += std::pow(noisy - clean, 2);
+        sum_expected += sigma * sigma + 1.0 / 12.0 * 1e-6;  // plus quantisation
+        ++n;
+      }
+    }
+  }
+  ASSERT_GT(n, 10000);
+  EXPECT_NEAR(std::sqrt(sum_sq / n), std::sqrt(sum_expected / n), 0.1 * std::sqrt(sum_expected / n));
+  const double dropout = static_cast<double>(dropped) / valid_clean;
+  EXPECT_GT(dropout, 0.005);
+  EXPECT_LT(dropout, 0.2);
+}
+
+TEST(SceneGenerator, ImperfectMasksStayNearTheExactOnes) {
+  const SceneOptions options;
+  for (int index = 0; index < 3; ++index) {
+    const SyntheticFrame f = GenerateSceneFrame(TestPool(), options, 31, index, NocsCameraIntrinsics());
+    for (const ObjectPose& gt : f.ground_truth) {
+      const cv::Mat exact = f.frame.instance_ids == gt.instance_id;
+      const cv::Mat imperfect = f.imperfect_ids == gt.instance_id;
+      if (cv::countNonZero(imperfect) == 0) continue;  // painted over by a later instance
+      // Within the exact mask's box grown by the largest dilation.
+      cv::Rect box = cv::boundingRect(exact);
+      const int g = options.mask.max_dilation_px;
+      box = cv::Rect(box.x - g, box.y - g, box.width + 2 * g, box.height + 2 * g);
+      const cv::Rect outer = cv::boundingRect(imperfect);
+      EXPECT_EQ((outer & box), outer) << "instance " << gt.instance_id;
+    }
+  }
+}
+
+// Written in the NOCS layout, the foundation's reader reads it back.
+TEST(SceneGenerator, WrittenDatasetReadsBack) {
+  const fs::path dir = testing::MakeTempDir("synth_scenes");
+  SceneDatasetOptions options;
+  options.output_dir = dir;
+  options.count = 4;
+  options.frames_per_scene = 2;
+  options.seed = 3;
+  const SceneDatasetSummary summary = GenerateSceneDataset(TestPool(), options);
+  EXPECT_EQ(summary.num_frames, 4);
+  EXPECT_EQ(summary.num_failed, 0);
+  NocsDataset dataset(dir);
+  ASSERT_EQ(dataset.NumFrames(), 4u);
+  int objects = 0;
+  for (size_t i = 0; i < dataset.NumFrames(); ++i) {
+    const FrameData data = dataset.ReadFrame(i);
+    EXPECT_TRUE(data.problems.empty()) << data.problems.front();
+    ASSERT_FALSE(data.nocs_coord.empty());
+    EXPECT_EQ(data.ground_truth.size(), data.frame.instances.size());
+    for (const ObjectPose& gt : data.ground_truth) {
+      ++objects;
+      EXPECT_NE(data.frame.FindInstance(gt.instance_id), nullptr);
+      // The mesh NOCS keeps for it is there.
+      const std::string part = data.frame.intrinsics == NocsRealIntrinsics() ? "real_train" : "train";
+      EXPECT_TRUE(fs::exists(dir / "obj_models" / part / gt.model / "model.obj")) << gt.model;
+      // Depth (noisy) vs coord map under the pose, as in real NOCS frames.
+      const BackprojectedPoints points = BackprojectInstance(data.frame, gt.instance_id);
+      std::vector<double> distances;
+      for (Eigen::Index k = 0; k < points.points_in_camera.cols(); ++k) {
+        const cv::Vec3f c = data.nocs_coord.at<cv::Vec3f>(points.pixels[k].y(), points.pixels[k].x());
+        if (c == cv::Vec3f(0, 0, 0)) continue;
+        distances.push_back((gt.camera_from_object * ObjectFromNocsColor({c[0], c[1], c[2]}) -
+                             points.points_in_camera.col(k)).norm());
+      }
+      if (distances.size() < 50) continue;
+      std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
+      EXPECT_LT(distances[distances.size() / 2], 0.006) << gt.model;
+    }
+  }
+  EXPECT_EQ(objects, summary.num_objects);
+  // Resuming keeps complete frames.
+  const SceneDatasetSummary again = GenerateSceneDataset(TestPool(), options);
+  EXPECT_EQ(again.num_frames, 4);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gcasp
