@@ -1,11 +1,11 @@
 # Modules, lowest first. A module may only depend on modules listed above it.
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(io)
 add_subdirectory(eval)
 add_subdirectory(mesh)
 add_subdirectory(raycast)
 add_subdirectory(synth)
-add_subdirectory(io)
 add_subdirectory(scene)
 add_subdirectory(render)
 add_subdirectory(qa)
