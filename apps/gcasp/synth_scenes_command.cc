@@ -29,6 +29,7 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
   scenes->add_option("--max-objects", f->options.scene.max_objects, "Category objects per frame (at most)")
       ->capture_default_str();
   scenes->add_flag("--no-sensor-noise", f->no_noise, "Noise-free, unquantised depth");
+  scenes->add_flag("--clean-depth", f->options.write_clean_depth, "Also write <frame>_depth_clean.png (noise-free)");
   return [scenes, f]() {
     if (!scenes->parsed()) return -1;
     f->options.scene.sensor.enabled = !f->no_noise;

@@ -421,7 +421,10 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       }
       const double diffuse = std::max(0.0, normal.dot(light_in_camera));
       const Eigen::Vector3d half = (light_in_camera + view).normalized();
-      const double highlight = specular * std::pow(std::max(0.0, normal.dot(half)), 40.0);
+      // Blinn-Phong highlight, exponent 32 by repeated squaring (pow is costly here).
+      double h1 = std::max(0.0, normal.dot(half));
+      h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1;
+      const double highlight = specular * h1;
       const Eigen::Vector3d rgb = exposure * (albedo * (ambient + (1.0 - ambient) * diffuse) + Eigen::Vector3d::Constant(highlight));
       color.at<cv::Vec3f>(v, u) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
     }
@@ -438,7 +441,10 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   frame.depth_m = out.depth_clean_m.clone();
   if (options.sensor.enabled) {
     const SensorModelOptions& s = options.sensor;
-    std::normal_distribution<double> gauss(0.0, 1.0);
+    // Per-pixel draws from a cheaper 32-bit engine seeded from the frame's stream.
+    std::mt19937 pixel_rng(static_cast<uint32_t>(rng()));
+    std::normal_distribution<float> gauss(0.0f, 1.0f);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     cv::Mat noisy = frame.depth_m.clone();
     for (int v = 0; v < h; ++v) {
       for (int u = 0; u < w; ++u) {
@@ -458,12 +464,12 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
           edge = edge || zn <= 0.0f || std::abs(zn - z) > s.edge_jump_m;
         }
         const double drop = 1.0 - (1.0 - p_grazing) * (1.0 - (edge ? s.edge_dropout : 0.0));
-        if (Uniform(rng, 0, 1) < drop) {
+        if (drop > 0.0 && unit(pixel_rng) < drop) {
           noisy.at<float>(v, u) = 0.0f;
           continue;
         }
         const double sigma = s.noise_base_m + s.noise_quadratic * (z - s.noise_z0_m) * (z - s.noise_z0_m);
-        double noisy_z = z + sigma * gauss(rng);
+        double noisy_z = z + sigma * gauss(pixel_rng);
         if (noisy_z < s.min_depth_m || noisy_z > s.max_depth_m) noisy_z = 0.0;
         // Millimetre quantisation, as the uint16 file stores it.
         noisy.at<float>(v, u) = static_cast<float>(std::round(noisy_z * kMillimetresPerMetre) / kMillimetresPerMetre);
@@ -540,7 +546,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
 }
 
 void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, int frame_index,
-                     const SyntheticFrame& data) {
+                     const SyntheticFrame& data, bool write_clean_depth) {
   const std::string name = SceneFrameName(data.frame.intrinsics, split, scene, frame_index);
   const fs::path prefix = root / name;
   auto file = [&](const char* suffix) { return fs::path(prefix.string() + suffix); };
@@ -556,9 +562,9 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   write_png(file("_color.png"), bgr);
   cv::Mat depth_mm, clean_mm;
   frame.depth_m.convertTo(depth_mm, CV_16U, kMillimetresPerMetre);
-  data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
+  if (write_clean_depth) data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
   write_png(file("_depth.png"), depth_mm);
-  write_png(file("_depth_clean.png"), clean_mm);
+  if (write_clean_depth) write_png(file("_depth_clean.png"), clean_mm);
   auto ids_to_png = [&](const cv::Mat& ids) {
     cv::Mat mask(h, w, CV_8U, cv::Scalar(kNocsBackgroundId));
     for (int v = 0; v < h; ++v)
@@ -645,7 +651,7 @@ SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatas
     try {
       const SyntheticFrame data =
           GenerateSceneFrame(pool, options.scene, options.seed, i, SceneIntrinsics(options.scene, options.seed, scene));
-      WriteSceneFrame(options.output_dir, options.split, scene, frame, data);
+      WriteSceneFrame(options.output_dir, options.split, scene, frame, data, options.write_clean_depth);
       const bool real = data.frame.intrinsics == NocsRealIntrinsics();
       for (const ObjectPose& gt : data.ground_truth) {
         const std::string key = (real ? "real_" : "") + gt.model;

@@ -8,7 +8,8 @@
 // Written as (<part> = CAMERA or Real by the intrinsics, <split> the split):
 //   <root>/<part>/<split>/<scene>/<frame>_{color,depth,mask,coord}.png, _meta.txt
 //   <root>/<part>/<split>/<scene>/<frame>_mask_imperfect.png  (augmented masks)
-//   <root>/<part>/<split>/<scene>/<frame>_depth_clean.png     (noise-free depth)
+//   <root>/<part>/<split>/<scene>/<frame>_depth_clean.png     (noise-free depth,
+//                                                             when asked for)
 //   <root>/gts/<split | real_split>/results_<...>_<scene>_<frame>.json
 //   <root>/obj_models/<split | real_split>/<synset>/<model_id>/model.obj, params.json
 //   <root>/synth_manifest.json
@@ -146,6 +147,8 @@ struct SceneDatasetOptions {
   uint64_t seed = 0;
   // Frames per scene folder, as NOCS (10 for CAMERA).
   int frames_per_scene = 10;
+  // Also write <frame>_depth_clean.png, the noise-free depth.
+  bool write_clean_depth = false;
   SceneOptions scene;
 
   void Check() const;
@@ -165,7 +168,7 @@ SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatas
 
 // Writes one frame in the layout above (every file atomically).
 void WriteSceneFrame(const std::filesystem::path& root, const std::string& split, int scene, int frame,
-                     const SyntheticFrame& data);
+                     const SyntheticFrame& data, bool write_clean_depth = false);
 
 // The frame's name in the NOCS layout, e.g. "CAMERA/train/00003/0007".
 std::string SceneFrameName(const Intrinsics& intrinsics, const std::string& split, int scene, int frame);
