@@ -340,14 +340,15 @@ std::optional<ClosestPoint> RayCaster::Closest(const Eigen::Vector3d& query, dou
   if (impl_->meshes.empty()) return std::nullopt;
   for (const Impl::Mesh& m : impl_->meshes) CHECK(!m.instance) << "RayCaster::Closest does not support instances";
   // Point queries are cheap when the radius is small: search a growing ball
-  // (x1.4 per round) instead of starting from an infinite one.
+  // (x1.15 per round: the last ball then holds few triangles beyond the
+  // closest) instead of starting from an infinite one.
   RTCBounds bounds;
   rtcGetSceneBounds(impl_->scene, &bounds);
   const double extent = std::sqrt(std::pow(bounds.upper_x - bounds.lower_x, 2) + std::pow(bounds.upper_y - bounds.lower_y, 2) +
                                   std::pow(bounds.upper_z - bounds.lower_z, 2));
   Impl::ClosestQuery q{impl_.get(), query};
   const double first_radius = std::isfinite(max_distance) ? max_distance * (1.0 + 1e-6) + 1e-9 : 0.01 * extent;
-  for (double radius = first_radius;; radius *= 1.4) {
+  for (double radius = first_radius;; radius *= 1.15) {
     const bool last = radius > 4.0 * extent;
     RTCPointQuery point_query;
     point_query.x = static_cast<float>(query.x());
