@@ -89,8 +89,9 @@ std::function<int()> RegisterSynthCommand(CLI::App& app) {
       WriteTextAtomically(cf->out / "report.json", CoverageReportJson(result, cf->options));
       WriteImageAtomically(cf->out / "contact_sheet.png", MakeCoverageSheet(result));
       for (const CoverageMatch& m : result.matches) {
-        std::printf("%-44s %-7s %-12s %8.3f  %s\n", m.name.c_str(), std::string(Name(m.category)).c_str(),
-                    m.source.c_str(), m.chamfer * 1e3, m.model_id.c_str());
+        std::printf("%-44s %-7s %-12s %8.3f (%.3f + %.3f)  %s\n", m.name.c_str(),
+                    std::string(Name(m.category)).c_str(), m.source.c_str(), m.chamfer * 1e3,
+                    m.real_to_generated * 1e3, m.generated_to_real * 1e3, m.model_id.c_str());
       }
       std::cout << result.matches.size() << " real objects; report in " << cf->out.string() << "\n";
       return 0;

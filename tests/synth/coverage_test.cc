@@ -89,6 +89,7 @@ TEST(Coverage, FindsARotatedGeneratedShapeBack) {
     // Only the point set's own box (a little smaller than the mesh's) differs.
     EXPECT_LT(match.chamfer, 0.02e-3) << "rotation " << r;
     EXPECT_EQ(match.chamfer_per_variant.at(target.variant), match.chamfer);
+    EXPECT_NEAR(match.real_to_generated + match.generated_to_real, match.chamfer, 1e-12);
     EXPECT_EQ(match.real_points_nocs.cols(), target.samples.cols());
   }
   // As a mesh (independent surface samples): still found, distance small.

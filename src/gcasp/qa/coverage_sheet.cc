@@ -45,7 +45,7 @@ cv::Mat MakeCoverageSheet(const CoverageResult& result, int pairs_per_row, const
   real_options.color = Eigen::Vector3d(0.9, 0.62, 0.4);
   std::vector<cv::Mat> tiles;
   std::vector<std::string> labels;
-  const size_t chars = static_cast<size_t>(options.size / 6);
+  const size_t chars = static_cast<size_t>(options.size / 7);
   for (const CoverageMatch& m : result.matches) {
     const TriangleMesh real = m.real_nocs.Empty() ? PointsAsMesh(m.real_points_nocs, 0.008) : m.real_nocs;
     tiles.push_back(RenderThumbnail(real, real_options));

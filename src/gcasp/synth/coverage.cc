@@ -423,6 +423,13 @@ CoverageMatch MatchRealObject(const RealObject& real, const std::vector<Generate
   }
   const Eigen::Matrix3d rotation = YawAboutY(match.yaw_deg) * rotations[match.axis_rotation];
   match.nocs_from_file = NormalizationAfter(rotation, extent_points);
+  {
+    const auto nearest = std::find_if(shapes.begin(), shapes.end(),
+                                      [&](int i) { return generated[i].model_id == match.model_id; });
+    const Eigen::Matrix3Xd real_nocs = match.nocs_from_file * samples;
+    match.real_to_generated = MeanSquaredNearestDistance(real_nocs, generated[*nearest].samples);
+    match.generated_to_real = MeanSquaredNearestDistance(generated[*nearest].samples, real_nocs);
+  }
   if (is_cloud) {
     match.real_points_nocs = match.nocs_from_file * real.points;
   } else {
@@ -517,6 +524,8 @@ std::string CoverageReportJson(const CoverageResult& result, const CoverageOptio
                        {"source", m.source},
                        {"path", m.path.string()},
                        {"chamfer_x1e3", 1e3 * m.chamfer},
+                       {"real_to_generated_x1e3", 1e3 * m.real_to_generated},
+                       {"generated_to_real_x1e3", 1e3 * m.generated_to_real},
                        {"nearest_model_id", m.model_id},
                        {"nearest_variant", m.variant},
                        {"nearest_seed", m.seed},

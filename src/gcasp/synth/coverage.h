@@ -120,6 +120,10 @@ struct CoverageMatch {
   // The smallest chamfer distance (NOCS units squared; x 1e3 for the usual
   // report) and the generated shape attaining it.
   double chamfer = 0.0;
+  // Its two one-sided terms (chamfer is their sum): large real_to_generated
+  // means the real object has parts the shape lacks (a missing feature of
+  // the family); large generated_to_real, the reverse (e.g. holes in a scan).
+  double real_to_generated = 0.0, generated_to_real = 0.0;
   std::string model_id, variant;
   uint64_t seed = 0;
   // The real object's file frame -> the NOCS frame (box centred, diagonal
