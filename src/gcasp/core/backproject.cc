@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <opencv2/core.hpp>
+
 namespace gcasp {
 
 BackprojectedPoints BackprojectDepth(const cv::Mat& depth_m,
@@ -22,7 +24,12 @@ BackprojectedPoints BackprojectDepth(const cv::Mat& depth_m,
     throw std::invalid_argument("BackprojectDepth: mask must be CV_8UC1 of the depth's size");
   }
   BackprojectedPoints result;
-  std::vector<Eigen::Vector3d> points;
+  // One pass to size the outputs, one to fill them.
+  const int selected = mask.empty() ? static_cast<int>(depth_m.total()) : cv::countNonZero(mask);
+  result.points_in_camera.resize(3, selected);
+  result.pixels.reserve(selected);
+  Eigen::Index n = 0;
+  const double inv_fx = 1.0 / intrinsics.fx, inv_fy = 1.0 / intrinsics.fy;
   for (int v = 0; v < depth_m.rows; ++v) {
     const float* depth_row = depth_m.ptr<float>(v);
     const uint8_t* mask_row = mask.empty() ? nullptr : mask.ptr<uint8_t>(v);
@@ -33,12 +40,11 @@ BackprojectedPoints BackprojectDepth(const cv::Mat& depth_m,
         ++result.num_invalid;
         continue;
       }
-      points.push_back(intrinsics.Unproject(u, v, z));
+      result.points_in_camera.col(n++) << (u - intrinsics.cx) * z * inv_fx, (v - intrinsics.cy) * z * inv_fy, z;
       result.pixels.emplace_back(u, v);
     }
   }
-  result.points_in_camera.resize(3, static_cast<Eigen::Index>(points.size()));
-  for (size_t i = 0; i < points.size(); ++i) result.points_in_camera.col(i) = points[i];
+  result.points_in_camera.conservativeResize(3, n);
   return result;
 }
 
