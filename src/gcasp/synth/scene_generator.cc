@@ -485,41 +485,59 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     frame.depth_m = noisy;
   }
 
+  // Per-instance pixel counts and boxes in one pass; the mask work below is
+  // done on those boxes only.
+  std::vector<int> pixel_count(max_id + 1, 0);
+  std::vector<cv::Rect> box_of(max_id + 1);
+  {
+    std::vector<int> u0(max_id + 1, w), v0(max_id + 1, h), u1(max_id + 1, -1), v1(max_id + 1, -1);
+    for (int v = 0; v < h; ++v) {
+      const int32_t* row = frame.instance_ids.ptr<int32_t>(v);
+      for (int u = 0; u < w; ++u) {
+        const int id = row[u];
+        if (id < 0) continue;
+        ++pixel_count[id];
+        u0[id] = std::min(u0[id], u), u1[id] = std::max(u1[id], u);
+        v0[id] = std::min(v0[id], v), v1[id] = std::max(v1[id], v);
+      }
+    }
+    for (int id = 0; id <= max_id; ++id) {
+      if (pixel_count[id] > 0) box_of[id] = cv::Rect(u0[id], v0[id], u1[id] - u0[id] + 1, v1[id] - v0[id] + 1);
+    }
+  }
+  const cv::Rect image_rect(0, 0, w, h);
+
   // Imperfect masks.
   out.imperfect_ids = cv::Mat(h, w, CV_32S, cv::Scalar(kNoInstance));
   for (const Placed& p : placed) {
-    const cv::Mat exact = frame.instance_ids == p.instance_id;
-    if (cv::countNonZero(exact) == 0) continue;
-    cv::Mat noisy_mask;
+    if (pixel_count[p.instance_id] == 0) continue;
+    const cv::Rect box = box_of[p.instance_id];
     if (Uniform(rng, 0, 1) < options.mask.box_probability) {
-      cv::Rect box = cv::boundingRect(exact);
+      // The box, cut in on each side as a detector's box might be.
       const int l = UniformInt(rng, 0, options.mask.max_box_crop_px), r = UniformInt(rng, 0, options.mask.max_box_crop_px);
       const int t = UniformInt(rng, 0, options.mask.max_box_crop_px), b = UniformInt(rng, 0, options.mask.max_box_crop_px);
-      box.x += l;
-      box.y += t;
-      box.width = std::max(1, box.width - l - r);
-      box.height = std::max(1, box.height - t - b);
-      noisy_mask = cv::Mat::zeros(h, w, CV_8U);
-      noisy_mask(box & cv::Rect(0, 0, w, h)).setTo(255);
+      const cv::Rect cut(box.x + l, box.y + t, std::max(1, box.width - l - r), std::max(1, box.height - t - b));
+      out.imperfect_ids(cut & image_rect).setTo(p.instance_id);
     } else {
       const int radius = UniformInt(rng, 0, options.mask.max_dilation_px);
+      const cv::Rect roi = cv::Rect(box.x - radius, box.y - radius, box.width + 2 * radius, box.height + 2 * radius) & image_rect;
+      const cv::Mat exact = frame.instance_ids(roi) == p.instance_id;
+      cv::Mat dilated = exact;
       if (radius > 0) {
-        cv::dilate(exact, noisy_mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)));
-      } else {
-        noisy_mask = exact;
+        cv::dilate(exact, dilated, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)));
       }
+      cv::Mat target = out.imperfect_ids(roi);
+      target.setTo(p.instance_id, dilated);
     }
-    out.imperfect_ids.setTo(p.instance_id, noisy_mask);
   }
 
   // Ground truth of the visible category objects.
   for (const Placed& p : placed) {
+    if (pixel_count[p.instance_id] == 0) continue;
     if (p.distractor) {
-      if (cv::countNonZero(frame.instance_ids == p.instance_id) > 0) out.distractor_ids.push_back(p.instance_id);
+      out.distractor_ids.push_back(p.instance_id);
       continue;
     }
-    const cv::Mat mask = frame.instance_ids == p.instance_id;
-    if (cv::countNonZero(mask) == 0) continue;
     ObjectPose gt;
     gt.instance_id = p.instance_id;
     gt.category = p.category;
@@ -530,9 +548,10 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       // The handle is what lies beyond the round body at +x (NOCS frame).
       const double body_radius = 0.5 * p.pooled->nocs_size.z();
       const double body_right = -0.5 * p.pooled->nocs_size.x() + 2.0 * body_radius;
+      const cv::Rect box = box_of[p.instance_id];
       int handle_pixels = 0;
-      for (int v = 0; v < h; ++v)
-        for (int u = 0; u < w; ++u)
+      for (int v = box.y; v < box.y + box.height; ++v)
+        for (int u = box.x; u < box.x + box.width; ++u)
           if (frame.instance_ids.at<int32_t>(v, u) == p.instance_id &&
               out.nocs_coord.at<cv::Vec3f>(v, u)[0] - 0.5 > body_right + 0.01) ++handle_pixels;
       gt.handle_visible = handle_pixels >= 20;
