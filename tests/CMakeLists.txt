@@ -4,7 +4,7 @@ include(GoogleTest)
 # analytic SDF tabletop scene with known answers.
 add_library(gcasp_test_support STATIC support/test_data.cc support/sdf_scene.cc)
 target_include_directories(gcasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(gcasp_test_support PUBLIC gcasp::core GTest::gtest
+target_link_libraries(gcasp_test_support PUBLIC gcasp::core gcasp::synth GTest::gtest
                       PRIVATE opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
 
 # Writes the bundled example capture (see assets/examples/tabletop/MANIFEST.md).

@@ -17,30 +17,18 @@ constexpr double kMillimetresPerMetre = 1000.0;
 
 double Length2(double x, double y) { return std::sqrt(x * x + y * y); }
 
-// Polynomial smooth minimum (a bound-preserving blend of two SDFs).
-double SmoothMin(double a, double b, double k) {
-  const double h = std::clamp(0.5 + 0.5 * (b - a) / k, 0.0, 1.0);
-  return b + (a - b) * h - k * h * (1.0 - h);
-}
-
-double CylinderDistance(const Eigen::Vector3d& p, double radius, double y0, double y1) {
-  const double qx = Length2(p.x(), p.z()) - radius;
-  const double qy = std::abs(p.y() - 0.5 * (y0 + y1)) - 0.5 * (y1 - y0);
-  return std::min(std::max(qx, qy), 0.0) + Length2(std::max(qx, 0.0), std::max(qy, 0.0));
+Sdf YCylinder(double radius, double y0, double y1) {
+  return Cylinder(Eigen::Vector3d(0.0, y0, 0.0), Eigen::Vector3d::UnitY(), radius, y1 - y0);
 }
 
 }  // namespace
 
-Sdf CappedCylinderSdf(double radius, double height) {
-  return [=](const Eigen::Vector3d& p) { return CylinderDistance(p, radius, 0.0, height); };
-}
+// The cylinders and blends are the data engine's primitives (synth/sdf_primitives.h).
+Sdf CappedCylinderSdf(double radius, double height) { return YCylinder(radius, 0.0, height); }
 
 Sdf BottleSdf(double body_radius, double body_height, double neck_radius, double neck_height) {
-  return [=](const Eigen::Vector3d& p) {
-    const double body = CylinderDistance(p, body_radius, 0.0, body_height);
-    const double neck = CylinderDistance(p, neck_radius, 0.0, body_height + neck_height);
-    return SmoothMin(body, neck, 0.02);
-  };
+  return SmoothUnion(YCylinder(body_radius, 0.0, body_height), YCylinder(neck_radius, 0.0, body_height + neck_height),
+                     0.02);
 }
 
 Sdf BowlSdf(double radius, double thickness) {
@@ -52,10 +40,11 @@ Sdf BowlSdf(double radius, double thickness) {
 }
 
 Sdf MugSdf(double radius, double height, double wall, double handle_radius, double handle_thickness) {
+  const Sdf outer_sdf = YCylinder(radius, 0.0, height);
+  const Sdf inner_sdf = YCylinder(radius - wall, wall, height + 1.0);
   return [=](const Eigen::Vector3d& p) {
-    const double outer = CylinderDistance(p, radius, 0.0, height);
-    const double inner = CylinderDistance(p, radius - wall, wall, height + 1.0);
-    const double body = std::max(outer, -inner);
+    const double outer = outer_sdf(p);
+    const double body = std::max(outer, -inner_sdf(p));
     // Handle: a torus in the xy plane beside the body, outside it only.
     const double qx = Length2(p.x() - radius, p.y() - 0.5 * height) - handle_radius;
     const double torus = Length2(qx, p.z()) - handle_thickness;

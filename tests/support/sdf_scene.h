@@ -16,11 +16,12 @@
 #include "gcasp/core/camera.h"
 #include "gcasp/core/category.h"
 #include "gcasp/core/sim3.h"
+#include "gcasp/synth/sdf_primitives.h"
 
 namespace gcasp::testing {
 
 // Signed distance (metres) of a point given in the object's frame.
-using Sdf = std::function<double(const Eigen::Vector3d&)>;
+using gcasp::Sdf;
 
 // Primitive SDFs in their own frame (y up, resting on y = 0 unless noted).
 Sdf CappedCylinderSdf(double radius, double height);  // base at y = 0
