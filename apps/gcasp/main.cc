@@ -1,5 +1,7 @@
 // gcasp: category-level object shape and pose estimation with semantic
 // primitives, and the tools around it.
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 #include <vector>
@@ -10,6 +12,11 @@
 #include "gcasp/core/logging.h"
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the heap instead of returning large blocks to the
+  // kernel: per-frame images (and libtorch's tensors) are allocated over and
+  // over, and fresh mmap'd pages cost a page fault and zeroing each time.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
   CLI::App app{"gcasp: object-level scene reconstruction from RGB-D frames (gCasp, CoRL 2022)"};
   app.require_subcommand(1);
   int verbosity = 0;
