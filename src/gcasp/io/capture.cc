@@ -99,7 +99,11 @@ CaptureDataset::CaptureDataset(fs::path root) : root_(std::move(root)) {
           if (!inst.contains("category") || !inst["category"].is_string()) {
             throw std::runtime_error(inst_where + ".category is missing or not a string");
           }
-          entry.instances.emplace_back(inst["id"].get<int>(), inst["category"].get<std::string>());
+          const int64_t id = inst["id"].get<int64_t>();
+          if (id < 0 || id > 65535) {
+            throw std::runtime_error(inst_where + ".id = " + inst["id"].dump() + " is outside 0..65535");
+          }
+          entry.instances.emplace_back(static_cast<int>(id), inst["category"].get<std::string>());
         }
       }
       frames_.push_back(std::move(entry));

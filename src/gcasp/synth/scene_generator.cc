@@ -325,10 +325,14 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       rotation = rotation * Eigen::AngleAxisd(Uniform(rng, 10, 35) * kDegrees,
                                               Eigen::Vector3d(std::cos(a), 0, std::sin(a))).toRotationMatrix();
     }
-    const Eigen::Matrix3Xd rotated = scale * (rotation * mesh->vertices);
-    const double lowest = rotated.row(1).minCoeff();
-    double radius = 0.0;
-    for (Eigen::Index v = 0; v < rotated.cols(); ++v) radius = std::max(radius, std::hypot(rotated(0, v), rotated(2, v)));
+    // Resting height and footprint without rotating every vertex: with
+    // d = R^T y, a vertex's height is v.d and its squared horizontal
+    // distance from the axis |v|^2 - (v.d)^2.
+    const Eigen::Vector3d up_in_object = rotation.transpose() * Eigen::Vector3d::UnitY();
+    const Eigen::RowVectorXd heights = up_in_object.transpose() * mesh->vertices;
+    const double lowest = scale * heights.minCoeff();
+    const double radius =
+        scale * std::sqrt(std::max(0.0, (mesh->vertices.colwise().squaredNorm() - heights.cwiseAbs2()).maxCoeff()));
     bool ok = false;
     Eigen::Vector2d xz;
     for (int attempt = 0; attempt < 60 && !ok; ++attempt) {
@@ -445,6 +449,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     std::mt19937 pixel_rng(static_cast<uint32_t>(rng()));
     std::normal_distribution<float> gauss(0.0f, 1.0f);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const double cos_grazing_start = std::cos(s.grazing_start_deg * kDegrees);
     cv::Mat noisy = frame.depth_m.clone();
     for (int v = 0; v < h; ++v) {
       for (int u = 0; u < w; ++u) {
@@ -453,8 +458,12 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
         // Grazing angle.
         const cv::Vec3f nc = images.normals_in_camera.at<cv::Vec3f>(v, u);
         const Eigen::Vector3d ray = intrinsics.Unproject(u, v, 1.0).normalized();
-        const double angle = std::acos(std::min(1.0, std::abs(ray.dot(Eigen::Vector3d(nc[0], nc[1], nc[2]))))) / kDegrees;
-        const double p_grazing = std::clamp((angle - s.grazing_start_deg) / (s.grazing_end_deg - s.grazing_start_deg), 0.0, 1.0);
+        const double cosine = std::min(1.0, std::abs(ray.dot(Eigen::Vector3d(nc[0], nc[1], nc[2]))));
+        double p_grazing = 0.0;
+        if (cosine < cos_grazing_start) {  // acos only where it matters
+          const double angle = std::acos(cosine) / kDegrees;
+          p_grazing = std::clamp((angle - s.grazing_start_deg) / (s.grazing_end_deg - s.grazing_start_deg), 0.0, 1.0);
+        }
         // Depth edge.
         bool edge = false;
         for (const auto& [du, dv] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
