@@ -6,15 +6,12 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "support/poses.h"
+
 namespace gcasp {
 namespace {
 
-Eigen::Matrix4d Pose(double scale, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation) {
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.topLeftCorner<3, 3>() = scale * rotation;
-  m.topRightCorner<3, 1>() = translation;
-  return m;
-}
+using testing::Pose;
 
 Eigen::Matrix3d Rot(double degrees, const Eigen::Vector3d& axis) {
   return Eigen::AngleAxisd(degrees * M_PI / 180.0, axis.normalized()).toRotationMatrix();

@@ -202,9 +202,49 @@ Intrinsics NocsDataset::IntrinsicsFor(const std::string& frame_name) {
 }
 
 fs::path NocsDataset::GroundTruthPath(const std::string& frame_name) const {
+  return NocsGroundTruthPath(root_, frame_name);
+}
+
+std::string NocsAnnotationSplit(const std::string& frame_name) {
   const FrameNameParts p = SplitFrameName(frame_name);
-  const std::string split = p.part == "Real" ? "real_" + p.split : p.split;
-  return root_ / "gts" / split / ("results_" + split + "_" + p.scene + "_" + p.frame + ".json");
+  return p.part == "Real" ? "real_" + p.split : p.split;
+}
+
+fs::path NocsGroundTruthPath(const fs::path& root, const std::string& frame_name) {
+  const FrameNameParts p = SplitFrameName(frame_name);
+  const std::string split = NocsAnnotationSplit(frame_name);
+  return root / "gts" / split / ("results_" + split + "_" + p.scene + "_" + p.frame + ".json");
+}
+
+cv::Mat EncodeNocsMask(const cv::Mat& instance_ids) {
+  CHECK_EQ(instance_ids.type(), CV_32SC1);
+  cv::Mat mask(instance_ids.size(), CV_8UC1, cv::Scalar(kNocsBackgroundId));
+  for (int v = 0; v < instance_ids.rows; ++v) {
+    const int32_t* ids = instance_ids.ptr<int32_t>(v);
+    uint8_t* out = mask.ptr<uint8_t>(v);
+    for (int u = 0; u < instance_ids.cols; ++u) {
+      if (ids[u] == kNoInstance) continue;
+      CHECK(ids[u] >= 0 && ids[u] < kNocsBackgroundId) << "instance id " << ids[u] << " does not fit a NOCS mask";
+      out[u] = static_cast<uint8_t>(ids[u]);
+    }
+  }
+  return mask;
+}
+
+cv::Mat EncodeNocsCoord(const cv::Mat& nocs_coord) {
+  CHECK_EQ(nocs_coord.type(), CV_32FC3);
+  cv::Mat coord(nocs_coord.size(), CV_8UC3, cv::Scalar::all(0));
+  for (int v = 0; v < nocs_coord.rows; ++v) {
+    for (int u = 0; u < nocs_coord.cols; ++u) {
+      const cv::Vec3f c = nocs_coord.at<cv::Vec3f>(v, u);
+      if (c == cv::Vec3f(0, 0, 0)) continue;
+      // BGR on disk: B = (1 - z), G = y, R = x, each * 255.
+      coord.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uint8_t>((1.0f - c[2]) * 255.0f + 0.5f),
+                                            cv::saturate_cast<uint8_t>(c[1] * 255.0f + 0.5f),
+                                            cv::saturate_cast<uint8_t>(c[0] * 255.0f + 0.5f));
+    }
+  }
+  return coord;
 }
 
 FrameData NocsDataset::ReadFrame(size_t index) const { return ReadFrame(FrameName(index)); }

@@ -50,6 +50,19 @@ cv::Mat ReadNocsMask(const std::filesystem::path& path, int width, int height);
 // (all channels 0 in the file) become 0.
 cv::Mat ReadNocsCoord(const std::filesystem::path& path, int width, int height);
 
+// The writing side of the three encodings above: instance ids (CV_32SC1,
+// kNoInstance = none; ids must be < 255) to a CV_8UC1 mask with 255 as
+// background, and NOCS coordinates (CV_32FC3 in [0, 1]^3, 0 = none) to the
+// coord PNG's CV_8UC3 BGR with z -> 1 - z (black where there is none).
+cv::Mat EncodeNocsMask(const cv::Mat& instance_ids);
+cv::Mat EncodeNocsCoord(const cv::Mat& nocs_coord);
+
+// The annotation split of a frame: "<split>" for CAMERA frames,
+// "real_<split>" for Real ones (the gts/ and obj_models/ folder names).
+std::string NocsAnnotationSplit(const std::string& frame_name);
+// <root>/gts/<annotation split>/results_<annotation split>_<scene>_<frame>.json
+std::filesystem::path NocsGroundTruthPath(const std::filesystem::path& root, const std::string& frame_name);
+
 struct NocsReadOptions {
   // Use camera_full_depths/<split>/<scene>/<frame>_composed.png (CAMERA
   // frames composed with a real background) instead of _depth.png.

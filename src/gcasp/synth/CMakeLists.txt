@@ -9,4 +9,5 @@ gcasp_add_library(
     coverage.cc
     scene_generator.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh gcasp::raycast
-  PRIVATE_DEPS gcasp::eval OpenMP::OpenMP_CXX opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+  # io: the NOCS layout rules (file names, mask and coord encodings) shared with the reader.
+  PRIVATE_DEPS gcasp::io gcasp::eval OpenMP::OpenMP_CXX opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
+#include "gcasp/io/nocs_dataset.h"
 #include "gcasp/mesh/mesh_io.h"
 #include "gcasp/synth/shape_library.h"
 
@@ -27,7 +28,6 @@ constexpr double kDegrees = M_PI / 180.0;
 constexpr double kMillimetresPerMetre = 1000.0;
 // Ray-caster ids of the background surfaces (not instances).
 constexpr int kTableId = 1000, kFloorId = 1001, kWallId = 1002;
-constexpr int kNocsBackgroundId = 255;
 
 // ------------------------------------------------------------- meshes
 TriangleMesh BoxMesh(const Eigen::Vector3d& half) {
@@ -593,28 +593,9 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   if (write_clean_depth) data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
   write_png(file("_depth.png"), depth_mm);
   if (write_clean_depth) write_png(file("_depth_clean.png"), clean_mm);
-  auto ids_to_png = [&](const cv::Mat& ids) {
-    cv::Mat mask(h, w, CV_8U, cv::Scalar(kNocsBackgroundId));
-    for (int v = 0; v < h; ++v)
-      for (int u = 0; u < w; ++u) {
-        const int id = ids.at<int32_t>(v, u);
-        if (id != kNoInstance) mask.at<uint8_t>(v, u) = static_cast<uint8_t>(id);
-      }
-    return mask;
-  };
-  write_png(file("_mask.png"), ids_to_png(frame.instance_ids));
-  write_png(file("_mask_imperfect.png"), ids_to_png(data.imperfect_ids));
-  cv::Mat coord(h, w, CV_8UC3, cv::Scalar::all(0));
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const cv::Vec3f c = data.nocs_coord.at<cv::Vec3f>(v, u);
-      if (c == cv::Vec3f(0, 0, 0)) continue;
-      // BGR on disk: B = (1 - z), G = y, R = x, each * 255.
-      coord.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uint8_t>((1.0f - c[2]) * 255.0f + 0.5f),
-                                            cv::saturate_cast<uint8_t>(c[1] * 255.0f + 0.5f),
-                                            cv::saturate_cast<uint8_t>(c[0] * 255.0f + 0.5f));
-    }
-  write_png(file("_coord.png"), coord);
+  write_png(file("_mask.png"), EncodeNocsMask(frame.instance_ids));
+  write_png(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids));
+  write_png(file("_coord.png"), EncodeNocsCoord(data.nocs_coord));
 
   std::string meta;
   for (const ObjectPose& gt : data.ground_truth) {
@@ -645,11 +626,7 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   nlohmann::json cw_rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) cw_rows.push_back({cw(r, 0), cw(r, 1), cw(r, 2), cw(r, 3)});
   gt["camera_from_world"] = cw_rows;
-  const bool real = frame.intrinsics == NocsRealIntrinsics();
-  const std::string gt_split = real ? "real_" + split : split;
-  char stem[96];
-  std::snprintf(stem, sizeof(stem), "results_%s_%05d_%04d.json", gt_split.c_str(), scene, frame_index);
-  WriteTextAtomically(root / "gts" / gt_split / stem, gt.dump(1) + "\n");
+  WriteTextAtomically(NocsGroundTruthPath(root, name), gt.dump(1) + "\n");
 }
 
 SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatasetOptions& options) {
@@ -663,33 +640,26 @@ SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatas
 #pragma omp parallel for schedule(dynamic, 1)
   for (int i = 0; i < options.count; ++i) {
     const int scene = i / options.frames_per_scene, frame = i % options.frames_per_scene;
-    {
-      // Resume: a frame whose ground truth (written last) exists is complete.
-      const bool real = SceneIntrinsics(options.scene, options.seed, scene) == NocsRealIntrinsics();
-      const std::string gt_split = real ? "real_" + options.split : options.split;
-      char stem[96];
-      std::snprintf(stem, sizeof(stem), "results_%s_%05d_%04d.json", gt_split.c_str(), scene, frame);
-      if (fs::exists(options.output_dir / "gts" / gt_split / stem)) {
-        std::lock_guard<std::mutex> lock(mutex);
-        ++summary.num_frames;
-        progress.Advance(1, "kept");
-        continue;
-      }
+    const Intrinsics intrinsics = SceneIntrinsics(options.scene, options.seed, scene);
+    const std::string name = SceneFrameName(intrinsics, options.split, scene, frame);
+    // Resume: a frame whose ground truth (written last) exists is complete.
+    if (fs::exists(NocsGroundTruthPath(options.output_dir, name))) {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++summary.num_frames;
+      progress.Advance(1, "kept");
+      continue;
     }
     try {
-      const SyntheticFrame data =
-          GenerateSceneFrame(pool, options.scene, options.seed, i, SceneIntrinsics(options.scene, options.seed, scene));
+      const SyntheticFrame data = GenerateSceneFrame(pool, options.scene, options.seed, i, intrinsics);
       WriteSceneFrame(options.output_dir, options.split, scene, frame, data, options.write_clean_depth);
-      const bool real = data.frame.intrinsics == NocsRealIntrinsics();
       for (const ObjectPose& gt : data.ground_truth) {
-        const std::string key = (real ? "real_" : "") + gt.model;
+        const fs::path dir = options.output_dir / "obj_models" / NocsAnnotationSplit(name) / gt.model;
         bool first;
         {
           std::lock_guard<std::mutex> lock(mutex);
-          first = written_models.insert(key).second;
+          first = written_models.insert(dir.string()).second;
         }
         if (!first) continue;
-        const fs::path dir = options.output_dir / "obj_models" / (real ? "real_" + options.split : options.split) / gt.model;
         if (!fs::exists(dir / "model.obj")) {
           for (const PooledShape& p : pool.Of(gt.category)) {
             if (std::string(Info(p.category).shapenet_synset) + "/" + p.model_id != gt.model) continue;
@@ -704,7 +674,7 @@ SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatas
       std::lock_guard<std::mutex> lock(mutex);
       ++summary.num_frames;
       summary.num_objects += static_cast<int>(data.ground_truth.size());
-      progress.Advance(1, SceneFrameName(data.frame.intrinsics, options.split, scene, frame));
+      progress.Advance(1, name);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex);
       ++summary.num_failed;
