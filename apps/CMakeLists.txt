@@ -5,6 +5,7 @@ add_executable(gcasp
   gcasp/bench_command.cc
   gcasp/synth_command.cc
   gcasp/synth_scenes_command.cc
-  gcasp/render_command.cc)
-target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa gcasp::render gcasp::mesh gcasp::synth CLI11::CLI11)
+  gcasp/render_command.cc
+  gcasp/train_command.cc)
+target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa gcasp::render gcasp::mesh gcasp::synth gcasp::shape CLI11::CLI11)
 target_compile_options(gcasp PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -4,6 +4,10 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glog REQUIRED)
 find_package(Threads REQUIRED)
+# SHA-256 of model weights (core/file_util).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# Networks (src/gcasp/shape only; torch headers stay in its .cc files).
+find_package(Torch REQUIRED)
 # PCL: only the kd-tree (and what it needs); its headers stay in .cc files.
 # Not pcl_io: it drags in VTK, Qt and GL.
 find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree)

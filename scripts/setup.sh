@@ -18,6 +18,7 @@ packages=(
   libtorch-dev           # networks
   libopenblas0-openmp    # BLAS for libtorch (the pthread variant is ~35x slower here)
   libgoogle-glog-dev     # logging and invariant checks
+  libssl-dev             # SHA-256 of model weights
   nlohmann-json3-dev     # JSON
   libcli11-dev           # command line
   libgtest-dev libgmock-dev  # tests

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -18,5 +19,10 @@ std::function<int()> RegisterSynthCommand(CLI::App& app);
 // Adds `scenes` to the synth subcommand; the action returns -1 when not chosen.
 std::function<int()> RegisterSynthScenesCommand(CLI::App& synth);
 std::function<int()> RegisterRenderCommand(CLI::App& app);
+std::function<int()> RegisterTrainCommand(CLI::App& app);
+
+// The command line this process was started with (for manifests).
+const std::string& CommandLine();
+void SetCommandLine(int argc, char** argv);
 
 }  // namespace gcasp

@@ -4,6 +4,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -11,12 +12,30 @@
 #include "commands.h"
 #include "gcasp/core/logging.h"
 
+namespace gcasp {
+namespace {
+std::string command_line;
+}  // namespace
+
+const std::string& CommandLine() { return command_line; }
+
+void SetCommandLine(int argc, char** argv) {
+  command_line = "gcasp";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool quote = arg.empty() || arg.find_first_of(" \t\"'$") != std::string::npos;
+    command_line += " " + (quote ? "'" + arg + "'" : arg);
+  }
+}
+}  // namespace gcasp
+
 int main(int argc, char** argv) {
   // Keep freed memory in the heap instead of returning large blocks to the
   // kernel: per-frame images (and libtorch's tensors) are allocated over and
   // over, and fresh mmap'd pages cost a page fault and zeroing each time.
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
+  gcasp::SetCommandLine(argc, argv);
   CLI::App app{"gcasp: object-level scene reconstruction from RGB-D frames (gCasp, CoRL 2022)"};
   app.require_subcommand(1);
   int verbosity = 0;
@@ -35,6 +54,7 @@ int main(int argc, char** argv) {
   add("render", "Render a dataset's objects (ground truth) and compare with the observed depth; export glTF/PLY",
       gcasp::RegisterRenderCommand);
   add("synth", "Generate training data: procedural shapes and synthetic RGB-D scenes", gcasp::RegisterSynthCommand);
+  add("train", "Train a network (shape: the generative shape model of a category)", gcasp::RegisterTrainCommand);
 
   try {
     app.parse(argc, argv);

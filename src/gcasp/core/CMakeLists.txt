@@ -11,4 +11,4 @@ gcasp_add_library(
     logging.cc
     progress.cc
   PUBLIC_DEPS Eigen3::Eigen opencv_core glog::glog
-  PRIVATE_DEPS opencv_imgcodecs)
+  PRIVATE_DEPS opencv_imgcodecs OpenSSL::Crypto)

@@ -32,4 +32,8 @@ void WriteImageAtomically(const std::filesystem::path& path, const cv::Mat& imag
 // Reads a whole file. Throws std::runtime_error naming the file.
 std::string ReadTextFile(const std::filesystem::path& path);
 
+// The SHA-256 of a file's bytes as 64 lower-case hex digits (OpenSSL).
+// Throws std::runtime_error naming the file when it cannot be read.
+std::string Sha256OfFile(const std::filesystem::path& path);
+
 }  // namespace gcasp

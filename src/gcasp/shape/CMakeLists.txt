@@ -1,0 +1,12 @@
+# The generative shape model (libtorch). Torch headers stay in this folder's
+# .cc files (networks.h is internal); the public headers are torch-free.
+gcasp_add_library(
+  NAME shape
+  SRCS
+    shape_model.cc
+    shape_training.cc
+    latent_fit.cc
+    shape_mesh.cc
+  PUBLIC_DEPS gcasp::core gcasp::mesh Eigen3::Eigen
+  # synth: the shape library's SDF sample files.
+  PRIVATE_DEPS gcasp::synth ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -1,0 +1,77 @@
+// Internal to src/gcasp/shape: the libtorch networks behind ShapeModel.
+// Includes torch (slow to parse): never include it from a public header.
+//
+// Units: the networks work in DualSDF's unit-sphere normalisation, twice the
+// NOCS frame (NOCS's bounding ball has radius 0.5), so that the paper's
+// constants (truncation 0.1, shell 0.02, smooth-minimum sharpness) apply as
+// published. ShapeModel converts at its boundary (kNetworkFromNocs).
+#pragma once
+
+#include <torch/torch.h>
+
+#include "gcasp/shape/shape_model.h"
+
+namespace gcasp {
+
+inline constexpr float kNetworkFromNocs = 2.0f;
+
+// g_f: an MLP on [z, x] with ReLUs, the input entering again at the middle
+// layer. The latent and point parts of the layers that see the input are
+// separate linear maps, so that a single z ([1, L]) broadcasts over many
+// points without being copied (inference) and per-point z ([M, L]) works
+// the same (training).
+class FineDecoderImpl : public torch::nn::Module {
+ public:
+  FineDecoderImpl(int latent_dim, int width, int depth);
+  // z: [M, L] or [1, L]; x: [M, 3] (network units) -> [M] distances.
+  torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& x);
+
+  int skip_layer = 0;
+  torch::nn::Linear first_z{nullptr}, first_x{nullptr};
+  torch::nn::Linear skip_h{nullptr}, skip_z{nullptr}, skip_x{nullptr};
+  torch::nn::ModuleList hidden;  // the other width -> width layers
+  torch::nn::Linear out{nullptr};
+};
+TORCH_MODULE(FineDecoder);
+
+// g_c: z [B, L] -> spheres [B, N, 4] (centre xyz, radius > 0; network units).
+class CoarseDecoderImpl : public torch::nn::Module {
+ public:
+  CoarseDecoderImpl(int latent_dim, int width, int depth, int num_spheres);
+  torch::Tensor forward(const torch::Tensor& z);
+
+  int num_spheres = 0;
+  torch::nn::Sequential mlp{nullptr};
+};
+TORCH_MODULE(CoarseDecoder);
+
+// Sharpness of the smooth minimum over spheres (DualSDF's, network units).
+inline constexpr double kSphereSmoothMinSharpness = 22.0;
+
+// The smooth union of spheres: -logsumexp(-k (|x - c_i| - r_i)) / k.
+// points [B, P, 3], spheres [B, N, 4] -> [B, P].
+torch::Tensor SphereUnionSdf(const torch::Tensor& points, const torch::Tensor& spheres,
+                             double sharpness = kSphereSmoothMinSharpness);
+
+struct ShapeModel::Impl {
+  Category category = Category::kBottle;
+  ShapeModelArchitecture architecture;
+  ShapeModelProvenance provenance;
+  std::vector<std::string> training_shape_ids;
+  FineDecoder fine{nullptr};
+  CoarseDecoder coarse{nullptr};
+  // Variational auto-decoder latents of the training shapes: means and log
+  // variances, [S, L].
+  torch::Tensor latent_mu, latent_logvar;
+
+  // Every tensor that is saved, by name.
+  std::vector<std::pair<std::string, torch::Tensor>> NamedTensors() const;
+  std::vector<torch::Tensor> NetworkParameters() const;
+};
+
+// Converts between Eigen and torch (copies).
+torch::Tensor ToTensor(const LatentCode& z);
+torch::Tensor ToTensor(const Eigen::Matrix3Xf& points);  // [N, 3]
+LatentCode ToLatent(const torch::Tensor& z);
+
+}  // namespace gcasp

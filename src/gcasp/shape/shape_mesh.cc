@@ -1,0 +1,38 @@
+#include "gcasp/shape/shape_mesh.h"
+
+#include <stdexcept>
+
+#include "gcasp/mesh/marching_cubes.h"
+#include "gcasp/mesh/sdf_grid.h"
+
+namespace gcasp {
+
+void LatentMeshOptions::Check() const {
+  if (resolution < 8) throw std::invalid_argument("LatentMeshOptions.resolution must be >= 8");
+  if (coarse_factor < 1 || (coarse_factor & (coarse_factor - 1)) != 0) {
+    throw std::invalid_argument("LatentMeshOptions.coarse_factor must be a power of two >= 1");
+  }
+  if (!(band_scale >= 1.0)) throw std::invalid_argument("LatentMeshOptions.band_scale must be >= 1");
+  if (!(half_extent > 0)) throw std::invalid_argument("LatentMeshOptions.half_extent must be > 0");
+}
+
+LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z, const LatentMeshOptions& options) {
+  options.Check();
+  SdfGridOptions grid_options;
+  grid_options.resolution = options.resolution;
+  grid_options.coarse_factor = options.coarse_factor;
+  grid_options.band_scale = options.band_scale;
+  grid_options.margin = 1;
+  const BatchSdf sdf = [&](const Eigen::Matrix3Xd& points, Eigen::VectorXd* distances) {
+    *distances = model.Sdf(z, points.cast<float>()).cast<double>();
+  };
+  const Eigen::AlignedBox3d bounds(Eigen::Vector3d::Constant(-options.half_extent),
+                                   Eigen::Vector3d::Constant(options.half_extent));
+  const SdfGridResult grid = SampleSdfGrid(sdf, bounds, grid_options);
+  LatentMeshResult result;
+  result.mesh = ExtractIsosurface(grid.grid, 0.0);
+  result.num_evaluations = grid.num_evaluations;
+  return result;
+}
+
+}  // namespace gcasp

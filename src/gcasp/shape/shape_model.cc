@@ -1,0 +1,374 @@
+#include "gcasp/shape/shape_model.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "gcasp/core/file_util.h"
+#include "gcasp/shape/networks.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kManifestFormat = "gcasp-shape-model";
+constexpr int kManifestVersion = 1;
+constexpr const char* kWeightsFile = "weights.pt";
+
+}  // namespace
+
+void ShapeModelArchitecture::Check() const {
+  if (latent_dim < 1) throw std::invalid_argument("ShapeModelArchitecture.latent_dim must be >= 1");
+  if (num_spheres != 64 && num_spheres != 128 && num_spheres != 256 && num_spheres != 512) {
+    throw std::invalid_argument("ShapeModelArchitecture.num_spheres must be 64, 128, 256 or 512");
+  }
+  if (fine_depth < 2) throw std::invalid_argument("ShapeModelArchitecture.fine_depth must be >= 2");
+  if (fine_width < 8) throw std::invalid_argument("ShapeModelArchitecture.fine_width must be >= 8");
+  if (coarse_depth < 1) throw std::invalid_argument("ShapeModelArchitecture.coarse_depth must be >= 1");
+  if (coarse_width < 8) throw std::invalid_argument("ShapeModelArchitecture.coarse_width must be >= 8");
+}
+
+// ---------------------------------------------------------------- networks
+
+FineDecoderImpl::FineDecoderImpl(int latent_dim, int width, int depth) {
+  skip_layer = depth / 2;
+  first_z = register_module("first_z", torch::nn::Linear(latent_dim, width));
+  first_x = register_module("first_x", torch::nn::Linear(torch::nn::LinearOptions(3, width).bias(false)));
+  skip_h = register_module("skip_h", torch::nn::Linear(width, width));
+  skip_z = register_module("skip_z", torch::nn::Linear(torch::nn::LinearOptions(latent_dim, width).bias(false)));
+  skip_x = register_module("skip_x", torch::nn::Linear(torch::nn::LinearOptions(3, width).bias(false)));
+  hidden = register_module("hidden", torch::nn::ModuleList());
+  for (int layer = 1; layer < depth; ++layer) {
+    if (layer != skip_layer) hidden->push_back(torch::nn::Linear(width, width));
+  }
+  out = register_module("out", torch::nn::Linear(width, 1));
+
+  // Geometric initialisation (Atzmon & Lipman, SAL): the untrained network
+  // is close to the distance of a sphere of radius 0.5 (network units), and
+  // z starts with no influence.
+  torch::NoGradGuard no_grad;
+  const double hidden_std = std::sqrt(2.0 / width);
+  auto init_relu = [&](torch::nn::Linear& linear, double std) {
+    linear->weight.normal_(0.0, std);
+    if (linear->bias.defined()) linear->bias.zero_();
+  };
+  init_relu(first_x, hidden_std);
+  first_z->weight.normal_(0.0, 1e-4);
+  first_z->bias.zero_();
+  // The skip layer sees [h, input]; the input part is scaled down so that
+  // the sum keeps the variance of a ReLU layer.
+  init_relu(skip_h, hidden_std);
+  init_relu(skip_x, hidden_std);
+  skip_z->weight.normal_(0.0, 1e-4);
+  for (auto& module : *hidden) {
+    auto linear = module->as<torch::nn::Linear>();
+    linear->weight.normal_(0.0, hidden_std);
+    linear->bias.zero_();
+  }
+  out->weight.normal_(std::sqrt(std::numbers::pi) / std::sqrt(static_cast<double>(width)), 1e-4);
+  out->bias.fill_(-0.5);
+}
+
+torch::Tensor FineDecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& x) {
+  torch::Tensor h = torch::relu(first_x(x) + first_z(z));
+  size_t next_hidden = 0;
+  const int depth = static_cast<int>(hidden->size()) + 2;
+  for (int layer = 1; layer < depth; ++layer) {
+    if (layer == skip_layer) {
+      h = torch::relu((skip_h(h) + skip_x(x) + skip_z(z)) * M_SQRT1_2);
+    } else {
+      h = torch::relu(hidden[next_hidden++]->as<torch::nn::Linear>()->forward(h));
+    }
+  }
+  return out(h).squeeze(-1);
+}
+
+CoarseDecoderImpl::CoarseDecoderImpl(int latent_dim, int width, int depth, int spheres) : num_spheres(spheres) {
+  mlp = register_module("mlp", torch::nn::Sequential());
+  int in = latent_dim;
+  for (int layer = 0; layer < depth; ++layer) {
+    mlp->push_back(torch::nn::Linear(in, width));
+    mlp->push_back(torch::nn::ReLU());
+    in = width;
+  }
+  auto last = torch::nn::Linear(in, 4 * num_spheres);
+  mlp->push_back(last);
+  // Start from spheres of radius 0.1 spread uniformly in the ball of radius
+  // 0.7 (network units), nearly the same for every z.
+  torch::NoGradGuard no_grad;
+  last->weight.mul_(0.01);
+  torch::Tensor bias = last->bias.view({num_spheres, 4});
+  torch::Tensor direction = torch::randn({num_spheres, 3});
+  direction = direction / direction.norm(2, 1, true);
+  torch::Tensor radius = 0.7 * torch::rand({num_spheres, 1}).pow(1.0 / 3.0);
+  bias.narrow(1, 0, 3).copy_(direction * radius);
+  bias.narrow(1, 3, 1).fill_(std::log(std::expm1(0.1)));  // softplus^-1(0.1)
+}
+
+torch::Tensor CoarseDecoderImpl::forward(const torch::Tensor& z) {
+  torch::Tensor raw = mlp->forward(z).view({z.size(0), num_spheres, 4});
+  return torch::cat({raw.narrow(2, 0, 3), torch::softplus(raw.narrow(2, 3, 1))}, 2);
+}
+
+torch::Tensor SphereUnionSdf(const torch::Tensor& points, const torch::Tensor& spheres, double sharpness) {
+  const torch::Tensor centers = spheres.narrow(2, 0, 3);
+  const torch::Tensor radii = spheres.select(2, 3).unsqueeze(1);           // [B, 1, N]
+  const torch::Tensor distances = torch::cdist(points, centers) - radii;  // [B, P, N]
+  return -torch::logsumexp(-sharpness * distances, 2) / sharpness;
+}
+
+torch::Tensor ToTensor(const LatentCode& z) {
+  return torch::from_blob(const_cast<float*>(z.data()), {1, z.size()}, torch::kFloat32).clone();
+}
+
+torch::Tensor ToTensor(const Eigen::Matrix3Xf& points) {
+  return torch::from_blob(const_cast<float*>(points.data()), {points.cols(), 3}, torch::kFloat32).clone();
+}
+
+LatentCode ToLatent(const torch::Tensor& z) {
+  const torch::Tensor flat = z.detach().reshape({-1}).contiguous().to(torch::kFloat32);
+  LatentCode result(flat.size(0));
+  std::copy_n(flat.data_ptr<float>(), flat.size(0), result.data());
+  return result;
+}
+
+std::vector<std::pair<std::string, torch::Tensor>> ShapeModel::Impl::NamedTensors() const {
+  std::vector<std::pair<std::string, torch::Tensor>> tensors;
+  for (const auto& item : fine->named_parameters()) tensors.emplace_back("fine." + item.key(), item.value());
+  for (const auto& item : coarse->named_parameters()) tensors.emplace_back("coarse." + item.key(), item.value());
+  tensors.emplace_back("latent_mu", latent_mu);
+  tensors.emplace_back("latent_logvar", latent_logvar);
+  return tensors;
+}
+
+std::vector<torch::Tensor> ShapeModel::Impl::NetworkParameters() const {
+  std::vector<torch::Tensor> parameters = fine->parameters();
+  for (const auto& p : coarse->parameters()) parameters.push_back(p);
+  return parameters;
+}
+
+// ------------------------------------------------------------- ShapeModel
+
+ShapeModel::ShapeModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ShapeModel::~ShapeModel() = default;
+ShapeModel::ShapeModel(ShapeModel&&) noexcept = default;
+ShapeModel& ShapeModel::operator=(ShapeModel&&) noexcept = default;
+
+ShapeModel::ShapeModel(Category category, const ShapeModelArchitecture& architecture,
+                       std::vector<std::string> training_shape_ids, uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  architecture.Check();
+  torch::manual_seed(seed);
+  Impl& m = *impl_;
+  m.category = category;
+  m.architecture = architecture;
+  m.training_shape_ids = std::move(training_shape_ids);
+  m.fine = FineDecoder(architecture.latent_dim, architecture.fine_width, architecture.fine_depth);
+  m.coarse = CoarseDecoder(architecture.latent_dim, architecture.coarse_width, architecture.coarse_depth,
+                           architecture.num_spheres);
+  const int64_t num_shapes = static_cast<int64_t>(m.training_shape_ids.size());
+  m.latent_mu = (0.01 * torch::randn({num_shapes, architecture.latent_dim})).requires_grad_(true);
+  m.latent_logvar = torch::full({num_shapes, architecture.latent_dim}, 2.0 * std::log(0.01)).requires_grad_(true);
+}
+
+Category ShapeModel::category() const { return impl_->category; }
+const ShapeModelArchitecture& ShapeModel::architecture() const { return impl_->architecture; }
+const ShapeModelProvenance& ShapeModel::provenance() const { return impl_->provenance; }
+const std::vector<std::string>& ShapeModel::training_shape_ids() const { return impl_->training_shape_ids; }
+
+namespace {
+
+void CheckLatent(const ShapeModel& model, const LatentCode& z) {
+  if (z.size() != model.architecture().latent_dim) {
+    throw std::invalid_argument("ShapeModel: latent of size " + std::to_string(z.size()) + ", the model's is " +
+                                std::to_string(model.architecture().latent_dim));
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& points) const {
+  CheckLatent(*this, z);
+  torch::InferenceMode inference;
+  const torch::Tensor distances = impl_->fine->forward(ToTensor(z), ToTensor(points) * kNetworkFromNocs);
+  Eigen::VectorXf result(points.cols());
+  std::copy_n(distances.contiguous().data_ptr<float>(), points.cols(), result.data());
+  return result / kNetworkFromNocs;
+}
+
+std::vector<Sphere> ShapeModel::Spheres(const LatentCode& z) const {
+  CheckLatent(*this, z);
+  torch::InferenceMode inference;
+  const torch::Tensor spheres = impl_->coarse->forward(ToTensor(z)).squeeze(0).contiguous();
+  const float* data = spheres.data_ptr<float>();
+  std::vector<Sphere> result(static_cast<size_t>(spheres.size(0)));
+  for (size_t i = 0; i < result.size(); ++i) {
+    result[i].center = Eigen::Vector3f(data[4 * i], data[4 * i + 1], data[4 * i + 2]) / kNetworkFromNocs;
+    result[i].radius = data[4 * i + 3] / kNetworkFromNocs;
+  }
+  return result;
+}
+
+Eigen::VectorXf ShapeModel::CoarseSdf(const LatentCode& z, const Eigen::Matrix3Xf& points) const {
+  CheckLatent(*this, z);
+  torch::InferenceMode inference;
+  const torch::Tensor spheres = impl_->coarse->forward(ToTensor(z));
+  const torch::Tensor distances =
+      SphereUnionSdf((ToTensor(points) * kNetworkFromNocs).unsqueeze(0), spheres).squeeze(0).contiguous();
+  Eigen::VectorXf result(points.cols());
+  std::copy_n(distances.data_ptr<float>(), points.cols(), result.data());
+  return result / kNetworkFromNocs;
+}
+
+LatentCode ShapeModel::TrainingLatent(int index) const {
+  if (index < 0 || index >= static_cast<int>(impl_->training_shape_ids.size())) {
+    throw std::out_of_range("ShapeModel::TrainingLatent: index " + std::to_string(index) + " of " +
+                            std::to_string(impl_->training_shape_ids.size()));
+  }
+  return ToLatent(impl_->latent_mu[index]);
+}
+
+LatentCode ShapeModel::LatentMean() const {
+  if (impl_->training_shape_ids.empty()) return Zero();
+  return ToLatent(impl_->latent_mu.detach().mean(0));
+}
+
+Eigen::MatrixXf ShapeModel::LatentCovariance() const {
+  const int dim = architecture().latent_dim;
+  const int64_t n = impl_->latent_mu.size(0);
+  if (n < 2) return Eigen::MatrixXf::Identity(dim, dim);
+  const torch::Tensor mu = impl_->latent_mu.detach();
+  const torch::Tensor centered = mu - mu.mean(0, true);
+  const torch::Tensor cov = (centered.t().matmul(centered) / static_cast<double>(n - 1)).contiguous();
+  Eigen::MatrixXf result(dim, dim);
+  std::copy_n(cov.data_ptr<float>(), dim * dim, result.data());  // symmetric: order irrelevant
+  return result;
+}
+
+// ------------------------------------------------------------ save / load
+
+namespace {
+
+nlohmann::json ArchitectureJson(const ShapeModelArchitecture& a) {
+  return {{"latent_dim", a.latent_dim},   {"num_spheres", a.num_spheres},   {"fine_depth", a.fine_depth},
+          {"fine_width", a.fine_width},   {"coarse_depth", a.coarse_depth}, {"coarse_width", a.coarse_width}};
+}
+
+}  // namespace
+
+void ShapeModel::Save(const fs::path& dir, const ShapeModelProvenance& provenance) const {
+  const fs::path weights = dir / kWeightsFile;
+  WriteAtomically(weights, [&](const fs::path& temporary) {
+    torch::serialize::OutputArchive archive;
+    for (const auto& [name, tensor] : impl_->NamedTensors()) archive.write(name, tensor.detach());
+    archive.save_to(temporary.string());
+  });
+  nlohmann::json losses = nlohmann::json::object();
+  for (const auto& [name, value] : provenance.final_losses) losses[name] = value;
+  const nlohmann::json manifest = {
+      {"format", kManifestFormat},
+      {"version", kManifestVersion},
+      {"category", std::string(Name(impl_->category))},
+      {"architecture", ArchitectureJson(impl_->architecture)},
+      {"weights", {{"file", kWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
+      {"training",
+       {{"command", provenance.training_command},
+        {"data_command", provenance.data_command},
+        {"seed", provenance.seed},
+        {"epochs", provenance.epochs},
+        {"seconds", provenance.training_seconds},
+        {"final_losses", losses},
+        {"notes", provenance.notes}}},
+      {"training_shapes", impl_->training_shape_ids},
+  };
+  WriteTextAtomically(dir / "manifest.json", manifest.dump(2) + "\n");
+  impl_->provenance = provenance;
+}
+
+ShapeModel ShapeModel::Load(const fs::path& dir) {
+  const fs::path manifest_path = dir / "manifest.json";
+  if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no model manifest");
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(ReadTextFile(manifest_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(manifest_path.string() + ": not JSON: " + e.what());
+  }
+  auto fail = [&](const std::string& what) { throw std::runtime_error(manifest_path.string() + ": " + what); };
+  ShapeModelArchitecture architecture;
+  Category category = Category::kBottle;
+  std::vector<std::string> shape_ids;
+  ShapeModelProvenance provenance;
+  fs::path weights;
+  std::string sha256;
+  try {
+    if (manifest.at("format").get<std::string>() != kManifestFormat) fail("format is not " + std::string(kManifestFormat));
+    const int version = manifest.at("version").get<int>();
+    if (version != kManifestVersion) {
+      fail("version " + std::to_string(version) + ", this build reads version " + std::to_string(kManifestVersion));
+    }
+    const auto name = manifest.at("category").get<std::string>();
+    const auto parsed = CategoryFromName(name);
+    if (!parsed) fail("unknown category '" + name + "'");
+    category = *parsed;
+    const auto& a = manifest.at("architecture");
+    architecture.latent_dim = a.at("latent_dim").get<int>();
+    architecture.num_spheres = a.at("num_spheres").get<int>();
+    architecture.fine_depth = a.at("fine_depth").get<int>();
+    architecture.fine_width = a.at("fine_width").get<int>();
+    architecture.coarse_depth = a.at("coarse_depth").get<int>();
+    architecture.coarse_width = a.at("coarse_width").get<int>();
+    weights = dir / manifest.at("weights").at("file").get<std::string>();
+    sha256 = manifest.at("weights").at("sha256").get<std::string>();
+    shape_ids = manifest.at("training_shapes").get<std::vector<std::string>>();
+    const auto& t = manifest.at("training");
+    provenance.training_command = t.at("command").get<std::string>();
+    provenance.data_command = t.at("data_command").get<std::string>();
+    provenance.seed = t.at("seed").get<uint64_t>();
+    provenance.epochs = t.at("epochs").get<int>();
+    provenance.training_seconds = t.at("seconds").get<double>();
+    for (const auto& [key, value] : t.at("final_losses").items()) provenance.final_losses.emplace_back(key, value.get<double>());
+    provenance.notes = t.value("notes", "");
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("bad manifest: ") + e.what());
+  }
+  try {
+    architecture.Check();
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  if (!fs::exists(weights)) throw std::runtime_error(weights.string() + ": weights file named by the manifest is missing");
+  const std::string actual = Sha256OfFile(weights);
+  if (actual != sha256) {
+    throw std::runtime_error(weights.string() + ": sha256 " + actual + " differs from the manifest's " + sha256);
+  }
+  ShapeModel model(category, architecture, shape_ids, 0);
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(weights.string());
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(weights.string() + ": not a weights archive: " + e.what_without_backtrace());
+  }
+  torch::NoGradGuard no_grad;
+  for (auto& [name, tensor] : model.impl_->NamedTensors()) {
+    torch::Tensor stored;
+    if (!archive.try_read(name, stored)) throw std::runtime_error(weights.string() + ": tensor '" + name + "' missing");
+    if (stored.sizes() != tensor.sizes()) {
+      std::ostringstream message;
+      message << weights.string() << ": tensor '" << name << "' has shape " << stored.sizes() << ", the manifest's "
+              << "architecture needs " << tensor.sizes();
+      throw std::runtime_error(message.str());
+    }
+    tensor.copy_(stored);
+  }
+  model.impl_->provenance = provenance;
+  return model;
+}
+
+fs::path ShapeModelDir(const fs::path& models_root, Category category) {
+  return models_root / std::string(Name(category));
+}
+
+}  // namespace gcasp

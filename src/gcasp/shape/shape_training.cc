@@ -1,0 +1,334 @@
+#include "gcasp/shape/shape_training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/shape/networks.h"
+#include "gcasp/synth/sdf_sampling.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+void ShapeTrainingOptions::Check() const {
+  if (library_dir.empty()) throw std::invalid_argument("ShapeTrainingOptions.library_dir is empty");
+  architecture.Check();
+  if (epochs < 1) throw std::invalid_argument("ShapeTrainingOptions.epochs must be >= 1");
+  if (shapes_per_batch < 1) throw std::invalid_argument("ShapeTrainingOptions.shapes_per_batch must be >= 1");
+  if (fine_points_per_shape < 10) throw std::invalid_argument("ShapeTrainingOptions.fine_points_per_shape must be >= 10");
+  if (coarse_points_per_shape < 2) {
+    throw std::invalid_argument("ShapeTrainingOptions.coarse_points_per_shape must be >= 2");
+  }
+  if (!(network_learning_rate > 0)) throw std::invalid_argument("ShapeTrainingOptions.network_learning_rate must be > 0");
+  if (!(latent_learning_rate > 0)) throw std::invalid_argument("ShapeTrainingOptions.latent_learning_rate must be > 0");
+  if (!(lr_decay > 0 && lr_decay <= 1)) throw std::invalid_argument("ShapeTrainingOptions.lr_decay must be in (0, 1]");
+  if (!(truncation > 0)) throw std::invalid_argument("ShapeTrainingOptions.truncation must be > 0");
+  if (!(shell >= 0)) throw std::invalid_argument("ShapeTrainingOptions.shell must be >= 0");
+  if (!(coarse_weight >= 0)) throw std::invalid_argument("ShapeTrainingOptions.coarse_weight must be >= 0");
+  if (!(center_weight >= 0)) throw std::invalid_argument("ShapeTrainingOptions.center_weight must be >= 0");
+  if (!(kl_weight >= 0)) throw std::invalid_argument("ShapeTrainingOptions.kl_weight must be >= 0");
+  if (checkpoint_every_epochs < 1) throw std::invalid_argument("ShapeTrainingOptions.checkpoint_every_epochs must be >= 1");
+}
+
+namespace {
+
+uint64_t SeedFromModelId(const std::string& id) {
+  const size_t dash = id.rfind('-');
+  try {
+    return std::stoull(id.substr(dash + 1));
+  } catch (const std::exception&) {
+    return std::numeric_limits<uint64_t>::max();
+  }
+}
+
+// Every training shape's samples in one tensor [total, 4] (x, y, z, d in
+// network units) with per-shape segments.
+struct TrainingData {
+  torch::Tensor samples;
+  struct Segments {
+    int64_t near_coarse_begin, near_coarse_count, near_fine_begin, near_fine_count, uniform_begin, uniform_count;
+  };
+  std::vector<Segments> shapes;
+};
+
+TrainingData LoadTrainingData(const fs::path& library_dir, Category category, const std::vector<std::string>& ids) {
+  std::vector<SdfSamples> all;
+  all.reserve(ids.size());
+  int64_t total = 0;
+  for (const auto& id : ids) {
+    const fs::path path = library_dir / std::string(Info(category).shapenet_synset) / id / "sdf_samples.bin";
+    all.push_back(ReadSdfSamples(path));
+    const SdfSamples& s = all.back();
+    if (s.num_near_coarse < 1 || s.num_near_fine < 1 || s.num_uniform < 1) {
+      throw std::runtime_error(path.string() + ": needs near-coarse, near-fine and uniform samples");
+    }
+    total += s.points.cols();
+  }
+  TrainingData data;
+  data.samples = torch::empty({total, 4}, torch::kFloat32);
+  float* out = data.samples.data_ptr<float>();
+  int64_t offset = 0;
+  for (const SdfSamples& s : all) {
+    TrainingData::Segments seg;
+    seg.near_coarse_begin = offset;
+    seg.near_coarse_count = s.num_near_coarse;
+    seg.near_fine_begin = offset + s.num_near_coarse;
+    seg.near_fine_count = s.num_near_fine;
+    seg.uniform_begin = seg.near_fine_begin + s.num_near_fine;
+    seg.uniform_count = s.num_uniform;
+    data.shapes.push_back(seg);
+    for (Eigen::Index i = 0; i < s.points.cols(); ++i, ++offset) {
+      for (int a = 0; a < 3; ++a) out[4 * offset + a] = s.points(a, i) * kNetworkFromNocs;
+      out[4 * offset + 3] = s.distances(i) * kNetworkFromNocs;
+    }
+  }
+  return data;
+}
+
+// A key of everything that determines the trained model, so that a
+// checkpoint of other options is refused.
+int64_t OptionsKey(const ShapeTrainingOptions& o, const std::vector<std::string>& ids) {
+  const nlohmann::json j = {{"category", std::string(Name(o.category))},
+                            {"shapes", ids},
+                            {"arch", {o.architecture.latent_dim, o.architecture.num_spheres, o.architecture.fine_depth,
+                                      o.architecture.fine_width, o.architecture.coarse_depth,
+                                      o.architecture.coarse_width}},
+                            {"epochs", o.epochs},
+                            {"batch", o.shapes_per_batch},
+                            {"points", {o.fine_points_per_shape, o.coarse_points_per_shape}},
+                            {"lr", {o.network_learning_rate, o.latent_learning_rate, o.lr_decay}},
+                            {"loss", {o.truncation, o.shell, o.coarse_weight, o.center_weight, o.kl_weight}},
+                            {"seed", o.seed}};
+  const std::string text = j.dump();
+  uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+  return static_cast<int64_t>(hash >> 1);
+}
+
+double LearningRateFactor(const ShapeTrainingOptions& o, int epoch /*0-based*/) {
+  double factor = 1.0;
+  if (epoch >= static_cast<int>(0.6 * o.epochs)) factor *= o.lr_decay;
+  if (epoch >= static_cast<int>(0.85 * o.epochs)) factor *= o.lr_decay;
+  return factor;
+}
+
+void SetLearningRates(torch::optim::Adam& optimizer, const ShapeTrainingOptions& o, int epoch) {
+  const double factor = LearningRateFactor(o, epoch);
+  auto& groups = optimizer.param_groups();
+  static_cast<torch::optim::AdamOptions&>(groups[0].options()).lr(o.network_learning_rate * factor);
+  static_cast<torch::optim::AdamOptions&>(groups[1].options()).lr(o.latent_learning_rate * factor);
+}
+
+void SaveCheckpoint(const fs::path& path, const ShapeModel& model, torch::optim::Adam& optimizer, int64_t key,
+                    int epochs_done, double seconds) {
+  WriteAtomically(path, [&](const fs::path& temporary) {
+    torch::serialize::OutputArchive archive;
+    for (const auto& [name, tensor] : model.impl().NamedTensors()) archive.write("model." + name, tensor.detach());
+    torch::serialize::OutputArchive optimizer_archive;
+    optimizer.save(optimizer_archive);
+    archive.write("optimizer", optimizer_archive);
+    archive.write("options_key", torch::tensor({key}, torch::kInt64));
+    archive.write("epochs_done", torch::tensor({static_cast<int64_t>(epochs_done)}, torch::kInt64));
+    archive.write("seconds", torch::tensor({seconds}, torch::kFloat64));
+    archive.save_to(temporary.string());
+  });
+}
+
+// Returns the epochs done and seconds of a checkpoint loaded into model and
+// optimizer.
+std::pair<int, double> LoadCheckpoint(const fs::path& path, ShapeModel& model, torch::optim::Adam& optimizer,
+                                      int64_t key) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path.string());
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(path.string() + ": not a training checkpoint: " + e.what_without_backtrace());
+  }
+  torch::Tensor stored_key, epochs, seconds;
+  if (!archive.try_read("options_key", stored_key) || !archive.try_read("epochs_done", epochs) ||
+      !archive.try_read("seconds", seconds)) {
+    throw std::runtime_error(path.string() + ": not a shape training checkpoint");
+  }
+  if (stored_key.item<int64_t>() != key) {
+    throw std::runtime_error(path.string() +
+                             ": checkpoint of other training options or shapes; remove it or pass the options it "
+                             "was made with");
+  }
+  torch::NoGradGuard no_grad;
+  for (auto& [name, tensor] : model.impl().NamedTensors()) {
+    torch::Tensor stored;
+    if (!archive.try_read("model." + name, stored) || stored.sizes() != tensor.sizes()) {
+      throw std::runtime_error(path.string() + ": tensor '" + name + "' missing or of another shape");
+    }
+    tensor.copy_(stored);
+  }
+  torch::serialize::InputArchive optimizer_archive;
+  archive.read("optimizer", optimizer_archive);
+  optimizer.load(optimizer_archive);
+  return {static_cast<int>(epochs.item<int64_t>()), seconds.item<double>()};
+}
+
+}  // namespace
+
+std::vector<std::string> FindTrainingShapes(const fs::path& library_dir, Category category, int max_shapes) {
+  const fs::path dir = library_dir / std::string(Info(category).shapenet_synset);
+  std::vector<std::pair<uint64_t, std::string>> found;
+  if (fs::is_directory(dir)) {
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (fs::exists(entry.path() / "sdf_samples.bin")) {
+        const std::string id = entry.path().filename().string();
+        found.emplace_back(SeedFromModelId(id), id);
+      }
+    }
+  }
+  if (found.empty()) {
+    throw std::runtime_error(dir.string() + ": no shapes with sdf_samples.bin (make them with `gcasp synth shapes`)");
+  }
+  std::sort(found.begin(), found.end());
+  if (max_shapes > 0 && static_cast<int>(found.size()) > max_shapes) found.resize(static_cast<size_t>(max_shapes));
+  std::vector<std::string> ids;
+  for (auto& [seed, id] : found) ids.push_back(std::move(id));
+  return ids;
+}
+
+ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const EpochCallback& on_epoch) {
+  options.Check();
+  const std::vector<std::string> ids = FindTrainingShapes(options.library_dir, options.category, options.max_shapes);
+  LOG(INFO) << "shape training: " << Name(options.category) << ", " << ids.size() << " shapes from "
+            << options.library_dir.string();
+  const TrainingData data = LoadTrainingData(options.library_dir, options.category, ids);
+
+  ShapeModel model(options.category, options.architecture, ids, options.seed);
+  ShapeModel::Impl& m = model.impl();
+  std::vector<torch::optim::OptimizerParamGroup> groups;
+  groups.emplace_back(m.NetworkParameters(),
+                      std::make_unique<torch::optim::AdamOptions>(options.network_learning_rate));
+  groups.emplace_back(std::vector<torch::Tensor>{m.latent_mu, m.latent_logvar},
+                      std::make_unique<torch::optim::AdamOptions>(options.latent_learning_rate));
+  torch::optim::Adam optimizer(std::move(groups), torch::optim::AdamOptions(options.network_learning_rate));
+
+  const int64_t key = OptionsKey(options, ids);
+  int epochs_done = 0;
+  double seconds_before = 0.0;
+  if (!options.checkpoint_path.empty() && fs::exists(options.checkpoint_path)) {
+    std::tie(epochs_done, seconds_before) = LoadCheckpoint(options.checkpoint_path, model, optimizer, key);
+    LOG(INFO) << "shape training: resumed " << options.checkpoint_path.string() << " at epoch " << epochs_done;
+  }
+
+  const int num_shapes = static_cast<int>(ids.size());
+  const int batch = std::min(options.shapes_per_batch, num_shapes);
+  const int pf = options.fine_points_per_shape;
+  const int pf_coarse = static_cast<int>(0.45 * pf), pf_fine = static_cast<int>(0.45 * pf);
+  const int pf_uniform = pf - pf_coarse - pf_fine;
+  const int pc = options.coarse_points_per_shape;
+  const int pc_uniform = pc / 2, pc_near = pc - pc_uniform;
+  const float truncation = static_cast<float>(options.truncation);
+
+  ShapeTrainingResult result{std::move(model), {}, epochs_done, false, seconds_before, epochs_done, 0.0};
+  ShapeModel::Impl& mi = result.model.impl();
+  const auto start = std::chrono::steady_clock::now();
+  long fine_points = 0;
+  int epochs_this_run = 0;
+  while (epochs_done < options.epochs) {
+    const auto epoch_start = std::chrono::steady_clock::now();
+    // Every draw of an epoch is seeded by (seed, epoch): a resumed run
+    // repeats what an uninterrupted one would have done.
+    torch::manual_seed(options.seed * 1000003ull + static_cast<uint64_t>(epochs_done));
+    std::mt19937_64 rng(options.seed * 7919ull + static_cast<uint64_t>(epochs_done) * 104729ull + 17);
+    SetLearningRates(optimizer, options, epochs_done);
+    std::vector<int> order(static_cast<size_t>(num_shapes));
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    ShapeTrainingEpoch stats;
+    stats.epoch = epochs_done + 1;
+    int steps = 0;
+    for (int first = 0; first < num_shapes; first += batch) {
+      const int b = std::min(batch, num_shapes - first);
+      std::vector<int64_t> shape_index(static_cast<size_t>(b));
+      std::vector<int64_t> fine_index, coarse_index;
+      fine_index.reserve(static_cast<size_t>(b) * pf);
+      coarse_index.reserve(static_cast<size_t>(b) * pc);
+      auto draw = [&](std::vector<int64_t>& out, int64_t begin, int64_t count, int n) {
+        std::uniform_int_distribution<int64_t> pick(0, count - 1);
+        for (int i = 0; i < n; ++i) out.push_back(begin + pick(rng));
+      };
+      for (int i = 0; i < b; ++i) {
+        const int s = order[static_cast<size_t>(first + i)];
+        shape_index[static_cast<size_t>(i)] = s;
+        const auto& seg = data.shapes[static_cast<size_t>(s)];
+        draw(fine_index, seg.near_coarse_begin, seg.near_coarse_count, pf_coarse);
+        draw(fine_index, seg.near_fine_begin, seg.near_fine_count, pf_fine);
+        draw(fine_index, seg.uniform_begin, seg.uniform_count, pf_uniform);
+        draw(coarse_index, seg.uniform_begin, seg.uniform_count, pc_uniform);
+        draw(coarse_index, seg.near_coarse_begin, seg.near_coarse_count, pc_near);
+      }
+      const torch::Tensor fine_samples =
+          data.samples.index_select(0, torch::tensor(fine_index, torch::kInt64)).view({b, pf, 4});
+      const torch::Tensor coarse_samples =
+          data.samples.index_select(0, torch::tensor(coarse_index, torch::kInt64)).view({b, pc, 4});
+      const torch::Tensor index = torch::tensor(shape_index, torch::kInt64);
+
+      const torch::Tensor mu = mi.latent_mu.index_select(0, index);
+      const torch::Tensor logvar = mi.latent_logvar.index_select(0, index);
+      const torch::Tensor z = mu + torch::exp(0.5 * logvar) * torch::randn_like(mu);  // [b, L]
+
+      const torch::Tensor fine_pred = mi.fine->forward(z.unsqueeze(1), fine_samples.narrow(2, 0, 3));  // [b, pf]
+      const torch::Tensor fine_target = fine_samples.select(2, 3);
+      const torch::Tensor fine_loss =
+          (fine_pred.clamp(-truncation, truncation) - fine_target.clamp(-truncation, truncation)).abs().mean();
+
+      const torch::Tensor spheres = mi.coarse->forward(z);  // [b, N, 4]
+      const torch::Tensor coarse_pred = SphereUnionSdf(coarse_samples.narrow(2, 0, 3), spheres);
+      const torch::Tensor coarse_target = coarse_samples.select(2, 3).abs() - options.shell;
+      const torch::Tensor coarse_loss =
+          (coarse_pred.clamp(-truncation, truncation) - coarse_target.clamp(-truncation, truncation)).abs().mean();
+
+      const torch::Tensor center_excess = torch::relu(spheres.narrow(2, 0, 3).norm(2, 2) - 1.0);
+      const torch::Tensor center_loss = center_excess.pow(2).mean();
+      const torch::Tensor kl = (0.5 * (mu.pow(2) + logvar.exp() - logvar - 1.0)).sum(1).mean();
+
+      const torch::Tensor loss = fine_loss + options.coarse_weight * coarse_loss +
+                                 options.center_weight * center_loss + options.kl_weight * kl;
+      optimizer.zero_grad();
+      loss.backward();
+      optimizer.step();
+
+      stats.fine_loss += fine_loss.item<double>();
+      stats.coarse_loss += coarse_loss.item<double>();
+      stats.center_loss += center_loss.item<double>();
+      stats.kl += kl.item<double>();
+      fine_points += static_cast<long>(b) * pf;
+      ++steps;
+    }
+    stats.fine_loss /= steps;
+    stats.coarse_loss /= steps;
+    stats.center_loss /= steps;
+    stats.kl /= steps;
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
+    ++epochs_done;
+    ++epochs_this_run;
+    result.epochs.push_back(stats);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds = seconds_before + elapsed;
+    if (on_epoch) on_epoch(stats, options.epochs);
+    const bool stop = options.max_epochs_this_run > 0 && epochs_this_run >= options.max_epochs_this_run;
+    if (!options.checkpoint_path.empty() &&
+        (epochs_done % options.checkpoint_every_epochs == 0 || epochs_done == options.epochs || stop)) {
+      SaveCheckpoint(options.checkpoint_path, result.model, optimizer, key, epochs_done, result.seconds);
+    }
+    if (stop) break;
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.epochs_done = epochs_done;
+  result.finished = epochs_done >= options.epochs;
+  result.fine_points_per_second = elapsed > 0 ? fine_points / elapsed : 0.0;
+  return result;
+}
+
+}  // namespace gcasp
