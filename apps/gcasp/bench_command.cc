@@ -15,9 +15,12 @@
 #include "gcasp/core/backproject.h"
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/chamfer.h"
+#include "gcasp/core/logging.h"
 #include "gcasp/eval/map.h"
 #include "gcasp/mesh/marching_cubes.h"
 #include "gcasp/render/renderer.h"
+#include "gcasp/shape/shape_mesh.h"
+#include "gcasp/shape/shape_model.h"
 #include "gcasp/synth/scene_generator.h"
 #include "gcasp/synth/sdf_sampling.h"
 #include "gcasp/synth/shape_families.h"
@@ -122,11 +125,13 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
   struct Flags {
     std::string stage;
     int runs = 0;
+    std::filesystem::path models = "assets/models/shape";
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "all"};
+  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "mesh", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
+  app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
   return [flags]() {
     std::mt19937 rng(7);
     const bool all = flags->stage == "all";
@@ -231,6 +236,44 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
              {{"frames", options.count}, {"objects_per_frame", 5}, {"width", 640}, {"height", 480},
               {"frames_per_s", options.count / median_s}, {"repeats", 3},
               {"note", "median_ms is wall time per frame with all cores (3 repeats); shape models written beforehand"}});
+    }
+    if (all || flags->stage == "mesh") {
+      // g_f on the 48^3 grid (near the surface only) and marching cubes, per
+      // object: each run meshes another training latent of the category.
+      for (const CategoryInfo& info : AllCategories()) {
+        const std::filesystem::path dir = ShapeModelDir(flags->models, info.category);
+        if (!std::filesystem::exists(dir / "manifest.json")) {
+          LOG(WARNING) << "bench mesh: no model in " << dir.string() << "; skipped";
+          continue;
+        }
+        const ShapeModel model = ShapeModel::Load(dir);
+        const int num_latents = static_cast<int>(model.training_shape_ids().size());
+        int next = 0;
+        long evaluations = 0, faces = 0;
+        const int n = runs(21);
+        const std::vector<double> ms = Time(n, [&] {
+          const LatentMeshResult mesh = ExtractLatentMesh(model, model.TrainingLatent(next++ % num_latents));
+          evaluations += mesh.num_evaluations;
+          faces += mesh.mesh.NumFaces();
+        });
+        // The pruning's price: meshes that differ from evaluating g_f at
+        // every grid point, over the same latents.
+        LatentMeshOptions dense;  // the same grid, every point evaluated
+        dense.band_scale = 1e9;
+        int differ = 0;
+        for (int i = 0; i <= n; ++i) {
+          const LatentCode z = model.TrainingLatent(i % num_latents);
+          differ += ExtractLatentMesh(model, z).mesh.faces != ExtractLatentMesh(model, z, dense).mesh.faces;
+        }
+        Report("mesh_" + std::string(info.name), ms,
+               {{"resolution", LatentMeshOptions().resolution},
+                {"sdf_evaluations_per_object", evaluations / (n + 1)},
+                {"faces_per_object", faces / (n + 1)},
+                {"meshes_differing_from_dense", differ},
+                {"meshes_compared", n + 1},
+                {"architecture", {{"fine_depth", model.architecture().fine_depth},
+                                  {"fine_width", model.architecture().fine_width}}}});
+      }
     }
     return 0;
   };

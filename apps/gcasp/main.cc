@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
       gcasp::RegisterRenderCommand);
   add("synth", "Generate training data: procedural shapes and synthetic RGB-D scenes", gcasp::RegisterSynthCommand);
   add("train", "Train a network (shape: the generative shape model of a category)", gcasp::RegisterTrainCommand);
+  add("shape", "Shape model tools (report: measure and picture a trained model)", gcasp::RegisterShapeCommand);
 
   try {
     app.parse(argc, argv);

@@ -233,5 +233,61 @@ TEST(SampleSdfGrid, MeshOfTheSphereIsWatertight) {
   EXPECT_TRUE(CheckMesh(mesh, false).Watertight());
 }
 
+
+// Level-by-level refinement: the same signs and the identical mesh as
+// evaluating everywhere, with fewer evaluations than refining at once.
+void ExpectHierarchicalMatches(const PointSdf& f, const char* name, double band_scale) {
+  SCOPED_TRACE(name);
+  const SdfGridResult full = SampleSdfGrid(Batch(f), kBounds, Options(1));
+  for (int c : {4, 8}) {
+    SCOPED_TRACE("coarse_factor " + std::to_string(c));
+    SdfGridOptions options = Options(c, band_scale);
+    const SdfGridResult at_once = SampleSdfGrid(Batch(f), kBounds, options);
+    options.hierarchical = true;
+    long calls = 0;
+    const SdfGridResult levels = SampleSdfGrid(Batch(f, &calls), kBounds, options);
+    EXPECT_EQ(calls, levels.num_evaluations);
+    EXPECT_LT(levels.num_evaluations, at_once.num_evaluations);
+    int sign_errors = 0;
+    for (size_t i = 0; i < full.grid.values.size(); ++i) {
+      sign_errors += Sign(full.grid.values[i]) != Sign(levels.grid.values[i]);
+    }
+    EXPECT_EQ(sign_errors, 0);
+    const TriangleMesh mesh_full = ExtractIsosurface(full.grid), mesh_levels = ExtractIsosurface(levels.grid);
+    ASSERT_GT(mesh_full.NumFaces(), 0);
+    EXPECT_EQ(mesh_levels.vertices, mesh_full.vertices);
+    EXPECT_EQ(mesh_levels.faces, mesh_full.faces);
+  }
+}
+
+TEST(SampleSdfGrid, HierarchicalMatchesFullForASphere) { ExpectHierarchicalMatches(Sphere, "sphere", 1.0); }
+TEST(SampleSdfGrid, HierarchicalMatchesFullForABox) { ExpectHierarchicalMatches(Box, "box", 1.0); }
+TEST(SampleSdfGrid, HierarchicalFindsASphereSmallerThanACoarseCell) {
+  ExpectHierarchicalMatches(TinySphere, "tiny sphere", 1.0);
+}
+
+// Beyond the trusted distance the guard decides: a thin spherical wall
+// whose "distance" is only true near it (1 elsewhere, like a network
+// trained on truncated distances) comes out wrong without the guard, where
+// no coarse corner is near the wall, and exactly right with one.
+TEST(SampleSdfGrid, HierarchicalAsksTheGuardBeyondTheTrustedDistance) {
+  const PointSdf liar = [](const Eigen::Vector3d& p) {
+    const double d = std::abs(Sphere(p)) - 0.01;
+    return std::abs(d) < 0.02 ? d : (d > 0 ? 1.0 : -1.0);
+  };
+  SdfGridOptions options = Options(8, 1.0);
+  options.hierarchical = true;
+  options.trusted_distance = 0.02;
+  const SdfGridResult full = SampleSdfGrid(Batch(liar), kBounds, Options(1));
+  const SdfGridResult unguarded = SampleSdfGrid(Batch(liar), kBounds, options);
+  options.must_refine = [](const Eigen::AlignedBox3d& box) {
+    return std::abs(Sphere(box.center())) < 0.5 * box.diagonal().norm() + 0.02;
+  };
+  const SdfGridResult guarded = SampleSdfGrid(Batch(liar), kBounds, options);
+  const TriangleMesh mesh_full = ExtractIsosurface(full.grid);
+  EXPECT_NE(ExtractIsosurface(unguarded.grid).faces, mesh_full.faces);
+  EXPECT_EQ(ExtractIsosurface(guarded.grid).faces, mesh_full.faces);
+}
+
 }  // namespace
 }  // namespace gcasp

@@ -1,5 +1,6 @@
 #include "gcasp/mesh/sdf_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -12,8 +13,81 @@ void SdfGridOptions::Check() const {
     throw std::invalid_argument("SdfGridOptions.coarse_factor must be a power of two >= 1");
   }
   if (!(band_scale >= 1.0)) throw std::invalid_argument("SdfGridOptions.band_scale must be >= 1");
+  if (!(trusted_distance > 0)) throw std::invalid_argument("SdfGridOptions.trusted_distance must be > 0");
   if (margin < 1) throw std::invalid_argument("SdfGridOptions.margin must be >= 1");
 }
+
+namespace {
+
+// Level by level from step c / 2 to 1; the grid holds the coarse values
+// (filled everywhere) on entry.
+void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, SdfGridResult* result) {
+  ScalarGrid& grid = result->grid;
+  const Eigen::Vector3i size = grid.size;
+  const size_t total = static_cast<size_t>(size.x()) * size.y() * size.z();
+  auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
+  for (int step = options.coarse_factor / 2; step >= 1; step /= 2) {
+    const int cell = 2 * step;
+    const double half_diagonal = 0.5 * std::sqrt(3.0) * cell * grid.spacing;
+    const double band = options.band_scale * half_diagonal;
+    const bool ask_guard = options.must_refine && band > options.trusted_distance;
+    std::vector<char> evaluate(total, 0);
+    for (int k = 0; k + cell < size.z(); k += cell)
+      for (int j = 0; j + cell < size.y(); j += cell)
+        for (int i = 0; i + cell < size.x(); i += cell) {
+          bool positive = false, negative = false, near = false;
+          for (int corner = 0; corner < 8; ++corner) {
+            const float v = grid.at(i + cell * (corner & 1), j + cell * ((corner >> 1) & 1), k + cell * ((corner >> 2) & 1));
+            positive |= v > 0;
+            negative |= v <= 0;
+            near |= std::abs(v) < band;
+          }
+          bool refine = near || (positive && negative);
+          if (!refine && ask_guard) {
+            refine = options.must_refine(Eigen::AlignedBox3d(grid.Point(i, j, k), grid.Point(i + cell, j + cell, k + cell)));
+          }
+          if (!refine) continue;
+          for (int dk = 0; dk <= cell; dk += step)
+            for (int dj = 0; dj <= cell; dj += step)
+              for (int di = 0; di <= cell; di += step) {
+                // Only points new at this level (an odd multiple of step on some axis).
+                if (((i + di) | (j + dj) | (k + dk)) % cell == 0) continue;
+                evaluate[index(i + di, j + dj, k + dk)] = 1;
+              }
+        }
+    std::vector<size_t> indices;
+    for (size_t idx = 0; idx < total; ++idx) {
+      if (evaluate[idx]) indices.push_back(idx);
+    }
+    Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(indices.size()));
+    for (size_t q = 0; q < indices.size(); ++q) {
+      const size_t idx = indices[q];
+      points.col(static_cast<Eigen::Index>(q)) =
+          grid.Point(static_cast<int>(idx % size.x()), static_cast<int>((idx / size.x()) % size.y()),
+                     static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y())));
+    }
+    if (!indices.empty()) {
+      Eigen::VectorXd values(points.cols());
+      sdf(points, &values);
+      result->num_evaluations += points.cols();
+      for (size_t q = 0; q < indices.size(); ++q) grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
+    }
+    // Points of this level not evaluated lie in cells with one sign and
+    // every corner beyond the band: they take the value of their cell's
+    // lowest corner (the grid was filled from the coarse grid, whose
+    // nearest point may lie in another cell).
+    for (int k = 0; k < size.z(); k += step)
+      for (int j = 0; j < size.y(); j += step)
+        for (int i = 0; i < size.x(); i += step) {
+          if (((i | j | k) % cell) == 0 || evaluate[index(i, j, k)]) continue;
+          const int ci = std::min(i - i % cell, size.x() - 1), cj = std::min(j - j % cell, size.y() - 1),
+                    ck = std::min(k - k % cell, size.z() - 1);
+          grid.at(i, j, k) = grid.at(ci, cj, ck);
+        }
+  }
+}
+
+}  // namespace
 
 SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds,
                             const SdfGridOptions& options) {
@@ -57,6 +131,10 @@ SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& boun
                                                      (k + c / 2) / c < coarse_size.z() ? (k + c / 2) / c : coarse_size.z() - 1));
       }
   if (c == 1) return result;
+  if (options.hierarchical) {
+    RefineHierarchically(sdf, options, &result);
+    return result;
+  }
 
   // Refine coarse cells near the surface: a surface point inside a cell is
   // within half the cell's diagonal of some corner, so a cell none of whose

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -28,6 +29,19 @@ struct SdfGridOptions {
   double band_scale = 1.5;
   // Empty cells of margin around `bounds` so that the surface is closed; >= 1.
   int margin = 2;
+  // Refine level by level (step coarse_factor, coarse_factor / 2, ..., 1)
+  // instead of from the coarse grid to the fine one at once: each level
+  // evaluates only the points of the previous level's cells that have a
+  // sign change or a corner within band_scale * their half-diagonal.
+  bool hierarchical = false;
+  // Hierarchical only: the SDF's magnitudes are true distances up to this
+  // value (e.g. a network trained on truncated distances); cells whose
+  // band exceeds it are refined when `must_refine` says so too. Infinity:
+  // an exact distance.
+  double trusted_distance = std::numeric_limits<double>::infinity();
+  // Hierarchical only: a cell (its box) that must be refined although its
+  // corners do not say so, asked only at levels beyond trusted_distance.
+  std::function<bool(const Eigen::AlignedBox3d&)> must_refine;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;

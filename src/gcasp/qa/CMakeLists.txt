@@ -7,5 +7,6 @@ gcasp_add_library(
     depth_compare.cc
     overlay.cc
     render_qa.cc
-  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render
-  PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json )
+    shape_report.cc
+  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render gcasp::shape
+  PRIVATE_DEPS gcasp::eval opencv_imgproc nlohmann_json::nlohmann_json )

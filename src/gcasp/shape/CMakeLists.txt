@@ -7,6 +7,8 @@ gcasp_add_library(
     shape_training.cc
     latent_fit.cc
     shape_mesh.cc
+    shape_eval.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh Eigen3::Eigen
+  # eval: chamfer distances.
   # synth: the shape library's SDF sample files.
-  PRIVATE_DEPS gcasp::synth ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS gcasp::synth gcasp::eval ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -13,6 +13,8 @@ void LatentMeshOptions::Check() const {
     throw std::invalid_argument("LatentMeshOptions.coarse_factor must be a power of two >= 1");
   }
   if (!(band_scale >= 1.0)) throw std::invalid_argument("LatentMeshOptions.band_scale must be >= 1");
+  if (!(trusted_distance > 0)) throw std::invalid_argument("LatentMeshOptions.trusted_distance must be > 0");
+  if (!(sphere_margin >= 0)) throw std::invalid_argument("LatentMeshOptions.sphere_margin must be >= 0");
   if (!(half_extent > 0)) throw std::invalid_argument("LatentMeshOptions.half_extent must be > 0");
 }
 
@@ -23,6 +25,16 @@ LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z,
   grid_options.coarse_factor = options.coarse_factor;
   grid_options.band_scale = options.band_scale;
   grid_options.margin = 1;
+  grid_options.hierarchical = true;
+  grid_options.trusted_distance = options.trusted_distance;
+  const std::vector<Sphere> spheres = model.Spheres(z);
+  grid_options.must_refine = [&](const Eigen::AlignedBox3d& cell) {
+    for (const Sphere& s : spheres) {
+      const Eigen::Vector3d c = s.center.cast<double>();
+      if (cell.exteriorDistance(c) < s.radius + options.sphere_margin) return true;
+    }
+    return false;
+  };
   const BatchSdf sdf = [&](const Eigen::Matrix3Xd& points, Eigen::VectorXd* distances) {
     *distances = model.Sdf(z, points.cast<float>()).cast<double>();
   };

@@ -11,14 +11,17 @@ namespace gcasp {
 struct LatentMeshOptions {
   // Grid points along each side of the canonical cube; >= 8.
   int resolution = 48;
-  // Coarse grid step in fine cells (a power of two). g_f is trained on
-  // distances clamped at 0.1 network units (0.05 NOCS): beyond that its
-  // magnitudes are not distances, so the coarse cell's half-diagonal must
-  // stay inside the truncation for the pruning to be safe; 2 keeps it so at
-  // resolution >= 32.
-  int coarse_factor = 2;
-  // Refine coarse cells with a corner within band_scale * half-diagonal; >= 1.
-  double band_scale = 1.2;
+  // Coarse grid step in fine cells (a power of two); refinement goes level
+  // by level (mesh/sdf_grid.h, hierarchical). 1: evaluate everywhere.
+  int coarse_factor = 4;
+  // Refine cells with a corner within band_scale * half-diagonal; >= 1.
+  double band_scale = 1.1;
+  // g_f is trained on distances clamped at 0.1 network units (0.05 NOCS):
+  // beyond that its magnitudes are not distances. Cells of levels whose
+  // band exceeds this are also refined when they come within
+  // sphere_margin of one of g_c's spheres (the surface lies near them).
+  double trusted_distance = 0.05;
+  double sphere_margin = 0.05;
   // Half side of the canonical cube, NOCS units (the NOCS box fits in 0.5).
   double half_extent = 0.5;
 
