@@ -14,6 +14,7 @@
 #include "gcasp/shape/latent_fit.h"
 #include "gcasp/shape/shape_mesh.h"
 #include "gcasp/shape/shape_training.h"
+#include "gcasp/shape/sphere_decoder.h"
 #include "gcasp/synth/sdf_sampling.h"
 #include "support/test_data.h"
 
@@ -196,6 +197,39 @@ TEST_F(TrainedSphereModel, SaveLoadRoundTripAndManifestChecks) {
   { std::ofstream(dir / "tampered" / "weights.pt", std::ios::app | std::ios::binary) << 'x'; }
   EXPECT_THAT([&] { ShapeModel::Load(dir / "tampered"); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("sha256")));
+}
+
+TEST_F(TrainedSphereModel, EigenSphereDecoderMatchesTheNetwork) {
+  const SphereDecoder decoder = SphereDecoder::FromModel(model());
+  EXPECT_EQ(decoder.latent_dim(), 8);
+  EXPECT_EQ(decoder.num_spheres(), 64);
+  const LatentCode z = model().TrainingLatent(1);
+  const std::vector<Sphere> expected = model().Spheres(z), actual = decoder.Spheres(z);
+  ASSERT_EQ(actual.size(), expected.size());
+  for (size_t i = 0; i < actual.size(); ++i) {
+    EXPECT_LT((actual[i].center - expected[i].center).norm(), 1e-5);
+    EXPECT_NEAR(actual[i].radius, expected[i].radius, 1e-5);
+  }
+  // Centres of a subset, and their gradient against central differences of
+  // L = sum(w . c).
+  const std::vector<int> indices = {3, 17, 40, 63};
+  SphereDecoder::State state;
+  const Eigen::Matrix3Xf centers = decoder.Centers(z, indices, &state);
+  for (size_t q = 0; q < indices.size(); ++q) {
+    EXPECT_LT((centers.col(static_cast<Eigen::Index>(q)) - expected[static_cast<size_t>(indices[q])].center).norm(), 1e-5);
+  }
+  const Eigen::Matrix3Xf w = Eigen::Matrix3Xf::Random(3, 4);
+  const LatentCode gradient = decoder.Backward(state, w);
+  for (int d = 0; d < z.size(); ++d) {
+    const float h = 1e-2f;
+    LatentCode plus = z, minus = z;
+    plus(d) += h;
+    minus(d) -= h;
+    SphereDecoder::State s2;
+    const double numeric = ((decoder.Centers(plus, indices, &s2).cwiseProduct(w)).sum() -
+                            (decoder.Centers(minus, indices, &s2).cwiseProduct(w)).sum()) / (2 * h);
+    EXPECT_NEAR(gradient(d), numeric, 2e-3 + 1e-2 * std::abs(numeric)) << "dimension " << d;
+  }
 }
 
 TEST(ShapeTraining, ResumedTrainingEqualsUninterruptedTraining) {

@@ -8,6 +8,7 @@ gcasp_add_library(
     latent_fit.cc
     shape_mesh.cc
     shape_eval.cc
+    sphere_decoder.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh Eigen3::Eigen
   # eval: chamfer distances.
   # synth: the shape library's SDF sample files.
