@@ -7,6 +7,7 @@ add_executable(gcasp
   gcasp/synth_scenes_command.cc
   gcasp/render_command.cc
   gcasp/train_command.cc
-  gcasp/shape_command.cc)
-target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa gcasp::render gcasp::mesh gcasp::synth gcasp::shape CLI11::CLI11)
+  gcasp/shape_command.cc
+  gcasp/estimate_command.cc)
+target_link_libraries(gcasp PRIVATE gcasp::core gcasp::io gcasp::eval gcasp::qa gcasp::render gcasp::mesh gcasp::synth gcasp::shape gcasp::pipeline CLI11::CLI11)
 target_compile_options(gcasp PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -126,12 +126,16 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     std::string stage;
     int runs = 0;
     std::filesystem::path models = "assets/models/shape";
+    LatentMeshOptions mesh;
   };
   auto flags = std::make_shared<Flags>();
   const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "mesh", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
+  app.add_option("--mesh-coarse", flags->mesh.coarse_factor, "Mesh stage: coarse grid step")->capture_default_str();
+  app.add_option("--mesh-band", flags->mesh.band_scale, "Mesh stage: band scale")->capture_default_str();
+  app.add_option("--mesh-sphere-margin", flags->mesh.sphere_margin, "Mesh stage: sphere margin")->capture_default_str();
   return [flags]() {
     std::mt19937 rng(7);
     const bool all = flags->stage == "all";
@@ -252,21 +256,24 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
         long evaluations = 0, faces = 0;
         const int n = runs(21);
         const std::vector<double> ms = Time(n, [&] {
-          const LatentMeshResult mesh = ExtractLatentMesh(model, model.TrainingLatent(next++ % num_latents));
+          const LatentMeshResult mesh = ExtractLatentMesh(model, model.TrainingLatent(next++ % num_latents), flags->mesh);
           evaluations += mesh.num_evaluations;
           faces += mesh.mesh.NumFaces();
         });
         // The pruning's price: meshes that differ from evaluating g_f at
         // every grid point, over the same latents.
-        LatentMeshOptions dense;  // the same grid, every point evaluated
+        LatentMeshOptions dense = flags->mesh;  // the same grid, every point evaluated
         dense.band_scale = 1e9;
         int differ = 0;
         for (int i = 0; i <= n; ++i) {
           const LatentCode z = model.TrainingLatent(i % num_latents);
-          differ += ExtractLatentMesh(model, z).mesh.faces != ExtractLatentMesh(model, z, dense).mesh.faces;
+          differ += ExtractLatentMesh(model, z, flags->mesh).mesh.faces != ExtractLatentMesh(model, z, dense).mesh.faces;
         }
         Report("mesh_" + std::string(info.name), ms,
-               {{"resolution", LatentMeshOptions().resolution},
+               {{"resolution", flags->mesh.resolution},
+                {"coarse_factor", flags->mesh.coarse_factor},
+                {"band_scale", flags->mesh.band_scale},
+                {"sphere_margin", flags->mesh.sphere_margin},
                 {"sdf_evaluations_per_object", evaluations / (n + 1)},
                 {"faces_per_object", faces / (n + 1)},
                 {"meshes_differing_from_dense", differ},

@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
       gcasp::RegisterRenderCommand);
   add("synth", "Generate training data: procedural shapes and synthetic RGB-D scenes", gcasp::RegisterSynthCommand);
   add("train", "Train a network (shape: the generative shape model of a category)", gcasp::RegisterTrainCommand);
+  add("estimate", "Shape, pose and size of every object of a NOCS-layout dataset (predictions for gcasp eval)",
+      gcasp::RegisterEstimateCommand);
   add("shape", "Shape model tools (report: measure and picture a trained model)", gcasp::RegisterShapeCommand);
 
   try {

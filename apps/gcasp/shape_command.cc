@@ -30,6 +30,8 @@ std::function<int()> RegisterShapeCommand(CLI::App& app) {
   report->add_option("--resolution", o.eval.mesh.resolution, "Mesh grid resolution")->capture_default_str();
   report->add_option("--fit-iterations", o.eval.fit.iterations, "Latent fitting steps")->capture_default_str();
   report->add_option("--fit-lr", o.eval.fit.learning_rate, "Latent fitting learning rate")->capture_default_str();
+  report->add_option("--fit-points", o.eval.fit.points_per_iteration, "Latent fitting samples per step")
+      ->capture_default_str();
   return [flags, report]() -> int {
     if (!report->parsed()) return 1;
     ShapeReportOptions options = flags->options;

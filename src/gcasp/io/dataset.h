@@ -19,6 +19,9 @@ struct FrameData {
   // CV_32FC3 NOCS coordinate map, object coordinates + 0.5 in [0, 1]^3
   // (x, y, z order), 0 outside objects; empty when the dataset has none.
   cv::Mat nocs_coord;
+  // CV_32SC1 instance ids of the imperfect masks (dilated, box-cropped: as a
+  // detector's; gcasp's synthetic frames), empty when the dataset has none.
+  cv::Mat imperfect_instance_ids;
   // Ground-truth objects (pose, size), empty when the dataset has none.
   std::vector<ObjectPose> ground_truth;
   // Problems with single instances that were dropped while the rest of the

@@ -268,6 +268,9 @@ FrameData NocsDataset::ReadFrame(const std::string& name) const {
           : file("_depth.png");
   frame.depth_m = ReadNocsDepth(depth_path, w, h);
   frame.instance_ids = ReadNocsMask(file("_mask.png"), w, h);
+  if (options_.read_imperfect_mask && fs::exists(file("_mask_imperfect.png"))) {
+    data.imperfect_instance_ids = ReadNocsMask(file("_mask_imperfect.png"), w, h);
+  }
   if (options_.read_coord && fs::exists(file("_coord.png"))) {
     data.nocs_coord = ReadNocsCoord(file("_coord.png"), w, h);
   }

@@ -69,6 +69,8 @@ struct NocsReadOptions {
   bool use_composed_depth = false;
   // Also read _coord.png when present.
   bool read_coord = true;
+  // Also read _mask_imperfect.png (gcasp's synthetic frames) when present.
+  bool read_imperfect_mask = true;
 };
 
 class NocsDataset : public Dataset {

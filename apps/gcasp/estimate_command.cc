@@ -1,0 +1,65 @@
+// gcasp estimate: shape, pose and size of every object of a dataset.
+#include <algorithm>
+
+#include "commands.h"
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/eval/eval_input.h"
+#include "gcasp/pipeline/estimate_dataset.h"
+
+namespace gcasp {
+
+std::function<int()> RegisterEstimateCommand(CLI::App& app) {
+  struct Flags {
+    DatasetEstimateOptions options;
+    std::string labels = "oracle";
+    std::filesystem::path out;
+    bool no_imperfect = false;
+    bool no_mesh = false;
+  };
+  auto flags = std::make_shared<Flags>();
+  DatasetEstimateOptions& o = flags->options;
+  app.add_option("--data", o.data_dir, "NOCS-layout dataset root")->required();
+  app.add_option("--labels", flags->labels, "Primitive labels: oracle (synthetic frames with ground truth)")
+      ->check(CLI::IsMember({"oracle"}))
+      ->capture_default_str();
+  app.add_option("--out", flags->out, "Predictions for gcasp eval (PRED.json; per-object records in PRED.objects.json)")
+      ->required();
+  app.add_option("--models", o.models_root, "Shape models root")->capture_default_str();
+  app.add_option("--flip", o.oracle.flip_fraction, "Share of labels flipped to another primitive")->capture_default_str();
+  app.add_option("--dust", o.oracle.dust_fraction, "Share of object points labelled dust")->capture_default_str();
+  app.add_option("--descriptors", o.estimate.shape.num_descriptors, "Atomic descriptors (10..1e6)")->capture_default_str();
+  app.add_option("--iterations", o.estimate.shape.iterations, "Shape optimisation steps")->capture_default_str();
+  app.add_option("--lr", o.estimate.shape.learning_rate, "Shape optimisation learning rate")->capture_default_str();
+  app.add_option("--max-frames", o.max_frames, "Frames (0: all)")->capture_default_str();
+  app.add_option("--max-points", o.max_points_per_object, "Points per object (0: all)")->capture_default_str();
+  app.add_flag("--exact-masks", flags->no_imperfect, "Use the exact masks instead of the imperfect ones");
+  app.add_flag("--no-shape-metrics", flags->no_mesh, "Skip the per-object chamfer distances");
+  app.add_option("--seed", o.seed, "Seed")->capture_default_str();
+  return [flags]() -> int {
+    DatasetEstimateOptions options = flags->options;
+    options.use_imperfect_masks = !flags->no_imperfect;
+    options.measure_shape = !flags->no_mesh;
+    const DatasetEstimateResult result = EstimateDataset(options);
+    WriteEvalFrames(flags->out, result.frames);
+    std::filesystem::path records = flags->out;
+    records.replace_extension(".objects.json");
+    WriteTextAtomically(records, ObjectRecordsJson(result));
+    int estimated = 0;
+    std::vector<double> ms;
+    for (const auto& r : result.objects) {
+      if (r.reason.empty()) {
+        ++estimated;
+        ms.push_back(1e3 * (r.summary.shape_seconds + r.summary.pose_seconds));
+      }
+    }
+    std::sort(ms.begin(), ms.end());
+    LOG(INFO) << "estimated " << estimated << " of " << result.objects.size() << " objects in " << result.frames.size()
+              << " frames (median " << (ms.empty() ? 0.0 : ms[ms.size() / 2])
+              << " ms shape + pose per object); " << result.problems.size() << " problems; wrote "
+              << flags->out.string() << " and " << records.string();
+    return 0;
+  };
+}
+
+}  // namespace gcasp
