@@ -329,7 +329,7 @@ ShapeReport RunShapeReport(const ShapeReportOptions& options) {
       } catch (const std::exception&) {
         continue;
       }
-      labels.push_back(kind + " gt " + r.name);
+      labels.push_back("gt " + r.name);
       tiles.push_back(Tile(r.mesh, model_color));
       char text[64];
       std::snprintf(text, sizeof(text), "%s CD %.2f", kind.c_str(), r.chamfer * 1e3);
@@ -342,8 +342,11 @@ ShapeReport RunShapeReport(const ShapeReportOptions& options) {
   for (const auto& r : report.real) {
     if (!r.error.empty()) continue;
     tiles.push_back(Tile(r.mesh, model_color));
+    // The file name only, shortened to fit under the tile.
+    std::string short_name = r.name.substr(r.name.rfind('/') + 1);
+    if (short_name.size() > 18) short_name = short_name.substr(0, 17) + "~";
     char text[96];
-    std::snprintf(text, sizeof(text), "%s CD %.2f", r.name.c_str(), r.chamfer * 1e3);
+    std::snprintf(text, sizeof(text), "%s CD %.2f", short_name.c_str(), r.chamfer * 1e3);
     labels.push_back(text);
   }
   WriteImageAtomically(options.output_dir / "sheet.png", MakeContactSheet(tiles, labels, 8));
