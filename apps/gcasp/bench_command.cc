@@ -19,7 +19,10 @@
 #include "gcasp/eval/map.h"
 #include "gcasp/mesh/marching_cubes.h"
 #include "gcasp/render/renderer.h"
+#include "gcasp/estimate/object_estimator.h"
+#include "gcasp/estimate/oracle_labels.h"
 #include "gcasp/shape/shape_mesh.h"
+#include "gcasp/shape/sphere_decoder.h"
 #include "gcasp/shape/shape_model.h"
 #include "gcasp/synth/scene_generator.h"
 #include "gcasp/synth/sdf_sampling.h"
@@ -129,7 +132,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     LatentMeshOptions mesh;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "mesh", "all"};
+  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "mesh", "estimate", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
@@ -280,6 +283,40 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
                 {"meshes_compared", n + 1},
                 {"architecture", {{"fine_depth", model.architecture().fine_depth},
                                   {"fine_width", model.architecture().fine_width}}}});
+      }
+    }
+    if (all || flags->stage == "estimate") {
+      // Descriptor shape optimisation + RANSAC-Umeyama pose per object (no
+      // mesh), on oracle-labelled surface points of training shapes decoded
+      // by each model, placed 0.8 m in front of the camera.
+      for (const CategoryInfo& info : AllCategories()) {
+        const std::filesystem::path dir = ShapeModelDir(flags->models, info.category);
+        if (!std::filesystem::exists(dir / "manifest.json")) continue;
+        const ShapeModel model = ShapeModel::Load(dir);
+        const SphereDecoder decoder = SphereDecoder::FromModel(model);
+        std::vector<Eigen::Matrix3Xd> clouds;
+        std::vector<std::vector<int>> labels;
+        std::mt19937_64 sample_rng(3);
+        for (int i = 0; i < 8; ++i) {
+          const LatentCode z = model.TrainingLatent(i);
+          const TriangleMesh mesh = ExtractLatentMesh(model, z).mesh;
+          const Sim3d camera_from_object(0.25, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.8));
+          Eigen::Matrix3Xd points = mesh.SampleSurface(2000, sample_rng);
+          for (Eigen::Index c = 0; c < points.cols(); ++c) points.col(c) = camera_from_object * Eigen::Vector3d(points.col(c));
+          labels.push_back(OracleLabels(points, std::vector<char>(points.cols(), 1), camera_from_object, decoder.Spheres(z)));
+          clouds.push_back(std::move(points));
+        }
+        ObjectEstimateOptions options;
+        options.decode_mesh = false;
+        int next = 0;
+        const std::vector<double> ms = Time(runs(31), [&] {
+          const int i = next++ % static_cast<int>(clouds.size());
+          EstimateObject(info.category, decoder, nullptr, clouds[static_cast<size_t>(i)], labels[static_cast<size_t>(i)], options);
+        });
+        Report("estimate_" + std::string(info.name), ms,
+               {{"points", 2000}, {"descriptors", options.shape.num_descriptors},
+                {"iterations", options.shape.iterations},
+                {"note", "descriptor optimisation + RANSAC-Umeyama pose per object, no mesh"}});
       }
     }
     return 0;
