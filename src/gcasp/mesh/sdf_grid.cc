@@ -29,7 +29,8 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
   for (int step = options.coarse_factor / 2; step >= 1; step /= 2) {
     const int cell = 2 * step;
     const double half_diagonal = 0.5 * std::sqrt(3.0) * cell * grid.spacing;
-    const double band = options.band_scale * half_diagonal;
+    const double scale = (step == 1 && options.finest_band_scale >= 0) ? options.finest_band_scale : options.band_scale;
+    const double band = scale * half_diagonal;
     const bool ask_guard = options.must_refine && band > options.trusted_distance;
     std::vector<char> evaluate(total, 0);
     for (int k = 0; k + cell < size.z(); k += cell)

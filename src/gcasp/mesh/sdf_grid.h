@@ -34,6 +34,10 @@ struct SdfGridOptions {
   // evaluates only the points of the previous level's cells that have a
   // sign change or a corner within band_scale * their half-diagonal.
   bool hierarchical = false;
+  // Hierarchical only: the band scale of the last level (cells of two fine
+  // steps); negative: band_scale. 0 refines only cells whose corners change
+  // sign, which can miss features thinner than two fine cells.
+  double finest_band_scale = -1.0;
   // Hierarchical only: the SDF's magnitudes are true distances up to this
   // value (e.g. a network trained on truncated distances); cells whose
   // band exceeds it are refined when `must_refine` says so too. Infinity:

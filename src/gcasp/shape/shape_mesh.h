@@ -16,6 +16,10 @@ struct LatentMeshOptions {
   int coarse_factor = 4;
   // Refine cells with a corner within band_scale * half-diagonal; >= 1.
   double band_scale = 1.1;
+  // The last level's band scale (mesh/sdf_grid.h); negative: band_scale.
+  // 0 (sign changes only) evaluates ~30 % fewer points; `gcasp bench mesh`
+  // counts the meshes this changes against evaluating every grid point.
+  double finest_band_scale = 0.0;
   // g_f is trained on distances clamped at 0.1 network units (0.05 NOCS):
   // beyond that its magnitudes are not distances. Cells of levels whose
   // band exceeds this are also refined when they come within
