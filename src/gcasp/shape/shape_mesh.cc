@@ -16,6 +16,7 @@ void LatentMeshOptions::Check() const {
   if (!(trusted_distance > 0)) throw std::invalid_argument("LatentMeshOptions.trusted_distance must be > 0");
   if (!(sphere_margin >= 0)) throw std::invalid_argument("LatentMeshOptions.sphere_margin must be >= 0");
   if (!(half_extent > 0)) throw std::invalid_argument("LatentMeshOptions.half_extent must be > 0");
+  if (!(thin_offset_cells >= 0)) throw std::invalid_argument("LatentMeshOptions.thin_offset_cells must be >= 0");
 }
 
 LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z, const LatentMeshOptions& options) {
@@ -36,14 +37,32 @@ LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z,
     }
     return false;
   };
+  // Grid spacing as SampleSdfGrid computes it.
+  const double spacing = 2.0 * options.half_extent / (options.resolution - 1);
+  const double offset = options.thin_offset_cells * spacing;
   const BatchSdf sdf = [&](const Eigen::Matrix3Xd& points, Eigen::VectorXd* distances) {
-    *distances = model.Sdf(z, points.cast<float>()).cast<double>();
+    *distances = model.Sdf(z, points.cast<float>()).cast<double>().array() - offset;
   };
   const Eigen::AlignedBox3d bounds(Eigen::Vector3d::Constant(-options.half_extent),
                                    Eigen::Vector3d::Constant(options.half_extent));
   const SdfGridResult grid = SampleSdfGrid(sdf, bounds, grid_options);
   LatentMeshResult result;
   result.mesh = ExtractIsosurface(grid.grid, 0.0);
+  if (offset > 0 && !result.mesh.Empty()) {
+    // Erode back: area-weighted vertex normals (outward).
+    TriangleMesh& mesh = result.mesh;
+    Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, mesh.NumVertices());
+    for (int f = 0; f < mesh.NumFaces(); ++f) {
+      const Eigen::Vector3i t = mesh.faces.col(f);
+      const Eigen::Vector3d n = (mesh.vertices.col(t[1]) - mesh.vertices.col(t[0]))
+                                    .cross(mesh.vertices.col(t[2]) - mesh.vertices.col(t[0]));
+      for (int c = 0; c < 3; ++c) normals.col(t[c]) += n;
+    }
+    for (int v = 0; v < mesh.NumVertices(); ++v) {
+      const double norm = normals.col(v).norm();
+      if (norm > 0) mesh.vertices.col(v) -= offset * normals.col(v) / norm;
+    }
+  }
   result.num_evaluations = grid.num_evaluations;
   return result;
 }

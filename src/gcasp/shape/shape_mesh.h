@@ -28,6 +28,14 @@ struct LatentMeshOptions {
   double sphere_margin = 0.05;
   // Half side of the canonical cube, NOCS units (the NOCS box fits in 0.5).
   double half_extent = 0.5;
+  // Parts thinner than a grid cell (laptop screens: ~0.012 NOCS, a 48^3
+  // cell is 0.021) break up when the zero level set is sampled. The
+  // surface is extracted at +thin_offset grid cells (dilated: thin parts
+  // survive) and every vertex then moved back by the same distance against
+  // its normal (eroded: no bias on thick parts). The erosion keeps the
+  // mesh closed and oriented but can fold marching cubes' sliver triangles
+  // into small self-intersections. 0: plain zero level; >= 0.
+  double thin_offset_cells = 0.5;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
