@@ -1,5 +1,6 @@
 #include "gcasp/estimate/oracle_labels.h"
 
+#include <algorithm>
 #include <random>
 #include <stdexcept>
 

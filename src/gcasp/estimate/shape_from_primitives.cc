@@ -1,6 +1,7 @@
 #include "gcasp/estimate/shape_from_primitives.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace gcasp {

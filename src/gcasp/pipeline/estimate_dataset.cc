@@ -1,7 +1,9 @@
 #include "gcasp/pipeline/estimate_dataset.h"
 
+#include <algorithm>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 

@@ -16,17 +16,23 @@ void ThumbnailOptions::Check() const {
   if (size < 16) throw std::invalid_argument("ThumbnailOptions.size must be >= 16");
 }
 
-cv::Mat RenderThumbnail(const TriangleMesh& mesh_nocs, const ThumbnailOptions& options) {
+ThumbnailView MakeThumbnailView(const ThumbnailOptions& options) {
   options.Check();
   const double el = options.elevation_deg * M_PI / 180.0, az = options.azimuth_deg * M_PI / 180.0;
   const double distance = 2.2;
   const Eigen::Vector3d eye = distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::sin(el),
                                                          std::cos(el) * std::sin(az));
-  const Sim3d camera_from_world = CameraLookAt(eye, Eigen::Vector3d::Zero());
   // Field of view so that the unit-diagonal box fills the image.
   const double focal = options.size * distance / 1.15;
-  const Intrinsics intrinsics{.width = options.size, .height = options.size, .fx = focal, .fy = focal,
-                              .cx = 0.5 * (options.size - 1), .cy = 0.5 * (options.size - 1)};
+  return {.intrinsics = {.width = options.size, .height = options.size, .fx = focal, .fy = focal,
+                         .cx = 0.5 * (options.size - 1), .cy = 0.5 * (options.size - 1)},
+          .camera_from_world = CameraLookAt(eye, Eigen::Vector3d::Zero())};
+}
+
+cv::Mat RenderThumbnail(const TriangleMesh& mesh_nocs, const ThumbnailOptions& options) {
+  const ThumbnailView view = MakeThumbnailView(options);
+  const Intrinsics& intrinsics = view.intrinsics;
+  const Sim3d& camera_from_world = view.camera_from_world;
   RayCaster caster;
   caster.AddMesh(mesh_nocs, 0);
   caster.Commit();

@@ -9,7 +9,9 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include "gcasp/core/camera.h"
 #include "gcasp/core/category.h"
+#include "gcasp/core/sim3.h"
 #include "gcasp/mesh/triangle_mesh.h"
 
 namespace gcasp {
@@ -26,6 +28,14 @@ struct ThumbnailOptions {
 
   void Check() const;
 };
+
+// The thumbnails' camera: looking at the origin from the options'
+// direction, the unit-diagonal box filling the image.
+struct ThumbnailView {
+  Intrinsics intrinsics;
+  Sim3d camera_from_world;
+};
+ThumbnailView MakeThumbnailView(const ThumbnailOptions& options);
 
 // A shaded picture (BGR, CV_8UC3) of a mesh in the NOCS frame (fits a ball
 // of radius 0.5 at the origin), with the frame's axes as short lines

@@ -1,6 +1,7 @@
 #include "gcasp/qa/shape_report.h"
 
 #include <algorithm>
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -135,14 +136,9 @@ cv::Mat Tile(const TriangleMesh& mesh, const Eigen::Vector3d& color) {
 cv::Mat RenderSpheresThumbnail(const std::vector<Sphere>& spheres, int size) {
   ThumbnailOptions options;
   options.size = size;
-  const double el = options.elevation_deg * M_PI / 180.0, az = options.azimuth_deg * M_PI / 180.0;
-  const double distance = 2.2;
-  const Eigen::Vector3d eye =
-      distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::sin(el), std::cos(el) * std::sin(az));
-  const Sim3d camera_from_world = CameraLookAt(eye, Eigen::Vector3d::Zero());
-  const double focal = size * distance / 1.15;
-  const Intrinsics intrinsics{.width = size, .height = size, .fx = focal, .fy = focal,
-                              .cx = 0.5 * (size - 1), .cy = 0.5 * (size - 1)};
+  const ThumbnailView view = MakeThumbnailView(options);
+  const Intrinsics& intrinsics = view.intrinsics;
+  const Sim3d& camera_from_world = view.camera_from_world;
   static const TriangleMesh unit = UnitSphereMesh();
   RayCaster caster;
   for (size_t i = 0; i < spheres.size(); ++i) {
