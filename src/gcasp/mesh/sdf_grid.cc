@@ -90,12 +90,16 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
 
 }  // namespace
 
+double SdfGridSpacing(const Eigen::AlignedBox3d& bounds, const SdfGridOptions& options) {
+  return bounds.sizes().maxCoeff() / (options.resolution - 1);
+}
+
 SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds,
                             const SdfGridOptions& options) {
   options.Check();
   if (bounds.isEmpty()) throw std::invalid_argument("SampleSdfGrid: empty bounds");
   const int c = options.coarse_factor;
-  const double spacing = bounds.sizes().maxCoeff() / (options.resolution - 1);
+  const double spacing = SdfGridSpacing(bounds, options);
   // Fine grid size: a multiple of the coarse factor plus one, covering the
   // bounds and the margin on each side.
   Eigen::Vector3i size;

@@ -57,6 +57,9 @@ struct SdfGridResult {
   long num_evaluations = 0;
 };
 
+// The grid spacing SampleSdfGrid uses for `bounds` and `options`.
+double SdfGridSpacing(const Eigen::AlignedBox3d& bounds, const SdfGridOptions& options);
+
 // Samples `sdf` over `bounds` (grown by the margin). Points not evaluated
 // finely hold a value with the coarse sign and magnitude >= the band.
 SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds,

@@ -17,6 +17,7 @@
 #include "gcasp/qa/contact_sheet.h"
 #include "gcasp/raycast/ray_caster.h"
 #include "gcasp/synth/coverage.h"
+#include "gcasp/shape/shape_training.h"
 #include "gcasp/synth/sdf_sampling.h"
 
 namespace gcasp {
@@ -101,29 +102,6 @@ nlohmann::json Summary(const std::vector<ShapeReconstruction>& list) {
           {"failed", list.size() - values.size()}};
 }
 
-std::vector<std::string> LibraryIds(const fs::path& library, Category category, int max) {
-  const fs::path dir = library / std::string(Info(category).shapenet_synset);
-  std::vector<std::pair<uint64_t, std::string>> ids;
-  if (!fs::is_directory(dir)) return {};
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (!fs::exists(entry.path() / "model.obj") || !fs::exists(entry.path() / "sdf_samples.bin")) continue;
-    const std::string id = entry.path().filename().string();
-    uint64_t seed = 0;
-    try {
-      seed = std::stoull(id.substr(id.rfind('-') + 1));
-    } catch (const std::exception&) {
-    }
-    ids.emplace_back(seed, id);
-  }
-  std::sort(ids.begin(), ids.end());
-  std::vector<std::string> out;
-  for (auto& [seed, id] : ids) {
-    if (static_cast<int>(out.size()) >= max) break;
-    out.push_back(id);
-  }
-  return out;
-}
-
 cv::Mat Tile(const TriangleMesh& mesh, const Eigen::Vector3d& color) {
   ThumbnailOptions options;
   options.color = color;
@@ -172,6 +150,7 @@ ShapeReport RunShapeReport(const ShapeReportOptions& options) {
   const std::string synset(Info(category).shapenet_synset);
   const ShapeEvalOptions& eval = options.eval;
   const LatentCode mean = model.LatentMean();
+  const TriangleMesh mean_mesh = ExtractLatentMesh(model, mean, eval.mesh).mesh;
 
   // Training shapes from their own latents.
   const auto& ids = model.training_shape_ids();
@@ -195,9 +174,8 @@ ShapeReport RunShapeReport(const ShapeReportOptions& options) {
 
   // Held-out shapes by fitting; the mean shape against each.
   if (!options.held_out_dir.empty()) {
-    const std::vector<std::string> held = LibraryIds(options.held_out_dir, category, options.num_held_out);
+    const std::vector<std::string> held = ListLibraryShapes(options.held_out_dir, category, options.num_held_out, {"model.obj", "sdf_samples.bin"});
     if (held.empty()) LOG(WARNING) << options.held_out_dir.string() << ": no held-out shapes of " << Name(category);
-    const TriangleMesh mean_mesh = ExtractLatentMesh(model, mean, eval.mesh).mesh;
     Progress progress("held-out shapes", held.size());
     for (const std::string& id : held) {
       ShapeReconstruction r, m;
@@ -299,7 +277,7 @@ ShapeReport RunShapeReport(const ShapeReportOptions& options) {
   const Eigen::Vector3d gt_color(0.85, 0.75, 0.6), model_color(0.65, 0.75, 0.9);
   std::vector<cv::Mat> tiles;
   std::vector<std::string> labels;
-  tiles.push_back(Tile(ExtractLatentMesh(model, mean, eval.mesh).mesh, model_color));
+  tiles.push_back(Tile(mean_mesh, model_color));
   labels.push_back("mean z");
   {
     const Eigen::MatrixXf cov = model.LatentCovariance();

@@ -54,7 +54,7 @@ LatentFitResult FitLatentToSdf(const ShapeModel& model, const Eigen::Matrix3Xf& 
       d = all_distances.index_select(0, index);
     }
     const torch::Tensor pred = fine->forward(z, x);
-    const torch::Tensor data_loss = (pred.clamp(-truncation, truncation) - d.clamp(-truncation, truncation)).abs().mean();
+    const torch::Tensor data_loss = ClampedL1(pred, d, truncation);
     const torch::Tensor loss = data_loss + options.latent_regularization * z.pow(2).mean();
     // Gradients for z only: the network's weights need none.
     const auto grads = torch::autograd::grad({loss}, {z});

@@ -53,6 +53,11 @@ inline constexpr double kSphereSmoothMinSharpness = 22.0;
 torch::Tensor SphereUnionSdf(const torch::Tensor& points, const torch::Tensor& spheres,
                              double sharpness = kSphereSmoothMinSharpness);
 
+// DualSDF's clamped L1: mean |clamp(pred) - clamp(target)| at +-truncation.
+inline torch::Tensor ClampedL1(const torch::Tensor& pred, const torch::Tensor& target, double truncation) {
+  return (pred.clamp(-truncation, truncation) - target.clamp(-truncation, truncation)).abs().mean();
+}
+
 struct ShapeModel::Impl {
   Category category = Category::kBottle;
   ShapeModelArchitecture architecture;

@@ -37,14 +37,12 @@ LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z,
     }
     return false;
   };
-  // Grid spacing as SampleSdfGrid computes it.
-  const double spacing = 2.0 * options.half_extent / (options.resolution - 1);
-  const double offset = options.thin_offset_cells * spacing;
+  const Eigen::AlignedBox3d bounds(Eigen::Vector3d::Constant(-options.half_extent),
+                                   Eigen::Vector3d::Constant(options.half_extent));
+  const double offset = options.thin_offset_cells * SdfGridSpacing(bounds, grid_options);
   const BatchSdf sdf = [&](const Eigen::Matrix3Xd& points, Eigen::VectorXd* distances) {
     *distances = model.Sdf(z, points.cast<float>()).cast<double>().array() - offset;
   };
-  const Eigen::AlignedBox3d bounds(Eigen::Vector3d::Constant(-options.half_extent),
-                                   Eigen::Vector3d::Constant(options.half_extent));
   const SdfGridResult grid = SampleSdfGrid(sdf, bounds, grid_options);
   LatentMeshResult result;
   result.mesh = ExtractIsosurface(grid.grid, 0.0);

@@ -177,24 +177,32 @@ std::pair<int, double> LoadCheckpoint(const fs::path& path, ShapeModel& model, t
 
 }  // namespace
 
-std::vector<std::string> FindTrainingShapes(const fs::path& library_dir, Category category, int max_shapes) {
+std::vector<std::string> ListLibraryShapes(const fs::path& library_dir, Category category, int max_shapes,
+                                           const std::vector<std::string>& required) {
   const fs::path dir = library_dir / std::string(Info(category).shapenet_synset);
   std::vector<std::pair<uint64_t, std::string>> found;
   if (fs::is_directory(dir)) {
     for (const auto& entry : fs::directory_iterator(dir)) {
-      if (fs::exists(entry.path() / "sdf_samples.bin")) {
-        const std::string id = entry.path().filename().string();
-        found.emplace_back(SeedFromModelId(id), id);
-      }
+      const bool complete = std::all_of(required.begin(), required.end(),
+                                        [&](const std::string& file) { return fs::exists(entry.path() / file); });
+      if (!complete) continue;
+      const std::string id = entry.path().filename().string();
+      found.emplace_back(SeedFromModelId(id), id);
     }
-  }
-  if (found.empty()) {
-    throw std::runtime_error(dir.string() + ": no shapes with sdf_samples.bin (make them with `gcasp synth shapes`)");
   }
   std::sort(found.begin(), found.end());
   if (max_shapes > 0 && static_cast<int>(found.size()) > max_shapes) found.resize(static_cast<size_t>(max_shapes));
   std::vector<std::string> ids;
   for (auto& [seed, id] : found) ids.push_back(std::move(id));
+  return ids;
+}
+
+std::vector<std::string> FindTrainingShapes(const fs::path& library_dir, Category category, int max_shapes) {
+  std::vector<std::string> ids = ListLibraryShapes(library_dir, category, max_shapes, {"sdf_samples.bin"});
+  if (ids.empty()) {
+    throw std::runtime_error((library_dir / std::string(Info(category).shapenet_synset)).string() +
+                             ": no shapes with sdf_samples.bin (make them with `gcasp synth shapes`)");
+  }
   return ids;
 }
 
@@ -281,14 +289,12 @@ ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const E
 
       const torch::Tensor fine_pred = mi.fine->forward(z.unsqueeze(1), fine_samples.narrow(2, 0, 3));  // [b, pf]
       const torch::Tensor fine_target = fine_samples.select(2, 3);
-      const torch::Tensor fine_loss =
-          (fine_pred.clamp(-truncation, truncation) - fine_target.clamp(-truncation, truncation)).abs().mean();
+      const torch::Tensor fine_loss = ClampedL1(fine_pred, fine_target, truncation);
 
       const torch::Tensor spheres = mi.coarse->forward(z);  // [b, N, 4]
       const torch::Tensor coarse_pred = SphereUnionSdf(coarse_samples.narrow(2, 0, 3), spheres);
       const torch::Tensor coarse_target = coarse_samples.select(2, 3).abs() - options.shell;
-      const torch::Tensor coarse_loss =
-          (coarse_pred.clamp(-truncation, truncation) - coarse_target.clamp(-truncation, truncation)).abs().mean();
+      const torch::Tensor coarse_loss = ClampedL1(coarse_pred, coarse_target, truncation);
 
       const torch::Tensor center_excess = torch::relu(spheres.narrow(2, 0, 3).norm(2, 2) - 1.0);
       const torch::Tensor center_loss = center_excess.pow(2).mean();

@@ -91,6 +91,12 @@ struct ShapeTrainingResult {
 // Called after every epoch (for progress); may be empty.
 using EpochCallback = std::function<void(const ShapeTrainingEpoch&, int total_epochs)>;
 
+// The shape ids of a category in a library that have every file of
+// `required` (e.g. sdf_samples.bin, model.obj), ordered by seed (the id's
+// last "-<seed>"), at most `max_shapes` (<= 0: all); empty when none.
+std::vector<std::string> ListLibraryShapes(const std::filesystem::path& library_dir, Category category,
+                                           int max_shapes, const std::vector<std::string>& required);
+
 // The training shape ids of a category in a library, by seed (throws
 // std::runtime_error naming the folder when there are none).
 std::vector<std::string> FindTrainingShapes(const std::filesystem::path& library_dir, Category category,
