@@ -31,6 +31,10 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   app.add_option("--descriptors", o.estimate.shape.num_descriptors, "Atomic descriptors (10..1e6)")->capture_default_str();
   app.add_option("--iterations", o.estimate.shape.iterations, "Shape optimisation steps")->capture_default_str();
   app.add_option("--lr", o.estimate.shape.learning_rate, "Shape optimisation learning rate")->capture_default_str();
+  app.add_option("--descriptor-ransac", o.estimate.shape.ransac_hypotheses,
+                 "RANSAC over descriptor subsets: hypotheses (0: off)")
+      ->capture_default_str();
+  app.add_option("--oracle-cache", o.oracle_cache, "z* cache file, read and updated (default: none)");
   app.add_option("--max-frames", o.max_frames, "Frames (0: all)")->capture_default_str();
   app.add_option("--max-points", o.max_points_per_object, "Points per object (0: all)")->capture_default_str();
   app.add_flag("--exact-masks", flags->no_imperfect, "Use the exact masks instead of the imperfect ones");

@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   add("train", "Train a network (shape: the generative shape model of a category)", gcasp::RegisterTrainCommand);
   add("estimate", "Shape, pose and size of every object of a NOCS-layout dataset (predictions for gcasp eval)",
       gcasp::RegisterEstimateCommand);
+  add("ablate", "The estimator's ablations (shape source, descriptors, RANSAC, steps, label noise) on one dataset",
+      gcasp::RegisterAblateCommand);
   add("shape", "Shape model tools (report: measure and picture a trained model)", gcasp::RegisterShapeCommand);
 
   try {

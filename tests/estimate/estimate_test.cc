@@ -1,7 +1,10 @@
 // The estimator on a decoder with a known answer: g_c's centres are an
 // ellipsoid's points stretched along x and y by the two latent dimensions,
 // so that the descriptor (invariant to similarity only) determines z.
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -145,6 +148,99 @@ TEST(ShapeFromPrimitives, RecoversTheLatentOfAStretchedShape) {
   EXPECT_NEAR(fit.z(0), truth(0), 0.02);
   EXPECT_NEAR(fit.z(1), truth(1), 0.02);
   EXPECT_EQ(fit.summary.stop_reason, "iterations");
+}
+
+// Observed centres of `truth` under a similarity, with the labels of
+// `misplaced` moved to random places (flipped or background labels).
+ObservedPrimitives ObservedWithOutliers(const SphereDecoder& decoder, const LatentCode& truth,
+                                        const std::vector<int>& misplaced) {
+  const Sim3d camera_from_object(0.23, testing::RandomRotation(11), Eigen::Vector3d(0.05, 0.02, 0.7));
+  const Eigen::Matrix3Xd canonical = Centers(decoder, truth);
+  ObservedPrimitives observed;
+  observed.centers.resize(3, kSpheres);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> uniform(-0.3, 0.3);
+  for (int i = 0; i < kSpheres; ++i) {
+    observed.labels.push_back(i);
+    observed.counts.push_back(10);
+    Eigen::Vector3d c = canonical.col(i);
+    if (std::find(misplaced.begin(), misplaced.end(), i) != misplaced.end()) {
+      c = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
+    }
+    observed.centers.col(i) = camera_from_object * c;
+  }
+  return observed;
+}
+
+TEST(ShapeFromPrimitives, DescriptorRansacIgnoresMisplacedPrimitives) {
+  const SphereDecoder decoder = StretchDecoder();
+  LatentCode truth(2);
+  truth << 0.6, -0.3;
+  const ObservedPrimitives observed = ObservedWithOutliers(decoder, truth, {3, 11, 19, 30, 42});
+  DescriptorShapeOptions options;
+  options.iterations = 300;
+  options.learning_rate = 0.02;
+  options.relative_tolerance = 0;
+  options.latent_weight = 0;
+  const DescriptorShapeResult plain = FitLatentToPrimitives(decoder, observed, options);
+  options.ransac_hypotheses = 16;
+  options.ransac_label_fraction = 0.25;
+  const DescriptorShapeResult ransac = FitLatentToPrimitives(decoder, observed, options);
+  const double plain_error = (plain.z - truth).norm(), ransac_error = (ransac.z - truth).norm();
+  EXPECT_GT(plain_error, 0.05);
+  EXPECT_LT(ransac_error, 0.02);
+  // The winner's inliers: the descriptors that avoid the 5 misplaced labels
+  // ((43/48)^4 of them) and few others.
+  const double clean_share = std::pow(43.0 / 48.0, 4);
+  EXPECT_NEAR(ransac.summary.ransac_inliers / 1000.0, clean_share, 0.08);
+  EXPECT_GT(ransac.summary.ransac_total_iterations, 16 * 300);
+}
+
+TEST(ShapeFromPrimitives, OptionErrorsNameTheField) {
+  const SphereDecoder decoder = StretchDecoder();
+  const ObservedPrimitives observed = ObservedWithOutliers(decoder, LatentCode::Zero(2), {});
+  auto expect_error = [&](const DescriptorShapeOptions& options, const std::string& field) {
+    try {
+      FitLatentToPrimitives(decoder, observed, options);
+      FAIL() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr(field));
+    }
+  };
+  DescriptorShapeOptions o;
+  o.ransac_hypotheses = -1;
+  expect_error(o, "ransac_hypotheses");
+  o = {};
+  o.ransac_label_fraction = 0;
+  expect_error(o, "ransac_label_fraction");
+  o = {};
+  o.ransac_inlier_threshold = 0;
+  expect_error(o, "ransac_inlier_threshold");
+  o = {};
+  o.num_descriptors = 5;
+  expect_error(o, "num_descriptors");
+}
+
+TEST(ObjectEstimator, MeanOrRandomShapeNeedsTheModel) {
+  const SphereDecoder decoder = StretchDecoder();
+  const auto spheres = decoder.Spheres(LatentCode::Zero(2));
+  Eigen::Matrix3Xd points(3, kSpheres * 10);
+  std::vector<int> labels;
+  for (int i = 0; i < kSpheres * 10; ++i) {
+    points.col(i) = spheres[static_cast<size_t>(i % kSpheres)].center.cast<double>();
+    labels.push_back(i % kSpheres);
+  }
+  ObjectEstimateOptions options;
+  options.decode_mesh = false;
+  for (ShapeSource source : {ShapeSource::kMean, ShapeSource::kRandom}) {
+    options.shape_source = source;
+    try {
+      EstimateObject(Category::kBowl, decoder, nullptr, points, labels, options);
+      FAIL() << "no model accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("needs the model"));
+    }
+  }
 }
 
 TEST(ObjectEstimator, RecoversPoseAndSizeFromOracleLabels) {

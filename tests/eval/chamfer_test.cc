@@ -41,6 +41,18 @@ TEST(ChamferTest, MatchesBruteForceOnRandomSets) {
   }
 }
 
+TEST(ChamferTest, NearestDistancesMatchBruteForce) {
+  std::mt19937_64 rng(78);
+  const Eigen::Matrix3Xd queries = RandomPoints(300, 0.5, Eigen::Vector3d::Zero(), &rng);
+  const Eigen::Matrix3Xd points = RandomPoints(200, 0.4, Eigen::Vector3d(0.1, 0.0, -0.05), &rng);
+  const Eigen::VectorXd d = NearestDistances(queries, points);
+  ASSERT_EQ(d.size(), 300);
+  for (Eigen::Index i = 0; i < queries.cols(); ++i) {
+    EXPECT_NEAR(d(i), (points.colwise() - queries.col(i)).colwise().norm().minCoeff(), 1e-12) << i;
+  }
+  EXPECT_THROW(NearestDistances(queries, Eigen::Matrix3Xd(3, 0)), std::invalid_argument);
+}
+
 TEST(ChamferTest, FarFromTheOriginKeepsDoublePrecision) {
   // Sets a kilometre from the origin, with millimetre spacing.
   std::mt19937_64 rng(3);

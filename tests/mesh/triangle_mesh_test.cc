@@ -205,6 +205,26 @@ int BoxFaceOf(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::
 // Points lie on the surface, and are area-uniform: counts per face and per
 // quadrant of each face (quadrants cut across the triangles, so this also
 // tests uniformity inside each triangle) pass a chi-square test.
+TEST(TriangleMesh, SampleSurfaceReportsEachPointsFace) {
+  const TriangleMesh box = BoxMesh(Eigen::Vector3d(-0.5, 0.0, 1.0), Eigen::Vector3d(0.5, 2.0, 4.0));
+  std::mt19937_64 rng(3), same(3);
+  std::vector<int> faces;
+  const Eigen::Matrix3Xd points = box.SampleSurface(500, rng, &faces);
+  ASSERT_EQ(faces.size(), 500u);
+  EXPECT_TRUE(points.isApprox(box.SampleSurface(500, same)));  // same draws with or without faces
+  for (int i = 0; i < 500; ++i) {
+    const Eigen::Vector3i f = box.faces.col(faces[static_cast<size_t>(i)]);
+    const Eigen::Vector3d a = box.vertices.col(f(0)), b = box.vertices.col(f(1)), c = box.vertices.col(f(2));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    // In the face's plane and inside the triangle (barycentric >= 0).
+    EXPECT_NEAR(n.normalized().dot(points.col(i) - a), 0.0, 1e-12) << i;
+    const Eigen::Vector3d p = points.col(i);
+    EXPECT_GE((b - a).cross(p - a).dot(n), -1e-12) << i;
+    EXPECT_GE((c - b).cross(p - b).dot(n), -1e-12) << i;
+    EXPECT_GE((a - c).cross(p - c).dot(n), -1e-12) << i;
+  }
+}
+
 TEST(TriangleMesh, SampleSurfaceIsOnTheSurfaceAndAreaUniform) {
   const Eigen::Vector3d lo(-0.5, 0.0, 1.0), hi(0.5, 2.0, 4.0);  // sides 1, 2, 3
   const TriangleMesh box = BoxMesh(lo, hi);

@@ -362,6 +362,24 @@ TEST(RayCaster, ClosestIsTheNearestTriangleOnAnIcoSphere) {
   ExpectClosestMatchesBruteForce(sphere, 0.05, 2);
 }
 
+TEST(RayCaster, ClosestWithinSearchesOnlyItsBall) {
+  const TriangleMesh sphere = IcoSphere(0.5, 2);
+  RayCaster caster;
+  caster.AddMesh(sphere, 0);
+  caster.Commit();
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gaussian;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d query = 0.4 * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng));
+    const double distance = BruteForceDistance(sphere, query);
+    const std::optional<ClosestPoint> within = caster.ClosestWithin(query, 1.01 * distance + 1e-9);
+    ASSERT_TRUE(within) << i;
+    EXPECT_NEAR(within->distance, distance, 1e-12) << i;
+    EXPECT_EQ(within->primitive, caster.Closest(query)->primitive) << i;
+    if (distance > 1e-6) EXPECT_FALSE(caster.ClosestWithin(query, 0.99 * distance)) << i;
+  }
+}
+
 TEST(RayCaster, ClosestAlongTheDiagonalOfTheConcavePit) {
   const TriangleMesh mesh = DentedCube();
   RayCaster caster;

@@ -235,6 +235,18 @@ TEST_F(TrainedSphereModel, EigenSphereDecoderMatchesTheNetwork) {
   }
 }
 
+TEST_F(TrainedSphereModel, SampledLatentsFollowTheTrainingGaussian) {
+  const ShapeModel& model = result_->model;
+  std::mt19937_64 rng(4);
+  const LatentCode mean = model.LatentMean();
+  LatentCode sum = LatentCode::Zero(mean.size());
+  constexpr int kDraws = 4000;
+  for (int i = 0; i < kDraws; ++i) sum += SampleLatent(model, rng);
+  const Eigen::VectorXf std_dev = model.LatentCovariance().diagonal().cwiseSqrt();
+  // The sample mean within 4 standard errors of the training mean.
+  EXPECT_TRUE(((sum / kDraws - mean).cwiseAbs().array() <= 4.0f * std_dev.array() / std::sqrt(float(kDraws)) + 1e-6f).all());
+}
+
 TEST(ShapeTraining, ResumedTrainingEqualsUninterruptedTraining) {
   const fs::path library = MakeSphereLibrary("shape_resume");
   ShapeTrainingOptions options = TinyOptions(library);

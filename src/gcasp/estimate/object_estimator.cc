@@ -1,6 +1,7 @@
 #include "gcasp/estimate/object_estimator.h"
 
 #include <chrono>
+#include <random>
 #include <stdexcept>
 
 namespace gcasp {
@@ -38,10 +39,24 @@ ObjectEstimateOrReason EstimateObject(Category category, const SphereDecoder& de
   e.primitives = std::move(*primitives.primitives);
 
   auto start = std::chrono::steady_clock::now();
-  const DescriptorShapeResult shape = FitLatentToPrimitives(decoder, e.primitives, options.shape);
-  e.z = shape.z;
-  e.canonical_centers = shape.canonical_centers;
-  e.summary.shape = shape.summary;
+  if (options.shape_source == ShapeSource::kOptimised) {
+    const DescriptorShapeResult shape = FitLatentToPrimitives(decoder, e.primitives, options.shape);
+    e.z = shape.z;
+    e.canonical_centers = shape.canonical_centers;
+    e.summary.shape = shape.summary;
+  } else {
+    if (model == nullptr) throw std::invalid_argument("EstimateObject: the mean or a random shape needs the model");
+    if (options.shape_source == ShapeSource::kMean) {
+      e.z = model->LatentMean();
+      e.summary.shape.stop_reason = "mean shape (not optimised)";
+    } else {
+      std::mt19937_64 rng(options.random_shape_seed);
+      e.z = SampleLatent(*model, rng);
+      e.summary.shape.stop_reason = "random shape (not optimised)";
+    }
+    SphereDecoder::State state;
+    e.canonical_centers = decoder.Centers(e.z, e.primitives.labels, &state).cast<double>();
+  }
   e.summary.shape_seconds = Seconds(start);
 
   start = std::chrono::steady_clock::now();

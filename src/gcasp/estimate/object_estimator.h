@@ -22,8 +22,18 @@
 
 namespace gcasp {
 
+// Where the shape comes from (the paper's ablation, its Tables 2 and 4).
+enum class ShapeSource {
+  kOptimised,  // descriptor shape optimisation (the method)
+  kMean,       // the mean of the training latents, no optimisation
+  kRandom,     // a random latent of the training Gaussian, no optimisation
+};
+
 struct ObjectEstimateOptions {
   PrimitiveOptions primitives;
+  ShapeSource shape_source = ShapeSource::kOptimised;
+  // kRandom draws its latent with this seed (the model is needed).
+  uint64_t random_shape_seed = 0;
   DescriptorShapeOptions shape;
   // RANSAC over primitive correspondences. Its inlier_threshold is set per
   // object to inlier_threshold_relative times the RMS distance of the
@@ -68,7 +78,8 @@ struct ObjectEstimateOrReason {
 };
 
 // `decoder` is g_c of the category's model; `model` (may be null) decodes
-// the mesh when options.decode_mesh. Throws std::invalid_argument for bad
+// the mesh when options.decode_mesh and gives kMean/kRandom their latents
+// (required there). Throws std::invalid_argument for bad
 // options or sizes; "no answer" with the reason for too few primitives or a
 // failed RANSAC.
 ObjectEstimateOrReason EstimateObject(Category category, const SphereDecoder& decoder, const ShapeModel* model,

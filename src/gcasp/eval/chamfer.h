@@ -15,4 +15,9 @@ double ChamferDistance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b);
 // The one-sided part: mean over a of the squared distance to the nearest b.
 double MeanSquaredNearestDistance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b);
 
+// For each column of `queries`, the distance to its nearest column of
+// `points` (kd-tree). Throws std::invalid_argument when `points` is empty
+// or a set is not finite.
+Eigen::VectorXd NearestDistances(const Eigen::Matrix3Xd& queries, const Eigen::Matrix3Xd& points);
+
 }  // namespace gcasp

@@ -81,7 +81,7 @@ void TriangleMesh::Append(const TriangleMesh& other) {
   }
 }
 
-Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng) const {
+Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng, std::vector<int>* face_of_point) const {
   if (faces.cols() == 0) throw std::invalid_argument("SampleSurface of an empty mesh");
   std::vector<double> cumulative(faces.cols());
   double total = 0.0;
@@ -94,6 +94,7 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng) const 
   if (!(total > 0.0)) throw std::invalid_argument("SampleSurface of a mesh with zero area");
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   Eigen::Matrix3Xd points(3, n);
+  if (face_of_point) face_of_point->resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double r = uniform(rng) * total;
     const Eigen::Index f = std::min<Eigen::Index>(
@@ -103,6 +104,7 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng) const 
     const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
                           c = vertices.col(faces(2, f));
     points.col(i) = a + u * (b - a) + v * (c - a);
+    if (face_of_point) (*face_of_point)[static_cast<size_t>(i)] = static_cast<int>(f);
   }
   return points;
 }

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -42,8 +43,9 @@ struct TriangleMesh {
   // Appends another mesh (colours kept only if both have them).
   void Append(const TriangleMesh& other);
 
-  // `n` points uniformly distributed over the surface (area-weighted).
-  Eigen::Matrix3Xd SampleSurface(int n, std::mt19937_64& rng) const;
+  // `n` points uniformly distributed over the surface (area-weighted);
+  // `face_of_point` (optional) receives each point's face index.
+  Eigen::Matrix3Xd SampleSurface(int n, std::mt19937_64& rng, std::vector<int>* face_of_point = nullptr) const;
 };
 
 }  // namespace gcasp

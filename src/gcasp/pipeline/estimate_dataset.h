@@ -9,13 +9,21 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "gcasp/core/frame.h"
 #include "gcasp/eval/map.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/estimate/oracle_labels.h"
+#include "gcasp/mesh/triangle_mesh.h"
 #include "gcasp/shape/latent_fit.h"
+#include "gcasp/shape/shape_model.h"
+#include "gcasp/shape/sphere_decoder.h"
 
 namespace gcasp {
 
@@ -37,6 +45,11 @@ struct DatasetEstimateOptions {
   // steps of 2048 points: z* is only used to place the labels' spheres).
   LatentFitOptions oracle_fit = {.iterations = 150, .points_per_iteration = 2048};
   int oracle_surface_points = 4000;
+  // A JSON file keeping z* (and its chamfer) per ground-truth mesh, model
+  // weights and fit settings, read when present and rewritten with new
+  // entries (empty: none). z* costs seconds per mesh; the estimate
+  // milliseconds.
+  std::filesystem::path oracle_cache;
   // Frames to process (0: all); >= 0.
   int max_frames = 0;
   // Chamfer distance of the estimated to the ground-truth shape (NOCS
@@ -73,9 +86,58 @@ struct DatasetEstimateResult {
   std::vector<std::string> problems;
 };
 
-// Runs over the dataset; a frame or object that fails is reported in
-// `problems` and the rest go on. Throws std::runtime_error when the dataset
-// or a needed model cannot be opened.
+// The two halves of EstimateDataset, for running many estimator settings
+// on the same observations (gcasp ablate).
+
+// A category's shape model and its Eigen g_c.
+struct CategoryModel {
+  ShapeModel model;
+  SphereDecoder decoder;
+};
+
+// The oracle's z* of one ground-truth mesh.
+struct OracleShape {
+  std::filesystem::path mesh_path;
+  LatentCode z;
+  std::vector<Sphere> spheres;  // g_c(z*)
+  TriangleMesh mesh_in_object;  // the ground truth, NOCS frame
+  double chamfer = -1.0;        // of z*'s decoded shape to it; < 0: unmeasured
+};
+
+// One annotated object as observed: its points (the imperfect mask's, at
+// most max_points_per_object) and which of them are the object's.
+struct ObservedObject {
+  size_t frame_index = 0;  // into DatasetObservations::frames
+  ObjectPose ground_truth;
+  Eigen::Matrix3Xd points_in_camera;
+  std::vector<char> on_object;
+  int oracle_shape = -1;  // into oracle_shapes; < 0 with `reason`
+  std::string reason;     // why it cannot be estimated
+};
+
+struct DatasetObservations {
+  std::vector<std::string> frame_names;
+  std::vector<EvalFrame> frames;  // ground truth only
+  std::vector<ObservedObject> objects;
+  std::vector<OracleShape> oracle_shapes;
+  std::map<Category, std::shared_ptr<const CategoryModel>> models;
+  std::vector<std::string> problems;
+};
+
+// Reads the frames, the objects' points and the oracle's z* (fitting what
+// the cache lacks). Throws std::runtime_error when the dataset or a needed
+// model cannot be opened; a bad frame or object goes to `problems`.
+DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& options);
+
+// Labels (options.oracle), estimates (options.estimate) and, with
+// options.measure_shape, the chamfer of each estimated shape. Uses the
+// objects of the first `max_frames` frames (0: all).
+DatasetEstimateResult EstimateObservations(const DatasetObservations& observations,
+                                           const DatasetEstimateOptions& options, int max_frames = 0);
+
+// Runs over the dataset (both halves); a frame or object that fails is
+// reported in `problems` and the rest go on. Throws std::runtime_error when
+// the dataset or a needed model cannot be opened.
 DatasetEstimateResult EstimateDataset(const DatasetEstimateOptions& options);
 
 // The per-object records as JSON (for PRED.objects.json).

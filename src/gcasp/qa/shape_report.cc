@@ -280,14 +280,9 @@ ShapeReport RunShapeReport(const ShapeReportOptions& options) {
   tiles.push_back(Tile(mean_mesh, model_color));
   labels.push_back("mean z");
   {
-    const Eigen::MatrixXf cov = model.LatentCovariance();
-    const Eigen::LLT<Eigen::MatrixXf> llt(cov + 1e-6f * Eigen::MatrixXf::Identity(cov.rows(), cov.cols()));
     std::mt19937_64 rng(options.eval.seed + 11);
-    std::normal_distribution<float> normal;
     for (int i = 0; i < options.num_random; ++i) {
-      LatentCode e(mean.size());
-      for (Eigen::Index k = 0; k < e.size(); ++k) e(k) = normal(rng);
-      const LatentCode z = mean + llt.matrixL() * e;
+      const LatentCode z = SampleLatent(model, rng);
       tiles.push_back(Tile(ExtractLatentMesh(model, z, eval.mesh).mesh, model_color));
       labels.push_back("random " + std::to_string(i));
     }

@@ -338,7 +338,6 @@ int RayCaster::CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector
 std::optional<ClosestPoint> RayCaster::Closest(const Eigen::Vector3d& query, double max_distance) const {
   impl_->RequireCommitted();
   if (impl_->meshes.empty()) return std::nullopt;
-  for (const Impl::Mesh& m : impl_->meshes) CHECK(!m.instance) << "RayCaster::Closest does not support instances";
   // Point queries are cheap when the radius is small: search a growing ball
   // (x1.15 per round: the last ball then holds few triangles beyond the
   // closest) instead of starting from an infinite one.
@@ -346,24 +345,32 @@ std::optional<ClosestPoint> RayCaster::Closest(const Eigen::Vector3d& query, dou
   rtcGetSceneBounds(impl_->scene, &bounds);
   const double extent = std::sqrt(std::pow(bounds.upper_x - bounds.lower_x, 2) + std::pow(bounds.upper_y - bounds.lower_y, 2) +
                                   std::pow(bounds.upper_z - bounds.lower_z, 2));
-  Impl::ClosestQuery q{impl_.get(), query};
   const double first_radius = std::isfinite(max_distance) ? max_distance * (1.0 + 1e-6) + 1e-9 : 0.01 * extent;
   for (double radius = first_radius;; radius *= 1.15) {
     const bool last = radius > 4.0 * extent;
-    RTCPointQuery point_query;
-    point_query.x = static_cast<float>(query.x());
-    point_query.y = static_cast<float>(query.y());
-    point_query.z = static_cast<float>(query.z());
-    point_query.time = 0.0f;
-    point_query.radius = last ? std::numeric_limits<float>::infinity() : static_cast<float>(radius);
-    RTCPointQueryContext context;
-    rtcInitPointQueryContext(&context);
-    rtcPointQuery(impl_->scene, &point_query, &context, Impl::ClosestPointCallback, &q);
-    // Done once the best point lies inside this round's ball: triangles
-    // outside it cannot be closer.
-    if ((q.primitive >= 0 && std::sqrt(q.best_squared) <= radius) || last) break;
+    auto found = ClosestWithin(query, last ? std::numeric_limits<double>::infinity() : radius);
+    if (found || last) return found;
   }
-  if (q.primitive < 0) return std::nullopt;
+}
+
+std::optional<ClosestPoint> RayCaster::ClosestWithin(const Eigen::Vector3d& query, double radius) const {
+  impl_->RequireCommitted();
+  if (impl_->meshes.empty()) return std::nullopt;
+  for (const Impl::Mesh& m : impl_->meshes) CHECK(!m.instance) << "RayCaster::Closest does not support instances";
+  Impl::ClosestQuery q{impl_.get(), query};
+  RTCPointQuery point_query;
+  point_query.x = static_cast<float>(query.x());
+  point_query.y = static_cast<float>(query.y());
+  point_query.z = static_cast<float>(query.z());
+  point_query.time = 0.0f;
+  point_query.radius = std::isfinite(radius) ? static_cast<float>(radius * (1.0 + 1e-6) + 1e-9)
+                                             : std::numeric_limits<float>::infinity();
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene, &point_query, &context, Impl::ClosestPointCallback, &q);
+  // Triangles outside the ball were not searched: a point found beyond it
+  // (possible with the float margin) may not be the closest.
+  if (q.primitive < 0 || std::sqrt(q.best_squared) > radius) return std::nullopt;
   const ShapeData& m = *impl_->meshes[q.geometry].data;
   ClosestPoint result;
   result.point = q.point;

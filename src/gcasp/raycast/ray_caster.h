@@ -91,6 +91,9 @@ class RayCaster {
   // much faster for queries far from the surface.
   std::optional<ClosestPoint> Closest(const Eigen::Vector3d& query,
                                       double max_distance = std::numeric_limits<double>::infinity()) const;
+  // The closest surface point if it lies within `radius` (> 0) of the
+  // query, else nothing: one search of that ball.
+  std::optional<ClosestPoint> ClosestWithin(const Eigen::Vector3d& query, double radius) const;
 
   // Casts one ray per pixel centre of a camera at camera_from_world (a rigid
   // transform; scale must be 1). Parallel over rows (OpenMP).

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
@@ -369,6 +370,15 @@ ShapeModel ShapeModel::Load(const fs::path& dir) {
 
 fs::path ShapeModelDir(const fs::path& models_root, Category category) {
   return models_root / std::string(Name(category));
+}
+
+LatentCode SampleLatent(const ShapeModel& model, std::mt19937_64& rng) {
+  const Eigen::MatrixXf cov = model.LatentCovariance();
+  const Eigen::LLT<Eigen::MatrixXf> llt(cov + 1e-6f * Eigen::MatrixXf::Identity(cov.rows(), cov.cols()));
+  std::normal_distribution<float> normal;
+  LatentCode e(cov.rows());
+  for (Eigen::Index k = 0; k < e.size(); ++k) e(k) = normal(rng);
+  return model.LatentMean() + llt.matrixL() * e;
 }
 
 }  // namespace gcasp

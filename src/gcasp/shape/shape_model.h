@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -113,5 +114,9 @@ class ShapeModel {
 // The model directory of a category under a models root:
 // <root>/<category name>.
 std::filesystem::path ShapeModelDir(const std::filesystem::path& models_root, Category category);
+
+// A random plausible shape: z drawn from the Gaussian of the training
+// latents (LatentMean, LatentCovariance).
+LatentCode SampleLatent(const ShapeModel& model, std::mt19937_64& rng);
 
 }  // namespace gcasp

@@ -9,6 +9,7 @@
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/nocs.h"
+#include "gcasp/eval/chamfer.h"
 #include "gcasp/raycast/ray_caster.h"
 
 namespace gcasp {
@@ -45,7 +46,8 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
   samples.distances.resize(n);
 
   std::mt19937_64 rng(options.seed);
-  const Eigen::Matrix3Xd surface = mesh_nocs.SampleSurface(num_near, rng);
+  std::vector<int> surface_faces;
+  const Eigen::Matrix3Xd surface = mesh_nocs.SampleSurface(num_near, rng, &surface_faces);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   Eigen::Matrix3Xd points(3, n);
@@ -59,6 +61,37 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
     do p = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)); while (p.squaredNorm() > 1.0);
     points.col(i) = radius * p;
   }
+  // Upper bounds on each sample's distance, so that each closest-point
+  // query is one search of a small ball: a near sample's own surface point;
+  // for a uniform one, the nearest of (a subset of) the surface points.
+  Eigen::VectorXd bounds(n);
+  // A near sample's distance is mostly its offset along the normal of its
+  // surface point's face: a first search within a little more than that
+  // usually finds the closest point (and is then exact); else the bound.
+  Eigen::VectorXd guesses(n);
+  for (int i = 0; i < num_near; ++i) {
+    const Eigen::Vector3d offset = points.col(i) - surface.col(i);
+    bounds(i) = offset.norm();
+    const Eigen::Vector3i face = mesh_nocs.faces.col(surface_faces[static_cast<size_t>(i)]);
+    const Eigen::Vector3d a = mesh_nocs.vertices.col(face(0));
+    const Eigen::Vector3d normal =
+        (mesh_nocs.vertices.col(face(1)) - a).cross(mesh_nocs.vertices.col(face(2)) - a).normalized();
+    guesses(i) = std::min(bounds(i), 1.25 * std::abs(offset.dot(normal)) + 0.1 * bounds(i));
+  }
+  if (options.num_uniform > 0) {
+    const Eigen::Matrix3Xd anchors =
+        num_near >= 1024 ? Eigen::Matrix3Xd(surface.leftCols(std::min(num_near, 8192)))
+                         : mesh_nocs.SampleSurface(8192, rng);
+    // In chunks, one kd-tree each, in parallel.
+    constexpr int kChunk = 8192;
+    const int num_chunks = (options.num_uniform + kChunk - 1) / kChunk;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int c = 0; c < num_chunks; ++c) {
+      const int begin = num_near + c * kChunk, count = std::min(kChunk, n - begin);
+      bounds.segment(begin, count) = NearestDistances(points.middleCols(begin, count), anchors);
+    }
+    guesses.tail(options.num_uniform) = bounds.tail(options.num_uniform);
+  }
   // Fixed, generic directions for the parity votes.
   const Eigen::Vector3d directions[3] = {Eigen::Vector3d(0.5377, 0.8180, 0.2041).normalized(),
                                          Eigen::Vector3d(-0.7071, 0.1379, -0.6935).normalized(),
@@ -66,7 +99,8 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
 #pragma omp parallel for schedule(dynamic, 1024)
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = points.col(i);
-    const std::optional<ClosestPoint> closest = caster.Closest(p);
+    std::optional<ClosestPoint> closest = caster.ClosestWithin(p, guesses(i));
+    if (!closest) closest = caster.Closest(p, bounds(i));
     double distance = closest->distance;
     bool inside;
     if (options.sign_method == SignMethod::kPseudoNormal) {

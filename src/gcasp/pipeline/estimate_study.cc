@@ -1,0 +1,246 @@
+#include "gcasp/pipeline/estimate_study.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/eval/eval_input.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, int heavy_frames) {
+  std::vector<EstimateVariant> v;
+  auto add = [&](std::string name, std::string group, const ObjectEstimateOptions& e,
+                 const OracleLabelOptions& oracle = {}, int max_frames = 0) {
+    v.push_back({std::move(name), std::move(group), oracle, e, max_frames});
+  };
+  constexpr int kRansacHypotheses = 8;
+  // Shape: the method against no optimisation.
+  add("optimised", "shape", base);
+  ObjectEstimateOptions e = base;
+  e.shape_source = ShapeSource::kMean;
+  add("mean_shape", "shape", e);
+  e.shape_source = ShapeSource::kRandom;
+  add("random_shape", "shape", e);
+  // Atomic descriptors, with and without RANSAC over descriptor subsets.
+  for (int n : {10, 100, 1000, 10000, 1000000}) {
+    const int frames = n >= 1000000 ? heavy_frames : 0;
+    e = base;
+    e.shape.num_descriptors = n;
+    e.shape.ransac_hypotheses = 0;
+    add("descriptors_" + std::to_string(n), "descriptors", e, {}, frames);
+    e.shape.ransac_hypotheses = kRansacHypotheses;
+    add("descriptors_" + std::to_string(n) + "_ransac", "descriptors", e, {}, frames);
+  }
+  // Steps (no early stop) and learning rates.
+  for (int it : {10, 25, 50, 100, 200, 400}) {
+    e = base;
+    e.shape.iterations = it;
+    e.shape.relative_tolerance = 0;
+    add("iterations_" + std::to_string(it), "iterations", e);
+  }
+  for (double lr : {0.002, 0.005, 0.01, 0.02, 0.05, 0.1}) {
+    e = base;
+    e.shape.learning_rate = lr;
+    e.shape.relative_tolerance = 0;
+    char name[32];
+    std::snprintf(name, sizeof(name), "lr_%g", lr);
+    add(name, "learning_rate", e);
+  }
+  // Label noise.
+  for (const auto& [name, flip, dust] : std::vector<std::tuple<std::string, double, double>>{
+           {"flip_10", 0.1, 0.0}, {"flip_30", 0.3, 0.0}, {"dust_20", 0.0, 0.2}}) {
+    OracleLabelOptions oracle;
+    oracle.flip_fraction = flip;
+    oracle.dust_fraction = dust;
+    e = base;
+    e.shape.ransac_hypotheses = 0;
+    add(name, "robustness", e, oracle);
+    e.shape.ransac_hypotheses = kRansacHypotheses;
+    add(name + "_ransac", "robustness", e, oracle);
+  }
+  return v;
+}
+
+void EstimateStudyOptions::Check() const {
+  dataset.Check();
+  if (output_dir.empty()) throw std::invalid_argument("EstimateStudyOptions.output_dir is empty");
+  if (variants.empty()) throw std::invalid_argument("EstimateStudyOptions.variants is empty");
+  std::set<std::string> names;
+  for (const EstimateVariant& v : variants) {
+    if (v.name.empty() || v.name.find_first_of("/\\ ") != std::string::npos) {
+      throw std::invalid_argument("EstimateStudyOptions.variants: bad name '" + v.name + "'");
+    }
+    if (!names.insert(v.name).second) {
+      throw std::invalid_argument("EstimateStudyOptions.variants: duplicate name '" + v.name + "'");
+    }
+    if (v.max_frames < 0) throw std::invalid_argument("EstimateStudyOptions.variants[" + v.name + "].max_frames < 0");
+    v.oracle.Check();
+    v.estimate.Check();
+  }
+}
+
+namespace {
+
+template <typename F>
+std::array<double, kNumCategories + 1> MeanPerCategory(const std::vector<ObjectRecord>& objects, F value) {
+  std::array<double, kNumCategories + 1> sum{}, n{};
+  for (const ObjectRecord& r : objects) {
+    const double x = value(r);
+    if (x < 0) continue;
+    const int c = Id(r.category) - 1;
+    sum[c] += x, n[c] += 1;
+  }
+  std::array<double, kNumCategories + 1> mean{};
+  double all = 0;
+  int categories = 0;
+  for (int c = 0; c < kNumCategories; ++c) {
+    mean[c] = n[c] > 0 ? sum[c] / n[c] : -1.0;
+    if (n[c] > 0) all += mean[c], ++categories;
+  }
+  mean[kNumCategories] = categories > 0 ? all / categories : -1.0;  // mean of the categories, as the APs
+  return mean;
+}
+
+nlohmann::json MetricsJson(const StandardMetrics& m) {
+  return {{"iou25", m.iou25},       {"iou50", m.iou50},         {"iou75", m.iou75},         {"5deg2cm", m.deg5_cm2},
+          {"5deg5cm", m.deg5_cm5}, {"10deg2cm", m.deg10_cm2}, {"10deg5cm", m.deg10_cm5}};
+}
+
+std::string CategoryLabel(int c) { return c == kNumCategories ? "mean" : std::string(Name(*CategoryFromId(c + 1))); }
+
+}  // namespace
+
+EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
+  options.Check();
+  fs::create_directories(options.output_dir);
+  const DatasetObservations observations = ReadDatasetObservations(options.dataset);
+  EstimateStudyResult study;
+  study.problems = observations.problems;
+  study.num_objects = static_cast<int>(observations.objects.size());
+  {
+    std::vector<ObjectRecord> oracle_records;
+    for (const ObservedObject& o : observations.objects) {
+      if (o.oracle_shape < 0) continue;
+      ObjectRecord r;
+      r.category = o.ground_truth.category;
+      r.oracle_chamfer = observations.oracle_shapes[static_cast<size_t>(o.oracle_shape)].chamfer;
+      oracle_records.push_back(r);
+    }
+    study.oracle_chamfer_x1e3 =
+        MeanPerCategory(oracle_records, [](const ObjectRecord& r) { return r.oracle_chamfer < 0 ? -1 : r.oracle_chamfer * 1e3; });
+  }
+  MapOptions exact_options;
+  exact_options.iou_mode = IouMode::kExact;
+  nlohmann::json variants_json = nlohmann::json::array();
+  for (const EstimateVariant& variant : options.variants) {
+    DatasetEstimateOptions o = options.dataset;
+    o.oracle = variant.oracle;
+    o.estimate = variant.estimate;
+    const DatasetEstimateResult r = EstimateObservations(observations, o, variant.max_frames);
+    WriteEvalFrames(options.output_dir / (variant.name + ".json"), r.frames);
+
+    VariantOutcome out;
+    out.name = variant.name;
+    out.group = variant.group;
+    out.num_frames = static_cast<int>(r.frames.size());
+    out.num_objects = static_cast<int>(r.objects.size());
+    std::vector<double> ms;
+    double iterations = 0;
+    for (const ObjectRecord& rec : r.objects) {
+      if (!rec.reason.empty()) continue;
+      ++out.num_estimated;
+      ms.push_back(1e3 * (rec.summary.shape_seconds + rec.summary.pose_seconds));
+      iterations += rec.summary.shape.ransac_total_iterations > 0 ? rec.summary.shape.ransac_total_iterations
+                                                                  : rec.summary.shape.iterations;
+    }
+    if (!ms.empty()) {
+      std::sort(ms.begin(), ms.end());
+      out.median_ms = ms[ms.size() / 2];
+      out.mean_iterations = iterations / static_cast<double>(ms.size());
+    }
+    const MapResult legacy = ComputeMap(r.frames), exact = ComputeMap(r.frames, exact_options);
+    for (int c = 0; c <= kNumCategories; ++c) {
+      const std::optional<Category> cat =
+          c == kNumCategories ? std::nullopt : std::optional<Category>(*CategoryFromId(c + 1));
+      out.legacy[c] = GetStandardMetrics(legacy, cat);
+      out.exact[c] = GetStandardMetrics(exact, cat);
+    }
+    out.chamfer_x1e3 = MeanPerCategory(r.objects, [](const ObjectRecord& rec) { return rec.chamfer < 0 ? -1 : rec.chamfer * 1e3; });
+    LOG(INFO) << "variant " << out.name << ": " << out.num_estimated << "/" << out.num_objects
+              << " objects, IoU75 " << out.legacy[kNumCategories].iou75 * 100 << ", 5deg2cm "
+              << out.legacy[kNumCategories].deg5_cm2 * 100 << ", CD " << out.chamfer_x1e3[kNumCategories]
+              << "e-3, " << out.median_ms << " ms";
+
+    nlohmann::json j = {{"name", out.name},
+                        {"group", out.group},
+                        {"frames", out.num_frames},
+                        {"objects", out.num_objects},
+                        {"estimated", out.num_estimated},
+                        {"median_ms_shape_pose", out.median_ms},
+                        {"mean_shape_iterations", out.mean_iterations},
+                        {"predictions", variant.name + ".json"}};
+    for (int c = 0; c <= kNumCategories; ++c) {
+      j["legacy"][CategoryLabel(c)] = MetricsJson(out.legacy[c]);
+      j["exact"][CategoryLabel(c)] = MetricsJson(out.exact[c]);
+      j["chamfer_x1e3"][CategoryLabel(c)] = out.chamfer_x1e3[c];
+    }
+    variants_json.push_back(j);
+    study.variants.push_back(std::move(out));
+    // Rewritten after every variant: an interrupted study keeps what it has.
+    nlohmann::json all = {{"data", options.dataset.data_dir.string()},
+                          {"objects", study.num_objects},
+                          {"variants", variants_json},
+                          {"problems", study.problems}};
+    for (int c = 0; c <= kNumCategories; ++c) all["oracle_chamfer_x1e3"][CategoryLabel(c)] = study.oracle_chamfer_x1e3[c];
+    WriteTextAtomically(options.output_dir / "study.json", all.dump(1) + "\n");
+    WriteTextAtomically(options.output_dir / "study.md", EstimateStudyMarkdown(study));
+  }
+  return study;
+}
+
+std::string EstimateStudyMarkdown(const EstimateStudyResult& result) {
+  std::ostringstream md;
+  char buf[512];
+  auto pct = [](double x) { return x * 100.0; };
+  md << "# Estimator ablations (" << result.num_objects << " objects)\n\n";
+  md << "APs in %, mean of the six categories, legacy IoU (exact IoU75 beside); CD x1e-3 (NOCS, SPD convention), "
+        "mean of the categories; ms = median shape + pose per object.\n\n";
+  std::string group;
+  for (const VariantOutcome& v : result.variants) {
+    if (v.group != group) {
+      group = v.group;
+      md << "\n## " << group << "\n\n| variant | objects | IoU25 | IoU50 | IoU75 | IoU75 exact | 5°2cm | 5°5cm | 10°2cm "
+            "| 10°5cm | CD | steps | ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    }
+    const StandardMetrics& m = v.legacy[kNumCategories];
+    std::snprintf(buf, sizeof(buf), "| %s | %d/%d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.3f | %.0f | %.1f |\n",
+                  v.name.c_str(), v.num_estimated, v.num_objects, pct(m.iou25), pct(m.iou50), pct(m.iou75),
+                  pct(v.exact[kNumCategories].iou75), pct(m.deg5_cm2), pct(m.deg5_cm5), pct(m.deg10_cm2),
+                  pct(m.deg10_cm5), v.chamfer_x1e3[kNumCategories], v.mean_iterations, v.median_ms);
+    md << buf;
+  }
+  if (!result.variants.empty()) {
+    const VariantOutcome& v = result.variants.front();
+    md << "\n## per category: " << v.name << "\n\n| category | IoU25 | IoU50 | IoU75 | IoU75 exact | IoU50 exact | 5°2cm "
+          "| 5°5cm | 10°2cm | 10°5cm | CD | CD of z* |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (int c = 0; c <= kNumCategories; ++c) {
+      const StandardMetrics& m = v.legacy[c];
+      std::snprintf(buf, sizeof(buf), "| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.3f | %.3f |\n",
+                    CategoryLabel(c).c_str(), pct(m.iou25), pct(m.iou50), pct(m.iou75), pct(v.exact[c].iou75),
+                    pct(v.exact[c].iou50), pct(m.deg5_cm2), pct(m.deg5_cm5), pct(m.deg10_cm2), pct(m.deg10_cm5),
+                    v.chamfer_x1e3[c], result.oracle_chamfer_x1e3[c]);
+      md << buf;
+    }
+  }
+  return md.str();
+}
+
+}  // namespace gcasp

@@ -1,0 +1,77 @@
+// The paper's ablations of the estimator on one dataset (`gcasp ablate`):
+// the observations and the oracle's z* are read once, then every variant
+// (shape source, number of atomic descriptors with and without descriptor
+// RANSAC, optimisation steps and learning rate, label noise) is estimated
+// and scored with the NOCS benchmark (legacy and exact IoU) and the shape
+// chamfer distance.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gcasp/core/category.h"
+#include "gcasp/eval/map.h"
+#include "gcasp/pipeline/estimate_dataset.h"
+
+namespace gcasp {
+
+struct EstimateVariant {
+  // Unique; names the variant's prediction file.
+  std::string name;
+  // The table it belongs to: "shape", "descriptors", "iterations",
+  // "learning_rate", "robustness".
+  std::string group;
+  OracleLabelOptions oracle;
+  ObjectEstimateOptions estimate;
+  // Only the first this many frames (for costly variants); 0: all.
+  int max_frames = 0;
+};
+
+// The ablations of the issue around `base` (the method's settings):
+// optimised / mean / random shape; 10, 100, 1e4, 1e6 atomic descriptors
+// with and without RANSAC (1e6 on the first `heavy_frames` frames);
+// 10..400 steps and learning rates; 10 % and 30 % flipped labels and 20 %
+// dust, with and without RANSAC.
+std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, int heavy_frames);
+
+struct EstimateStudyOptions {
+  // The dataset, the oracle and what every variant shares (its `oracle`
+  // and `estimate` are the base of no variant: variants carry their own).
+  DatasetEstimateOptions dataset;
+  std::vector<EstimateVariant> variants;
+  // Writes study.json, study.md and <variant>.json (predictions for
+  // gcasp eval) here.
+  std::filesystem::path output_dir;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+struct VariantOutcome {
+  std::string name, group;
+  int num_frames = 0, num_objects = 0, num_estimated = 0;
+  // [category id - 1], [6] = mean of the six.
+  std::array<StandardMetrics, kNumCategories + 1> legacy{}, exact{};
+  // Mean chamfer (x1e-3, NOCS) of the estimated shapes; < 0 when none.
+  std::array<double, kNumCategories + 1> chamfer_x1e3{};
+  double median_ms = 0.0;        // shape + pose per object
+  double mean_iterations = 0.0;  // shape optimisation steps (all hypotheses)
+};
+
+struct EstimateStudyResult {
+  std::vector<VariantOutcome> variants;
+  // Mean chamfer (x1e-3) of the oracle's z* per category, [6] = mean.
+  std::array<double, kNumCategories + 1> oracle_chamfer_x1e3{};
+  int num_objects = 0;
+  std::vector<std::string> problems;
+};
+
+// Throws std::runtime_error when the dataset or a model cannot be opened.
+EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options);
+
+// The tables of study.md.
+std::string EstimateStudyMarkdown(const EstimateStudyResult& result);
+
+}  // namespace gcasp
