@@ -138,6 +138,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
   app.add_option("--mesh-coarse", flags->mesh.coarse_factor, "Mesh stage: coarse grid step")->capture_default_str();
   app.add_option("--mesh-band", flags->mesh.band_scale, "Mesh stage: band scale")->capture_default_str();
+  app.add_flag("!--mesh-no-track", flags->mesh.track_surface, "Mesh stage: evaluate every point of the last level's cells");
   app.add_option("--mesh-finest-band", flags->mesh.finest_band_scale, "Mesh stage: last level's band scale")
       ->capture_default_str();
   app.add_option("--mesh-sphere-margin", flags->mesh.sphere_margin, "Mesh stage: sphere margin")->capture_default_str();
@@ -280,6 +281,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
                 {"band_scale", flags->mesh.band_scale},
                 {"sphere_margin", flags->mesh.sphere_margin},
                 {"finest_band_scale", flags->mesh.finest_band_scale},
+                {"track_surface", flags->mesh.track_surface},
                 {"sdf_evaluations_per_object", evaluations / (n + 1)},
                 {"faces_per_object", faces / (n + 1)},
                 {"meshes_differing_from_dense", differ},

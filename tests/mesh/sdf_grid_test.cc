@@ -266,6 +266,42 @@ TEST(SampleSdfGrid, HierarchicalFindsASphereSmallerThanACoarseCell) {
   ExpectHierarchicalMatches(TinySphere, "tiny sphere", 1.0);
 }
 
+// Surface tracking at the last level: the identical mesh (and the same
+// signs everywhere) as evaluating every point, with fewer evaluations than
+// the full last level.
+void ExpectTrackingMatches(const PointSdf& f, const char* name) {
+  SCOPED_TRACE(name);
+  const SdfGridResult full = SampleSdfGrid(Batch(f), kBounds, Options(1));
+  for (int c : {4, 8}) {
+    SCOPED_TRACE("coarse_factor " + std::to_string(c));
+    SdfGridOptions options = Options(c, 1.1);
+    options.hierarchical = true;
+    options.finest_band_scale = 0.0;
+    const SdfGridResult untracked = SampleSdfGrid(Batch(f), kBounds, options);
+    options.track_surface = true;
+    long calls = 0;
+    const SdfGridResult tracked = SampleSdfGrid(Batch(f, &calls), kBounds, options);
+    EXPECT_EQ(calls, tracked.num_evaluations);
+    EXPECT_LT(tracked.num_evaluations, untracked.num_evaluations);
+    int sign_errors = 0;
+    for (size_t i = 0; i < full.grid.values.size(); ++i) {
+      sign_errors += Sign(full.grid.values[i]) != Sign(tracked.grid.values[i]);
+    }
+    EXPECT_EQ(sign_errors, 0);
+    const TriangleMesh mesh_full = ExtractIsosurface(full.grid), mesh_tracked = ExtractIsosurface(tracked.grid);
+    ASSERT_GT(mesh_full.NumFaces(), 0);
+    EXPECT_EQ(mesh_tracked.vertices, mesh_full.vertices);
+    EXPECT_EQ(mesh_tracked.faces, mesh_full.faces);
+  }
+}
+
+TEST(SampleSdfGrid, TrackingMatchesFullForASphere) { ExpectTrackingMatches(Sphere, "sphere"); }
+TEST(SampleSdfGrid, TrackingMatchesFullForABox) { ExpectTrackingMatches(Box, "box"); }
+TEST(SampleSdfGrid, TrackingMatchesFullForTwoSeparateShapes) {
+  ExpectTrackingMatches([](const Eigen::Vector3d& p) { return std::min(Sphere(p), TinySphere(p)); },
+                        "sphere and tiny sphere");
+}
+
 // Beyond the trusted distance the guard decides: a thin spherical wall
 // whose "distance" is only true near it (1 elsewhere, like a network
 // trained on truncated distances) comes out wrong without the guard, where

@@ -21,17 +21,160 @@ namespace {
 
 // Level by level from step c / 2 to 1; the grid holds the coarse values
 // (filled everywhere) on entry.
+// The last level by surface continuation (SdfGridOptions::track_surface):
+// `cells` are the lowest corners of the 2-cells with a sign change;
+// `evaluated` marks the points holding a true value (updated).
+void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vector3i>& cells,
+                               std::vector<char>* evaluated, SdfGridResult* result) {
+  ScalarGrid& grid = result->grid;
+  const Eigen::Vector3i size = grid.size;
+  auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
+  auto evaluate = [&](const std::vector<size_t>& indices) {
+    if (indices.empty()) return;
+    Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(indices.size()));
+    for (size_t q = 0; q < indices.size(); ++q) {
+      const size_t idx = indices[q];
+      points.col(static_cast<Eigen::Index>(q)) =
+          grid.Point(static_cast<int>(idx % size.x()), static_cast<int>((idx / size.x()) % size.y()),
+                     static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y())));
+    }
+    Eigen::VectorXd values(points.cols());
+    sdf(points, &values);
+    result->num_evaluations += points.cols();
+    for (size_t q = 0; q < indices.size(); ++q) {
+      grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
+      (*evaluated)[indices[q]] = 1;
+    }
+  };
+  const size_t total = evaluated->size();
+  std::vector<char> queued(total, 0);  // points asked for this round
+  // Seeds: the midpoints of the 2-cells' edges whose ends change sign, then
+  // the fine cells around the half-edge that does.
+  struct HalfEdge {
+    Eigen::Vector3i from;
+    int axis;
+  };
+  std::vector<HalfEdge> edges;
+  std::vector<size_t> ask;
+  for (const Eigen::Vector3i& c : cells) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+      for (int e = 0; e < 4; ++e) {
+        Eigen::Vector3i from = c;
+        from(a1) += 2 * (e & 1);
+        from(a2) += 2 * (e >> 1);
+        Eigen::Vector3i to = from, mid = from;
+        to(axis) += 2;
+        mid(axis) += 1;
+        if ((grid.at(from.x(), from.y(), from.z()) > 0) == (grid.at(to.x(), to.y(), to.z()) > 0)) continue;
+        const size_t m = index(mid.x(), mid.y(), mid.z());
+        if (!(*evaluated)[m] && !queued[m]) queued[m] = 1, ask.push_back(m);
+        edges.push_back({from, axis});
+      }
+    }
+  }
+  evaluate(ask);
+  std::vector<char> visited(total, 0);  // fine cells by their lowest corner
+  std::vector<Eigen::Vector3i> wave;
+  auto push_cell = [&](const Eigen::Vector3i& cell) {
+    if ((cell.array() < 0).any() || (cell.array() + 1 >= size.array()).any()) return;
+    const size_t id = index(cell.x(), cell.y(), cell.z());
+    if (visited[id]) return;
+    visited[id] = 1;
+    wave.push_back(cell);
+  };
+  for (const HalfEdge& e : edges) {
+    Eigen::Vector3i mid = e.from;
+    mid(e.axis) += 1;
+    const bool from_positive = grid.at(e.from.x(), e.from.y(), e.from.z()) > 0;
+    Eigen::Vector3i start = (grid.at(mid.x(), mid.y(), mid.z()) > 0) != from_positive ? e.from : mid;
+    const int a1 = (e.axis + 1) % 3, a2 = (e.axis + 2) % 3;
+    for (int d = 0; d < 4; ++d) {
+      Eigen::Vector3i cell = start;
+      cell(a1) -= d & 1;
+      cell(a2) -= d >> 1;
+      push_cell(cell);
+    }
+  }
+  // Waves: evaluate the cells' missing corners at once, then go on across
+  // every face with a sign change.
+  while (!wave.empty()) {
+    ask.clear();
+    for (const Eigen::Vector3i& cell : wave) {
+      for (int corner = 0; corner < 8; ++corner) {
+        const size_t idx = index(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1));
+        if (!(*evaluated)[idx] && !queued[idx]) queued[idx] = 1, ask.push_back(idx);
+      }
+    }
+    evaluate(ask);
+    std::vector<Eigen::Vector3i> current;
+    current.swap(wave);
+    for (const Eigen::Vector3i& cell : current) {
+      bool sign[8];
+      for (int corner = 0; corner < 8; ++corner) {
+        sign[corner] = grid.at(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1)) > 0;
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        for (int side = 0; side < 2; ++side) {
+          // The face normal to `axis` at `side`: its four corners.
+          bool any_positive = false, any_negative = false;
+          for (int corner = 0; corner < 8; ++corner) {
+            if (((corner >> axis) & 1) != side) continue;
+            (sign[corner] ? any_positive : any_negative) = true;
+          }
+          if (!(any_positive && any_negative)) continue;
+          Eigen::Vector3i next = cell;
+          next(axis) += side ? 1 : -1;
+          push_cell(next);
+        }
+      }
+    }
+  }
+  // Fine points of the 2-cells left unevaluated: the value of a neighbour
+  // with one odd coordinate fewer (edge midpoints from corners, face centres
+  // from edge midpoints, cell centres from face centres); no surface passes
+  // between them, or the continuation would have evaluated them.
+  for (int odd = 1; odd <= 3; ++odd) {
+    for (const Eigen::Vector3i& c : cells) {
+      for (int dk = 0; dk <= 2; ++dk)
+        for (int dj = 0; dj <= 2; ++dj)
+          for (int di = 0; di <= 2; ++di) {
+            const Eigen::Vector3i p = c + Eigen::Vector3i(di, dj, dk);
+            if ((di & 1) + (dj & 1) + (dk & 1) != odd) continue;
+            const size_t idx = index(p.x(), p.y(), p.z());
+            if ((*evaluated)[idx] || queued[idx] == 2) continue;
+            // A neighbour along an odd axis (toward the cell's inside).
+            for (int axis = 0; axis < 3; ++axis) {
+              if ((p(axis) & 1) == 0) continue;
+              Eigen::Vector3i q = p;
+              q(axis) -= 1;
+              grid.values[idx] = grid.at(q.x(), q.y(), q.z());
+              break;
+            }
+            queued[idx] = 2;
+          }
+    }
+  }
+}
+
 void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, SdfGridResult* result) {
   ScalarGrid& grid = result->grid;
   const Eigen::Vector3i size = grid.size;
   const size_t total = static_cast<size_t>(size.x()) * size.y() * size.z();
   auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
+  // Points holding a true value: the coarse grid's, then each level's.
+  std::vector<char> evaluated(total, 0);
+  for (int k = 0; k < size.z(); k += options.coarse_factor)
+    for (int j = 0; j < size.y(); j += options.coarse_factor)
+      for (int i = 0; i < size.x(); i += options.coarse_factor) evaluated[index(i, j, k)] = 1;
   for (int step = options.coarse_factor / 2; step >= 1; step /= 2) {
     const int cell = 2 * step;
     const double half_diagonal = 0.5 * std::sqrt(3.0) * cell * grid.spacing;
     const double scale = (step == 1 && options.finest_band_scale >= 0) ? options.finest_band_scale : options.band_scale;
     const double band = scale * half_diagonal;
     const bool ask_guard = options.must_refine && band > options.trusted_distance;
+    const bool track = step == 1 && options.track_surface && scale == 0;
+    std::vector<Eigen::Vector3i> tracked_cells;
     std::vector<char> evaluate(total, 0);
     for (int k = 0; k + cell < size.z(); k += cell)
       for (int j = 0; j + cell < size.y(); j += cell)
@@ -48,6 +191,7 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
             refine = options.must_refine(Eigen::AlignedBox3d(grid.Point(i, j, k), grid.Point(i + cell, j + cell, k + cell)));
           }
           if (!refine) continue;
+          if (track) tracked_cells.emplace_back(i, j, k);
           for (int dk = 0; dk <= cell; dk += step)
             for (int dj = 0; dj <= cell; dj += step)
               for (int di = 0; di <= cell; di += step) {
@@ -56,8 +200,9 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
                 evaluate[index(i + di, j + dj, k + dk)] = 1;
               }
         }
+    if (track) TrackSurfaceAtFinestLevel(sdf, tracked_cells, &evaluated, result);
     std::vector<size_t> indices;
-    for (size_t idx = 0; idx < total; ++idx) {
+    for (size_t idx = 0; idx < total && !track; ++idx) {
       if (evaluate[idx]) indices.push_back(idx);
     }
     Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(indices.size()));
@@ -71,7 +216,10 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
       Eigen::VectorXd values(points.cols());
       sdf(points, &values);
       result->num_evaluations += points.cols();
-      for (size_t q = 0; q < indices.size(); ++q) grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
+      for (size_t q = 0; q < indices.size(); ++q) {
+        grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
+        evaluated[indices[q]] = 1;
+      }
     }
     // Points of this level not evaluated lie in cells with one sign and
     // every corner beyond the band: they take the value of their cell's
@@ -80,7 +228,7 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
     for (int k = 0; k < size.z(); k += step)
       for (int j = 0; j < size.y(); j += step)
         for (int i = 0; i < size.x(); i += step) {
-          if (((i | j | k) % cell) == 0 || evaluate[index(i, j, k)]) continue;
+          if (((i | j | k) % cell) == 0 || evaluate[index(i, j, k)] || evaluated[index(i, j, k)]) continue;
           const int ci = std::min(i - i % cell, size.x() - 1), cj = std::min(j - j % cell, size.y() - 1),
                     ck = std::min(k - k % cell, size.z() - 1);
           grid.at(i, j, k) = grid.at(ci, cj, ck);

@@ -38,6 +38,14 @@ struct SdfGridOptions {
   // steps); negative: band_scale. 0 refines only cells whose corners change
   // sign, which can miss features thinner than two fine cells.
   double finest_band_scale = -1.0;
+  // Hierarchical, with finest_band_scale 0 only: the last level evaluates
+  // just the corners of the fine cells the surface passes through, found by
+  // following it (face by face) from the sign changes on the edges of the
+  // previous level's cells, instead of every point of those cells. Fine
+  // points not evaluated take the sign of an evaluated neighbour. Misses
+  // only surface parts that cross no edge of a sign-changing cell (parts
+  // thinner than a fine cell), as the full last level does too.
+  bool track_surface = false;
   // Hierarchical only: the SDF's magnitudes are true distances up to this
   // value (e.g. a network trained on truncated distances); cells whose
   // band exceeds it are refined when `must_refine` says so too. Infinity:

@@ -28,6 +28,7 @@ LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z,
   grid_options.margin = 1;
   grid_options.hierarchical = true;
   grid_options.finest_band_scale = options.finest_band_scale;
+  grid_options.track_surface = options.track_surface;
   grid_options.trusted_distance = options.trusted_distance;
   const std::vector<Sphere> spheres = model.Spheres(z);
   grid_options.must_refine = [&](const Eigen::AlignedBox3d& cell) {

@@ -12,14 +12,21 @@ struct LatentMeshOptions {
   // Grid points along each side of the canonical cube; >= 8.
   int resolution = 48;
   // Coarse grid step in fine cells (a power of two); refinement goes level
-  // by level (mesh/sdf_grid.h, hierarchical). 1: evaluate everywhere.
-  int coarse_factor = 4;
+  // by level (mesh/sdf_grid.h, hierarchical). 1: evaluate everywhere. 8
+  // evaluated 10-20 % fewer points than 4 (gcasp bench mesh), with the same
+  // meshes.
+  int coarse_factor = 8;
   // Refine cells with a corner within band_scale * half-diagonal; >= 1.
   double band_scale = 1.1;
   // The last level's band scale (mesh/sdf_grid.h); negative: band_scale.
   // 0 (sign changes only) evaluates ~30 % fewer points; `gcasp bench mesh`
   // counts the meshes this changes against evaluating every grid point.
   double finest_band_scale = 0.0;
+  // With finest_band_scale 0: follow the surface at the last level and
+  // evaluate only the corners of the cells it crosses (mesh/sdf_grid.h,
+  // track_surface); `gcasp bench mesh` checks the meshes against full
+  // evaluation.
+  bool track_surface = true;
   // g_f is trained on distances clamped at 0.1 network units (0.05 NOCS):
   // beyond that its magnitudes are not distances. Cells of levels whose
   // band exceeds this are also refined when they come within
