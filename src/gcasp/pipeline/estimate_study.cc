@@ -146,6 +146,7 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
     o.estimate = variant.estimate;
     const DatasetEstimateResult r = EstimateObservations(observations, o, variant.max_frames);
     WriteEvalFrames(options.output_dir / (variant.name + ".json"), r.frames);
+    WriteTextAtomically(options.output_dir / (variant.name + ".objects.json"), ObjectRecordsJson(r));
 
     VariantOutcome out;
     out.name = variant.name;

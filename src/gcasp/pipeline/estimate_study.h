@@ -41,8 +41,8 @@ struct EstimateStudyOptions {
   // and `estimate` are the base of no variant: variants carry their own).
   DatasetEstimateOptions dataset;
   std::vector<EstimateVariant> variants;
-  // Writes study.json, study.md and <variant>.json (predictions for
-  // gcasp eval) here.
+  // Writes study.json, study.md, <variant>.json (predictions for gcasp
+  // eval) and <variant>.objects.json (per-object records) here.
   std::filesystem::path output_dir;
 
   // Throws std::invalid_argument naming the field.
