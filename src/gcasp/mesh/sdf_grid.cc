@@ -21,6 +21,29 @@ namespace {
 
 // Level by level from step c / 2 to 1; the grid holds the coarse values
 // (filled everywhere) on entry.
+// Evaluates `sdf` at the grid points `indices` (one batch) into the grid,
+// marking them in `evaluated`.
+void EvaluateAt(const BatchSdf& sdf, const std::vector<size_t>& indices, std::vector<char>* evaluated,
+                SdfGridResult* result) {
+  if (indices.empty()) return;
+  ScalarGrid& grid = result->grid;
+  const Eigen::Vector3i size = grid.size;
+  Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(indices.size()));
+  for (size_t q = 0; q < indices.size(); ++q) {
+    const size_t idx = indices[q];
+    points.col(static_cast<Eigen::Index>(q)) =
+        grid.Point(static_cast<int>(idx % size.x()), static_cast<int>((idx / size.x()) % size.y()),
+                   static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y())));
+  }
+  Eigen::VectorXd values(points.cols());
+  sdf(points, &values);
+  result->num_evaluations += points.cols();
+  for (size_t q = 0; q < indices.size(); ++q) {
+    grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
+    (*evaluated)[indices[q]] = 1;
+  }
+}
+
 // The last level by surface continuation (SdfGridOptions::track_surface):
 // `cells` are the lowest corners of the 2-cells with a sign change;
 // `evaluated` marks the points holding a true value (updated).
@@ -29,23 +52,7 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
   ScalarGrid& grid = result->grid;
   const Eigen::Vector3i size = grid.size;
   auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
-  auto evaluate = [&](const std::vector<size_t>& indices) {
-    if (indices.empty()) return;
-    Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(indices.size()));
-    for (size_t q = 0; q < indices.size(); ++q) {
-      const size_t idx = indices[q];
-      points.col(static_cast<Eigen::Index>(q)) =
-          grid.Point(static_cast<int>(idx % size.x()), static_cast<int>((idx / size.x()) % size.y()),
-                     static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y())));
-    }
-    Eigen::VectorXd values(points.cols());
-    sdf(points, &values);
-    result->num_evaluations += points.cols();
-    for (size_t q = 0; q < indices.size(); ++q) {
-      grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
-      (*evaluated)[indices[q]] = 1;
-    }
-  };
+  auto evaluate = [&](const std::vector<size_t>& indices) { EvaluateAt(sdf, indices, evaluated, result); };
   const size_t total = evaluated->size();
   std::vector<char> queued(total, 0);  // points asked for this round
   // Seeds: the midpoints of the 2-cells' edges whose ends change sign, then
@@ -201,25 +208,12 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
               }
         }
     if (track) TrackSurfaceAtFinestLevel(sdf, tracked_cells, &evaluated, result);
-    std::vector<size_t> indices;
-    for (size_t idx = 0; idx < total && !track; ++idx) {
-      if (evaluate[idx]) indices.push_back(idx);
-    }
-    Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(indices.size()));
-    for (size_t q = 0; q < indices.size(); ++q) {
-      const size_t idx = indices[q];
-      points.col(static_cast<Eigen::Index>(q)) =
-          grid.Point(static_cast<int>(idx % size.x()), static_cast<int>((idx / size.x()) % size.y()),
-                     static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y())));
-    }
-    if (!indices.empty()) {
-      Eigen::VectorXd values(points.cols());
-      sdf(points, &values);
-      result->num_evaluations += points.cols();
-      for (size_t q = 0; q < indices.size(); ++q) {
-        grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
-        evaluated[indices[q]] = 1;
+    if (!track) {
+      std::vector<size_t> indices;
+      for (size_t idx = 0; idx < total; ++idx) {
+        if (evaluate[idx]) indices.push_back(idx);
       }
+      EvaluateAt(sdf, indices, &evaluated, result);
     }
     // Points of this level not evaluated lie in cells with one sign and
     // every corner beyond the band: they take the value of their cell's
