@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
 #include "gcasp/eval/chamfer.h"
 #include "gcasp/raycast/ray_caster.h"
@@ -99,12 +100,14 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
 #pragma omp parallel for schedule(dynamic, 1024)
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = points.col(i);
-    std::optional<ClosestPoint> closest = caster.ClosestWithin(p, guesses(i));
-    if (!closest) closest = caster.Closest(p, bounds(i));
-    double distance = closest->distance;
+    std::optional<ClosestPoint> found = caster.ClosestWithin(p, guesses(i));
+    if (!found) found = caster.Closest(p, bounds(i));
+    CHECK(found) << "SampleSdf: no closest point on a non-empty mesh";
+    const ClosestPoint& closest = *found;
+    const double distance = closest.distance;
     bool inside;
     if (options.sign_method == SignMethod::kPseudoNormal) {
-      inside = (p - closest->point).dot(closest->pseudo_normal) < 0.0;
+      inside = (p - closest.point).dot(closest.pseudo_normal) < 0.0;
     } else {
       int votes = 0;
       for (const Eigen::Vector3d& d : directions) votes += caster.CountCrossings(p, d) % 2;
