@@ -1,9 +1,6 @@
 // gcasp: category-level object shape and pose estimation with semantic
 // primitives, and the tools around it.
 #include <malloc.h>
-#include <unistd.h>
-
-#include <cstdlib>
 
 #include <exception>
 #include <iostream>
@@ -31,26 +28,9 @@ void SetCommandLine(int argc, char** argv) {
   }
 }
 
-// OpenBLAS 0.3.21 (Debian 12) does not know AMD's AVX-512 CPUs (Zen 4 and
-// 5) and runs its AVX2 kernels there; its SkylakeX kernels made g_f
-// inference 1.6x faster on such a machine (gcasp bench mesh). OpenBLAS
-// reads OPENBLAS_CORETYPE when it loads, before main, so gcasp sets it and
-// runs itself again, once; a user's own OPENBLAS_CORETYPE is kept.
-void SelectBlasKernels(char** argv) {
-  if (std::getenv("OPENBLAS_CORETYPE") != nullptr) return;
-  __builtin_cpu_init();
-  const bool amd_avx512 = __builtin_cpu_is("amd") && __builtin_cpu_supports("avx512f") &&
-                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
-                          __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512cd");
-  if (!amd_avx512) return;
-  if (::setenv("OPENBLAS_CORETYPE", "SkylakeX", 1) != 0) return;
-  ::execv("/proc/self/exe", argv);
-  // Not re-executed: go on with the default kernels.
-}
 }  // namespace gcasp
 
 int main(int argc, char** argv) {
-  gcasp::SelectBlasKernels(argv);
   // Keep freed memory in the heap instead of returning large blocks to the
   // kernel: per-frame images (and libtorch's tensors) are allocated over and
   // over, and fresh mmap'd pages cost a page fault and zeroing each time.
