@@ -234,6 +234,20 @@ TEST(SampleSdfGrid, MeshOfTheSphereIsWatertight) {
 }
 
 
+// Every grid point has the sign of the full evaluation's, and the meshes
+// are identical.
+void ExpectSameSignsAndMesh(const SdfGridResult& full, const SdfGridResult& pruned) {
+  int sign_errors = 0;
+  for (size_t i = 0; i < full.grid.values.size(); ++i) {
+    sign_errors += Sign(full.grid.values[i]) != Sign(pruned.grid.values[i]);
+  }
+  EXPECT_EQ(sign_errors, 0);
+  const TriangleMesh mesh_full = ExtractIsosurface(full.grid), mesh_pruned = ExtractIsosurface(pruned.grid);
+  ASSERT_GT(mesh_full.NumFaces(), 0);
+  EXPECT_EQ(mesh_pruned.vertices, mesh_full.vertices);
+  EXPECT_EQ(mesh_pruned.faces, mesh_full.faces);
+}
+
 // Level-by-level refinement: the same signs and the identical mesh as
 // evaluating everywhere, with fewer evaluations than refining at once.
 void ExpectHierarchicalMatches(const PointSdf& f, const char* name, double band_scale) {
@@ -248,15 +262,7 @@ void ExpectHierarchicalMatches(const PointSdf& f, const char* name, double band_
     const SdfGridResult levels = SampleSdfGrid(Batch(f, &calls), kBounds, options);
     EXPECT_EQ(calls, levels.num_evaluations);
     EXPECT_LT(levels.num_evaluations, at_once.num_evaluations);
-    int sign_errors = 0;
-    for (size_t i = 0; i < full.grid.values.size(); ++i) {
-      sign_errors += Sign(full.grid.values[i]) != Sign(levels.grid.values[i]);
-    }
-    EXPECT_EQ(sign_errors, 0);
-    const TriangleMesh mesh_full = ExtractIsosurface(full.grid), mesh_levels = ExtractIsosurface(levels.grid);
-    ASSERT_GT(mesh_full.NumFaces(), 0);
-    EXPECT_EQ(mesh_levels.vertices, mesh_full.vertices);
-    EXPECT_EQ(mesh_levels.faces, mesh_full.faces);
+    ExpectSameSignsAndMesh(full, levels);
   }
 }
 
@@ -283,15 +289,7 @@ void ExpectTrackingMatches(const PointSdf& f, const char* name) {
     const SdfGridResult tracked = SampleSdfGrid(Batch(f, &calls), kBounds, options);
     EXPECT_EQ(calls, tracked.num_evaluations);
     EXPECT_LT(tracked.num_evaluations, untracked.num_evaluations);
-    int sign_errors = 0;
-    for (size_t i = 0; i < full.grid.values.size(); ++i) {
-      sign_errors += Sign(full.grid.values[i]) != Sign(tracked.grid.values[i]);
-    }
-    EXPECT_EQ(sign_errors, 0);
-    const TriangleMesh mesh_full = ExtractIsosurface(full.grid), mesh_tracked = ExtractIsosurface(tracked.grid);
-    ASSERT_GT(mesh_full.NumFaces(), 0);
-    EXPECT_EQ(mesh_tracked.vertices, mesh_full.vertices);
-    EXPECT_EQ(mesh_tracked.faces, mesh_full.faces);
+    ExpectSameSignsAndMesh(full, tracked);
   }
 }
 
