@@ -158,13 +158,31 @@ TEST(SymmetricNocsBoxIoUTest, BottleTurnedAboutY) {
     const double symmetric = SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle,
                                                  Category::kBottle, /*handle_visible=*/true, mode);
     EXPECT_GT(symmetric, plain);  // strictly: the 37° turn costs overlap
-    EXPECT_EQ(symmetric, MaxOverTwentyTurns(p, mode));
-    // The best turn, -36°, leaves 1°: close to 1 but not 1.
-    EXPECT_GT(symmetric, 0.95);
-    EXPECT_LT(symmetric, 1.0 - 1e-6);
+    if (mode == IouMode::kLegacy) {
+      EXPECT_EQ(symmetric, MaxOverTwentyTurns(p, mode));
+      // The best turn, -36°, leaves 1°: close to 1 but not 1.
+      EXPECT_GT(symmetric, 0.95);
+      EXPECT_LT(symmetric, 1.0 - 1e-6);
+    } else {
+      // Exact: every angle counts, so the 37° turn is undone entirely.
+      EXPECT_GT(symmetric, MaxOverTwentyTurns(p, mode));
+      EXPECT_NEAR(symmetric, 1.0, 1e-7);
+    }
     for (Category category : {Category::kBowl, Category::kCan}) {
       EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, category, category, true, mode), symmetric);
     }
+  }
+}
+
+TEST(SymmetricNocsBoxIoUTest, ExactModeFindsTheBestTurnBetweenTheTwenty) {
+  // 9° is half a step: the farthest from the 20 turns.
+  for (double degrees : {9.0, 27.0, 171.0, -81.0}) {
+    const SymmetricPair p = TurnedAboutY(degrees);
+    EXPECT_NEAR(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBowl, Category::kBowl, true,
+                                    IouMode::kExact),
+                1.0, 1e-7)
+        << degrees;
+    EXPECT_LT(MaxOverTwentyTurns(p, IouMode::kExact), 0.95) << degrees;
   }
 }
 
@@ -192,7 +210,7 @@ TEST(SymmetricNocsBoxIoUTest, AsymmetricCasesAreThePlainIoU) {
               plain);
     // A mug with its handle hidden is symmetric.
     EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kMug, Category::kMug, false, mode),
-              MaxOverTwentyTurns(p, mode));
+              SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kBottle, true, mode));
     // Different categories: no symmetry is used.
     EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kCan, true, mode),
               plain);

@@ -75,16 +75,35 @@ double SymmetricNocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
     return NocsBoxIoU(camera_from_object_1, camera_from_object_2, size_1, size_2, mode);
   }
   constexpr int kNumRotations = 20;
-  double max_iou = 0.0;
-  for (int i = 0; i < kNumRotations; ++i) {
-    const double theta = 2.0 * M_PI * i / static_cast<double>(kNumRotations);
+  auto iou_at = [&](double theta) {
     Eigen::Matrix4d y_rotation = Eigen::Matrix4d::Identity();
     y_rotation(0, 0) = std::cos(theta);
     y_rotation(0, 2) = std::sin(theta);
     y_rotation(2, 0) = -std::sin(theta);
     y_rotation(2, 2) = std::cos(theta);
-    max_iou = std::max(max_iou, NocsBoxIoU(camera_from_object_1 * y_rotation,
-                                           camera_from_object_2, size_1, size_2, mode));
+    return NocsBoxIoU(camera_from_object_1 * y_rotation, camera_from_object_2, size_1, size_2, mode);
+  };
+  double max_iou = 0.0, best_theta = 0.0;
+  for (int i = 0; i < kNumRotations; ++i) {
+    const double theta = 2.0 * M_PI * i / static_cast<double>(kNumRotations);
+    const double iou = iou_at(theta);
+    if (iou > max_iou) max_iou = iou, best_theta = theta;
+  }
+  if (mode == IouMode::kExact) {
+    // The best of all turns: it lies within half a step of the best of the
+    // 20, where the overlap rises toward it (golden-section search).
+    constexpr double kInvPhi = 0.6180339887498949;
+    double lo = best_theta - M_PI / kNumRotations, hi = best_theta + M_PI / kNumRotations;
+    double a = hi - kInvPhi * (hi - lo), b = lo + kInvPhi * (hi - lo);
+    double fa = iou_at(a), fb = iou_at(b);
+    for (int it = 0; it < 60; ++it) {  // the interval shrinks to ~1e-13 rad
+      if (fa < fb) {
+        lo = a, a = b, fa = fb, b = lo + kInvPhi * (hi - lo), fb = iou_at(b);
+      } else {
+        hi = b, b = a, fb = fa, a = hi - kInvPhi * (hi - lo), fa = iou_at(a);
+      }
+    }
+    max_iou = std::max({max_iou, fa, fb});
   }
   return max_iou;
 }

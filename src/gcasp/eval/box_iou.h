@@ -25,9 +25,12 @@ double NocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
                   const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2,
                   IouMode mode);
 
-// As the reference: when both are the same y-symmetric category (bottle,
-// bowl, can; mug with invisible handle), the maximum over 20 rotations of
-// box 1 about its y axis (angles 2πi/20), else NocsBoxIoU.
+// When both are the same y-symmetric category (bottle, bowl, can; mug with
+// invisible handle): legacy, as the reference, the maximum over 20
+// rotations of box 1 about its y axis (angles 2πi/20); exact, the maximum
+// over every angle (the 20, then refined around the best: a symmetric
+// object's yaw is arbitrary, and 18° steps can leave 9° between square
+// footprints). Else NocsBoxIoU.
 double SymmetricNocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
                            const Eigen::Matrix4d& camera_from_object_2,
                            const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2,
