@@ -580,10 +580,13 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   auto file = [&](const char* suffix) { return fs::path(prefix.string() + suffix); };
   const RgbdFrame& frame = data.frame;
   const int w = frame.intrinsics.width, h = frame.intrinsics.height;
-  // Fast PNG encoding (run-length strategy, measured ~15% faster than the
-  // default at level 1 and smaller here): encoding dominates a frame's cost.
+  // Fast PNG encoding: encoding dominates a frame's cost. OpenCV (4.6)
+  // takes its fast path (libpng's SUB filter, zlib level 1) only when no
+  // compression level is given; naming level 1 keeps libpng's adaptive
+  // filter choice, which made each PNG ~2x slower for ~5 % smaller files
+  // here. Run-length strategy on top.
   auto write_png = [](const fs::path& path, const cv::Mat& image) {
-    WriteImageAtomically(path, image, {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE});
+    WriteImageAtomically(path, image, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE});
   };
   cv::Mat bgr;
   cv::cvtColor(frame.color, bgr, cv::COLOR_RGB2BGR);
