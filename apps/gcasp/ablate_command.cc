@@ -18,7 +18,6 @@ std::function<int()> RegisterAblateCommand(CLI::App& app) {
   };
   auto flags = std::make_shared<Flags>();
   EstimateStudyOptions& o = flags->options;
-  o.dataset.oracle_cache = "";
   app.add_option("--data", o.dataset.data_dir, "NOCS-layout synthetic dataset root (with ground truth)")->required();
   app.add_option("--out", o.output_dir, "Output folder: study.md, study.json, <variant>.json")->required();
   app.add_option("--models", o.dataset.models_root, "Shape models root")->capture_default_str();

@@ -1,6 +1,4 @@
 // gcasp estimate: shape, pose and size of every object of a dataset.
-#include <algorithm>
-
 #include "commands.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
@@ -49,17 +47,9 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
     std::filesystem::path records = flags->out;
     records.replace_extension(".objects.json");
     WriteTextAtomically(records, ObjectRecordsJson(result));
-    int estimated = 0;
-    std::vector<double> ms;
-    for (const auto& r : result.objects) {
-      if (r.reason.empty()) {
-        ++estimated;
-        ms.push_back(1e3 * (r.summary.shape_seconds + r.summary.pose_seconds));
-      }
-    }
-    std::sort(ms.begin(), ms.end());
-    LOG(INFO) << "estimated " << estimated << " of " << result.objects.size() << " objects in " << result.frames.size()
-              << " frames (median " << (ms.empty() ? 0.0 : ms[ms.size() / 2])
+    const EstimateTimings timings = SummarizeEstimates(result.objects);
+    LOG(INFO) << "estimated " << timings.num_estimated << " of " << result.objects.size() << " objects in " << result.frames.size()
+              << " frames (median " << timings.median_ms
               << " ms shape + pose per object); " << result.problems.size() << " problems; wrote "
               << flags->out.string() << " and " << records.string();
     return 0;

@@ -88,15 +88,12 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
   read.read_imperfect_mask = options.use_imperfect_masks;
   const NocsDataset dataset(options.data_dir, read);
   DatasetObservations out;
-  std::map<Category, std::string> weights_sha256;
   auto model_of = [&](Category c) -> const CategoryModel& {
     auto& slot = out.models[c];
     if (!slot) {
-      const fs::path dir = ShapeModelDir(options.models_root, c);
-      ShapeModel model = ShapeModel::Load(dir);
+      ShapeModel model = ShapeModel::Load(ShapeModelDir(options.models_root, c));
       SphereDecoder decoder = SphereDecoder::FromModel(model);
       slot = std::make_shared<const CategoryModel>(CategoryModel{std::move(model), std::move(decoder)});
-      weights_sha256[c] = Sha256OfFile(dir / "weights.pt");
     }
     return *slot;
   };
@@ -148,7 +145,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
           OracleShape shape;
           shape.mesh_path = *model_path;
           shape.mesh_in_object = meshes.Load(*model_path).mesh_in_object;
-          const std::string key = OracleKey(*model_path, weights_sha256.at(gt.category), options);
+          const std::string key = OracleKey(*model_path, cm.model.provenance().weights_sha256, options);
           const auto cached = cache.find(key);
           if (cached != cache.end() && static_cast<int>(cached->second.z.size()) == cm.decoder.latent_dim()) {
             shape.z = Eigen::Map<const LatentCode>(cached->second.z.data(), cm.decoder.latent_dim());
@@ -279,6 +276,25 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
 
 DatasetEstimateResult EstimateDataset(const DatasetEstimateOptions& options) {
   return EstimateObservations(ReadDatasetObservations(options), options);
+}
+
+EstimateTimings SummarizeEstimates(const std::vector<ObjectRecord>& objects) {
+  EstimateTimings t;
+  std::vector<double> ms;
+  double iterations = 0;
+  for (const ObjectRecord& r : objects) {
+    if (!r.reason.empty()) continue;
+    ms.push_back(1e3 * (r.summary.shape_seconds + r.summary.pose_seconds));
+    iterations += r.summary.shape.ransac_total_iterations > 0 ? r.summary.shape.ransac_total_iterations
+                                                              : r.summary.shape.iterations;
+  }
+  t.num_estimated = static_cast<int>(ms.size());
+  if (!ms.empty()) {
+    std::sort(ms.begin(), ms.end());
+    t.median_ms = ms[ms.size() / 2];
+    t.mean_iterations = iterations / static_cast<double>(ms.size());
+  }
+  return t;
 }
 
 std::string ObjectRecordsJson(const DatasetEstimateResult& result) {

@@ -86,6 +86,16 @@ struct DatasetEstimateResult {
   std::vector<std::string> problems;
 };
 
+// Over the objects with an estimate: their number, the median milliseconds
+// of shape + pose per object and the mean shape optimisation steps (with
+// descriptor RANSAC, of all hypotheses); zeros when there are none.
+struct EstimateTimings {
+  int num_estimated = 0;
+  double median_ms = 0.0;
+  double mean_iterations = 0.0;
+};
+EstimateTimings SummarizeEstimates(const std::vector<ObjectRecord>& objects);
+
 // The two halves of EstimateDataset, for running many estimator settings
 // on the same observations (gcasp ablate).
 

@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -89,14 +91,15 @@ void EstimateStudyOptions::Check() const {
 
 namespace {
 
-template <typename F>
-std::array<double, kNumCategories + 1> MeanPerCategory(const std::vector<ObjectRecord>& objects, F value) {
+// Mean chamfer x1e-3 per category of (category, chamfer) pairs, chamfers
+// < 0 unmeasured; [6] = the mean of the categories (as the APs); -1 where
+// none was measured.
+std::array<double, kNumCategories + 1> MeanChamferX1e3(const std::vector<std::pair<Category, double>>& values) {
   std::array<double, kNumCategories + 1> sum{}, n{};
-  for (const ObjectRecord& r : objects) {
-    const double x = value(r);
-    if (x < 0) continue;
-    const int c = Id(r.category) - 1;
-    sum[c] += x, n[c] += 1;
+  for (const auto& [category, chamfer] : values) {
+    if (chamfer < 0) continue;
+    const int c = Id(category) - 1;
+    sum[c] += chamfer * 1e3, n[c] += 1;
   }
   std::array<double, kNumCategories + 1> mean{};
   double all = 0;
@@ -105,7 +108,7 @@ std::array<double, kNumCategories + 1> MeanPerCategory(const std::vector<ObjectR
     mean[c] = n[c] > 0 ? sum[c] / n[c] : -1.0;
     if (n[c] > 0) all += mean[c], ++categories;
   }
-  mean[kNumCategories] = categories > 0 ? all / categories : -1.0;  // mean of the categories, as the APs
+  mean[kNumCategories] = categories > 0 ? all / categories : -1.0;
   return mean;
 }
 
@@ -126,16 +129,13 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
   study.problems = observations.problems;
   study.num_objects = static_cast<int>(observations.objects.size());
   {
-    std::vector<ObjectRecord> oracle_records;
+    std::vector<std::pair<Category, double>> oracle;
     for (const ObservedObject& o : observations.objects) {
       if (o.oracle_shape < 0) continue;
-      ObjectRecord r;
-      r.category = o.ground_truth.category;
-      r.oracle_chamfer = observations.oracle_shapes[static_cast<size_t>(o.oracle_shape)].chamfer;
-      oracle_records.push_back(r);
+      oracle.emplace_back(o.ground_truth.category,
+                          observations.oracle_shapes[static_cast<size_t>(o.oracle_shape)].chamfer);
     }
-    study.oracle_chamfer_x1e3 =
-        MeanPerCategory(oracle_records, [](const ObjectRecord& r) { return r.oracle_chamfer < 0 ? -1 : r.oracle_chamfer * 1e3; });
+    study.oracle_chamfer_x1e3 = MeanChamferX1e3(oracle);
   }
   MapOptions exact_options;
   exact_options.iou_mode = IouMode::kExact;
@@ -153,20 +153,10 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
     out.group = variant.group;
     out.num_frames = static_cast<int>(r.frames.size());
     out.num_objects = static_cast<int>(r.objects.size());
-    std::vector<double> ms;
-    double iterations = 0;
-    for (const ObjectRecord& rec : r.objects) {
-      if (!rec.reason.empty()) continue;
-      ++out.num_estimated;
-      ms.push_back(1e3 * (rec.summary.shape_seconds + rec.summary.pose_seconds));
-      iterations += rec.summary.shape.ransac_total_iterations > 0 ? rec.summary.shape.ransac_total_iterations
-                                                                  : rec.summary.shape.iterations;
-    }
-    if (!ms.empty()) {
-      std::sort(ms.begin(), ms.end());
-      out.median_ms = ms[ms.size() / 2];
-      out.mean_iterations = iterations / static_cast<double>(ms.size());
-    }
+    const EstimateTimings timings = SummarizeEstimates(r.objects);
+    out.num_estimated = timings.num_estimated;
+    out.median_ms = timings.median_ms;
+    out.mean_iterations = timings.mean_iterations;
     const MapResult legacy = ComputeMap(r.frames), exact = ComputeMap(r.frames, exact_options);
     for (int c = 0; c <= kNumCategories; ++c) {
       const std::optional<Category> cat =
@@ -174,7 +164,9 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
       out.legacy[c] = GetStandardMetrics(legacy, cat);
       out.exact[c] = GetStandardMetrics(exact, cat);
     }
-    out.chamfer_x1e3 = MeanPerCategory(r.objects, [](const ObjectRecord& rec) { return rec.chamfer < 0 ? -1 : rec.chamfer * 1e3; });
+    std::vector<std::pair<Category, double>> chamfers;
+    for (const ObjectRecord& rec : r.objects) chamfers.emplace_back(rec.category, rec.chamfer);
+    out.chamfer_x1e3 = MeanChamferX1e3(chamfers);
     LOG(INFO) << "variant " << out.name << ": " << out.num_estimated << "/" << out.num_objects
               << " objects, IoU75 " << out.legacy[kNumCategories].iou75 * 100 << ", 5deg2cm "
               << out.legacy[kNumCategories].deg5_cm2 * 100 << ", CD " << out.chamfer_x1e3[kNumCategories]

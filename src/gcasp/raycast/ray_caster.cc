@@ -184,6 +184,15 @@ struct RayCaster::Impl {
   std::vector<Mesh> meshes;
 
   void RequireCommitted() const { CHECK(committed) << "RayCaster::Commit() must be called before queries"; }
+  // Closest-point queries need a committed scene of meshes (no instances).
+  void RequireClosestQueries() const {
+    RequireCommitted();
+    for (const Mesh& m : meshes) CHECK(!m.instance) << "RayCaster::Closest does not support instances";
+  }
+
+  // The closest surface point if it lies within `radius` of the query: one
+  // point query of that ball (callers check the scene).
+  std::optional<ClosestPoint> SearchBall(const Eigen::Vector3d& query, double radius) const;
 
   Eigen::Vector3d PseudoNormal(const ShapeData& m, int f, Feature feature) const {
     const Eigen::Vector3i face = m.mesh.faces.col(f);
@@ -239,6 +248,31 @@ struct RayCaster::Impl {
     return false;
   }
 };
+
+std::optional<ClosestPoint> RayCaster::Impl::SearchBall(const Eigen::Vector3d& query, double radius) const {
+  ClosestQuery q{this, query};
+  RTCPointQuery point_query;
+  point_query.x = static_cast<float>(query.x());
+  point_query.y = static_cast<float>(query.y());
+  point_query.z = static_cast<float>(query.z());
+  point_query.time = 0.0f;
+  point_query.radius = std::isfinite(radius) ? static_cast<float>(radius * (1.0 + 1e-6) + 1e-9)
+                                             : std::numeric_limits<float>::infinity();
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene, &point_query, &context, ClosestPointCallback, &q);
+  // Triangles outside the ball were not searched: a point found beyond it
+  // (possible with the float margin) may not be the closest.
+  if (q.primitive < 0 || std::sqrt(q.best_squared) > radius) return std::nullopt;
+  const ShapeData& m = *meshes[q.geometry].data;
+  ClosestPoint result;
+  result.point = q.point;
+  result.distance = std::sqrt(q.best_squared);
+  result.id = meshes[q.geometry].id;
+  result.primitive = q.primitive;
+  result.pseudo_normal = PseudoNormal(m, q.primitive, q.feature);
+  return result;
+}
 
 RayCaster::RayCaster() : impl_(std::make_unique<Impl>()) {
   impl_->device = SharedDevice();
@@ -336,7 +370,7 @@ int RayCaster::CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector
 }
 
 std::optional<ClosestPoint> RayCaster::Closest(const Eigen::Vector3d& query, double max_distance) const {
-  impl_->RequireCommitted();
+  impl_->RequireClosestQueries();
   if (impl_->meshes.empty()) return std::nullopt;
   // Point queries are cheap when the radius is small: search a growing ball
   // (x1.15 per round: the last ball then holds few triangles beyond the
@@ -348,37 +382,15 @@ std::optional<ClosestPoint> RayCaster::Closest(const Eigen::Vector3d& query, dou
   const double first_radius = std::isfinite(max_distance) ? max_distance * (1.0 + 1e-6) + 1e-9 : 0.01 * extent;
   for (double radius = first_radius;; radius *= 1.15) {
     const bool last = radius > 4.0 * extent;
-    auto found = ClosestWithin(query, last ? std::numeric_limits<double>::infinity() : radius);
+    auto found = impl_->SearchBall(query, last ? std::numeric_limits<double>::infinity() : radius);
     if (found || last) return found;
   }
 }
 
 std::optional<ClosestPoint> RayCaster::ClosestWithin(const Eigen::Vector3d& query, double radius) const {
-  impl_->RequireCommitted();
+  impl_->RequireClosestQueries();
   if (impl_->meshes.empty()) return std::nullopt;
-  for (const Impl::Mesh& m : impl_->meshes) CHECK(!m.instance) << "RayCaster::Closest does not support instances";
-  Impl::ClosestQuery q{impl_.get(), query};
-  RTCPointQuery point_query;
-  point_query.x = static_cast<float>(query.x());
-  point_query.y = static_cast<float>(query.y());
-  point_query.z = static_cast<float>(query.z());
-  point_query.time = 0.0f;
-  point_query.radius = std::isfinite(radius) ? static_cast<float>(radius * (1.0 + 1e-6) + 1e-9)
-                                             : std::numeric_limits<float>::infinity();
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(impl_->scene, &point_query, &context, Impl::ClosestPointCallback, &q);
-  // Triangles outside the ball were not searched: a point found beyond it
-  // (possible with the float margin) may not be the closest.
-  if (q.primitive < 0 || std::sqrt(q.best_squared) > radius) return std::nullopt;
-  const ShapeData& m = *impl_->meshes[q.geometry].data;
-  ClosestPoint result;
-  result.point = q.point;
-  result.distance = std::sqrt(q.best_squared);
-  result.id = impl_->meshes[q.geometry].id;
-  result.primitive = q.primitive;
-  result.pseudo_normal = impl_->PseudoNormal(m, q.primitive, q.feature);
-  return result;
+  return impl_->SearchBall(query, radius);
 }
 
 DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world) const {

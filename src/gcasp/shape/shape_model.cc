@@ -364,6 +364,7 @@ ShapeModel ShapeModel::Load(const fs::path& dir) {
     }
     tensor.copy_(stored);
   }
+  provenance.weights_sha256 = sha256;
   model.impl_->provenance = provenance;
   return model;
 }

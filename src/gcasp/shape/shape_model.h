@@ -58,6 +58,9 @@ struct ShapeModelProvenance {
   std::vector<std::pair<std::string, double>> final_losses;
   // Free text: machine, notes.
   std::string notes;
+  // The weights' sha256 as checked by Load (empty for a fresh model; Save
+  // writes the sha256 of what it saves).
+  std::string weights_sha256;
 };
 
 class ShapeModel {
