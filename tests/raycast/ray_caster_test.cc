@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <random>
 
@@ -17,7 +16,6 @@ namespace gcasp {
 namespace {
 
 using testing::BoxMesh;
-using testing::BoxSdf;
 using testing::IcoSphere;
 using testing::UnitCube;
 
@@ -64,48 +62,6 @@ bool InTriangle(const TriangleMesh& mesh, int f, const Eigen::Vector3d& p, doubl
   return true;
 }
 
-// Independent reference for closest points: brute-force distance (plane,
-// then edges) and the generalized winding number (van Oosterom-Strackee
-// solid angles), ~1 inside and ~0 outside a closed outward mesh.
-double SegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * (b - a))).norm();
-}
-double BruteForceDistance(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
-  double best = kInf;
-  for (int f = 0; f < mesh.NumFaces(); ++f) {
-    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)),
-                          c = mesh.vertices.col(mesh.faces(2, f));
-    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-    const Eigen::Vector3d projected = p - (p - a).dot(n) * n;
-    if ((b - a).cross(projected - a).dot(n) >= 0 && (c - b).cross(projected - b).dot(n) >= 0 &&
-        (a - c).cross(projected - c).dot(n) >= 0) {
-      best = std::min(best, std::abs((p - a).dot(n)));
-    } else {
-      best = std::min({best, SegmentDistance(p, a, b), SegmentDistance(p, b, c), SegmentDistance(p, c, a)});
-    }
-  }
-  return best;
-}
-double WindingNumber(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
-  double total = 0.0;
-  for (int f = 0; f < mesh.NumFaces(); ++f) {
-    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)) - p, b = mesh.vertices.col(mesh.faces(1, f)) - p,
-                          c = mesh.vertices.col(mesh.faces(2, f)) - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    total += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
-  }
-  return total / (4.0 * std::numbers::pi);
-}
-
-// The unit cube with its corner (1, 1, 1) pushed in to (0.6, 0.6, 0.6): a
-// pit of six triangles meeting at a concave vertex along concave edges.
-TriangleMesh DentedCube() {
-  TriangleMesh mesh = UnitCube();
-  mesh.vertices.col(7) = Eigen::Vector3d::Constant(0.6);
-  return mesh;
-}
-
 // ---------------------------------------------------------------------------
 // Intersect and CountCrossings.
 
@@ -114,7 +70,6 @@ TEST(RayCaster, EmptySceneHitsNothing) {
   caster.Commit();
   EXPECT_FALSE(caster.Intersect(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
   EXPECT_EQ(caster.CountCrossings(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()), 0);
-  EXPECT_FALSE(caster.Closest(Eigen::Vector3d::Zero()));
   const Intrinsics intrinsics{.width = 8, .height = 6, .fx = 10, .fy = 10, .cx = 3.5, .cy = 2.5};
   const DepthImages images = caster.Render(intrinsics, Sim3d());
   EXPECT_EQ(cv::countNonZero(images.depth_m), 0);
@@ -212,187 +167,6 @@ TEST(RayCaster, IdsNeedNotBeUnique) {
   ASSERT_TRUE(a && b);
   EXPECT_EQ(a->id, 5);
   EXPECT_EQ(b->id, 5);
-}
-
-// ---------------------------------------------------------------------------
-// Closest.
-
-struct ClosestCase {
-  Eigen::Vector3d query;
-  Eigen::Vector3d point;
-  Eigen::Vector3d pseudo_normal;
-  bool inside;
-};
-
-// Faces, edges and corners of the unit cube, from outside and inside.
-TEST(RayCaster, ClosestOnCubeFacesEdgesAndCorners) {
-  RayCaster caster;
-  caster.AddMesh(UnitCube(), 9);
-  caster.Commit();
-  const double s2 = std::sqrt(0.5), s3 = std::sqrt(1.0 / 3.0);
-  const ClosestCase cases[] = {
-      // Face interiors.
-      {{0.3, 0.6, 1.25}, {0.3, 0.6, 1.0}, {0, 0, 1}, false},
-      {{0.3, 0.6, 0.9}, {0.3, 0.6, 1.0}, {0, 0, 1}, true},
-      {{-0.2, 0.7, 0.2}, {0.0, 0.7, 0.2}, {-1, 0, 0}, false},
-      // On a quad's diagonal (an edge inside a flat face): the face normal.
-      {{0.4, 0.4, 1.1}, {0.4, 0.4, 1.0}, {0, 0, 1}, false},
-      {{0.4, 0.4, 0.9}, {0.4, 0.4, 1.0}, {0, 0, 1}, true},
-      // Cube edges from outside: the mean of the two face normals.
-      {{1.2, 0.5, 1.1}, {1.0, 0.5, 1.0}, {s2, 0, s2}, false},
-      {{0.25, -0.3, -0.1}, {0.25, 0.0, 0.0}, {0, -s2, -s2}, false},
-      // Corners from outside: angle-weighted, (1, 1, 1) / sqrt 3 up to signs.
-      {{1.1, 1.2, 1.3}, {1.0, 1.0, 1.0}, {s3, s3, s3}, false},
-      {{-0.1, 1.05, -0.2}, {0.0, 1.0, 0.0}, {-s3, s3, -s3}, false},
-      // Inside near an edge and a corner: the nearest face.
-      {{0.95, 0.5, 0.9}, {1.0, 0.5, 0.9}, {1, 0, 0}, true},
-      {{0.9, 0.97, 0.85}, {0.9, 1.0, 0.85}, {0, 1, 0}, true},
-  };
-  for (const ClosestCase& c : cases) {
-    SCOPED_TRACE(::testing::Message() << "query " << c.query.transpose());
-    const std::optional<ClosestPoint> closest = caster.Closest(c.query);
-    ASSERT_TRUE(closest);
-    EXPECT_LT((closest->point - c.point).norm(), 1e-12);
-    EXPECT_NEAR(closest->distance, (c.query - c.point).norm(), 1e-12);
-    EXPECT_LT((closest->pseudo_normal - c.pseudo_normal).norm(), 1e-12) << closest->pseudo_normal.transpose();
-    EXPECT_EQ(closest->id, 9);
-    EXPECT_TRUE(InTriangle(UnitCube(), closest->primitive, closest->point, 1e-12));
-    EXPECT_EQ((c.query - closest->point).dot(closest->pseudo_normal) < 0.0, c.inside);
-  }
-}
-
-// Random queries around a rotated box: the distance is the analytic one (the
-// closest point is computed in double) and the pseudo-normal sign is the
-// analytic inside test.
-TEST(RayCaster, ClosestAroundARotatedBoxMatchesTheAnalyticSdf) {
-  const Eigen::Vector3d half(0.5, 0.2, 0.3);
-  const Sim3d world_from_box(1.0, Rotation(0.8, {1, 2, 3}), Eigen::Vector3d(0.2, -0.1, 1.0));
-  RayCaster caster;
-  caster.AddMesh(BoxMesh(-half, half).Transformed(world_from_box), 1);
-  caster.Commit();
-  const Sim3d box_from_world = world_from_box.Inverse();
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> uniform(-0.8, 0.8);
-  int inside = 0;
-  for (int i = 0; i < 3000; ++i) {
-    const Eigen::Vector3d query = world_from_box * Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
-    const double sdf = BoxSdf(box_from_world * query, half);
-    const std::optional<ClosestPoint> closest = caster.Closest(query);
-    ASSERT_TRUE(closest);
-    EXPECT_NEAR(closest->distance, std::abs(sdf), 1e-12) << i;
-    EXPECT_NEAR((closest->point - query).norm(), closest->distance, 1e-12);
-    if (std::abs(sdf) > 1e-9) {
-      EXPECT_EQ((query - closest->point).dot(closest->pseudo_normal) < 0.0, sdf < 0.0) << i;
-    }
-    inside += sdf < 0.0;
-  }
-  EXPECT_GT(inside, 100);  // both signs exercised
-}
-
-// Queries near the surface (and near its vertices and edges) of meshes with
-// convex and concave features: distances match brute force, signs the
-// winding number.
-void ExpectClosestMatchesBruteForce(const TriangleMesh& mesh, double offset, uint64_t seed) {
-  ASSERT_TRUE(CheckMesh(mesh).Watertight());
-  RayCaster caster;
-  caster.AddMesh(mesh, 2);
-  caster.Commit();
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> gaussian;
-  std::uniform_int_distribution<int> pick_vertex(0, mesh.NumVertices() - 1), pick_face(0, mesh.NumFaces() - 1);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const Eigen::Matrix3Xd on_surface = mesh.SampleSurface(600, rng);
-  std::vector<Eigen::Vector3d> anchors;
-  for (Eigen::Index i = 0; i < on_surface.cols(); ++i) anchors.push_back(on_surface.col(i));
-  for (int i = 0; i < 300; ++i) anchors.push_back(mesh.vertices.col(pick_vertex(rng)));
-  for (int i = 0; i < 300; ++i) {
-    const int f = pick_face(rng), k = i % 3;
-    const double t = uniform(rng);
-    anchors.push_back((1 - t) * mesh.vertices.col(mesh.faces(k, f)) + t * mesh.vertices.col(mesh.faces((k + 1) % 3, f)));
-  }
-  int inside = 0, outside = 0;
-  for (size_t i = 0; i < anchors.size(); ++i) {
-    const Eigen::Vector3d query =
-        anchors[i] + offset * uniform(rng) * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng)).normalized();
-    const std::optional<ClosestPoint> closest = caster.Closest(query);
-    ASSERT_TRUE(closest);
-    const double distance = BruteForceDistance(mesh, query);
-    EXPECT_NEAR(closest->distance, distance, 1e-12) << i;
-    if (distance < 1e-9) continue;
-    const double winding = WindingNumber(mesh, query);
-    ASSERT_TRUE(std::abs(winding) < 1e-6 || std::abs(winding - 1.0) < 1e-6) << winding;
-    const bool is_inside = winding > 0.5;
-    EXPECT_EQ((query - closest->point).dot(closest->pseudo_normal) < 0.0, is_inside)
-        << "query " << query.transpose() << " point " << closest->point.transpose() << " pseudo-normal "
-        << closest->pseudo_normal.transpose();
-    (is_inside ? inside : outside) += 1;
-  }
-  EXPECT_GT(inside, 100);
-  EXPECT_GT(outside, 100);
-}
-
-TEST(RayCaster, ClosestSignsOnACubeWithAConcavePit) { ExpectClosestMatchesBruteForce(DentedCube(), 0.15, 1); }
-
-// BUG (src/gcasp/raycast/ray_caster.cc, RayCaster::Closest, uncommitted
-// working-tree version with the growing search ball, lines 338-361): the
-// first round searches a ball of 0.01 x the scene's diagonal and stops as
-// soon as ClosestPointCallback accepted any triangle ("if (q.primitive >= 0
-// || last) break"). But Embree calls the callback for every triangle whose
-// bounds overlap the ball, and the callback accepts (and even grows the
-// radius to) a triangle farther than the ball's radius; triangles whose
-// boxes were culled by the small ball are never visited. Closest then
-// returns a point that is not the closest. Reproduction: IcoSphere(0.5, 2)
-// (tests/mesh/mesh_fixtures.h), query (0.40304832907456878,
-// -0.077138022249603616, 0.21756576452631024): Closest gives primitive 164
-// at 0.031104483, the nearest is primitive 232 at 0.030770831 (a correct
-// result comes back when max_distance >= 0.0308 is passed). Fix: break only
-// when sqrt(q.best_squared) <= the round's radius (else search once more
-// with that distance as the radius), or reject candidates beyond
-// args->query->radius in the callback and never grow it.
-TEST(RayCaster, ClosestIsTheNearestTriangleOnAnIcoSphere) {
-  const TriangleMesh sphere = IcoSphere(0.5, 2);
-  RayCaster caster;
-  caster.AddMesh(sphere, 0);
-  caster.Commit();
-  const Eigen::Vector3d query(0.40304832907456878, -0.077138022249603616, 0.21756576452631024);
-  const std::optional<ClosestPoint> closest = caster.Closest(query);
-  ASSERT_TRUE(closest);
-  EXPECT_NEAR(closest->distance, BruteForceDistance(sphere, query), 1e-12);
-  EXPECT_EQ(closest->primitive, 232);
-  ExpectClosestMatchesBruteForce(sphere, 0.05, 2);
-}
-
-TEST(RayCaster, ClosestWithinSearchesOnlyItsBall) {
-  const TriangleMesh sphere = IcoSphere(0.5, 2);
-  RayCaster caster;
-  caster.AddMesh(sphere, 0);
-  caster.Commit();
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> gaussian;
-  for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d query = 0.4 * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng));
-    const double distance = BruteForceDistance(sphere, query);
-    const std::optional<ClosestPoint> within = caster.ClosestWithin(query, 1.01 * distance + 1e-9);
-    ASSERT_TRUE(within) << i;
-    EXPECT_NEAR(within->distance, distance, 1e-12) << i;
-    EXPECT_EQ(within->primitive, caster.Closest(query)->primitive) << i;
-    if (distance > 1e-6) EXPECT_FALSE(caster.ClosestWithin(query, 0.99 * distance)) << i;
-  }
-}
-
-TEST(RayCaster, ClosestAlongTheDiagonalOfTheConcavePit) {
-  const TriangleMesh mesh = DentedCube();
-  RayCaster caster;
-  caster.AddMesh(mesh, 0);
-  caster.Commit();
-  // Just outside (in the pit) and just inside the pushed-in vertex.
-  for (const double offset : {0.02, -0.02}) {
-    const Eigen::Vector3d query = Eigen::Vector3d::Constant(0.6 + offset);
-    const std::optional<ClosestPoint> closest = caster.Closest(query);
-    ASSERT_TRUE(closest);
-    EXPECT_NEAR(closest->distance, BruteForceDistance(mesh, query), 1e-12) << offset;
-    EXPECT_EQ((query - closest->point).dot(closest->pseudo_normal) < 0.0, offset < 0.0) << offset;
-  }
 }
 
 // ---------------------------------------------------------------------------
@@ -570,15 +344,6 @@ TEST(RayCaster, InstancesRenderLikeTransformedMeshes) {
 // ---------------------------------------------------------------------------
 // Broken invariants abort.
 
-TEST(RayCasterDeathTest, ClosestWithInstancesAborts) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
-  RayCaster caster;
-  caster.AddMesh(UnitCube(), 0);
-  caster.AddInstance(std::make_shared<const RayCastShape>(UnitCube()), Sim3d(), 1);
-  caster.Commit();
-  EXPECT_DEATH(caster.Closest(Eigen::Vector3d::Zero()), "does not support instances");
-}
-
 TEST(RayCasterDeathTest, QueriesBeforeCommitAbort) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   RayCaster caster;
@@ -586,7 +351,7 @@ TEST(RayCasterDeathTest, QueriesBeforeCommitAbort) {
   EXPECT_DEATH(caster.Intersect(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()), "Commit\\(\\) must be called");
   caster.Commit();
   caster.AddMesh(UnitCube(), 1);  // invalidates the committed state
-  EXPECT_DEATH(caster.Closest(Eigen::Vector3d::Zero()), "Commit\\(\\) must be called");
+  EXPECT_DEATH(caster.Intersect(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()), "Commit\\(\\) must be called");
 }
 
 TEST(RayCasterDeathTest, RenderNeedsARigidCamera) {

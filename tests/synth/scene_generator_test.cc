@@ -7,6 +7,7 @@
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/nocs.h"
 #include "gcasp/io/nocs_dataset.h"
+#include "gcasp/raycast/closest_point_tree.h"
 #include "support/test_data.h"
 
 namespace gcasp {
@@ -50,16 +51,16 @@ TEST(SceneGenerator, DepthLiesOnTheShapesUnderTheGroundTruth) {
     for (const ObjectPose& gt : f.ground_truth) {
       const PooledShape* shape = FindShape(gt.model);
       ASSERT_NE(shape, nullptr) << gt.model;
-      RayCaster caster;
-      caster.AddMesh(shape->shape->mesh(), 0);
-      caster.Commit();
+      ClosestPointTree tree;
+      tree.AddMesh(shape->shape->mesh(), 0);
+      tree.Build();
       const BackprojectedPoints points = BackprojectDepth(f.depth_clean_m, f.frame.intrinsics, f.frame.InstanceMask(gt.instance_id));
       ASSERT_GT(points.points_in_camera.cols(), 0);
       const Sim3d object_from_camera = gt.camera_from_object.Inverse();
       double worst_surface = 0.0, worst_coord = 0.0;
       for (Eigen::Index i = 0; i < points.points_in_camera.cols(); ++i) {
         const Eigen::Vector3d p = points.points_in_camera.col(i);
-        const double distance_m = caster.Closest(object_from_camera * p)->distance * gt.camera_from_object.scale;
+        const double distance_m = tree.Closest(object_from_camera * p)->distance * gt.camera_from_object.scale;
         worst_surface = std::max(worst_surface, distance_m);
         const cv::Vec3f c = f.nocs_coord.at<cv::Vec3f>(points.pixels[i].y(), points.pixels[i].x());
         const Eigen::Vector3d from_coord = gt.camera_from_object * ObjectFromNocsColor({c[0], c[1], c[2]});

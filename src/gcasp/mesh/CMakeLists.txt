@@ -1,3 +1,4 @@
+find_package(OpenMP REQUIRED)
 gcasp_add_library(
   NAME mesh
   SRCS
@@ -8,4 +9,4 @@ gcasp_add_library(
     sdf_grid.cc
     simplify.cc
   PUBLIC_DEPS gcasp::core Eigen3::Eigen
-  PRIVATE_DEPS assimp::assimp CGAL::CGAL gcasp_vtk)
+  PRIVATE_DEPS assimp::assimp CGAL::CGAL gcasp_vtk OpenMP::OpenMP_CXX)

@@ -92,14 +92,21 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng, std::v
     cumulative[f] = total;
   }
   if (!(total > 0.0)) throw std::invalid_argument("SampleSurface of a mesh with zero area");
+  // The draws in sequence (deterministic), then the searches in parallel.
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Eigen::Matrix3Xd draws(3, n);
+  for (int i = 0; i < n; ++i) {
+    draws(0, i) = uniform(rng) * total;
+    draws(1, i) = uniform(rng);
+    draws(2, i) = uniform(rng);
+  }
   Eigen::Matrix3Xd points(3, n);
   if (face_of_point) face_of_point->resize(static_cast<size_t>(n));
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    const double r = uniform(rng) * total;
     const Eigen::Index f = std::min<Eigen::Index>(
-        std::lower_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin(), faces.cols() - 1);
-    double u = uniform(rng), v = uniform(rng);
+        std::lower_bound(cumulative.begin(), cumulative.end(), draws(0, i)) - cumulative.begin(), faces.cols() - 1);
+    double u = draws(1, i), v = draws(2, i);
     if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
     const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
                           c = vertices.col(faces(2, f));

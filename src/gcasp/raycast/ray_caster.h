@@ -1,8 +1,9 @@
 // Ray casting against triangle meshes (Embree 3): first hits, depth and id
-// images at a camera's intrinsics, crossing counts (inside tests by ray
-// parity) and closest points with their pseudo-normals (signed distance).
+// images at a camera's intrinsics and crossing counts (inside tests by ray
+// parity). Closest points: closest_point_tree.h.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -23,17 +24,6 @@ struct RayHit {
   int primitive = -1;
   // Unit geometric normal of the triangle as oriented in the mesh.
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-};
-
-struct ClosestPoint {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  double distance = 0.0;
-  int id = -1;
-  int primitive = -1;
-  // The angle-weighted pseudo-normal of the closest feature (face, edge or
-  // vertex; Bærentzen & Aanæs 2005): for a closed, consistently oriented
-  // mesh, (query - point) . pseudo_normal < 0 exactly when the query is inside.
-  Eigen::Vector3d pseudo_normal = Eigen::Vector3d::Zero();
 };
 
 struct DepthImages {
@@ -75,8 +65,7 @@ class RayCaster {
   // Adds a mesh given in the world frame under `id` (ids need not be unique).
   // The mesh is copied. Invalidates the committed state.
   void AddMesh(const TriangleMesh& mesh_in_world, int id);
-  // Places `shape` by world_from_shape (a similarity) under `id`. Instances
-  // serve Intersect, CountCrossings and Render; Closest needs AddMesh.
+  // Places `shape` by world_from_shape (a similarity) under `id`.
   void AddInstance(std::shared_ptr<const RayCastShape> shape, const Sim3d& world_from_shape, int id);
   // Builds the acceleration structure; required before queries.
   void Commit();
@@ -86,15 +75,6 @@ class RayCaster {
                                   double t_far = std::numeric_limits<double>::infinity()) const;
   // Number of surface crossings along the whole ray (for parity tests).
   int CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
-  // Closest surface point; nothing when the scene is empty. A known upper
-  // bound on the distance (e.g. to the nearest vertex) makes the search
-  // much faster for queries far from the surface.
-  std::optional<ClosestPoint> Closest(const Eigen::Vector3d& query,
-                                      double max_distance = std::numeric_limits<double>::infinity()) const;
-  // The closest surface point if it lies within `radius` (> 0) of the
-  // query, else nothing: one search of that ball.
-  std::optional<ClosestPoint> ClosestWithin(const Eigen::Vector3d& query, double radius) const;
-
   // Casts one ray per pixel centre of a camera at camera_from_world (a rigid
   // transform; scale must be 1). Parallel over rows (OpenMP).
   DepthImages Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world) const;

@@ -10,5 +10,5 @@ gcasp_add_library(
     scene_generator.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh gcasp::raycast
   # io: the NOCS layout rules (file names, mask and coord encodings) shared with the reader.
-  # eval: nearest-neighbour distances (kd-tree) for the SDF samples' search bounds.
+  # eval: chamfer distances for the coverage report.
   PRIVATE_DEPS gcasp::io gcasp::eval OpenMP::OpenMP_CXX opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -579,7 +579,6 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   const fs::path prefix = root / name;
   auto file = [&](const char* suffix) { return fs::path(prefix.string() + suffix); };
   const RgbdFrame& frame = data.frame;
-  const int w = frame.intrinsics.width, h = frame.intrinsics.height;
   // Fast PNG encoding: encoding dominates a frame's cost. OpenCV (4.6)
   // takes its fast path (libpng's SUB filter, zlib level 1) only when no
   // compression level is given; naming level 1 keeps libpng's adaptive

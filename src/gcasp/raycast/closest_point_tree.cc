@@ -1,0 +1,623 @@
+#include "gcasp/raycast/closest_point_tree.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <utility>
+
+#include "gcasp/core/logging.h"
+
+namespace gcasp {
+namespace {
+
+enum class Feature { kFace, kEdge01, kEdge12, kEdge20, kVertex0, kVertex1, kVertex2 };
+
+// Closest point on triangle abc to p (Ericson, Real-Time Collision
+// Detection, 5.1.5), with the feature it lies on.
+Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const Eigen::Vector3d& c, Feature* feature) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return *feature = Feature::kVertex0, a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return *feature = Feature::kVertex1, b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    *feature = Feature::kEdge01;
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return *feature = Feature::kVertex2, c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    *feature = Feature::kEdge20;
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    *feature = Feature::kEdge12;
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double denominator = 1.0 / (va + vb + vc);
+  *feature = Feature::kFace;
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+// (b - a) x (c - a) of face f: twice the area times the unit normal.
+Eigen::Vector3d AreaNormal(const TriangleMesh& mesh, int f) {
+  const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f));
+  return (mesh.vertices.col(mesh.faces(1, f)) - a).cross(mesh.vertices.col(mesh.faces(2, f)) - a);
+}
+
+Eigen::Vector3d UnitOrZero(const Eigen::Vector3d& v) {
+  const double length = v.norm();
+  return length > 0.0 ? Eigen::Vector3d(v / length) : Eigen::Vector3d::Zero();
+}
+
+// One mesh's data for answers: the geometry, the angle-weighted vertex
+// pseudo-normals and, for the edge pseudo-normals (the normalised sum of
+// the normals of the faces on an edge), the half-edges of each edge.
+struct MeshData {
+  TriangleMesh mesh;
+  int id = -1;
+  Eigen::Matrix3Xd vertex_normals;
+  // Half-edge 3 f + k runs from corner k to corner k + 1 of face f; its
+  // next half-edge on the same edge (whichever direction): a cycle, of two
+  // on a manifold edge, of one on a boundary edge.
+  std::vector<int> next_on_edge;
+
+  Eigen::Vector3d EdgeNormal(int half_edge) const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int h = half_edge;
+    do {
+      sum += UnitOrZero(AreaNormal(mesh, h / 3));
+      h = next_on_edge[h];
+    } while (h != half_edge);
+    return UnitOrZero(sum);
+  }
+};
+
+// Vertex pseudo-normals and the edge cycles; parallel (OpenMP), by vertex
+// over its incident half-edges and corners (counting-sorted).
+void ComputeNormals(MeshData* m) {
+  const TriangleMesh& mesh = m->mesh;
+  const int num_half_edges = 3 * mesh.NumFaces(), num_vertices = mesh.NumVertices();
+  // Corners (= half-edges leaving them) bucketed by vertex.
+  std::vector<int> start(static_cast<size_t>(num_vertices) + 1, 0), corners(static_cast<size_t>(num_half_edges));
+  for (int h = 0; h < num_half_edges; ++h) ++start[static_cast<size_t>(mesh.faces(h % 3, h / 3)) + 1];
+  for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int h = 0; h < num_half_edges; ++h) corners[fill[mesh.faces(h % 3, h / 3)]++] = h;
+  }
+  m->vertex_normals.resize(3, num_vertices);
+  m->next_on_edge.assign(static_cast<size_t>(num_half_edges), -1);
+  auto target = [&](int h) { return mesh.faces((h % 3 + 1) % 3, h / 3); };
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < num_vertices; ++v) {
+    // Face normals weighted by the incident angles.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int x = start[v]; x < start[v + 1]; ++x) {
+      const int h = corners[x], f = h / 3, k = h % 3;
+      const Eigen::Vector3d e1 = (mesh.vertices.col(mesh.faces((k + 1) % 3, f)) - mesh.vertices.col(v)).normalized();
+      const Eigen::Vector3d e2 = (mesh.vertices.col(mesh.faces((k + 2) % 3, f)) - mesh.vertices.col(v)).normalized();
+      const double angle = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
+      if (std::isfinite(angle)) sum += angle * UnitOrZero(AreaNormal(mesh, f));
+    }
+    m->vertex_normals.col(v) = UnitOrZero(sum);
+    // Edge cycles: vertex v owns its edges to larger vertices; the
+    // half-edges of edge (v, w) leave v towards w or w towards v.
+    for (int x = start[v]; x < start[v + 1]; ++x) {
+      const int h = corners[x], w = target(h);
+      if (w <= v || m->next_on_edge[h] >= 0) continue;
+      // Link h, then each further half-edge of the edge, into a cycle.
+      int last = h;
+      auto link = [&](int next) {
+        m->next_on_edge[last] = next;
+        last = next;
+      };
+      for (int y = x + 1; y < start[v + 1]; ++y) {
+        if (target(corners[y]) == w) link(corners[y]);
+      }
+      for (int y = start[w]; y < start[w + 1]; ++y) {
+        if (target(corners[y]) == v) link(corners[y]);
+      }
+      m->next_on_edge[last] = h;
+    }
+  }
+  // Half-edges from a vertex to itself (degenerate faces) are their own edge.
+  for (int h = 0; h < num_half_edges; ++h) {
+    if (m->next_on_edge[h] < 0) m->next_on_edge[h] = h;
+  }
+}
+
+// Eight and four floats (GCC vector extensions: AVX where the code is
+// compiled for it, else SSE halves).
+typedef float Float8 __attribute__((vector_size(32)));
+typedef float Float4 __attribute__((vector_size(16)));
+
+template <typename V>
+[[gnu::always_inline]] inline V Load(const float* x) {
+  V v;
+  std::memcpy(&v, x, sizeof(v));
+  return v;
+}
+template <typename V>
+[[gnu::always_inline]] inline V Min(V a, V b) {
+  return a < b ? a : b;
+}
+template <typename V>
+[[gnu::always_inline]] inline V Max(V a, V b) {
+  return a > b ? a : b;
+}
+
+constexpr int kLeafSize = 8;
+
+// Eight triangles, structure of arrays: their vertices relative to the
+// block's origin in float (vertex a opposite the longest edge, which makes
+// the normal's rounding smallest), and for slivers the rounding-safe slack.
+struct alignas(32) Block {
+  double origin[3];
+  float ax[8], ay[8], az[8], bx[8], by[8], bz[8], cx[8], cy[8], cz[8];
+  // 0, or for a sliver (twice its area below 1e-2 |ab| |ac|, where float
+  // cannot place the projection) its height over the longest edge: the
+  // lane's value is then a lower bound, the edge distance minus the height.
+  float slack[8];
+  // Global triangle index; unused lanes repeat the last triangle.
+  int32_t triangle[8];
+  int32_t has_sliver;
+};
+
+// Squared distances (float; see kExactRelativeMargin) from p, relative to
+// the block's origin, to its eight triangles, branch-free: the projection
+// onto the plane where it falls inside the triangle, else the nearest of
+// the three edges.
+[[gnu::always_inline]] inline Float8 BlockSquaredDistances(const Block& b, Float8 px, Float8 py, Float8 pz) {
+  const Float8 zero = Float8{} + 0.0f, one = Float8{} + 1.0f, tiny = Float8{} + 1e-30f;
+  const Float8 ax = Load<Float8>(b.ax), ay = Load<Float8>(b.ay), az = Load<Float8>(b.az);
+  const Float8 bx = Load<Float8>(b.bx), by = Load<Float8>(b.by), bz = Load<Float8>(b.bz);
+  const Float8 cx = Load<Float8>(b.cx), cy = Load<Float8>(b.cy), cz = Load<Float8>(b.cz);
+  const Float8 pax = px - ax, pay = py - ay, paz = pz - az;
+  const Float8 pbx = px - bx, pby = py - by, pbz = pz - bz;
+  const Float8 pcx = px - cx, pcy = py - cy, pcz = pz - cz;
+  const Float8 abx = bx - ax, aby = by - ay, abz = bz - az;
+  const Float8 bcx = cx - bx, bcy = cy - by, bcz = cz - bz;
+  const Float8 cax = ax - cx, cay = ay - cy, caz = az - cz;
+  // Edge segments (a zero-length edge: its start point).
+  const Float8 ab2 = abx * abx + aby * aby + abz * abz, bc2 = bcx * bcx + bcy * bcy + bcz * bcz,
+               ca2 = cax * cax + cay * cay + caz * caz;
+  const Float8 t0 = Min(Max((abx * pax + aby * pay + abz * paz) / Max(ab2, tiny), zero), one);
+  const Float8 t1 = Min(Max((bcx * pbx + bcy * pby + bcz * pbz) / Max(bc2, tiny), zero), one);
+  const Float8 t2 = Min(Max((cax * pcx + cay * pcy + caz * pcz) / Max(ca2, tiny), zero), one);
+  const Float8 d0x = abx * t0 - pax, d0y = aby * t0 - pay, d0z = abz * t0 - paz;
+  const Float8 d1x = bcx * t1 - pbx, d1y = bcy * t1 - pby, d1z = bcz * t1 - pbz;
+  const Float8 d2x = cax * t2 - pcx, d2y = cay * t2 - pcy, d2z = caz * t2 - pcz;
+  const Float8 edge = Min(Min(d0x * d0x + d0y * d0y + d0z * d0z, d1x * d1x + d1y * d1y + d1z * d1z),
+                          d2x * d2x + d2y * d2y + d2z * d2z);
+  // The normal n = ab x ac; inside the prism over the triangle: on the
+  // inner side of each edge, (n x edge) . (p - edge start) >= 0. Slivers
+  // take the edges only.
+  const Float8 nx = abz * cay - aby * caz, ny = abx * caz - abz * cax, nz = aby * cax - abx * cay;
+  const Float8 n2 = nx * nx + ny * ny + nz * nz;
+  const Float8 s0 = (ny * abz - nz * aby) * pax + (nz * abx - nx * abz) * pay + (nx * aby - ny * abx) * paz;
+  const Float8 s1 = (ny * bcz - nz * bcy) * pbx + (nz * bcx - nx * bcz) * pby + (nx * bcy - ny * bcx) * pbz;
+  const Float8 s2 = (ny * caz - nz * cay) * pcx + (nz * cax - nx * caz) * pcy + (nx * cay - ny * cax) * pcz;
+  const Float8 height = nx * pax + ny * pay + nz * paz;
+  const Float8 plane = height * height / Max(n2, tiny);
+  const Float8 slack = Load<Float8>(b.slack);
+  Float8 value = (Min(Min(s0, s1), s2) >= zero) & (slack == zero) ? plane : edge;
+  if (b.has_sliver) {
+    // (distance to the edges - slack)^2, clamped at 0.
+    for (int l = 0; l < 8; ++l) {
+      if (b.slack[l] > 0.0f) value[l] = std::pow(std::max(std::sqrt(edge[l]) - b.slack[l], 0.0f), 2.0f);
+    }
+  }
+  return value;
+}
+
+// A node of up to four children, their boxes in float rounded outwards;
+// empty slots have an empty box.
+struct alignas(32) InnerNode {
+  float lower_x[4], lower_y[4], lower_z[4], upper_x[4], upper_y[4], upper_z[4];
+  // kLeafBit | block index for a leaf (one block), an inner node's index,
+  // or kNoChild.
+  uint32_t children[4];
+};
+
+constexpr uint32_t kLeafBit = 0x80000000u;
+constexpr uint32_t kNoChild = 0xffffffffu;
+
+// Squared distances from p to the four child boxes (infinite for empty
+// slots), in float (see kExactRelativeMargin).
+[[gnu::always_inline]] inline Float4 BoxSquaredDistances(const InnerNode& node, Float4 px, Float4 py, Float4 pz) {
+  const Float4 zero = Float4{} + 0.0f;
+  const Float4 dx = Max(Max(Load<Float4>(node.lower_x) - px, px - Load<Float4>(node.upper_x)), zero);
+  const Float4 dy = Max(Max(Load<Float4>(node.lower_y) - py, py - Load<Float4>(node.upper_y)), zero);
+  const Float4 dz = Max(Max(Load<Float4>(node.lower_z) - pz, pz - Load<Float4>(node.upper_z)), zero);
+  return dx * dx + dy * dy + dz * dz;
+}
+
+float RoundDown(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float RoundUp(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+// Sorts (key, value) pairs by key, stably (three 11-bit radix passes; keys
+// have 30 bits).
+void RadixSort(std::vector<std::pair<uint32_t, uint32_t>>* items) {
+  std::vector<std::pair<uint32_t, uint32_t>> scratch(items->size());
+  for (int shift = 0; shift < 33; shift += 11) {
+    size_t counts[2049] = {};
+    for (const auto& item : *items) ++counts[((item.first >> shift) & 2047) + 1];
+    for (int k = 0; k < 2048; ++k) counts[k + 1] += counts[k];
+    for (const auto& item : *items) scratch[counts[(item.first >> shift) & 2047]++] = item;
+    items->swap(scratch);
+  }
+}
+
+// 10 bits per axis of a point in [0, 1]^3, interleaved (Morton order).
+uint32_t MortonCode(const Eigen::Vector3d& unit) {
+  auto spread = [](uint32_t x) {
+    x &= 0x3ff;
+    x = (x | x << 16) & 0x030000ff;
+    x = (x | x << 8) & 0x0300f00f;
+    x = (x | x << 4) & 0x030c30c3;
+    x = (x | x << 2) & 0x09249249;
+    return x;
+  };
+  uint32_t code = 0;
+  for (int a = 0; a < 3; ++a) code |= spread(static_cast<uint32_t>(std::clamp(unit(a), 0.0, 1.0) * 1023.0)) << a;
+  return code;
+}
+
+// Items sorted along the Morton curve of their points over `box`.
+std::vector<std::pair<uint32_t, uint32_t>> MortonOrder(const Eigen::Matrix3Xd& points, const Eigen::AlignedBox3d& box) {
+  CHECK_LT(points.cols(), Eigen::Index{1} << 31) << "ClosestPointTree: too many items";
+  const Eigen::Vector3d extent = box.sizes().cwiseMax(1e-300);
+  std::vector<std::pair<uint32_t, uint32_t>> order(static_cast<size_t>(points.cols()));
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    order[i] = {MortonCode((points.col(i) - box.min()).cwiseQuotient(extent)), static_cast<uint32_t>(i)};
+  }
+  RadixSort(&order);
+  return order;
+}
+
+// A tie within this relative tolerance goes to the larger triangle, so that
+// a sliver (whose normal and region tests are unreliable) never decides the
+// sign at a shared edge or vertex.
+constexpr double kTieTolerance = 1e-9;
+// Boxes and triangles whose float distance is within this margin of the
+// best are searched, and such triangles evaluated exactly (Ericson's test
+// on the double mesh), so that the answer does not depend on the float
+// rounding: of the vertices (~1e-7 of a block's extent), the query's
+// offsets (~1e-7 of the extent), and the normal of a triangle that is not a
+// sliver (~1e-7 / 1e-2 relative, times the query's distance).
+constexpr double kExactRelativeMargin = 1e-4;
+constexpr double kExactAbsoluteMargin = 1e-5;  // times the tree's extent
+
+}  // namespace
+
+struct ClosestPointTree::Impl {
+  std::vector<MeshData> meshes;
+  // meshes[i]'s triangles are global indices [first_triangle[i], first_triangle[i + 1]).
+  std::vector<int> first_triangle{0};
+  bool built = false;
+  // The hierarchy: nodes[0] is the root unless the root is a leaf.
+  std::vector<InnerNode> nodes;
+  std::vector<Block> blocks;
+  uint32_t root = kNoChild;  // kNoChild: no triangles
+  double margin = 0.0;       // kExactAbsoluteMargin x the extent
+
+  std::pair<const MeshData*, int> Triangle(int global) const {
+    const auto it = std::upper_bound(first_triangle.begin(), first_triangle.end(), global);
+    const size_t mesh = static_cast<size_t>(it - first_triangle.begin()) - 1;
+    return {&meshes[mesh], global - first_triangle[mesh]};
+  }
+
+  struct Best {
+    double squared = std::numeric_limits<double>::infinity();  // exact (Ericson)
+    double area = 0.0;
+    int triangle = -1;
+    Feature feature = Feature::kFace;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  };
+
+  // Exact evaluation of one triangle against the best so far.
+  void Consider(const Eigen::Vector3d& query, int global, Best* best) const {
+    const auto [m, f] = Triangle(global);
+    const Eigen::Vector3i face = m->mesh.faces.col(f);
+    Feature feature;
+    const Eigen::Vector3d p = ClosestOnTriangle(query, m->mesh.vertices.col(face(0)), m->mesh.vertices.col(face(1)),
+                                                m->mesh.vertices.col(face(2)), &feature);
+    const double squared = (p - query).squaredNorm();
+    if (squared > best->squared * (1.0 + kTieTolerance) + 1e-300) return;
+    const double area = AreaNormal(m->mesh, f).norm();
+    const bool closer = squared < best->squared * (1.0 - kTieTolerance);
+    if (closer || area > best->area || (area == best->area && global < best->triangle)) {
+      *best = Best{squared, area, global, feature, p};
+    }
+  }
+
+  // Builds blocks and nodes over the Morton-sorted triangles [begin, end).
+  std::pair<uint32_t, Eigen::AlignedBox3d> BuildRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
+                                                      size_t begin, size_t end);
+  std::pair<uint32_t, Eigen::AlignedBox3d> MakeLeaf(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
+                                                    size_t begin, size_t end);
+
+  // The closest point within `radius` (inclusive), else nothing.
+  std::optional<ClosestPoint> Search(const Eigen::Vector3d& query, double radius) const;
+};
+
+// The hierarchy over triangles sorted along the Morton curve of their
+// centroids: a range is split where the highest differing code bit flips
+// (the halves of the octree cell it spans), twice per level for four
+// children; a range of up to 16 is cut into equal runs of up to four
+// triangles, one block each.
+std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::BuildRange(
+    const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end) {
+  const size_t count = end - begin;
+  if (count <= static_cast<size_t>(kLeafSize)) return MakeLeaf(sorted, begin, end);
+  std::pair<size_t, size_t> ranges[4];
+  int num_ranges = 0;
+  if (count <= 4 * static_cast<size_t>(kLeafSize)) {
+    const size_t parts = (count + kLeafSize - 1) / kLeafSize;
+    for (size_t k = 0; k < parts; ++k) ranges[num_ranges++] = {begin + k * count / parts, begin + (k + 1) * count / parts};
+  } else {
+    ranges[num_ranges++] = {begin, end};
+    while (num_ranges < 4) {
+      // Split the largest range.
+      int largest = 0;
+      for (int k = 1; k < num_ranges; ++k) {
+        if (ranges[k].second - ranges[k].first > ranges[largest].second - ranges[largest].first) largest = k;
+      }
+      const size_t first = ranges[largest].first, last = ranges[largest].second;
+      if (last - first <= static_cast<size_t>(kLeafSize)) break;
+      size_t split = first + (last - first) / 2;
+      const uint32_t differing = sorted[first].first ^ sorted[last - 1].first;
+      if (differing != 0) {
+        const uint32_t bit = 1u << (31 - std::countl_zero(differing));
+        split = static_cast<size_t>(
+            std::partition_point(sorted.begin() + static_cast<std::ptrdiff_t>(first),
+                                 sorted.begin() + static_cast<std::ptrdiff_t>(last),
+                                 [bit](const auto& item) { return (item.first & bit) == 0; }) -
+            sorted.begin());
+      }
+      for (int k = num_ranges; k > largest + 1; --k) ranges[k] = ranges[k - 1];
+      ranges[largest] = {first, split};
+      ranges[largest + 1] = {split, last};
+      ++num_ranges;
+    }
+  }
+  const uint32_t index = static_cast<uint32_t>(nodes.size());
+  nodes.emplace_back();
+  for (int l = 0; l < 4; ++l) {
+    InnerNode& node = nodes[index];
+    node.lower_x[l] = node.lower_y[l] = node.lower_z[l] = std::numeric_limits<float>::infinity();
+    node.upper_x[l] = node.upper_y[l] = node.upper_z[l] = -std::numeric_limits<float>::infinity();
+    node.children[l] = kNoChild;
+  }
+  Eigen::AlignedBox3d box;
+  for (int k = 0; k < num_ranges; ++k) {
+    const auto [child, child_box] = BuildRange(sorted, ranges[k].first, ranges[k].second);
+    InnerNode& node = nodes[index];  // BuildRange grows `nodes`
+    node.children[k] = child;
+    node.lower_x[k] = RoundDown(child_box.min().x());
+    node.lower_y[k] = RoundDown(child_box.min().y());
+    node.lower_z[k] = RoundDown(child_box.min().z());
+    node.upper_x[k] = RoundUp(child_box.max().x());
+    node.upper_y[k] = RoundUp(child_box.max().y());
+    node.upper_z[k] = RoundUp(child_box.max().z());
+    box.extend(child_box);
+  }
+  return {index, box};
+}
+
+std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
+    const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end) {
+  Eigen::Vector3d corners[kLeafSize][3];
+  Eigen::AlignedBox3d box;
+  int triangles[kLeafSize];
+  for (int l = 0; l < kLeafSize; ++l) {
+    triangles[l] = static_cast<int>(sorted[std::min(begin + l, end - 1)].second);
+    const auto [m, f] = Triangle(triangles[l]);
+    for (int v = 0; v < 3; ++v) {
+      corners[l][v] = m->mesh.vertices.col(m->mesh.faces(v, f));
+      box.extend(corners[l][v]);
+    }
+  }
+  const uint32_t index = static_cast<uint32_t>(blocks.size());
+  Block& block = blocks.emplace_back();
+  const Eigen::Vector3d origin = box.center();
+  for (int a = 0; a < 3; ++a) block.origin[a] = origin(a);
+  block.has_sliver = 0;
+  float* fields[3][3] = {{block.ax, block.ay, block.az}, {block.bx, block.by, block.bz}, {block.cx, block.cy, block.cz}};
+  for (int l = 0; l < kLeafSize; ++l) {
+    // Rotate (keeping the orientation) so that a is opposite the longest edge.
+    const Eigen::Vector3d* c = corners[l];
+    const double lengths[3] = {(c[2] - c[1]).norm(), (c[0] - c[2]).norm(), (c[1] - c[0]).norm()};
+    const int a = static_cast<int>(std::max_element(lengths, lengths + 3) - lengths);
+    const Eigen::Vector3d& va = c[a];
+    const Eigen::Vector3d& vb = c[(a + 1) % 3];
+    const Eigen::Vector3d& vc = c[(a + 2) % 3];
+    for (int x = 0; x < 3; ++x) {
+      fields[0][x][l] = static_cast<float>(va(x) - origin(x));
+      fields[1][x][l] = static_cast<float>(vb(x) - origin(x));
+      fields[2][x][l] = static_cast<float>(vc(x) - origin(x));
+    }
+    const double twice_area = (vb - va).cross(vc - va).norm();
+    const bool sliver = !(twice_area >= 1e-2 * (vb - va).norm() * (vc - va).norm());
+    block.slack[l] =
+        sliver ? std::max(static_cast<float>(twice_area / std::max(lengths[a], 1e-300)), std::numeric_limits<float>::min())
+               : 0.0f;
+    block.has_sliver |= sliver;
+    block.triangle[l] = triangles[l];
+  }
+  return {kLeafBit | index, box};
+}
+
+__attribute__((target_clones("avx2", "default")))
+std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d& query, double radius) const {
+  CHECK(built) << "ClosestPointTree::Build() must be called before queries";
+  if (root == kNoChild) return std::nullopt;
+  const double radius_squared = radius * radius;
+  Best best;
+  // Nodes and triangles farther than this are pruned: the best's distance
+  // with the margins above, or the radius while nothing is found.
+  double limit = radius_squared;
+  auto consider = [&](int triangle) {
+    const int before = best.triangle;
+    const double before_squared = best.squared;
+    Consider(query, triangle, &best);
+    if (best.triangle != before || best.squared != before_squared) {
+      const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
+      limit = distance * distance;
+    }
+  };
+  const Float4 qx = Float4{} + static_cast<float>(query.x()), qy = Float4{} + static_cast<float>(query.y()),
+               qz = Float4{} + static_cast<float>(query.z());
+  struct Entry {
+    uint32_t node;
+    double squared;
+  };
+  Entry stack[128];
+  int size = 0;
+  stack[size++] = {root, 0.0};
+  while (size > 0) {
+    const Entry entry = stack[--size];
+    if (entry.squared > limit) continue;
+    if (entry.node & kLeafBit) {
+      const Block& block = blocks[entry.node & ~kLeafBit];
+      const Float8 squared = BlockSquaredDistances(block, Float8{} + static_cast<float>(query.x() - block.origin[0]),
+                                                   Float8{} + static_cast<float>(query.y() - block.origin[1]),
+                                                   Float8{} + static_cast<float>(query.z() - block.origin[2]));
+      for (int l = 0; l < kLeafSize; ++l) {
+        if (squared[l] <= limit) consider(block.triangle[l]);
+      }
+      continue;
+    }
+    const InnerNode& node = nodes[entry.node];
+    const Float4 squared = BoxSquaredDistances(node, qx, qy, qz);
+    // Push the children within the limit, farthest first (nearest popped
+    // first): an insertion sort of at most four.
+    int order[4], count = 0;
+    for (int l = 0; l < 4; ++l) {
+      if (node.children[l] == kNoChild || squared[l] > limit) continue;
+      int k = count++;
+      for (; k > 0 && squared[order[k - 1]] < squared[l]; --k) order[k] = order[k - 1];
+      order[k] = l;
+    }
+    CHECK_LE(size + count, 128) << "ClosestPointTree: traversal stack overflow";
+    for (int k = 0; k < count; ++k) stack[size++] = {node.children[order[k]], squared[order[k]]};
+  }
+  if (best.triangle < 0 || best.squared > radius_squared) return std::nullopt;
+  const auto [m, f] = Triangle(best.triangle);
+  const Eigen::Vector3i face = m->mesh.faces.col(f);
+  ClosestPoint result;
+  result.point = best.point;
+  result.distance = std::sqrt(best.squared);
+  result.id = m->id;
+  result.primitive = f;
+  switch (best.feature) {
+    case Feature::kFace: result.pseudo_normal = UnitOrZero(AreaNormal(m->mesh, f)); break;
+    case Feature::kEdge01: result.pseudo_normal = m->EdgeNormal(3 * f + 0); break;
+    case Feature::kEdge12: result.pseudo_normal = m->EdgeNormal(3 * f + 1); break;
+    case Feature::kEdge20: result.pseudo_normal = m->EdgeNormal(3 * f + 2); break;
+    case Feature::kVertex0: result.pseudo_normal = m->vertex_normals.col(face(0)); break;
+    case Feature::kVertex1: result.pseudo_normal = m->vertex_normals.col(face(1)); break;
+    case Feature::kVertex2: result.pseudo_normal = m->vertex_normals.col(face(2)); break;
+  }
+  return result;
+}
+
+ClosestPointTree::ClosestPointTree() : impl_(std::make_unique<Impl>()) {}
+ClosestPointTree::~ClosestPointTree() = default;
+
+void ClosestPointTree::AddMesh(const TriangleMesh& mesh, int id) {
+  mesh.Check();
+  MeshData data;
+  data.mesh = mesh;
+  data.id = id;
+  impl_->meshes.push_back(std::move(data));
+  impl_->first_triangle.push_back(impl_->first_triangle.back() + mesh.NumFaces());
+  impl_->built = false;
+}
+
+int ClosestPointTree::NumTriangles() const { return impl_->first_triangle.back(); }
+
+void ClosestPointTree::Build() {
+  Impl& impl = *impl_;
+  impl.nodes.clear();
+  impl.blocks.clear();
+  impl.root = kNoChild;
+  const int num_triangles = NumTriangles();
+  Eigen::Matrix3Xd centroids(3, num_triangles);
+  Eigen::AlignedBox3d bounds;
+  for (size_t mesh_index = 0; mesh_index < impl.meshes.size(); ++mesh_index) {
+    MeshData& m = impl.meshes[mesh_index];
+    ComputeNormals(&m);
+    if (!m.mesh.Empty()) bounds.extend(m.mesh.Bounds());
+    const int first = impl.first_triangle[mesh_index];
+#pragma omp parallel for schedule(static)
+    for (int f = 0; f < m.mesh.NumFaces(); ++f) {
+      centroids.col(first + f) = (m.mesh.vertices.col(m.mesh.faces(0, f)) + m.mesh.vertices.col(m.mesh.faces(1, f)) +
+                                  m.mesh.vertices.col(m.mesh.faces(2, f))) /
+                                 3.0;
+    }
+  }
+  impl.built = true;
+  if (num_triangles == 0) return;
+  impl.margin = kExactAbsoluteMargin * bounds.sizes().maxCoeff();
+  const std::vector<std::pair<uint32_t, uint32_t>> sorted = MortonOrder(centroids, bounds);
+  impl.nodes.reserve(static_cast<size_t>(num_triangles) / 12 + 16);
+  impl.blocks.reserve(static_cast<size_t>(num_triangles) / 3 + 16);
+  impl.root = impl.BuildRange(sorted, 0, sorted.size()).first;
+}
+
+std::optional<ClosestPoint> ClosestPointTree::Closest(const Eigen::Vector3d& query, double max_distance) const {
+  if (std::isfinite(max_distance)) {
+    // A bound that is too small only costs a second, unbounded search.
+    if (auto found = impl_->Search(query, max_distance * (1.0 + 1e-9) + 1e-300)) return found;
+  }
+  return impl_->Search(query, std::numeric_limits<double>::infinity());
+}
+
+std::optional<ClosestPoint> ClosestPointTree::ClosestWithin(const Eigen::Vector3d& query, double radius) const {
+  return impl_->Search(query, radius);
+}
+
+Eigen::VectorXd ClosestPointTree::SignedDistances(const Eigen::Matrix3Xd& queries,
+                                                  const Eigen::VectorXd& max_distances) const {
+  CHECK(max_distances.size() == 0 || max_distances.size() == queries.cols())
+      << "SignedDistances: " << max_distances.size() << " bounds for " << queries.cols() << " queries";
+  CHECK(impl_->built) << "ClosestPointTree::Build() must be called before queries";
+  const Eigen::Index n = queries.cols();
+  Eigen::VectorXd distances(n);
+  if (n == 0) return distances;
+  if (impl_->root == kNoChild) return distances.setConstant(std::numeric_limits<double>::quiet_NaN());
+  // Space-filling-curve order: neighbouring queries visit the same nodes.
+  Eigen::AlignedBox3d box;
+  for (Eigen::Index i = 0; i < n; ++i) box.extend(queries.col(i));
+  const std::vector<std::pair<uint32_t, uint32_t>> order = MortonOrder(queries, box);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Index i = order[k].second;
+    const Eigen::Vector3d query = queries.col(i);
+    const std::optional<ClosestPoint> closest =
+        Closest(query, max_distances.size() ? max_distances(i) : std::numeric_limits<double>::infinity());
+    CHECK(closest) << "SignedDistances: no closest point in a non-empty tree";
+    const bool inside = (query - closest->point).dot(closest->pseudo_normal) < 0.0;
+    distances(i) = inside ? -closest->distance : closest->distance;
+  }
+  return distances;
+}
+
+}  // namespace gcasp
