@@ -2,16 +2,17 @@
 // distance: the query behind signed-distance samples.
 //
 // A 4-wide bounding-volume hierarchy over the Morton order of the triangle
-// centroids (built in linear time), whose leaves hold four triangles each,
+// centroids (built in linear time), whose leaves hold eight triangles each
 // as structure-of-arrays floats relative to the leaf, so that a query tests
-// a leaf branch-free in SIMD. The search visits children nearest first;
-// every triangle whose SIMD distance comes within a rounding margin of the
-// best is evaluated exactly in double (Ericson's test) on the original mesh,
-// so that the answer is the exact closest point (ties: the larger triangle)
-// whatever the rounding. Measured on the data engine's meshes (a 215k-face
-// mug, `gcasp bench sdf`): ~3.5x faster than Embree's point queries
-// (rtcPointQuery), whose per-primitive callback dominated, and ~5x faster
-// to build than Embree's SAH builder (rtcBuildBVH) with the same leaves.
+// a leaf branch-free in SIMD (AVX2 where the CPU has it). The search visits
+// children nearest first; every triangle whose float distance comes within
+// a rounding margin of the best is evaluated exactly in double (Ericson's
+// test) on the original mesh, so that the answer is the exact closest point
+// (ties: the larger triangle) whatever the rounding. Why not Embree: on the
+// data engine's meshes (`gcasp bench sdf`, a 215k-face mug, 163840 queries,
+// 2 cores) its point queries (rtcPointQuery, one callback per primitive)
+// took ~420 ms against ~190 ms here, and its SAH builder (rtcBuildBVH) with
+// leaves like these ~77 ms against ~27 ms.
 #pragma once
 
 #include <limits>

@@ -237,8 +237,12 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
       out.ids.at<int32_t>(v, u) = m.id;
       const Eigen::Vector3d p = origin + t * (world_from_camera_rotation * directions_in_camera[k]);
       out.points_in_world.at<cv::Vec3f>(v, u) = cv::Vec3f(p.x(), p.y(), p.z());
+      // Embree's geometric normal (in the instanced shape's frame): no
+      // lookup into the mesh's face normals, whose cache misses cost more
+      // than the normalisation.
       const Eigen::Vector3d n =
-          camera_from_world_rotation * (m.world_from_shape_rotation * m.data->face_normals.col(rays.hit.primID[k]));
+          camera_from_world_rotation *
+          (m.world_from_shape_rotation * Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized());
       out.normals_in_camera.at<cv::Vec3f>(v, u) = cv::Vec3f(n.x(), n.y(), n.z());
     }
   }

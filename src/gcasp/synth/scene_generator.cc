@@ -261,6 +261,17 @@ Intrinsics SceneIntrinsics(const SceneOptions& options, uint64_t seed, int scene
   return Uniform(rng, 0, 1) < options.real_intrinsics_probability ? NocsRealIntrinsics() : NocsCameraIntrinsics();
 }
 
+// sin for procedural textures: range reduction to [-pi/2, pi/2] and an odd
+// 7th-order polynomial (error < 2e-4): cheaper per pixel than std::sin.
+double TextureSin(double x) {
+  constexpr double kPi = 3.14159265358979323846;
+  double t = x - 2.0 * kPi * std::nearbyint(x / (2.0 * kPi));  // [-pi, pi]
+  if (t > 0.5 * kPi) t = kPi - t;
+  if (t < -0.5 * kPi) t = -kPi - t;
+  const double t2 = t * t;
+  return t * (1.0 + t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0 - t2 / 5040.0)));
+}
+
 }  // namespace
 
 SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int index,
@@ -366,8 +377,20 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
                      Eigen::Vector3d::Zero());
     out.camera_from_world = roll * CameraLookAt(eye, target);
     images = caster.Render(intrinsics, out.camera_from_world);
+    // Pixels per id in one pass over the id image.
+    std::vector<int> pixels;
+    for (int v = 0; v < images.ids.rows; ++v) {
+      const int32_t* row = images.ids.ptr<int32_t>(v);
+      for (int u = 0; u < images.ids.cols; ++u) {
+        if (row[u] < 0) continue;
+        if (row[u] >= static_cast<int>(pixels.size())) pixels.resize(row[u] + 1, 0);
+        ++pixels[row[u]];
+      }
+    }
     int visible = 0;
-    for (const Placed& p : placed) visible += !p.distractor && cv::countNonZero(images.ids == p.instance_id) > 200;
+    for (const Placed& p : placed) {
+      visible += !p.distractor && p.instance_id < static_cast<int>(pixels.size()) && pixels[p.instance_id] > 200;
+    }
     if (visible > 0) break;
   }
 
@@ -407,7 +430,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       Eigen::Vector3d albedo;
       double specular = 0.0;
       if (id == kTableId) {
-        albedo = table_color * (0.85 + 0.15 * std::sin(grain * p_world.x() + 3.0 * std::sin(7.0 * p_world.z())));
+        albedo = table_color * (0.85 + 0.15 * TextureSin(grain * p_world.x() + 3.0 * TextureSin(7.0 * p_world.z())));
       } else if (id == kFloorId) {
         albedo = floor_color;
       } else if (id == kWallId) {
@@ -446,9 +469,9 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   if (options.sensor.enabled) {
     const SensorModelOptions& s = options.sensor;
     // Per-pixel draws from a cheaper 32-bit engine seeded from the frame's stream.
-    std::mt19937 pixel_rng(static_cast<uint32_t>(rng()));
-    std::normal_distribution<float> gauss(0.0f, 1.0f);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    // (OpenCV's multiply-with-carry generator: its Ziggurat normals cost a
+    // fraction of std::normal_distribution's.)
+    cv::RNG pixel_rng(rng());
     const double cos_grazing_start = std::cos(s.grazing_start_deg * kDegrees);
     cv::Mat noisy = frame.depth_m.clone();
     for (int v = 0; v < h; ++v) {
@@ -473,12 +496,12 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
           edge = edge || zn <= 0.0f || std::abs(zn - z) > s.edge_jump_m;
         }
         const double drop = 1.0 - (1.0 - p_grazing) * (1.0 - (edge ? s.edge_dropout : 0.0));
-        if (drop > 0.0 && unit(pixel_rng) < drop) {
+        if (drop > 0.0 && pixel_rng.uniform(0.0, 1.0) < drop) {
           noisy.at<float>(v, u) = 0.0f;
           continue;
         }
         const double sigma = s.noise_base_m + s.noise_quadratic * (z - s.noise_z0_m) * (z - s.noise_z0_m);
-        double noisy_z = z + sigma * gauss(pixel_rng);
+        double noisy_z = z + pixel_rng.gaussian(sigma);
         if (noisy_z < s.min_depth_m || noisy_z > s.max_depth_m) noisy_z = 0.0;
         // Millimetre quantisation, as the uint16 file stores it.
         noisy.at<float>(v, u) = static_cast<float>(std::round(noisy_z * kMillimetresPerMetre) / kMillimetresPerMetre);
