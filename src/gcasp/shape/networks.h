@@ -25,6 +25,11 @@ class FineDecoderImpl : public torch::nn::Module {
   FineDecoderImpl(int latent_dim, int width, int depth);
   // z: [M, L] or [1, L]; x: [M, 3] (network units) -> [M] distances.
   torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& x);
+  // forward without gradients (inference mode), the width x width layers
+  // on oneDNN (mkldnn_linear) where libtorch has it: ~1.8x the throughput
+  // of OpenBLAS's sgemm under this workplace's OPENBLAS_CORETYPE=Haswell,
+  // about equal to its AVX-512 kernel; the same values to ~1e-6.
+  torch::Tensor Infer(const torch::Tensor& z, const torch::Tensor& x);
 
   int skip_layer = 0;
   torch::nn::Linear first_z{nullptr}, first_x{nullptr};
@@ -73,6 +78,16 @@ struct ShapeModel::Impl {
   std::vector<std::pair<std::string, torch::Tensor>> NamedTensors() const;
   std::vector<torch::Tensor> NetworkParameters() const;
 };
+
+// libtorch takes its intra-op thread count from the physical cores it
+// detects, one of this workplace's two on its VMs (GEMMs then run at half
+// speed). Inference (every ShapeModel::Load) uses every CPU the process may
+// run on, unless OMP_NUM_THREADS says otherwise; once per process.
+void UseAllCoresForTorch();
+// libtorch's own count, before UseAllCoresForTorch: training runs with it,
+// so that its float sums, hence the committed models, do not depend on
+// whether a model was loaded before in the same process.
+int TorchDefaultThreads();
 
 // Converts between Eigen and torch (copies).
 torch::Tensor ToTensor(const LatentCode& z);

@@ -1,8 +1,11 @@
 #include "gcasp/shape/shape_model.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 #include <Eigen/Cholesky>
 #include <nlohmann/json.hpp>
@@ -86,6 +89,27 @@ torch::Tensor FineDecoderImpl::forward(const torch::Tensor& z, const torch::Tens
   return out(h).squeeze(-1);
 }
 
+torch::Tensor FineDecoderImpl::Infer(const torch::Tensor& z, const torch::Tensor& x) {
+  if (!at::hasMKLDNN() || x.size(0) == 0) return forward(z, x);
+  auto linear = [](const torch::Tensor& h, const torch::nn::LinearImpl& layer) {
+    return torch::mkldnn_linear(h, layer.weight, layer.bias);
+  };
+  // The parts that see z or x (three columns) as forward does, on dense
+  // tensors; the width x width layers on oneDNN's. (Measured on `gcasp bench
+  // mesh`: all layers on oneDNN, x's parts included, is ~15 % slower.)
+  torch::Tensor h = torch::relu(first_x(x) + first_z(z)).to_mkldnn();
+  size_t next_hidden = 0;
+  const int depth = static_cast<int>(hidden->size()) + 2;
+  for (int layer = 1; layer < depth; ++layer) {
+    if (layer == skip_layer) {
+      h = torch::relu((linear(h, *skip_h).to_dense() + skip_x(x) + skip_z(z)) * M_SQRT1_2).to_mkldnn();
+    } else {
+      h = torch::relu(linear(h, *hidden[next_hidden++]->as<torch::nn::Linear>()));
+    }
+  }
+  return linear(h, *out).to_dense().squeeze(-1);
+}
+
 CoarseDecoderImpl::CoarseDecoderImpl(int latent_dim, int width, int depth, int spheres) : num_spheres(spheres) {
   mlp = register_module("mlp", torch::nn::Sequential());
   int in = latent_dim;
@@ -152,6 +176,21 @@ std::vector<torch::Tensor> ShapeModel::Impl::NetworkParameters() const {
 
 // ------------------------------------------------------------- ShapeModel
 
+int TorchDefaultThreads() {
+  static const int threads = at::get_num_threads();  // before any change below
+  return threads;
+}
+
+void UseAllCoresForTorch() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    TorchDefaultThreads();
+    if (std::getenv("OMP_NUM_THREADS") != nullptr) return;  // the user's choice
+    const int cores = static_cast<int>(std::thread::hardware_concurrency());
+    if (cores > at::get_num_threads()) at::set_num_threads(cores);
+  });
+}
+
 ShapeModel::ShapeModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ShapeModel::~ShapeModel() = default;
 ShapeModel::ShapeModel(ShapeModel&&) noexcept = default;
@@ -193,7 +232,7 @@ void CheckLatent(const ShapeModel& model, const LatentCode& z) {
 Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& points) const {
   CheckLatent(*this, z);
   torch::InferenceMode inference;
-  const torch::Tensor distances = impl_->fine->forward(ToTensor(z), ToTensor(points) * kNetworkFromNocs);
+  const torch::Tensor distances = impl_->fine->Infer(ToTensor(z), ToTensor(points) * kNetworkFromNocs);
   Eigen::VectorXf result(points.cols());
   std::copy_n(distances.contiguous().data_ptr<float>(), points.cols(), result.data());
   return result / kNetworkFromNocs;
@@ -289,6 +328,7 @@ void ShapeModel::Save(const fs::path& dir, const ShapeModelProvenance& provenanc
 }
 
 ShapeModel ShapeModel::Load(const fs::path& dir) {
+  UseAllCoresForTorch();
   const fs::path manifest_path = dir / "manifest.json";
   if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no model manifest");
   nlohmann::json manifest;

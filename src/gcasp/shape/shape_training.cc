@@ -208,6 +208,12 @@ std::vector<std::string> FindTrainingShapes(const fs::path& library_dir, Categor
 
 ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const EpochCallback& on_epoch) {
   options.Check();
+  // libtorch's default thread count for the whole run (networks.h), restored after.
+  struct ThreadsGuard {
+    int before = at::get_num_threads();
+    ThreadsGuard() { at::set_num_threads(TorchDefaultThreads()); }
+    ~ThreadsGuard() { at::set_num_threads(before); }
+  } threads_guard;
   const std::vector<std::string> ids = FindTrainingShapes(options.library_dir, options.category, options.max_shapes);
   LOG(INFO) << "shape training: " << Name(options.category) << ", " << ids.size() << " shapes from "
             << options.library_dir.string();
