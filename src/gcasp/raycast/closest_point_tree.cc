@@ -58,16 +58,19 @@ Eigen::Vector3d UnitOrZero(const Eigen::Vector3d& v) {
   return length > 0.0 ? Eigen::Vector3d(v / length) : Eigen::Vector3d::Zero();
 }
 
-// One mesh's data for answers: the geometry, the angle-weighted vertex
-// pseudo-normals and, for the edge pseudo-normals (the normalised sum of
-// the normals of the faces on an edge), the half-edges of each edge.
+// One mesh's data for answers: the geometry and its incidences, from which
+// the pseudo-normals of the closest feature are computed when asked: the
+// angle-weighted normal at a vertex, the normalised sum of the normals of
+// the faces on an edge.
 struct MeshData {
   TriangleMesh mesh;
   int id = -1;
-  Eigen::Matrix3Xd vertex_normals;
-  // Half-edge 3 f + k runs from corner k to corner k + 1 of face f; its
-  // next half-edge on the same edge (whichever direction): a cycle, of two
-  // on a manifold edge, of one on a boundary edge.
+  // Half-edge 3 f + k runs from corner k to corner k + 1 of face f; by
+  // vertex, the half-edges leaving it: corners[corner_start[v] ...
+  // corner_start[v + 1]).
+  std::vector<int> corner_start, corners;
+  // The next half-edge on the same edge (whichever direction): a cycle, of
+  // two on a manifold edge, of one on a boundary edge.
   std::vector<int> next_on_edge;
 
   Eigen::Vector3d EdgeNormal(int half_edge) const {
@@ -79,38 +82,41 @@ struct MeshData {
     } while (h != half_edge);
     return UnitOrZero(sum);
   }
-};
 
-// Vertex pseudo-normals and the edge cycles; parallel (OpenMP), by vertex
-// over its incident half-edges and corners (counting-sorted).
-void ComputeNormals(MeshData* m) {
-  const TriangleMesh& mesh = m->mesh;
-  const int num_half_edges = 3 * mesh.NumFaces(), num_vertices = mesh.NumVertices();
-  // Corners (= half-edges leaving them) bucketed by vertex.
-  std::vector<int> start(static_cast<size_t>(num_vertices) + 1, 0), corners(static_cast<size_t>(num_half_edges));
-  for (int h = 0; h < num_half_edges; ++h) ++start[static_cast<size_t>(mesh.faces(h % 3, h / 3)) + 1];
-  for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int h = 0; h < num_half_edges; ++h) corners[fill[mesh.faces(h % 3, h / 3)]++] = h;
-  }
-  m->vertex_normals.resize(3, num_vertices);
-  m->next_on_edge.assign(static_cast<size_t>(num_half_edges), -1);
-  auto target = [&](int h) { return mesh.faces((h % 3 + 1) % 3, h / 3); };
-#pragma omp parallel for schedule(static)
-  for (int v = 0; v < num_vertices; ++v) {
-    // Face normals weighted by the incident angles.
+  Eigen::Vector3d VertexNormal(int v) const {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int x = start[v]; x < start[v + 1]; ++x) {
+    for (int x = corner_start[v]; x < corner_start[v + 1]; ++x) {
       const int h = corners[x], f = h / 3, k = h % 3;
       const Eigen::Vector3d e1 = (mesh.vertices.col(mesh.faces((k + 1) % 3, f)) - mesh.vertices.col(v)).normalized();
       const Eigen::Vector3d e2 = (mesh.vertices.col(mesh.faces((k + 2) % 3, f)) - mesh.vertices.col(v)).normalized();
       const double angle = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
       if (std::isfinite(angle)) sum += angle * UnitOrZero(AreaNormal(mesh, f));
     }
-    m->vertex_normals.col(v) = UnitOrZero(sum);
-    // Edge cycles: vertex v owns its edges to larger vertices; the
-    // half-edges of edge (v, w) leave v towards w or w towards v.
+    return UnitOrZero(sum);
+  }
+};
+
+// The incidences: corners by vertex (counting sort), and the edge cycles
+// (parallel, OpenMP, by vertex).
+void ComputeIncidences(MeshData* m) {
+  const TriangleMesh& mesh = m->mesh;
+  const int num_half_edges = 3 * mesh.NumFaces(), num_vertices = mesh.NumVertices();
+  std::vector<int>& start = m->corner_start;
+  std::vector<int>& corners = m->corners;
+  start.assign(static_cast<size_t>(num_vertices) + 1, 0);
+  corners.resize(static_cast<size_t>(num_half_edges));
+  for (int h = 0; h < num_half_edges; ++h) ++start[static_cast<size_t>(mesh.faces(h % 3, h / 3)) + 1];
+  for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int h = 0; h < num_half_edges; ++h) corners[fill[mesh.faces(h % 3, h / 3)]++] = h;
+  }
+  m->next_on_edge.assign(static_cast<size_t>(num_half_edges), -1);
+  auto target = [&](int h) { return mesh.faces((h % 3 + 1) % 3, h / 3); };
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < num_vertices; ++v) {
+    // Vertex v owns its edges to larger vertices; the half-edges of edge
+    // (v, w) leave v towards w or w towards v.
     for (int x = start[v]; x < start[v + 1]; ++x) {
       const int h = corners[x], w = target(h);
       if (w <= v || m->next_on_edge[h] >= 0) continue;
@@ -136,7 +142,11 @@ void ComputeNormals(MeshData* m) {
 }
 
 // Eight and four floats (GCC vector extensions: AVX where the code is
-// compiled for it, else SSE halves).
+// compiled for it, else SSE halves). The helpers taking and returning them
+// are always inlined (here and in Search), so the ABI note GCC gives for
+// 32-byte vectors without AVX does not apply (silenced to the file's end).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
 typedef float Float8 __attribute__((vector_size(32)));
 typedef float Float4 __attribute__((vector_size(16)));
 
@@ -298,11 +308,12 @@ constexpr double kTieTolerance = 1e-9;
 // Boxes and triangles whose float distance is within this margin of the
 // best are searched, and such triangles evaluated exactly (Ericson's test
 // on the double mesh), so that the answer does not depend on the float
-// rounding: of the vertices (~1e-7 of a block's extent), the query's
-// offsets (~1e-7 of the extent), and the normal of a triangle that is not a
-// sliver (~1e-7 / 1e-2 relative, times the query's distance).
-constexpr double kExactRelativeMargin = 1e-4;
-constexpr double kExactAbsoluteMargin = 1e-5;  // times the tree's extent
+// rounding: of the vertices (~6e-8 of a block's extent) and the query's
+// offsets (~6e-8 of the extent), both well inside the absolute margin, and
+// of the normal of a triangle that is not a sliver (~6e-8 / 1e-2 = 6e-6
+// relative, times the query's distance: a third of the relative margin).
+constexpr double kExactRelativeMargin = 2e-5;
+constexpr double kExactAbsoluteMargin = 2e-6;  // times the tree's extent
 
 }  // namespace
 
@@ -531,12 +542,14 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     case Feature::kEdge01: result.pseudo_normal = m->EdgeNormal(3 * f + 0); break;
     case Feature::kEdge12: result.pseudo_normal = m->EdgeNormal(3 * f + 1); break;
     case Feature::kEdge20: result.pseudo_normal = m->EdgeNormal(3 * f + 2); break;
-    case Feature::kVertex0: result.pseudo_normal = m->vertex_normals.col(face(0)); break;
-    case Feature::kVertex1: result.pseudo_normal = m->vertex_normals.col(face(1)); break;
-    case Feature::kVertex2: result.pseudo_normal = m->vertex_normals.col(face(2)); break;
+    case Feature::kVertex0: result.pseudo_normal = m->VertexNormal(face(0)); break;
+    case Feature::kVertex1: result.pseudo_normal = m->VertexNormal(face(1)); break;
+    case Feature::kVertex2: result.pseudo_normal = m->VertexNormal(face(2)); break;
   }
   return result;
 }
+
+#pragma GCC diagnostic pop
 
 ClosestPointTree::ClosestPointTree() : impl_(std::make_unique<Impl>()) {}
 ClosestPointTree::~ClosestPointTree() = default;
@@ -563,7 +576,7 @@ void ClosestPointTree::Build() {
   Eigen::AlignedBox3d bounds;
   for (size_t mesh_index = 0; mesh_index < impl.meshes.size(); ++mesh_index) {
     MeshData& m = impl.meshes[mesh_index];
-    ComputeNormals(&m);
+    ComputeIncidences(&m);
     if (!m.mesh.Empty()) bounds.extend(m.mesh.Bounds());
     const int first = impl.first_triangle[mesh_index];
 #pragma omp parallel for schedule(static)

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -31,41 +32,66 @@ void SdfSamplingOptions::Check() const {
   if (!(uniform_radius_scale > 0.0)) throw std::invalid_argument("SdfSamplingOptions.uniform_radius_scale must be > 0");
 }
 
-SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& options) {
-  options.Check();
-  if (mesh_nocs.Empty()) throw std::invalid_argument("SampleSdf: empty mesh");
-  ClosestPointTree tree;
-  tree.AddMesh(mesh_nocs, 0);
-  tree.Build();
+namespace {
 
-  SdfSamples samples;
-  samples.num_near_coarse = options.num_near_coarse;
-  samples.num_near_fine = options.num_near_fine;
-  samples.num_uniform = options.num_uniform;
+// The sample positions (3xN: near coarse, near fine, uniform) and upper
+// bounds on their distances, which prune each search from the start: a
+// near sample's own surface point; none (infinity) for uniform ones.
+void DrawSamplePoints(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& options, Eigen::Matrix3Xd* points,
+                      Eigen::VectorXd* bounds) {
   const int num_near = options.num_near_coarse + options.num_near_fine;
   const int n = num_near + options.num_uniform;
-  samples.distances.resize(n);
-
   std::mt19937_64 rng(options.seed);
   const Eigen::Matrix3Xd surface = mesh_nocs.SampleSurface(num_near, rng);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  Eigen::Matrix3Xd points(3, n);
-  // Upper bounds on the distances, which prune each search from the start:
-  // a near sample's own surface point; none for uniform ones.
-  Eigen::VectorXd bounds = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  points->resize(3, n);
+  *bounds = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   for (int i = 0; i < num_near; ++i) {
     const double sigma = i < options.num_near_coarse ? options.sigma_coarse : options.sigma_fine;
     const Eigen::Vector3d offset = sigma * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
-    points.col(i) = surface.col(i) + offset;
-    bounds(i) = offset.norm();
+    points->col(i) = surface.col(i) + offset;
+    (*bounds)(i) = offset.norm();
   }
   const double radius = kNocsBoundingRadius * options.uniform_radius_scale;
   for (int i = num_near; i < n; ++i) {
     Eigen::Vector3d p;
     do p = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)); while (p.squaredNorm() > 1.0);
-    points.col(i) = radius * p;
+    points->col(i) = radius * p;
   }
+}
+
+}  // namespace
+
+SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& options) {
+  options.Check();
+  if (mesh_nocs.Empty()) throw std::invalid_argument("SampleSdf: empty mesh");
+  ClosestPointTree tree;
+  tree.AddMesh(mesh_nocs, 0);
+  Eigen::Matrix3Xd points;
+  Eigen::VectorXd bounds;
+  // The hierarchy and the sample positions do not depend on each other:
+  // built side by side (nested loops then run on their section's thread).
+  std::exception_ptr error;
+#pragma omp parallel sections num_threads(2)
+  {
+#pragma omp section
+    tree.Build();
+#pragma omp section
+    try {
+      DrawSamplePoints(mesh_nocs, options, &points, &bounds);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+
+  SdfSamples samples;
+  samples.num_near_coarse = options.num_near_coarse;
+  samples.num_near_fine = options.num_near_fine;
+  samples.num_uniform = options.num_uniform;
+  const int n = static_cast<int>(points.cols());
+  samples.distances.resize(n);
   const Eigen::VectorXd signed_distances = tree.SignedDistances(points, bounds);
   samples.points = points.cast<float>();
   if (options.sign_method == SignMethod::kPseudoNormal) {
