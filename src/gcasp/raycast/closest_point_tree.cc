@@ -143,10 +143,8 @@ void ComputeIncidences(MeshData* m) {
 
 // Eight and four floats (GCC vector extensions: AVX where the code is
 // compiled for it, else SSE halves). The helpers taking and returning them
-// are always inlined (here and in Search), so the ABI note GCC gives for
-// 32-byte vectors without AVX does not apply (silenced to the file's end).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
+// are always inlined, so the ABI note GCC gives for 32-byte vectors without
+// AVX does not apply (-Wno-psabi for this file, CMakeLists.txt).
 typedef float Float8 __attribute__((vector_size(32)));
 typedef float Float4 __attribute__((vector_size(16)));
 
@@ -548,8 +546,6 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   }
   return result;
 }
-
-#pragma GCC diagnostic pop
 
 ClosestPointTree::ClosestPointTree() : impl_(std::make_unique<Impl>()) {}
 ClosestPointTree::~ClosestPointTree() = default;
