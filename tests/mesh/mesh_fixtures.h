@@ -96,4 +96,17 @@ inline double BoxSdf(const Eigen::Vector3d& p, const Eigen::Vector3d& half) {
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
 }
 
+// Whether point p lies in triangle f of `mesh` (to `tolerance`).
+inline bool InTriangle(const TriangleMesh& mesh, int f, const Eigen::Vector3d& p, double tolerance) {
+  const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)),
+                        c = mesh.vertices.col(mesh.faces(2, f));
+  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+  if (std::abs((p - a).dot(n)) > tolerance) return false;
+  const Eigen::Vector3d edges[3] = {b - a, c - b, a - c}, starts[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    if (edges[k].cross(p - starts[k]).dot(n) < -tolerance * edges[k].norm()) return false;
+  }
+  return true;
+}
+
 }  // namespace gcasp::testing

@@ -17,6 +17,7 @@ namespace {
 
 using testing::BoxMesh;
 using testing::IcoSphere;
+using testing::InTriangle;
 using testing::UnitCube;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -47,19 +48,6 @@ std::optional<SlabHit> IntersectBox(const Eigen::Vector3d& o, const Eigen::Vecto
   }
   if (t_enter > t_exit || t_exit < 0.0 || t_enter < 0.0) return std::nullopt;
   return SlabHit{t_enter, normal};
-}
-
-// Whether point p lies in triangle f of `mesh` (to `tolerance`).
-bool InTriangle(const TriangleMesh& mesh, int f, const Eigen::Vector3d& p, double tolerance) {
-  const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)),
-                        c = mesh.vertices.col(mesh.faces(2, f));
-  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-  if (std::abs((p - a).dot(n)) > tolerance) return false;
-  const Eigen::Vector3d edges[3] = {b - a, c - b, a - c}, starts[3] = {a, b, c};
-  for (int k = 0; k < 3; ++k) {
-    if (edges[k].cross(p - starts[k]).dot(n) < -tolerance * edges[k].norm()) return false;
-  }
-  return true;
 }
 
 // ---------------------------------------------------------------------------
