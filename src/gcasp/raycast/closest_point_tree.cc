@@ -473,7 +473,14 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
   return {kLeafBit | index, box};
 }
 
-__attribute__((target_clones("avx2", "default")))
+// The search, compiled twice on x86-64 (AVX2 and the baseline), chosen by
+// the CPU at load time.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GCASP_SEARCH_TARGETS __attribute__((target_clones("avx2", "default")))
+#else
+#define GCASP_SEARCH_TARGETS
+#endif
+GCASP_SEARCH_TARGETS
 std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d& query, double radius) const {
   CHECK(built) << "ClosestPointTree::Build() must be called before queries";
   if (root == kNoChild) return std::nullopt;

@@ -468,9 +468,9 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   frame.depth_m = out.depth_clean_m.clone();
   if (options.sensor.enabled) {
     const SensorModelOptions& s = options.sensor;
-    // Per-pixel draws from a cheaper 32-bit engine seeded from the frame's stream.
-    // (OpenCV's multiply-with-carry generator: its Ziggurat normals cost a
-    // fraction of std::normal_distribution's.)
+    // Per-pixel draws from OpenCV's multiply-with-carry generator, seeded
+    // from the frame's stream: its Ziggurat normals cost a fraction of
+    // std::normal_distribution's.
     cv::RNG pixel_rng(rng());
     const double cos_grazing_start = std::cos(s.grazing_start_deg * kDegrees);
     cv::Mat noisy = frame.depth_m.clone();
