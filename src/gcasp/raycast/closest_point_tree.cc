@@ -369,8 +369,8 @@ struct ClosestPointTree::Impl {
 // The hierarchy over triangles sorted along the Morton curve of their
 // centroids: a range is split where the highest differing code bit flips
 // (the halves of the octree cell it spans), twice per level for four
-// children; a range of up to 16 is cut into equal runs of up to four
-// triangles, one block each.
+// children; a range of up to 4 x kLeafSize is cut into equal runs of up to
+// kLeafSize triangles, one block each.
 std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::BuildRange(
     const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end) {
   const size_t count = end - begin;
@@ -593,8 +593,8 @@ void ClosestPointTree::Build() {
   if (num_triangles == 0) return;
   impl.margin = kExactAbsoluteMargin * bounds.sizes().maxCoeff();
   const std::vector<std::pair<uint32_t, uint32_t>> sorted = MortonOrder(centroids, bounds);
-  impl.nodes.reserve(static_cast<size_t>(num_triangles) / 12 + 16);
-  impl.blocks.reserve(static_cast<size_t>(num_triangles) / 3 + 16);
+  impl.nodes.reserve(static_cast<size_t>(num_triangles) / 10 + 16);  // ~1 / 12 measured
+  impl.blocks.reserve(static_cast<size_t>(num_triangles) / 5 + 16);  // ~1 / 6.3 measured
   impl.root = impl.BuildRange(sorted, 0, sorted.size()).first;
 }
 
