@@ -221,7 +221,9 @@ struct alignas(32) Block {
   if (b.has_sliver) {
     // (distance to the edges - slack)^2, clamped at 0.
     for (int l = 0; l < 8; ++l) {
-      if (b.slack[l] > 0.0f) value[l] = std::pow(std::max(std::sqrt(edge[l]) - b.slack[l], 0.0f), 2.0f);
+      if (b.slack[l] <= 0.0f) continue;
+      const float lowered = std::max(std::sqrt(edge[l]) - b.slack[l], 0.0f);
+      value[l] = lowered * lowered;
     }
   }
   return value;
@@ -340,20 +342,21 @@ struct ClosestPointTree::Impl {
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
   };
 
-  // Exact evaluation of one triangle against the best so far.
-  void Consider(const Eigen::Vector3d& query, int global, Best* best) const {
+  // Exact evaluation of one triangle against the best so far; whether it
+  // became the best.
+  bool Consider(const Eigen::Vector3d& query, int global, Best* best) const {
     const auto [m, f] = Triangle(global);
     const Eigen::Vector3i face = m->mesh.faces.col(f);
     Feature feature;
     const Eigen::Vector3d p = ClosestOnTriangle(query, m->mesh.vertices.col(face(0)), m->mesh.vertices.col(face(1)),
                                                 m->mesh.vertices.col(face(2)), &feature);
     const double squared = (p - query).squaredNorm();
-    if (squared > best->squared * (1.0 + kTieTolerance) + 1e-300) return;
+    if (squared > best->squared * (1.0 + kTieTolerance) + 1e-300) return false;
     const double area = AreaNormal(m->mesh, f).norm();
     const bool closer = squared < best->squared * (1.0 - kTieTolerance);
-    if (closer || area > best->area || (area == best->area && global < best->triangle)) {
-      *best = Best{squared, area, global, feature, p};
-    }
+    if (!(closer || area > best->area || (area == best->area && global < best->triangle))) return false;
+    *best = Best{squared, area, global, feature, p};
+    return true;
   }
 
   // Builds blocks and nodes over the Morton-sorted triangles [begin, end).
@@ -490,13 +493,9 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   // with the margins above, or the radius while nothing is found.
   double limit = radius_squared;
   auto consider = [&](int triangle) {
-    const int before = best.triangle;
-    const double before_squared = best.squared;
-    Consider(query, triangle, &best);
-    if (best.triangle != before || best.squared != before_squared) {
-      const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
-      limit = distance * distance;
-    }
+    if (!Consider(query, triangle, &best)) return;
+    const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
+    limit = distance * distance;
   };
   const Float4 qx = Float4{} + static_cast<float>(query.x()), qy = Float4{} + static_cast<float>(query.y()),
                qz = Float4{} + static_cast<float>(query.z());

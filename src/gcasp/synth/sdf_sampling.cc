@@ -91,12 +91,12 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
   samples.num_near_fine = options.num_near_fine;
   samples.num_uniform = options.num_uniform;
   const int n = static_cast<int>(points.cols());
-  samples.distances.resize(n);
   const Eigen::VectorXd signed_distances = tree.SignedDistances(points, bounds);
   samples.points = points.cast<float>();
   if (options.sign_method == SignMethod::kPseudoNormal) {
     samples.distances = signed_distances.cast<float>();
   } else {
+    samples.distances.resize(n);
     RayCaster caster;
     caster.AddMesh(mesh_nocs, 0);
     caster.Commit();
