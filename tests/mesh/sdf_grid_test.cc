@@ -272,6 +272,19 @@ TEST(SampleSdfGrid, HierarchicalFindsASphereSmallerThanACoarseCell) {
   ExpectHierarchicalMatches(TinySphere, "tiny sphere", 1.0);
 }
 
+// A wall 1.3 fine cells thick (the exact distance to a spherical shell):
+// its points are decided on clearance at every level, none at the last
+// level next to an edge that crosses it.
+TEST(SampleSdfGrid, HierarchicalMatchesFullForAThinShell) {
+  ExpectHierarchicalMatches([](const Eigen::Vector3d& p) { return std::abs(Sphere(p) + 0.1) - 0.01; }, "thin shell",
+                            1.0);
+}
+// A field flatter than a distance (|grad| = 0.9) under the mesher's band
+// scale 1.1.
+TEST(SampleSdfGrid, HierarchicalMatchesFullForAFlatterField) {
+  ExpectHierarchicalMatches([](const Eigen::Vector3d& p) { return 0.9 * Box(p); }, "0.9 box", 1.1);
+}
+
 // Surface tracking at the last level: the identical mesh (and the same
 // signs everywhere) as evaluating every point, with fewer evaluations than
 // the full last level.

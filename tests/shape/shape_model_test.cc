@@ -164,6 +164,22 @@ TEST_F(TrainedSphereModel, LatentFittingRecoversAHeldOutShape) {
   EXPECT_LT(NearSurfaceError(model(), from_surface.z, r), 0.008);
 }
 
+// Sdf runs g_f on blocks of points shared among the threads, the last one
+// padded: any batch gives each point the value it has alone.
+TEST_F(TrainedSphereModel, SdfOfABatchEqualsSdfOfEachPoint) {
+  const LatentCode z = model().TrainingLatent(1);
+  for (int n : {1, 31, 256, 257, 1000}) {
+    SCOPED_TRACE("batch of " + std::to_string(n));
+    const Eigen::Matrix3Xf points = SphereSamples(0.3, n, 5).points.leftCols(n);
+    const Eigen::VectorXf batch = model().Sdf(z, points);
+    ASSERT_EQ(batch.size(), n);
+    float worst = 0.0f;
+    for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(batch(i) - model().Sdf(z, points.col(i))(0)));
+    EXPECT_LT(worst, 1e-6f);
+  }
+  EXPECT_EQ(model().Sdf(z, Eigen::Matrix3Xf(3, 0)).size(), 0);
+}
+
 TEST_F(TrainedSphereModel, SaveLoadRoundTripAndManifestChecks) {
   const fs::path dir = testing::MakeTempDir("shape_model_save");
   ShapeModelProvenance provenance;

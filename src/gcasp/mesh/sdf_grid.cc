@@ -19,8 +19,6 @@ void SdfGridOptions::Check() const {
 
 namespace {
 
-// Level by level from step c / 2 to 1; the grid holds the coarse values
-// (filled everywhere) on entry.
 // Evaluates `sdf` at the grid points `indices` (one batch) into the grid,
 // marking them in `evaluated`.
 void EvaluateAt(const BatchSdf& sdf, const std::vector<size_t>& indices, std::vector<char>* evaluated,
@@ -137,30 +135,124 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
       }
     }
   }
-  // Fine points of the 2-cells left unevaluated: the value of a neighbour
-  // with one odd coordinate fewer (edge midpoints from corners, face centres
-  // from edge midpoints, cell centres from face centres); no surface passes
-  // between them, or the continuation would have evaluated them.
-  for (int odd = 1; odd <= 3; ++odd) {
-    for (const Eigen::Vector3i& c : cells) {
-      for (int dk = 0; dk <= 2; ++dk)
-        for (int dj = 0; dj <= 2; ++dj)
-          for (int di = 0; di <= 2; ++di) {
-            const Eigen::Vector3i p = c + Eigen::Vector3i(di, dj, dk);
-            if ((di & 1) + (dj & 1) + (dk & 1) != odd) continue;
-            const size_t idx = index(p.x(), p.y(), p.z());
-            if ((*evaluated)[idx] || queued[idx] == 2) continue;
-            // A neighbour along an odd axis (toward the cell's inside).
-            for (int axis = 0; axis < 3; ++axis) {
-              if ((p(axis) & 1) == 0) continue;
-              Eigen::Vector3i q = p;
-              q(axis) -= 1;
-              grid.values[idx] = grid.at(q.x(), q.y(), q.z());
-              break;
-            }
-            queued[idx] = 2;
-          }
+}
+
+// What the levels done so far know about the surface around each point, in
+// units of the SDF's values: a radius free of it (|SDF| for an evaluated
+// point, what is left of a neighbour's for a point decided from it) and
+// the part of that radius resting on trusted distances only. A ball of
+// radius D / L holds no surface (L: the level's band scale); negative: none.
+struct Clearance {
+  std::vector<float> free, trusted;
+
+  // An evaluated point's, from its value in `grid`.
+  void Record(const ScalarGrid& grid, size_t p, double trusted_distance) {
+    const double v = std::abs(static_cast<double>(grid.values[p]));
+    free[p] = static_cast<float>(v);
+    trusted[p] = static_cast<float>(std::min(v, trusted_distance));
+  }
+};
+
+// One level (step s, cells of 2s) decided point by point: a new point (an
+// odd multiple of s on m axes) whose distance d to a known neighbour fits
+// in that neighbour's clearance (D >= L d) has the neighbour's sign, as no
+// surface lies between them; every other new point is evaluated. The
+// neighbours: the 2^m corners of its cell (d = s sqrt(m)) and, for m > 1,
+// the points with one odd axis fewer (d = s), decided in the pass before.
+// Beyond the trusted distance the guard must agree, asked once per cell of
+// the level.
+void RefineLevelPointwise(const BatchSdf& sdf, const SdfGridOptions& options, int step, double scale,
+                          std::vector<char>* evaluated, Clearance* clearance, SdfGridResult* result) {
+  // At the last level a value that is not evaluated must also keep the
+  // surface off the point's edges (marching cubes interpolates on those
+  // that it crosses): the ball must reach one grid step further, and the
+  // guard's box too.
+  const bool last = step == 1;
+  const float reach = last ? static_cast<float>(scale * result->grid.spacing) : 0.0f;
+  ScalarGrid& grid = result->grid;
+  const Eigen::Vector3i size = grid.size;
+  auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
+  const int cell = 2 * step;
+  const Eigen::Vector3i cells = (size.array() - 1) / cell;
+  std::vector<signed char> guard(static_cast<size_t>(cells.prod()), -1);  // -1: not asked yet
+  auto guard_refuses = [&](int i, int j, int k) {
+    if (!options.must_refine) return false;
+    const int ci = std::min(i / cell, cells.x() - 1), cj = std::min(j / cell, cells.y() - 1),
+              ck = std::min(k / cell, cells.z() - 1);
+    signed char& answer = guard[ci + cells.x() * (cj + cells.y() * static_cast<size_t>(ck))];
+    if (answer < 0) {
+      const Eigen::Vector3d grow = Eigen::Vector3d::Constant(last ? grid.spacing : 0.0);
+      answer = options.must_refine(Eigen::AlignedBox3d(grid.Point(ci * cell, cj * cell, ck * cell) - grow,
+                                                       grid.Point((ci + 1) * cell, (cj + 1) * cell, (ck + 1) * cell) + grow));
     }
+    return answer != 0;
+  };
+  std::vector<float>& free = clearance->free;
+  std::vector<float>& trusted = clearance->trusted;
+  auto evaluate = [&](const std::vector<size_t>& points) {
+    EvaluateAt(sdf, points, evaluated, result);
+    for (size_t p : points) clearance->Record(grid, p, options.trusted_distance);
+  };
+  std::vector<size_t> ask;
+  if (last) {
+    // The points of the levels before that were decided, not evaluated,
+    // with too little clearance left for their edges.
+    for (size_t p = 0; p < evaluated->size(); ++p) {
+      if ((*evaluated)[p] || free[p] < 0) continue;  // evaluated, or not a point of those levels
+      const int i = static_cast<int>(p % size.x()), j = static_cast<int>((p / size.x()) % size.y()),
+                k = static_cast<int>(p / (static_cast<size_t>(size.x()) * size.y()));
+      if (free[p] < reach || (trusted[p] < reach && guard_refuses(i, j, k))) ask.push_back(p);
+    }
+    evaluate(ask);
+  }
+  for (int odd = 1; odd <= 3; ++odd) {
+    ask.clear();
+    const float to_corner = static_cast<float>(scale * step * std::sqrt(static_cast<double>(odd)) * grid.spacing);
+    const float to_side = static_cast<float>(scale * step * grid.spacing);
+    for (int k = 0; k < size.z(); k += step)
+      for (int j = 0; j < size.y(); j += step)
+        for (int i = 0; i < size.x(); i += step) {
+          const int odd_axes[3] = {(i / step) & 1, (j / step) & 1, (k / step) & 1};
+          if (odd_axes[0] + odd_axes[1] + odd_axes[2] != odd) continue;
+          const size_t p = index(i, j, k);
+          float best_free = -1.0f, best_trusted = -1.0f;
+          size_t source = p;
+          bool asked_guard = false, refused = false;
+          auto consider = [&](size_t q, float distance) {
+            const float need = distance + reach;
+            if (free[q] < need) return;
+            if (trusted[q] < need) {
+              if (!asked_guard) refused = guard_refuses(i, j, k), asked_guard = true;
+              if (refused) return;
+            }
+            if (free[q] - distance > best_free) {
+              best_free = free[q] - distance, best_trusted = trusted[q] - distance, source = q;
+            }
+          };
+          for (int corner = 0; corner < (1 << odd); ++corner) {
+            int offset[3] = {0, 0, 0}, bit = 0;
+            for (int a = 0; a < 3; ++a) {
+              if (odd_axes[a]) offset[a] = ((corner >> bit++) & 1) ? step : -step;
+            }
+            consider(index(i + offset[0], j + offset[1], k + offset[2]), to_corner);
+          }
+          if (odd > 1) {
+            for (int a = 0; a < 3; ++a) {
+              if (!odd_axes[a]) continue;
+              for (int side : {-step, step}) {
+                consider(index(i + (a == 0) * side, j + (a == 1) * side, k + (a == 2) * side), to_side);
+              }
+            }
+          }
+          if (source == p) {
+            ask.push_back(p);
+          } else {
+            grid.values[p] = grid.values[source];
+            free[p] = best_free;
+            trusted[p] = best_trusted;
+          }
+        }
+    evaluate(ask);
   }
 }
 
@@ -171,34 +263,40 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
   auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
   // Points holding a true value: the coarse grid's, then each level's.
   std::vector<char> evaluated(total, 0);
+  Clearance clearance{std::vector<float>(total, -1.0f), std::vector<float>(total, -1.0f)};
   for (int k = 0; k < size.z(); k += options.coarse_factor)
     for (int j = 0; j < size.y(); j += options.coarse_factor)
-      for (int i = 0; i < size.x(); i += options.coarse_factor) evaluated[index(i, j, k)] = 1;
+      for (int i = 0; i < size.x(); i += options.coarse_factor) {
+        const size_t p = index(i, j, k);
+        evaluated[p] = 1;
+        clearance.Record(grid, p, options.trusted_distance);
+      }
   for (int step = options.coarse_factor / 2; step >= 1; step /= 2) {
     const int cell = 2 * step;
-    const double half_diagonal = 0.5 * std::sqrt(3.0) * cell * grid.spacing;
     const double scale = (step == 1 && options.finest_band_scale >= 0) ? options.finest_band_scale : options.band_scale;
-    const double band = scale * half_diagonal;
-    const bool ask_guard = options.must_refine && band > options.trusted_distance;
-    const bool track = step == 1 && options.track_surface && scale == 0;
-    std::vector<Eigen::Vector3i> tracked_cells;
+    if (scale > 0) {
+      RefineLevelPointwise(sdf, options, step, scale, &evaluated, &clearance, result);
+      continue;
+    }
+    // The last level with band scale 0: the cells whose corners change
+    // sign, every new point of them or (track_surface) the surface followed
+    // from them.
+    std::vector<Eigen::Vector3i> sign_cells;
     std::vector<char> evaluate(total, 0);
     for (int k = 0; k + cell < size.z(); k += cell)
       for (int j = 0; j + cell < size.y(); j += cell)
         for (int i = 0; i + cell < size.x(); i += cell) {
-          bool positive = false, negative = false, near = false;
+          bool positive = false, negative = false;
           for (int corner = 0; corner < 8; ++corner) {
             const float v = grid.at(i + cell * (corner & 1), j + cell * ((corner >> 1) & 1), k + cell * ((corner >> 2) & 1));
             positive |= v > 0;
             negative |= v <= 0;
-            near |= std::abs(v) < band;
           }
-          bool refine = near || (positive && negative);
-          if (!refine && ask_guard) {
-            refine = options.must_refine(Eigen::AlignedBox3d(grid.Point(i, j, k), grid.Point(i + cell, j + cell, k + cell)));
+          if (!(positive && negative)) continue;
+          if (options.track_surface) {
+            sign_cells.emplace_back(i, j, k);
+            continue;
           }
-          if (!refine) continue;
-          if (track) tracked_cells.emplace_back(i, j, k);
           for (int dk = 0; dk <= cell; dk += step)
             for (int dj = 0; dj <= cell; dj += step)
               for (int di = 0; di <= cell; di += step) {
@@ -207,25 +305,23 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
                 evaluate[index(i + di, j + dj, k + dk)] = 1;
               }
         }
-    if (track) TrackSurfaceAtFinestLevel(sdf, tracked_cells, &evaluated, result);
-    if (!track) {
+    if (options.track_surface) {
+      TrackSurfaceAtFinestLevel(sdf, sign_cells, &evaluated, result);
+    } else {
       std::vector<size_t> indices;
       for (size_t idx = 0; idx < total; ++idx) {
         if (evaluate[idx]) indices.push_back(idx);
       }
       EvaluateAt(sdf, indices, &evaluated, result);
     }
-    // Points of this level not evaluated lie in cells with one sign and
-    // every corner beyond the band: they take the value of their cell's
-    // lowest corner (the grid was filled from the coarse grid, whose
-    // nearest point may lie in another cell).
-    for (int k = 0; k < size.z(); k += step)
-      for (int j = 0; j < size.y(); j += step)
-        for (int i = 0; i < size.x(); i += step) {
-          if (((i | j | k) % cell) == 0 || evaluate[index(i, j, k)] || evaluated[index(i, j, k)]) continue;
-          const int ci = std::min(i - i % cell, size.x() - 1), cj = std::min(j - j % cell, size.y() - 1),
-                    ck = std::min(k - k % cell, size.z() - 1);
-          grid.at(i, j, k) = grid.at(ci, cj, ck);
+    // Fine points not evaluated lie in 2-cells of one sign: they take the
+    // value of their 2-cell's lowest corner.
+    size_t idx = 0;
+    for (int k = 0; k < size.z(); ++k)
+      for (int j = 0; j < size.y(); ++j)
+        for (int i = 0; i < size.x(); ++i, ++idx) {
+          if (evaluated[idx] || ((i | j | k) & 1) == 0) continue;
+          grid.values[idx] = grid.at(i & ~1, j & ~1, k & ~1);
         }
   }
 }
@@ -269,6 +365,14 @@ SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& boun
   auto coarse = [&](int i, int j, int k) {
     return coarse_values(i + coarse_size.x() * (j + coarse_size.y() * static_cast<Eigen::Index>(k)));
   };
+  if (options.hierarchical && c > 1) {
+    // The levels fill in every other point.
+    for (int k = 0; k < coarse_size.z(); ++k)
+      for (int j = 0; j < coarse_size.y(); ++j)
+        for (int i = 0; i < coarse_size.x(); ++i) grid.at(i * c, j * c, k * c) = static_cast<float>(coarse(i, j, k));
+    RefineHierarchically(sdf, options, &result);
+    return result;
+  }
   // Fill every fine point from the coarse grid (nearest coarse point's value).
   for (int k = 0; k < size.z(); ++k)
     for (int j = 0; j < size.y(); ++j)
@@ -278,10 +382,6 @@ SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& boun
                                                      (k + c / 2) / c < coarse_size.z() ? (k + c / 2) / c : coarse_size.z() - 1));
       }
   if (c == 1) return result;
-  if (options.hierarchical) {
-    RefineHierarchically(sdf, options, &result);
-    return result;
-  }
 
   // Refine coarse cells near the surface: a surface point inside a cell is
   // within half the cell's diagonal of some corner, so a cell none of whose

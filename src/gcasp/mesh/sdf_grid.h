@@ -30,13 +30,23 @@ struct SdfGridOptions {
   // Empty cells of margin around `bounds` so that the surface is closed; >= 1.
   int margin = 2;
   // Refine level by level (step coarse_factor, coarse_factor / 2, ..., 1)
-  // instead of from the coarse grid to the fine one at once: each level
-  // evaluates only the points of the previous level's cells that have a
-  // sign change or a corner within band_scale * their half-diagonal.
+  // instead of from the coarse grid to the fine one at once, deciding each
+  // new point on its own: a point whose distance d to an already known
+  // neighbour (a corner of its cell, or a point of the same level with one
+  // odd coordinate fewer) satisfies |SDF(neighbour)| >= band_scale * d
+  // takes the neighbour's sign unevaluated, as no surface can lie between
+  // them; what is left of the neighbour's clearance carries on to the next
+  // level. At the last level the clearance must reach one grid step
+  // further (no unevaluated value on an edge marching cubes interpolates),
+  // so every grid point ends with the sign full evaluation would give it
+  // and every vertex where full evaluation puts it (band_scale >= the
+  // SDF's Lipschitz constant). Here band_scale is that constant, not a
+  // cell band.
   bool hierarchical = false;
-  // Hierarchical only: the band scale of the last level (cells of two fine
-  // steps); negative: band_scale. 0 refines only cells whose corners change
-  // sign, which can miss features thinner than two fine cells.
+  // Hierarchical only: the band scale of the last level; negative:
+  // band_scale. 0 evaluates only the new points of the 2-cells whose
+  // corners change sign (or follows the surface from them: track_surface),
+  // which can miss features thinner than two fine cells.
   double finest_band_scale = -1.0;
   // Hierarchical, with finest_band_scale 0 only: the last level evaluates
   // just the corners of the fine cells the surface passes through, found by
@@ -47,12 +57,14 @@ struct SdfGridOptions {
   // thinner than a fine cell), as the full last level does too.
   bool track_surface = false;
   // Hierarchical only: the SDF's magnitudes are true distances up to this
-  // value (e.g. a network trained on truncated distances); cells whose
-  // band exceeds it are refined when `must_refine` says so too. Infinity:
-  // an exact distance.
+  // value (e.g. a network trained on truncated distances); a point decided
+  // on clearance beyond it is decided so only where `must_refine` agrees.
+  // Infinity: an exact distance.
   double trusted_distance = std::numeric_limits<double>::infinity();
-  // Hierarchical only: a cell (its box) that must be refined although its
-  // corners do not say so, asked only at levels beyond trusted_distance.
+  // Hierarchical only: whether the points of a cell of the level (its box;
+  // grown by one grid step at the last level) must be evaluated although
+  // their neighbours' values beyond trusted_distance say no surface is
+  // near; asked at most once per cell and level.
   std::function<bool(const Eigen::AlignedBox3d&)> must_refine;
 
   // Throws std::invalid_argument naming the field.

@@ -1,5 +1,7 @@
 #include "gcasp/shape/shape_mesh.h"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include "gcasp/mesh/marching_cubes.h"
@@ -30,11 +32,24 @@ LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z,
   grid_options.finest_band_scale = options.finest_band_scale;
   grid_options.track_surface = options.track_surface;
   grid_options.trusted_distance = options.trusted_distance;
+  // g_c's spheres for the guard: centres and squared reach (radius plus
+  // margin), laid out for a plain loop with an early exit.
   const std::vector<Sphere> spheres = model.Spheres(z);
+  std::vector<std::array<double, 4>> reach;  // x, y, z, (radius + margin)^2
+  reach.reserve(spheres.size());
+  for (const Sphere& s : spheres) {
+    const double r = s.radius + options.sphere_margin;
+    reach.push_back({s.center.x(), s.center.y(), s.center.z(), r * r});
+  }
   grid_options.must_refine = [&](const Eigen::AlignedBox3d& cell) {
-    for (const Sphere& s : spheres) {
-      const Eigen::Vector3d c = s.center.cast<double>();
-      if (cell.exteriorDistance(c) < s.radius + options.sphere_margin) return true;
+    const Eigen::Vector3d lo = cell.min(), hi = cell.max();
+    for (const std::array<double, 4>& s : reach) {
+      double squared = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        const double outside = std::max({lo(a) - s[a], s[a] - hi(a), 0.0});
+        squared += outside * outside;
+      }
+      if (squared < s[3]) return true;
     }
     return false;
   };

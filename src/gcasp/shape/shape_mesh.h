@@ -16,7 +16,9 @@ struct LatentMeshOptions {
   // evaluated 10-20 % fewer points than 4 (gcasp bench mesh), with the same
   // meshes.
   int coarse_factor = 8;
-  // Refine cells with a corner within band_scale * half-diagonal; >= 1.
+  // The Lipschitz bound assumed of g_f when points are decided without
+  // evaluation from a neighbour's value (mesh/sdf_grid.h, hierarchical);
+  // >= 1.
   double band_scale = 1.1;
   // The last level's band scale (mesh/sdf_grid.h); negative: band_scale.
   // 0 (sign changes only) evaluates ~30 % fewer points; `gcasp bench mesh`
@@ -28,9 +30,10 @@ struct LatentMeshOptions {
   // evaluation.
   bool track_surface = true;
   // g_f is trained on distances clamped at 0.1 network units (0.05 NOCS):
-  // beyond that its magnitudes are not distances. Cells of levels whose
-  // band exceeds this are also refined when they come within
-  // sphere_margin of one of g_c's spheres (the surface lies near them).
+  // beyond that its magnitudes are not distances. A point decided on a
+  // clearance beyond this is evaluated all the same when its cell comes
+  // within sphere_margin of one of g_c's spheres (the surface lies near
+  // them).
   double trusted_distance = 0.05;
   double sphere_margin = 0.05;
   // Half side of the canonical cube, NOCS units (the NOCS box fits in 0.5).

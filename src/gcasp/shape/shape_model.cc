@@ -231,10 +231,32 @@ void CheckLatent(const ShapeModel& model, const LatentCode& z) {
 
 Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& points) const {
   CheckLatent(*this, z);
-  torch::InferenceMode inference;
-  const torch::Tensor distances = impl_->fine->Infer(ToTensor(z), ToTensor(points) * kNetworkFromNocs);
-  Eigen::VectorXf result(points.cols());
-  std::copy_n(distances.contiguous().data_ptr<float>(), points.cols(), result.data());
+  // Blocks of points shared out among the threads, each run through g_f
+  // on one thread, instead of every layer split across the threads: small
+  // batches (the mesher's levels) then pay no fork and join per layer.
+  // The last block is padded to a multiple of kPad points, so that oneDNN
+  // meets few distinct shapes (it caches its kernels per shape). Measured
+  // on `gcasp bench mesh`-like runs (mug): g_f's share ~9 % faster than one
+  // multi-threaded batch; blocks of 128 and 512 no better than 256.
+  constexpr Eigen::Index kBlock = 256, kPad = 32;
+  const Eigen::Index n = points.cols();
+  Eigen::VectorXf result(n);
+  const torch::Tensor z_tensor = ToTensor(z);
+  auto run_block = [&](Eigen::Index block) {
+    torch::InferenceMode inference;  // thread-local
+    const Eigen::Index begin = block * kBlock, count = std::min(kBlock, n - begin);
+    Eigen::Matrix3Xf padded = Eigen::Matrix3Xf::Zero(3, (count + kPad - 1) / kPad * kPad);
+    padded.leftCols(count) = points.middleCols(begin, count);
+    const torch::Tensor distances = impl_->fine->Infer(z_tensor, ToTensor(padded) * kNetworkFromNocs);
+    std::copy_n(distances.contiguous().data_ptr<float>(), count, result.data() + begin);
+  };
+  const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
+  if (blocks == 1) {
+    run_block(0);  // not through an OpenMP region: libtorch keeps its threads
+  } else {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (Eigen::Index block = 0; block < blocks; ++block) run_block(block);
+  }
   return result / kNetworkFromNocs;
 }
 
