@@ -100,12 +100,24 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng, std::v
     draws(1, i) = uniform(rng);
     draws(2, i) = uniform(rng);
   }
+  // An index into `cumulative` by bucket (floor(value * scale), one per
+  // face): a draw's face is searched among the entries of its own bucket
+  // only, the same face as a search over all (rounding is monotone, so
+  // entries of lower buckets are below the draw and of higher ones above).
+  const Eigen::Index num_faces = faces.cols();
+  const double scale = static_cast<double>(num_faces) / total;
+  auto bucket = [&](double value) { return std::min<Eigen::Index>(static_cast<Eigen::Index>(value * scale), num_faces); };
+  std::vector<Eigen::Index> bucket_start(static_cast<size_t>(num_faces) + 2, num_faces);
+  for (Eigen::Index f = num_faces - 1; f >= 0; --f) bucket_start[bucket(cumulative[f])] = f;
+  for (Eigen::Index k = num_faces; k >= 0; --k) bucket_start[k] = std::min(bucket_start[k], bucket_start[k + 1]);
   Eigen::Matrix3Xd points(3, n);
   if (face_of_point) face_of_point->resize(static_cast<size_t>(n));
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    const Eigen::Index f = std::min<Eigen::Index>(
-        std::lower_bound(cumulative.begin(), cumulative.end(), draws(0, i)) - cumulative.begin(), faces.cols() - 1);
+    const Eigen::Index k = bucket(draws(0, i));
+    const auto first = cumulative.begin() + bucket_start[k];
+    const auto last = cumulative.begin() + std::min(bucket_start[k + 1] + 1, num_faces);
+    const Eigen::Index f = std::min<Eigen::Index>(std::lower_bound(first, last, draws(0, i)) - cumulative.begin(), num_faces - 1);
     double u = draws(1, i), v = draws(2, i);
     if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
     const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),

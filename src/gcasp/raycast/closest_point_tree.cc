@@ -315,6 +315,13 @@ constexpr double kTieTolerance = 1e-9;
 constexpr double kExactRelativeMargin = 2e-5;
 constexpr double kExactAbsoluteMargin = 2e-6;  // times the tree's extent
 
+struct ExactTriangle {
+  double xyz[9];  // corner 0, 1, 2
+
+  Eigen::Map<const Eigen::Vector3d> corner(int k) const { return Eigen::Map<const Eigen::Vector3d>(xyz + 3 * k); }
+  double TwiceArea() const { return (corner(1) - corner(0)).cross(corner(2) - corner(0)).norm(); }
+};
+
 }  // namespace
 
 struct ClosestPointTree::Impl {
@@ -325,6 +332,11 @@ struct ClosestPointTree::Impl {
   // The hierarchy: nodes[0] is the root unless the root is a leaf.
   std::vector<InnerNode> nodes;
   std::vector<Block> blocks;
+  // The lanes' triangles in double, corners in the face's order, 8 per
+  // block: the exact tests read them next to each other instead of
+  // gathering vertices from the mesh (measured: those loads were the
+  // search's largest cost).
+  std::vector<ExactTriangle> exact;
   uint32_t root = kNoChild;  // kNoChild: no triangles
   double margin = 0.0;       // kExactAbsoluteMargin x the extent
 
@@ -336,26 +348,29 @@ struct ClosestPointTree::Impl {
 
   struct Best {
     double squared = std::numeric_limits<double>::infinity();  // exact (Ericson)
-    double area = 0.0;
+    double area = -1.0;  // twice the triangle's area; negative: not computed yet (needed for ties only)
     int triangle = -1;
+    size_t slot = 0;
     Feature feature = Feature::kFace;
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
   };
 
-  // Exact evaluation of one triangle against the best so far; whether it
-  // became the best.
-  bool Consider(const Eigen::Vector3d& query, int global, Best* best) const {
-    const auto [m, f] = Triangle(global);
-    const Eigen::Vector3i face = m->mesh.faces.col(f);
+  // Exact evaluation of the triangle in block lane `slot` (8 x block +
+  // lane) against the best so far; whether it became the best.
+  bool Consider(const Eigen::Vector3d& query, size_t slot, int global, Best* best) const {
+    const ExactTriangle& t = exact[slot];
     Feature feature;
-    const Eigen::Vector3d p = ClosestOnTriangle(query, m->mesh.vertices.col(face(0)), m->mesh.vertices.col(face(1)),
-                                                m->mesh.vertices.col(face(2)), &feature);
+    const Eigen::Vector3d p = ClosestOnTriangle(query, t.corner(0), t.corner(1), t.corner(2), &feature);
     const double squared = (p - query).squaredNorm();
     if (squared > best->squared * (1.0 + kTieTolerance) + 1e-300) return false;
-    const double area = AreaNormal(m->mesh, f).norm();
-    const bool closer = squared < best->squared * (1.0 - kTieTolerance);
-    if (!(closer || area > best->area || (area == best->area && global < best->triangle))) return false;
-    *best = Best{squared, area, global, feature, p};
+    double area = -1.0;
+    if (!(squared < best->squared * (1.0 - kTieTolerance))) {
+      // A tie: the larger triangle, then the lower index.
+      area = t.TwiceArea();
+      if (best->area < 0.0) best->area = exact[best->slot].TwiceArea();
+      if (!(area > best->area || (area == best->area && global < best->triangle))) return false;
+    }
+    *best = Best{squared, area, global, slot, feature, p};
     return true;
   }
 
@@ -472,6 +487,8 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
                : 0.0f;
     block.has_sliver |= sliver;
     block.triangle[l] = triangles[l];
+    ExactTriangle& t = exact.emplace_back();
+    for (int v = 0; v < 3; ++v) Eigen::Map<Eigen::Vector3d>(t.xyz + 3 * v) = corners[l][v];
   }
   return {kLeafBit | index, box};
 }
@@ -483,6 +500,7 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
 #else
 #define GCASP_SEARCH_TARGETS
 #endif
+long dbg_leaves = 0, dbg_nodes = 0, dbg_exact = 0;
 GCASP_SEARCH_TARGETS
 std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d& query, double radius) const {
   CHECK(built) << "ClosestPointTree::Build() must be called before queries";
@@ -492,8 +510,8 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   // Nodes and triangles farther than this are pruned: the best's distance
   // with the margins above, or the radius while nothing is found.
   double limit = radius_squared;
-  auto consider = [&](int triangle) {
-    if (!Consider(query, triangle, &best)) return;
+  auto consider = [&](size_t slot, int triangle) {
+    if (!Consider(query, slot, triangle, &best)) return;
     const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
     limit = distance * distance;
   };
@@ -510,12 +528,19 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     const Entry entry = stack[--size];
     if (entry.squared > limit) continue;
     if (entry.node & kLeafBit) {
-      const Block& block = blocks[entry.node & ~kLeafBit];
+      const size_t block_index = entry.node & ~kLeafBit;
+      const Block& block = blocks[block_index];
       const Float8 squared = BlockSquaredDistances(block, Float8{} + static_cast<float>(query.x() - block.origin[0]),
                                                    Float8{} + static_cast<float>(query.y() - block.origin[1]),
                                                    Float8{} + static_cast<float>(query.z() - block.origin[2]));
+      // The nearest lane first: its exact distance then bounds the others,
+      // of which only those within the margins are evaluated exactly.
+      int nearest = 0;
+      for (int l = 1; l < kLeafSize; ++l) nearest = squared[l] < squared[nearest] ? l : nearest;
+      if (squared[nearest] > limit) continue;
+      consider(kLeafSize * block_index + nearest, block.triangle[nearest]);
       for (int l = 0; l < kLeafSize; ++l) {
-        if (squared[l] <= limit) consider(block.triangle[l]);
+        if (l != nearest && squared[l] <= limit) consider(kLeafSize * block_index + l, block.triangle[l]);
       }
       continue;
     }
@@ -572,6 +597,7 @@ void ClosestPointTree::Build() {
   Impl& impl = *impl_;
   impl.nodes.clear();
   impl.blocks.clear();
+  impl.exact.clear();
   impl.root = kNoChild;
   const int num_triangles = NumTriangles();
   Eigen::Matrix3Xd centroids(3, num_triangles);
@@ -594,6 +620,7 @@ void ClosestPointTree::Build() {
   const std::vector<std::pair<uint32_t, uint32_t>> sorted = MortonOrder(centroids, bounds);
   impl.nodes.reserve(static_cast<size_t>(num_triangles) / 10 + 16);  // ~1 / 12 measured
   impl.blocks.reserve(static_cast<size_t>(num_triangles) / 5 + 16);  // ~1 / 6.3 measured
+  impl.exact.reserve(kLeafSize * impl.blocks.capacity());
   impl.root = impl.BuildRange(sorted, 0, sorted.size()).first;
 }
 
@@ -622,15 +649,24 @@ Eigen::VectorXd ClosestPointTree::SignedDistances(const Eigen::Matrix3Xd& querie
   Eigen::AlignedBox3d box;
   for (Eigen::Index i = 0; i < n; ++i) box.extend(queries.col(i));
   const std::vector<std::pair<uint32_t, uint32_t>> order = MortonOrder(queries, box);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const Eigen::Index i = order[k].second;
-    const Eigen::Vector3d query = queries.col(i);
-    const std::optional<ClosestPoint> closest =
-        Closest(query, max_distances.size() ? max_distances(i) : std::numeric_limits<double>::infinity());
-    CHECK(closest) << "SignedDistances: no closest point in a non-empty tree";
-    const bool inside = (query - closest->point).dot(closest->pseudo_normal) < 0.0;
-    distances(i) = inside ? -closest->distance : closest->distance;
+  // Runs of consecutive queries, each run on one thread: the previous
+  // query's closest point, a point of the surface, bounds the next one's
+  // distance (a tight bound, the queries being neighbours).
+  constexpr Eigen::Index kRun = 256;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (Eigen::Index run = 0; run < (n + kRun - 1) / kRun; ++run) {
+    Eigen::Vector3d previous = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    for (Eigen::Index k = run * kRun; k < std::min(n, (run + 1) * kRun); ++k) {
+      const Eigen::Index i = order[k].second;
+      const Eigen::Vector3d query = queries.col(i);
+      double bound = max_distances.size() ? max_distances(i) : std::numeric_limits<double>::infinity();
+      if (k > run * kRun) bound = std::min(bound, (query - previous).norm());
+      const std::optional<ClosestPoint> closest = Closest(query, bound);
+      CHECK(closest) << "SignedDistances: no closest point in a non-empty tree";
+      const bool inside = (query - closest->point).dot(closest->pseudo_normal) < 0.0;
+      distances(i) = inside ? -closest->distance : closest->distance;
+      previous = closest->point;
+    }
   }
   return distances;
 }
