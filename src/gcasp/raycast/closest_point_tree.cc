@@ -507,13 +507,31 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   if (root == kNoChild) return std::nullopt;
   const double radius_squared = radius * radius;
   Best best;
-  // Nodes and triangles farther than this are pruned: the best's distance
-  // with the margins above, or the radius while nothing is found.
+  // Nodes and triangles farther than this are pruned: the radius, then the
+  // nearest float distance so far with twice the margins above (it bounds
+  // the exact best), then the exact best's with the margins.
   double limit = radius_squared;
-  auto consider = [&](size_t slot, int triangle) {
-    if (!Consider(query, slot, triangle, &best)) return;
-    const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
-    limit = distance * distance;
+  // Lanes within the limit, evaluated exactly after the traversal (most
+  // fall out of the limit by then; each exact test reads the lane's double
+  // triangle, which the float search need not touch).
+  struct Candidate {
+    float squared;
+    int triangle;
+    size_t slot;
+  };
+  constexpr int kMaxCandidates = 64;
+  Candidate candidates[kMaxCandidates];
+  int num_candidates = 0;
+  auto flush = [&] {
+    std::sort(candidates, candidates + num_candidates,
+              [](const Candidate& x, const Candidate& y) { return x.squared < y.squared; });
+    for (int c = 0; c < num_candidates; ++c) {
+      if (candidates[c].squared > limit) break;
+      if (!Consider(query, candidates[c].slot, candidates[c].triangle, &best)) continue;
+      const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
+      limit = std::min(limit, distance * distance);
+    }
+    num_candidates = 0;
   };
   const Float4 qx = Float4{} + static_cast<float>(query.x()), qy = Float4{} + static_cast<float>(query.y()),
                qz = Float4{} + static_cast<float>(query.z());
@@ -533,14 +551,17 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
       const Float8 squared = BlockSquaredDistances(block, Float8{} + static_cast<float>(query.x() - block.origin[0]),
                                                    Float8{} + static_cast<float>(query.y() - block.origin[1]),
                                                    Float8{} + static_cast<float>(query.z() - block.origin[2]));
-      // The nearest lane first: its exact distance then bounds the others,
-      // of which only those within the margins are evaluated exactly.
       int nearest = 0;
       for (int l = 1; l < kLeafSize; ++l) nearest = squared[l] < squared[nearest] ? l : nearest;
       if (squared[nearest] > limit) continue;
-      consider(kLeafSize * block_index + nearest, block.triangle[nearest]);
+      const double distance =
+          std::sqrt(static_cast<double>(squared[nearest])) * (1.0 + 2.0 * kExactRelativeMargin) + 2.0 * margin;
+      limit = std::min(limit, distance * distance);
+      if (num_candidates + kLeafSize > kMaxCandidates) flush();
       for (int l = 0; l < kLeafSize; ++l) {
-        if (l != nearest && squared[l] <= limit) consider(kLeafSize * block_index + l, block.triangle[l]);
+        if (squared[l] <= limit) {
+          candidates[num_candidates++] = {squared[l], block.triangle[l], kLeafSize * block_index + l};
+        }
       }
       continue;
     }
@@ -558,6 +579,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     CHECK_LE(size + count, 128) << "ClosestPointTree: traversal stack overflow";
     for (int k = 0; k < count; ++k) stack[size++] = {node.children[order[k]], squared[order[k]]};
   }
+  flush();
   if (best.triangle < 0 || best.squared > radius_squared) return std::nullopt;
   const auto [m, f] = Triangle(best.triangle);
   const Eigen::Vector3i face = m->mesh.faces.col(f);
