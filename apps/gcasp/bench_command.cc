@@ -201,16 +201,19 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
       Report("render_depth_ids", Time(runs(31), [&] { renderer.Render(intrinsics, depth_only); }), depth_extra);
     }
     if (all || flags->stage == "sdf") {
-      // SDF training samples of one mug (default counts: 2 x 65536 near, 32768 uniform).
-      const CanonicalShape shape = MeshShape(GenerateShape(Category::kMug, 1));
+      // SDF training samples (default counts: 2 x 65536 near, 32768
+      // uniform) of the data engine's shape of seed 1 of each category.
       const SdfSamplingOptions options;
       const int n = options.num_near_coarse + options.num_near_fine + options.num_uniform;
-      const std::vector<double> ms = Time(runs(5), [&] { SampleSdf(shape.mesh, options); });
-      std::vector<double> sorted = ms;
-      std::sort(sorted.begin(), sorted.end());
-      Report("sdf_sampling", ms,
-             {{"samples", n}, {"faces", shape.mesh.NumFaces()},
-              {"samples_per_s", n / (sorted[sorted.size() / 2] / 1000.0)}});
+      for (const CategoryInfo& info : AllCategories()) {
+        const CanonicalShape shape = MeshShape(GenerateShape(info.category, 1));
+        const std::vector<double> ms = Time(runs(5), [&] { SampleSdf(shape.mesh, options); });
+        std::vector<double> sorted = ms;
+        std::sort(sorted.begin(), sorted.end());
+        Report("sdf_sampling_" + std::string(info.name), ms,
+               {{"samples", n}, {"faces", shape.mesh.NumFaces()},
+                {"samples_per_s", n / (sorted[sorted.size() / 2] / 1000.0)}});
+      }
     }
     if (all || flags->stage == "synth") {
       // Frames of 5 objects at 640x480, every output written (PNGs, JSON),
