@@ -209,49 +209,53 @@ void RefineLevelPointwise(const BatchSdf& sdf, const SdfGridOptions& options, in
     ask.clear();
     const float to_corner = static_cast<float>(scale * step * std::sqrt(static_cast<double>(odd)) * grid.spacing);
     const float to_side = static_cast<float>(scale * step * grid.spacing);
-    for (int k = 0; k < size.z(); k += step)
-      for (int j = 0; j < size.y(); j += step)
-        for (int i = 0; i < size.x(); i += step) {
-          const int odd_axes[3] = {(i / step) & 1, (j / step) & 1, (k / step) & 1};
-          if (odd_axes[0] + odd_axes[1] + odd_axes[2] != odd) continue;
-          const size_t p = index(i, j, k);
-          float best_free = -1.0f, best_trusted = -1.0f;
-          size_t source = p;
-          bool asked_guard = false, refused = false;
-          auto consider = [&](size_t q, float distance) {
-            const float need = distance + reach;
-            if (free[q] < need) return;
-            if (trusted[q] < need) {
-              if (!asked_guard) refused = guard_refuses(i, j, k), asked_guard = true;
-              if (refused) return;
+    // The points with `odd` odd coordinates (in steps): per pattern of odd
+    // axes, every other point along each axis from 0 or one step.
+    for (int pattern = 1; pattern < 8; ++pattern) {
+      const int odd_axes[3] = {pattern & 1, (pattern >> 1) & 1, (pattern >> 2) & 1};
+      if (odd_axes[0] + odd_axes[1] + odd_axes[2] != odd) continue;
+      for (int k = odd_axes[2] * step; k < size.z(); k += cell)
+        for (int j = odd_axes[1] * step; j < size.y(); j += cell)
+          for (int i = odd_axes[0] * step; i < size.x(); i += cell) {
+            const size_t p = index(i, j, k);
+            float best_free = -1.0f, best_trusted = -1.0f;
+            size_t source = p;
+            bool asked_guard = false, refused = false;
+            auto consider = [&](size_t q, float distance) {
+              const float need = distance + reach;
+              if (free[q] < need) return;
+              if (trusted[q] < need) {
+                if (!asked_guard) refused = guard_refuses(i, j, k), asked_guard = true;
+                if (refused) return;
+              }
+              if (free[q] - distance > best_free) {
+                best_free = free[q] - distance, best_trusted = trusted[q] - distance, source = q;
+              }
+            };
+            for (int corner = 0; corner < (1 << odd); ++corner) {
+              int offset[3] = {0, 0, 0}, bit = 0;
+              for (int a = 0; a < 3; ++a) {
+                if (odd_axes[a]) offset[a] = ((corner >> bit++) & 1) ? step : -step;
+              }
+              consider(index(i + offset[0], j + offset[1], k + offset[2]), to_corner);
             }
-            if (free[q] - distance > best_free) {
-              best_free = free[q] - distance, best_trusted = trusted[q] - distance, source = q;
-            }
-          };
-          for (int corner = 0; corner < (1 << odd); ++corner) {
-            int offset[3] = {0, 0, 0}, bit = 0;
-            for (int a = 0; a < 3; ++a) {
-              if (odd_axes[a]) offset[a] = ((corner >> bit++) & 1) ? step : -step;
-            }
-            consider(index(i + offset[0], j + offset[1], k + offset[2]), to_corner);
-          }
-          if (odd > 1) {
-            for (int a = 0; a < 3; ++a) {
-              if (!odd_axes[a]) continue;
-              for (int side : {-step, step}) {
-                consider(index(i + (a == 0) * side, j + (a == 1) * side, k + (a == 2) * side), to_side);
+            if (odd > 1) {
+              for (int a = 0; a < 3; ++a) {
+                if (!odd_axes[a]) continue;
+                for (int side : {-step, step}) {
+                  consider(index(i + (a == 0) * side, j + (a == 1) * side, k + (a == 2) * side), to_side);
+                }
               }
             }
+            if (source == p) {
+              ask.push_back(p);
+            } else {
+              grid.values[p] = grid.values[source];
+              free[p] = best_free;
+              trusted[p] = best_trusted;
+            }
           }
-          if (source == p) {
-            ask.push_back(p);
-          } else {
-            grid.values[p] = grid.values[source];
-            free[p] = best_free;
-            trusted[p] = best_trusted;
-          }
-        }
+    }
     evaluate(ask);
   }
 }
