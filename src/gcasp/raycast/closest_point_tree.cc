@@ -500,7 +500,6 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
 #else
 #define GCASP_SEARCH_TARGETS
 #endif
-long dbg_leaves = 0, dbg_nodes = 0, dbg_exact = 0;
 GCASP_SEARCH_TARGETS
 std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d& query, double radius) const {
   CHECK(built) << "ClosestPointTree::Build() must be called before queries";

@@ -12,17 +12,18 @@ struct LatentMeshOptions {
   // Grid points along each side of the canonical cube; >= 8.
   int resolution = 48;
   // Coarse grid step in fine cells (a power of two); refinement goes level
-  // by level (mesh/sdf_grid.h, hierarchical). 1: evaluate everywhere. 8
-  // evaluated 10-20 % fewer points than 4 (gcasp bench mesh), with the same
-  // meshes.
+  // by level (mesh/sdf_grid.h, hierarchical). 1: evaluate everywhere. On
+  // `gcasp bench mesh`, 8 evaluates ~12 % fewer points than 4 and is faster
+  // than 16 (2 % fewer points, more network calls), with the same meshes.
   int coarse_factor = 8;
   // The Lipschitz bound assumed of g_f when points are decided without
   // evaluation from a neighbour's value (mesh/sdf_grid.h, hierarchical);
   // >= 1.
   double band_scale = 1.1;
   // The last level's band scale (mesh/sdf_grid.h); negative: band_scale.
-  // 0 (sign changes only) evaluates ~30 % fewer points; `gcasp bench mesh`
-  // counts the meshes this changes against evaluating every grid point.
+  // 0 (sign changes only, with track_surface) evaluates about half the
+  // points of -1; `gcasp bench mesh` counts the meshes this changes against
+  // evaluating every grid point (none on the bundled models).
   double finest_band_scale = 0.0;
   // With finest_band_scale 0: follow the surface at the last level and
   // evaluate only the corners of the cells it crosses (mesh/sdf_grid.h,
