@@ -180,6 +180,18 @@ struct alignas(32) Block {
   int32_t has_sliver;
 };
 
+// An oriented box around a block's triangles, in absolute coordinates: the
+// rows of `axes` are its frame (the first the area-weighted normal),
+// [lower, upper] its extent along each, rounded outwards. On a smooth
+// surface it is nearly flat, so a query beside the block is bounded by its
+// lateral distance, which the axis-aligned box of a tilted block does not
+// see. Kept in the parent node, so that such blocks are never visited
+// (measured on far queries: ~36 blocks popped per query, ~28 of them
+// rejected by this box).
+struct OrientedBox {
+  float axes[9], lower[3], upper[3];
+};
+
 // Squared distances (float; see kExactRelativeMargin) from p, relative to
 // the block's origin, to its eight triangles, branch-free: the projection
 // onto the plane where it falls inside the triangle, else the nearest of
@@ -230,9 +242,11 @@ struct alignas(32) Block {
 }
 
 // A node of up to four children, their boxes in float rounded outwards;
-// empty slots have an empty box.
+// empty slots have an empty box. Block children also have their oriented
+// box (frame axis a's components and extent), others an unbounded one.
 struct alignas(32) InnerNode {
   float lower_x[4], lower_y[4], lower_z[4], upper_x[4], upper_y[4], upper_z[4];
+  float axis_x[3][4], axis_y[3][4], axis_z[3][4], axis_lower[3][4], axis_upper[3][4];
   // kLeafBit | block index for a leaf (one block), an inner node's index,
   // or kNoChild.
   uint32_t children[4];
@@ -241,14 +255,22 @@ struct alignas(32) InnerNode {
 constexpr uint32_t kLeafBit = 0x80000000u;
 constexpr uint32_t kNoChild = 0xffffffffu;
 
-// Squared distances from p to the four child boxes (infinite for empty
+// Lower bounds on the squared distances from p to the four children (the
+// farther of their axis-aligned and oriented boxes; infinite for empty
 // slots), in float (see kExactRelativeMargin).
 [[gnu::always_inline]] inline Float4 BoxSquaredDistances(const InnerNode& node, Float4 px, Float4 py, Float4 pz) {
   const Float4 zero = Float4{} + 0.0f;
   const Float4 dx = Max(Max(Load<Float4>(node.lower_x) - px, px - Load<Float4>(node.upper_x)), zero);
   const Float4 dy = Max(Max(Load<Float4>(node.lower_y) - py, py - Load<Float4>(node.upper_y)), zero);
   const Float4 dz = Max(Max(Load<Float4>(node.lower_z) - pz, pz - Load<Float4>(node.upper_z)), zero);
-  return dx * dx + dy * dy + dz * dz;
+  const Float4 aligned = dx * dx + dy * dy + dz * dz;
+  Float4 oriented = zero;
+  for (int a = 0; a < 3; ++a) {
+    const Float4 t = Load<Float4>(node.axis_x[a]) * px + Load<Float4>(node.axis_y[a]) * py + Load<Float4>(node.axis_z[a]) * pz;
+    const Float4 excess = Max(Max(Load<Float4>(node.axis_lower[a]) - t, t - Load<Float4>(node.axis_upper[a])), zero);
+    oriented += excess * excess;
+  }
+  return Max(aligned, oriented);
 }
 
 float RoundDown(double x) {
@@ -337,6 +359,8 @@ struct ClosestPointTree::Impl {
   // gathering vertices from the mesh (measured: those loads were the
   // search's largest cost).
   std::vector<ExactTriangle> exact;
+  // During Build: each block's oriented box, for its parent.
+  std::vector<OrientedBox> leaf_boxes;
   uint32_t root = kNoChild;  // kNoChild: no triangles
   double margin = 0.0;       // kExactAbsoluteMargin x the extent
 
@@ -431,6 +455,11 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::BuildRange(
     node.lower_x[l] = node.lower_y[l] = node.lower_z[l] = std::numeric_limits<float>::infinity();
     node.upper_x[l] = node.upper_y[l] = node.upper_z[l] = -std::numeric_limits<float>::infinity();
     node.children[l] = kNoChild;
+    for (int a = 0; a < 3; ++a) {
+      node.axis_x[a][l] = node.axis_y[a][l] = node.axis_z[a][l] = 0.0f;
+      node.axis_lower[a][l] = -std::numeric_limits<float>::infinity();
+      node.axis_upper[a][l] = std::numeric_limits<float>::infinity();
+    }
   }
   Eigen::AlignedBox3d box;
   for (int k = 0; k < num_ranges; ++k) {
@@ -443,6 +472,16 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::BuildRange(
     node.upper_x[k] = RoundUp(child_box.max().x());
     node.upper_y[k] = RoundUp(child_box.max().y());
     node.upper_z[k] = RoundUp(child_box.max().z());
+    if (child & kLeafBit) {
+      const OrientedBox& oriented = leaf_boxes[child & ~kLeafBit];
+      for (int a = 0; a < 3; ++a) {
+        node.axis_x[a][k] = oriented.axes[3 * a];
+        node.axis_y[a][k] = oriented.axes[3 * a + 1];
+        node.axis_z[a][k] = oriented.axes[3 * a + 2];
+        node.axis_lower[a][k] = oriented.lower[a];
+        node.axis_upper[a][k] = oriented.upper[a];
+      }
+    }
     box.extend(child_box);
   }
   return {index, box};
@@ -489,6 +528,29 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
     block.triangle[l] = triangles[l];
     ExactTriangle& t = exact.emplace_back();
     for (int v = 0; v < 3; ++v) Eigen::Map<Eigen::Vector3d>(t.xyz + 3 * v) = corners[l][v];
+  }
+  // Its oriented box: the area-weighted normal, two axes across it (any
+  // orthonormal frame bounds the triangles; this one makes the box thin),
+  // the extents computed with the float axes the queries use.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (int l = 0; l < kLeafSize; ++l) normal += (corners[l][1] - corners[l][0]).cross(corners[l][2] - corners[l][0]);
+  normal = normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d helper = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d across = normal.cross(helper).normalized();
+  const Eigen::Vector3d frame[3] = {normal, across, normal.cross(across)};
+  OrientedBox& oriented = leaf_boxes.emplace_back();
+  for (int a = 0; a < 3; ++a) {
+    for (int x = 0; x < 3; ++x) oriented.axes[3 * a + x] = static_cast<float>(frame[a](x));
+    const Eigen::Vector3d axis(oriented.axes[3 * a], oriented.axes[3 * a + 1], oriented.axes[3 * a + 2]);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int l = 0; l < kLeafSize; ++l) {
+      for (int v = 0; v < 3; ++v) {
+        const double t = axis.dot(corners[l][v]);
+        lo = std::min(lo, t), hi = std::max(hi, t);
+      }
+    }
+    oriented.lower[a] = RoundDown(lo);
+    oriented.upper[a] = RoundUp(hi);
   }
   return {kLeafBit | index, box};
 }
@@ -547,9 +609,10 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     if (entry.node & kLeafBit) {
       const size_t block_index = entry.node & ~kLeafBit;
       const Block& block = blocks[block_index];
-      const Float8 squared = BlockSquaredDistances(block, Float8{} + static_cast<float>(query.x() - block.origin[0]),
-                                                   Float8{} + static_cast<float>(query.y() - block.origin[1]),
-                                                   Float8{} + static_cast<float>(query.z() - block.origin[2]));
+      const float px = static_cast<float>(query.x() - block.origin[0]),
+                  py = static_cast<float>(query.y() - block.origin[1]),
+                  pz = static_cast<float>(query.z() - block.origin[2]);
+      const Float8 squared = BlockSquaredDistances(block, Float8{} + px, Float8{} + py, Float8{} + pz);
       int nearest = 0;
       for (int l = 1; l < kLeafSize; ++l) nearest = squared[l] < squared[nearest] ? l : nearest;
       if (squared[nearest] > limit) continue;
@@ -619,6 +682,7 @@ void ClosestPointTree::Build() {
   impl.nodes.clear();
   impl.blocks.clear();
   impl.exact.clear();
+  impl.leaf_boxes.clear();
   impl.root = kNoChild;
   const int num_triangles = NumTriangles();
   Eigen::Matrix3Xd centroids(3, num_triangles);
@@ -642,7 +706,9 @@ void ClosestPointTree::Build() {
   impl.nodes.reserve(static_cast<size_t>(num_triangles) / 10 + 16);  // ~1 / 12 measured
   impl.blocks.reserve(static_cast<size_t>(num_triangles) / 5 + 16);  // ~1 / 6.3 measured
   impl.exact.reserve(kLeafSize * impl.blocks.capacity());
+  impl.leaf_boxes.reserve(impl.blocks.capacity());
   impl.root = impl.BuildRange(sorted, 0, sorted.size()).first;
+  impl.leaf_boxes = {};
 }
 
 std::optional<ClosestPoint> ClosestPointTree::Closest(const Eigen::Vector3d& query, double max_distance) const {
