@@ -180,17 +180,60 @@ struct alignas(32) Block {
   int32_t has_sliver;
 };
 
-// An oriented box around a block's triangles, in absolute coordinates: the
-// rows of `axes` are its frame (the first the area-weighted normal),
+// An oriented box around a subtree's triangles, in absolute coordinates:
+// the rows of `axes` are its frame (the first the area-weighted normal),
 // [lower, upper] its extent along each, rounded outwards. On a smooth
-// surface it is nearly flat, so a query beside the block is bounded by its
-// lateral distance, which the axis-aligned box of a tilted block does not
-// see. Kept in the parent node, so that such blocks are never visited
+// surface it is nearly flat, so a query beside the subtree is bounded by
+// its lateral distance, which the axis-aligned box of a tilted patch does
+// not see. Kept in the parent node and tested with the axis-aligned box
+// (the farther bound wins), so that such subtrees are never visited
 // (measured on far queries: ~36 blocks popped per query, ~28 of them
-// rejected by this box).
+// rejected by the blocks' oriented boxes).
 struct OrientedBox {
   float axes[9], lower[3], upper[3];
 };
+
+float RoundDown(double x);
+float RoundUp(double x);
+
+// The oriented box around `points` whose first axis is the normalised
+// area-weighted normal (z where it vanishes), with two axes across it (any
+// orthonormal frame bounds the points; this one makes a smooth patch's box
+// thin). The extents use the float axes the queries use, widened by `pad`
+// and rounded outwards.
+OrientedBox OrientedBoxAround(const Eigen::Vector3d& area_normal, const Eigen::Vector3d* points, int num_points,
+                              double pad) {
+  const Eigen::Vector3d normal = area_normal.norm() > 0.0 ? Eigen::Vector3d(area_normal.normalized())
+                                                          : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d helper = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d across = normal.cross(helper).normalized();
+  const Eigen::Vector3d frame[3] = {normal, across, normal.cross(across)};
+  OrientedBox box;
+  for (int a = 0; a < 3; ++a) {
+    for (int x = 0; x < 3; ++x) box.axes[3 * a + x] = static_cast<float>(frame[a](x));
+    const Eigen::Vector3d axis(box.axes[3 * a], box.axes[3 * a + 1], box.axes[3 * a + 2]);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int k = 0; k < num_points; ++k) {
+      const double t = axis.dot(points[k]);
+      lo = std::min(lo, t), hi = std::max(hi, t);
+    }
+    box.lower[a] = RoundDown(lo - pad);
+    box.upper[a] = RoundUp(hi + pad);
+  }
+  return box;
+}
+
+// The eight corners of an oriented box (its float axes, inverted exactly).
+void OrientedBoxCorners(const OrientedBox& box, Eigen::Vector3d corners[8]) {
+  Eigen::Matrix3d axes;
+  for (int a = 0; a < 3; ++a) axes.row(a) << box.axes[3 * a], box.axes[3 * a + 1], box.axes[3 * a + 2];
+  const Eigen::Matrix3d inverse = axes.inverse();
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d extent((c & 1) ? box.upper[0] : box.lower[0], (c & 2) ? box.upper[1] : box.lower[1],
+                                 (c & 4) ? box.upper[2] : box.lower[2]);
+    corners[c] = inverse * extent;
+  }
+}
 
 // Squared distances (float; see kExactRelativeMargin) from p, relative to
 // the block's origin, to its eight triangles, branch-free: the projection
@@ -242,8 +285,8 @@ struct OrientedBox {
 }
 
 // A node of up to four children, their boxes in float rounded outwards;
-// empty slots have an empty box. Block children also have their oriented
-// box (frame axis a's components and extent), others an unbounded one.
+// empty slots have an empty box; and their oriented boxes (frame axis a's
+// components and extent; unbounded for empty slots).
 struct alignas(32) InnerNode {
   float lower_x[4], lower_y[4], lower_z[4], upper_x[4], upper_y[4], upper_z[4];
   float axis_x[3][4], axis_y[3][4], axis_z[3][4], axis_lower[3][4], axis_upper[3][4];
@@ -359,8 +402,6 @@ struct ClosestPointTree::Impl {
   // gathering vertices from the mesh (measured: those loads were the
   // search's largest cost).
   std::vector<ExactTriangle> exact;
-  // During Build: each block's oriented box, for its parent.
-  std::vector<OrientedBox> leaf_boxes;
   uint32_t root = kNoChild;  // kNoChild: no triangles
   double margin = 0.0;       // kExactAbsoluteMargin x the extent
 
@@ -399,9 +440,17 @@ struct ClosestPointTree::Impl {
   }
 
   // Builds blocks and nodes over the Morton-sorted triangles [begin, end).
-  std::pair<uint32_t, Eigen::AlignedBox3d> BuildRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
+  // A subtree as its parent needs it: index (kLeafBit | block for a block),
+  // boxes, and the sum of its triangles' area-weighted normals.
+  struct Subtree {
+    uint32_t index = kNoChild;
+    Eigen::AlignedBox3d box;
+    OrientedBox oriented;
+    Eigen::Vector3d area_normal = Eigen::Vector3d::Zero();
+  };
+  Subtree BuildRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
                                                       size_t begin, size_t end);
-  std::pair<uint32_t, Eigen::AlignedBox3d> MakeLeaf(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
+  Subtree MakeLeaf(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
                                                     size_t begin, size_t end);
 
   // The closest point within `radius` (inclusive), else nothing.
@@ -413,7 +462,7 @@ struct ClosestPointTree::Impl {
 // (the halves of the octree cell it spans), twice per level for four
 // children; a range of up to 4 x kLeafSize is cut into equal runs of up to
 // kLeafSize triangles, one block each.
-std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::BuildRange(
+ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::BuildRange(
     const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end) {
   const size_t count = end - begin;
   if (count <= static_cast<size_t>(kLeafSize)) return MakeLeaf(sorted, begin, end);
@@ -461,9 +510,14 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::BuildRange(
       node.axis_upper[a][l] = std::numeric_limits<float>::infinity();
     }
   }
-  Eigen::AlignedBox3d box;
+  Subtree result;
+  result.index = index;
+  Eigen::Vector3d child_corners[4 * 8];
+  double magnitude = 0.0;
   for (int k = 0; k < num_ranges; ++k) {
-    const auto [child, child_box] = BuildRange(sorted, ranges[k].first, ranges[k].second);
+    const Subtree built = BuildRange(sorted, ranges[k].first, ranges[k].second);
+    const uint32_t child = built.index;
+    const Eigen::AlignedBox3d& child_box = built.box;
     InnerNode& node = nodes[index];  // BuildRange grows `nodes`
     node.children[k] = child;
     node.lower_x[k] = RoundDown(child_box.min().x());
@@ -472,22 +526,25 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::BuildRange(
     node.upper_x[k] = RoundUp(child_box.max().x());
     node.upper_y[k] = RoundUp(child_box.max().y());
     node.upper_z[k] = RoundUp(child_box.max().z());
-    if (child & kLeafBit) {
-      const OrientedBox& oriented = leaf_boxes[child & ~kLeafBit];
-      for (int a = 0; a < 3; ++a) {
-        node.axis_x[a][k] = oriented.axes[3 * a];
-        node.axis_y[a][k] = oriented.axes[3 * a + 1];
-        node.axis_z[a][k] = oriented.axes[3 * a + 2];
-        node.axis_lower[a][k] = oriented.lower[a];
-        node.axis_upper[a][k] = oriented.upper[a];
-      }
+    for (int a = 0; a < 3; ++a) {
+      node.axis_x[a][k] = built.oriented.axes[3 * a];
+      node.axis_y[a][k] = built.oriented.axes[3 * a + 1];
+      node.axis_z[a][k] = built.oriented.axes[3 * a + 2];
+      node.axis_lower[a][k] = built.oriented.lower[a];
+      node.axis_upper[a][k] = built.oriented.upper[a];
     }
-    box.extend(child_box);
+    result.box.extend(child_box);
+    result.area_normal += built.area_normal;
+    OrientedBoxCorners(built.oriented, child_corners + 8 * k);
+    for (int c = 0; c < 8; ++c) magnitude = std::max(magnitude, child_corners[8 * k + c].cwiseAbs().maxCoeff());
   }
-  return {index, box};
+  // Around the children's oriented boxes, widened for the rounding of
+  // their corners (~1e-7 of the coordinates).
+  result.oriented = OrientedBoxAround(result.area_normal, child_corners, 8 * num_ranges, 1e-6 * magnitude);
+  return result;
 }
 
-std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
+ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
     const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end) {
   Eigen::Vector3d corners[kLeafSize][3];
   Eigen::AlignedBox3d box;
@@ -529,30 +586,14 @@ std::pair<uint32_t, Eigen::AlignedBox3d> ClosestPointTree::Impl::MakeLeaf(
     ExactTriangle& t = exact.emplace_back();
     for (int v = 0; v < 3; ++v) Eigen::Map<Eigen::Vector3d>(t.xyz + 3 * v) = corners[l][v];
   }
-  // Its oriented box: the area-weighted normal, two axes across it (any
-  // orthonormal frame bounds the triangles; this one makes the box thin),
-  // the extents computed with the float axes the queries use.
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  for (int l = 0; l < kLeafSize; ++l) normal += (corners[l][1] - corners[l][0]).cross(corners[l][2] - corners[l][0]);
-  normal = normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d helper = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d across = normal.cross(helper).normalized();
-  const Eigen::Vector3d frame[3] = {normal, across, normal.cross(across)};
-  OrientedBox& oriented = leaf_boxes.emplace_back();
-  for (int a = 0; a < 3; ++a) {
-    for (int x = 0; x < 3; ++x) oriented.axes[3 * a + x] = static_cast<float>(frame[a](x));
-    const Eigen::Vector3d axis(oriented.axes[3 * a], oriented.axes[3 * a + 1], oriented.axes[3 * a + 2]);
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int l = 0; l < kLeafSize; ++l) {
-      for (int v = 0; v < 3; ++v) {
-        const double t = axis.dot(corners[l][v]);
-        lo = std::min(lo, t), hi = std::max(hi, t);
-      }
-    }
-    oriented.lower[a] = RoundDown(lo);
-    oriented.upper[a] = RoundUp(hi);
+  Subtree result;
+  result.index = kLeafBit | index;
+  result.box = box;
+  for (int l = 0; l < kLeafSize; ++l) {
+    result.area_normal += (corners[l][1] - corners[l][0]).cross(corners[l][2] - corners[l][0]);
   }
-  return {kLeafBit | index, box};
+  result.oriented = OrientedBoxAround(result.area_normal, &corners[0][0], 3 * kLeafSize, 0.0);
+  return result;
 }
 
 // The search, compiled twice on x86-64 (AVX2 and the baseline), chosen by
@@ -682,7 +723,6 @@ void ClosestPointTree::Build() {
   impl.nodes.clear();
   impl.blocks.clear();
   impl.exact.clear();
-  impl.leaf_boxes.clear();
   impl.root = kNoChild;
   const int num_triangles = NumTriangles();
   Eigen::Matrix3Xd centroids(3, num_triangles);
@@ -706,9 +746,7 @@ void ClosestPointTree::Build() {
   impl.nodes.reserve(static_cast<size_t>(num_triangles) / 10 + 16);  // ~1 / 12 measured
   impl.blocks.reserve(static_cast<size_t>(num_triangles) / 5 + 16);  // ~1 / 6.3 measured
   impl.exact.reserve(kLeafSize * impl.blocks.capacity());
-  impl.leaf_boxes.reserve(impl.blocks.capacity());
-  impl.root = impl.BuildRange(sorted, 0, sorted.size()).first;
-  impl.leaf_boxes = {};
+  impl.root = impl.BuildRange(sorted, 0, sorted.size()).index;
 }
 
 std::optional<ClosestPoint> ClosestPointTree::Closest(const Eigen::Vector3d& query, double max_distance) const {
