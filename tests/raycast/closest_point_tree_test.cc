@@ -6,7 +6,9 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <tuple>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "gcasp/mesh/mesh_check.h"
@@ -320,6 +322,46 @@ TEST(ClosestPointTree, DenseMeshMatchesBruteForceAndTheBatchMatchesSingleQueries
       inside += is_inside;
     }
     EXPECT_GT(inside, 100);
+  }
+}
+
+// Far from the origin (node boxes are stored relative to the tree's centre)
+// and on a finely tessellated tilted plate, where the oriented boxes prune
+// the blocks beside a query: still the brute-force distances.
+TEST(ClosestPointTree, TranslatedAndFlatMeshesMatchBruteForce) {
+  TriangleMesh sphere = IcoSphere(0.4, 4);
+  const Eigen::Vector3d far_away(1000.0, -2000.0, 500.0);
+  sphere.vertices.colwise() += far_away;
+  // A 60 x 60 plate of 7200 triangles, tilted about two axes.
+  TriangleMesh plate;
+  const int cells = 60;
+  const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  plate.vertices.resize(3, (cells + 1) * (cells + 1));
+  for (int j = 0; j <= cells; ++j)
+    for (int i = 0; i <= cells; ++i) {
+      plate.vertices.col(j * (cells + 1) + i) = tilt * Eigen::Vector3d(i / double(cells) - 0.5, j / double(cells) - 0.5, 0.0);
+    }
+  plate.faces.resize(3, 2 * cells * cells);
+  for (int j = 0, f = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i) {
+      const int v = j * (cells + 1) + i;
+      plate.faces.col(f++) << v, v + 1, v + cells + 2;
+      plate.faces.col(f++) << v, v + cells + 2, v + cells + 1;
+    }
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gaussian;
+  for (const auto& [mesh, center, spread] : {std::tuple{sphere, far_away, 0.5}, std::tuple{plate, Eigen::Vector3d::Zero().eval(), 0.4}}) {
+    ClosestPointTree tree;
+    tree.AddMesh(mesh, 0);
+    tree.Build();
+    for (int i = 0; i < 300; ++i) {
+      const Eigen::Vector3d query = center + spread * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng));
+      const auto closest = tree.Closest(query);
+      ASSERT_TRUE(closest);
+      EXPECT_NEAR(closest->distance, BruteForceDistance(mesh, query), 1e-9 * (1.0 + center.norm())) << query.transpose();
+      EXPECT_TRUE(InTriangle(mesh, closest->primitive, closest->point, 1e-9 * (1.0 + center.norm())));
+    }
   }
 }
 

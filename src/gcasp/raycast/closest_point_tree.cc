@@ -180,7 +180,7 @@ struct alignas(32) Block {
   int32_t has_sliver;
 };
 
-// An oriented box around a subtree's triangles, in absolute coordinates:
+// An oriented box around a subtree's triangles, relative to the tree's centre:
 // the rows of `axes` are its frame (the first the area-weighted normal),
 // [lower, upper] its extent along each, rounded outwards. On a smooth
 // surface it is nearly flat, so a query beside the subtree is bounded by
@@ -284,8 +284,9 @@ void OrientedBoxCorners(const OrientedBox& box, Eigen::Vector3d corners[8]) {
   return value;
 }
 
-// A node of up to four children, their boxes in float rounded outwards;
-// empty slots have an empty box; and their oriented boxes (frame axis a's
+// A node of up to four children, their boxes in float rounded outwards
+// (relative to the tree's centre); empty slots have an empty box; and their
+// oriented boxes (frame axis a's
 // components and extent; unbounded for empty slots).
 struct alignas(32) InnerNode {
   float lower_x[4], lower_y[4], lower_z[4], upper_x[4], upper_y[4], upper_z[4];
@@ -404,6 +405,10 @@ struct ClosestPointTree::Impl {
   std::vector<ExactTriangle> exact;
   uint32_t root = kNoChild;  // kNoChild: no triangles
   double margin = 0.0;       // kExactAbsoluteMargin x the extent
+  // The centre of the triangles' bounds: node boxes are stored relative to
+  // it, so that their float rounding (and the query's) scales with the
+  // extent, not with how far the mesh lies from the origin.
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
 
   std::pair<const MeshData*, int> Triangle(int global) const {
     const auto it = std::upper_bound(first_triangle.begin(), first_triangle.end(), global);
@@ -520,12 +525,12 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::BuildRange(
     const Eigen::AlignedBox3d& child_box = built.box;
     InnerNode& node = nodes[index];  // BuildRange grows `nodes`
     node.children[k] = child;
-    node.lower_x[k] = RoundDown(child_box.min().x());
-    node.lower_y[k] = RoundDown(child_box.min().y());
-    node.lower_z[k] = RoundDown(child_box.min().z());
-    node.upper_x[k] = RoundUp(child_box.max().x());
-    node.upper_y[k] = RoundUp(child_box.max().y());
-    node.upper_z[k] = RoundUp(child_box.max().z());
+    node.lower_x[k] = RoundDown(child_box.min().x() - center.x());
+    node.lower_y[k] = RoundDown(child_box.min().y() - center.y());
+    node.lower_z[k] = RoundDown(child_box.min().z() - center.z());
+    node.upper_x[k] = RoundUp(child_box.max().x() - center.x());
+    node.upper_y[k] = RoundUp(child_box.max().y() - center.y());
+    node.upper_z[k] = RoundUp(child_box.max().z() - center.z());
     for (int a = 0; a < 3; ++a) {
       node.axis_x[a][k] = built.oriented.axes[3 * a];
       node.axis_y[a][k] = built.oriented.axes[3 * a + 1];
@@ -592,7 +597,11 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
   for (int l = 0; l < kLeafSize; ++l) {
     result.area_normal += (corners[l][1] - corners[l][0]).cross(corners[l][2] - corners[l][0]);
   }
-  result.oriented = OrientedBoxAround(result.area_normal, &corners[0][0], 3 * kLeafSize, 0.0);
+  Eigen::Vector3d relative[3 * kLeafSize];
+  for (int l = 0; l < kLeafSize; ++l) {
+    for (int v = 0; v < 3; ++v) relative[3 * l + v] = corners[l][v] - center;
+  }
+  result.oriented = OrientedBoxAround(result.area_normal, relative, 3 * kLeafSize, 0.0);
   return result;
 }
 
@@ -635,8 +644,9 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     }
     num_candidates = 0;
   };
-  const Float4 qx = Float4{} + static_cast<float>(query.x()), qy = Float4{} + static_cast<float>(query.y()),
-               qz = Float4{} + static_cast<float>(query.z());
+  const Float4 qx = Float4{} + static_cast<float>(query.x() - center.x()),
+               qy = Float4{} + static_cast<float>(query.y() - center.y()),
+               qz = Float4{} + static_cast<float>(query.z() - center.z());
   struct Entry {
     uint32_t node;
     double squared;
@@ -742,6 +752,7 @@ void ClosestPointTree::Build() {
   impl.built = true;
   if (num_triangles == 0) return;
   impl.margin = kExactAbsoluteMargin * bounds.sizes().maxCoeff();
+  impl.center = bounds.center();
   const std::vector<std::pair<uint32_t, uint32_t>> sorted = MortonOrder(centroids, bounds);
   impl.nodes.reserve(static_cast<size_t>(num_triangles) / 10 + 16);  // ~1 / 12 measured
   impl.blocks.reserve(static_cast<size_t>(num_triangles) / 5 + 16);  // ~1 / 6.3 measured

@@ -4,15 +4,19 @@
 // A 4-wide bounding-volume hierarchy over the Morton order of the triangle
 // centroids (built in linear time), whose leaves hold eight triangles each
 // as structure-of-arrays floats relative to the leaf, so that a query tests
-// a leaf branch-free in SIMD (AVX2 where the CPU has it). The search visits
-// children nearest first; every triangle whose float distance comes within
-// a rounding margin of the best is evaluated exactly in double (Ericson's
-// test) on the original mesh, so that the answer is the exact closest point
-// (ties: the larger triangle) whatever the rounding. Why not Embree: on the
-// data engine's meshes (`gcasp bench sdf`, a 215k-face mug, 163840 queries,
-// 2 cores) its point queries (rtcPointQuery, one callback per primitive)
-// took ~420 ms against ~190 ms here, and its SAH builder (rtcBuildBVH) with
-// leaves like these ~77 ms against ~27 ms.
+// a leaf branch-free in SIMD (AVX2 where the CPU has it). Every child is
+// bounded by an axis-aligned box and an oriented one (the frame of its
+// area-weighted normal: thin on a smooth surface, so that the many patches
+// beside a query far from the surface are not visited). The search visits
+// children nearest first, collecting the triangles whose float distance
+// comes within a rounding margin of the best; those are then evaluated
+// exactly in double (Ericson's test), so that the answer is the exact
+// closest point (ties: the larger triangle) whatever the rounding. Why not
+// Embree: on the data engine's meshes (`gcasp bench sdf`, a 215k-face mug,
+// 163840 queries, 2 cores) its point queries (rtcPointQuery, one callback
+// per primitive) took ~420 ms against ~190 ms here (before the oriented
+// boxes; ~120 ms since), and its SAH builder (rtcBuildBVH) with leaves like
+// these ~77 ms against ~27 ms.
 #pragma once
 
 #include <limits>
