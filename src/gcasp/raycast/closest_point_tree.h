@@ -14,9 +14,9 @@
 // closest point (ties: the larger triangle) whatever the rounding. Why not
 // Embree: on the data engine's meshes (`gcasp bench sdf`, a 215k-face mug,
 // 163840 queries, 2 cores) its point queries (rtcPointQuery, one callback
-// per primitive) took ~420 ms against ~190 ms here (before the oriented
-// boxes; ~120 ms since), and its SAH builder (rtcBuildBVH) with leaves like
-// these ~77 ms against ~27 ms.
+// per primitive) took ~420 ms against ~190 ms here (measured before the
+// oriented boxes, which took another 10-17 % off the whole sampling), and
+// its SAH builder (rtcBuildBVH) with leaves like these ~77 ms against ~27.
 #pragma once
 
 #include <limits>
