@@ -20,8 +20,14 @@ struct ScalarGrid {
 
   ScalarGrid() = default;
   ScalarGrid(const Eigen::Vector3i& size, const Eigen::Vector3d& origin, double spacing, float fill = 0.0f);
-  float& at(int i, int j, int k) { return values[i + size.x() * (j + size.y() * static_cast<size_t>(k))]; }
-  float at(int i, int j, int k) const { return values[i + size.x() * (j + size.y() * static_cast<size_t>(k))]; }
+  // The index into `values` of point (i, j, k), and back.
+  size_t Index(int i, int j, int k) const { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); }
+  Eigen::Vector3i Coordinates(size_t index) const {
+    return Eigen::Vector3i(static_cast<int>(index % size.x()), static_cast<int>((index / size.x()) % size.y()),
+                           static_cast<int>(index / (static_cast<size_t>(size.x()) * size.y())));
+  }
+  float& at(int i, int j, int k) { return values[Index(i, j, k)]; }
+  float at(int i, int j, int k) const { return values[Index(i, j, k)]; }
   Eigen::Vector3d Point(int i, int j, int k) const { return origin + spacing * Eigen::Vector3d(i, j, k); }
 };
 

@@ -20,25 +20,22 @@ void SdfGridOptions::Check() const {
 namespace {
 
 // Evaluates `sdf` at the grid points `indices` (one batch) into the grid,
-// marking them in `evaluated`.
+// marking them in `evaluated` (if given).
 void EvaluateAt(const BatchSdf& sdf, const std::vector<size_t>& indices, std::vector<char>* evaluated,
                 SdfGridResult* result) {
   if (indices.empty()) return;
   ScalarGrid& grid = result->grid;
-  const Eigen::Vector3i size = grid.size;
   Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(indices.size()));
   for (size_t q = 0; q < indices.size(); ++q) {
-    const size_t idx = indices[q];
-    points.col(static_cast<Eigen::Index>(q)) =
-        grid.Point(static_cast<int>(idx % size.x()), static_cast<int>((idx / size.x()) % size.y()),
-                   static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y())));
+    const Eigen::Vector3i c = grid.Coordinates(indices[q]);
+    points.col(static_cast<Eigen::Index>(q)) = grid.Point(c.x(), c.y(), c.z());
   }
   Eigen::VectorXd values(points.cols());
   sdf(points, &values);
   result->num_evaluations += points.cols();
   for (size_t q = 0; q < indices.size(); ++q) {
     grid.values[indices[q]] = static_cast<float>(values(static_cast<Eigen::Index>(q)));
-    (*evaluated)[indices[q]] = 1;
+    if (evaluated) (*evaluated)[indices[q]] = 1;
   }
 }
 
@@ -49,7 +46,6 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
                                std::vector<char>* evaluated, SdfGridResult* result) {
   ScalarGrid& grid = result->grid;
   const Eigen::Vector3i size = grid.size;
-  auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
   auto evaluate = [&](const std::vector<size_t>& indices) { EvaluateAt(sdf, indices, evaluated, result); };
   const size_t total = evaluated->size();
   std::vector<char> queued(total, 0);  // points asked for this round
@@ -72,7 +68,7 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
         to(axis) += 2;
         mid(axis) += 1;
         if ((grid.at(from.x(), from.y(), from.z()) > 0) == (grid.at(to.x(), to.y(), to.z()) > 0)) continue;
-        const size_t m = index(mid.x(), mid.y(), mid.z());
+        const size_t m = grid.Index(mid.x(), mid.y(), mid.z());
         if (!(*evaluated)[m] && !queued[m]) queued[m] = 1, ask.push_back(m);
         edges.push_back({from, axis});
       }
@@ -83,7 +79,7 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
   std::vector<Eigen::Vector3i> wave;
   auto push_cell = [&](const Eigen::Vector3i& cell) {
     if ((cell.array() < 0).any() || (cell.array() + 1 >= size.array()).any()) return;
-    const size_t id = index(cell.x(), cell.y(), cell.z());
+    const size_t id = grid.Index(cell.x(), cell.y(), cell.z());
     if (visited[id]) return;
     visited[id] = 1;
     wave.push_back(cell);
@@ -107,7 +103,7 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
     ask.clear();
     for (const Eigen::Vector3i& cell : wave) {
       for (int corner = 0; corner < 8; ++corner) {
-        const size_t idx = index(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1));
+        const size_t idx = grid.Index(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1));
         if (!(*evaluated)[idx] && !queued[idx]) queued[idx] = 1, ask.push_back(idx);
       }
     }
@@ -171,7 +167,6 @@ void RefineLevelPointwise(const BatchSdf& sdf, const SdfGridOptions& options, in
   const float reach = last ? static_cast<float>(scale * result->grid.spacing) : 0.0f;
   ScalarGrid& grid = result->grid;
   const Eigen::Vector3i size = grid.size;
-  auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
   const int cell = 2 * step;
   const Eigen::Vector3i cells = (size.array() - 1) / cell;
   std::vector<signed char> guard(static_cast<size_t>(cells.prod()), -1);  // -1: not asked yet
@@ -199,9 +194,8 @@ void RefineLevelPointwise(const BatchSdf& sdf, const SdfGridOptions& options, in
     // with too little clearance left for their edges.
     for (size_t p = 0; p < evaluated->size(); ++p) {
       if ((*evaluated)[p] || free[p] < 0) continue;  // evaluated, or not a point of those levels
-      const int i = static_cast<int>(p % size.x()), j = static_cast<int>((p / size.x()) % size.y()),
-                k = static_cast<int>(p / (static_cast<size_t>(size.x()) * size.y()));
-      if (free[p] < reach || (trusted[p] < reach && guard_refuses(i, j, k))) ask.push_back(p);
+      const Eigen::Vector3i c = grid.Coordinates(p);
+      if (free[p] < reach || (trusted[p] < reach && guard_refuses(c.x(), c.y(), c.z()))) ask.push_back(p);
     }
     evaluate(ask);
   }
@@ -217,7 +211,7 @@ void RefineLevelPointwise(const BatchSdf& sdf, const SdfGridOptions& options, in
       for (int k = odd_axes[2] * step; k < size.z(); k += cell)
         for (int j = odd_axes[1] * step; j < size.y(); j += cell)
           for (int i = odd_axes[0] * step; i < size.x(); i += cell) {
-            const size_t p = index(i, j, k);
+            const size_t p = grid.Index(i, j, k);
             float best_free = -1.0f, best_trusted = -1.0f;
             size_t source = p;
             bool asked_guard = false, refused = false;
@@ -237,13 +231,13 @@ void RefineLevelPointwise(const BatchSdf& sdf, const SdfGridOptions& options, in
               for (int a = 0; a < 3; ++a) {
                 if (odd_axes[a]) offset[a] = ((corner >> bit++) & 1) ? step : -step;
               }
-              consider(index(i + offset[0], j + offset[1], k + offset[2]), to_corner);
+              consider(grid.Index(i + offset[0], j + offset[1], k + offset[2]), to_corner);
             }
             if (odd > 1) {
               for (int a = 0; a < 3; ++a) {
                 if (!odd_axes[a]) continue;
                 for (int side : {-step, step}) {
-                  consider(index(i + (a == 0) * side, j + (a == 1) * side, k + (a == 2) * side), to_side);
+                  consider(grid.Index(i + (a == 0) * side, j + (a == 1) * side, k + (a == 2) * side), to_side);
                 }
               }
             }
@@ -264,14 +258,13 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
   ScalarGrid& grid = result->grid;
   const Eigen::Vector3i size = grid.size;
   const size_t total = static_cast<size_t>(size.x()) * size.y() * size.z();
-  auto index = [&](int i, int j, int k) { return i + size.x() * (j + size.y() * static_cast<size_t>(k)); };
   // Points holding a true value: the coarse grid's, then each level's.
   std::vector<char> evaluated(total, 0);
   Clearance clearance{std::vector<float>(total, -1.0f), std::vector<float>(total, -1.0f)};
   for (int k = 0; k < size.z(); k += options.coarse_factor)
     for (int j = 0; j < size.y(); j += options.coarse_factor)
       for (int i = 0; i < size.x(); i += options.coarse_factor) {
-        const size_t p = index(i, j, k);
+        const size_t p = grid.Index(i, j, k);
         evaluated[p] = 1;
         clearance.Record(grid, p, options.trusted_distance);
       }
@@ -286,7 +279,7 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
     // sign, every new point of them or (track_surface) the surface followed
     // from them.
     std::vector<Eigen::Vector3i> sign_cells;
-    std::vector<char> evaluate(total, 0);
+    std::vector<char> evaluate(options.track_surface ? 0 : total, 0);  // the points to evaluate, without tracking
     for (int k = 0; k + cell < size.z(); k += cell)
       for (int j = 0; j + cell < size.y(); j += cell)
         for (int i = 0; i + cell < size.x(); i += cell) {
@@ -306,7 +299,7 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
               for (int di = 0; di <= cell; di += step) {
                 // Only points new at this level (an odd multiple of step on some axis).
                 if (((i + di) | (j + dj) | (k + dk)) % cell == 0) continue;
-                evaluate[index(i + di, j + dj, k + dk)] = 1;
+                evaluate[grid.Index(i + di, j + dj, k + dk)] = 1;
               }
         }
     if (options.track_surface) {
@@ -403,25 +396,14 @@ SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& boun
         for (int dk = 0; dk <= c; ++dk)
           for (int dj = 0; dj <= c; ++dj)
             for (int di = 0; di <= c; ++di) {
-              refine[(i * c + di) + size.x() * ((j * c + dj) + size.y() * static_cast<size_t>(k * c + dk))] = 1;
+              refine[grid.Index(i * c + di, j * c + dj, k * c + dk)] = 1;
             }
       }
   std::vector<size_t> indices;
   for (size_t idx = 0; idx < refine.size(); ++idx) {
     if (refine[idx]) indices.push_back(idx);
   }
-  points.resize(3, static_cast<Eigen::Index>(indices.size()));
-  for (size_t q = 0; q < indices.size(); ++q) {
-    const size_t idx = indices[q];
-    const int i = static_cast<int>(idx % size.x());
-    const int j = static_cast<int>((idx / size.x()) % size.y());
-    const int k = static_cast<int>(idx / (static_cast<size_t>(size.x()) * size.y()));
-    points.col(q) = grid.Point(i, j, k);
-  }
-  Eigen::VectorXd fine(points.cols());
-  sdf(points, &fine);
-  result.num_evaluations += points.cols();
-  for (size_t q = 0; q < indices.size(); ++q) grid.values[indices[q]] = static_cast<float>(fine(q));
+  EvaluateAt(sdf, indices, nullptr, &result);
   return result;
 }
 

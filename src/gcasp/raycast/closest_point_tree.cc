@@ -193,8 +193,14 @@ struct OrientedBox {
   float axes[9], lower[3], upper[3];
 };
 
-float RoundDown(double x);
-float RoundUp(double x);
+float RoundDown(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float RoundUp(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
 
 // The oriented box around `points` whose first axis is the normalised
 // area-weighted normal (z where it vanishes), with two axes across it (any
@@ -284,10 +290,10 @@ void OrientedBoxCorners(const OrientedBox& box, Eigen::Vector3d corners[8]) {
   return value;
 }
 
-// A node of up to four children, their boxes in float rounded outwards
-// (relative to the tree's centre); empty slots have an empty box; and their
-// oriented boxes (frame axis a's
-// components and extent; unbounded for empty slots).
+// A node of up to four children: their axis-aligned boxes in float,
+// rounded outwards and relative to the tree's centre (empty slots: an empty
+// box), and their oriented boxes (frame axis a's components and extent;
+// unbounded for empty slots).
 struct alignas(32) InnerNode {
   float lower_x[4], lower_y[4], lower_z[4], upper_x[4], upper_y[4], upper_z[4];
   float axis_x[3][4], axis_y[3][4], axis_z[3][4], axis_lower[3][4], axis_upper[3][4];
@@ -315,15 +321,6 @@ constexpr uint32_t kNoChild = 0xffffffffu;
     oriented += excess * excess;
   }
   return Max(aligned, oriented);
-}
-
-float RoundDown(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-float RoundUp(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
 // Sorts (key, value) pairs by key, stably (three 11-bit radix passes; keys
@@ -419,16 +416,17 @@ struct ClosestPointTree::Impl {
   struct Best {
     double squared = std::numeric_limits<double>::infinity();  // exact (Ericson)
     double area = -1.0;  // twice the triangle's area; negative: not computed yet (needed for ties only)
-    int triangle = -1;
-    size_t slot = 0;
+    int triangle = -1;   // global index; -1: none yet
+    size_t slot = 0;     // its block lane
     Feature feature = Feature::kFace;
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
   };
 
   // Exact evaluation of the triangle in block lane `slot` (8 x block +
   // lane) against the best so far; whether it became the best.
-  bool Consider(const Eigen::Vector3d& query, size_t slot, int global, Best* best) const {
+  bool Consider(const Eigen::Vector3d& query, size_t slot, Best* best) const {
     const ExactTriangle& t = exact[slot];
+    const int global = blocks[slot / kLeafSize].triangle[slot % kLeafSize];
     Feature feature;
     const Eigen::Vector3d p = ClosestOnTriangle(query, t.corner(0), t.corner(1), t.corner(2), &feature);
     const double squared = (p - query).squaredNorm();
@@ -444,7 +442,6 @@ struct ClosestPointTree::Impl {
     return true;
   }
 
-  // Builds blocks and nodes over the Morton-sorted triangles [begin, end).
   // A subtree as its parent needs it: index (kLeafBit | block for a block),
   // boxes, and the sum of its triangles' area-weighted normals.
   struct Subtree {
@@ -453,10 +450,9 @@ struct ClosestPointTree::Impl {
     OrientedBox oriented;
     Eigen::Vector3d area_normal = Eigen::Vector3d::Zero();
   };
-  Subtree BuildRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
-                                                      size_t begin, size_t end);
-  Subtree MakeLeaf(const std::vector<std::pair<uint32_t, uint32_t>>& sorted,
-                                                    size_t begin, size_t end);
+  // Builds blocks and nodes over the Morton-sorted triangles [begin, end).
+  Subtree BuildRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end);
+  Subtree MakeLeaf(const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end);
 
   // The closest point within `radius` (inclusive), else nothing.
   std::optional<ClosestPoint> Search(const Eigen::Vector3d& query, double radius) const;
@@ -564,6 +560,10 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
   }
   const uint32_t index = static_cast<uint32_t>(blocks.size());
   Block& block = blocks.emplace_back();
+  Subtree result;
+  result.index = kLeafBit | index;
+  result.box = box;
+  Eigen::Vector3d relative[3 * kLeafSize];  // the corners, relative to the tree's centre
   const Eigen::Vector3d origin = box.center();
   for (int a = 0; a < 3; ++a) block.origin[a] = origin(a);
   block.has_sliver = 0;
@@ -581,7 +581,8 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
       fields[1][x][l] = static_cast<float>(vb(x) - origin(x));
       fields[2][x][l] = static_cast<float>(vc(x) - origin(x));
     }
-    const double twice_area = (vb - va).cross(vc - va).norm();
+    const Eigen::Vector3d area_normal = (vb - va).cross(vc - va);  // the face's: the rotation keeps it
+    const double twice_area = area_normal.norm();
     const bool sliver = !(twice_area >= 1e-2 * (vb - va).norm() * (vc - va).norm());
     block.slack[l] =
         sliver ? std::max(static_cast<float>(twice_area / std::max(lengths[a], 1e-300)), std::numeric_limits<float>::min())
@@ -589,17 +590,11 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
     block.has_sliver |= sliver;
     block.triangle[l] = triangles[l];
     ExactTriangle& t = exact.emplace_back();
-    for (int v = 0; v < 3; ++v) Eigen::Map<Eigen::Vector3d>(t.xyz + 3 * v) = corners[l][v];
-  }
-  Subtree result;
-  result.index = kLeafBit | index;
-  result.box = box;
-  for (int l = 0; l < kLeafSize; ++l) {
-    result.area_normal += (corners[l][1] - corners[l][0]).cross(corners[l][2] - corners[l][0]);
-  }
-  Eigen::Vector3d relative[3 * kLeafSize];
-  for (int l = 0; l < kLeafSize; ++l) {
-    for (int v = 0; v < 3; ++v) relative[3 * l + v] = corners[l][v] - center;
+    for (int v = 0; v < 3; ++v) {
+      Eigen::Map<Eigen::Vector3d>(t.xyz + 3 * v) = corners[l][v];
+      relative[3 * l + v] = corners[l][v] - center;
+    }
+    result.area_normal += area_normal;
   }
   result.oriented = OrientedBoxAround(result.area_normal, relative, 3 * kLeafSize, 0.0);
   return result;
@@ -627,7 +622,6 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   // triangle, which the float search need not touch).
   struct Candidate {
     float squared;
-    int triangle;
     size_t slot;
   };
   constexpr int kMaxCandidates = 64;
@@ -638,7 +632,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
               [](const Candidate& x, const Candidate& y) { return x.squared < y.squared; });
     for (int c = 0; c < num_candidates; ++c) {
       if (candidates[c].squared > limit) break;
-      if (!Consider(query, candidates[c].slot, candidates[c].triangle, &best)) continue;
+      if (!Consider(query, candidates[c].slot, &best)) continue;
       const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
       limit = std::min(limit, distance * distance);
     }
@@ -673,7 +667,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
       if (num_candidates + kLeafSize > kMaxCandidates) flush();
       for (int l = 0; l < kLeafSize; ++l) {
         if (squared[l] <= limit) {
-          candidates[num_candidates++] = {squared[l], block.triangle[l], kLeafSize * block_index + l};
+          candidates[num_candidates++] = {squared[l], kLeafSize * block_index + l};
         }
       }
       continue;

@@ -1,8 +1,8 @@
 #include "gcasp/shape/shape_model.h"
 
 #include <cmath>
-#include <exception>
 #include <cstdlib>
+#include <exception>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
@@ -246,9 +246,11 @@ Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& poi
   auto run_block = [&](Eigen::Index block) {
     torch::InferenceMode inference;  // thread-local
     const Eigen::Index begin = block * kBlock, count = std::min(kBlock, n - begin);
+    // The block in network units, padded with zeros; the tensor views it.
     Eigen::Matrix3Xf padded = Eigen::Matrix3Xf::Zero(3, (count + kPad - 1) / kPad * kPad);
-    padded.leftCols(count) = points.middleCols(begin, count);
-    const torch::Tensor distances = impl_->fine->Infer(z_tensor, ToTensor(padded) * kNetworkFromNocs);
+    padded.leftCols(count) = points.middleCols(begin, count) * kNetworkFromNocs;
+    const torch::Tensor x = torch::from_blob(padded.data(), {padded.cols(), 3}, torch::kFloat32);
+    const torch::Tensor distances = impl_->fine->Infer(z_tensor, x);
     std::copy_n(distances.contiguous().data_ptr<float>(), count, result.data() + begin);
   };
   const Eigen::Index blocks = (n + kBlock - 1) / kBlock;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <mutex>
 #include <random>
@@ -264,7 +265,7 @@ Intrinsics SceneIntrinsics(const SceneOptions& options, uint64_t seed, int scene
 // sin for procedural textures: range reduction to [-pi/2, pi/2] and an odd
 // 7th-order polynomial (error < 2e-4): cheaper per pixel than std::sin.
 double TextureSin(double x) {
-  constexpr double kPi = 3.14159265358979323846;
+  constexpr double kPi = std::numbers::pi;
   double t = x - 2.0 * kPi * std::nearbyint(x / (2.0 * kPi));  // [-pi, pi]
   if (t > 0.5 * kPi) t = kPi - t;
   if (t < -0.5 * kPi) t = -kPi - t;
