@@ -382,7 +382,9 @@ struct ExactTriangle {
   double xyz[9];  // corner 0, 1, 2
 
   Eigen::Map<const Eigen::Vector3d> corner(int k) const { return Eigen::Map<const Eigen::Vector3d>(xyz + 3 * k); }
-  double TwiceArea() const { return (corner(1) - corner(0)).cross(corner(2) - corner(0)).norm(); }
+  // The face's (b - a) x (c - a), as AreaNormal computes it from the mesh.
+  Eigen::Vector3d AreaNormal() const { return (corner(1) - corner(0)).cross(corner(2) - corner(0)); }
+  double TwiceArea() const { return AreaNormal().norm(); }
 };
 
 }  // namespace
@@ -453,6 +455,8 @@ struct ClosestPointTree::Impl {
   // Builds blocks and nodes over the Morton-sorted triangles [begin, end).
   Subtree BuildRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end);
   Subtree MakeLeaf(const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end);
+  // Blocks and nodes over the triangles (centroids by global index, within `bounds`).
+  void BuildHierarchy(const Eigen::Matrix3Xd& centroids, const Eigen::AlignedBox3d& bounds);
 
   // The closest point within `radius` (inclusive), else nothing.
   std::optional<ClosestPoint> Search(const Eigen::Vector3d& query, double radius) const;
@@ -696,7 +700,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   result.id = m->id;
   result.primitive = f;
   switch (best.feature) {
-    case Feature::kFace: result.pseudo_normal = UnitOrZero(AreaNormal(m->mesh, f)); break;
+    case Feature::kFace: result.pseudo_normal = UnitOrZero(exact[best.slot].AreaNormal()); break;
     case Feature::kEdge01: result.pseudo_normal = m->EdgeNormal(3 * f + 0); break;
     case Feature::kEdge12: result.pseudo_normal = m->EdgeNormal(3 * f + 1); break;
     case Feature::kEdge20: result.pseudo_normal = m->EdgeNormal(3 * f + 2); break;
@@ -731,9 +735,17 @@ void ClosestPointTree::Build() {
   const int num_triangles = NumTriangles();
   Eigen::Matrix3Xd centroids(3, num_triangles);
   Eigen::AlignedBox3d bounds;
+  // The incidences (for the pseudo-normals of answers) do not depend on the
+  // hierarchy: tasks, which another thread of an enclosing parallel region
+  // may take while this one builds (SampleSdf builds beside its draws);
+  // outside a parallel region they run at once.
+  for (MeshData& m : impl.meshes) {
+    MeshData* data = &m;
+#pragma omp task firstprivate(data)
+    ComputeIncidences(data);
+  }
   for (size_t mesh_index = 0; mesh_index < impl.meshes.size(); ++mesh_index) {
-    MeshData& m = impl.meshes[mesh_index];
-    ComputeIncidences(&m);
+    const MeshData& m = impl.meshes[mesh_index];
     if (!m.mesh.Empty()) bounds.extend(m.mesh.Bounds());
     const int first = impl.first_triangle[mesh_index];
 #pragma omp parallel for schedule(static)
@@ -743,15 +755,20 @@ void ClosestPointTree::Build() {
                                  3.0;
     }
   }
+  if (num_triangles > 0) impl.BuildHierarchy(centroids, bounds);
+#pragma omp taskwait
   impl.built = true;
-  if (num_triangles == 0) return;
-  impl.margin = kExactAbsoluteMargin * bounds.sizes().maxCoeff();
-  impl.center = bounds.center();
+}
+
+void ClosestPointTree::Impl::BuildHierarchy(const Eigen::Matrix3Xd& centroids, const Eigen::AlignedBox3d& bounds) {
+  const size_t num_triangles = static_cast<size_t>(centroids.cols());
+  margin = kExactAbsoluteMargin * bounds.sizes().maxCoeff();
+  center = bounds.center();
   const std::vector<std::pair<uint32_t, uint32_t>> sorted = MortonOrder(centroids, bounds);
-  impl.nodes.reserve(static_cast<size_t>(num_triangles) / 10 + 16);  // ~1 / 12 measured
-  impl.blocks.reserve(static_cast<size_t>(num_triangles) / 5 + 16);  // ~1 / 6.3 measured
-  impl.exact.reserve(kLeafSize * impl.blocks.capacity());
-  impl.root = impl.BuildRange(sorted, 0, sorted.size()).index;
+  nodes.reserve(num_triangles / 10 + 16);  // ~1 / 12 measured
+  blocks.reserve(num_triangles / 5 + 16);  // ~1 / 6.3 measured
+  exact.reserve(kLeafSize * blocks.capacity());
+  root = BuildRange(sorted, 0, sorted.size()).index;
 }
 
 std::optional<ClosestPoint> ClosestPointTree::Closest(const Eigen::Vector3d& query, double max_distance) const {

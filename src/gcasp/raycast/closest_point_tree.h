@@ -53,6 +53,9 @@ class ClosestPointTree {
   // Invalidates the built state.
   void AddMesh(const TriangleMesh& mesh, int id);
   // Builds the hierarchy; required before queries (aborts otherwise).
+  // Called inside an OpenMP parallel region, the meshes' incidences (for
+  // the pseudo-normals) are tasks that another thread of the region may
+  // take while this one builds the hierarchy.
   void Build();
 
   // The closest surface point; nothing when there are no triangles. A known
