@@ -44,10 +44,16 @@ std::vector<double> Time(int runs, F&& fn) {
   return ms;
 }
 
-void Report(const std::string& stage, std::vector<double> ms, nlohmann::json extra = {}) {
-  std::sort(ms.begin(), ms.end());
-  nlohmann::json line = {{"stage", stage}, {"median_ms", ms[ms.size() / 2]}, {"runs", ms.size()},
-                         {"min_ms", ms.front()}, {"max_ms", ms.back()}};
+// The middle of the sorted values (the upper one of an even count).
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+void Report(const std::string& stage, const std::vector<double>& ms, nlohmann::json extra = {}) {
+  const auto [min, max] = std::minmax_element(ms.begin(), ms.end());
+  nlohmann::json line = {{"stage", stage}, {"median_ms", Median(ms)}, {"runs", ms.size()},
+                         {"min_ms", *min}, {"max_ms", *max}};
   for (auto& [key, value] : extra.items()) line[key] = value;
   std::cout << line.dump() << std::endl;
 }
@@ -208,11 +214,8 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
       for (const CategoryInfo& info : AllCategories()) {
         const CanonicalShape shape = MeshShape(GenerateShape(info.category, 1));
         const std::vector<double> ms = Time(runs(5), [&] { SampleSdf(shape.mesh, options); });
-        std::vector<double> sorted = ms;
-        std::sort(sorted.begin(), sorted.end());
         Report("sdf_sampling_" + std::string(info.name), ms,
-               {{"samples", n}, {"faces", shape.mesh.NumFaces()},
-                {"samples_per_s", n / (sorted[sorted.size() / 2] / 1000.0)}});
+               {{"samples", n}, {"faces", shape.mesh.NumFaces()}, {"samples_per_s", n / (Median(ms) / 1000.0)}});
       }
     }
     if (all || flags->stage == "synth") {
@@ -243,8 +246,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
         seconds.push_back(GenerateSceneDataset(pool, options).seconds);
       }
       std::filesystem::remove_all(options.output_dir);
-      std::sort(seconds.begin(), seconds.end());
-      const double median_s = seconds[1];
+      const double median_s = Median(seconds);
       Report("synth_scenes", {1000.0 * median_s / options.count},
              {{"frames", options.count}, {"objects_per_frame", 5}, {"width", 640}, {"height", 480},
               {"frames_per_s", options.count / median_s}, {"repeats", 3},

@@ -175,8 +175,6 @@ struct alignas(32) Block {
   // cannot place the projection) its height over the longest edge: the
   // lane's value is then a lower bound, the edge distance minus the height.
   float slack[8];
-  // Global triangle index; unused lanes repeat the last triangle.
-  int32_t triangle[8];
   int32_t has_sliver;
 };
 
@@ -378,8 +376,11 @@ constexpr double kTieTolerance = 1e-9;
 constexpr double kExactRelativeMargin = 2e-5;
 constexpr double kExactAbsoluteMargin = 2e-6;  // times the tree's extent
 
+// A block lane's triangle, for the exact tests and the answer (unused
+// lanes repeat the block's last triangle).
 struct ExactTriangle {
   double xyz[9];  // corner 0, 1, 2
+  int triangle;   // global index
 
   Eigen::Map<const Eigen::Vector3d> corner(int k) const { return Eigen::Map<const Eigen::Vector3d>(xyz + 3 * k); }
   // The face's (b - a) x (c - a), as AreaNormal computes it from the mesh.
@@ -397,8 +398,9 @@ struct ClosestPointTree::Impl {
   // The hierarchy: nodes[0] is the root unless the root is a leaf.
   std::vector<InnerNode> nodes;
   std::vector<Block> blocks;
-  // The lanes' triangles in double, corners in the face's order, 8 per
-  // block: the exact tests read them next to each other instead of
+  // The lanes' triangles in double, corners in the face's order, with
+  // their global indices, 8 per block: the exact tests read them next to
+  // each other (and the float search never does) instead of
   // gathering vertices from the mesh (measured: those loads were the
   // search's largest cost).
   std::vector<ExactTriangle> exact;
@@ -415,11 +417,11 @@ struct ClosestPointTree::Impl {
     return {&meshes[mesh], global - first_triangle[mesh]};
   }
 
+  static constexpr size_t kNoSlot = std::numeric_limits<size_t>::max();
   struct Best {
     double squared = std::numeric_limits<double>::infinity();  // exact (Ericson)
-    double area = -1.0;  // twice the triangle's area; negative: not computed yet (needed for ties only)
-    int triangle = -1;   // global index; -1: none yet
-    size_t slot = 0;     // its block lane
+    double area = -1.0;          // twice the triangle's area; negative: not computed yet (needed for ties only)
+    size_t slot = kNoSlot;       // its block lane; kNoSlot: none yet
     Feature feature = Feature::kFace;
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
   };
@@ -428,7 +430,6 @@ struct ClosestPointTree::Impl {
   // lane) against the best so far; whether it became the best.
   bool Consider(const Eigen::Vector3d& query, size_t slot, Best* best) const {
     const ExactTriangle& t = exact[slot];
-    const int global = blocks[slot / kLeafSize].triangle[slot % kLeafSize];
     Feature feature;
     const Eigen::Vector3d p = ClosestOnTriangle(query, t.corner(0), t.corner(1), t.corner(2), &feature);
     const double squared = (p - query).squaredNorm();
@@ -438,9 +439,9 @@ struct ClosestPointTree::Impl {
       // A tie: the larger triangle, then the lower index.
       area = t.TwiceArea();
       if (best->area < 0.0) best->area = exact[best->slot].TwiceArea();
-      if (!(area > best->area || (area == best->area && global < best->triangle))) return false;
+      if (!(area > best->area || (area == best->area && t.triangle < exact[best->slot].triangle))) return false;
     }
-    *best = Best{squared, area, global, slot, feature, p};
+    *best = Best{squared, area, slot, feature, p};
     return true;
   }
 
@@ -592,8 +593,8 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
         sliver ? std::max(static_cast<float>(twice_area / std::max(lengths[a], 1e-300)), std::numeric_limits<float>::min())
                : 0.0f;
     block.has_sliver |= sliver;
-    block.triangle[l] = triangles[l];
     ExactTriangle& t = exact.emplace_back();
+    t.triangle = triangles[l];
     for (int v = 0; v < 3; ++v) {
       Eigen::Map<Eigen::Vector3d>(t.xyz + 3 * v) = corners[l][v];
       relative[3 * l + v] = corners[l][v] - center;
@@ -691,8 +692,8 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     for (int k = 0; k < count; ++k) stack[size++] = {node.children[order[k]], squared[order[k]]};
   }
   flush();
-  if (best.triangle < 0 || best.squared > radius_squared) return std::nullopt;
-  const auto [m, f] = Triangle(best.triangle);
+  if (best.slot == kNoSlot || best.squared > radius_squared) return std::nullopt;
+  const auto [m, f] = Triangle(exact[best.slot].triangle);
   const Eigen::Vector3i face = m->mesh.faces.col(f);
   ClosestPoint result;
   result.point = best.point;

@@ -256,19 +256,19 @@ Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& poi
   const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
   if (blocks == 1) {
     run_block(0);  // not through an OpenMP region: libtorch keeps its threads
-    return result / kNetworkFromNocs;
-  }
-  std::exception_ptr error;  // the first, rethrown after the region
+  } else {
+    std::exception_ptr error;  // the first, rethrown after the region
 #pragma omp parallel for schedule(dynamic, 1)
-  for (Eigen::Index block = 0; block < blocks; ++block) {
-    try {
-      run_block(block);
-    } catch (...) {
+    for (Eigen::Index block = 0; block < blocks; ++block) {
+      try {
+        run_block(block);
+      } catch (...) {
 #pragma omp critical(gcasp_shape_sdf_error)
-      if (!error) error = std::current_exception();
+        if (!error) error = std::current_exception();
+      }
     }
+    if (error) std::rethrow_exception(error);
   }
-  if (error) std::rethrow_exception(error);
   return result / kNetworkFromNocs;
 }
 
