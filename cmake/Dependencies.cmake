@@ -39,3 +39,5 @@ endif()
 # entry point itself, so nothing links libGL / OpenGL::GL, and no loader.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+# libdeflate: the PNG writer's compressor (io/png_writer.cc).
+pkg_check_modules(LibDeflate REQUIRED IMPORTED_TARGET libdeflate)

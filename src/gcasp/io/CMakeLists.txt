@@ -6,5 +6,6 @@ gcasp_add_library(
     capture.cc
     dataset.cc
     ply.cc
+    png_writer.cc
   PUBLIC_DEPS gcasp::core opencv_core
-  PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json PkgConfig::LibDeflate)

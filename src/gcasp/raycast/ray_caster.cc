@@ -201,13 +201,13 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
     const int u0 = 4 * (tile % tiles_x), v0 = 4 * (tile / tiles_x);
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rays;
-    Eigen::Vector3d directions_in_camera[16];
+    Eigen::Vector3d directions_in_camera[16], directions_in_world[16];
     for (int k = 0; k < 16; ++k) {
       const int u = u0 + k % 4, v = v0 + k / 4;
       valid[k] = u < intrinsics.width && v < intrinsics.height ? -1 : 0;
       const Eigen::Vector3d ray_in_camera = intrinsics.Unproject(u, v, 1.0).normalized();
       directions_in_camera[k] = ray_in_camera;
-      const Eigen::Vector3d d = world_from_camera_rotation * ray_in_camera;
+      const Eigen::Vector3d& d = directions_in_world[k] = world_from_camera_rotation * ray_in_camera;
       rays.ray.org_x[k] = static_cast<float>(origin.x());
       rays.ray.org_y[k] = static_cast<float>(origin.y());
       rays.ray.org_z[k] = static_cast<float>(origin.z());
@@ -233,17 +233,17 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
       const bool instanced = rays.hit.instID[0][k] != RTC_INVALID_GEOMETRY_ID;
       const Impl::Mesh& m = impl_->meshes[instanced ? rays.hit.instID[0][k] : rays.hit.geomID[k]];
       const double t = rays.ray.tfar[k];
-      out.depth_m.at<float>(v, u) = static_cast<float>(t * directions_in_camera[k].z());
-      out.ids.at<int32_t>(v, u) = m.id;
-      const Eigen::Vector3d p = origin + t * (world_from_camera_rotation * directions_in_camera[k]);
-      out.points_in_world.at<cv::Vec3f>(v, u) = cv::Vec3f(p.x(), p.y(), p.z());
+      out.depth_m.ptr<float>(v)[u] = static_cast<float>(t * directions_in_camera[k].z());
+      out.ids.ptr<int32_t>(v)[u] = m.id;
+      const Eigen::Vector3d p = origin + t * directions_in_world[k];
+      out.points_in_world.ptr<cv::Vec3f>(v)[u] = cv::Vec3f(p.x(), p.y(), p.z());
       // Embree's geometric normal (in the instanced shape's frame): no
       // lookup into the mesh's face normals, whose cache misses cost more
       // than the normalisation.
       const Eigen::Vector3d n =
           camera_from_world_rotation *
           (m.world_from_shape_rotation * Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized());
-      out.normals_in_camera.at<cv::Vec3f>(v, u) = cv::Vec3f(n.x(), n.y(), n.z());
+      out.normals_in_camera.ptr<cv::Vec3f>(v)[u] = cv::Vec3f(n.x(), n.y(), n.z());
     }
   }
   return out;

@@ -18,6 +18,7 @@
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/io/nocs_dataset.h"
+#include "gcasp/io/png_writer.h"
 #include "gcasp/mesh/mesh_io.h"
 #include "gcasp/synth/shape_library.h"
 
@@ -419,12 +420,18 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   const Eigen::Vector3d wall_color(Uniform(rng, 0.6, 0.95), Uniform(rng, 0.6, 0.95), Uniform(rng, 0.6, 0.9));
   const double grain = Uniform(rng, 20, 60);
   for (int v = 0; v < h; ++v) {
+    const int32_t* ids_row = images.ids.ptr<int32_t>(v);
+    const cv::Vec3f* points_row = images.points_in_world.ptr<cv::Vec3f>(v);
+    const cv::Vec3f* normals_row = images.normals_in_camera.ptr<cv::Vec3f>(v);
+    int32_t* instance_row = frame.instance_ids.ptr<int32_t>(v);
+    cv::Vec3f* coord_row = out.nocs_coord.ptr<cv::Vec3f>(v);
+    cv::Vec3f* color_row = color.ptr<cv::Vec3f>(v);
     for (int u = 0; u < w; ++u) {
-      const int id = images.ids.at<int32_t>(v, u);
+      const int id = ids_row[u];
       if (id < 0) continue;
-      const cv::Vec3f pw = images.points_in_world.at<cv::Vec3f>(v, u);
+      const cv::Vec3f pw = points_row[u];
       const Eigen::Vector3d p_world(pw[0], pw[1], pw[2]);
-      const cv::Vec3f nc = images.normals_in_camera.at<cv::Vec3f>(v, u);
+      const cv::Vec3f nc = normals_row[u];
       Eigen::Vector3d normal(nc[0], nc[1], nc[2]);
       const Eigen::Vector3d view = -intrinsics.Unproject(u, v, 1.0).normalized();
       if (normal.dot(view) < 0) normal = -normal;  // inner sides (mug, bowl) face the camera
@@ -438,11 +445,11 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
         albedo = wall_color;
       } else {
         const Placed& p = *by_id[id];
-        frame.instance_ids.at<int32_t>(v, u) = id;
+        instance_row[u] = id;
         const Eigen::Vector3d in_object = object_from_world[id] * p_world;
         if (!p.distractor) {
           const Eigen::Vector3d c = in_object + Eigen::Vector3d::Constant(0.5);
-          out.nocs_coord.at<cv::Vec3f>(v, u) = cv::Vec3f(c.x(), c.y(), c.z());
+          coord_row[u] = cv::Vec3f(c.x(), c.y(), c.z());
         }
         albedo = in_object.y() > p.label_low && in_object.y() < p.label_high ? p.label_color : p.color;
         specular = p.distractor ? 0.1 : 0.35;
@@ -454,7 +461,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1;
       const double highlight = specular * h1;
       const Eigen::Vector3d rgb = exposure * (albedo * (ambient + (1.0 - ambient) * diffuse) + Eigen::Vector3d::Constant(highlight));
-      color.at<cv::Vec3f>(v, u) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+      color_row[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
     }
   }
   // Camera noise and a slight blur.
@@ -476,11 +483,14 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     const double cos_grazing_start = std::cos(s.grazing_start_deg * kDegrees);
     cv::Mat noisy = frame.depth_m.clone();
     for (int v = 0; v < h; ++v) {
+      const float* clean_row = out.depth_clean_m.ptr<float>(v);
+      const cv::Vec3f* normals_row = images.normals_in_camera.ptr<cv::Vec3f>(v);
+      float* noisy_row = noisy.ptr<float>(v);
       for (int u = 0; u < w; ++u) {
-        const float z = out.depth_clean_m.at<float>(v, u);
+        const float z = clean_row[u];
         if (z <= 0.0f) continue;
         // Grazing angle.
-        const cv::Vec3f nc = images.normals_in_camera.at<cv::Vec3f>(v, u);
+        const cv::Vec3f nc = normals_row[u];
         const Eigen::Vector3d ray = intrinsics.Unproject(u, v, 1.0).normalized();
         const double cosine = std::min(1.0, std::abs(ray.dot(Eigen::Vector3d(nc[0], nc[1], nc[2]))));
         double p_grazing = 0.0;
@@ -498,14 +508,14 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
         }
         const double drop = 1.0 - (1.0 - p_grazing) * (1.0 - (edge ? s.edge_dropout : 0.0));
         if (drop > 0.0 && pixel_rng.uniform(0.0, 1.0) < drop) {
-          noisy.at<float>(v, u) = 0.0f;
+          noisy_row[u] = 0.0f;
           continue;
         }
         const double sigma = s.noise_base_m + s.noise_quadratic * (z - s.noise_z0_m) * (z - s.noise_z0_m);
         double noisy_z = z + pixel_rng.gaussian(sigma);
         if (noisy_z < s.min_depth_m || noisy_z > s.max_depth_m) noisy_z = 0.0;
         // Millimetre quantisation, as the uint16 file stores it.
-        noisy.at<float>(v, u) = static_cast<float>(std::round(noisy_z * kMillimetresPerMetre) / kMillimetresPerMetre);
+        noisy_row[u] = static_cast<float>(std::round(noisy_z * kMillimetresPerMetre) / kMillimetresPerMetre);
       }
     }
     const int holes = UniformInt(rng, 0, s.max_holes);
@@ -603,13 +613,13 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   const fs::path prefix = root / name;
   auto file = [&](const char* suffix) { return fs::path(prefix.string() + suffix); };
   const RgbdFrame& frame = data.frame;
-  // Fast PNG encoding: encoding dominates a frame's cost. OpenCV (4.6)
-  // takes its fast path (libpng's SUB filter, zlib level 1) only when no
-  // compression level is given; naming level 1 keeps libpng's adaptive
-  // filter choice, which made each PNG ~2x slower for ~5 % smaller files
-  // here. Run-length strategy on top.
-  auto write_png = [](const fs::path& path, const cv::Mat& image) {
-    WriteImageAtomically(path, image, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE});
+  // PNG encoding is a third of a frame's cost: libdeflate's fastest level
+  // (io/png_writer.h; ~1.5x faster than OpenCV's fastest zlib path here).
+  // Masks and coordinate maps, mostly background, at level 2: libdeflate
+  // is faster there than at 1 on such images (measured 0.7 against 1.0 ms
+  // per mask), and no larger.
+  auto write_png = [](const fs::path& path, const cv::Mat& image, int level = 1) {
+    WritePngAtomically(path, image, {.compression_level = level});
   };
   cv::Mat bgr;
   cv::cvtColor(frame.color, bgr, cv::COLOR_RGB2BGR);
@@ -619,9 +629,9 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   if (write_clean_depth) data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
   write_png(file("_depth.png"), depth_mm);
   if (write_clean_depth) write_png(file("_depth_clean.png"), clean_mm);
-  write_png(file("_mask.png"), EncodeNocsMask(frame.instance_ids));
-  write_png(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids));
-  write_png(file("_coord.png"), EncodeNocsCoord(data.nocs_coord));
+  write_png(file("_mask.png"), EncodeNocsMask(frame.instance_ids), 2);
+  write_png(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids), 2);
+  write_png(file("_coord.png"), EncodeNocsCoord(data.nocs_coord), 2);
 
   std::string meta;
   for (const ObjectPose& gt : data.ground_truth) {
