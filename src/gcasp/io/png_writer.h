@@ -1,14 +1,15 @@
-// PNG encoding for the data engine's frames: libdeflate's compressor (about
-// twice zlib's speed at its fastest level on our images) behind the
+// PNG encoding for the data engine's frames: libdeflate's compressor (1.5-2x
+// zlib's speed at its fastest level on our colour and depth images) behind the
 // scanline filter PNG calls "Sub". Files are standard PNG (non-interlaced,
 // one IDAT chunk) that any reader, OpenCV's included, decodes to the same
 // pixels; for other formats or options use WriteImageAtomically.
 //
-// Measured on synthetic frames (640x480, `gcasp bench synth`'s scenes, 2-core
-// machine): colour 9.8 ms against OpenCV's fastest PNG path (zlib level 1,
-// run-length strategy) 13.7 ms for files 8 % larger; 16-bit depth 3.6 ms
-// against 7.6, the same size; NOCS coordinate maps 3.5 against 4.4, 25 %
-// smaller.
+// Measured on synthetic frames (640x480, the scenes of `gcasp bench synth`,
+// the 2-core machine, one thread), against OpenCV's fastest PNG path (zlib
+// level 1, run-length strategy): colour 9.5 ms against 14.2 for files 8 %
+// larger; 16-bit depth 3.5 against 6.7, the same size; masks and NOCS
+// coordinate maps (mostly background) about as fast at level 2, coordinate
+// maps ~25 % smaller.
 #pragma once
 
 #include <cstdint>

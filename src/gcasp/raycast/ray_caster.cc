@@ -207,7 +207,8 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
       valid[k] = u < intrinsics.width && v < intrinsics.height ? -1 : 0;
       const Eigen::Vector3d ray_in_camera = intrinsics.Unproject(u, v, 1.0).normalized();
       directions_in_camera[k] = ray_in_camera;
-      const Eigen::Vector3d& d = directions_in_world[k] = world_from_camera_rotation * ray_in_camera;
+      directions_in_world[k] = world_from_camera_rotation * ray_in_camera;
+      const Eigen::Vector3d& d = directions_in_world[k];
       rays.ray.org_x[k] = static_cast<float>(origin.x());
       rays.ray.org_y[k] = static_cast<float>(origin.y());
       rays.ray.org_z[k] = static_cast<float>(origin.z());
