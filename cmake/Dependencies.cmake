@@ -35,9 +35,9 @@ endif()
 if(GCASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+# zlib: the PNG writer's compressor (io/png_writer.cc).
+find_package(ZLIB REQUIRED)
 # Off-screen OpenGL (src/gcasp/render): OSMesa only. It exports every GL
 # entry point itself, so nothing links libGL / OpenGL::GL, and no loader.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
-# libdeflate: the PNG writer's compressor (io/png_writer.cc).
-pkg_check_modules(LibDeflate REQUIRED IMPORTED_TARGET libdeflate)

@@ -19,7 +19,7 @@ packages=(
   libopenblas0-openmp    # BLAS for libtorch (the pthread variant is ~35x slower here)
   libgoogle-glog-dev     # logging and invariant checks
   libssl-dev             # SHA-256 of model weights
-  libdeflate-dev         # fast PNG compression (synthetic frames)
+  zlib1g-dev             # PNG compression (synthetic frames)
   nlohmann-json3-dev     # JSON
   libcli11-dev           # command line
   libgtest-dev libgmock-dev  # tests

@@ -35,6 +35,20 @@ TEST(PngWriterTest, OpenCvDecodesEverySupportedTypeToTheSamePixels) {
   }
 }
 
+TEST(PngWriterTest, EveryStrategyDecodesToTheSamePixels) {
+  const cv::Mat image = RandomImage(CV_8UC3, 31, 45, 5);
+  for (const PngStrategy strategy : {PngStrategy::kRunLength, PngStrategy::kHuffmanOnly, PngStrategy::kDefault}) {
+    EXPECT_TRUE(SamePixels(image, Decode(EncodePng(image, {.strategy = strategy})))) << static_cast<int>(strategy);
+  }
+  // Flat regions: run-length finds the repeats that Huffman-only cannot
+  // (which needs at least a bit per byte: 256 x 257 bits = 8 KB here).
+  const cv::Mat flat(256, 256, CV_8UC1, cv::Scalar(7));
+  const size_t run_length = EncodePng(flat, {.strategy = PngStrategy::kRunLength}).size();
+  const size_t huffman_only = EncodePng(flat, {.strategy = PngStrategy::kHuffmanOnly}).size();
+  EXPECT_GT(huffman_only, 8000u);
+  EXPECT_LT(run_length, huffman_only / 10);
+}
+
 TEST(PngWriterTest, ChannelOrderIsRgbInTheFile) {
   // A pure blue pixel in OpenCV's BGR: PNG stores it as RGB (0, 0, 255), so
   // a decoder that returns RGB sees blue last; OpenCV gives BGR back.
@@ -75,12 +89,12 @@ TEST(PngWriterTest, EveryCompressionLevelDecodesAndHigherLevelsAreNotLarger) {
   for (int v = 0; v < depth.rows; ++v)
     for (int u = 0; u < depth.cols; ++u) depth.at<uint16_t>(v, u) = static_cast<uint16_t>(800 + 2 * v + u + rng() % 3);
   size_t stored = 0, fastest = 0, smallest = 0;
-  for (int level = 0; level <= 12; ++level) {
+  for (int level = 0; level <= 9; ++level) {
     const std::vector<uint8_t> png = EncodePng(depth, {.compression_level = level});
     EXPECT_TRUE(SamePixels(depth, Decode(png))) << "level " << level;
     if (level == 0) stored = png.size();
     if (level == 1) fastest = png.size();
-    if (level == 12) smallest = png.size();
+    if (level == 9) smallest = png.size();
   }
   EXPECT_GT(stored, 2u * 160 * 120);
   EXPECT_LT(fastest, stored / 2);
@@ -111,8 +125,8 @@ TEST(PngWriterTest, RejectsWhatPngCannotHoldWithAClearMessage) {
   EXPECT_EQ(message(cv::Mat()), "EncodePng: empty image");
   EXPECT_EQ(message(cv::Mat(2, 2, CV_32FC1, cv::Scalar(0))), "EncodePng: channels must be 8-bit or 16-bit unsigned");
   EXPECT_EQ(message(cv::Mat(2, 2, CV_8UC2, cv::Scalar(0))), "EncodePng: 2 channels (1, 3 or 4 are supported)");
-  EXPECT_EQ(message(cv::Mat(2, 2, CV_8UC1, cv::Scalar(0)), {.compression_level = 13}),
-            "PngOptions.compression_level must be in [0, 12], got 13");
+  EXPECT_EQ(message(cv::Mat(2, 2, CV_8UC1, cv::Scalar(0)), {.compression_level = 10}),
+            "PngOptions.compression_level must be in [0, 9], got 10");
 }
 
 }  // namespace

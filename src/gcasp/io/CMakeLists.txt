@@ -8,4 +8,4 @@ gcasp_add_library(
     ply.cc
     png_writer.cc
   PUBLIC_DEPS gcasp::core opencv_core
-  PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json PkgConfig::LibDeflate)
+  PRIVATE_DEPS opencv_imgcodecs nlohmann_json::nlohmann_json ZLIB::ZLIB)

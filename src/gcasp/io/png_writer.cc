@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <libdeflate.h>
+#include <zlib.h>
 
 #include "gcasp/core/file_util.h"
 
@@ -27,7 +27,7 @@ void PutChunk(const char type[4], const uint8_t* data, size_t size, std::vector<
   const size_t start = out->size();
   out->insert(out->end(), type, type + 4);
   if (size > 0) out->insert(out->end(), data, data + size);
-  PutBigEndian32(libdeflate_crc32(0, out->data() + start, size + 4), out);
+  PutBigEndian32(static_cast<uint32_t>(crc32(0L, out->data() + start, static_cast<uInt>(size + 4))), out);
 }
 
 // Row y as PNG stores it: channels in PNG order (BGR(A) swapped to RGB(A)),
@@ -83,15 +83,32 @@ void FilterRow(const cv::Mat& image, int y, uint8_t* out) {
   for (size_t i = row_bytes; i-- > static_cast<size_t>(pixel_bytes);) raw[i] = static_cast<uint8_t>(raw[i] - raw[i - pixel_bytes]);
 }
 
-struct CompressorDeleter {
-  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
+// The zlib stream of `data` (one deflate call).
+std::vector<uint8_t> Compress(const std::vector<uint8_t>& data, const PngOptions& options) {
+  const int strategy = options.strategy == PngStrategy::kRunLength     ? Z_RLE
+                       : options.strategy == PngStrategy::kHuffmanOnly ? Z_HUFFMAN_ONLY
+                                                                       : Z_DEFAULT_STRATEGY;
+  z_stream stream{};
+  if (deflateInit2(&stream, options.compression_level, Z_DEFLATED, 15, 8, strategy) != Z_OK) {
+    throw std::runtime_error("EncodePng: zlib could not start a deflate stream");
+  }
+  std::vector<uint8_t> compressed(deflateBound(&stream, static_cast<uLong>(data.size())));
+  stream.next_in = const_cast<Bytef*>(data.data());
+  stream.avail_in = static_cast<uInt>(data.size());
+  stream.next_out = compressed.data();
+  stream.avail_out = static_cast<uInt>(compressed.size());
+  const int status = deflate(&stream, Z_FINISH);
+  compressed.resize(stream.total_out);
+  deflateEnd(&stream);
+  if (status != Z_STREAM_END) throw std::runtime_error("EncodePng: zlib could not compress the image");
+  return compressed;
+}
 
 }  // namespace
 
 void PngOptions::Check() const {
-  if (compression_level < 0 || compression_level > 12) {
-    throw std::invalid_argument("PngOptions.compression_level must be in [0, 12], got " +
+  if (compression_level < 0 || compression_level > 9) {
+    throw std::invalid_argument("PngOptions.compression_level must be in [0, 9], got " +
                                 std::to_string(compression_level));
   }
 }
@@ -111,23 +128,18 @@ std::vector<uint8_t> EncodePng(const cv::Mat& image, const PngOptions& options) 
   std::vector<uint8_t> filtered(line_bytes * static_cast<size_t>(image.rows));
   for (int y = 0; y < image.rows; ++y) FilterRow(image, y, filtered.data() + line_bytes * static_cast<size_t>(y));
 
-  const std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(
-      libdeflate_alloc_compressor(options.compression_level));
-  if (!compressor) throw std::runtime_error("EncodePng: libdeflate could not allocate a compressor");
-  std::vector<uint8_t> compressed(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
-  const size_t compressed_size = libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(),
-                                                          compressed.data(), compressed.size());
-  if (compressed_size == 0) throw std::runtime_error("EncodePng: libdeflate could not compress the image");
+  if (filtered.size() > 0x7fffffffu) throw std::invalid_argument("EncodePng: image too large");
+  const std::vector<uint8_t> compressed = Compress(filtered, options);
 
   std::vector<uint8_t> png(kSignature, kSignature + sizeof(kSignature));
-  png.reserve(compressed_size + 64);
+  png.reserve(compressed.size() + 64);
   std::vector<uint8_t> header;
   PutBigEndian32(static_cast<uint32_t>(image.cols), &header);
   PutBigEndian32(static_cast<uint32_t>(image.rows), &header);
   const uint8_t color_type = channels == 1 ? 0 : channels == 3 ? 2 : 6;  // grey, RGB, RGBA
   header.insert(header.end(), {static_cast<uint8_t>(8 * sample_bytes), color_type, 0, 0, 0});
   PutChunk("IHDR", header.data(), header.size(), &png);
-  PutChunk("IDAT", compressed.data(), compressed_size, &png);
+  PutChunk("IDAT", compressed.data(), compressed.size(), &png);
   PutChunk("IEND", nullptr, 0, &png);
   return png;
 }

@@ -1,15 +1,17 @@
-// PNG encoding for the data engine's frames: libdeflate's compressor (1.5-2x
-// zlib's speed at its fastest level on our colour and depth images) behind the
-// scanline filter PNG calls "Sub". Files are standard PNG (non-interlaced,
-// one IDAT chunk) that any reader, OpenCV's included, decodes to the same
-// pixels; for other formats or options use WriteImageAtomically.
+// PNG encoding for the data engine's frames: zlib behind the scanline
+// filter PNG calls "Sub", written without libpng. Files are standard PNG
+// (non-interlaced, one IDAT chunk) that any reader, OpenCV's included,
+// decodes to the same pixels; for other formats use WriteImageAtomically.
 //
-// Measured on synthetic frames (640x480, the scenes of `gcasp bench synth`,
-// the 2-core machine, one thread), against OpenCV's fastest PNG path (zlib
-// level 1, run-length strategy): colour 9.5 ms against 14.2 for files 8 %
-// larger; 16-bit depth 3.5 against 6.7, the same size; masks and NOCS
-// coordinate maps (mostly background) about as fast at level 2, coordinate
-// maps ~25 % smaller.
+// Why not cv::imwrite: with the same filter and zlib settings (level 1,
+// run-length strategy: its fastest path) OpenCV took 10.0 ms for a 640x480
+// synthetic colour frame against 7.9 here (the difference is libpng's and
+// OpenCV's per-row work). Per image of `gcasp bench synth`'s scenes (one thread, this
+// 2-core machine; OpenCV in brackets): colour 6.9 ms with Huffman-only
+// coding (10.0; 460 KB either way: noisy pixels leave deflate few matches),
+// 16-bit depth 4.8 (5.3), masks 0.4 (0.6), NOCS coordinate maps 2.2 (2.5)
+// with the run-length strategy. libdeflate (level 1) was faster on depth
+// (3.1 ms) but not on the others, and gave 8 % larger colour files.
 #pragma once
 
 #include <cstdint>
@@ -20,10 +22,16 @@
 
 namespace gcasp {
 
+enum class PngStrategy {
+  kRunLength,    // matches at distance one only (zlib's Z_RLE): fast, good on flat regions
+  kHuffmanOnly,  // no matches (Z_HUFFMAN_ONLY): fastest; as small as run-length on noisy images
+  kDefault,      // zlib's full match search: smallest, slowest
+};
+
 struct PngOptions {
-  // libdeflate's compression level: 0 (stored) to 12 (smallest, slowest).
-  // 1 is its fastest compressing level.
+  // zlib's compression level: 0 (stored) to 9 (smallest, slowest).
   int compression_level = 1;
+  PngStrategy strategy = PngStrategy::kRunLength;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;

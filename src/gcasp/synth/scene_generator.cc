@@ -612,25 +612,22 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   const fs::path prefix = root / name;
   auto file = [&](const char* suffix) { return fs::path(prefix.string() + suffix); };
   const RgbdFrame& frame = data.frame;
-  // PNG encoding is a third of a frame's cost: libdeflate's fastest level
-  // (io/png_writer.h; ~1.5x faster than OpenCV's fastest zlib path here).
-  // Masks and coordinate maps, mostly background, at level 2: libdeflate
-  // is faster there than at 1 on such images (measured 0.7 against 1.0 ms
-  // per mask), and no larger.
-  auto write_png = [](const fs::path& path, const cv::Mat& image, int level = 1) {
-    WritePngAtomically(path, image, {.compression_level = level});
+  // PNG encoding is a third of a frame's cost (io/png_writer.h): the
+  // noisy colour image with Huffman-only coding, the rest run-length.
+  auto write_png = [](const fs::path& path, const cv::Mat& image, PngStrategy strategy = PngStrategy::kRunLength) {
+    WritePngAtomically(path, image, {.strategy = strategy});
   };
   cv::Mat bgr;
   cv::cvtColor(frame.color, bgr, cv::COLOR_RGB2BGR);
-  write_png(file("_color.png"), bgr);
+  write_png(file("_color.png"), bgr, PngStrategy::kHuffmanOnly);
   cv::Mat depth_mm, clean_mm;
   frame.depth_m.convertTo(depth_mm, CV_16U, kMillimetresPerMetre);
   if (write_clean_depth) data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
   write_png(file("_depth.png"), depth_mm);
   if (write_clean_depth) write_png(file("_depth_clean.png"), clean_mm);
-  write_png(file("_mask.png"), EncodeNocsMask(frame.instance_ids), 2);
-  write_png(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids), 2);
-  write_png(file("_coord.png"), EncodeNocsCoord(data.nocs_coord), 2);
+  write_png(file("_mask.png"), EncodeNocsMask(frame.instance_ids));
+  write_png(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids));
+  write_png(file("_coord.png"), EncodeNocsCoord(data.nocs_coord));
 
   std::string meta;
   for (const ObjectPose& gt : data.ground_truth) {
