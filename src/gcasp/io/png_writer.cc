@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <fstream>
-#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -32,8 +31,8 @@ void PutChunk(const char type[4], const uint8_t* data, size_t size, std::vector<
 
 // Row y as PNG stores it: channels in PNG order (BGR(A) swapped to RGB(A)),
 // 16-bit samples big-endian, then the Sub filter (each byte minus the byte
-// one pixel to its left), preceded by the filter type byte. The common
-// layouts have their own loops (the generic one is ~3x slower).
+// one pixel to its left), preceded by the filter type byte. The frames'
+// layouts (grey, BGR, 16-bit grey) have their own loops.
 void FilterRow(const cv::Mat& image, int y, uint8_t* out) {
   const int channels = image.channels();
   const int sample_bytes = image.depth() == CV_16U ? 2 : 1;

@@ -5,13 +5,14 @@
 //
 // Why not cv::imwrite: with the same filter and zlib settings (level 1,
 // run-length strategy: its fastest path) OpenCV took 10.0 ms for a 640x480
-// synthetic colour frame against 7.9 here (the difference is libpng's and
-// OpenCV's per-row work). Per image of `gcasp bench synth`'s scenes (one thread, this
-// 2-core machine; OpenCV in brackets): colour 6.9 ms with Huffman-only
-// coding (10.0; 460 KB either way: noisy pixels leave deflate few matches),
-// 16-bit depth 4.8 (5.3), masks 0.4 (0.6), NOCS coordinate maps 2.2 (2.5)
-// with the run-length strategy. libdeflate (level 1) was faster on depth
-// (3.1 ms) but not on the others, and gave 8 % larger colour files.
+// synthetic colour frame against 7.9 here; the difference is libpng's and
+// OpenCV's per-row work. Per image of `gcasp bench synth`'s scenes (one
+// thread, this 2-core machine; OpenCV in brackets): colour 6.9 ms with
+// Huffman-only coding (10.0; 460 KB either way: noisy pixels leave deflate
+// few matches), 16-bit depth 4.8 (5.3), masks 0.4 (0.6), NOCS coordinate
+// maps 2.2 (2.5) with the run-length strategy. libdeflate (level 1) was
+// faster on depth (3.1 ms) but not on the others, and gave 8 % larger
+// colour files.
 #pragma once
 
 #include <cstdint>
@@ -22,15 +23,22 @@
 
 namespace gcasp {
 
+// zlib's match search (its deflateInit2 strategies).
 enum class PngStrategy {
-  kRunLength,    // matches at distance one only (zlib's Z_RLE): fast, good on flat regions
-  kHuffmanOnly,  // no matches (Z_HUFFMAN_ONLY): fastest; as small as run-length on noisy images
-  kDefault,      // zlib's full match search: smallest, slowest
+  // Matches at distance one only (Z_RLE): fast, and small on flat regions
+  // (masks, coordinate maps, depth).
+  kRunLength,
+  // No matches (Z_HUFFMAN_ONLY): the fastest on noisy images (colour with
+  // sensor noise), where it is as small as run-length; large on flat ones.
+  kHuffmanOnly,
+  // zlib's default search: the smallest files at high levels, slow.
+  kDefault,
 };
 
 struct PngOptions {
   // zlib's compression level: 0 (stored) to 9 (smallest, slowest).
   int compression_level = 1;
+  // The match search; see PngStrategy.
   PngStrategy strategy = PngStrategy::kRunLength;
 
   // Throws std::invalid_argument naming the field.
