@@ -97,8 +97,19 @@ TriangleMesh CylinderMesh(double radius, double height) {
 }
 
 // ------------------------------------------------------------- helpers
+// Draws that feed one call are separate statements below: C++ leaves the
+// order of a call's arguments unspecified, so a frame would depend on the
+// compiler. They run last argument first, the order GCC chose when they were
+// arguments, so that datasets written before stay the same.
 double Uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 int UniformInt(std::mt19937_64& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+// Three uniform draws in [lo, hi) as a vector, z drawn first (see above).
+Eigen::Vector3d UniformVector(std::mt19937_64& rng, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const double z = Uniform(rng, lo.z(), hi.z());
+  const double y = Uniform(rng, lo.y(), hi.y());
+  const double x = Uniform(rng, lo.x(), hi.x());
+  return {x, y, z};
+}
 
 Eigen::Vector3d CategoryColor(Category category, std::mt19937_64& rng) {
   // Plausible palettes: glass greens/browns, ceramics, metals, plastics.
@@ -122,7 +133,7 @@ Eigen::Vector3d CategoryColor(Category category, std::mt19937_64& rng) {
     case Category::kMug: palette = &mug; break;
   }
   const Eigen::Vector3d base = (*palette)[UniformInt(rng, 0, static_cast<int>(palette->size()) - 1)];
-  return (base + Eigen::Vector3d(Uniform(rng, -0.05, 0.05), Uniform(rng, -0.05, 0.05), Uniform(rng, -0.05, 0.05)))
+  return (base + UniformVector(rng, Eigen::Vector3d::Constant(-0.05), Eigen::Vector3d::Constant(0.05)))
       .cwiseMax(0.02)
       .cwiseMin(1.0);
 }
@@ -314,7 +325,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       mesh = &p.shape->mesh();
       scale = p.pooled->metric_diagonal_m * Uniform(rng, 1.0 - options.size_jitter, 1.0 + options.size_jitter);
       p.color = CategoryColor(p.category, rng);
-      p.label_color = Eigen::Vector3d(Uniform(rng, 0.1, 1), Uniform(rng, 0.1, 1), Uniform(rng, 0.1, 1));
+      p.label_color = UniformVector(rng, Eigen::Vector3d::Constant(0.1), Eigen::Vector3d::Constant(1.0));
       const double centre = Uniform(rng, -0.2, 0.1), half = Uniform(rng, 0.05, 0.2);
       p.label_low = centre - half;
       p.label_high = p.category == Category::kBottle || p.category == Category::kCan ? centre + half : centre - half;
@@ -323,7 +334,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       p.shape = distractors[UniformInt(rng, 0, static_cast<int>(distractors.size()) - 1)];
       mesh = &p.shape->mesh();
       scale = Uniform(rng, 0.05, 0.2);
-      p.color = Eigen::Vector3d(Uniform(rng, 0.05, 1), Uniform(rng, 0.05, 1), Uniform(rng, 0.05, 1));
+      p.color = UniformVector(rng, Eigen::Vector3d::Constant(0.05), Eigen::Vector3d::Constant(1.0));
       p.label_low = p.label_high = 0;
     }
     // Orientation: upright with a random yaw, or tilted, or lying.
@@ -348,7 +359,8 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     bool ok = false;
     Eigen::Vector2d xz;
     for (int attempt = 0; attempt < 60 && !ok; ++attempt) {
-      xz = Eigen::Vector2d(Uniform(rng, -0.75, 0.75) * (table_half_x - radius), Uniform(rng, -0.75, 0.75) * (table_half_z - radius));
+      const double z = Uniform(rng, -0.75, 0.75) * (table_half_z - radius);  // z first (see Uniform)
+      xz = Eigen::Vector2d(Uniform(rng, -0.75, 0.75) * (table_half_x - radius), z);
       ok = radius < std::min(table_half_x, table_half_z);
       for (const auto& [c, r] : footprints) ok = ok && (c - xz).norm() > r + radius + 0.01;
     }
@@ -371,7 +383,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     const double distance = Uniform(rng, options.min_camera_distance_m, options.max_camera_distance_m);
     const double elevation = Uniform(rng, options.min_elevation_deg, options.max_elevation_deg) * kDegrees;
     const double azimuth = Uniform(rng, 0, 2 * M_PI);
-    const Eigen::Vector3d target = centroid + Eigen::Vector3d(Uniform(rng, -0.05, 0.05), Uniform(rng, 0.0, 0.06), Uniform(rng, -0.05, 0.05));
+    const Eigen::Vector3d target = centroid + UniformVector(rng, {-0.05, 0.0, -0.05}, {0.05, 0.06, 0.05});
     const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
                                                                     std::cos(elevation) * std::cos(azimuth));
     const Sim3d roll(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(Uniform(rng, -5, 5) * kDegrees, Eigen::Vector3d::UnitZ())),
@@ -410,13 +422,13 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   for (const Placed& p : placed) by_id[p.instance_id] = &p;
   std::vector<Sim3d> object_from_world(max_id + 1);
   for (const Placed& p : placed) object_from_world[p.instance_id] = p.world_from_object.Inverse();
-  const Eigen::Vector3d light_in_world =
-      Eigen::Vector3d(Uniform(rng, -0.6, 0.6), 1.0, Uniform(rng, -0.6, 0.6)).normalized();
+  const double light_z = Uniform(rng, -0.6, 0.6);  // z first (see Uniform)
+  const Eigen::Vector3d light_in_world = Eigen::Vector3d(Uniform(rng, -0.6, 0.6), 1.0, light_z).normalized();
   const Eigen::Vector3d light_in_camera = out.camera_from_world.RotationMatrix() * light_in_world;
   const double ambient = Uniform(rng, 0.25, 0.45), exposure = Uniform(rng, 0.85, 1.15);
-  const Eigen::Vector3d table_color(Uniform(rng, 0.35, 0.85), Uniform(rng, 0.3, 0.7), Uniform(rng, 0.25, 0.6));
-  const Eigen::Vector3d floor_color(Uniform(rng, 0.2, 0.5), Uniform(rng, 0.2, 0.45), Uniform(rng, 0.2, 0.4));
-  const Eigen::Vector3d wall_color(Uniform(rng, 0.6, 0.95), Uniform(rng, 0.6, 0.95), Uniform(rng, 0.6, 0.9));
+  const Eigen::Vector3d table_color = UniformVector(rng, {0.35, 0.3, 0.25}, {0.85, 0.7, 0.6});
+  const Eigen::Vector3d floor_color = UniformVector(rng, {0.2, 0.2, 0.2}, {0.5, 0.45, 0.4});
+  const Eigen::Vector3d wall_color = UniformVector(rng, {0.6, 0.6, 0.6}, {0.95, 0.95, 0.9});
   const double grain = Uniform(rng, 20, 60);
   for (int v = 0; v < h; ++v) {
     const int32_t* ids_row = images.ids.ptr<int32_t>(v);
@@ -519,9 +531,11 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     }
     const int holes = UniformInt(rng, 0, s.max_holes);
     for (int k = 0; k < holes; ++k) {
-      const cv::Point centre(UniformInt(rng, 0, w - 1), UniformInt(rng, 0, h - 1));
-      const cv::Size axes(static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px)),
-                          static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px)));
+      // Last argument first (see Uniform).
+      const int centre_v = UniformInt(rng, 0, h - 1);
+      const cv::Point centre(UniformInt(rng, 0, w - 1), centre_v);
+      const int axis_v = static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px));
+      const cv::Size axes(static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px)), axis_v);
       cv::ellipse(noisy, centre, axes, Uniform(rng, 0, 180), 0, 360, cv::Scalar(0), cv::FILLED);
     }
     frame.depth_m = noisy;

@@ -49,14 +49,25 @@ void DrawSamplePoints(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& o
   *bounds = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   for (int i = 0; i < num_near; ++i) {
     const double sigma = i < options.num_near_coarse ? options.sigma_coarse : options.sigma_fine;
-    const Eigen::Vector3d offset = sigma * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+    // Components drawn z, y, x: the order GCC evaluated them in as the
+    // arguments of one constructor (which C++ leaves unspecified), kept so
+    // that sample files written before stay the same.
+    Eigen::Vector3d offset;
+    offset.z() = normal(rng);
+    offset.y() = normal(rng);
+    offset.x() = normal(rng);
+    offset *= sigma;
     points->col(i) = surface.col(i) + offset;
     (*bounds)(i) = offset.norm();
   }
   const double radius = kNocsBoundingRadius * options.uniform_radius_scale;
   for (int i = num_near; i < n; ++i) {
     Eigen::Vector3d p;
-    do p = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)); while (p.squaredNorm() > 1.0);
+    do {
+      p.z() = uniform(rng);  // z, y, x as above
+      p.y() = uniform(rng);
+      p.x() = uniform(rng);
+    } while (p.squaredNorm() > 1.0);
     points->col(i) = radius * p;
   }
 }
