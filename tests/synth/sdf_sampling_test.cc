@@ -96,9 +96,11 @@ TriangleMesh Box() {
 }
 
 // The sample positions are a function of the seed that does not change
-// between versions or compilers (datasets and the bundled models' training
-// data are reproduced from their commands): the first samples of each kind
-// for seed 7, as gcasp has always drawn them.
+// between versions of gcasp, nor with the compiler's choice of argument
+// order (datasets and the bundled models' training data are reproduced from
+// their commands; the distributions are those of the standard library,
+// here libstdc++'s): the first samples of each kind for seed 7, as gcasp
+// has always drawn them.
 TEST(SdfSampling, TheStreamForASeedIsFixed) {
   const TriangleMesh box = Box();
   ASSERT_NO_THROW(box.Check());
