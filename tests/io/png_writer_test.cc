@@ -20,6 +20,14 @@ cv::Mat RandomImage(int type, int rows, int cols, uint64_t seed) {
 
 cv::Mat Decode(const std::vector<uint8_t>& png) { return cv::imdecode(png, cv::IMREAD_UNCHANGED); }
 
+// Where a level-0 (stored) file's first filtered row begins: after the IDAT
+// type, the zlib header (2 bytes) and the stored block's header (5 bytes);
+// 0 when there is no IDAT chunk.
+size_t StoredRowOffset(const std::vector<uint8_t>& png) {
+  const auto idat = std::search(png.begin(), png.end(), std::begin("IDAT"), std::begin("IDAT") + 4);
+  return idat == png.end() ? 0 : static_cast<size_t>(idat - png.begin()) + 4 + 2 + 5;
+}
+
 bool SamePixels(const cv::Mat& a, const cv::Mat& b) {
   return a.type() == b.type() && a.size() == b.size() && cv::norm(a, b, cv::NORM_INF) == 0.0;
 }
@@ -56,15 +64,17 @@ TEST(PngWriterTest, ChannelOrderIsRgbInTheFile) {
   const std::vector<uint8_t> png = EncodePng(bgr, {.compression_level = 0});
   // Level 0 stores the filtered row: after the zlib header and the stored
   // block's 5-byte header come the filter byte and R, G, B.
-  const auto idat = std::search(png.begin(), png.end(), std::begin("IDAT"), std::begin("IDAT") + 4);
-  ASSERT_NE(idat, png.end());
-  const size_t row = static_cast<size_t>(idat - png.begin()) + 4 + 2 + 5;
+  const size_t row = StoredRowOffset(png);
+  ASSERT_NE(row, 0u);
   ASSERT_LT(row + 3, png.size());
   EXPECT_EQ(png[row], 1);  // Sub
   EXPECT_EQ(png[row + 1], 0);
   EXPECT_EQ(png[row + 2], 0);
   EXPECT_EQ(png[row + 3], 255);
   EXPECT_TRUE(SamePixels(bgr, Decode(png)));
+  // The same pixel given in RGB order is the same file.
+  const cv::Mat rgb(1, 1, CV_8UC3, cv::Scalar(0, 0, 255));
+  EXPECT_EQ(EncodePng(rgb, {.compression_level = 0, .rgb_order = true}), png);
 }
 
 TEST(PngWriterTest, SixteenBitSamplesAreBigEndian) {
@@ -72,9 +82,8 @@ TEST(PngWriterTest, SixteenBitSamplesAreBigEndian) {
   depth.at<uint16_t>(0, 0) = 0x1234;
   depth.at<uint16_t>(0, 1) = 0x1235;
   const std::vector<uint8_t> png = EncodePng(depth, {.compression_level = 0});
-  const auto idat = std::search(png.begin(), png.end(), std::begin("IDAT"), std::begin("IDAT") + 4);
-  ASSERT_NE(idat, png.end());
-  const size_t row = static_cast<size_t>(idat - png.begin()) + 4 + 2 + 5;
+  const size_t row = StoredRowOffset(png);
+  ASSERT_NE(row, 0u);
   EXPECT_EQ(png[row + 1], 0x12);
   EXPECT_EQ(png[row + 2], 0x34);
   EXPECT_EQ(png[row + 3], 0x00);  // Sub: 0x12 - 0x12

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gcasp/synth/shape_families.h"
+#include "mesh/mesh_fixtures.h"
 #include "support/test_data.h"
 
 namespace gcasp {
@@ -82,19 +83,6 @@ TEST(SdfSampling, PerturbationScalesAndRoundTrip) {
   std::filesystem::remove_all(dir);
 }
 
-// A box of half-extents (0.3, 0.2, 0.1), outward faces.
-TriangleMesh Box() {
-  TriangleMesh box;
-  box.vertices.resize(3, 8);
-  for (int i = 0; i < 8; ++i) box.vertices.col(i) << (i & 1 ? 0.3 : -0.3), (i & 2 ? 0.2 : -0.2), (i & 4 ? 0.1 : -0.1);
-  box.faces.resize(3, 12);
-  // Columns: two triangles per face, -z, +z, -y, +y, -x, +x.
-  box.faces << 0, 1, 4, 5, 0, 1, 2, 3, 0, 2, 1, 3,  //
-      2, 2, 5, 7, 1, 5, 6, 6, 4, 4, 3, 7,           //
-      1, 3, 6, 6, 4, 4, 3, 7, 2, 6, 5, 5;
-  return box;
-}
-
 // The sample positions are a function of the seed that does not change
 // between versions of gcasp, nor with the compiler's choice of argument
 // order (datasets and the bundled models' training data are reproduced from
@@ -102,17 +90,17 @@ TriangleMesh Box() {
 // here libstdc++'s): the first samples of each kind for seed 7, as gcasp
 // has always drawn them.
 TEST(SdfSampling, TheStreamForASeedIsFixed) {
-  const TriangleMesh box = Box();
+  const TriangleMesh box = testing::BoxMesh({-0.3, -0.2, -0.1}, {0.3, 0.2, 0.1});
   ASSERT_NO_THROW(box.Check());
   SdfSamplingOptions options;
   options.num_near_coarse = options.num_near_fine = options.num_uniform = 2;
   options.seed = 7;
   const SdfSamples samples = SampleSdf(box, options);
   // x, y, z, signed distance: two near coarse, two near fine, two uniform.
-  const float expected[6][4] = {{0.251272261f, 0.169514924f, 0.02974068f, -0.0304850806f},
-                                {-0.277530909f, 0.129245937f, -0.0296982247f, -0.0224690903f},
-                                {-0.316148192f, 0.106750719f, -0.0967031643f, 0.0161482021f},
-                                {-0.042254217f, 0.213159636f, -0.0638421401f, 0.0131596345f},
+  const float expected[6][4] = {{0.241662249f, 0.122549206f, 0.0430837758f, -0.0569162257f},
+                                {-0.192767978f, -0.135699555f, 0.131028831f, 0.0310288314f},
+                                {0.189130664f, 0.106750719f, 0.0834389254f, -0.0165610723f},
+                                {0.104298763f, -0.0891383812f, -0.112693131f, 0.0126931304f},
                                 {0.399564087f, -0.0660704747f, 0.203090101f, 0.143319845f},
                                 {-0.338755339f, -0.220318362f, 0.169365376f, 0.0820144266f}};
   ASSERT_EQ(samples.points.cols(), 6);
@@ -120,8 +108,8 @@ TEST(SdfSampling, TheStreamForASeedIsFixed) {
     for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(samples.points(k, i), expected[i][k]) << "sample " << i << " axis " << k;
     EXPECT_FLOAT_EQ(samples.distances(i), expected[i][3]) << "sample " << i;
   }
-  // And they are right for this box: e.g. sample 3 lies 0.2132 - 0.2 above its top.
-  EXPECT_NEAR(samples.distances(3), samples.points(1, 3) - 0.2, 1e-7);
+  // And they are right for this box: e.g. sample 3 lies 0.1127 - 0.1 below its bottom (z).
+  EXPECT_NEAR(samples.distances(3), -0.1 - samples.points(2, 3), 1e-7);
 }
 
 TEST(SdfSampling, OptionsAreChecked) {

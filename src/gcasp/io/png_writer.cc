@@ -1,9 +1,8 @@
 #include "gcasp/io/png_writer.h"
 
-#include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <zlib.h>
 
@@ -29,11 +28,12 @@ void PutChunk(const char type[4], const uint8_t* data, size_t size, std::vector<
   PutBigEndian32(static_cast<uint32_t>(crc32(0L, out->data() + start, static_cast<uInt>(size + 4))), out);
 }
 
-// Row y as PNG stores it: channels in PNG order (BGR(A) swapped to RGB(A)),
-// 16-bit samples big-endian, then the Sub filter (each byte minus the byte
-// one pixel to its left), preceded by the filter type byte. The frames'
-// layouts (grey, BGR, 16-bit grey) have their own loops.
-void FilterRow(const cv::Mat& image, int y, uint8_t* out) {
+// Row y as PNG stores it: channels in PNG order (BGR(A) swapped to RGB(A)
+// unless `rgb_order`), 16-bit samples big-endian, then the Sub filter (each
+// byte minus the byte one pixel to its left), preceded by the filter type
+// byte. The frames' layouts (grey or RGB bytes, BGR, 16-bit grey) have their
+// own loops.
+void FilterRow(const cv::Mat& image, int y, bool rgb_order, uint8_t* out) {
   const int channels = image.channels();
   const int sample_bytes = image.depth() == CV_16U ? 2 : 1;
   const int pixel_bytes = channels * sample_bytes;
@@ -41,9 +41,10 @@ void FilterRow(const cv::Mat& image, int y, uint8_t* out) {
   const uint8_t* src = image.ptr<uint8_t>(y);
   out[0] = kFilterSub;
   uint8_t* raw = out + 1;
-  if (sample_bytes == 1 && channels == 1) {
-    raw[0] = src[0];
-    for (size_t i = 1; i < row_bytes; ++i) raw[i] = static_cast<uint8_t>(src[i] - src[i - 1]);
+  const bool swap_colors = channels >= 3 && !rgb_order;
+  if (sample_bytes == 1 && !swap_colors) {  // bytes in PNG order already
+    for (int i = 0; i < pixel_bytes; ++i) raw[i] = src[i];
+    for (size_t i = pixel_bytes; i < row_bytes; ++i) raw[i] = static_cast<uint8_t>(src[i] - src[i - pixel_bytes]);
     return;
   }
   if (sample_bytes == 1 && channels == 3) {
@@ -63,9 +64,9 @@ void FilterRow(const cv::Mat& image, int y, uint8_t* out) {
     }
     return;
   }
-  // Channel c of PNG's order is OpenCV's channel swap[c].
+  // Channel c of PNG's order is the image's channel swap[c].
   int swap[4] = {0, 1, 2, 3};
-  if (channels >= 3) swap[0] = 2, swap[2] = 0;
+  if (swap_colors) swap[0] = 2, swap[2] = 0;
   for (int x = 0; x < image.cols; ++x) {
     const uint8_t* pixel = src + static_cast<size_t>(x) * pixel_bytes;
     uint8_t* dst = raw + static_cast<size_t>(x) * pixel_bytes;
@@ -125,7 +126,7 @@ std::vector<uint8_t> EncodePng(const cv::Mat& image, const PngOptions& options) 
   const int sample_bytes = image.depth() == CV_16U ? 2 : 1;
   const size_t line_bytes = 1 + static_cast<size_t>(image.cols) * channels * sample_bytes;
   std::vector<uint8_t> filtered(line_bytes * static_cast<size_t>(image.rows));
-  for (int y = 0; y < image.rows; ++y) FilterRow(image, y, filtered.data() + line_bytes * static_cast<size_t>(y));
+  for (int y = 0; y < image.rows; ++y) FilterRow(image, y, options.rgb_order, filtered.data() + line_bytes * static_cast<size_t>(y));
 
   if (filtered.size() > 0x7fffffffu) throw std::invalid_argument("EncodePng: image too large");
   const std::vector<uint8_t> compressed = Compress(filtered, options);
@@ -145,13 +146,7 @@ std::vector<uint8_t> EncodePng(const cv::Mat& image, const PngOptions& options) 
 
 void WritePngAtomically(const std::filesystem::path& path, const cv::Mat& image, const PngOptions& options) {
   const std::vector<uint8_t> png = EncodePng(image, options);
-  WriteAtomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
-    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    out.close();
-    if (!out) throw std::runtime_error(path.string() + ": error writing PNG");
-  });
+  WriteTextAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace gcasp

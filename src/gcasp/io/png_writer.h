@@ -40,13 +40,16 @@ struct PngOptions {
   int compression_level = 1;
   // The match search; see PngStrategy.
   PngStrategy strategy = PngStrategy::kRunLength;
+  // The colour order of a 3- or 4-channel image: OpenCV's BGR(A), or RGB(A)
+  // as PNG stores it (no conversion needed first).
+  bool rgb_order = false;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
 };
 
 // The PNG file's bytes for an image of 8-bit or 16-bit channels: 1 channel
-// (grey), 3 (OpenCV's BGR order; stored as PNG's RGB) or 4 (BGRA). Throws
+// (grey), 3 (BGR, or RGB with rgb_order) or 4 (BGRA or RGBA). Throws
 // std::invalid_argument for an empty image or another type.
 std::vector<uint8_t> EncodePng(const cv::Mat& image, const PngOptions& options = {});
 

@@ -628,12 +628,9 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   const RgbdFrame& frame = data.frame;
   // PNG encoding is a third of a frame's cost (io/png_writer.h): the
   // noisy colour image with Huffman-only coding, the rest run-length.
-  auto write_png = [](const fs::path& path, const cv::Mat& image, PngStrategy strategy = PngStrategy::kRunLength) {
-    WritePngAtomically(path, image, {.strategy = strategy});
-  };
-  cv::Mat bgr;
-  cv::cvtColor(frame.color, bgr, cv::COLOR_RGB2BGR);
-  write_png(file("_color.png"), bgr, PngStrategy::kHuffmanOnly);
+  auto write_png = [](const fs::path& path, const cv::Mat& image) { WritePngAtomically(path, image); };
+  // The colour image is RGB, PNG's order: written as it is.
+  WritePngAtomically(file("_color.png"), frame.color, {.strategy = PngStrategy::kHuffmanOnly, .rgb_order = true});
   cv::Mat depth_mm, clean_mm;
   frame.depth_m.convertTo(depth_mm, CV_16U, kMillimetresPerMetre);
   if (write_clean_depth) data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
