@@ -9,6 +9,8 @@
 #include <random>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
@@ -46,7 +48,7 @@ void DrawSamplePoints(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& o
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   points->resize(3, n);
-  *bounds = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  bounds->resize(n);
   for (int i = 0; i < num_near; ++i) {
     const double sigma = i < options.num_near_coarse ? options.sigma_coarse : options.sigma_fine;
     // Components drawn z, y, x: the order GCC evaluated them in as the
@@ -69,6 +71,7 @@ void DrawSamplePoints(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& o
       p.x() = uniform(rng);
     } while (p.squaredNorm() > 1.0);
     points->col(i) = radius * p;
+    (*bounds)(i) = std::numeric_limits<double>::infinity();
   }
 }
 
@@ -82,17 +85,26 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
   Eigen::Matrix3Xd points;
   Eigen::VectorXd bounds;
   // The hierarchy and the sample positions do not depend on each other:
-  // built side by side (nested loops then run on their section's thread).
+  // built side by side (nested loops then run on their thread). The
+  // hierarchy's ~60 MB (a 200k-face mesh) are allocated on the calling
+  // thread: glibc gives another thread an arena of 64 MB heaps, which it
+  // maps for such arrays and unmaps when they are freed, so that every call
+  // faulted them in anew (measured: +80-100 ms on the mug). The positions'
+  // arrays too; only the surface points are drawn into the other thread's.
+  const int n = options.num_near_coarse + options.num_near_fine + options.num_uniform;
+  points.resize(3, n);
+  bounds.resize(n);
   std::exception_ptr error;
-#pragma omp parallel sections num_threads(2)
+#pragma omp parallel num_threads(2)
   {
-#pragma omp section
-    tree.Build();
-#pragma omp section
-    try {
-      DrawSamplePoints(mesh_nocs, options, &points, &bounds);
-    } catch (...) {
-      error = std::current_exception();
+    const bool single = omp_get_num_threads() == 1;
+    if (omp_get_thread_num() == 0) tree.Build();
+    if (single || omp_get_thread_num() == 1) {
+      try {
+        DrawSamplePoints(mesh_nocs, options, &points, &bounds);
+      } catch (...) {
+        error = std::current_exception();
+      }
     }
   }
   if (error) std::rethrow_exception(error);
@@ -101,7 +113,6 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
   samples.num_near_coarse = options.num_near_coarse;
   samples.num_near_fine = options.num_near_fine;
   samples.num_uniform = options.num_uniform;
-  const int n = static_cast<int>(points.cols());
   const Eigen::VectorXd signed_distances = tree.SignedDistances(points, bounds);
   samples.points = points.cast<float>();
   if (options.sign_method == SignMethod::kPseudoNormal) {
