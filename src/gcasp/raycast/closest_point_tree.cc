@@ -141,12 +141,11 @@ void ComputeIncidences(MeshData* m) {
   }
 }
 
-// Eight and four floats (GCC vector extensions: AVX where the code is
-// compiled for it, else SSE halves). The helpers taking and returning them
+// Eight floats (GCC vector extensions: AVX where the code is compiled for
+// it, else SSE halves). The helpers taking and returning them
 // are always inlined, so the ABI note GCC gives for 32-byte vectors without
 // AVX does not apply (-Wno-psabi for this file, CMakeLists.txt).
 typedef float Float8 __attribute__((vector_size(32)));
-typedef float Float4 __attribute__((vector_size(16)));
 
 template <typename V>
 [[gnu::always_inline]] inline V Load(const float* x) {
@@ -164,6 +163,10 @@ template <typename V>
 }
 
 constexpr int kLeafSize = 8;
+// Children per inner node, tested together as the lanes of a Float8
+// (measured against four children and Float4s: 4-6 % less time for
+// `gcasp bench sdf`, the tree half as deep).
+constexpr int kArity = 8;
 
 // Eight triangles, structure of arrays: their vertices relative to the
 // block's origin in float (vertex a opposite the longest edge, which makes
@@ -288,34 +291,36 @@ void OrientedBoxCorners(const OrientedBox& box, Eigen::Vector3d corners[8]) {
   return value;
 }
 
-// A node of up to four children: their axis-aligned boxes in float,
+// A node of up to kArity children: their axis-aligned boxes in float,
 // rounded outwards and relative to the tree's centre (empty slots: an empty
 // box), and their oriented boxes (frame axis a's components and extent;
 // unbounded for empty slots).
 struct alignas(32) InnerNode {
-  float lower_x[4], lower_y[4], lower_z[4], upper_x[4], upper_y[4], upper_z[4];
-  float axis_x[3][4], axis_y[3][4], axis_z[3][4], axis_lower[3][4], axis_upper[3][4];
+  float lower_x[kArity], lower_y[kArity], lower_z[kArity], upper_x[kArity], upper_y[kArity], upper_z[kArity];
+  float axis_x[3][kArity], axis_y[3][kArity], axis_z[3][kArity], axis_lower[3][kArity], axis_upper[3][kArity];
   // kLeafBit | block index for a leaf (one block), an inner node's index,
   // or kNoChild.
-  uint32_t children[4];
+  uint32_t children[kArity];
+  // Bit l set where children[l] is not kNoChild.
+  uint32_t occupied;
 };
 
 constexpr uint32_t kLeafBit = 0x80000000u;
 constexpr uint32_t kNoChild = 0xffffffffu;
 
-// Lower bounds on the squared distances from p to the four children (the
+// Lower bounds on the squared distances from p to the children (the
 // farther of their axis-aligned and oriented boxes; infinite for empty
 // slots), in float (see kExactRelativeMargin).
-[[gnu::always_inline]] inline Float4 BoxSquaredDistances(const InnerNode& node, Float4 px, Float4 py, Float4 pz) {
-  const Float4 zero = Float4{} + 0.0f;
-  const Float4 dx = Max(Max(Load<Float4>(node.lower_x) - px, px - Load<Float4>(node.upper_x)), zero);
-  const Float4 dy = Max(Max(Load<Float4>(node.lower_y) - py, py - Load<Float4>(node.upper_y)), zero);
-  const Float4 dz = Max(Max(Load<Float4>(node.lower_z) - pz, pz - Load<Float4>(node.upper_z)), zero);
-  const Float4 aligned = dx * dx + dy * dy + dz * dz;
-  Float4 oriented = zero;
+[[gnu::always_inline]] inline Float8 BoxSquaredDistances(const InnerNode& node, Float8 px, Float8 py, Float8 pz) {
+  const Float8 zero = Float8{} + 0.0f;
+  const Float8 dx = Max(Max(Load<Float8>(node.lower_x) - px, px - Load<Float8>(node.upper_x)), zero);
+  const Float8 dy = Max(Max(Load<Float8>(node.lower_y) - py, py - Load<Float8>(node.upper_y)), zero);
+  const Float8 dz = Max(Max(Load<Float8>(node.lower_z) - pz, pz - Load<Float8>(node.upper_z)), zero);
+  const Float8 aligned = dx * dx + dy * dy + dz * dz;
+  Float8 oriented = zero;
   for (int a = 0; a < 3; ++a) {
-    const Float4 t = Load<Float4>(node.axis_x[a]) * px + Load<Float4>(node.axis_y[a]) * py + Load<Float4>(node.axis_z[a]) * pz;
-    const Float4 excess = Max(Max(Load<Float4>(node.axis_lower[a]) - t, t - Load<Float4>(node.axis_upper[a])), zero);
+    const Float8 t = Load<Float8>(node.axis_x[a]) * px + Load<Float8>(node.axis_y[a]) * py + Load<Float8>(node.axis_z[a]) * pz;
+    const Float8 excess = Max(Max(Load<Float8>(node.axis_lower[a]) - t, t - Load<Float8>(node.axis_upper[a])), zero);
     oriented += excess * excess;
   }
   return Max(aligned, oriented);
@@ -465,21 +470,22 @@ struct ClosestPointTree::Impl {
 
 // The hierarchy over triangles sorted along the Morton curve of their
 // centroids: a range is split where the highest differing code bit flips
-// (the halves of the octree cell it spans), twice per level for four
-// children; a range of up to 4 x kLeafSize is cut into equal runs of up to
-// kLeafSize triangles, one block each.
+// (the halves of the octree cell it spans), the largest range first until
+// there are kArity; a range of up to kArity x kLeafSize is cut into equal
+// runs of up to kLeafSize triangles, one block each (rounding the splits to
+// whole blocks instead, which fills the leaves, made the search ~9 % slower).
 ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::BuildRange(
     const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end) {
   const size_t count = end - begin;
   if (count <= static_cast<size_t>(kLeafSize)) return MakeLeaf(sorted, begin, end);
-  std::pair<size_t, size_t> ranges[4];
+  std::pair<size_t, size_t> ranges[kArity];
   int num_ranges = 0;
-  if (count <= 4 * static_cast<size_t>(kLeafSize)) {
+  if (count <= kArity * static_cast<size_t>(kLeafSize)) {
     const size_t parts = (count + kLeafSize - 1) / kLeafSize;
     for (size_t k = 0; k < parts; ++k) ranges[num_ranges++] = {begin + k * count / parts, begin + (k + 1) * count / parts};
   } else {
     ranges[num_ranges++] = {begin, end};
-    while (num_ranges < 4) {
+    while (num_ranges < kArity) {
       // Split the largest range.
       int largest = 0;
       for (int k = 1; k < num_ranges; ++k) {
@@ -504,8 +510,8 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::BuildRange(
     }
   }
   const uint32_t index = static_cast<uint32_t>(nodes.size());
-  nodes.emplace_back();
-  for (int l = 0; l < 4; ++l) {
+  nodes.emplace_back().occupied = 0;
+  for (int l = 0; l < kArity; ++l) {
     InnerNode& node = nodes[index];
     node.lower_x[l] = node.lower_y[l] = node.lower_z[l] = std::numeric_limits<float>::infinity();
     node.upper_x[l] = node.upper_y[l] = node.upper_z[l] = -std::numeric_limits<float>::infinity();
@@ -518,7 +524,7 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::BuildRange(
   }
   Subtree result;
   result.index = index;
-  Eigen::Vector3d child_corners[4 * 8];
+  Eigen::Vector3d child_corners[kArity * 8];
   double magnitude = 0.0;
   for (int k = 0; k < num_ranges; ++k) {
     const Subtree built = BuildRange(sorted, ranges[k].first, ranges[k].second);
@@ -526,6 +532,7 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::BuildRange(
     const Eigen::AlignedBox3d& child_box = built.box;
     InnerNode& node = nodes[index];  // BuildRange grows `nodes`
     node.children[k] = child;
+    node.occupied |= 1u << k;
     node.lower_x[k] = RoundDown(child_box.min().x() - center.x());
     node.lower_y[k] = RoundDown(child_box.min().y() - center.y());
     node.lower_z[k] = RoundDown(child_box.min().z() - center.z());
@@ -605,10 +612,11 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
   return result;
 }
 
-// The search, compiled twice on x86-64 (AVX2 and the baseline), chosen by
-// the CPU at load time.
+// The search, compiled three times on x86-64 (x86-64-v4, whose AVX-512
+// gives it twice the vector registers: measured 3-5 % faster than AVX2;
+// AVX2; the baseline), chosen by the CPU at load time.
 #if defined(__x86_64__) && defined(__GNUC__)
-#define GCASP_SEARCH_TARGETS __attribute__((target_clones("avx2", "default")))
+#define GCASP_SEARCH_TARGETS __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define GCASP_SEARCH_TARGETS
 #endif
@@ -643,21 +651,21 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     }
     num_candidates = 0;
   };
-  const Float4 qx = Float4{} + static_cast<float>(query.x() - center.x()),
-               qy = Float4{} + static_cast<float>(query.y() - center.y()),
-               qz = Float4{} + static_cast<float>(query.z() - center.z());
+  const Float8 qx = Float8{} + static_cast<float>(query.x() - center.x()),
+               qy = Float8{} + static_cast<float>(query.y() - center.y()),
+               qz = Float8{} + static_cast<float>(query.z() - center.z());
   struct Entry {
     uint32_t node;
     double squared;
   };
   Entry stack[128];
   int size = 0;
-  stack[size++] = {root, 0.0};
-  while (size > 0) {
-    const Entry entry = stack[--size];
-    if (entry.squared > limit) continue;
-    if (entry.node & kLeafBit) {
-      const size_t block_index = entry.node & ~kLeafBit;
+  // The node being visited; the others within the limit wait on the stack,
+  // nearest on top.
+  Entry current = {root, 0.0};
+  for (;;) {
+    if (current.node & kLeafBit) {
+      const size_t block_index = current.node & ~kLeafBit;
       const Block& block = blocks[block_index];
       const float px = static_cast<float>(query.x() - block.origin[0]),
                   py = static_cast<float>(query.y() - block.origin[1]),
@@ -665,32 +673,54 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
       const Float8 squared = BlockSquaredDistances(block, Float8{} + px, Float8{} + py, Float8{} + pz);
       int nearest = 0;
       for (int l = 1; l < kLeafSize; ++l) nearest = squared[l] < squared[nearest] ? l : nearest;
-      if (squared[nearest] > limit) continue;
-      const double distance =
-          std::sqrt(static_cast<double>(squared[nearest])) * (1.0 + 2.0 * kExactRelativeMargin) + 2.0 * margin;
-      limit = std::min(limit, distance * distance);
-      if (num_candidates + kLeafSize > kMaxCandidates) flush();
-      for (int l = 0; l < kLeafSize; ++l) {
-        if (squared[l] <= limit) {
-          candidates[num_candidates++] = {squared[l], kLeafSize * block_index + l};
+      if (squared[nearest] <= limit) {
+        const double distance =
+            std::sqrt(static_cast<double>(squared[nearest])) * (1.0 + 2.0 * kExactRelativeMargin) + 2.0 * margin;
+        limit = std::min(limit, distance * distance);
+        if (num_candidates + kLeafSize > kMaxCandidates) flush();
+        for (int l = 0; l < kLeafSize; ++l) {
+          if (squared[l] <= limit) {
+            candidates[num_candidates++] = {squared[l], kLeafSize * block_index + l};
+          }
         }
       }
-      continue;
+    } else {
+      const InnerNode& node = nodes[current.node];
+      const Float8 squared = BoxSquaredDistances(node, qx, qy, qz);
+      // The children within the limit (a float bound above it: none
+      // pruned that the double limit keeps).
+      const float limit_above = static_cast<float>(limit * (1.0 + 1e-6));
+      uint32_t within = 0;
+      for (int l = 0; l < kArity; ++l) within |= static_cast<uint32_t>(squared[l] <= limit_above) << l;
+      within &= node.occupied;
+      if (within != 0) {
+        int nearest = std::countr_zero(within);
+        within &= within - 1;
+        if (within != 0) {
+          // Push the others farthest first (an insertion sort of at most
+          // kArity - 1); visit the nearest now.
+          int order[kArity], count = 0;
+          for (; within != 0; within &= within - 1) {
+            int l = std::countr_zero(within);
+            if (squared[l] < squared[nearest]) std::swap(l, nearest);
+            int k = count++;
+            for (; k > 0 && squared[order[k - 1]] < squared[l]; --k) order[k] = order[k - 1];
+            order[k] = l;
+          }
+          CHECK_LE(size + count, 128) << "ClosestPointTree: traversal stack overflow";
+          for (int k = 0; k < count; ++k) stack[size++] = {node.children[order[k]], squared[order[k]]};
+        }
+        current = {node.children[nearest], squared[nearest]};
+        continue;
+      }
     }
-    const InnerNode& node = nodes[entry.node];
-    const Float4 squared = BoxSquaredDistances(node, qx, qy, qz);
-    // Push the children within the limit, farthest first (nearest popped
-    // first): an insertion sort of at most four.
-    int order[4], count = 0;
-    for (int l = 0; l < 4; ++l) {
-      if (node.children[l] == kNoChild || squared[l] > limit) continue;
-      int k = count++;
-      for (; k > 0 && squared[order[k - 1]] < squared[l]; --k) order[k] = order[k - 1];
-      order[k] = l;
-    }
-    CHECK_LE(size + count, 128) << "ClosestPointTree: traversal stack overflow";
-    for (int k = 0; k < count; ++k) stack[size++] = {node.children[order[k]], squared[order[k]]};
+    // The nearest waiting node still within the limit.
+    do {
+      if (size == 0) goto traversed;
+      current = stack[--size];
+    } while (current.squared > limit);
   }
+traversed:
   flush();
   if (best.slot == kNoSlot || best.squared > radius_squared) return std::nullopt;
   const auto [m, f] = Triangle(exact[best.slot].triangle);
@@ -766,7 +796,7 @@ void ClosestPointTree::Impl::BuildHierarchy(const Eigen::Matrix3Xd& centroids, c
   margin = kExactAbsoluteMargin * bounds.sizes().maxCoeff();
   center = bounds.center();
   const std::vector<std::pair<uint32_t, uint32_t>> sorted = MortonOrder(centroids, bounds);
-  nodes.reserve(num_triangles / 10 + 16);  // ~1 / 12 measured
+  nodes.reserve(num_triangles / 12 + 16);  // ~1 / 18 measured
   blocks.reserve(num_triangles / 5 + 16);  // ~1 / 6.3 measured
   exact.reserve(kLeafSize * blocks.capacity());
   root = BuildRange(sorted, 0, sorted.size()).index;

@@ -1,7 +1,7 @@
 // Closest points on triangle meshes, with the pseudo-normals that sign the
 // distance: the query behind signed-distance samples.
 //
-// A 4-wide bounding-volume hierarchy over the Morton order of the triangle
+// An 8-wide bounding-volume hierarchy over the Morton order of the triangle
 // centroids (built in linear time), whose leaves hold eight triangles each
 // as structure-of-arrays floats relative to the leaf, so that a query tests
 // a leaf branch-free in SIMD (AVX2 where the CPU has it). Every child is
