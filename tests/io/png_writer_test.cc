@@ -1,10 +1,13 @@
 #include "gcasp/io/png_writer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <zlib.h>
 
 namespace gcasp {
 namespace {
@@ -55,6 +58,105 @@ TEST(PngWriterTest, EveryStrategyDecodesToTheSamePixels) {
   const size_t huffman_only = EncodePng(flat, {.strategy = PngStrategy::kHuffmanOnly}).size();
   EXPECT_GT(huffman_only, 8000u);
   EXPECT_LT(run_length, huffman_only / 10);
+}
+
+// The zlib stream in a file's (single) IDAT chunk.
+std::vector<uint8_t> IdatStream(const std::vector<uint8_t>& png) {
+  const auto idat = std::search(png.begin(), png.end(), std::begin("IDAT"), std::begin("IDAT") + 4);
+  if (idat == png.end()) return {};
+  const size_t at = static_cast<size_t>(idat - png.begin());
+  const size_t size = static_cast<size_t>(png[at - 4]) << 24 | static_cast<size_t>(png[at - 3]) << 16 |
+                      static_cast<size_t>(png[at - 2]) << 8 | png[at - 1];
+  return std::vector<uint8_t>(png.begin() + static_cast<std::ptrdiff_t>(at + 4),
+                              png.begin() + static_cast<std::ptrdiff_t>(at + 4 + size));
+}
+
+// zlib's inflate of a whole stream, its Adler-32 checked: whether it ends
+// cleanly, and the bytes.
+bool Inflate(const std::vector<uint8_t>& stream, std::vector<uint8_t>* out) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return false;
+  out->assign(4 << 20, 0);
+  z.next_in = const_cast<Bytef*>(stream.data());
+  z.avail_in = static_cast<uInt>(stream.size());
+  z.next_out = out->data();
+  z.avail_out = static_cast<uInt>(out->size());
+  const int status = inflate(&z, Z_FINISH);
+  out->resize(z.total_out);
+  inflateEnd(&z);
+  return status == Z_STREAM_END && z.avail_in == 0;
+}
+
+// An 8-bit grey image whose Sub-filtered bytes are `filtered`, row by row
+// (each row's first byte as it is, then the differences).
+cv::Mat ImageWithFilteredBytes(const std::vector<uint8_t>& filtered, int cols) {
+  const int rows = static_cast<int>(filtered.size()) / cols;
+  cv::Mat image(rows, cols, CV_8UC1);
+  for (int y = 0; y < rows; ++y) {
+    uint8_t* row = image.ptr<uint8_t>(y);
+    for (int x = 0; x < cols; ++x) row[x] = static_cast<uint8_t>((x > 0 ? row[x - 1] : 0) + filtered[y * cols + x]);
+  }
+  return image;
+}
+
+// Huffman-only is gcasp's own literal coder (dynamic blocks of 64 KiB):
+// zlib's inflate accepts the stream (checksum included) and gives back the
+// filtered rows; across several blocks, for a single byte value (a code of
+// two symbols: the byte and the block's end), and for byte frequencies
+// that grow like the Fibonacci numbers, whose Huffman code would be 24 bits
+// deep, over deflate's limit of 15.
+TEST(PngWriterTest, HuffmanOnlyStreamsInflateWithZlib) {
+  std::vector<std::vector<uint8_t>> cases;
+  {
+    std::vector<uint8_t> noise(300 * 1000);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> normal(0.0, 6.0);
+    for (uint8_t& b : noise) b = static_cast<uint8_t>(static_cast<int>(std::lround(normal(rng))));
+    cases.push_back(noise);  // 5 blocks
+  }
+  cases.push_back(std::vector<uint8_t>(4000, 9));
+  {
+    std::vector<uint8_t> fibonacci;
+    uint64_t a = 1, b = 1;
+    for (int symbol = 0; symbol < 25; ++symbol) {
+      fibonacci.insert(fibonacci.end(), a, static_cast<uint8_t>(symbol));
+      const uint64_t next = a + b;
+      a = b, b = next;
+    }
+    fibonacci.resize(fibonacci.size() / 100 * 100);
+    std::shuffle(fibonacci.begin(), fibonacci.end(), std::mt19937(4));
+    cases.push_back(fibonacci);  // ~200k bytes, 4 blocks
+  }
+  for (size_t c = 0; c < cases.size(); ++c) {
+    const cv::Mat image = ImageWithFilteredBytes(cases[c], 100);
+    const std::vector<uint8_t> png = EncodePng(image, {.strategy = PngStrategy::kHuffmanOnly});
+    std::vector<uint8_t> inflated;
+    ASSERT_TRUE(Inflate(IdatStream(png), &inflated)) << "case " << c;
+    ASSERT_EQ(inflated.size(), image.total() + image.rows) << "case " << c;
+    for (int y = 0; y < image.rows; ++y) {
+      ASSERT_EQ(inflated[y * 101], 1) << "case " << c << ", row " << y;  // Sub
+      ASSERT_TRUE(std::equal(cases[c].begin() + y * 100 + 1, cases[c].begin() + (y + 1) * 100,
+                             inflated.begin() + y * 101 + 2))
+          << "case " << c << ", row " << y;
+    }
+    EXPECT_TRUE(SamePixels(image, Decode(png))) << "case " << c;
+  }
+  // On noise the code comes within 2 % of the bytes' entropy (the blocks'
+  // own histograms: a bound no literal coder can beat).
+  std::vector<uint8_t> filtered;
+  ASSERT_TRUE(Inflate(IdatStream(EncodePng(ImageWithFilteredBytes(cases[0], 100), {.compression_level = 0})), &filtered));
+  double entropy_bits = 0.0;
+  for (size_t begin = 0; begin < filtered.size(); begin += 65536) {
+    const size_t end = std::min(filtered.size(), begin + 65536);
+    std::vector<double> count(256, 0.0);
+    for (size_t i = begin; i < end; ++i) ++count[filtered[i]];
+    for (double n : count) {
+      if (n > 0) entropy_bits -= n * std::log2(n / static_cast<double>(end - begin));
+    }
+  }
+  const size_t coded = IdatStream(EncodePng(ImageWithFilteredBytes(cases[0], 100), {.strategy = PngStrategy::kHuffmanOnly})).size();
+  EXPECT_LT(coded, entropy_bits / 8 * 1.02);
+  EXPECT_GT(coded, entropy_bits / 8);
 }
 
 TEST(PngWriterTest, ChannelOrderIsRgbInTheFile) {

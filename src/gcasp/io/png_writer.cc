@@ -1,5 +1,6 @@
 #include "gcasp/io/png_writer.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -83,8 +84,169 @@ void FilterRow(const cv::Mat& image, int y, bool rgb_order, uint8_t* out) {
   for (size_t i = row_bytes; i-- > static_cast<size_t>(pixel_bytes);) raw[i] = static_cast<uint8_t>(raw[i] - raw[i - pixel_bytes]);
 }
 
-// The zlib stream of `data` (one deflate call).
+// Code lengths of a Huffman code for `frequencies`, none longer than
+// `max_length` (Huffman's merge, then the Kraft-sum repair miniz uses:
+// overlong codes shortened, shorter ones lengthened until the code is
+// complete). Symbols of frequency 0 get length 0; when fewer than two
+// have a frequency, the first one or two symbols get length 1 (a single
+// code is one bit in deflate).
+std::vector<uint8_t> HuffmanLengths(const std::vector<uint32_t>& frequencies, int max_length) {
+  const int n = static_cast<int>(frequencies.size());
+  std::vector<uint8_t> lengths(static_cast<size_t>(n), 0);
+  std::vector<int> used;
+  for (int s = 0; s < n; ++s) {
+    if (frequencies[s] > 0) used.push_back(s);
+  }
+  for (int s = 0; used.size() < 2 && s < n; ++s) {
+    if (frequencies[s] == 0) used.insert(std::upper_bound(used.begin(), used.end(), s), s);
+  }
+  // Most frequent first (ties: lower symbol), as the lengths are handed out.
+  std::stable_sort(used.begin(), used.end(), [&](int a, int b) { return frequencies[a] > frequencies[b]; });
+  const int m = static_cast<int>(used.size());
+  // Merge: leaves are the symbols (least frequent last), inner nodes made
+  // in increasing weight; the two-queue method needs no heap.
+  std::vector<uint64_t> weight(static_cast<size_t>(2 * m));
+  std::vector<int> parent(static_cast<size_t>(2 * m), -1);
+  for (int k = 0; k < m; ++k) weight[k] = std::max<uint64_t>(frequencies[used[m - 1 - k]], 1);  // ascending
+  int leaf = 0, inner = m, made = m;
+  auto take = [&] { return (leaf < m && (inner >= made || weight[leaf] <= weight[inner])) ? leaf++ : inner++; };
+  while (made < 2 * m - 1) {
+    const int a = take(), b = take();
+    weight[made] = weight[a] + weight[b];
+    parent[a] = parent[b] = made;
+    ++made;
+  }
+  std::vector<int> depth(static_cast<size_t>(2 * m), 0);
+  for (int k = 2 * m - 3; k >= 0; --k) depth[k] = depth[parent[k]] + 1;
+  // Codes per length, the overlong ones repaired.
+  std::vector<int> count(static_cast<size_t>(std::max(max_length, m) + 1), 0);
+  for (int k = 0; k < m; ++k) ++count[std::min(depth[k], max_length)];
+  uint64_t kraft = 0;  // in units of 2^-max_length
+  for (int length = 1; length <= max_length; ++length) kraft += static_cast<uint64_t>(count[length]) << (max_length - length);
+  while (kraft > (uint64_t{1} << max_length)) {
+    --count[max_length];
+    for (int length = max_length - 1; length > 0; --length) {
+      if (count[length] > 0) {
+        --count[length];
+        count[length + 1] += 2;
+        break;
+      }
+    }
+    --kraft;
+  }
+  int k = 0;
+  for (int length = 1; length <= max_length; ++length) {
+    for (int c = 0; c < count[length]; ++c) lengths[used[k++]] = static_cast<uint8_t>(length);
+  }
+  return lengths;
+}
+
+// Canonical codes (RFC 1951, 3.2.2) for `lengths`, bit-reversed: deflate
+// sends a code's most significant bit first into its least-significant-
+// bit-first stream.
+std::vector<uint32_t> CanonicalCodes(const std::vector<uint8_t>& lengths) {
+  int count[16] = {}, next[16] = {};
+  for (uint8_t length : lengths) ++count[length];
+  count[0] = 0;
+  for (int length = 1, code = 0; length < 16; ++length) next[length] = code = (code + count[length - 1]) << 1;
+  std::vector<uint32_t> codes(lengths.size(), 0);
+  for (size_t s = 0; s < lengths.size(); ++s) {
+    const int length = lengths[s];
+    if (length == 0) continue;
+    uint32_t code = static_cast<uint32_t>(next[length]++), reversed = 0;
+    for (int b = 0; b < length; ++b, code >>= 1) reversed = reversed << 1 | (code & 1);
+    codes[s] = reversed;
+  }
+  return codes;
+}
+
+// Writes bits least significant first into a buffer sized beforehand, 32
+// at a time.
+class BitWriter {
+ public:
+  explicit BitWriter(uint8_t* out) : out_(out) {}
+  void Put(uint32_t value, int count) {
+    bits_ |= static_cast<uint64_t>(value) << count_;
+    count_ += count;
+    if (count_ >= 32) {
+      const uint32_t word = static_cast<uint32_t>(bits_);
+      for (int b = 0; b < 4; ++b) out_[b] = static_cast<uint8_t>(word >> (8 * b));
+      out_ += 4;
+      bits_ >>= 32;
+      count_ -= 32;
+    }
+  }
+  // Pads to a whole byte; the end of what was written.
+  uint8_t* Flush() {
+    for (; count_ > 0; count_ -= 8, bits_ >>= 8) *out_++ = static_cast<uint8_t>(bits_);
+    count_ = 0;
+    return out_;
+  }
+
+ private:
+  uint8_t* out_;
+  uint64_t bits_ = 0;
+  int count_ = 0;
+};
+
+// Input bytes per deflate block of HuffmanOnlyStream, each with its own code.
+constexpr size_t kHuffmanBlockBytes = size_t{1} << 16;
+
+// A zlib stream (RFC 1950) of `data` coded as literals only: one dynamic
+// Huffman block (RFC 1951, 3.2.7) per kHuffmanBlockBytes. The form of
+// zlib's Z_HUFFMAN_ONLY output (whose blocks hold 16k literals), ~3x faster
+// (see png_writer.h).
+std::vector<uint8_t> HuffmanOnlyStream(const std::vector<uint8_t>& data) {
+  // At most 15 bits per byte, and per block its end and a header of at
+  // most 17 + 19 x 3 + 259 x 7 bits.
+  const size_t num_blocks = std::max<size_t>(1, (data.size() + kHuffmanBlockBytes - 1) / kHuffmanBlockBytes);
+  std::vector<uint8_t> out(2 + (15 * data.size() + 2000 * num_blocks) / 8 + 16);
+  out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window, "fastest"
+  BitWriter writer(out.data() + 2);
+  constexpr int kEndOfBlock = 256;
+  // Lengths of the code-length alphabet, in the order the header sends them.
+  constexpr int kLengthOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
+  size_t begin = 0;
+  do {
+    const size_t end = std::min(data.size(), begin + kHuffmanBlockBytes);
+    std::vector<uint32_t> frequencies(257, 0);
+    for (size_t i = begin; i < end; ++i) ++frequencies[data[i]];
+    frequencies[kEndOfBlock] = 1;
+    const std::vector<uint8_t> literal_lengths = HuffmanLengths(frequencies, 15);
+    const std::vector<uint32_t> literal_codes = CanonicalCodes(literal_lengths);
+    // The lengths of the 257 literal/length codes and of two distance
+    // codes (one bit each: unused, but decoders expect a complete code, as
+    // zlib writes it), sent as code-length symbols 0-15 (no run codes).
+    std::vector<uint8_t> all_lengths = literal_lengths;
+    all_lengths.push_back(1);
+    all_lengths.push_back(1);
+    std::vector<uint32_t> length_frequencies(19, 0);
+    for (uint8_t length : all_lengths) ++length_frequencies[length];
+    const std::vector<uint8_t> length_lengths = HuffmanLengths(length_frequencies, 7);
+    const std::vector<uint32_t> length_codes = CanonicalCodes(length_lengths);
+    int num_length_lengths = 19;
+    while (num_length_lengths > 4 && length_lengths[kLengthOrder[num_length_lengths - 1]] == 0) --num_length_lengths;
+
+    writer.Put(end == data.size() ? 1 : 0, 1);  // BFINAL
+    writer.Put(2, 2);                           // BTYPE: dynamic Huffman
+    writer.Put(257 - 257, 5);                   // HLIT
+    writer.Put(2 - 1, 5);                       // HDIST
+    writer.Put(static_cast<uint32_t>(num_length_lengths - 4), 4);
+    for (int k = 0; k < num_length_lengths; ++k) writer.Put(length_lengths[kLengthOrder[k]], 3);
+    for (uint8_t length : all_lengths) writer.Put(length_codes[length], length_lengths[length]);
+    for (size_t i = begin; i < end; ++i) writer.Put(literal_codes[data[i]], literal_lengths[data[i]]);
+    writer.Put(literal_codes[kEndOfBlock], literal_lengths[kEndOfBlock]);
+    begin = end;
+  } while (begin < data.size());
+  out.resize(static_cast<size_t>(writer.Flush() - out.data()));
+  const uint32_t checksum = static_cast<uint32_t>(adler32(1L, data.data(), static_cast<uInt>(data.size())));
+  PutBigEndian32(checksum, &out);
+  return out;
+}
+
+// The zlib stream of `data`: HuffmanOnlyStream, else one deflate call.
 std::vector<uint8_t> Compress(const std::vector<uint8_t>& data, const PngOptions& options) {
+  if (options.strategy == PngStrategy::kHuffmanOnly && options.compression_level > 0) return HuffmanOnlyStream(data);
   const int strategy = options.strategy == PngStrategy::kRunLength     ? Z_RLE
                        : options.strategy == PngStrategy::kHuffmanOnly ? Z_HUFFMAN_ONLY
                                                                        : Z_DEFAULT_STRATEGY;

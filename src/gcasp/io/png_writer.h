@@ -1,18 +1,21 @@
-// PNG encoding for the data engine's frames: zlib behind the scanline
-// filter PNG calls "Sub", written without libpng. Files are standard PNG
-// (non-interlaced, one IDAT chunk) that any reader, OpenCV's included,
-// decodes to the same pixels; for other formats use WriteImageAtomically.
+// PNG encoding for the data engine's frames: the scanline filter PNG calls
+// "Sub", then zlib or, for Huffman-only coding, gcasp's own literal coder;
+// written without libpng. Files are standard PNG (non-interlaced, one IDAT
+// chunk) that any reader, OpenCV's included, decodes to the same pixels;
+// for other formats use WriteImageAtomically.
 //
 // Why not cv::imwrite: with the same filter and zlib settings (level 1,
 // run-length strategy: its fastest path) OpenCV took 10.0 ms for a 640x480
 // synthetic colour frame against 7.9 here; the difference is libpng's and
-// OpenCV's per-row work. Per image of `gcasp bench synth`'s scenes (one
-// thread, this 2-core machine; OpenCV in brackets): colour 6.9 ms with
-// Huffman-only coding (10.0; 460 KB either way: noisy pixels leave deflate
-// few matches), 16-bit depth 4.8 (5.3), masks 0.4 (0.6), NOCS coordinate
-// maps 2.2 (2.5) with the run-length strategy. libdeflate (level 1) was
-// faster on depth (3.1 ms) but not on the others, and gave 8 % larger
-// colour files.
+// OpenCV's per-row work. Why an own Huffman-only coder: zlib's
+// Z_HUFFMAN_ONLY does per-byte bookkeeping for matches it will not look
+// for; in one process on a frame's colour image (640x480, noisy) it took
+// 7.0-7.3 ms against 2.3-2.6 here, the file 0.3 % smaller here, and on the
+// noisy 16-bit depth 4.4-6.3 ms (run-length) against 1.5-2.5, the file
+// -3 % to +22 % (+1.7 % over 8 frames). Run-length (zlib) stays for flat
+// images: masks 0.4 ms, coordinate maps 2.2 ms, noise-free depth. libdeflate
+// (level 1) was tried: faster on depth (3.1 ms), not on the others, and 8 %
+// larger colour files.
 #pragma once
 
 #include <cstdint>
@@ -23,13 +26,15 @@
 
 namespace gcasp {
 
-// zlib's match search (its deflateInit2 strategies).
+// The match search (zlib's deflateInit2 strategies).
 enum class PngStrategy {
   // Matches at distance one only (Z_RLE): fast, and small on flat regions
-  // (masks, coordinate maps, depth).
+  // (masks, coordinate maps, noise-free depth).
   kRunLength,
-  // No matches (Z_HUFFMAN_ONLY): the fastest on noisy images (colour with
-  // sensor noise), where it is as small as run-length; large on flat ones.
+  // No matches: literals only, in dynamic Huffman blocks of 64 KiB (gcasp's
+  // own coder, not zlib's; see above). The fastest on noisy images (colour
+  // and depth with sensor noise), where it is about as small as run-length;
+  // large on flat ones. Level 0 still stores.
   kHuffmanOnly,
   // zlib's default search: the smallest files at high levels, slow.
   kDefault,
