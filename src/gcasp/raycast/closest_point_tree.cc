@@ -658,7 +658,11 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     uint32_t node;
     double squared;
   };
-  Entry stack[128];
+  // A path holds at most ~30 + log8(n) nodes (each at least one Morton bit
+  // deeper than its parent, or a range of equal codes cut in eighths),
+  // each leaving at most kArity - 1 children waiting.
+  constexpr int kStackSize = (kArity - 1) * 45;
+  Entry stack[kStackSize];
   int size = 0;
   // The node being visited; the others within the limit wait on the stack,
   // nearest on top.
@@ -707,7 +711,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
             for (; k > 0 && squared[order[k - 1]] < squared[l]; --k) order[k] = order[k - 1];
             order[k] = l;
           }
-          CHECK_LE(size + count, 128) << "ClosestPointTree: traversal stack overflow";
+          CHECK_LE(size + count, kStackSize) << "ClosestPointTree: traversal stack overflow";
           for (int k = 0; k < count; ++k) stack[size++] = {node.children[order[k]], squared[order[k]]};
         }
         current = {node.children[nearest], squared[nearest]};
