@@ -119,7 +119,7 @@ std::vector<uint8_t> HuffmanLengths(const std::vector<uint32_t>& frequencies, in
   std::vector<int> depth(static_cast<size_t>(2 * m), 0);
   for (int k = 2 * m - 3; k >= 0; --k) depth[k] = depth[parent[k]] + 1;
   // Codes per length, the overlong ones repaired.
-  std::vector<int> count(static_cast<size_t>(std::max(max_length, m) + 1), 0);
+  std::vector<int> count(static_cast<size_t>(max_length) + 1, 0);
   for (int k = 0; k < m; ++k) ++count[std::min(depth[k], max_length)];
   uint64_t kraft = 0;  // in units of 2^-max_length
   for (int length = 1; length <= max_length; ++length) kraft += static_cast<uint64_t>(count[length]) << (max_length - length);
@@ -247,9 +247,8 @@ std::vector<uint8_t> HuffmanOnlyStream(const std::vector<uint8_t>& data) {
 // The zlib stream of `data`: HuffmanOnlyStream, else one deflate call.
 std::vector<uint8_t> Compress(const std::vector<uint8_t>& data, const PngOptions& options) {
   if (options.strategy == PngStrategy::kHuffmanOnly && options.compression_level > 0) return HuffmanOnlyStream(data);
-  const int strategy = options.strategy == PngStrategy::kRunLength     ? Z_RLE
-                       : options.strategy == PngStrategy::kHuffmanOnly ? Z_HUFFMAN_ONLY
-                                                                       : Z_DEFAULT_STRATEGY;
+  // (Huffman-only arrives here at level 0 only, which stores whatever the strategy.)
+  const int strategy = options.strategy == PngStrategy::kDefault ? Z_DEFAULT_STRATEGY : Z_RLE;
   z_stream stream{};
   if (deflateInit2(&stream, options.compression_level, Z_DEFLATED, 15, 8, strategy) != Z_OK) {
     throw std::runtime_error("EncodePng: zlib could not start a deflate stream");

@@ -41,7 +41,8 @@ enum class PngStrategy {
 };
 
 struct PngOptions {
-  // zlib's compression level: 0 (stored) to 9 (smallest, slowest).
+  // zlib's compression level: 0 (stored) to 9 (smallest, slowest);
+  // Huffman-only codes alike at every level above 0.
   int compression_level = 1;
   // The match search; see PngStrategy.
   PngStrategy strategy = PngStrategy::kRunLength;

@@ -667,6 +667,13 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   // The node being visited; the others within the limit wait on the stack,
   // nearest on top.
   Entry current = {root, 0.0};
+  auto pop = [&] {
+    while (size > 0) {
+      current = stack[--size];
+      if (current.squared <= limit) return true;
+    }
+    return false;
+  };
   for (;;) {
     if (current.node & kLeafBit) {
       const size_t block_index = current.node & ~kLeafBit;
@@ -693,7 +700,9 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
       const Float8 squared = BoxSquaredDistances(node, qx, qy, qz);
       // The children within the limit (a float bound above it: none
       // pruned that the double limit keeps).
-      const float limit_above = static_cast<float>(limit * (1.0 + 1e-6));
+      const double above = limit * (1.0 + 1e-6);
+      const float limit_above =
+          above < std::numeric_limits<float>::max() ? static_cast<float>(above) : std::numeric_limits<float>::infinity();
       uint32_t within = 0;
       for (int l = 0; l < kArity; ++l) within |= static_cast<uint32_t>(squared[l] <= limit_above) << l;
       within &= node.occupied;
@@ -719,12 +728,8 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
       }
     }
     // The nearest waiting node still within the limit.
-    do {
-      if (size == 0) goto traversed;
-      current = stack[--size];
-    } while (current.squared > limit);
+    if (!pop()) break;
   }
-traversed:
   flush();
   if (best.slot == kNoSlot || best.squared > radius_squared) return std::nullopt;
   const auto [m, f] = Triangle(exact[best.slot].triangle);
