@@ -629,8 +629,7 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   // PNG encoding is a large part of a frame's cost (io/png_writer.h):
   // the noisy colour and depth images, where deflate finds few matches,
   // coded as literals only; the flat rest (noise-free depth, masks,
-  // coordinate maps) run-length.
-  auto write_png = [](const fs::path& path, const cv::Mat& image) { WritePngAtomically(path, image); };
+  // coordinate maps) run-length, PngOptions' default.
   const PngOptions literals{.strategy = PngStrategy::kHuffmanOnly};
   // The colour image is RGB, PNG's order: written as it is.
   WritePngAtomically(file("_color.png"), frame.color, {.strategy = PngStrategy::kHuffmanOnly, .rgb_order = true});
@@ -638,10 +637,10 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   frame.depth_m.convertTo(depth_mm, CV_16U, kMillimetresPerMetre);
   if (write_clean_depth) data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
   WritePngAtomically(file("_depth.png"), depth_mm, literals);
-  if (write_clean_depth) write_png(file("_depth_clean.png"), clean_mm);
-  write_png(file("_mask.png"), EncodeNocsMask(frame.instance_ids));
-  write_png(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids));
-  write_png(file("_coord.png"), EncodeNocsCoord(data.nocs_coord));
+  if (write_clean_depth) WritePngAtomically(file("_depth_clean.png"), clean_mm);
+  WritePngAtomically(file("_mask.png"), EncodeNocsMask(frame.instance_ids));
+  WritePngAtomically(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids));
+  WritePngAtomically(file("_coord.png"), EncodeNocsCoord(data.nocs_coord));
 
   std::string meta;
   for (const ObjectPose& gt : data.ground_truth) {

@@ -38,17 +38,17 @@ namespace {
 
 // The sample positions (3xN: near coarse, near fine, uniform) and upper
 // bounds on their distances, which prune each search from the start: a
-// near sample's own surface point; none (infinity) for uniform ones.
+// near sample's own surface point; none (infinity) for uniform ones. Into
+// `points` and `bounds` as the caller sized them (N the options' total).
 void DrawSamplePoints(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& options, Eigen::Matrix3Xd* points,
                       Eigen::VectorXd* bounds) {
   const int num_near = options.num_near_coarse + options.num_near_fine;
   const int n = num_near + options.num_uniform;
+  CHECK(points->cols() == n && bounds->size() == n) << "DrawSamplePoints: outputs not sized for " << n << " samples";
   std::mt19937_64 rng(options.seed);
   const Eigen::Matrix3Xd surface = mesh_nocs.SampleSurface(num_near, rng);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  points->resize(3, n);
-  bounds->resize(n);
   for (int i = 0; i < num_near; ++i) {
     const double sigma = i < options.num_near_coarse ? options.sigma_coarse : options.sigma_fine;
     // Components drawn z, y, x: the order GCC evaluated them in as the
