@@ -7,6 +7,10 @@
 #include <cstring>
 #include <utility>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include "gcasp/core/logging.h"
 
 namespace gcasp {
@@ -162,6 +166,32 @@ template <typename V>
   return a > b ? a : b;
 }
 
+// Bit l set where a[l] <= b (SSE's sign masks of the two halves where x86
+// has them: measured 4 % of the search when read lane by lane).
+[[gnu::always_inline]] inline uint32_t LanesAtMost(Float8 a, float b) {
+#if defined(__SSE__)
+  __m128 lower, upper;
+  std::memcpy(&lower, &a, sizeof(lower));
+  std::memcpy(&upper, reinterpret_cast<const char*>(&a) + sizeof(lower), sizeof(upper));
+  const __m128 bound = _mm_set1_ps(b);
+  return static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(lower, bound)) |
+                               _mm_movemask_ps(_mm_cmple_ps(upper, bound)) << 4);
+#else
+  uint32_t mask = 0;
+  for (int l = 0; l < 8; ++l) mask |= static_cast<uint32_t>(a[l] <= b) << l;
+  return mask;
+#endif
+}
+
+// The least of the eight lanes (none is NaN).
+[[gnu::always_inline]] inline float MinLane(Float8 a) {
+  typedef float Float4 __attribute__((vector_size(16)));
+  Float4 m = Min(__builtin_shufflevector(a, a, 0, 1, 2, 3), __builtin_shufflevector(a, a, 4, 5, 6, 7));
+  m = Min(m, __builtin_shufflevector(m, m, 2, 3, 0, 1));
+  m = Min(m, __builtin_shufflevector(m, m, 1, 0, 3, 2));
+  return m[0];
+}
+
 constexpr int kLeafSize = 8;
 // Children per inner node, tested together as the lanes of a Float8
 // (measured against four children and Float4s: 4-6 % less time for
@@ -197,6 +227,15 @@ struct OrientedBox {
 float RoundDown(double x) {
   const float f = static_cast<float>(x);
   return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+// The largest float at most x >= 0 (infinity for infinity): a float is at
+// most x exactly when it is at most this.
+float RoundDownLimit(double x) {
+  if (!(x < std::numeric_limits<float>::max())) {
+    return x == std::numeric_limits<double>::infinity() ? std::numeric_limits<float>::infinity()
+                                                        : std::numeric_limits<float>::max();
+  }
+  return RoundDown(x);
 }
 float RoundUp(double x) {
   const float f = static_cast<float>(x);
@@ -682,17 +721,17 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
                   py = static_cast<float>(query.y() - block.origin[1]),
                   pz = static_cast<float>(query.z() - block.origin[2]);
       const Float8 squared = BlockSquaredDistances(block, Float8{} + px, Float8{} + py, Float8{} + pz);
-      int nearest = 0;
-      for (int l = 1; l < kLeafSize; ++l) nearest = squared[l] < squared[nearest] ? l : nearest;
-      if (squared[nearest] <= limit) {
+      const float nearest = MinLane(squared);
+      if (nearest <= limit) {
         const double distance =
-            std::sqrt(static_cast<double>(squared[nearest])) * (1.0 + 2.0 * kExactRelativeMargin) + 2.0 * margin;
+            std::sqrt(static_cast<double>(nearest)) * (1.0 + 2.0 * kExactRelativeMargin) + 2.0 * margin;
         limit = std::min(limit, distance * distance);
         if (num_candidates + kLeafSize > kMaxCandidates) flush();
-        for (int l = 0; l < kLeafSize; ++l) {
-          if (squared[l] <= limit) {
-            candidates[num_candidates++] = {squared[l], kLeafSize * block_index + l};
-          }
+        // The lanes within the (double) limit: a float at most it is so.
+        const float limit_below = RoundDownLimit(limit);
+        for (uint32_t within = LanesAtMost(squared, limit_below); within != 0; within &= within - 1) {
+          const int l = std::countr_zero(within);
+          candidates[num_candidates++] = {squared[l], kLeafSize * block_index + l};
         }
       }
     } else {
@@ -703,9 +742,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
       const double above = limit * (1.0 + 1e-6);
       const float limit_above =
           above < std::numeric_limits<float>::max() ? static_cast<float>(above) : std::numeric_limits<float>::infinity();
-      uint32_t within = 0;
-      for (int l = 0; l < kArity; ++l) within |= static_cast<uint32_t>(squared[l] <= limit_above) << l;
-      within &= node.occupied;
+      uint32_t within = LanesAtMost(squared, limit_above) & node.occupied;
       if (within != 0) {
         int nearest = std::countr_zero(within);
         within &= within - 1;
