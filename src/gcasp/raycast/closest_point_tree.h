@@ -7,8 +7,8 @@
 // a leaf branch-free in SIMD (AVX2 where the CPU has it). Every child is
 // bounded by an axis-aligned box and an oriented one (the frame of its
 // area-weighted normal: thin on a smooth surface, so that the many patches
-// beside a query far from the surface are not visited). The search visits
-// children nearest first, collecting the triangles whose float distance
+// beside a query far from the surface are not visited). The search descends
+// into the nearest child first (depth first), collecting the triangles whose float distance
 // comes within a rounding margin of the best; those are then evaluated
 // exactly in double (Ericson's test), so that the answer is the exact
 // closest point (ties: the larger triangle) whatever the rounding. Why not
