@@ -234,6 +234,31 @@ TEST(ClosestPointTree, ClosestWithinSearchesOnlyItsBall) {
   }
 }
 
+// A radius equal to the distance (up to 1e-12 relative): the float
+// distances that prune the search lie up to ~1e-7 above the exact ones, so
+// the radius must be widened by their margin before it prunes (it was not:
+// such a search found nothing in about half of these queries, and a
+// bounded Closest, rarely, a point ~1e-8 farther than the closest).
+TEST(ClosestPointTree, ClosestWithinARadiusOfTheExactDistanceFindsIt) {
+  TriangleMesh mesh = IcoSphere(0.4, 4);
+  ClosestPointTree tree;
+  tree.AddMesh(mesh, 0);
+  tree.Build();
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> gaussian;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d query = 0.6 * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng));
+    const double distance = BruteForceDistance(mesh, query);
+    const std::optional<ClosestPoint> within = tree.ClosestWithin(query, distance * (1.0 + 1e-12));
+    ASSERT_TRUE(within) << i << ": nothing within " << distance;
+    EXPECT_NEAR(within->distance, distance, 1e-12 * distance) << i;
+    const std::optional<ClosestPoint> bounded = tree.Closest(query, distance);
+    ASSERT_TRUE(bounded) << i;
+    EXPECT_EQ(bounded->distance, within->distance) << i;
+    EXPECT_EQ(bounded->primitive, within->primitive) << i;
+  }
+}
+
 TEST(ClosestPointTree, ClosestAlongTheDiagonalOfTheConcavePit) {
   const TriangleMesh mesh = DentedCube();
   ClosestPointTree tree;

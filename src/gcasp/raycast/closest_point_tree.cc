@@ -665,10 +665,13 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   if (root == kNoChild) return std::nullopt;
   const double radius_squared = radius * radius;
   Best best;
-  // Nodes and triangles farther than this are pruned: the radius, then the
-  // nearest float distance so far with twice the margins above (it bounds
-  // the exact best), then the exact best's with the margins.
-  double limit = radius_squared;
+  // Nodes and triangles farther than this are pruned: the radius with the
+  // margins above (the float distance of a triangle within the radius may
+  // exceed it), then the nearest float distance so far with twice the
+  // margins (it bounds the exact best), then the exact best's with the
+  // margins. Exact distances beyond the radius are dropped at the end.
+  const double widened = radius * (1.0 + kExactRelativeMargin) + margin;
+  double limit = widened * widened;
   // Lanes within the limit, evaluated exactly after the traversal (most
   // fall out of the limit by then; each exact test reads the lane's double
   // triangle, which the float search need not touch).
