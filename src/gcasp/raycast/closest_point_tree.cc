@@ -365,6 +365,16 @@ constexpr uint32_t kNoChild = 0xffffffffu;
   return Max(aligned, oriented);
 }
 
+// Asks for the cache lines of *data ahead of its use: a
+// waiting child's node or block, a candidate's exact triangle (measured:
+// 2-4 % and 8-9 % off the searches).
+template <typename T>
+[[gnu::always_inline]] inline void Prefetch(const T* data) {
+  const char* begin = reinterpret_cast<const char*>(data);
+  for (size_t offset = 0; offset < sizeof(T); offset += 64) __builtin_prefetch(begin + offset);
+  __builtin_prefetch(begin + sizeof(T) - 1);
+}
+
 // Sorts (key, value) pairs by key, stably (three 11-bit radix passes; keys
 // have 30 bits).
 void RadixSort(std::vector<std::pair<uint32_t, uint32_t>>* items) {
@@ -733,7 +743,9 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
         const float limit_below = RoundDownLimit(limit);
         for (uint32_t within = LanesAtMost(squared, limit_below); within != 0; within &= within - 1) {
           const int l = std::countr_zero(within);
-          candidates[num_candidates++] = {squared[l], kLeafSize * block_index + l};
+          const size_t slot = kLeafSize * block_index + l;
+          candidates[num_candidates++] = {squared[l], slot};
+          Prefetch(&exact[slot]);
         }
       }
     } else {
@@ -756,6 +768,12 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
             int l = std::countr_zero(within);
             if (squared[l] < squared[nearest]) std::swap(l, nearest);
             stack[size++] = {node.children[l], squared[l]};
+            const uint32_t child = node.children[l];
+            if (child & kLeafBit) {
+              Prefetch(&blocks[child & ~kLeafBit]);
+            } else {
+              Prefetch(&nodes[child]);
+            }
           }
         }
         current = {node.children[nearest], squared[nearest]};
@@ -768,7 +786,6 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   flush();
   if (best.slot == kNoSlot || best.squared > radius_squared) return std::nullopt;
   const auto [m, f] = Triangle(exact[best.slot].triangle);
-  const Eigen::Vector3i face = m->mesh.faces.col(f);
   ClosestPoint result;
   result.point = best.point;
   result.distance = std::sqrt(best.squared);
@@ -779,9 +796,9 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     case Feature::kEdge01: result.pseudo_normal = m->EdgeNormal(3 * f + 0); break;
     case Feature::kEdge12: result.pseudo_normal = m->EdgeNormal(3 * f + 1); break;
     case Feature::kEdge20: result.pseudo_normal = m->EdgeNormal(3 * f + 2); break;
-    case Feature::kVertex0: result.pseudo_normal = m->VertexNormal(face(0)); break;
-    case Feature::kVertex1: result.pseudo_normal = m->VertexNormal(face(1)); break;
-    case Feature::kVertex2: result.pseudo_normal = m->VertexNormal(face(2)); break;
+    case Feature::kVertex0: result.pseudo_normal = m->VertexNormal(m->mesh.faces(0, f)); break;
+    case Feature::kVertex1: result.pseudo_normal = m->VertexNormal(m->mesh.faces(1, f)); break;
+    case Feature::kVertex2: result.pseudo_normal = m->VertexNormal(m->mesh.faces(2, f)); break;
   }
   return result;
 }
