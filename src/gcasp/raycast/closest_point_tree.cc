@@ -224,9 +224,23 @@ struct OrientedBox {
   float axes[9], lower[3], upper[3];
 };
 
+// The floats next to f (not NaN) below and above: std::nextafter without
+// its library call (the search takes one in most leaves).
+float NextBelow(float f) {
+  if (f == 0.0f) return -std::numeric_limits<float>::denorm_min();
+  const uint32_t bits = std::bit_cast<uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits - 1 : bits + 1);
+}
+float NextAbove(float f) {
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  const uint32_t bits = std::bit_cast<uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits + 1 : bits - 1);
+}
+
+// The float nearest x (within float's range) on its lower and upper side.
 float RoundDown(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) > x ? NextBelow(f) : f;
 }
 // The largest float at most x >= 0 (infinity for infinity): a float is at
 // most x exactly when it is at most this.
@@ -239,7 +253,7 @@ float RoundDownLimit(double x) {
 }
 float RoundUp(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) < x ? NextAbove(f) : f;
 }
 
 // The oriented box around `points` whose first axis is the normalised
@@ -644,7 +658,8 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
     }
     const Eigen::Vector3d area_normal = (vb - va).cross(vc - va);  // the face's: the rotation keeps it
     const double twice_area = area_normal.norm();
-    const bool sliver = !(twice_area >= 1e-2 * (vb - va).norm() * (vc - va).norm());
+    // |vb - va| and |vc - va| (the same roundings as these edges' lengths).
+    const bool sliver = !(twice_area >= 1e-2 * lengths[(a + 2) % 3] * lengths[(a + 1) % 3]);
     block.slack[l] =
         sliver ? std::max(static_cast<float>(twice_area / std::max(lengths[a], 1e-300)), std::numeric_limits<float>::min())
                : 0.0f;
