@@ -100,6 +100,27 @@ TEST(IntrinsicsTest, UnprojectFollowsThePinholeModel) {
   EXPECT_DOUBLE_EQ(uvz.z(), 0.75);
 }
 
+TEST(IntrinsicsTest, UnitRaysAreTheNormalisedUnprojectionsBitForBit) {
+  Intrinsics intrinsics;
+  intrinsics.width = 7;
+  intrinsics.height = 5;
+  intrinsics.fx = 591.0125;
+  intrinsics.fy = 590.16775;
+  intrinsics.cx = 3.3;
+  intrinsics.cy = 1.7;
+  const Eigen::Matrix3Xd rays = intrinsics.UnitRays();
+  ASSERT_EQ(rays.cols(), 35);
+  for (int v = 0; v < 5; ++v) {
+    for (int u = 0; u < 7; ++u) {
+      const Eigen::Vector3d expected = intrinsics.Unproject(u, v, 1.0).normalized();
+      EXPECT_EQ(rays.col(v * 7 + u), expected) << u << ", " << v;
+      EXPECT_NEAR(rays.col(v * 7 + u).norm(), 1.0, 1e-15);
+    }
+  }
+  intrinsics.fx = 0.0;
+  EXPECT_THROW(intrinsics.UnitRays(), std::invalid_argument);
+}
+
 TEST(IntrinsicsTest, ProjectUnprojectRoundTrip) {
   for (const Intrinsics& k : {Valid(), NocsCameraIntrinsics(), NocsRealIntrinsics()}) {
     for (double u : {0.0, 0.5, 17.0, 319.5, 639.0}) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace gcasp {
 namespace {
@@ -37,6 +38,22 @@ void Intrinsics::Check() const {
   CheckPositive(fy, "fy");
   CheckFinite(cx, "cx");
   CheckFinite(cy, "cy");
+}
+
+Eigen::Matrix3Xd Intrinsics::UnitRays() const {
+  Check();
+  // Unproject's x and y at z = 1 by column and by row ((u - cx) * 1 / fx is
+  // (u - cx) / fx exactly).
+  std::vector<double> x(static_cast<size_t>(width)), y(static_cast<size_t>(height));
+  for (int u = 0; u < width; ++u) x[u] = (u - cx) / fx;
+  for (int v = 0; v < height; ++v) y[v] = (v - cy) / fy;
+  Eigen::Matrix3Xd rays(3, static_cast<Eigen::Index>(width) * height);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      rays.col(static_cast<Eigen::Index>(v) * width + u) = Eigen::Vector3d(x[u], y[v], 1.0).normalized();
+    }
+  }
+  return rays;
 }
 
 Eigen::Matrix3d Intrinsics::K() const {

@@ -194,6 +194,12 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
   out.ids = cv::Mat(intrinsics.height, intrinsics.width, CV_32SC1, cv::Scalar(-1));
   out.points_in_world = cv::Mat(intrinsics.height, intrinsics.width, CV_32FC3, cv::Scalar::all(0));
   out.normals_in_camera = cv::Mat(intrinsics.height, intrinsics.width, CV_32FC3, cv::Scalar::all(0));
+  // Unproject's x and y at z = 1 by column and by row (the same doubles as
+  // per pixel: (u - cx) * 1 / fx is (u - cx) / fx), so that a ray costs its
+  // normalisation only.
+  std::vector<double> unit_x(static_cast<size_t>(intrinsics.width)), unit_y(static_cast<size_t>(intrinsics.height));
+  for (int u = 0; u < intrinsics.width; ++u) unit_x[u] = (u - intrinsics.cx) / intrinsics.fx;
+  for (int v = 0; v < intrinsics.height; ++v) unit_y[v] = (v - intrinsics.cy) / intrinsics.fy;
   // Coherent primary rays in packets of 4x4 pixels (rtcIntersect16).
   const int tiles_x = (intrinsics.width + 3) / 4, tiles_y = (intrinsics.height + 3) / 4;
 #pragma omp parallel for schedule(dynamic, 4)
@@ -205,7 +211,9 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
     for (int k = 0; k < 16; ++k) {
       const int u = u0 + k % 4, v = v0 + k / 4;
       valid[k] = u < intrinsics.width && v < intrinsics.height ? -1 : 0;
-      const Eigen::Vector3d ray_in_camera = intrinsics.Unproject(u, v, 1.0).normalized();
+      // (Lanes beyond the image, not traced, take the optical axis.)
+      const Eigen::Vector3d ray_in_camera =
+          valid[k] ? Eigen::Vector3d(unit_x[u], unit_y[v], 1.0).normalized() : Eigen::Vector3d::UnitZ();
       directions_in_camera[k] = ray_in_camera;
       directions_in_world[k] = world_from_camera_rotation * ray_in_camera;
       const Eigen::Vector3d& d = directions_in_world[k];

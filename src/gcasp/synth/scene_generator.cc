@@ -430,6 +430,8 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   const Eigen::Vector3d floor_color = UniformVector(rng, {0.2, 0.2, 0.2}, {0.5, 0.45, 0.4});
   const Eigen::Vector3d wall_color = UniformVector(rng, {0.6, 0.6, 0.6}, {0.95, 0.95, 0.9});
   const double grain = Uniform(rng, 20, 60);
+  // Each pixel's unit ray (camera frame), for the shading and the sensor.
+  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
   for (int v = 0; v < h; ++v) {
     const int32_t* ids_row = images.ids.ptr<int32_t>(v);
     const cv::Vec3f* points_row = images.points_in_world.ptr<cv::Vec3f>(v);
@@ -444,7 +446,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       const Eigen::Vector3d p_world(pw[0], pw[1], pw[2]);
       const cv::Vec3f nc = normals_row[u];
       Eigen::Vector3d normal(nc[0], nc[1], nc[2]);
-      const Eigen::Vector3d view = -intrinsics.Unproject(u, v, 1.0).normalized();
+      const Eigen::Vector3d view = -unit_rays.col(static_cast<Eigen::Index>(v) * w + u);
       if (normal.dot(view) < 0) normal = -normal;  // inner sides (mug, bowl) face the camera
       Eigen::Vector3d albedo;
       double specular = 0.0;
@@ -495,6 +497,8 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     cv::Mat noisy = frame.depth_m.clone();
     for (int v = 0; v < h; ++v) {
       const float* clean_row = out.depth_clean_m.ptr<float>(v);
+      const float* clean_above = out.depth_clean_m.ptr<float>(std::max(v - 1, 0));
+      const float* clean_below = out.depth_clean_m.ptr<float>(std::min(v + 1, h - 1));
       const cv::Vec3f* normals_row = images.normals_in_camera.ptr<cv::Vec3f>(v);
       float* noisy_row = noisy.ptr<float>(v);
       for (int u = 0; u < w; ++u) {
@@ -502,21 +506,17 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
         if (z <= 0.0f) continue;
         // Grazing angle.
         const cv::Vec3f nc = normals_row[u];
-        const Eigen::Vector3d ray = intrinsics.Unproject(u, v, 1.0).normalized();
+        const Eigen::Vector3d ray = unit_rays.col(static_cast<Eigen::Index>(v) * w + u);
         const double cosine = std::min(1.0, std::abs(ray.dot(Eigen::Vector3d(nc[0], nc[1], nc[2]))));
         double p_grazing = 0.0;
         if (cosine < cos_grazing_start) {  // acos only where it matters
           const double angle = std::acos(cosine) / kDegrees;
           p_grazing = std::clamp((angle - s.grazing_start_deg) / (s.grazing_end_deg - s.grazing_start_deg), 0.0, 1.0);
         }
-        // Depth edge.
-        bool edge = false;
-        for (const auto& [du, dv] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
-          const int uu = u + du, vv = v + dv;
-          if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-          const float zn = out.depth_clean_m.at<float>(vv, uu);
-          edge = edge || zn <= 0.0f || std::abs(zn - z) > s.edge_jump_m;
-        }
+        // Depth edge: a 4-neighbour without depth or beyond the jump.
+        auto far_from = [&](float zn) { return zn <= 0.0f || std::abs(zn - z) > s.edge_jump_m; };
+        const bool edge = (u + 1 < w && far_from(clean_row[u + 1])) || (u > 0 && far_from(clean_row[u - 1])) ||
+                          (v + 1 < h && far_from(clean_below[u])) || (v > 0 && far_from(clean_above[u]));
         const double drop = 1.0 - (1.0 - p_grazing) * (1.0 - (edge ? s.edge_dropout : 0.0));
         if (drop > 0.0 && pixel_rng.uniform(0.0, 1.0) < drop) {
           noisy_row[u] = 0.0f;
