@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <zlib.h>
 
 namespace gcasp {
@@ -191,6 +192,62 @@ TEST(PngWriterTest, SixteenBitSamplesAreBigEndian) {
   EXPECT_EQ(png[row + 3], 0x00);  // Sub: 0x12 - 0x12
   EXPECT_EQ(png[row + 4], 0x01);  // 0x35 - 0x34
   EXPECT_TRUE(SamePixels(depth, Decode(png)));
+}
+
+// zlib's own Z_RLE stream of `data` (level 1), for comparing sizes.
+std::vector<uint8_t> ZlibRunLength(const std::vector<uint8_t>& data) {
+  z_stream z{};
+  EXPECT_EQ(deflateInit2(&z, 1, Z_DEFLATED, 15, 8, Z_RLE), Z_OK);
+  std::vector<uint8_t> out(deflateBound(&z, static_cast<uLong>(data.size())));
+  z.next_in = const_cast<Bytef*>(data.data());
+  z.avail_in = static_cast<uInt>(data.size());
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(out.size());
+  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
+
+// Run-length is gcasp's own coder too (matches at distance one, dynamic
+// blocks of up to 32768 symbols): zlib's inflate gives back the filtered
+// rows for runs longer than a match (258), runs across rows, a whole image
+// of one value, a mask-like image (a few flat regions), and noise with
+// short runs over several blocks; the files within 3 % of zlib's Z_RLE.
+TEST(PngWriterTest, RunLengthStreamsInflateWithZlibAndMatchItsSize) {
+  std::vector<cv::Mat> images;
+  images.push_back(cv::Mat(300, 400, CV_8UC1, cv::Scalar(0)));
+  {
+    cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(255));
+    cv::circle(mask, {200, 200}, 90, cv::Scalar(1), cv::FILLED);
+    cv::rectangle(mask, {350, 100}, {600, 420}, cv::Scalar(2), cv::FILLED);
+    cv::ellipse(mask, {300, 380}, {120, 50}, 30, 0, 360, cv::Scalar(3), cv::FILLED);
+    images.push_back(mask);
+  }
+  {
+    cv::Mat coord(240, 320, CV_8UC3, cv::Scalar::all(0));
+    for (int v = 60; v < 200; ++v)
+      for (int u = 80; u < 260; ++u) coord.at<cv::Vec3b>(v, u) = cv::Vec3b(u - 80, v - 60, (u + v) / 3);
+    images.push_back(coord);
+  }
+  {
+    cv::Mat runs(400, 500, CV_8UC1);
+    std::mt19937 rng(9);
+    for (int v = 0; v < runs.rows; ++v)
+      for (int u = 0; u < runs.cols; ++u) runs.at<uint8_t>(v, u) = rng() % 4 == 0 ? static_cast<uint8_t>(rng()) : 0;
+    images.push_back(runs);  // ~200k bytes, many symbols: several blocks
+  }
+  images.push_back(RandomImage(CV_16UC1, 50, 70, 11));
+  for (size_t c = 0; c < images.size(); ++c) {
+    const std::vector<uint8_t> png = EncodePng(images[c], {.strategy = PngStrategy::kRunLength});
+    EXPECT_TRUE(SamePixels(images[c], Decode(png))) << "case " << c;
+    std::vector<uint8_t> inflated, filtered;
+    ASSERT_TRUE(Inflate(IdatStream(png), &inflated)) << "case " << c;
+    ASSERT_TRUE(Inflate(IdatStream(EncodePng(images[c], {.compression_level = 0})), &filtered)) << "case " << c;
+    EXPECT_EQ(inflated, filtered) << "case " << c;
+    const size_t zlib_size = ZlibRunLength(filtered).size();
+    EXPECT_LT(IdatStream(png).size(), zlib_size * 1.03 + 16) << "case " << c << ": zlib " << zlib_size;
+  }
 }
 
 TEST(PngWriterTest, EveryCompressionLevelDecodesAndHigherLevelsAreNotLarger) {

@@ -1,6 +1,9 @@
 #include "gcasp/io/png_writer.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -191,21 +194,65 @@ class BitWriter {
 
 // Input bytes per deflate block of HuffmanOnlyStream, each with its own code.
 constexpr size_t kHuffmanBlockBytes = size_t{1} << 16;
+constexpr int kEndOfBlock = 256;
+// A dynamic block's header (PutDynamicHeader: 17 bits, 19 code-length
+// lengths of 3 bits, at most 288 code lengths of at most 7 bits each, a
+// zero run's 7 + 7 bits standing for 3 or more) and its end (15 bits).
+constexpr size_t kMaxBlockOverheadBits = 17 + 19 * 3 + 288 * 7 + 15;
+
+// A dynamic block's header (RFC 1951, 3.2.7): BFINAL, BTYPE, the code sizes,
+// the code-length code, then the literal/length and distance code lengths
+// as code-length symbols (0-15, and 17 and 18 for runs of zeros).
+void PutDynamicHeader(bool final, const std::vector<uint8_t>& literal_lengths, const std::vector<uint8_t>& distance_lengths,
+                      BitWriter* writer) {
+  // Lengths of the code-length alphabet, in the order the header sends them.
+  constexpr int kLengthOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
+  std::vector<uint8_t> all_lengths = literal_lengths;
+  all_lengths.insert(all_lengths.end(), distance_lengths.begin(), distance_lengths.end());
+  // The lengths as (symbol, extra bits' value) pairs.
+  std::vector<std::pair<uint8_t, uint8_t>> symbols;
+  for (size_t i = 0; i < all_lengths.size();) {
+    size_t zeros = 0;
+    while (all_lengths[i] == 0 && i + zeros < all_lengths.size() && all_lengths[i + zeros] == 0 && zeros < 138) ++zeros;
+    if (zeros >= 11) {
+      symbols.push_back({18, static_cast<uint8_t>(zeros - 11)});
+    } else if (zeros >= 3) {
+      symbols.push_back({17, static_cast<uint8_t>(zeros - 3)});
+    } else {
+      symbols.push_back({all_lengths[i], 0});
+      zeros = 1;
+    }
+    i += zeros;
+  }
+  std::vector<uint32_t> length_frequencies(19, 0);
+  for (const auto& [symbol, extra] : symbols) ++length_frequencies[symbol];
+  const std::vector<uint8_t> length_lengths = HuffmanLengths(length_frequencies, 7);
+  const std::vector<uint32_t> length_codes = CanonicalCodes(length_lengths);
+  int num_length_lengths = 19;
+  while (num_length_lengths > 4 && length_lengths[kLengthOrder[num_length_lengths - 1]] == 0) --num_length_lengths;
+  writer->Put(final ? 1 : 0, 1);                                           // BFINAL
+  writer->Put(2, 2);                                                       // BTYPE: dynamic Huffman
+  writer->Put(static_cast<uint32_t>(literal_lengths.size() - 257), 5);     // HLIT
+  writer->Put(static_cast<uint32_t>(distance_lengths.size() - 1), 5);      // HDIST
+  writer->Put(static_cast<uint32_t>(num_length_lengths - 4), 4);           // HCLEN
+  for (int k = 0; k < num_length_lengths; ++k) writer->Put(length_lengths[kLengthOrder[k]], 3);
+  for (const auto& [symbol, extra] : symbols) {
+    writer->Put(length_codes[symbol], length_lengths[symbol]);
+    if (symbol == 17) writer->Put(extra, 3);
+    if (symbol == 18) writer->Put(extra, 7);
+  }
+}
 
 // A zlib stream (RFC 1950) of `data` coded as literals only: one dynamic
 // Huffman block (RFC 1951, 3.2.7) per kHuffmanBlockBytes. The form of
 // zlib's Z_HUFFMAN_ONLY output (whose blocks hold 16k literals), ~3x faster
 // (see png_writer.h).
 std::vector<uint8_t> HuffmanOnlyStream(const std::vector<uint8_t>& data) {
-  // At most 15 bits per byte, and per block its end and a header of at
-  // most 17 + 19 x 3 + 259 x 7 bits.
+  // At most 15 bits per byte, and per block its end and a header.
   const size_t num_blocks = std::max<size_t>(1, (data.size() + kHuffmanBlockBytes - 1) / kHuffmanBlockBytes);
-  std::vector<uint8_t> out(2 + (15 * data.size() + 2000 * num_blocks) / 8 + 16);
+  std::vector<uint8_t> out(2 + (15 * data.size() + kMaxBlockOverheadBits * num_blocks) / 8 + 16);
   out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window, "fastest"
   BitWriter writer(out.data() + 2);
-  constexpr int kEndOfBlock = 256;
-  // Lengths of the code-length alphabet, in the order the header sends them.
-  constexpr int kLengthOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
   size_t begin = 0;
   do {
     const size_t end = std::min(data.size(), begin + kHuffmanBlockBytes);
@@ -214,26 +261,9 @@ std::vector<uint8_t> HuffmanOnlyStream(const std::vector<uint8_t>& data) {
     frequencies[kEndOfBlock] = 1;
     const std::vector<uint8_t> literal_lengths = HuffmanLengths(frequencies, 15);
     const std::vector<uint32_t> literal_codes = CanonicalCodes(literal_lengths);
-    // The lengths of the 257 literal/length codes and of two distance
-    // codes (one bit each: unused, but decoders expect a complete code, as
-    // zlib writes it), sent as code-length symbols 0-15 (no run codes).
-    std::vector<uint8_t> all_lengths = literal_lengths;
-    all_lengths.push_back(1);
-    all_lengths.push_back(1);
-    std::vector<uint32_t> length_frequencies(19, 0);
-    for (uint8_t length : all_lengths) ++length_frequencies[length];
-    const std::vector<uint8_t> length_lengths = HuffmanLengths(length_frequencies, 7);
-    const std::vector<uint32_t> length_codes = CanonicalCodes(length_lengths);
-    int num_length_lengths = 19;
-    while (num_length_lengths > 4 && length_lengths[kLengthOrder[num_length_lengths - 1]] == 0) --num_length_lengths;
-
-    writer.Put(end == data.size() ? 1 : 0, 1);  // BFINAL
-    writer.Put(2, 2);                           // BTYPE: dynamic Huffman
-    writer.Put(257 - 257, 5);                   // HLIT
-    writer.Put(2 - 1, 5);                       // HDIST
-    writer.Put(static_cast<uint32_t>(num_length_lengths - 4), 4);
-    for (int k = 0; k < num_length_lengths; ++k) writer.Put(length_lengths[kLengthOrder[k]], 3);
-    for (uint8_t length : all_lengths) writer.Put(length_codes[length], length_lengths[length]);
+    // 257 literal/length codes and two distance codes (one bit each:
+    // unused, but decoders expect a complete code, as zlib writes it).
+    PutDynamicHeader(end == data.size(), literal_lengths, {1, 1}, &writer);
     for (size_t i = begin; i < end; ++i) writer.Put(literal_codes[data[i]], literal_lengths[data[i]]);
     writer.Put(literal_codes[kEndOfBlock], literal_lengths[kEndOfBlock]);
     begin = end;
@@ -244,10 +274,112 @@ std::vector<uint8_t> HuffmanOnlyStream(const std::vector<uint8_t>& data) {
   return out;
 }
 
-// The zlib stream of `data`: HuffmanOnlyStream, else one deflate call.
+// Deflate's length symbols (RFC 1951, 3.2.5) by match length 3-258: the
+// symbol's index above 257, its extra bits and their value.
+struct LengthSymbol {
+  uint8_t index, extra_bits;
+  uint8_t extra;
+};
+constexpr std::array<LengthSymbol, 259> kLengthSymbols = [] {
+  constexpr int kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                             31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+  constexpr int kExtraBits[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+  std::array<LengthSymbol, 259> table{};
+  for (int length = 3; length <= 258; ++length) {
+    int k = 28;
+    while (kBase[k] > length) --k;
+    table[length] = {static_cast<uint8_t>(k), static_cast<uint8_t>(kExtraBits[k]), static_cast<uint8_t>(length - kBase[k])};
+  }
+  return table;
+}();
+
+// Symbols per deflate block of RunLengthStream, each block with its own code.
+constexpr size_t kRunLengthBlockSymbols = size_t{1} << 15;
+
+// A zlib stream of `data` with matches at distance one only, as zlib's
+// Z_RLE finds them (greedily: a run of three or more repeats of the byte
+// before, up to 258, is a match), in dynamic Huffman blocks of up to
+// kRunLengthBlockSymbols symbols. ~2x faster than zlib's (see
+// png_writer.h).
+std::vector<uint8_t> RunLengthStream(const std::vector<uint8_t>& data) {
+  // A block's symbols: a literal byte, or a run (kRun | its length).
+  constexpr uint16_t kRun = 0x8000;
+  std::vector<uint16_t> symbols;
+  symbols.reserve(std::min(data.size(), kRunLengthBlockSymbols));
+  // At most 15 bits per literal byte and 15 + 5 + 1 per run (of three
+  // bytes or more), and per block its end and a header.
+  const size_t max_blocks = data.size() / kRunLengthBlockSymbols + 1;
+  std::vector<uint8_t> out(2 + (15 * data.size() + kMaxBlockOverheadBits * max_blocks) / 8 + 16);
+  out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window, "fastest"
+  BitWriter writer(out.data() + 2);
+  const size_t n = data.size();
+  size_t i = 0;
+  do {
+    symbols.clear();
+    std::vector<uint32_t> frequencies(286, 0);
+    while (i < n && symbols.size() < kRunLengthBlockSymbols) {
+      size_t run = 0;
+      if (i > 0) {
+        // Repeats of data[i - 1] from i, eight bytes at a time.
+        const size_t limit = std::min<size_t>(258, n - i);
+        const uint64_t pattern = 0x0101010101010101ull * data[i - 1];
+        while (run + 8 <= limit) {
+          uint64_t word;
+          std::memcpy(&word, data.data() + i + run, 8);
+          const uint64_t differ = word ^ pattern;  // little-endian: the first byte lowest
+          if (differ != 0) {
+            run += static_cast<size_t>(std::countr_zero(differ)) / 8;
+            break;
+          }
+          run += 8;
+        }
+        if (run + 8 > limit) {
+          while (run < limit && data[i + run] == data[i - 1]) ++run;
+        }
+        run = std::min(run, limit);
+      }
+      if (run >= 3) {
+        symbols.push_back(static_cast<uint16_t>(kRun | run));
+        ++frequencies[257 + kLengthSymbols[run].index];
+        i += run;
+      } else {
+        symbols.push_back(data[i]);
+        ++frequencies[data[i]];
+        ++i;
+      }
+    }
+    frequencies[kEndOfBlock] = 1;
+    std::vector<uint8_t> literal_lengths = HuffmanLengths(frequencies, 15);
+    while (literal_lengths.size() > 257 && literal_lengths.back() == 0) literal_lengths.pop_back();
+    const std::vector<uint32_t> literal_codes = CanonicalCodes(literal_lengths);
+    // Distance code 0 (distance one) and an unused one: a complete code of
+    // one bit each.
+    PutDynamicHeader(i == n, literal_lengths, {1, 1}, &writer);
+    for (const uint16_t symbol : symbols) {
+      if (symbol & kRun) {
+        const LengthSymbol& length = kLengthSymbols[symbol & ~kRun];
+        writer.Put(literal_codes[257 + length.index], literal_lengths[257 + length.index]);
+        writer.Put(length.extra, length.extra_bits);
+        writer.Put(0, 1);  // distance code 0: distance one
+      } else {
+        writer.Put(literal_codes[symbol], literal_lengths[symbol]);
+      }
+    }
+    writer.Put(literal_codes[kEndOfBlock], literal_lengths[kEndOfBlock]);
+  } while (i < n);
+  out.resize(static_cast<size_t>(writer.Flush() - out.data()));
+  const uint32_t checksum = static_cast<uint32_t>(adler32(1L, data.data(), static_cast<uInt>(data.size())));
+  PutBigEndian32(checksum, &out);
+  return out;
+}
+
+// The zlib stream of `data`: HuffmanOnlyStream or RunLengthStream, else one
+// deflate call.
 std::vector<uint8_t> Compress(const std::vector<uint8_t>& data, const PngOptions& options) {
-  if (options.strategy == PngStrategy::kHuffmanOnly && options.compression_level > 0) return HuffmanOnlyStream(data);
-  // (Huffman-only arrives here at level 0 only, which stores whatever the strategy.)
+  if (options.compression_level > 0 && options.strategy == PngStrategy::kHuffmanOnly) return HuffmanOnlyStream(data);
+  if (options.compression_level > 0 && options.strategy == PngStrategy::kRunLength) return RunLengthStream(data);
+  // (Huffman-only and run-length arrive here at level 0 only, which stores
+  // whatever the strategy.)
   const int strategy = options.strategy == PngStrategy::kDefault ? Z_DEFAULT_STRATEGY : Z_RLE;
   z_stream stream{};
   if (deflateInit2(&stream, options.compression_level, Z_DEFLATED, 15, 8, strategy) != Z_OK) {

@@ -1,6 +1,6 @@
 // PNG encoding for the data engine's frames: the scanline filter PNG calls
-// "Sub", then zlib or, for Huffman-only coding, gcasp's own literal coder;
-// written without libpng. Files are standard PNG (non-interlaced, one IDAT
+// "Sub", then gcasp's own deflate coders for Huffman-only and run-length
+// coding, zlib for its default search; written without libpng. Files are standard PNG (non-interlaced, one IDAT
 // chunk) that any reader, OpenCV's included, decodes to the same pixels;
 // for other formats use WriteImageAtomically.
 //
@@ -12,10 +12,13 @@
 // for; in one process on a frame's colour image (640x480, noisy) it took
 // 7.0-7.3 ms against 2.3-2.6 here, the file 0.3 % smaller here, and on the
 // noisy 16-bit depth 4.4-6.3 ms (run-length) against 1.5-2.5, the file
-// -3 % to +22 % (+1.7 % over 8 frames). Run-length (zlib) stays for flat
-// images: masks 0.4 ms, coordinate maps 2.2 ms, noise-free depth. libdeflate
-// (level 1) was tried: faster on depth (3.1 ms), not on the others, and 8 %
-// larger colour files.
+// -3 % to +22 % (+1.7 % over 8 frames). Run-length, for flat images
+// (masks, coordinate maps, noise-free depth), is gcasp's own too, for the
+// same reason: on 8 frames' masks 0.21 ms per file (filter and CRC
+// included) against 0.49 for zlib's Z_RLE deflate alone, coordinate maps
+// 1.24 against 2.19, the files 1.1-1.7 % larger. libdeflate (level 1) was
+// tried: faster on depth (3.1 ms), not on the others, and 8 % larger
+// colour files.
 #pragma once
 
 #include <cstdint>
@@ -26,10 +29,12 @@
 
 namespace gcasp {
 
-// The match search (zlib's deflateInit2 strategies).
+// The match search (after zlib's deflateInit2 strategies).
 enum class PngStrategy {
-  // Matches at distance one only (Z_RLE): fast, and small on flat regions
-  // (masks, coordinate maps, noise-free depth).
+  // Matches at distance one only, as zlib's Z_RLE finds them (gcasp's own
+  // coder, dynamic blocks of up to 32768 symbols; see above): fast, and
+  // small on flat regions (masks, coordinate maps, noise-free depth).
+  // Level 0 still stores.
   kRunLength,
   // No matches: literals only, in dynamic Huffman blocks of 64 KiB (gcasp's
   // own coder, not zlib's; see above). The fastest on noisy images (colour
@@ -42,7 +47,7 @@ enum class PngStrategy {
 
 struct PngOptions {
   // zlib's compression level: 0 (stored) to 9 (smallest, slowest);
-  // Huffman-only codes alike at every level above 0.
+  // run-length and Huffman-only code alike at every level above 0.
   int compression_level = 1;
   // The match search; see PngStrategy.
   PngStrategy strategy = PngStrategy::kRunLength;
