@@ -101,13 +101,7 @@ TEST(IntrinsicsTest, UnprojectFollowsThePinholeModel) {
 }
 
 TEST(IntrinsicsTest, UnitRaysAreTheNormalisedUnprojectionsBitForBit) {
-  Intrinsics intrinsics;
-  intrinsics.width = 7;
-  intrinsics.height = 5;
-  intrinsics.fx = 591.0125;
-  intrinsics.fy = 590.16775;
-  intrinsics.cx = 3.3;
-  intrinsics.cy = 1.7;
+  Intrinsics intrinsics{.width = 7, .height = 5, .fx = 591.0125, .fy = 590.16775, .cx = 3.3, .cy = 1.7};
   const Eigen::Matrix3Xd rays = intrinsics.UnitRays();
   ASSERT_EQ(rays.cols(), 35);
   for (int v = 0; v < 5; ++v) {

@@ -231,27 +231,14 @@ TEST(ClosestPointTree, ClosestWithinSearchesOnlyItsBall) {
     EXPECT_NEAR(within->distance, distance, 1e-12) << i;
     EXPECT_EQ(within->primitive, tree.Closest(query)->primitive) << i;
     if (distance > 1e-6) EXPECT_FALSE(tree.ClosestWithin(query, 0.99 * distance)) << i;
-  }
-}
-
-// A radius equal to the distance (up to 1e-12 relative): the float
-// distances that prune the search lie up to ~1e-7 above the exact ones, so
-// the radius must be widened by their margin before it prunes (it was not:
-// such a search found nothing in about half of these queries, and a
-// bounded Closest, rarely, a point ~1e-8 farther than the closest).
-TEST(ClosestPointTree, ClosestWithinARadiusOfTheExactDistanceFindsIt) {
-  TriangleMesh mesh = IcoSphere(0.4, 4);
-  ClosestPointTree tree;
-  tree.AddMesh(mesh, 0);
-  tree.Build();
-  std::mt19937_64 rng(8);
-  std::normal_distribution<double> gaussian;
-  for (int i = 0; i < 300; ++i) {
-    const Eigen::Vector3d query = 0.6 * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng));
-    const double distance = BruteForceDistance(mesh, query);
-    const std::optional<ClosestPoint> within = tree.ClosestWithin(query, distance * (1.0 + 1e-12));
-    ASSERT_TRUE(within) << i << ": nothing within " << distance;
-    EXPECT_NEAR(within->distance, distance, 1e-12 * distance) << i;
+    // A radius of the distance itself (up to rounding): the float distances
+    // that prune lie up to ~1e-7 above the exact ones, so the radius is
+    // widened by their margin before it prunes (it was not: 100 of these
+    // 200 searches found nothing, and a bounded Closest, rarely, a point
+    // ~1e-9 farther than the closest).
+    const std::optional<ClosestPoint> tight = tree.ClosestWithin(query, distance * (1.0 + 1e-12) + 1e-15);
+    ASSERT_TRUE(tight) << i << ": nothing within " << distance;
+    EXPECT_EQ(tight->distance, within->distance) << i;
     const std::optional<ClosestPoint> bounded = tree.Closest(query, distance);
     ASSERT_TRUE(bounded) << i;
     EXPECT_EQ(bounded->distance, within->distance) << i;

@@ -32,7 +32,8 @@ struct Intrinsics {
     return {(u - cx) * z / fx, (v - cy) * z / fy, z};
   }
   // The unit direction of the ray through every pixel, Unproject(u, v, 1)
-  // normalised (the same doubles), in column v * width + u.
+  // normalised (the same doubles), in column v * width + u. Throws as
+  // Check.
   Eigen::Matrix3Xd UnitRays() const;
   // The pixel where a point in the camera frame projects (z must be > 0).
   Eigen::Vector2d Project(const Eigen::Vector3d& point_in_camera) const {

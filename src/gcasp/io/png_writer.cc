@@ -213,7 +213,7 @@ void PutDynamicHeader(bool final, const std::vector<uint8_t>& literal_lengths, c
   std::vector<std::pair<uint8_t, uint8_t>> symbols;
   for (size_t i = 0; i < all_lengths.size();) {
     size_t zeros = 0;
-    while (all_lengths[i] == 0 && i + zeros < all_lengths.size() && all_lengths[i + zeros] == 0 && zeros < 138) ++zeros;
+    while (i + zeros < all_lengths.size() && all_lengths[i + zeros] == 0 && zeros < 138) ++zeros;
     if (zeros >= 11) {
       symbols.push_back({18, static_cast<uint8_t>(zeros - 11)});
     } else if (zeros >= 3) {
@@ -336,7 +336,6 @@ std::vector<uint8_t> RunLengthStream(const std::vector<uint8_t>& data) {
         if (run + 8 > limit) {
           while (run < limit && data[i + run] == data[i - 1]) ++run;
         }
-        run = std::min(run, limit);
       }
       if (run >= 3) {
         symbols.push_back(static_cast<uint16_t>(kRun | run));

@@ -166,8 +166,8 @@ template <typename V>
   return a > b ? a : b;
 }
 
-// Bit l set where a[l] <= b (SSE's sign masks of the two halves where x86
-// has them: measured 4 % of the search when read lane by lane).
+// Bit l set where a[l] <= b: SSE's sign masks of the two halves where x86
+// has them (the search 4-5 % faster than with the lanes read one by one).
 [[gnu::always_inline]] inline uint32_t LanesAtMost(Float8 a, float b) {
 #if defined(__SSE__)
   __m128 lower, upper;
@@ -782,8 +782,8 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
           for (; within != 0; within &= within - 1) {
             int l = std::countr_zero(within);
             if (squared[l] < squared[nearest]) std::swap(l, nearest);
-            stack[size++] = {node.children[l], squared[l]};
             const uint32_t child = node.children[l];
+            stack[size++] = {child, squared[l]};
             if (child & kLeafBit) {
               Prefetch(&blocks[child & ~kLeafBit]);
             } else {

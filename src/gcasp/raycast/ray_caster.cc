@@ -182,8 +182,15 @@ int RayCaster::CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector
 }
 
 DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world) const {
+  return Render(intrinsics, camera_from_world, intrinsics.UnitRays());
+}
+
+DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world,
+                              const Eigen::Matrix3Xd& unit_rays) const {
   impl_->RequireCommitted();
   intrinsics.Check();
+  CHECK_EQ(unit_rays.cols(), static_cast<Eigen::Index>(intrinsics.width) * intrinsics.height)
+      << "Render: unit_rays must be the intrinsics' UnitRays()";
   CHECK(std::abs(camera_from_world.scale - 1.0) < 1e-9) << "Render needs a rigid camera_from_world";
   const Sim3d world_from_camera = camera_from_world.Inverse();
   const Eigen::Matrix3d world_from_camera_rotation = world_from_camera.RotationMatrix();
@@ -194,12 +201,6 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
   out.ids = cv::Mat(intrinsics.height, intrinsics.width, CV_32SC1, cv::Scalar(-1));
   out.points_in_world = cv::Mat(intrinsics.height, intrinsics.width, CV_32FC3, cv::Scalar::all(0));
   out.normals_in_camera = cv::Mat(intrinsics.height, intrinsics.width, CV_32FC3, cv::Scalar::all(0));
-  // Unproject's x and y at z = 1 by column and by row (the same doubles as
-  // per pixel: (u - cx) * 1 / fx is (u - cx) / fx), so that a ray costs its
-  // normalisation only.
-  std::vector<double> unit_x(static_cast<size_t>(intrinsics.width)), unit_y(static_cast<size_t>(intrinsics.height));
-  for (int u = 0; u < intrinsics.width; ++u) unit_x[u] = (u - intrinsics.cx) / intrinsics.fx;
-  for (int v = 0; v < intrinsics.height; ++v) unit_y[v] = (v - intrinsics.cy) / intrinsics.fy;
   // Coherent primary rays in packets of 4x4 pixels (rtcIntersect16).
   const int tiles_x = (intrinsics.width + 3) / 4, tiles_y = (intrinsics.height + 3) / 4;
 #pragma omp parallel for schedule(dynamic, 4)
@@ -212,8 +213,8 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
       const int u = u0 + k % 4, v = v0 + k / 4;
       valid[k] = u < intrinsics.width && v < intrinsics.height ? -1 : 0;
       // (Lanes beyond the image, not traced, take the optical axis.)
-      const Eigen::Vector3d ray_in_camera =
-          valid[k] ? Eigen::Vector3d(unit_x[u], unit_y[v], 1.0).normalized() : Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d ray_in_camera = valid[k] ? Eigen::Vector3d(unit_rays.col(static_cast<Eigen::Index>(v) * intrinsics.width + u))
+                                                     : Eigen::Vector3d::UnitZ();
       directions_in_camera[k] = ray_in_camera;
       directions_in_world[k] = world_from_camera_rotation * ray_in_camera;
       const Eigen::Vector3d& d = directions_in_world[k];

@@ -78,6 +78,11 @@ class RayCaster {
   // Casts one ray per pixel centre of a camera at camera_from_world (a rigid
   // transform; scale must be 1). Parallel over rows (OpenMP).
   DepthImages Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world) const;
+  // The same with the pixels' rays given: `unit_rays` is
+  // intrinsics.UnitRays(), computed once for several renders (aborts when
+  // it has not one column per pixel).
+  DepthImages Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world,
+                     const Eigen::Matrix3Xd& unit_rays) const;
 
  private:
   struct Impl;

@@ -378,6 +378,9 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const Placed& p : placed) centroid += p.world_from_object.translation;
   centroid /= static_cast<double>(placed.size());
+  // Each pixel's unit ray (camera frame), for the renders, the shading and
+  // the sensor.
+  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
   DepthImages images;
   for (int attempt = 0; attempt < 8; ++attempt) {
     const double distance = Uniform(rng, options.min_camera_distance_m, options.max_camera_distance_m);
@@ -389,7 +392,7 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     const Sim3d roll(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(Uniform(rng, -5, 5) * kDegrees, Eigen::Vector3d::UnitZ())),
                      Eigen::Vector3d::Zero());
     out.camera_from_world = roll * CameraLookAt(eye, target);
-    images = caster.Render(intrinsics, out.camera_from_world);
+    images = caster.Render(intrinsics, out.camera_from_world, unit_rays);
     // Pixels per id in one pass over the id image.
     std::vector<int> pixels;
     for (int v = 0; v < images.ids.rows; ++v) {
@@ -430,8 +433,6 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   const Eigen::Vector3d floor_color = UniformVector(rng, {0.2, 0.2, 0.2}, {0.5, 0.45, 0.4});
   const Eigen::Vector3d wall_color = UniformVector(rng, {0.6, 0.6, 0.6}, {0.95, 0.95, 0.9});
   const double grain = Uniform(rng, 20, 60);
-  // Each pixel's unit ray (camera frame), for the shading and the sensor.
-  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
   for (int v = 0; v < h; ++v) {
     const int32_t* ids_row = images.ids.ptr<int32_t>(v);
     const cv::Vec3f* points_row = images.points_in_world.ptr<cv::Vec3f>(v);
