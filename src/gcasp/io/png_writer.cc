@@ -203,8 +203,8 @@ constexpr size_t kMaxBlockOverheadBits = 17 + 19 * 3 + 288 * 7 + 15;
 // A dynamic block's header (RFC 1951, 3.2.7): BFINAL, BTYPE, the code sizes,
 // the code-length code, then the literal/length and distance code lengths
 // as code-length symbols (0-15, and 17 and 18 for runs of zeros).
-void PutDynamicHeader(bool final, const std::vector<uint8_t>& literal_lengths, const std::vector<uint8_t>& distance_lengths,
-                      BitWriter* writer) {
+void PutDynamicHeader(bool final, const std::vector<uint8_t>& literal_lengths,
+                      const std::vector<uint8_t>& distance_lengths, BitWriter* writer) {
   // Lengths of the code-length alphabet, in the order the header sends them.
   constexpr int kLengthOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
   std::vector<uint8_t> all_lengths = literal_lengths;
@@ -283,12 +283,14 @@ struct LengthSymbol {
 constexpr std::array<LengthSymbol, 259> kLengthSymbols = [] {
   constexpr int kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
                              31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-  constexpr int kExtraBits[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+  constexpr int kExtraBits[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                  2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
   std::array<LengthSymbol, 259> table{};
   for (int length = 3; length <= 258; ++length) {
     int k = 28;
     while (kBase[k] > length) --k;
-    table[length] = {static_cast<uint8_t>(k), static_cast<uint8_t>(kExtraBits[k]), static_cast<uint8_t>(length - kBase[k])};
+    table[length] = {static_cast<uint8_t>(k), static_cast<uint8_t>(kExtraBits[k]),
+                     static_cast<uint8_t>(length - kBase[k])};
   }
   return table;
 }();

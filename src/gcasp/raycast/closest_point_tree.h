@@ -8,10 +8,11 @@
 // bounded by an axis-aligned box and an oriented one (the frame of its
 // area-weighted normal: thin on a smooth surface, so that the many patches
 // beside a query far from the surface are not visited). The search descends
-// into the nearest child first (depth first), collecting the triangles whose float distance
-// comes within a rounding margin of the best; those are then evaluated
-// exactly in double (Ericson's test), so that the answer is the exact
-// closest point (ties: the larger triangle) whatever the rounding. Why not
+// into the nearest child first (depth first), collecting the triangles
+// whose float distance comes within a rounding margin of the best; those
+// are then evaluated exactly in double (Ericson's test), so that the answer
+// is the exact closest point (ties: the larger triangle) whatever the
+// rounding. Why not
 // Embree: on the data engine's meshes (`gcasp bench sdf`, a 215k-face mug,
 // 163840 queries, 2 cores) its point queries (rtcPointQuery, one callback
 // per primitive) took ~420 ms against ~190 ms here (measured before the

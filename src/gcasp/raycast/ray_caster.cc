@@ -213,8 +213,9 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
       const int u = u0 + k % 4, v = v0 + k / 4;
       valid[k] = u < intrinsics.width && v < intrinsics.height ? -1 : 0;
       // (Lanes beyond the image, not traced, take the optical axis.)
-      const Eigen::Vector3d ray_in_camera = valid[k] ? Eigen::Vector3d(unit_rays.col(static_cast<Eigen::Index>(v) * intrinsics.width + u))
-                                                     : Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d ray_in_camera =
+          valid[k] ? Eigen::Vector3d(unit_rays.col(static_cast<Eigen::Index>(v) * intrinsics.width + u))
+                   : Eigen::Vector3d::UnitZ();
       directions_in_camera[k] = ray_in_camera;
       directions_in_world[k] = world_from_camera_rotation * ray_in_camera;
       const Eigen::Vector3d& d = directions_in_world[k];
