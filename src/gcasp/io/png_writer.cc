@@ -192,8 +192,17 @@ class BitWriter {
   int count_ = 0;
 };
 
-// Input bytes per deflate block of HuffmanOnlyStream, each with its own code.
-constexpr size_t kHuffmanBlockBytes = size_t{1} << 16;
+// A Huffman code as deflate sends it: the lengths (HuffmanLengths) and
+// the codes (CanonicalCodes) by symbol.
+struct HuffmanCode {
+  std::vector<uint8_t> lengths;
+  std::vector<uint32_t> codes;
+
+  HuffmanCode(const std::vector<uint32_t>& frequencies, int max_length)
+      : lengths(HuffmanLengths(frequencies, max_length)), codes(CanonicalCodes(lengths)) {}
+  void Put(int symbol, BitWriter* writer) const { writer->Put(codes[symbol], lengths[symbol]); }
+};
+
 constexpr int kEndOfBlock = 256;
 // A dynamic block's header (PutDynamicHeader: 17 bits, 19 code-length
 // lengths of 3 bits, at most 288 code lengths of at most 7 bits each, a
@@ -201,14 +210,21 @@ constexpr int kEndOfBlock = 256;
 constexpr size_t kMaxBlockOverheadBits = 17 + 19 * 3 + 288 * 7 + 15;
 
 // A dynamic block's header (RFC 1951, 3.2.7): BFINAL, BTYPE, the code sizes,
-// the code-length code, then the literal/length and distance code lengths
-// as code-length symbols (0-15, and 17 and 18 for runs of zeros).
-void PutDynamicHeader(bool final, const std::vector<uint8_t>& literal_lengths,
-                      const std::vector<uint8_t>& distance_lengths, BitWriter* writer) {
+// the code-length code, then the literal/length code lengths (those past
+// the last used symbol left out, down to the 257 deflate requires) and the
+// distance code lengths as code-length symbols (0-15, and 17 and 18 for
+// runs of zeros). The distance code is distance code 0 (distance one) and
+// an unused one, one bit each: run-length uses the first, Huffman-only
+// neither, but decoders expect a complete code (as zlib writes it).
+void PutDynamicHeader(bool final, const HuffmanCode& literals, BitWriter* writer) {
+  constexpr uint8_t kDistanceLengths[2] = {1, 1};
   // Lengths of the code-length alphabet, in the order the header sends them.
   constexpr int kLengthOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
-  std::vector<uint8_t> all_lengths = literal_lengths;
-  all_lengths.insert(all_lengths.end(), distance_lengths.begin(), distance_lengths.end());
+  size_t num_literals = literals.lengths.size();
+  while (num_literals > 257 && literals.lengths[num_literals - 1] == 0) --num_literals;
+  std::vector<uint8_t> all_lengths(literals.lengths.begin(),
+                                   literals.lengths.begin() + static_cast<std::ptrdiff_t>(num_literals));
+  all_lengths.insert(all_lengths.end(), std::begin(kDistanceLengths), std::end(kDistanceLengths));
   // The lengths as (symbol, extra bits' value) pairs.
   std::vector<std::pair<uint8_t, uint8_t>> symbols;
   for (size_t i = 0; i < all_lengths.size();) {
@@ -226,52 +242,61 @@ void PutDynamicHeader(bool final, const std::vector<uint8_t>& literal_lengths,
   }
   std::vector<uint32_t> length_frequencies(19, 0);
   for (const auto& [symbol, extra] : symbols) ++length_frequencies[symbol];
-  const std::vector<uint8_t> length_lengths = HuffmanLengths(length_frequencies, 7);
-  const std::vector<uint32_t> length_codes = CanonicalCodes(length_lengths);
+  const HuffmanCode length_code(length_frequencies, 7);
   int num_length_lengths = 19;
-  while (num_length_lengths > 4 && length_lengths[kLengthOrder[num_length_lengths - 1]] == 0) --num_length_lengths;
-  writer->Put(final ? 1 : 0, 1);                                           // BFINAL
-  writer->Put(2, 2);                                                       // BTYPE: dynamic Huffman
-  writer->Put(static_cast<uint32_t>(literal_lengths.size() - 257), 5);     // HLIT
-  writer->Put(static_cast<uint32_t>(distance_lengths.size() - 1), 5);      // HDIST
-  writer->Put(static_cast<uint32_t>(num_length_lengths - 4), 4);           // HCLEN
-  for (int k = 0; k < num_length_lengths; ++k) writer->Put(length_lengths[kLengthOrder[k]], 3);
+  while (num_length_lengths > 4 && length_code.lengths[kLengthOrder[num_length_lengths - 1]] == 0) --num_length_lengths;
+  writer->Put(final ? 1 : 0, 1);                                        // BFINAL
+  writer->Put(2, 2);                                                    // BTYPE: dynamic Huffman
+  writer->Put(static_cast<uint32_t>(num_literals - 257), 5);            // HLIT
+  writer->Put(static_cast<uint32_t>(std::size(kDistanceLengths) - 1), 5);  // HDIST
+  writer->Put(static_cast<uint32_t>(num_length_lengths - 4), 4);        // HCLEN
+  for (int k = 0; k < num_length_lengths; ++k) writer->Put(length_code.lengths[kLengthOrder[k]], 3);
   for (const auto& [symbol, extra] : symbols) {
-    writer->Put(length_codes[symbol], length_lengths[symbol]);
+    length_code.Put(symbol, writer);
     if (symbol == 17) writer->Put(extra, 3);
     if (symbol == 18) writer->Put(extra, 7);
   }
 }
 
-// A zlib stream (RFC 1950) of `data` coded as literals only: one dynamic
-// Huffman block (RFC 1951, 3.2.7) per kHuffmanBlockBytes. The form of
-// zlib's Z_HUFFMAN_ONLY output (whose blocks hold 16k literals), ~3x faster
-// (see png_writer.h).
-std::vector<uint8_t> HuffmanOnlyStream(const std::vector<uint8_t>& data) {
-  // At most 15 bits per byte, and per block its end and a header.
-  const size_t num_blocks = std::max<size_t>(1, (data.size() + kHuffmanBlockBytes - 1) / kHuffmanBlockBytes);
-  std::vector<uint8_t> out(2 + (15 * data.size() + kMaxBlockOverheadBits * num_blocks) / 8 + 16);
+// A zlib stream (RFC 1950) of `data`: the header, the deflate blocks that
+// put_blocks(writer) writes (at most `max_bits` in all), then the Adler-32
+// of `data`.
+template <typename PutBlocks>
+std::vector<uint8_t> ZlibStream(const std::vector<uint8_t>& data, size_t max_bits, PutBlocks put_blocks) {
+  std::vector<uint8_t> out(2 + max_bits / 8 + 16);
   out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window, "fastest"
   BitWriter writer(out.data() + 2);
-  size_t begin = 0;
-  do {
-    const size_t end = std::min(data.size(), begin + kHuffmanBlockBytes);
-    std::vector<uint32_t> frequencies(257, 0);
-    for (size_t i = begin; i < end; ++i) ++frequencies[data[i]];
-    frequencies[kEndOfBlock] = 1;
-    const std::vector<uint8_t> literal_lengths = HuffmanLengths(frequencies, 15);
-    const std::vector<uint32_t> literal_codes = CanonicalCodes(literal_lengths);
-    // 257 literal/length codes and two distance codes (one bit each:
-    // unused, but decoders expect a complete code, as zlib writes it).
-    PutDynamicHeader(end == data.size(), literal_lengths, {1, 1}, &writer);
-    for (size_t i = begin; i < end; ++i) writer.Put(literal_codes[data[i]], literal_lengths[data[i]]);
-    writer.Put(literal_codes[kEndOfBlock], literal_lengths[kEndOfBlock]);
-    begin = end;
-  } while (begin < data.size());
+  put_blocks(&writer);
   out.resize(static_cast<size_t>(writer.Flush() - out.data()));
   const uint32_t checksum = static_cast<uint32_t>(adler32(1L, data.data(), static_cast<uInt>(data.size())));
   PutBigEndian32(checksum, &out);
   return out;
+}
+
+// Input bytes per deflate block of HuffmanOnlyStream, each with its own code.
+constexpr size_t kHuffmanBlockBytes = size_t{1} << 16;
+
+// A zlib stream of `data` coded as literals only: one dynamic Huffman block
+// (RFC 1951, 3.2.7) per kHuffmanBlockBytes. The form of zlib's
+// Z_HUFFMAN_ONLY output (whose blocks hold 16k literals), ~3x faster (see
+// png_writer.h).
+std::vector<uint8_t> HuffmanOnlyStream(const std::vector<uint8_t>& data) {
+  // At most 15 bits per byte, and per block its end and a header.
+  const size_t num_blocks = std::max<size_t>(1, (data.size() + kHuffmanBlockBytes - 1) / kHuffmanBlockBytes);
+  return ZlibStream(data, 15 * data.size() + kMaxBlockOverheadBits * num_blocks, [&](BitWriter* writer) {
+    size_t begin = 0;
+    do {
+      const size_t end = std::min(data.size(), begin + kHuffmanBlockBytes);
+      std::vector<uint32_t> frequencies(257, 0);
+      for (size_t i = begin; i < end; ++i) ++frequencies[data[i]];
+      frequencies[kEndOfBlock] = 1;
+      const HuffmanCode literals(frequencies, 15);
+      PutDynamicHeader(end == data.size(), literals, writer);
+      for (size_t i = begin; i < end; ++i) literals.Put(data[i], writer);
+      literals.Put(kEndOfBlock, writer);
+      begin = end;
+    } while (begin < data.size());
+  });
 }
 
 // Deflate's length symbols (RFC 1951, 3.2.5) by match length 3-258: the
@@ -304,74 +329,65 @@ constexpr size_t kRunLengthBlockSymbols = size_t{1} << 15;
 // kRunLengthBlockSymbols symbols. ~2x faster than zlib's (see
 // png_writer.h).
 std::vector<uint8_t> RunLengthStream(const std::vector<uint8_t>& data) {
-  // A block's symbols: a literal byte, or a run (kRun | its length).
-  constexpr uint16_t kRun = 0x8000;
-  std::vector<uint16_t> symbols;
-  symbols.reserve(std::min(data.size(), kRunLengthBlockSymbols));
   // At most 15 bits per literal byte and 15 + 5 + 1 per run (of three
   // bytes or more), and per block its end and a header.
   const size_t max_blocks = data.size() / kRunLengthBlockSymbols + 1;
-  std::vector<uint8_t> out(2 + (15 * data.size() + kMaxBlockOverheadBits * max_blocks) / 8 + 16);
-  out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window, "fastest"
-  BitWriter writer(out.data() + 2);
-  const size_t n = data.size();
-  size_t i = 0;
-  do {
-    symbols.clear();
-    std::vector<uint32_t> frequencies(286, 0);
-    while (i < n && symbols.size() < kRunLengthBlockSymbols) {
-      size_t run = 0;
-      if (i > 0) {
-        // Repeats of data[i - 1] from i, eight bytes at a time.
-        const size_t limit = std::min<size_t>(258, n - i);
-        const uint64_t pattern = 0x0101010101010101ull * data[i - 1];
-        while (run + 8 <= limit) {
-          uint64_t word;
-          std::memcpy(&word, data.data() + i + run, 8);
-          const uint64_t differ = word ^ pattern;  // little-endian: the first byte lowest
-          if (differ != 0) {
-            run += static_cast<size_t>(std::countr_zero(differ)) / 8;
-            break;
+  return ZlibStream(data, 15 * data.size() + kMaxBlockOverheadBits * max_blocks, [&](BitWriter* writer) {
+    // A block's symbols: a literal byte, or a run (kRun | its length).
+    constexpr uint16_t kRun = 0x8000;
+    std::vector<uint16_t> symbols;
+    symbols.reserve(std::min(data.size(), kRunLengthBlockSymbols));
+    const size_t n = data.size();
+    size_t i = 0;
+    do {
+      symbols.clear();
+      std::vector<uint32_t> frequencies(286, 0);
+      while (i < n && symbols.size() < kRunLengthBlockSymbols) {
+        size_t run = 0;
+        if (i > 0) {
+          // Repeats of data[i - 1] from i, eight bytes at a time.
+          const size_t limit = std::min<size_t>(258, n - i);
+          const uint64_t pattern = 0x0101010101010101ull * data[i - 1];
+          while (run + 8 <= limit) {
+            uint64_t word;
+            std::memcpy(&word, data.data() + i + run, 8);
+            const uint64_t differ = word ^ pattern;  // little-endian: the first byte lowest
+            if (differ != 0) {
+              run += static_cast<size_t>(std::countr_zero(differ)) / 8;
+              break;
+            }
+            run += 8;
           }
-          run += 8;
+          if (run + 8 > limit) {
+            while (run < limit && data[i + run] == data[i - 1]) ++run;
+          }
         }
-        if (run + 8 > limit) {
-          while (run < limit && data[i + run] == data[i - 1]) ++run;
+        if (run >= 3) {
+          symbols.push_back(static_cast<uint16_t>(kRun | run));
+          ++frequencies[257 + kLengthSymbols[run].index];
+          i += run;
+        } else {
+          symbols.push_back(data[i]);
+          ++frequencies[data[i]];
+          ++i;
         }
       }
-      if (run >= 3) {
-        symbols.push_back(static_cast<uint16_t>(kRun | run));
-        ++frequencies[257 + kLengthSymbols[run].index];
-        i += run;
-      } else {
-        symbols.push_back(data[i]);
-        ++frequencies[data[i]];
-        ++i;
+      frequencies[kEndOfBlock] = 1;
+      const HuffmanCode literals(frequencies, 15);
+      PutDynamicHeader(i == n, literals, writer);
+      for (const uint16_t symbol : symbols) {
+        if (symbol & kRun) {
+          const LengthSymbol& length = kLengthSymbols[symbol & ~kRun];
+          literals.Put(257 + length.index, writer);
+          writer->Put(length.extra, length.extra_bits);
+          writer->Put(0, 1);  // distance code 0: distance one
+        } else {
+          literals.Put(symbol, writer);
+        }
       }
-    }
-    frequencies[kEndOfBlock] = 1;
-    std::vector<uint8_t> literal_lengths = HuffmanLengths(frequencies, 15);
-    while (literal_lengths.size() > 257 && literal_lengths.back() == 0) literal_lengths.pop_back();
-    const std::vector<uint32_t> literal_codes = CanonicalCodes(literal_lengths);
-    // Distance code 0 (distance one) and an unused one: a complete code of
-    // one bit each.
-    PutDynamicHeader(i == n, literal_lengths, {1, 1}, &writer);
-    for (const uint16_t symbol : symbols) {
-      if (symbol & kRun) {
-        const LengthSymbol& length = kLengthSymbols[symbol & ~kRun];
-        writer.Put(literal_codes[257 + length.index], literal_lengths[257 + length.index]);
-        writer.Put(length.extra, length.extra_bits);
-        writer.Put(0, 1);  // distance code 0: distance one
-      } else {
-        writer.Put(literal_codes[symbol], literal_lengths[symbol]);
-      }
-    }
-    writer.Put(literal_codes[kEndOfBlock], literal_lengths[kEndOfBlock]);
-  } while (i < n);
-  out.resize(static_cast<size_t>(writer.Flush() - out.data()));
-  const uint32_t checksum = static_cast<uint32_t>(adler32(1L, data.data(), static_cast<uInt>(data.size())));
-  PutBigEndian32(checksum, &out);
-  return out;
+      literals.Put(kEndOfBlock, writer);
+    } while (i < n);
+  });
 }
 
 // The zlib stream of `data`: HuffmanOnlyStream or RunLengthStream, else one

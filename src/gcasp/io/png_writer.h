@@ -1,8 +1,9 @@
 // PNG encoding for the data engine's frames: the scanline filter PNG calls
 // "Sub", then gcasp's own deflate coders for Huffman-only and run-length
-// coding, zlib for its default search; written without libpng. Files are standard PNG (non-interlaced, one IDAT
-// chunk) that any reader, OpenCV's included, decodes to the same pixels;
-// for other formats use WriteImageAtomically.
+// coding, zlib for its default search; written without libpng. Files are
+// standard PNG (non-interlaced, one IDAT chunk) that any reader, OpenCV's
+// included, decodes to the same pixels; for other formats use
+// WriteImageAtomically.
 //
 // Why not cv::imwrite: with the same filter and zlib settings (level 1,
 // run-length strategy: its fastest path) OpenCV took 10.0 ms for a 640x480

@@ -251,6 +251,11 @@ float RoundDownLimit(double x) {
   }
   return RoundDown(x);
 }
+// A float above x >= 0 by a relative 1e-6 (infinity beyond float's range).
+float RoundUpLimit(double x) {
+  const double above = x * (1.0 + 1e-6);
+  return above < std::numeric_limits<float>::max() ? static_cast<float>(above) : std::numeric_limits<float>::infinity();
+}
 float RoundUp(double x) {
   const float f = static_cast<float>(x);
   return static_cast<double>(f) < x ? NextAbove(f) : f;
@@ -479,6 +484,13 @@ struct ClosestPointTree::Impl {
   // extent, not with how far the mesh lies from the origin.
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
 
+  // The squared limit for a distance known within `margins` times the
+  // rounding margins (see kExactRelativeMargin): what prunes the search.
+  double SquaredLimit(double distance, int margins) const {
+    const double widened = distance * (1.0 + margins * kExactRelativeMargin) + margins * margin;
+    return widened * widened;
+  }
+
   std::pair<const MeshData*, int> Triangle(int global) const {
     const auto it = std::upper_bound(first_triangle.begin(), first_triangle.end(), global);
     const size_t mesh = static_cast<size_t>(it - first_triangle.begin()) - 1;
@@ -695,8 +707,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   // exceed it), then the nearest float distance so far with twice the
   // margins (it bounds the exact best), then the exact best's with the
   // margins. Exact distances beyond the radius are dropped at the end.
-  const double widened = radius * (1.0 + kExactRelativeMargin) + margin;
-  double limit = widened * widened;
+  double limit = SquaredLimit(radius, 1);
   // Lanes within the limit, evaluated exactly after the traversal (most
   // fall out of the limit by then; each exact test reads the lane's double
   // triangle, which the float search need not touch).
@@ -713,8 +724,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     for (int c = 0; c < num_candidates; ++c) {
       if (candidates[c].squared > limit) break;
       if (!Consider(query, candidates[c].slot, &best)) continue;
-      const double distance = std::sqrt(best.squared) * (1.0 + kExactRelativeMargin) + margin;
-      limit = std::min(limit, distance * distance);
+      limit = std::min(limit, SquaredLimit(std::sqrt(best.squared), 1));
     }
     num_candidates = 0;
   };
@@ -750,9 +760,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
       const Float8 squared = BlockSquaredDistances(block, Float8{} + px, Float8{} + py, Float8{} + pz);
       const float nearest = MinLane(squared);
       if (nearest <= limit) {
-        const double distance =
-            std::sqrt(static_cast<double>(nearest)) * (1.0 + 2.0 * kExactRelativeMargin) + 2.0 * margin;
-        limit = std::min(limit, distance * distance);
+        limit = std::min(limit, SquaredLimit(std::sqrt(static_cast<double>(nearest)), 2));
         if (num_candidates + kLeafSize > kMaxCandidates) flush();
         // The lanes within the (double) limit: a float at most it is so.
         const float limit_below = RoundDownLimit(limit);
@@ -766,12 +774,10 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     } else {
       const InnerNode& node = nodes[current.node];
       const Float8 squared = BoxSquaredDistances(node, qx, qy, qz);
-      // The children within the limit (a float bound above it: none
-      // pruned that the double limit keeps).
-      const double above = limit * (1.0 + 1e-6);
-      const float limit_above =
-          above < std::numeric_limits<float>::max() ? static_cast<float>(above) : std::numeric_limits<float>::infinity();
-      uint32_t within = LanesAtMost(squared, limit_above) & node.occupied;
+      // The children within the limit (a float bound above it, with
+      // slack for the boxes' own rounding: none pruned that the double
+      // limit keeps).
+      uint32_t within = LanesAtMost(squared, RoundUpLimit(limit)) & node.occupied;
       if (within != 0) {
         int nearest = std::countr_zero(within);
         within &= within - 1;
