@@ -29,11 +29,18 @@ std::function<int()> RegisterAblateCommand(CLI::App& app) {
   app.add_option("--iterations", flags->base.shape.iterations, "Base variant: shape optimisation steps")
       ->capture_default_str();
   app.add_option("--lr", flags->base.shape.learning_rate, "Base variant: learning rate")->capture_default_str();
+  app.add_option("--segmentation", o.dataset.segmentation_model,
+                 "Segmentation network for the network-label rows (skipped when it has no manifest)")
+      ->capture_default_str();
   app.add_option("--seed", o.dataset.seed, "Seed")->capture_default_str();
   return [flags]() -> int {
     EstimateStudyOptions options = flags->options;
     if (options.dataset.oracle_cache.empty()) options.dataset.oracle_cache = options.output_dir / "oracle_latents.json";
-    std::vector<EstimateVariant> all = PaperAblations(flags->base, flags->heavy_frames);
+    const bool network = std::filesystem::exists(options.dataset.segmentation_model / "manifest.json");
+    if (!network) {
+      LOG(WARNING) << options.dataset.segmentation_model.string() << ": no segmentation network; the network rows are left out";
+    }
+    std::vector<EstimateVariant> all = PaperAblations(flags->base, flags->heavy_frames, network);
     if (flags->only.empty()) {
       options.variants = std::move(all);
     } else {

@@ -6,12 +6,14 @@
 #include <map>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
 #include "commands.h"
+#include "gcasp/core/resources.h"
 #include "gcasp/core/backproject.h"
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/chamfer.h"
@@ -21,7 +23,10 @@
 #include "gcasp/render/renderer.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/estimate/oracle_labels.h"
+#include "gcasp/segment/segment_training.h"
+#include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/shape_mesh.h"
+#include "gcasp/shape/torch_threads.h"
 #include "gcasp/shape/sphere_decoder.h"
 #include "gcasp/shape/shape_model.h"
 #include "gcasp/synth/scene_generator.h"
@@ -128,20 +133,81 @@ std::vector<RenderObject> RenderBenchObjects() {
   return objects;
 }
 
+// A random object cloud for timing: `n` points on an ellipsoid 0.8 m away.
+Eigen::Matrix3Xd TimingCloud(int n, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::Matrix3Xd points(3, n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    points.col(i) = Eigen::Vector3d(0.05 * d.x(), 0.08 * d.y(), 0.8 + 0.05 * d.z());
+  }
+  return points;
+}
+
+// The segmentation network's inference per object (3000 observed points)
+// and training throughput, for each architecture at the default width with
+// random weights (the time does not depend on them), and for the trained
+// network in `segment_dir` when there is one.
+void BenchSegment(int runs, const std::filesystem::path& segment_dir) {
+  UseAllCoresForTorch();  // as SegmentationModel::Load does
+  std::mt19937_64 rng(11);
+  const Eigen::Matrix3Xd cloud = TimingCloud(3000, rng);
+  std::vector<std::pair<std::string, SegmentationModel>> models;
+  for (SegmentationKind kind : {SegmentationKind::kPointNet, SegmentationKind::kEdgeConv}) {
+    SegmentationArchitecture a;
+    a.kind = kind;
+    models.emplace_back(Name(kind), SegmentationModel(a, 1));
+  }
+  if (std::filesystem::exists(segment_dir / "manifest.json")) {
+    models.emplace_back("trained", SegmentationModel::Load(segment_dir));
+  }
+  for (const auto& [name, model] : models) {
+    const SegmentationArchitecture& a = model.architecture();
+    Report("segment_" + name, Time(runs, [&] { model.Segment(Category::kMug, cloud); }),
+           {{"architecture", Name(a.kind)}, {"width", a.width}, {"points", a.num_points},
+            {"classes", a.num_primitives + 1}, {"threads", std::thread::hardware_concurrency()}});
+  }
+  // Training: 20 steps of 16 examples on random clouds with random labels.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_segment";
+  SegmentExamples examples;
+  for (int i = 0; i < 64; ++i) {
+    SegmentExample e;
+    e.category = Category::kMug;
+    e.points_in_camera = TimingCloud(1500, rng).cast<float>();
+    e.labels = decltype(e.labels)::NullaryExpr(examples.yaw_steps, 1500, [&] { return int16_t(rng() % 256); });
+    examples.examples.push_back(std::move(e));
+  }
+  WriteSegmentExamples(dir / "examples.bin", examples);
+  for (SegmentationKind kind : {SegmentationKind::kPointNet, SegmentationKind::kEdgeConv}) {
+    SegmentTrainingOptions o;
+    o.examples_path = dir / "examples.bin";
+    o.architecture.kind = kind;
+    o.max_steps_this_run = 20;
+    const SegmentTrainingResult r = TrainSegmentationModel(o);
+    Report(std::string("segment_train_") + Name(kind), {1e3 * o.batch / r.examples_per_second},
+           {{"examples_per_second", r.examples_per_second}, {"batch", o.batch}, {"steps", 20},
+            {"note", "median_ms is per example"}});
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 std::function<int()> RegisterBenchCommand(CLI::App& app) {
   struct Flags {
     std::string stage;
     int runs = 0;
-    std::filesystem::path models = "assets/models/shape";
+    std::filesystem::path models = DefaultShapeModelsRoot();
+    std::filesystem::path segmentation = DefaultSegmentationModelDir();
     LatentMeshOptions mesh;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "mesh", "estimate", "all"};
+  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "mesh", "estimate", "segment", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
+  app.add_option("--segmentation", flags->segmentation, "Trained segmentation network (segment stage), if present")
+      ->capture_default_str();
   app.add_option("--mesh-coarse", flags->mesh.coarse_factor, "Mesh stage: coarse grid step")->capture_default_str();
   app.add_option("--mesh-band", flags->mesh.band_scale, "Mesh stage: band scale")->capture_default_str();
   app.add_flag("!--mesh-no-track", flags->mesh.track_surface, "Mesh stage: evaluate every point of the last level's cells");
@@ -301,7 +367,10 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
       // by each model, placed 0.8 m in front of the camera.
       for (const CategoryInfo& info : AllCategories()) {
         const std::filesystem::path dir = ShapeModelDir(flags->models, info.category);
-        if (!std::filesystem::exists(dir / "manifest.json")) continue;
+        if (!std::filesystem::exists(dir / "manifest.json")) {
+          LOG(WARNING) << dir.string() << ": no shape model; " << info.name << " skipped";
+          continue;
+        }
         const ShapeModel model = ShapeModel::Load(dir);
         const SphereDecoder decoder = SphereDecoder::FromModel(model);
         std::vector<Eigen::Matrix3Xd> clouds;
@@ -329,6 +398,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
                 {"note", "descriptor optimisation + RANSAC-Umeyama pose per object, no mesh"}});
       }
     }
+    if (all || flags->stage == "segment") BenchSegment(runs(21), flags->segmentation);
     return 0;
   };
 }

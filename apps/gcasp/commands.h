@@ -23,6 +23,7 @@ std::function<int()> RegisterTrainCommand(CLI::App& app);
 std::function<int()> RegisterShapeCommand(CLI::App& app);
 std::function<int()> RegisterEstimateCommand(CLI::App& app);
 std::function<int()> RegisterAblateCommand(CLI::App& app);
+std::function<int()> RegisterSegmentCommand(CLI::App& app);
 
 // The command line this process was started with (for manifests).
 const std::string& CommandLine();

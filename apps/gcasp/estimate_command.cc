@@ -10,7 +10,7 @@ namespace gcasp {
 std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   struct Flags {
     DatasetEstimateOptions options;
-    std::string labels = "oracle";
+    std::string labels = "network";
     std::filesystem::path out;
     bool no_imperfect = false;
     bool no_mesh = false;
@@ -18,8 +18,16 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   auto flags = std::make_shared<Flags>();
   DatasetEstimateOptions& o = flags->options;
   app.add_option("--data", o.data_dir, "NOCS-layout dataset root")->required();
-  app.add_option("--labels", flags->labels, "Primitive labels: oracle (synthetic frames with ground truth)")
-      ->check(CLI::IsMember({"oracle"}))
+  app.add_option("--labels", flags->labels,
+                 "Primitive labels: network (the segmentation network), oracle (synthetic frames with ground truth)")
+      ->check(CLI::IsMember({"network", "oracle"}))
+      ->capture_default_str();
+  app.add_option("--segmentation", o.segmentation_model, "Segmentation network folder")->capture_default_str();
+  app.add_option("--min-confidence", o.estimate.primitives.min_confidence,
+                 "Drop labels of lower confidence (network labels)")
+      ->capture_default_str();
+  app.add_option("--outlier-radius", o.estimate.primitives.outlier_radius_relative,
+                 "Leave out a label's points this far from its median (share of the object's extent; 0: off)")
       ->capture_default_str();
   app.add_option("--out", flags->out, "Predictions for gcasp eval (PRED.json; per-object records in PRED.objects.json)")
       ->required();
@@ -42,6 +50,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
     DatasetEstimateOptions options = flags->options;
     options.use_imperfect_masks = !flags->no_imperfect;
     options.measure_shape = !flags->no_mesh;
+    options.labels = flags->labels == "network" ? LabelSource::kNetwork : LabelSource::kOracle;
     const DatasetEstimateResult result = EstimateDataset(options);
     WriteEvalFrames(flags->out, result.frames);
     std::filesystem::path records = flags->out;

@@ -1,5 +1,6 @@
 // gcasp shape report: measures a trained shape model and draws it.
 #include "commands.h"
+#include "gcasp/core/resources.h"
 #include "gcasp/core/category.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/qa/shape_report.h"
@@ -11,7 +12,7 @@ std::function<int()> RegisterShapeCommand(CLI::App& app) {
   struct Flags {
     ShapeReportOptions options;
     std::string category;
-    std::filesystem::path models = "assets/models/shape";
+    std::filesystem::path models = DefaultShapeModelsRoot();
   };
   auto flags = std::make_shared<Flags>();
   ShapeReportOptions& o = flags->options;

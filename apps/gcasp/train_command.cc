@@ -1,9 +1,12 @@
 // gcasp train shape: trains the generative shape model of one category.
+// gcasp train segment: trains the segmentation network (all categories).
 #include <sstream>
 
 #include "commands.h"
+#include "gcasp/core/resources.h"
 #include "gcasp/core/category.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/segment/segment_training.h"
 #include "gcasp/shape/shape_training.h"
 
 namespace gcasp {
@@ -21,7 +24,7 @@ int RunTrainShape(const TrainShapeFlags& flags) {
   ShapeTrainingOptions options = flags.options;
   options.category = ParseCategory(flags.category);
   const std::filesystem::path out =
-      flags.out.empty() ? std::filesystem::path("assets/models/shape") / flags.category : flags.out;
+      flags.out.empty() ? DefaultShapeModelsRoot() / flags.category : flags.out;
   if (options.checkpoint_path.empty()) {
     options.checkpoint_path = std::filesystem::path("outputs/train") / ("shape_" + flags.category + ".ckpt");
   }
@@ -50,6 +53,82 @@ int RunTrainShape(const TrainShapeFlags& flags) {
             << result.epochs_done << "/" << options.epochs << " epochs, " << result.seconds << " s in total, "
             << result.fine_points_per_second << " g_f points/s this run";
   return 0;
+}
+
+struct TrainSegmentFlags {
+  SegmentTrainingOptions options;
+  std::string kind = "pointnet";
+  std::filesystem::path out = DefaultSegmentationModelDir();
+  std::string notes;
+};
+
+int RunTrainSegment(const TrainSegmentFlags& flags) {
+  SegmentTrainingOptions options = flags.options;
+  options.architecture.kind = ParseSegmentationKind(flags.kind);
+  if (options.checkpoint_path.empty()) {
+    options.checkpoint_path = std::filesystem::path("outputs/train") / ("segment_" + flags.kind + ".ckpt");
+  }
+  const auto result = TrainSegmentationModel(options, [](const SegmentTrainingProgress& p) {
+    LOG(INFO) << "step " << p.step << "/" << p.total_steps << " (epoch " << p.epoch << ")  loss " << p.loss << "  ("
+              << p.seconds << " s)"
+              << (p.has_metrics ? "  held-out accuracy " + std::to_string(p.held_out.accuracy) : std::string());
+  });
+  SegmentationProvenance provenance;
+  provenance.training_command = CommandLine();
+  provenance.data_command = result.data_command;
+  provenance.seed = options.seed;
+  provenance.epochs = result.epochs_done;
+  provenance.steps = result.steps_done;
+  provenance.training_seconds = result.seconds;
+  provenance.shape_models_sha256 = result.shape_models_sha256;
+  if (result.held_out.num_objects > 0) {
+    provenance.metrics = {{"objects", result.held_out.num_objects},
+                          {"accuracy", result.held_out.accuracy},
+                          {"dust_precision", result.held_out.dust_precision},
+                          {"dust_recall", result.held_out.dust_recall}};
+    for (const auto& [category, accuracy] : result.held_out.accuracy_per_category) {
+      provenance.metrics.emplace_back("accuracy_" + std::string(Name(category)), accuracy);
+    }
+  }
+  std::ostringstream notes;
+  notes << flags.notes;
+  if (!result.finished) {
+    notes << (flags.notes.empty() ? "" : "; ") << "unfinished: step " << result.steps_done
+          << " (resume with the same command)";
+  }
+  provenance.notes = notes.str();
+  result.model.Save(flags.out, provenance);
+  LOG(INFO) << "segmentation model " << (result.finished ? "" : "(unfinished) ") << "written to " << flags.out.string()
+            << ": " << result.steps_done << " steps, " << result.seconds << " s in total, "
+            << result.examples_per_second << " examples/s this run; held-out accuracy " << result.held_out.accuracy;
+  return 0;
+}
+
+void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
+  SegmentTrainingOptions& o = flags.options;
+  segment.add_option("--examples", o.examples_path, "Training examples (gcasp segment examples)")->required();
+  segment.add_option("--held-out", o.held_out_path, "Held-out examples, measured after every epoch");
+  segment.add_option("--held-out-max", o.held_out_max, "Held-out examples measured")->capture_default_str();
+  segment.add_option("--out", flags.out, "Model folder")->capture_default_str();
+  segment.add_option("--checkpoint", o.checkpoint_path,
+                     "Checkpoint, resumed if present (default outputs/train/segment_<arch>.ckpt)");
+  segment.add_option("--arch", flags.kind, "pointnet or edgeconv")->capture_default_str();
+  segment.add_option("--width", o.architecture.width, "Base width")->capture_default_str();
+  segment.add_option("--points", o.architecture.num_points, "Points per object")->capture_default_str();
+  segment.add_option("--neighbours", o.architecture.neighbours, "edgeconv: neighbours per point")->capture_default_str();
+  segment.add_option("--epochs", o.epochs, "Epochs")->capture_default_str();
+  segment.add_option("--batch", o.batch, "Examples per step")->capture_default_str();
+  segment.add_option("--lr", o.learning_rate, "Initial learning rate")->capture_default_str();
+  segment.add_option("--center-shift", o.center_shift, "Augmentation: centre shift (cloud units)")->capture_default_str();
+  segment.add_option("--scale-jitter", o.scale_jitter, "Augmentation: scale jitter")->capture_default_str();
+  segment.add_option("--point-jitter", o.point_jitter, "Augmentation: point jitter (cloud units)")->capture_default_str();
+  segment.add_option("--seed", o.seed, "Seed")->capture_default_str();
+  segment.add_option("--threads", o.threads, "libtorch threads (0: its default)")->capture_default_str();
+  segment.add_option("--checkpoint-minutes", o.checkpoint_minutes, "Minutes between checkpoints")->capture_default_str();
+  segment.add_option("--max-minutes-this-run", o.max_minutes_this_run, "Stop after this long (0: none); resume later")
+      ->capture_default_str();
+  segment.add_option("--log", o.log_path, "Training curve (JSON lines, appended)");
+  segment.add_option("--notes", flags.notes, "Free text for the manifest");
 }
 
 }  // namespace
@@ -85,8 +164,12 @@ std::function<int()> RegisterTrainCommand(CLI::App& app) {
   shape->add_option("--seed", o.seed, "Seed")->capture_default_str();
   shape->add_option("--data-command", flags->data_command, "The command that made the library (for the manifest)");
   shape->add_option("--notes", flags->notes, "Free text for the manifest (machine, ...)");
-  return [flags, shape]() -> int {
+  auto segment_flags = std::make_shared<TrainSegmentFlags>();
+  CLI::App* segment = app.add_subcommand("segment", "Train the part segmentation network (all six categories)");
+  AddTrainSegmentFlags(*segment, *segment_flags);
+  return [flags, shape, segment_flags, segment]() -> int {
     if (shape->parsed()) return RunTrainShape(*flags);
+    if (segment->parsed()) return RunTrainSegment(*segment_flags);
     return 1;
   };
 }

@@ -125,6 +125,65 @@ TEST(Primitives, CentresAreLabelMeansAndDustIsDropped) {
   EXPECT_THROW(CentralizePrimitives(points, std::vector<int>(3, 0), options), std::invalid_argument);
 }
 
+TEST(Primitives, ConfidencesWeightCentresAndLowOnesAreDropped) {
+  // Label 0: points at x = 0 (confidence 0.9) and x = 1 (0.3); label 1:
+  // x = 10 and x = 12, one of them below min_confidence.
+  Eigen::Matrix3Xd points = Eigen::Matrix3Xd::Zero(3, 8);
+  const std::vector<double> x = {0, 0, 1, 1, 10, 10, 12, 12};
+  for (int i = 0; i < 8; ++i) points(0, i) = x[static_cast<size_t>(i)];
+  const std::vector<int> labels = {0, 0, 0, 0, 1, 1, 1, 1};
+  const std::vector<float> confidences = {0.9f, 0.9f, 0.3f, 0.3f, 0.8f, 0.8f, 0.05f, 0.05f};
+  PrimitiveOptions options;
+  options.min_points_per_label = 2;
+  options.min_labels = 3;
+  options.min_points = 4;
+  options.min_confidence = 0.1;
+  // Only two labels: no answer; with a third, centres are weighted means.
+  EXPECT_FALSE(CentralizePrimitives(points, labels, options, confidences).primitives);
+  Eigen::Matrix3Xd more(3, 10);
+  more << points, Eigen::Matrix<double, 3, 2>::Constant(5.0);
+  std::vector<int> more_labels = labels;
+  more_labels.insert(more_labels.end(), {2, 2});
+  std::vector<float> more_confidences = confidences;
+  more_confidences.insert(more_confidences.end(), {1.0f, 1.0f});
+  const PrimitivesOrReason result = CentralizePrimitives(more, more_labels, options, more_confidences);
+  ASSERT_TRUE(result.primitives) << result.reason;
+  const double w_near = 0.9f, w_far = 0.3f;  // the float confidences as doubles
+  EXPECT_NEAR(result.primitives->centers(0, 0), w_far / (w_near + w_far), 1e-12);
+  EXPECT_NEAR(result.primitives->centers(0, 1), 10.0, 1e-12);       // x = 12 dropped
+  EXPECT_EQ(result.primitives->counts, (std::vector<int>{4, 2, 2}));
+  EXPECT_THROW(CentralizePrimitives(more, more_labels, options, {0.5f}), std::invalid_argument);
+}
+
+TEST(Primitives, OutliersFarFromTheirLabelsMedianAreLeftOut) {
+  // Label 0 has 9 points near the origin and one wrongly labelled point on
+  // the other side of the object (x = 1); label 1 sits at x = 1.
+  Eigen::Matrix3Xd points = Eigen::Matrix3Xd::Zero(3, 25);
+  std::vector<int> labels(25, 0);
+  for (int i = 0; i < 9; ++i) points(1, i) = 0.01 * (i - 4);
+  points(0, 9) = 1.0;
+  for (int i = 10; i < 20; ++i) {
+    points(0, i) = 1.0;
+    labels[static_cast<size_t>(i)] = 1;
+  }
+  for (int i = 20; i < 25; ++i) {
+    points(2, i) = 0.5;
+    labels[static_cast<size_t>(i)] = 2;
+  }
+  PrimitiveOptions options;
+  options.min_labels = 3;
+  options.min_points = 10;
+  const PrimitivesOrReason plain = CentralizePrimitives(points, labels, options);
+  ASSERT_TRUE(plain.primitives);
+  EXPECT_NEAR(plain.primitives->centers(0, 0), 0.1, 1e-12);  // pulled by the outlier
+  options.outlier_radius_relative = 0.25;
+  const PrimitivesOrReason robust = CentralizePrimitives(points, labels, options);
+  ASSERT_TRUE(robust.primitives);
+  EXPECT_NEAR(robust.primitives->centers(0, 0), 0.0, 1e-12);
+  EXPECT_EQ(robust.primitives->counts, (std::vector<int>{9, 10, 5}));
+  EXPECT_EQ(robust.primitives->num_points, 24);
+}
+
 TEST(ShapeFromPrimitives, RecoversTheLatentOfAStretchedShape) {
   const SphereDecoder decoder = StretchDecoder();
   LatentCode truth(2);

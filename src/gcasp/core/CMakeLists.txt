@@ -10,5 +10,6 @@ gcasp_add_library(
     file_util.cc
     logging.cc
     progress.cc
+    resources.cc
   PUBLIC_DEPS Eigen3::Eigen opencv_core glog::glog
   PRIVATE_DEPS opencv_imgcodecs OpenSSL::Crypto)

@@ -6,4 +6,4 @@ gcasp_add_library(
     shape_from_primitives.cc
     object_estimator.cc
     oracle_labels.cc
-  PUBLIC_DEPS gcasp::core gcasp::geometry gcasp::mesh gcasp::shape Eigen3::Eigen)
+  PUBLIC_DEPS gcasp::core gcasp::geometry gcasp::mesh gcasp::shape gcasp::segment Eigen3::Eigen)

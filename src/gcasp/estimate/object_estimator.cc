@@ -26,10 +26,10 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 ObjectEstimateOrReason EstimateObject(Category category, const SphereDecoder& decoder, const ShapeModel* model,
                                       const Eigen::Matrix3Xd& points_in_camera, const std::vector<int>& labels,
-                                      const ObjectEstimateOptions& options) {
+                                      const ObjectEstimateOptions& options, const std::vector<float>& confidences) {
   options.Check();
   ObjectEstimateOrReason out;
-  PrimitivesOrReason primitives = CentralizePrimitives(points_in_camera, labels, options.primitives);
+  PrimitivesOrReason primitives = CentralizePrimitives(points_in_camera, labels, options.primitives, confidences);
   if (!primitives.primitives) {
     out.reason = primitives.reason;
     return out;

@@ -79,11 +79,13 @@ struct ObjectEstimateOrReason {
 
 // `decoder` is g_c of the category's model; `model` (may be null) decodes
 // the mesh when options.decode_mesh and gives kMean/kRandom their latents
-// (required there). Throws std::invalid_argument for bad
-// options or sizes; "no answer" with the reason for too few primitives or a
-// failed RANSAC.
+// (required there). `confidences` (one per label, or empty) weight the
+// primitive centres (CentralizePrimitives). Throws std::invalid_argument for
+// bad options or sizes; "no answer" with the reason for too few primitives
+// or a failed RANSAC.
 ObjectEstimateOrReason EstimateObject(Category category, const SphereDecoder& decoder, const ShapeModel* model,
                                       const Eigen::Matrix3Xd& points_in_camera, const std::vector<int>& labels,
-                                      const ObjectEstimateOptions& options = {});
+                                      const ObjectEstimateOptions& options = {},
+                                      const std::vector<float>& confidences = {});
 
 }  // namespace gcasp

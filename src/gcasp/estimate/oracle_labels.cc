@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gcasp/estimate/primitives.h"
+#include "gcasp/segment/primitive_labels.h"
 
 namespace gcasp {
 
@@ -25,16 +26,10 @@ std::vector<int> OracleLabels(const Eigen::Matrix3Xd& points_in_camera, const st
   const int n_spheres = static_cast<int>(spheres.size());
   Eigen::Matrix3Xd centers(3, n_spheres);
   for (int i = 0; i < n_spheres; ++i) centers.col(i) = spheres[static_cast<size_t>(i)].center.cast<double>();
-  const Sim3d object_from_camera = camera_from_object.Inverse();
-  std::vector<int> labels(on_object.size(), kDustLabel);
+  std::vector<int> labels = NearestPrimitiveLabels(points_in_camera, on_object, camera_from_object, centers);
   std::vector<size_t> object_points;
   for (size_t p = 0; p < labels.size(); ++p) {
-    if (!on_object[p]) continue;
-    const Eigen::Vector3d q = object_from_camera * Eigen::Vector3d(points_in_camera.col(static_cast<Eigen::Index>(p)));
-    Eigen::Index best = 0;
-    (centers.colwise() - q).colwise().squaredNorm().minCoeff(&best);
-    labels[p] = static_cast<int>(best);
-    object_points.push_back(p);
+    if (labels[p] != kDustLabel) object_points.push_back(p);
   }
   std::mt19937_64 rng(options.seed);
   std::shuffle(object_points.begin(), object_points.end(), rng);

@@ -1,6 +1,10 @@
 // Semantic primitives observed in one object's points: every point carries
 // the label of one of g_c's N_c spheres, or dust. Primitive centralisation
-// (gCasp): the centre of a label is the mean of its points.
+// (gCasp): the centre of a label is the mean of its points. With a
+// network's labels, which are sometimes wrong, the options below make it
+// robust: labels below a confidence are dropped, a label's points far from
+// their median are left out (a wrong label puts a point on another part of
+// the object), and the mean is weighted by confidence.
 #pragma once
 
 #include <optional>
@@ -9,10 +13,9 @@
 
 #include <Eigen/Core>
 
-namespace gcasp {
+#include "gcasp/segment/primitive_labels.h"  // kDustLabel
 
-// The label of points that belong to no primitive (background, noise).
-inline constexpr int kDustLabel = -1;
+namespace gcasp {
 
 struct PrimitiveOptions {
   // A label needs at least this many points to count; >= 1.
@@ -21,6 +24,12 @@ struct PrimitiveOptions {
   int min_labels = 4;
   // And at least this many non-dust points; >= 1.
   int min_points = 30;
+  // Points whose label confidence is below this are dropped; in [0, 1).
+  double min_confidence = 0.0;
+  // Leave out a label's points farther from the label's coordinate-wise
+  // median than this share of the object's extent (the RMS distance of all
+  // labelled points from their mean); 0: keep every point. >= 0.
+  double outlier_radius_relative = 0.0;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
@@ -41,9 +50,12 @@ struct PrimitivesOrReason {
 };
 
 // Centres of the labelled points (3xN with N labels; kDustLabel or
-// labels < 0 are dropped). Throws std::invalid_argument when the counts of
-// points and labels differ; "no answer" (with the reason) when too few.
+// labels < 0 are dropped); `confidences` (N values in [0, 1], or empty for
+// all 1) weight them. Throws std::invalid_argument when the counts of
+// points, labels and confidences differ; "no answer" (with the reason) when
+// too few.
 PrimitivesOrReason CentralizePrimitives(const Eigen::Matrix3Xd& points, const std::vector<int>& labels,
-                                        const PrimitiveOptions& options = {});
+                                        const PrimitiveOptions& options = {},
+                                        const std::vector<float>& confidences = {});
 
 }  // namespace gcasp

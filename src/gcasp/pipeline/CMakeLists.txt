@@ -1,9 +1,10 @@
-# Whole-dataset pipelines (gcasp estimate, gcasp ablate): io and scene lookups around the
+# Whole-dataset pipelines (gcasp estimate, gcasp ablate, segmentation examples): io and scene lookups around the
 # estimator.
 gcasp_add_library(
   NAME pipeline
   SRCS
     estimate_dataset.cc
     estimate_study.cc
-  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::estimate gcasp::shape
+    segment_examples.cc
+  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::estimate gcasp::shape gcasp::segment
   PRIVATE_DEPS gcasp::io gcasp::scene gcasp::mesh opencv_core nlohmann_json::nlohmann_json)

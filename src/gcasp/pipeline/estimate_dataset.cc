@@ -12,7 +12,11 @@
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/nocs.h"
+#include "gcasp/geometry/similarity.h"
 #include "gcasp/core/progress.h"
+#include "gcasp/eval/box_iou.h"
+#include "gcasp/eval/pose_error.h"
 #include "gcasp/io/nocs_dataset.h"
 #include "gcasp/scene/model_lookup.h"
 #include "gcasp/shape/shape_eval.h"
@@ -46,12 +50,15 @@ constexpr const char* kOracleCacheFormat = "gcasp-oracle-latents/1";
 std::string OracleKey(const fs::path& mesh, const std::string& weights_sha256, const DatasetEstimateOptions& o) {
   return mesh.lexically_normal().string() + "|" + weights_sha256 + "|" + std::to_string(o.oracle_fit.iterations) + "x" +
          std::to_string(o.oracle_fit.points_per_iteration) + "/" + std::to_string(o.oracle_surface_points) + "/" +
-         std::to_string(o.seed) + (o.measure_shape ? "/cd" + std::to_string(o.chamfer_points) : "");
+         std::to_string(o.seed);
 }
 
+// A cached z* and, when it was measured, its chamfer distance (with that
+// many points).
 struct CachedLatent {
   std::vector<float> z;
   double chamfer = -1.0;
+  int chamfer_points = 0;
 };
 
 std::map<std::string, CachedLatent> ReadOracleCache(const fs::path& path) {
@@ -64,7 +71,8 @@ std::map<std::string, CachedLatent> ReadOracleCache(const fs::path& path) {
       return cache;
     }
     for (const auto& e : j.at("entries")) {
-      cache[e.at("key").get<std::string>()] = {e.at("z").get<std::vector<float>>(), e.value("chamfer", -1.0)};
+      cache[e.at("key").get<std::string>()] = {e.at("z").get<std::vector<float>>(), e.value("chamfer", -1.0),
+                                               e.value("chamfer_points", 0)};
     }
   } catch (const std::exception& e) {
     LOG(WARNING) << path.string() << ": unreadable oracle cache (" << e.what() << "); ignored (will be rewritten)";
@@ -75,8 +83,173 @@ std::map<std::string, CachedLatent> ReadOracleCache(const fs::path& path) {
 
 void WriteOracleCache(const fs::path& path, const std::map<std::string, CachedLatent>& cache) {
   nlohmann::json entries = nlohmann::json::array();
-  for (const auto& [key, value] : cache) entries.push_back({{"key", key}, {"z", value.z}, {"chamfer", value.chamfer}});
+  for (const auto& [key, value] : cache) {
+    entries.push_back({{"key", key}, {"z", value.z}, {"chamfer", value.chamfer}, {"chamfer_points", value.chamfer_points}});
+  }
   WriteTextAtomically(path, nlohmann::json{{"format", kOracleCacheFormat}, {"entries", entries}}.dump() + "\n");
+}
+
+
+// What one ReadDatasetObservations did for the oracle: z* taken from the
+// training latents, the cache or fitted, and the fits by mesh content.
+struct OracleRun {
+  int trained = 0, cached = 0, fitted = 0;
+  // z* fitted in this run by the mesh file's sha256 and the fit settings.
+  std::map<std::string, LatentCode> fitted_by_content;
+  int measured = 0;  // chamfer distances computed (the cache is rewritten when > 0)
+};
+
+// The index of a ground-truth object's shape among the model's training
+// shapes (its model is "<synset>/<shape id>"), or -1.
+int TrainingShapeIndex(const ShapeModel& model, const std::string& object_model) {
+  const std::string id = object_model.substr(object_model.rfind('/') + 1);
+  const auto& ids = model.training_shape_ids();
+  const auto found = std::find(ids.begin(), ids.end(), id);
+  return found == ids.end() ? -1 : static_cast<int>(found - ids.begin());
+}
+
+// The oracle's z* of one mesh: the shape's own training latent when the
+// model was trained on it, else from the cache or fitted to the mesh.
+OracleShape MakeOracleShape(const CategoryModel& cm, const fs::path& model_path, const ObjectPose& gt,
+                            const DatasetEstimateOptions& options, std::map<std::string, CachedLatent>& cache,
+                            ObjectModelCache& meshes, OracleRun& counts) {
+  OracleShape shape;
+  shape.mesh_path = model_path;
+  const int trained = options.use_training_latents ? TrainingShapeIndex(cm.model, gt.model) : -1;
+  if (trained >= 0 && !options.measure_shape) {
+    // Neither the mesh nor the chamfer are needed.
+    shape.z = cm.model.TrainingLatent(trained);
+    shape.spheres = cm.decoder.Spheres(shape.z);
+    ++counts.trained;
+    return shape;
+  }
+  shape.mesh_in_object = meshes.Load(model_path).mesh_in_object;
+  const std::string key = OracleKey(model_path, cm.model.provenance().weights_sha256, options) +
+                          (trained >= 0 ? "/trained" : "");
+  auto cached = cache.find(key);
+  if (cached != cache.end() && static_cast<int>(cached->second.z.size()) == cm.decoder.latent_dim()) {
+    shape.z = Eigen::Map<const LatentCode>(cached->second.z.data(), cm.decoder.latent_dim());
+    ++counts.cached;
+  } else if (trained >= 0) {
+    shape.z = cm.model.TrainingLatent(trained);
+    ++counts.trained;
+  } else if (const auto same = counts.fitted_by_content.find(Sha256OfFile(model_path) + key.substr(key.find('|')));
+             same != counts.fitted_by_content.end()) {
+    // The same mesh under another path (a synthetic dataset's CAMERA and
+    // Real splits each have a copy): the fit is the same.
+    shape.z = same->second;
+    ++counts.cached;
+  } else {
+    std::mt19937_64 surface_rng(options.seed + Fnv1a(model_path.filename().string()));
+    const Eigen::Matrix3Xf surface =
+        shape.mesh_in_object.SampleSurface(options.oracle_surface_points, surface_rng).cast<float>();
+    shape.z = FitLatentToSurface(cm.model, surface, options.oracle_fit).z;
+    counts.fitted_by_content[Sha256OfFile(model_path) + key.substr(key.find('|'))] = shape.z;
+    ++counts.fitted;
+  }
+  CachedLatent& entry = cache[key];
+  entry.z.assign(shape.z.data(), shape.z.data() + shape.z.size());
+  if (options.measure_shape) {
+    if (entry.chamfer < 0 || entry.chamfer_points != options.chamfer_points) {
+      ShapeEvalOptions eval_options;
+      eval_options.chamfer_points = options.chamfer_points;
+      eval_options.mesh = options.estimate.mesh;
+      const ShapeReconstruction r = CompareWithReference(cm.model, shape.z, shape.mesh_in_object, eval_options);
+      entry.chamfer = r.error.empty() ? r.chamfer : -1.0;
+      entry.chamfer_points = options.chamfer_points;
+      ++counts.measured;
+    }
+    shape.chamfer = entry.chamfer;
+  }
+  shape.spheres = cm.decoder.Spheres(shape.z);
+  return shape;
+}
+
+// The segmentation network, checked against the shape models its labels
+// refer to.
+std::unique_ptr<SegmentationModel> LoadSegmentation(const DatasetEstimateOptions& options,
+                                                    const DatasetObservations& observations) {
+  auto model = std::make_unique<SegmentationModel>(SegmentationModel::Load(options.segmentation_model));
+  const auto& made_with = model->provenance().shape_models_sha256;
+  for (const auto& [category, cm] : observations.models) {
+    const auto it = made_with.find(category);
+    if (it == made_with.end() || it->second != cm->model.provenance().weights_sha256) {
+      throw std::runtime_error((options.segmentation_model / "manifest.json").string() + ": trained for another " +
+                               std::string(Name(category)) + " shape model than " +
+                               ShapeModelDir(options.models_root, category).string() +
+                               " (its labels name that model's spheres); retrain it or use the models it names");
+    }
+  }
+  return model;
+}
+
+// The labelled points of one object: the oracle's on all its points, or the
+// network's on the points it sampled.
+struct LabelledPoints {
+  Eigen::Matrix3Xd points_in_camera;
+  std::vector<int> labels;
+  std::vector<float> confidences;  // empty: all 1
+};
+
+LabelledPoints LabelObject(const ObservedObject& object, const DatasetObservations& observations,
+                           const DatasetEstimateOptions& options, const SegmentationModel* network, size_t index) {
+  LabelledPoints out;
+  if (network) {
+    const PointLabels labels = network->Segment(object.ground_truth.category, object.points_in_camera);
+    out.points_in_camera.resize(3, static_cast<Eigen::Index>(labels.labels.size()));
+    for (size_t i = 0; i < labels.labels.size(); ++i) {
+      out.points_in_camera.col(static_cast<Eigen::Index>(i)) = object.points_in_camera.col(labels.source_index[i]);
+    }
+    out.labels = labels.labels;
+    out.confidences = labels.confidences;
+    return out;
+  }
+  const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
+  OracleLabelOptions oracle_options = options.oracle;
+  oracle_options.seed = options.oracle.seed + index;
+  out.points_in_camera = object.points_in_camera;
+  out.labels = OracleLabels(object.points_in_camera, object.on_object, object.ground_truth.camera_from_object,
+                            oracle.spheres, oracle_options);
+  return out;
+}
+
+// Ground truth of a frame that has a NOCS coordinate map but no ground-truth
+// file (REAL275 training frames): per instance, the similarity that maps the
+// map's object coordinates onto the back-projected depth (RANSAC-Umeyama,
+// 1 cm inliers), the NOCS size from the instance's model. Instances
+// without a model or a fit go to `problems`.
+std::vector<ObjectPose> GroundTruthFromCoordMap(const FrameData& data, const fs::path& root, ObjectModelCache& meshes,
+                                                std::vector<std::string>& problems) {
+  std::vector<ObjectPose> poses;
+  for (const InstanceAnnotation& instance : data.frame.instances) {
+    const BackprojectedPoints points = BackprojectInstance(data.frame, instance.instance_id);
+    Eigen::Matrix3Xd in_object(3, static_cast<Eigen::Index>(points.pixels.size()));
+    Eigen::Matrix3Xd in_camera(3, in_object.cols());
+    Eigen::Index n = 0;
+    for (size_t i = 0; i < points.pixels.size(); ++i) {
+      const cv::Vec3f c = data.nocs_coord.at<cv::Vec3f>(points.pixels[i].y(), points.pixels[i].x());
+      if (c[0] == 0.0f && c[1] == 0.0f && c[2] == 0.0f) continue;
+      in_object.col(n) = ObjectFromNocsColor(Eigen::Vector3d(c[0], c[1], c[2]));
+      in_camera.col(n++) = points.points_in_camera.col(static_cast<Eigen::Index>(i));
+    }
+    const std::string what = data.frame.name + " instance " + std::to_string(instance.instance_id);
+    ObjectPose pose;
+    pose.instance_id = instance.instance_id;
+    pose.category = instance.category;
+    pose.model = instance.model;
+    const auto fit = n >= 30 ? EstimateSim3Ransac(in_object.leftCols(n), in_camera.leftCols(n), {}) : std::nullopt;
+    const auto model_path = FindObjectModel(root, data.frame.name, pose);
+    if (!fit || !model_path) {
+      problems.push_back(what + ": no ground truth from the coord map (" +
+                         (!fit ? std::to_string(n) + " coordinates, no fit" : "no model for '" + instance.model + "'") +
+                         ")");
+      continue;
+    }
+    pose.camera_from_object = fit->target_from_source;
+    pose.nocs_size = meshes.Load(*model_path).normalization.nocs_size;
+    poses.push_back(pose);
+  }
+  return poses;
 }
 
 }  // namespace
@@ -84,7 +257,7 @@ void WriteOracleCache(const fs::path& path, const std::map<std::string, CachedLa
 DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& options) {
   options.Check();
   NocsReadOptions read;
-  read.read_coord = false;
+  read.read_coord = options.ground_truth_from_coord;
   read.read_imperfect_mask = options.use_imperfect_masks;
   const NocsDataset dataset(options.data_dir, read);
   DatasetObservations out;
@@ -98,7 +271,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     return *slot;
   };
   std::map<std::string, CachedLatent> cache = ReadOracleCache(options.oracle_cache);
-  int cache_hits = 0, cache_misses = 0;
+  OracleRun counts;
   std::map<fs::path, int> oracle_of_mesh;
   ObjectModelCache meshes;
   std::mt19937_64 rng(options.seed);
@@ -117,6 +290,9 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       continue;
     }
     for (const auto& p : data.problems) out.problems.push_back(p);
+    if (data.ground_truth.empty() && options.ground_truth_from_coord && !data.nocs_coord.empty()) {
+      data.ground_truth = GroundTruthFromCoordMap(data, options.data_dir, meshes, out.problems);
+    }
     if (data.ground_truth.empty()) {
       out.problems.push_back(name + ": no ground truth; the oracle needs it (frame skipped)");
       progress.Advance();
@@ -137,38 +313,15 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       object.ground_truth = gt;
       try {
         const CategoryModel& cm = model_of(gt.category);
-        // The oracle's z*: fitted to the ground-truth mesh, once per mesh.
+        // The oracle's z*, once per mesh.
         const auto model_path = FindObjectModel(options.data_dir, name, gt);
         if (!model_path) throw std::runtime_error("no mesh for model '" + gt.model + "' (the oracle needs it)");
         auto it = oracle_of_mesh.find(*model_path);
+        if (it == oracle_of_mesh.end() && options.training_shapes_only && TrainingShapeIndex(cm.model, gt.model) < 0) {
+          throw std::runtime_error("'" + gt.model + "' is not a training shape of the model (training_shapes_only)");
+        }
         if (it == oracle_of_mesh.end()) {
-          OracleShape shape;
-          shape.mesh_path = *model_path;
-          shape.mesh_in_object = meshes.Load(*model_path).mesh_in_object;
-          const std::string key = OracleKey(*model_path, cm.model.provenance().weights_sha256, options);
-          const auto cached = cache.find(key);
-          if (cached != cache.end() && static_cast<int>(cached->second.z.size()) == cm.decoder.latent_dim()) {
-            shape.z = Eigen::Map<const LatentCode>(cached->second.z.data(), cm.decoder.latent_dim());
-            shape.chamfer = cached->second.chamfer;
-            ++cache_hits;
-          } else {
-            std::mt19937_64 surface_rng(options.seed + Fnv1a(model_path->filename().string()));
-            const Eigen::Matrix3Xf surface =
-                shape.mesh_in_object.SampleSurface(options.oracle_surface_points, surface_rng).cast<float>();
-            shape.z = FitLatentToSurface(cm.model, surface, options.oracle_fit).z;
-            if (options.measure_shape) {
-              ShapeEvalOptions eval_options;
-              eval_options.chamfer_points = options.chamfer_points;
-              eval_options.mesh = options.estimate.mesh;
-              const ShapeReconstruction r =
-                  CompareWithReference(cm.model, shape.z, shape.mesh_in_object, eval_options);
-              shape.chamfer = r.error.empty() ? r.chamfer : -1.0;
-            }
-            cache[key] = {std::vector<float>(shape.z.data(), shape.z.data() + shape.z.size()), shape.chamfer};
-            ++cache_misses;
-          }
-          shape.spheres = cm.decoder.Spheres(shape.z);
-          out.oracle_shapes.push_back(std::move(shape));
+          out.oracle_shapes.push_back(MakeOracleShape(cm, *model_path, gt, options, cache, meshes, counts));
           it = oracle_of_mesh.emplace(*model_path, static_cast<int>(out.oracle_shapes.size()) - 1).first;
         }
         object.oracle_shape = it->second;
@@ -206,9 +359,9 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     out.frame_names.push_back(name);
     progress.Advance(1, name);
   }
-  if (!options.oracle_cache.empty() && cache_misses > 0) WriteOracleCache(options.oracle_cache, cache);
-  LOG(INFO) << "oracle z*: " << out.oracle_shapes.size() << " meshes (" << cache_hits << " from the cache, "
-            << cache_misses << " fitted)";
+  if (!options.oracle_cache.empty() && counts.fitted + counts.measured > 0) WriteOracleCache(options.oracle_cache, cache);
+  LOG(INFO) << "oracle z*: " << out.oracle_shapes.size() << " meshes (" << counts.trained << " training latents, "
+            << counts.cached << " from the cache, " << counts.fitted << " fitted)";
   return out;
 }
 
@@ -223,6 +376,8 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
   result.frame_names.assign(observations.frame_names.begin(),
                             observations.frame_names.begin() + static_cast<long>(n_frames));
   result.problems = observations.problems;
+  const std::unique_ptr<SegmentationModel> network =
+      options.labels == LabelSource::kNetwork ? LoadSegmentation(options, observations) : nullptr;
   for (size_t i = 0; i < observations.objects.size(); ++i) {
     const ObservedObject& object = observations.objects[i];
     if (object.frame_index >= n_frames) break;
@@ -242,14 +397,11 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
       const CategoryModel& cm = *observations.models.at(gt.category);
       const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
       record.oracle_chamfer = oracle.chamfer;
-      OracleLabelOptions oracle_options = options.oracle;
-      oracle_options.seed = options.oracle.seed + i;
-      const std::vector<int> labels = OracleLabels(object.points_in_camera, object.on_object, gt.camera_from_object,
-                                                   oracle.spheres, oracle_options);
+      const LabelledPoints labelled = LabelObject(object, observations, options, network.get(), i);
       ObjectEstimateOptions estimate_options = options.estimate;
       estimate_options.random_shape_seed = options.estimate.random_shape_seed + i;
-      const ObjectEstimateOrReason estimate =
-          EstimateObject(gt.category, cm.decoder, &cm.model, object.points_in_camera, labels, estimate_options);
+      const ObjectEstimateOrReason estimate = EstimateObject(gt.category, cm.decoder, &cm.model, labelled.points_in_camera,
+                                                             labelled.labels, estimate_options, labelled.confidences);
       if (!estimate.estimate) {
         record.reason = estimate.reason;
       } else {
@@ -261,6 +413,12 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
         eval.pred_camera_from_object.push_back(e.camera_from_object.ToMatrix());
         eval.pred_sizes.push_back(e.size);
         eval.pred_scores.push_back(e.score);
+        const PoseError error = ComputePoseError(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(),
+                                                 gt.category, gt.handle_visible);
+        record.rotation_error_deg = error.rotation_deg;
+        record.translation_error_cm = error.translation_cm;
+        record.iou_exact = SymmetricNocsBoxIoU(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(), e.size,
+                                               gt.nocs_size, gt.category, gt.category, gt.handle_visible, IouMode::kExact);
         if (options.measure_shape && !e.mesh.Empty()) {
           record.chamfer = SurfaceChamfer(e.mesh, oracle.mesh_in_object, options.chamfer_points, options.seed);
         }
@@ -319,6 +477,11 @@ std::string ObjectRecordsJson(const DatasetEstimateResult& result) {
                       {"shape_seconds", r.summary.shape_seconds},
                       {"pose_seconds", r.summary.pose_seconds},
                       {"mesh_seconds", r.summary.mesh_seconds}};
+    }
+    if (r.rotation_error_deg >= 0) {
+      j["rotation_error_deg"] = r.rotation_error_deg;
+      j["translation_error_cm"] = r.translation_error_cm;
+      j["iou_exact"] = r.iou_exact;
     }
     if (r.chamfer >= 0) j["chamfer_x1e3"] = r.chamfer * 1e3;
     if (r.oracle_chamfer >= 0) j["oracle_chamfer_x1e3"] = r.oracle_chamfer * 1e3;

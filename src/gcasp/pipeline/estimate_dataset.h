@@ -2,10 +2,11 @@
 // (`gcasp estimate`), with predictions in the benchmark's layout next to the
 // ground truth, so that `gcasp eval` scores them.
 //
-// Labels: kOracle (for synthetic frames with ground truth, the estimator's
-// ceiling): each point in the object's (imperfect) mask gets the nearest
-// sphere of g_c(z*) placed by the ground-truth pose, z* the latent fitted to
-// the object's ground-truth mesh; points outside its exact mask are dust.
+// Labels: kNetwork, the segmentation network's (segment/); or kOracle (for
+// synthetic frames with ground truth, the estimator's ceiling): each point in the object's (imperfect) mask gets the nearest
+// sphere of g_c(z*) placed by the ground-truth pose, z* the shape's training
+// latent or the latent fitted to the object's ground-truth mesh; points
+// outside its exact mask are dust.
 #pragma once
 
 #include <filesystem>
@@ -17,9 +18,11 @@
 #include <Eigen/Core>
 
 #include "gcasp/core/frame.h"
+#include "gcasp/core/resources.h"
 #include "gcasp/eval/map.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/estimate/oracle_labels.h"
+#include "gcasp/segment/segmentation_model.h"
 #include "gcasp/mesh/triangle_mesh.h"
 #include "gcasp/shape/latent_fit.h"
 #include "gcasp/shape/shape_model.h"
@@ -27,15 +30,23 @@
 
 namespace gcasp {
 
-enum class LabelSource { kOracle };
+enum class LabelSource { kOracle, kNetwork };
 
 struct DatasetEstimateOptions {
   std::filesystem::path data_dir;
-  // Shape models, <models_root>/<category>/ (assets/models/shape).
-  std::filesystem::path models_root = "assets/models/shape";
+  // Shape models, <models_root>/<category>/ (the bundled ones by default).
+  std::filesystem::path models_root = DefaultShapeModelsRoot();
   LabelSource labels = LabelSource::kOracle;
   OracleLabelOptions oracle;
+  // kNetwork: the segmentation network's folder. Its labels must have been
+  // made with the shape models under models_root (checked).
+  std::filesystem::path segmentation_model = DefaultSegmentationModelDir();
   ObjectEstimateOptions estimate;
+  // A frame with a NOCS coordinate map but no ground-truth file (REAL275
+  // training frames) gets its ground truth from the map: per instance the
+  // similarity from the map's object coordinates to the depth, the size
+  // from its model.
+  bool ground_truth_from_coord = true;
   // Use the frames' imperfect masks where present (as a detector's would
   // be: background enters the object's points).
   bool use_imperfect_masks = true;
@@ -45,6 +56,13 @@ struct DatasetEstimateOptions {
   // steps of 2048 points: z* is only used to place the labels' spheres).
   LatentFitOptions oracle_fit = {.iterations = 150, .points_per_iteration = 2048};
   int oracle_surface_points = 4000;
+  // z* of an object whose shape the model was trained on (its model id is
+  // one of the model's training shapes) is that shape's own training latent,
+  // exact and free; only other shapes are fitted.
+  bool use_training_latents = true;
+  // Leave out (as a problem) every object whose shape is not a training
+  // shape, instead of fitting its z* (training data needs no fits).
+  bool training_shapes_only = false;
   // A JSON file keeping z* (and its chamfer) per ground-truth mesh, model
   // weights and fit settings, read when present and rewritten with new
   // entries (empty: none). z* costs seconds per mesh; the estimate
@@ -75,6 +93,9 @@ struct ObjectRecord {
   // Chamfer (SPD convention, NOCS units squared) of the estimated shape and
   // of z*'s decoded shape to the ground-truth mesh; negative when unmeasured.
   double chamfer = -1.0, oracle_chamfer = -1.0;
+  // Against the ground truth (with its symmetry), when estimated: rotation
+  // and translation errors and the exact box IoU.
+  double rotation_error_deg = -1.0, translation_error_cm = -1.0, iou_exact = -1.0;
 };
 
 struct DatasetEstimateResult {
@@ -139,7 +160,8 @@ struct DatasetObservations {
 // model cannot be opened; a bad frame or object goes to `problems`.
 DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& options);
 
-// Labels (options.oracle), estimates (options.estimate) and, with
+// Labels (options.labels: the oracle's with options.oracle, or the
+// network's), estimates (options.estimate) and, with
 // options.measure_shape, the chamfer of each estimated shape. Uses the
 // objects of the first `max_frames` frames (0: all).
 DatasetEstimateResult EstimateObservations(const DatasetObservations& observations,

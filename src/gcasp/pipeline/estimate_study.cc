@@ -17,13 +17,31 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
-std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, int heavy_frames) {
+namespace {
+constexpr int kRansacHypotheses = 8;
+}  // namespace
+
+std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base) {
+  std::vector<EstimateVariant> v;
+  for (const bool robust : {false, true}) {
+    for (const bool ransac : {false, true}) {
+      ObjectEstimateOptions e = base;
+      e.primitives.min_confidence = robust ? 0.2 : 0.0;
+      e.primitives.outlier_radius_relative = robust ? 0.25 : 0.0;
+      e.shape.ransac_hypotheses = ransac ? kRansacHypotheses : 0;
+      v.push_back({std::string("network") + (robust ? "_robust" : "") + (ransac ? "_ransac" : ""), "network",
+                   LabelSource::kNetwork, {}, e, 0});
+    }
+  }
+  return v;
+}
+
+std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, int heavy_frames, bool network) {
   std::vector<EstimateVariant> v;
   auto add = [&](std::string name, std::string group, const ObjectEstimateOptions& e,
                  const OracleLabelOptions& oracle = {}, int max_frames = 0) {
-    v.push_back({std::move(name), std::move(group), oracle, e, max_frames});
+    v.push_back({std::move(name), std::move(group), LabelSource::kOracle, oracle, e, max_frames});
   };
-  constexpr int kRansacHypotheses = 8;
   // Shape: the method against no optimisation.
   add("optimised", "shape", base);
   ObjectEstimateOptions e = base;
@@ -67,6 +85,9 @@ std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, i
     add(name, "robustness", e, oracle);
     e.shape.ransac_hypotheses = kRansacHypotheses;
     add(name + "_ransac", "robustness", e, oracle);
+  }
+  if (network) {
+    for (EstimateVariant& n : NetworkAblations(base)) v.push_back(std::move(n));
   }
   return v;
 }
@@ -142,6 +163,7 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
   nlohmann::json variants_json = nlohmann::json::array();
   for (const EstimateVariant& variant : options.variants) {
     DatasetEstimateOptions o = options.dataset;
+    o.labels = variant.labels;
     o.oracle = variant.oracle;
     o.estimate = variant.estimate;
     const DatasetEstimateResult r = EstimateObservations(observations, o, variant.max_frames);

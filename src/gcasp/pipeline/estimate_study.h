@@ -21,8 +21,9 @@ struct EstimateVariant {
   // Unique; names the variant's prediction file.
   std::string name;
   // The table it belongs to: "shape", "descriptors", "iterations",
-  // "learning_rate", "robustness".
+  // "learning_rate", "robustness", "network".
   std::string group;
+  LabelSource labels = LabelSource::kOracle;
   OracleLabelOptions oracle;
   ObjectEstimateOptions estimate;
   // Only the first this many frames (for costly variants); 0: all.
@@ -33,8 +34,14 @@ struct EstimateVariant {
 // optimised / mean / random shape; 10, 100, 1e4, 1e6 atomic descriptors
 // with and without RANSAC (1e6 on the first `heavy_frames` frames);
 // 10..400 steps and learning rates; 10 % and 30 % flipped labels and 20 %
-// dust, with and without RANSAC.
-std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, int heavy_frames);
+// dust, with and without RANSAC; with `network`, the segmentation network's
+// labels with plain and robust centres (NetworkAblations), with and without
+// RANSAC.
+std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, int heavy_frames, bool network = false);
+// The network-label rows alone: plain label means; confidence >= 0.2 and
+// outliers beyond 0.25 of the extent left out ("robust"); each with and
+// without RANSAC over descriptor subsets.
+std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base);
 
 struct EstimateStudyOptions {
   // The dataset, the oracle and what every variant shares (its `oracle`

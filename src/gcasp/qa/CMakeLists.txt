@@ -8,5 +8,6 @@ gcasp_add_library(
     overlay.cc
     render_qa.cc
     shape_report.cc
-  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render gcasp::shape
+    segmentation_pictures.cc
+  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render gcasp::shape gcasp::segment
   PRIVATE_DEPS gcasp::eval opencv_imgproc nlohmann_json::nlohmann_json )

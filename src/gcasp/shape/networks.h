@@ -10,6 +10,7 @@
 #include <torch/torch.h>
 
 #include "gcasp/shape/shape_model.h"
+#include "gcasp/shape/torch_threads.h"
 
 namespace gcasp {
 
@@ -79,15 +80,6 @@ struct ShapeModel::Impl {
   std::vector<torch::Tensor> NetworkParameters() const;
 };
 
-// libtorch takes its intra-op thread count from the physical cores it
-// detects, one of this workplace's two on its VMs (GEMMs then run at half
-// speed). Inference (every ShapeModel::Load) uses every CPU the process may
-// run on, unless OMP_NUM_THREADS says otherwise; once per process.
-void UseAllCoresForTorch();
-// libtorch's own count, before UseAllCoresForTorch: training runs with it,
-// so that its float sums, hence the committed models, do not depend on
-// whether a model was loaded before in the same process.
-int TorchDefaultThreads();
 
 // Converts between Eigen and torch (copies).
 torch::Tensor ToTensor(const LatentCode& z);

@@ -1,0 +1,69 @@
+#include "gcasp/segment/segment_input.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+namespace gcasp {
+namespace {
+
+double Percentile(std::vector<double> values, double fraction) {
+  const size_t k = std::min(values.size() - 1, static_cast<size_t>(fraction * static_cast<double>(values.size())));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
+
+}  // namespace
+
+CloudFrame ComputeCloudFrame(const Eigen::Matrix3Xd& points_in_camera) {
+  const Eigen::Index n = points_in_camera.cols();
+  if (n == 0) throw std::invalid_argument("ComputeCloudFrame: no points");
+  CloudFrame frame;
+  std::vector<double> values(static_cast<size_t>(n));
+  for (int axis = 0; axis < 3; ++axis) {
+    for (Eigen::Index i = 0; i < n; ++i) values[static_cast<size_t>(i)] = points_in_camera(axis, i);
+    frame.center_in_camera(axis) = Percentile(values, 0.5);
+  }
+  const double range = frame.center_in_camera.norm();
+  if (!(range > 1e-9)) throw std::invalid_argument("ComputeCloudFrame: the cloud's centre is at the camera");
+  const Eigen::Vector3d z = frame.center_in_camera / range;
+  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(z) * z;
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(z) * z;
+  x.normalize();
+  frame.cloud_from_camera.row(0) = x.transpose();
+  frame.cloud_from_camera.row(1) = z.cross(x).transpose();
+  frame.cloud_from_camera.row(2) = z.transpose();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    values[static_cast<size_t>(i)] = (points_in_camera.col(i) - frame.center_in_camera).norm();
+  }
+  frame.scale = std::max(Percentile(values, 0.9), 1e-4);
+  return frame;
+}
+
+Eigen::Matrix3Xf ToCloudFrame(const CloudFrame& frame, const Eigen::Matrix3Xd& points_in_camera) {
+  const Eigen::Matrix3Xd local =
+      (frame.cloud_from_camera * (points_in_camera.colwise() - frame.center_in_camera)) / frame.scale;
+  return local.cast<float>().cwiseMax(-kCloudClamp).cwiseMin(kCloudClamp);
+}
+
+std::vector<int> SampleCloudIndices(int available, int count, std::mt19937_64& rng) {
+  if (available < 1 || count < 1) throw std::invalid_argument("SampleCloudIndices: needs points and a count >= 1");
+  std::vector<int> all(static_cast<size_t>(available));
+  std::iota(all.begin(), all.end(), 0);
+  std::vector<int> out;
+  out.reserve(static_cast<size_t>(count));
+  while (static_cast<int>(out.size()) < count) {
+    const int take = std::min(available, count - static_cast<int>(out.size()));
+    // A partial Fisher-Yates shuffle: the first `take` are a uniform draw.
+    for (int i = 0; i < take; ++i) {
+      std::uniform_int_distribution<int> pick(i, available - 1);
+      std::swap(all[static_cast<size_t>(i)], all[static_cast<size_t>(pick(rng))]);
+    }
+    out.insert(out.end(), all.begin(), all.begin() + take);
+  }
+  return out;
+}
+
+}  // namespace gcasp

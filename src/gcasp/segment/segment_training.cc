@@ -1,0 +1,394 @@
+#include "gcasp/segment/segment_training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/segment/primitive_labels.h"
+#include "gcasp/segment/segment_input.h"
+#include "gcasp/segment/segment_networks.h"
+#include "gcasp/shape/torch_threads.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+void SegmentTrainingOptions::Check() const {
+  if (examples_path.empty()) throw std::invalid_argument("SegmentTrainingOptions.examples_path is empty");
+  if (held_out_max < 1) throw std::invalid_argument("SegmentTrainingOptions.held_out_max must be >= 1");
+  architecture.Check();
+  if (epochs < 1) throw std::invalid_argument("SegmentTrainingOptions.epochs must be >= 1");
+  if (batch < 2) throw std::invalid_argument("SegmentTrainingOptions.batch must be >= 2");
+  if (!(learning_rate > 0)) throw std::invalid_argument("SegmentTrainingOptions.learning_rate must be > 0");
+  if (!(final_learning_rate_factor > 0 && final_learning_rate_factor <= 1)) {
+    throw std::invalid_argument("SegmentTrainingOptions.final_learning_rate_factor must be in (0, 1]");
+  }
+  if (!(center_shift >= 0)) throw std::invalid_argument("SegmentTrainingOptions.center_shift must be >= 0");
+  if (!(scale_jitter >= 0 && scale_jitter < 1)) throw std::invalid_argument("SegmentTrainingOptions.scale_jitter must be in [0, 1)");
+  if (!(point_jitter >= 0)) throw std::invalid_argument("SegmentTrainingOptions.point_jitter must be >= 0");
+  if (!(checkpoint_minutes > 0)) throw std::invalid_argument("SegmentTrainingOptions.checkpoint_minutes must be > 0");
+}
+
+namespace {
+
+// Counts of one category (or all): points right, points, dust true,
+// predicted and both.
+struct SegmentCounts {
+  int64_t right = 0, points = 0, dust_true = 0, dust_predicted = 0, dust_both = 0;
+  void Add(const SegmentCounts& o) {
+    right += o.right, points += o.points, dust_true += o.dust_true;
+    dust_predicted += o.dust_predicted, dust_both += o.dust_both;
+  }
+  double Accuracy() const { return points > 0 ? static_cast<double>(right) / static_cast<double>(points) : 0.0; }
+  std::pair<double, double> Dust() const {
+    return {dust_predicted > 0 ? static_cast<double>(dust_both) / static_cast<double>(dust_predicted) : 0.0,
+            dust_true > 0 ? static_cast<double>(dust_both) / static_cast<double>(dust_true) : 0.0};
+  }
+};
+
+// One example's counts: its labels against the best of its label sets.
+SegmentCounts CountExample(const SegmentExample& e, const PointLabels& labels) {
+  SegmentCounts c;
+  const int sets = e.symmetric ? static_cast<int>(e.labels.rows()) : 1;
+  for (int k = 0; k < sets; ++k) {
+    int64_t r = 0;
+    for (size_t p = 0; p < labels.labels.size(); ++p) r += labels.labels[p] == e.labels(k, labels.source_index[p]);
+    c.right = std::max(c.right, r);
+  }
+  for (size_t p = 0; p < labels.labels.size(); ++p) {
+    const bool truly = e.labels(0, labels.source_index[p]) == kDustLabel;
+    const bool said = labels.labels[p] == kDustLabel;
+    c.dust_true += truly;
+    c.dust_predicted += said;
+    c.dust_both += truly && said;
+  }
+  c.points = static_cast<int64_t>(labels.labels.size());
+  return c;
+}
+
+}  // namespace
+
+SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const SegmentExamples& examples,
+                                         int max_examples) {
+  SegmentationMetrics m;
+  const size_t n = max_examples > 0 ? std::min<size_t>(max_examples, examples.examples.size()) : examples.examples.size();
+  std::map<Category, SegmentCounts> per_category;
+  SegmentCounts all;
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < n; ++i) {
+    const SegmentExample& e = examples.examples[i];
+    const SegmentCounts c = CountExample(e, model.Segment(e.category, e.points_in_camera.cast<double>()));
+    per_category[e.category].Add(c);
+    all.Add(c);
+    ++m.objects_per_category[e.category];
+  }
+  m.num_objects = static_cast<int>(n);
+  if (n > 0) m.seconds_per_object = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / n;
+  m.num_points = all.points;
+  m.accuracy = all.Accuracy();
+  std::tie(m.dust_precision, m.dust_recall) = all.Dust();
+  for (const auto& [category, c] : per_category) {
+    m.accuracy_per_category[category] = c.Accuracy();
+    m.dust_per_category[category] = c.Dust();
+  }
+  return m;
+}
+
+std::string SegmentationMetricsJson(const SegmentationMetrics& m, int indent) {
+  nlohmann::json per_category = nlohmann::json::object();
+  for (const auto& [category, accuracy] : m.accuracy_per_category) {
+    per_category[std::string(Name(category))] = {{"accuracy", accuracy},
+                                                 {"objects", m.objects_per_category.at(category)},
+                                                 {"dust_precision", m.dust_per_category.at(category).first},
+                                                 {"dust_recall", m.dust_per_category.at(category).second}};
+  }
+  return nlohmann::json{{"objects", m.num_objects},
+                        {"points", m.num_points},
+                        {"accuracy", m.accuracy},
+                        {"dust_precision", m.dust_precision},
+                        {"dust_recall", m.dust_recall},
+                        {"ms_per_object", 1e3 * m.seconds_per_object},
+                        {"per_category", per_category}}
+      .dump(indent);
+}
+
+namespace {
+
+struct Batch {
+  torch::Tensor points;     // [B, N, 3]
+  torch::Tensor labels;     // [B, K, N], class indices (dust = N_c)
+  torch::Tensor symmetric;  // [B] bool
+  torch::Tensor categories; // [B, 6]
+};
+
+// The examples `chosen`, each with a fresh draw of points and a perturbed
+// cloud frame.
+Batch MakeBatch(const SegmentExamples& data, const std::vector<int>& chosen, const SegmentTrainingOptions& o,
+                std::mt19937_64& rng) {
+  const int b = static_cast<int>(chosen.size()), n = o.architecture.num_points, k = data.yaw_steps;
+  Batch batch;
+  batch.points = torch::empty({b, n, 3}, torch::kFloat32);
+  batch.labels = torch::empty({b, k, n}, torch::kInt64);
+  batch.symmetric = torch::empty({b}, torch::kBool);
+  std::vector<Category> categories;
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  auto points = batch.points.accessor<float, 3>();
+  auto labels = batch.labels.accessor<int64_t, 3>();
+  for (int i = 0; i < b; ++i) {
+    const SegmentExample& e = data.examples[static_cast<size_t>(chosen[static_cast<size_t>(i)])];
+    const std::vector<int> index = SampleCloudIndices(static_cast<int>(e.points_in_camera.cols()), n, rng);
+    Eigen::Matrix3Xd sampled(3, n);
+    for (int p = 0; p < n; ++p) sampled.col(p) = e.points_in_camera.col(index[static_cast<size_t>(p)]).cast<double>();
+    CloudFrame frame = ComputeCloudFrame(sampled);
+    for (int a = 0; a < 3; ++a) frame.center_in_camera(a) += o.center_shift * frame.scale * gauss(rng);
+    frame.scale *= 1.0 + o.scale_jitter * uniform(rng);
+    Eigen::Matrix3Xf cloud = ToCloudFrame(frame, sampled);
+    for (int p = 0; p < n; ++p) {
+      for (int a = 0; a < 3; ++a) points[i][p][a] = cloud(a, p) + static_cast<float>(o.point_jitter * gauss(rng));
+      for (int s = 0; s < k; ++s) {
+        const int label = e.labels(s, index[static_cast<size_t>(p)]);
+        labels[i][s][p] = label == kDustLabel ? data.num_primitives : label;
+      }
+    }
+    batch.symmetric[i] = e.symmetric;
+    categories.push_back(e.category);
+  }
+  batch.categories = CategoryOneHot(categories);
+  return batch;
+}
+
+// Mean over the batch of each example's mean cross-entropy, the best label
+// set for symmetric examples and set 0 for the others.
+torch::Tensor BatchLoss(const torch::Tensor& logits, const Batch& batch) {
+  const int64_t k = batch.labels.size(1);
+  const torch::Tensor log_p = torch::log_softmax(logits, 2);  // [B, N, C]
+  // [B, K, N]: -log p of each set's label.
+  const torch::Tensor nll = -log_p.unsqueeze(1).expand({-1, k, -1, -1}).gather(3, batch.labels.unsqueeze(3)).squeeze(3);
+  const torch::Tensor per_set = nll.mean(2);  // [B, K]
+  const torch::Tensor best = std::get<0>(per_set.min(1));
+  return torch::where(batch.symmetric, best, per_set.select(1, 0)).mean();
+}
+
+int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples) {
+  const auto& a = o.architecture;
+  const nlohmann::json j = {{"arch", {Name(a.kind), a.num_points, a.num_primitives, a.width, a.neighbours}},
+                            {"examples", num_examples},
+                            {"epochs", o.epochs},
+                            {"batch", o.batch},
+                            {"lr", {o.learning_rate, o.final_learning_rate_factor}},
+                            {"augment", {o.center_shift, o.scale_jitter, o.point_jitter}},
+                            {"seed", o.seed}};
+  uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : j.dump()) hash = (hash ^ c) * 1099511628211ull;
+  return static_cast<int64_t>(hash >> 1);
+}
+
+std::vector<std::pair<std::string, torch::Tensor>> Tensors(PartSegmenter& network) {
+  std::vector<std::pair<std::string, torch::Tensor>> tensors;
+  for (const auto& item : network->named_parameters()) tensors.emplace_back(item.key(), item.value());
+  for (const auto& item : network->named_buffers()) tensors.emplace_back(item.key(), item.value());
+  return tensors;
+}
+
+void SaveCheckpoint(const fs::path& path, PartSegmenter& network, torch::optim::Adam& optimizer, int64_t key,
+                    int64_t steps, double seconds) {
+  WriteAtomically(path, [&](const fs::path& temporary) {
+    torch::serialize::OutputArchive archive;
+    for (const auto& [name, tensor] : Tensors(network)) archive.write("model." + name, tensor.detach());
+    torch::serialize::OutputArchive optimizer_archive;
+    optimizer.save(optimizer_archive);
+    archive.write("optimizer", optimizer_archive);
+    archive.write("options_key", torch::tensor({key}, torch::kInt64));
+    archive.write("steps", torch::tensor({steps}, torch::kInt64));
+    archive.write("seconds", torch::tensor({seconds}, torch::kFloat64));
+    archive.save_to(temporary.string());
+  });
+}
+
+// Loads a checkpoint into network and optimizer; returns its steps and seconds.
+std::pair<int64_t, double> LoadCheckpoint(const fs::path& path, PartSegmenter& network, torch::optim::Adam& optimizer,
+                                          int64_t key) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path.string());
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(path.string() + ": not a training checkpoint: " + e.what_without_backtrace());
+  }
+  torch::Tensor stored_key, steps, seconds;
+  if (!archive.try_read("options_key", stored_key) || !archive.try_read("steps", steps) ||
+      !archive.try_read("seconds", seconds)) {
+    throw std::runtime_error(path.string() + ": not a segmentation training checkpoint");
+  }
+  if (stored_key.item<int64_t>() != key) {
+    throw std::runtime_error(path.string() +
+                             ": checkpoint of other training options or examples; remove it or pass the options it "
+                             "was made with");
+  }
+  torch::NoGradGuard no_grad;
+  for (auto& [name, tensor] : Tensors(network)) {
+    torch::Tensor stored;
+    if (!archive.try_read("model." + name, stored) || stored.sizes() != tensor.sizes()) {
+      throw std::runtime_error(path.string() + ": tensor '" + name + "' missing or of another shape");
+    }
+    tensor.copy_(stored);
+  }
+  torch::serialize::InputArchive optimizer_archive;
+  archive.read("optimizer", optimizer_archive);
+  optimizer.load(optimizer_archive);
+  return {steps.item<int64_t>(), seconds.item<double>()};
+}
+
+void AppendLog(const fs::path& path, const nlohmann::json& line) {
+  if (path.empty()) return;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::app);
+  out << line.dump() << "\n";
+  if (!out) throw std::runtime_error(path.string() + ": cannot append to the training log");
+}
+
+}  // namespace
+
+namespace {
+
+double LearningRate(const SegmentTrainingOptions& o, int64_t step, int64_t total_steps) {
+  const double t = static_cast<double>(step) / static_cast<double>(std::max<int64_t>(total_steps, 1));
+  const double f = o.final_learning_rate_factor;
+  return o.learning_rate * (f + (1.0 - f) * 0.5 * (1.0 + std::cos(std::numbers::pi * t)));
+}
+
+// The examples of an epoch in order, a function of the seed and the epoch.
+std::vector<int> EpochOrder(uint64_t seed, int epoch, int count) {
+  std::vector<int> order(static_cast<size_t>(count));
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed * 7919ull + static_cast<uint64_t>(epoch) * 104729ull + 17);
+  std::shuffle(order.begin(), order.end(), rng);
+  return order;
+}
+
+SegmentExamples ReadTrainingExamples(const fs::path& path, int batch) {
+  SegmentExamples data = ReadSegmentExamples(path);
+  if (static_cast<int>(data.examples.size()) < batch) {
+    throw std::runtime_error(path.string() + ": " + std::to_string(data.examples.size()) +
+                             " examples, fewer than one batch");
+  }
+  return data;
+}
+
+}  // namespace
+
+SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& options,
+                                             const SegmentProgressCallback& on_progress) {
+  options.Check();
+  const SegmentExamples data = ReadTrainingExamples(options.examples_path, options.batch);
+  SegmentExamples held_out;
+  auto read_held_out = [&] {
+    if (held_out.examples.empty() && !options.held_out_path.empty() && fs::exists(options.held_out_path)) {
+      held_out = ReadSegmentExamples(options.held_out_path);
+      LOG(INFO) << "segmentation training: " << held_out.examples.size() << " held-out examples from "
+                << options.held_out_path.string();
+    }
+  };
+  read_held_out();
+  SegmentTrainingOptions o = options;
+  o.architecture.num_primitives = data.num_primitives;
+  // The thread count for the whole run (restored after): the same options
+  // give the same network whatever was loaded before in the process.
+  struct ThreadsGuard {
+    int before = at::get_num_threads();
+    explicit ThreadsGuard(int threads) { at::set_num_threads(threads > 0 ? threads : TorchDefaultThreads()); }
+    ~ThreadsGuard() { at::set_num_threads(before); }
+  } threads_guard(o.threads);
+  LOG(INFO) << "segmentation training: " << data.examples.size() << " examples from " << o.examples_path.string()
+            << ", " << held_out.examples.size() << " held out (so far); " << Name(o.architecture.kind) << " width "
+            << o.architecture.width << ", " << at::get_num_threads() << " threads";
+
+  SegmentTrainingResult result{SegmentationModel(o.architecture, o.seed)};
+  result.shape_models_sha256 = data.shape_models_sha256;
+  result.data_command = data.data_command;
+  PartSegmenter& network = result.model.impl().network;
+  torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(o.learning_rate));
+  const int64_t key = OptionsKey(o, data.examples.size());
+  int64_t step = 0;
+  double seconds_before = 0.0;
+  if (!o.checkpoint_path.empty() && fs::exists(o.checkpoint_path)) {
+    std::tie(step, seconds_before) = LoadCheckpoint(o.checkpoint_path, network, optimizer, key);
+    LOG(INFO) << "segmentation training: resumed " << o.checkpoint_path.string() << " at step " << step;
+  }
+  const int num = static_cast<int>(data.examples.size());
+  const int64_t steps_per_epoch = num / o.batch;  // the last partial batch of an epoch is dropped
+  const int64_t total_steps = steps_per_epoch * o.epochs;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last_checkpoint = start;
+  auto minutes_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count() / 60; };
+  int64_t steps_this_run = 0, steps_since_report = 0;
+  double loss_since_report = 0.0;
+  network->train();
+  while (step < total_steps) {
+    const int epoch = static_cast<int>(step / steps_per_epoch);
+    const std::vector<int> order = EpochOrder(o.seed, epoch, num);
+    const auto first = order.begin() + (step % steps_per_epoch) * o.batch;
+    std::mt19937_64 rng(o.seed * 1000003ull + static_cast<uint64_t>(step));
+    torch::manual_seed(o.seed * 1000003ull + static_cast<uint64_t>(step));
+    const Batch batch = MakeBatch(data, std::vector<int>(first, first + o.batch), o, rng);
+    for (auto& group : optimizer.param_groups()) {
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(LearningRate(o, step, total_steps));
+    }
+    const torch::Tensor loss = BatchLoss(network->forward(batch.points, batch.categories), batch);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+    ++step;
+    ++steps_this_run;
+    loss_since_report += loss.item<double>();
+    ++steps_since_report;
+    result.seconds = seconds_before + minutes_since(start) * 60;
+    const bool epoch_end = step % steps_per_epoch == 0;
+    const bool stop = (o.max_minutes_this_run > 0 && minutes_since(start) >= o.max_minutes_this_run) ||
+                      (o.max_steps_this_run > 0 && steps_this_run >= o.max_steps_this_run);
+    if (step % 50 == 0 || epoch_end || stop || step == total_steps) {
+      SegmentTrainingProgress progress{static_cast<int>((step - 1) / steps_per_epoch) + 1, step, total_steps,
+                                       loss_since_report / static_cast<double>(steps_since_report), result.seconds};
+      if (epoch_end) read_held_out();
+      if (epoch_end && !held_out.examples.empty()) {
+        network->eval();
+        progress.has_metrics = true;
+        progress.held_out = EvaluateSegmentation(result.model, held_out, o.held_out_max);
+        network->train();
+      }
+      nlohmann::json line = {{"step", step}, {"epoch", progress.epoch}, {"loss", progress.loss},
+                             {"seconds", progress.seconds}};
+      if (progress.has_metrics) line["held_out"] = nlohmann::json::parse(SegmentationMetricsJson(progress.held_out));
+      AppendLog(o.log_path, line);
+      if (on_progress) on_progress(progress);
+      loss_since_report = 0.0;
+      steps_since_report = 0;
+    }
+    if (!o.checkpoint_path.empty() &&
+        (epoch_end || stop || step == total_steps || minutes_since(last_checkpoint) >= o.checkpoint_minutes)) {
+      SaveCheckpoint(o.checkpoint_path, network, optimizer, key, step, result.seconds);
+      last_checkpoint = Clock::now();
+    }
+    if (stop) break;
+  }
+  network->eval();
+  result.steps_done = step;
+  result.epochs_done = static_cast<int>(step / std::max<int64_t>(steps_per_epoch, 1));
+  result.finished = step >= total_steps;
+  const double run_seconds = minutes_since(start) * 60;
+  result.examples_per_second = run_seconds > 0 ? steps_this_run * o.batch / run_seconds : 0.0;
+  read_held_out();
+  if (!held_out.examples.empty()) result.held_out = EvaluateSegmentation(result.model, held_out, o.held_out_max);
+  return result;
+}
+
+}  // namespace gcasp

@@ -1,0 +1,108 @@
+// Segmentation examples from a small synthetic dataset of training shapes:
+// the labels are the oracle's, z* the shapes' own training latents, the
+// label sets of symmetric objects are turns of each other.
+#include "gcasp/pipeline/segment_examples.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "gcasp/segment/primitive_labels.h"
+#include "gcasp/synth/scene_generator.h"
+
+#ifndef GCASP_SOURCE_DIR
+#error "GCASP_SOURCE_DIR must be defined"
+#endif
+
+namespace gcasp {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// Two frames of 5 objects made of each category's shape of seed 0, a
+// training shape of every bundled model (generated once per test binary).
+const fs::path& TrainingShapeDataset() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("gcasp_segment_examples_test_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    ShapeMeshOptions mesh;
+    mesh.resolution = 64;
+    const ShapePool pool = ShapePool::Generate(1, 0, mesh);
+    SceneDatasetOptions options;
+    options.output_dir = d;
+    options.count = 2;
+    options.seed = 3;
+    options.scene.min_objects = options.scene.max_objects = 5;
+    GenerateSceneDataset(pool, options);
+    return d;
+  }();
+  return dir;
+}
+
+SegmentExampleOptions Options() {
+  SegmentExampleOptions o;
+  o.dataset.data_dir = TrainingShapeDataset();
+  o.dataset.models_root = fs::path(GCASP_SOURCE_DIR) / "assets/models/shape";
+  o.dataset.max_points_per_object = 1500;
+  o.dataset.training_shapes_only = true;
+  o.yaw_steps = 4;
+  return o;
+}
+
+TEST(SegmentExamples, LabelTrainingShapesByTheirOwnLatentsInTurnedSets) {
+  const SegmentExampleResult result = MakeSegmentExamples(Options());
+  const SegmentExamples& data = result.examples;
+  ASSERT_GE(data.examples.size(), 8u);
+  EXPECT_EQ(data.yaw_steps, 4);
+  EXPECT_EQ(data.num_primitives, 256);
+  EXPECT_FALSE(data.shape_models_sha256.empty());
+  int symmetric = 0, dust = 0, points = 0;
+  for (const SegmentExample& e : data.examples) {
+    SCOPED_TRACE(e.frame + " " + std::to_string(e.instance_id));
+    ASSERT_EQ(e.labels.rows(), 4);
+    ASSERT_EQ(e.labels.cols(), e.points_in_camera.cols());
+    EXPECT_LE(e.points_in_camera.cols(), 1500);
+    if (e.category != Category::kMug) EXPECT_EQ(e.symmetric, IsSymmetricAboutY(e.category, true));
+    // Dust is the same in every set; the object's labels change with a turn
+    // wherever the turned point has another nearest sphere.
+    int changed = 0;
+    for (Eigen::Index p = 0; p < e.labels.cols(); ++p) {
+      for (int k = 1; k < 4; ++k) EXPECT_EQ(e.labels(k, p) == kDustLabel, e.labels(0, p) == kDustLabel);
+      changed += e.labels(2, p) != e.labels(0, p);
+      dust += e.labels(0, p) == kDustLabel;
+    }
+    EXPECT_GT(changed, e.labels.cols() / 3) << "a half turn moves most points to other spheres";
+    symmetric += e.symmetric;
+    points += static_cast<int>(e.labels.cols());
+  }
+  EXPECT_GT(symmetric, 0);
+  // The imperfect masks let background in: some dust, far from all of it.
+  EXPECT_GT(dust, 0);
+  EXPECT_LT(dust, points / 3);
+}
+
+TEST(SegmentExamples, TrainingShapesOnlyLeavesOutOtherShapesWithTheReason) {
+  SegmentExampleOptions o = Options();
+  // Shapes of seed 500 are no model's training shapes.
+  const fs::path d = TrainingShapeDataset().string() + "_other";
+  fs::remove_all(d);
+  ShapeMeshOptions mesh;
+  mesh.resolution = 48;
+  SceneDatasetOptions scenes;
+  scenes.output_dir = d;
+  scenes.count = 1;
+  scenes.seed = 4;
+  GenerateSceneDataset(ShapePool::Generate(1, 500, mesh), scenes);
+  o.dataset.data_dir = d;
+  const SegmentExampleResult result = MakeSegmentExamples(o);
+  EXPECT_TRUE(result.examples.examples.empty());
+  ASSERT_FALSE(result.problems.empty());
+  EXPECT_THAT(result.problems.front(), HasSubstr("is not a training shape"));
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace gcasp
