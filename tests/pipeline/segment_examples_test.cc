@@ -5,12 +5,15 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "gcasp/segment/primitive_labels.h"
+#include "gcasp/segment/segment_training.h"
+#include "gcasp/segment/segmentation_model.h"
 #include "gcasp/synth/scene_generator.h"
 
 #ifndef GCASP_SOURCE_DIR
@@ -82,6 +85,23 @@ TEST(SegmentExamples, LabelTrainingShapesByTheirOwnLatentsInTurnedSets) {
   // The imperfect masks let background in: some dust, far from all of it.
   EXPECT_GT(dust, 0);
   EXPECT_LT(dust, points / 3);
+}
+
+// The bundled network names the bundled shape models' spheres and labels
+// frames it has not seen (a new scene seed) far better than chance (1/257):
+// its held-out accuracy is 39 % (assets/models/segment/MANIFEST.md).
+TEST(SegmentExamples, TheBundledNetworkMatchesTheShapeModelsAndLabelsNewFrames) {
+  const SegmentExampleResult result = MakeSegmentExamples(Options());
+  const SegmentationModel model = SegmentationModel::Load(fs::path(GCASP_SOURCE_DIR) / "assets/models/segment");
+  for (const auto& [category, sha] : result.examples.shape_models_sha256) {
+    EXPECT_EQ(model.provenance().shape_models_sha256.at(category), sha) << Name(category);
+  }
+  const SegmentationMetrics m = EvaluateSegmentation(model, result.examples);
+  std::printf("bundled network on %d objects: accuracy %.3f, dust precision %.3f, recall %.3f\n", m.num_objects,
+              m.accuracy, m.dust_precision, m.dust_recall);
+  EXPECT_GT(m.accuracy, 0.3);
+  EXPECT_GT(m.dust_recall, 0.8);
+  EXPECT_GT(m.dust_precision, 0.5);
 }
 
 TEST(SegmentExamples, TrainingShapesOnlyLeavesOutOtherShapesWithTheReason) {
