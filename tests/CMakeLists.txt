@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # Helpers shared by the tests: the path of ../shared, skip messages, and an
 # analytic SDF tabletop scene with known answers.
-add_library(gcasp_test_support STATIC support/test_data.cc support/sdf_scene.cc)
+add_library(gcasp_test_support STATIC support/test_data.cc support/sdf_scene.cc support/scene_dataset.cc)
 target_include_directories(gcasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(gcasp_test_support PUBLIC gcasp::core gcasp::synth GTest::gtest
                       PRIVATE opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)

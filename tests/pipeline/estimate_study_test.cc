@@ -13,7 +13,7 @@
 #include "gcasp/eval/eval_input.h"
 #include "gcasp/pipeline/estimate_dataset.h"
 #include "gcasp/pipeline/estimate_study.h"
-#include "gcasp/synth/scene_generator.h"
+#include "support/scene_dataset.h"
 
 #ifndef GCASP_SOURCE_DIR
 #error "GCASP_SOURCE_DIR must be defined"
@@ -28,18 +28,7 @@ using ::testing::HasSubstr;
 const fs::path& SmallDataset() {
   static const fs::path dir = [] {
     const fs::path d = fs::temp_directory_path() / ("gcasp_pipeline_test_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    ShapeMeshOptions mesh;
-    mesh.resolution = 64;
-    const ShapePool pool = ShapePool::Generate(1, 500, mesh);
-    SceneDatasetOptions options;
-    options.output_dir = d;
-    options.split = "val";
-    options.count = 2;
-    options.seed = 5;
-    options.scene.min_objects = options.scene.max_objects = 4;
-    options.scene.max_distractors = 0;
-    GenerateSceneDataset(pool, options);
+    testing::WriteSmallSceneDataset(d, {});
     return d;
   }();
   return dir;

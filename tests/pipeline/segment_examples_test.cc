@@ -14,7 +14,7 @@
 #include "gcasp/segment/primitive_labels.h"
 #include "gcasp/segment/segment_training.h"
 #include "gcasp/segment/segmentation_model.h"
-#include "gcasp/synth/scene_generator.h"
+#include "support/scene_dataset.h"
 
 #ifndef GCASP_SOURCE_DIR
 #error "GCASP_SOURCE_DIR must be defined"
@@ -25,21 +25,14 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// Two frames of 5 objects made of each category's shape of seed 0, a
-// training shape of every bundled model (generated once per test binary).
+// Two frames of 5 objects (and distractors) made of each category's shape
+// of seed 0, a training shape of every bundled model (generated once per
+// test binary).
 const fs::path& TrainingShapeDataset() {
   static const fs::path dir = [] {
     const fs::path d = fs::temp_directory_path() / ("gcasp_segment_examples_test_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    ShapeMeshOptions mesh;
-    mesh.resolution = 64;
-    const ShapePool pool = ShapePool::Generate(1, 0, mesh);
-    SceneDatasetOptions options;
-    options.output_dir = d;
-    options.count = 2;
-    options.seed = 3;
-    options.scene.min_objects = options.scene.max_objects = 5;
-    GenerateSceneDataset(pool, options);
+    testing::WriteSmallSceneDataset(d, {.first_shape_seed = 0, .seed = 3, .objects = 5, .max_distractors = 3,
+                                        .split = "train"});
     return d;
   }();
   return dir;
@@ -108,14 +101,7 @@ TEST(SegmentExamples, TrainingShapesOnlyLeavesOutOtherShapesWithTheReason) {
   SegmentExampleOptions o = Options();
   // Shapes of seed 500 are no model's training shapes.
   const fs::path d = TrainingShapeDataset().string() + "_other";
-  fs::remove_all(d);
-  ShapeMeshOptions mesh;
-  mesh.resolution = 48;
-  SceneDatasetOptions scenes;
-  scenes.output_dir = d;
-  scenes.count = 1;
-  scenes.seed = 4;
-  GenerateSceneDataset(ShapePool::Generate(1, 500, mesh), scenes);
+  testing::WriteSmallSceneDataset(d, {.frames = 1, .seed = 4, .objects = 4, .split = "train"});
   o.dataset.data_dir = d;
   const SegmentExampleResult result = MakeSegmentExamples(o);
   EXPECT_TRUE(result.examples.examples.empty());

@@ -38,6 +38,10 @@ struct SegmentationModel::Impl {
   PartSegmenter network{nullptr};
 };
 
+// Every tensor of the network that is saved, by name: parameters and
+// batch-norm statistics.
+std::vector<std::pair<std::string, torch::Tensor>> SegmenterTensors(const PartSegmenter& network);
+
 // The one-hot rows of categories, [B, kNumCategories].
 torch::Tensor CategoryOneHot(const std::vector<Category>& categories);
 

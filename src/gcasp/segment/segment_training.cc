@@ -17,6 +17,7 @@
 #include "gcasp/segment/segment_input.h"
 #include "gcasp/segment/segment_networks.h"
 #include "gcasp/shape/torch_threads.h"
+#include "gcasp/shape/training_checkpoint.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -192,60 +193,6 @@ int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples) {
   return static_cast<int64_t>(hash >> 1);
 }
 
-std::vector<std::pair<std::string, torch::Tensor>> Tensors(PartSegmenter& network) {
-  std::vector<std::pair<std::string, torch::Tensor>> tensors;
-  for (const auto& item : network->named_parameters()) tensors.emplace_back(item.key(), item.value());
-  for (const auto& item : network->named_buffers()) tensors.emplace_back(item.key(), item.value());
-  return tensors;
-}
-
-void SaveCheckpoint(const fs::path& path, PartSegmenter& network, torch::optim::Adam& optimizer, int64_t key,
-                    int64_t steps, double seconds) {
-  WriteAtomically(path, [&](const fs::path& temporary) {
-    torch::serialize::OutputArchive archive;
-    for (const auto& [name, tensor] : Tensors(network)) archive.write("model." + name, tensor.detach());
-    torch::serialize::OutputArchive optimizer_archive;
-    optimizer.save(optimizer_archive);
-    archive.write("optimizer", optimizer_archive);
-    archive.write("options_key", torch::tensor({key}, torch::kInt64));
-    archive.write("steps", torch::tensor({steps}, torch::kInt64));
-    archive.write("seconds", torch::tensor({seconds}, torch::kFloat64));
-    archive.save_to(temporary.string());
-  });
-}
-
-// Loads a checkpoint into network and optimizer; returns its steps and seconds.
-std::pair<int64_t, double> LoadCheckpoint(const fs::path& path, PartSegmenter& network, torch::optim::Adam& optimizer,
-                                          int64_t key) {
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(path.string());
-  } catch (const c10::Error& e) {
-    throw std::runtime_error(path.string() + ": not a training checkpoint: " + e.what_without_backtrace());
-  }
-  torch::Tensor stored_key, steps, seconds;
-  if (!archive.try_read("options_key", stored_key) || !archive.try_read("steps", steps) ||
-      !archive.try_read("seconds", seconds)) {
-    throw std::runtime_error(path.string() + ": not a segmentation training checkpoint");
-  }
-  if (stored_key.item<int64_t>() != key) {
-    throw std::runtime_error(path.string() +
-                             ": checkpoint of other training options or examples; remove it or pass the options it "
-                             "was made with");
-  }
-  torch::NoGradGuard no_grad;
-  for (auto& [name, tensor] : Tensors(network)) {
-    torch::Tensor stored;
-    if (!archive.try_read("model." + name, stored) || stored.sizes() != tensor.sizes()) {
-      throw std::runtime_error(path.string() + ": tensor '" + name + "' missing or of another shape");
-    }
-    tensor.copy_(stored);
-  }
-  torch::serialize::InputArchive optimizer_archive;
-  archive.read("optimizer", optimizer_archive);
-  optimizer.load(optimizer_archive);
-  return {steps.item<int64_t>(), seconds.item<double>()};
-}
 
 void AppendLog(const fs::path& path, const nlohmann::json& line) {
   if (path.empty()) return;
@@ -320,7 +267,8 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   int64_t step = 0;
   double seconds_before = 0.0;
   if (!o.checkpoint_path.empty() && fs::exists(o.checkpoint_path)) {
-    std::tie(step, seconds_before) = LoadCheckpoint(o.checkpoint_path, network, optimizer, key);
+    std::tie(step, seconds_before) =
+        LoadTrainingCheckpoint(o.checkpoint_path, SegmenterTensors(network), optimizer, key, "steps");
     LOG(INFO) << "segmentation training: resumed " << o.checkpoint_path.string() << " at step " << step;
   }
   const int num = static_cast<int>(data.examples.size());
@@ -375,7 +323,8 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
     }
     if (!o.checkpoint_path.empty() &&
         (epoch_end || stop || step == total_steps || minutes_since(last_checkpoint) >= o.checkpoint_minutes)) {
-      SaveCheckpoint(o.checkpoint_path, network, optimizer, key, step, result.seconds);
+      SaveTrainingCheckpoint(o.checkpoint_path, SegmenterTensors(network), optimizer, key, "steps", step,
+                             result.seconds);
       last_checkpoint = Clock::now();
     }
     if (stop) break;

@@ -156,15 +156,14 @@ PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd
   return result;
 }
 
-namespace {
-
-// Every saved tensor by name: parameters and batch-norm statistics.
-std::vector<std::pair<std::string, torch::Tensor>> NamedTensors(const PartSegmenter& network) {
+std::vector<std::pair<std::string, torch::Tensor>> SegmenterTensors(const PartSegmenter& network) {
   std::vector<std::pair<std::string, torch::Tensor>> tensors;
   for (const auto& item : network->named_parameters()) tensors.emplace_back(item.key(), item.value());
   for (const auto& item : network->named_buffers()) tensors.emplace_back(item.key(), item.value());
   return tensors;
 }
+
+namespace {
 
 nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
   return {{"kind", Name(a.kind)},
@@ -181,7 +180,7 @@ void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& 
   const fs::path weights = dir / kWeightsFile;
   WriteAtomically(weights, [&](const fs::path& temporary) {
     torch::serialize::OutputArchive archive;
-    for (const auto& [name, tensor] : NamedTensors(impl_->network)) archive.write(name, tensor.detach());
+    for (const auto& [name, tensor] : SegmenterTensors(impl_->network)) archive.write(name, tensor.detach());
     archive.save_to(temporary.string());
   });
   nlohmann::json metrics = nlohmann::json::object();
@@ -261,7 +260,7 @@ SegmentationModel SegmentationModel::Load(const fs::path& dir) {
     throw std::runtime_error(weights.string() + ": not a libtorch archive: " + e.what_without_backtrace());
   }
   torch::NoGradGuard no_grad;
-  for (auto& [name, tensor] : NamedTensors(impl->network)) {
+  for (auto& [name, tensor] : SegmenterTensors(impl->network)) {
     torch::Tensor stored;
     if (!archive.try_read(name, stored)) throw std::runtime_error(weights.string() + ": tensor '" + name + "' missing");
     if (stored.sizes() != tensor.sizes()) {

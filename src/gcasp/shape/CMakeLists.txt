@@ -10,6 +10,7 @@ gcasp_add_library(
     shape_mesh.cc
     shape_eval.cc
     sphere_decoder.cc
+    training_checkpoint.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh Eigen3::Eigen
   # eval: chamfer distances.
   # synth: the shape library's SDF sample files.

@@ -12,6 +12,7 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/shape/networks.h"
+#include "gcasp/shape/training_checkpoint.h"
 #include "gcasp/synth/sdf_sampling.h"
 
 namespace gcasp {
@@ -126,55 +127,6 @@ void SetLearningRates(torch::optim::Adam& optimizer, const ShapeTrainingOptions&
   static_cast<torch::optim::AdamOptions&>(groups[1].options()).lr(o.latent_learning_rate * factor);
 }
 
-void SaveCheckpoint(const fs::path& path, const ShapeModel& model, torch::optim::Adam& optimizer, int64_t key,
-                    int epochs_done, double seconds) {
-  WriteAtomically(path, [&](const fs::path& temporary) {
-    torch::serialize::OutputArchive archive;
-    for (const auto& [name, tensor] : model.impl().NamedTensors()) archive.write("model." + name, tensor.detach());
-    torch::serialize::OutputArchive optimizer_archive;
-    optimizer.save(optimizer_archive);
-    archive.write("optimizer", optimizer_archive);
-    archive.write("options_key", torch::tensor({key}, torch::kInt64));
-    archive.write("epochs_done", torch::tensor({static_cast<int64_t>(epochs_done)}, torch::kInt64));
-    archive.write("seconds", torch::tensor({seconds}, torch::kFloat64));
-    archive.save_to(temporary.string());
-  });
-}
-
-// Returns the epochs done and seconds of a checkpoint loaded into model and
-// optimizer.
-std::pair<int, double> LoadCheckpoint(const fs::path& path, ShapeModel& model, torch::optim::Adam& optimizer,
-                                      int64_t key) {
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(path.string());
-  } catch (const c10::Error& e) {
-    throw std::runtime_error(path.string() + ": not a training checkpoint: " + e.what_without_backtrace());
-  }
-  torch::Tensor stored_key, epochs, seconds;
-  if (!archive.try_read("options_key", stored_key) || !archive.try_read("epochs_done", epochs) ||
-      !archive.try_read("seconds", seconds)) {
-    throw std::runtime_error(path.string() + ": not a shape training checkpoint");
-  }
-  if (stored_key.item<int64_t>() != key) {
-    throw std::runtime_error(path.string() +
-                             ": checkpoint of other training options or shapes; remove it or pass the options it "
-                             "was made with");
-  }
-  torch::NoGradGuard no_grad;
-  for (auto& [name, tensor] : model.impl().NamedTensors()) {
-    torch::Tensor stored;
-    if (!archive.try_read("model." + name, stored) || stored.sizes() != tensor.sizes()) {
-      throw std::runtime_error(path.string() + ": tensor '" + name + "' missing or of another shape");
-    }
-    tensor.copy_(stored);
-  }
-  torch::serialize::InputArchive optimizer_archive;
-  archive.read("optimizer", optimizer_archive);
-  optimizer.load(optimizer_archive);
-  return {static_cast<int>(epochs.item<int64_t>()), seconds.item<double>()};
-}
-
 }  // namespace
 
 std::vector<std::string> ListLibraryShapes(const fs::path& library_dir, Category category, int max_shapes,
@@ -232,7 +184,10 @@ ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const E
   int epochs_done = 0;
   double seconds_before = 0.0;
   if (!options.checkpoint_path.empty() && fs::exists(options.checkpoint_path)) {
-    std::tie(epochs_done, seconds_before) = LoadCheckpoint(options.checkpoint_path, model, optimizer, key);
+    int64_t epochs = 0;
+    std::tie(epochs, seconds_before) =
+        LoadTrainingCheckpoint(options.checkpoint_path, model.impl().NamedTensors(), optimizer, key, "epochs_done");
+    epochs_done = static_cast<int>(epochs);
     LOG(INFO) << "shape training: resumed " << options.checkpoint_path.string() << " at epoch " << epochs_done;
   }
 
@@ -333,7 +288,8 @@ ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const E
     const bool stop = options.max_epochs_this_run > 0 && epochs_this_run >= options.max_epochs_this_run;
     if (!options.checkpoint_path.empty() &&
         (epochs_done % options.checkpoint_every_epochs == 0 || epochs_done == options.epochs || stop)) {
-      SaveCheckpoint(options.checkpoint_path, result.model, optimizer, key, epochs_done, result.seconds);
+      SaveTrainingCheckpoint(options.checkpoint_path, result.model.impl().NamedTensors(), optimizer, key, "epochs_done",
+                             epochs_done, result.seconds);
     }
     if (stop) break;
   }

@@ -1,0 +1,58 @@
+#include "gcasp/shape/training_checkpoint.h"
+
+#include <stdexcept>
+
+#include "gcasp/core/file_util.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+void SaveTrainingCheckpoint(const fs::path& path, const CheckpointTensors& tensors, torch::optim::Optimizer& optimizer,
+                            int64_t options_key, const std::string& counter_name, int64_t counter, double seconds) {
+  WriteAtomically(path, [&](const fs::path& temporary) {
+    torch::serialize::OutputArchive archive;
+    for (const auto& [name, tensor] : tensors) archive.write("model." + name, tensor.detach());
+    torch::serialize::OutputArchive optimizer_archive;
+    optimizer.save(optimizer_archive);
+    archive.write("optimizer", optimizer_archive);
+    archive.write("options_key", torch::tensor({options_key}, torch::kInt64));
+    archive.write(counter_name, torch::tensor({counter}, torch::kInt64));
+    archive.write("seconds", torch::tensor({seconds}, torch::kFloat64));
+    archive.save_to(temporary.string());
+  });
+}
+
+std::pair<int64_t, double> LoadTrainingCheckpoint(const fs::path& path, const CheckpointTensors& tensors,
+                                                  torch::optim::Optimizer& optimizer, int64_t options_key,
+                                                  const std::string& counter_name) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path.string());
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(path.string() + ": not a training checkpoint: " + e.what_without_backtrace());
+  }
+  torch::Tensor stored_key, counter, seconds;
+  if (!archive.try_read("options_key", stored_key) || !archive.try_read(counter_name, counter) ||
+      !archive.try_read("seconds", seconds)) {
+    throw std::runtime_error(path.string() + ": not a training checkpoint of this kind (no " + counter_name + ")");
+  }
+  if (stored_key.item<int64_t>() != options_key) {
+    throw std::runtime_error(path.string() +
+                             ": checkpoint of other training options or data; remove it or pass the options it was "
+                             "made with");
+  }
+  torch::NoGradGuard no_grad;
+  for (const auto& [name, tensor] : tensors) {
+    torch::Tensor stored;
+    if (!archive.try_read("model." + name, stored) || stored.sizes() != tensor.sizes()) {
+      throw std::runtime_error(path.string() + ": tensor '" + name + "' missing or of another shape");
+    }
+    tensor.copy_(stored);
+  }
+  torch::serialize::InputArchive optimizer_archive;
+  archive.read("optimizer", optimizer_archive);
+  optimizer.load(optimizer_archive);
+  return {counter.item<int64_t>(), seconds.item<double>()};
+}
+
+}  // namespace gcasp

@@ -1,0 +1,35 @@
+// Internal to gcasp's libtorch code (shape/ and segment/): the training
+// checkpoint both trainers write and resume. Includes torch: never include
+// it from a public header.
+//
+// A checkpoint holds the model's tensors ("model.<name>"), the optimizer's
+// state, a key of every option that determines the trained model, a
+// progress counter (epochs or steps, under `counter_name`) and the training
+// seconds so far. It is written atomically.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <torch/torch.h>
+
+namespace gcasp {
+
+using CheckpointTensors = std::vector<std::pair<std::string, torch::Tensor>>;
+
+void SaveTrainingCheckpoint(const std::filesystem::path& path, const CheckpointTensors& tensors,
+                            torch::optim::Optimizer& optimizer, int64_t options_key, const std::string& counter_name,
+                            int64_t counter, double seconds);
+
+// Loads a checkpoint into `tensors` (copied in place) and `optimizer`;
+// returns its counter and seconds. Throws std::runtime_error naming the file
+// when it is not a checkpoint of this kind, was made with other options
+// (another key), or lacks a tensor or has one of another shape.
+std::pair<int64_t, double> LoadTrainingCheckpoint(const std::filesystem::path& path, const CheckpointTensors& tensors,
+                                                  torch::optim::Optimizer& optimizer, int64_t options_key,
+                                                  const std::string& counter_name);
+
+}  // namespace gcasp
