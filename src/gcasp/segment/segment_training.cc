@@ -281,9 +281,14 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   int64_t steps_this_run = 0, steps_since_report = 0;
   double loss_since_report = 0.0;
   network->train();
+  int order_epoch = -1;
+  std::vector<int> order;
   while (step < total_steps) {
     const int epoch = static_cast<int>(step / steps_per_epoch);
-    const std::vector<int> order = EpochOrder(o.seed, epoch, num);
+    if (epoch != order_epoch) {
+      order = EpochOrder(o.seed, epoch, num);
+      order_epoch = epoch;
+    }
     const auto first = order.begin() + (step % steps_per_epoch) * o.batch;
     std::mt19937_64 rng(o.seed * 1000003ull + static_cast<uint64_t>(step));
     torch::manual_seed(o.seed * 1000003ull + static_cast<uint64_t>(step));
