@@ -38,7 +38,8 @@ std::function<int()> RegisterAblateCommand(CLI::App& app) {
     if (options.dataset.oracle_cache.empty()) options.dataset.oracle_cache = options.output_dir / "oracle_latents.json";
     const bool network = std::filesystem::exists(options.dataset.segmentation_model / "manifest.json");
     if (!network) {
-      LOG(WARNING) << options.dataset.segmentation_model.string() << ": no segmentation network; the network rows are left out";
+      LOG(WARNING) << options.dataset.segmentation_model.string()
+                   << ": no segmentation network; the network rows are left out";
     }
     std::vector<EstimateVariant> all = PaperAblations(flags->base, flags->heavy_frames, network);
     if (flags->only.empty()) {

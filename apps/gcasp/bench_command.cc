@@ -4,31 +4,30 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-
 #include "commands.h"
-#include "gcasp/core/resources.h"
 #include "gcasp/core/backproject.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/core/resources.h"
+#include "gcasp/estimate/object_estimator.h"
+#include "gcasp/estimate/oracle_labels.h"
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/chamfer.h"
-#include "gcasp/core/logging.h"
 #include "gcasp/eval/map.h"
 #include "gcasp/mesh/marching_cubes.h"
 #include "gcasp/render/renderer.h"
-#include "gcasp/estimate/object_estimator.h"
-#include "gcasp/estimate/oracle_labels.h"
 #include "gcasp/segment/segment_training.h"
 #include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/shape_mesh.h"
-#include "gcasp/shape/torch_threads.h"
-#include "gcasp/shape/sphere_decoder.h"
 #include "gcasp/shape/shape_model.h"
+#include "gcasp/shape/sphere_decoder.h"
+#include "gcasp/shape/torch_threads.h"
 #include "gcasp/synth/scene_generator.h"
 #include "gcasp/synth/sdf_sampling.h"
 #include "gcasp/synth/shape_families.h"
@@ -164,8 +163,11 @@ void BenchSegment(int runs, const std::filesystem::path& segment_dir) {
   for (const auto& [name, model] : models) {
     const SegmentationArchitecture& a = model.architecture();
     Report("segment_" + name, Time(runs, [&] { model.Segment(Category::kMug, cloud); }),
-           {{"architecture", Name(a.kind)}, {"width", a.width}, {"points", a.num_points},
-            {"classes", a.num_primitives + 1}, {"threads", std::thread::hardware_concurrency()}});
+           {{"architecture", Name(a.kind)},
+            {"width", a.width},
+            {"points", a.num_points},
+            {"classes", a.num_primitives + 1},
+            {"threads", std::thread::hardware_concurrency()}});
   }
   // Training: 20 steps of 16 examples on random clouds with random labels.
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_segment";
@@ -185,7 +187,9 @@ void BenchSegment(int runs, const std::filesystem::path& segment_dir) {
     o.max_steps_this_run = 20;
     const SegmentTrainingResult r = TrainSegmentationModel(o);
     Report(std::string("segment_train_") + Name(kind), {1e3 * o.batch / r.examples_per_second},
-           {{"examples_per_second", r.examples_per_second}, {"batch", o.batch}, {"steps", 20},
+           {{"examples_per_second", r.examples_per_second},
+            {"batch", o.batch},
+            {"steps", 20},
             {"note", "median_ms is per example"}});
   }
   std::filesystem::remove_all(dir);
@@ -202,7 +206,8 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     LatentMeshOptions mesh;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou", "map", "chamfer", "backproject", "render", "sdf", "synth", "mesh", "estimate", "segment", "all"};
+  const std::vector<std::string> stages = {"iou",   "map",  "chamfer",  "backproject", "render", "sdf",
+                                           "synth", "mesh", "estimate", "segment",     "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();

@@ -55,13 +55,13 @@ int main(int argc, char** argv) {
   add("render", "Render a dataset's objects (ground truth) and compare with the observed depth; export glTF/PLY",
       gcasp::RegisterRenderCommand);
   add("synth", "Generate training data: procedural shapes and synthetic RGB-D scenes", gcasp::RegisterSynthCommand);
-  add("train", "Train a network (shape: the shape model of a category; segment: the segmentation network)", gcasp::RegisterTrainCommand);
+  add("train", "Train a network (shape: the shape model of a category; segment: the segmentation network)",
+      gcasp::RegisterTrainCommand);
   add("estimate", "Shape, pose and size of every object of a NOCS-layout dataset (predictions for gcasp eval)",
       gcasp::RegisterEstimateCommand);
   add("ablate", "The estimator's ablations (shape source, descriptors, RANSAC, steps, label noise) on one dataset",
       gcasp::RegisterAblateCommand);
-  add("segment", "Segmentation network tools (examples: training data; eval: accuracy)",
-      gcasp::RegisterSegmentCommand);
+  add("segment", "Segmentation network tools (examples: training data; eval: accuracy)", gcasp::RegisterSegmentCommand);
   add("shape", "Shape model tools (report: measure and picture a trained model)", gcasp::RegisterShapeCommand);
 
   try {

@@ -7,9 +7,9 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "gcasp/core/resources.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/resources.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/pipeline/segment_examples.h"
 #include "gcasp/qa/segmentation_pictures.h"
@@ -32,7 +32,8 @@ std::function<int()> RegisterSegmentCommand(CLI::App& app) {
   examples->add_option("--out", ef->out, "Examples file to write")->required();
   examples->add_option("--models", d.models_root, "Shape models root")->capture_default_str();
   examples->add_option("--max-frames", d.max_frames, "Frames (0: all)")->capture_default_str();
-  examples->add_option("--max-points", d.max_points_per_object, "Points kept per object (0: all)")->capture_default_str();
+  examples->add_option("--max-points", d.max_points_per_object, "Points kept per object (0: all)")
+      ->capture_default_str();
   examples->add_option("--yaw-steps", ef->options.yaw_steps, "Label sets per object (turns about y)")
       ->capture_default_str();
   examples->add_option("--oracle-cache", d.oracle_cache, "z* cache for shapes that are not training shapes");
@@ -79,7 +80,8 @@ std::function<int()> RegisterSegmentCommand(CLI::App& app) {
     if (show->parsed()) {
       const SegmentationModel model = SegmentationModel::Load(sf->model);
       const auto dataset = OpenDataset(sf->data);
-      const size_t n = sf->max_frames > 0 ? std::min<size_t>(sf->max_frames, dataset->NumFrames()) : dataset->NumFrames();
+      const size_t n =
+          sf->max_frames > 0 ? std::min<size_t>(sf->max_frames, dataset->NumFrames()) : dataset->NumFrames();
       for (size_t f = 0; f < n; ++f) {
         try {
           std::string name = dataset->FrameName(f);
@@ -108,12 +110,13 @@ std::function<int()> RegisterSegmentCommand(CLI::App& app) {
       out.data_command = ef->data_command.empty() ? CommandLine() : ef->data_command + " && " + CommandLine();
       WriteSegmentExamples(ef->out, out);
       for (const std::string& p : result.problems) LOG(WARNING) << p;
-      LOG(INFO) << out.examples.size() << " examples written to " << ef->out.string() << " ("
-                << result.problems.size() << " problems)";
+      LOG(INFO) << out.examples.size() << " examples written to " << ef->out.string() << " (" << result.problems.size()
+                << " problems)";
       return 0;
     }
     const SegmentationModel model = SegmentationModel::Load(vf->model);
-    const SegmentationMetrics metrics = EvaluateSegmentation(model, ReadSegmentExamples(vf->examples), vf->max_examples);
+    const SegmentationMetrics metrics =
+        EvaluateSegmentation(model, ReadSegmentExamples(vf->examples), vf->max_examples);
     const std::string json = SegmentationMetricsJson(metrics, 2);
     if (!vf->json.empty()) WriteTextAtomically(vf->json, json + "\n");
     std::printf("%s\n", json.c_str());

@@ -3,9 +3,9 @@
 #include <sstream>
 
 #include "commands.h"
-#include "gcasp/core/resources.h"
 #include "gcasp/core/category.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/resources.h"
 #include "gcasp/segment/segment_training.h"
 #include "gcasp/shape/shape_training.h"
 
@@ -23,8 +23,7 @@ struct TrainShapeFlags {
 int RunTrainShape(const TrainShapeFlags& flags) {
   ShapeTrainingOptions options = flags.options;
   options.category = ParseCategory(flags.category);
-  const std::filesystem::path out =
-      flags.out.empty() ? DefaultShapeModelsRoot() / flags.category : flags.out;
+  const std::filesystem::path out = flags.out.empty() ? DefaultShapeModelsRoot() / flags.category : flags.out;
   if (options.checkpoint_path.empty()) {
     options.checkpoint_path = std::filesystem::path("outputs/train") / ("shape_" + flags.category + ".ckpt");
   }
@@ -115,16 +114,20 @@ void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
   segment.add_option("--arch", flags.kind, "pointnet or edgeconv")->capture_default_str();
   segment.add_option("--width", o.architecture.width, "Base width")->capture_default_str();
   segment.add_option("--points", o.architecture.num_points, "Points per object")->capture_default_str();
-  segment.add_option("--neighbours", o.architecture.neighbours, "edgeconv: neighbours per point")->capture_default_str();
+  segment.add_option("--neighbours", o.architecture.neighbours, "edgeconv: neighbours per point")
+      ->capture_default_str();
   segment.add_option("--epochs", o.epochs, "Epochs")->capture_default_str();
   segment.add_option("--batch", o.batch, "Examples per step")->capture_default_str();
   segment.add_option("--lr", o.learning_rate, "Initial learning rate")->capture_default_str();
-  segment.add_option("--center-shift", o.center_shift, "Augmentation: centre shift (cloud units)")->capture_default_str();
+  segment.add_option("--center-shift", o.center_shift, "Augmentation: centre shift (cloud units)")
+      ->capture_default_str();
   segment.add_option("--scale-jitter", o.scale_jitter, "Augmentation: scale jitter")->capture_default_str();
-  segment.add_option("--point-jitter", o.point_jitter, "Augmentation: point jitter (cloud units)")->capture_default_str();
+  segment.add_option("--point-jitter", o.point_jitter, "Augmentation: point jitter (cloud units)")
+      ->capture_default_str();
   segment.add_option("--seed", o.seed, "Seed")->capture_default_str();
   segment.add_option("--threads", o.threads, "libtorch threads (0: its default)")->capture_default_str();
-  segment.add_option("--checkpoint-minutes", o.checkpoint_minutes, "Minutes between checkpoints")->capture_default_str();
+  segment.add_option("--checkpoint-minutes", o.checkpoint_minutes, "Minutes between checkpoints")
+      ->capture_default_str();
   segment.add_option("--max-minutes-this-run", o.max_minutes_this_run, "Stop after this long (0: none); resume later")
       ->capture_default_str();
   segment.add_option("--log", o.log_path, "Training curve (JSON lines, appended)");

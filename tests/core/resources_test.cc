@@ -1,9 +1,9 @@
 #include "gcasp/core/resources.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 
 namespace gcasp {
 namespace {

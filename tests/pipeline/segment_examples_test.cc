@@ -3,13 +3,12 @@
 // label sets of symmetric objects are turns of each other.
 #include "gcasp/pipeline/segment_examples.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "gcasp/segment/primitive_labels.h"
 #include "gcasp/segment/segment_training.h"
@@ -31,8 +30,8 @@ using ::testing::HasSubstr;
 const fs::path& TrainingShapeDataset() {
   static const fs::path dir = [] {
     const fs::path d = fs::temp_directory_path() / ("gcasp_segment_examples_test_" + std::to_string(::getpid()));
-    testing::WriteSmallSceneDataset(d, {.first_shape_seed = 0, .seed = 3, .objects = 5, .max_distractors = 3,
-                                        .split = "train"});
+    testing::WriteSmallSceneDataset(
+        d, {.first_shape_seed = 0, .seed = 3, .objects = 5, .max_distractors = 3, .split = "train"});
     return d;
   }();
   return dir;

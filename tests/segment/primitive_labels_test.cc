@@ -1,11 +1,10 @@
 #include "gcasp/segment/primitive_labels.h"
 
-#include <numbers>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <numbers>
 
 namespace gcasp {
 namespace {
@@ -28,8 +27,7 @@ TEST(NearestPrimitiveLabels, LabelsEachObjectPointByTheNearestCentreAndTheRestDu
   points.col(2) = f.InCamera({0.02, -0.1, 0.3});
   points.col(3) = f.InCamera({0.0, 0.0, -0.45});
   points.col(4) = f.InCamera({0.3, 0.0, 0.0});
-  const std::vector<int> labels =
-      NearestPrimitiveLabels(points, {1, 1, 1, 1, 0}, f.camera_from_object, f.centers);
+  const std::vector<int> labels = NearestPrimitiveLabels(points, {1, 1, 1, 1, 0}, f.camera_from_object, f.centers);
   EXPECT_THAT(labels, ::testing::ElementsAre(0, 1, 2, 3, kDustLabel));
 }
 

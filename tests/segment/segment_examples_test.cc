@@ -1,10 +1,10 @@
 #include "gcasp/segment/segment_examples.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "gcasp/segment/primitive_labels.h"
 

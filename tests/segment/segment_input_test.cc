@@ -1,11 +1,10 @@
 #include "gcasp/segment/segment_input.h"
 
-#include <algorithm>
-#include <map>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <map>
 
 namespace gcasp {
 namespace {

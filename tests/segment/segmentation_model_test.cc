@@ -3,12 +3,12 @@
 // far background points labelled dust.
 #include "gcasp/segment/segmentation_model.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "gcasp/segment/primitive_labels.h"
 #include "gcasp/segment/segment_training.h"

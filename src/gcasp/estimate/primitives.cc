@@ -14,7 +14,8 @@ void PrimitiveOptions::Check() const {
   if (!(min_confidence >= 0 && min_confidence < 1)) {
     throw std::invalid_argument("PrimitiveOptions.min_confidence must be in [0, 1)");
   }
-  if (!(outlier_radius_relative >= 0)) throw std::invalid_argument("PrimitiveOptions.outlier_radius_relative must be >= 0");
+  if (!(outlier_radius_relative >= 0))
+    throw std::invalid_argument("PrimitiveOptions.outlier_radius_relative must be >= 0");
 }
 
 namespace {
@@ -54,7 +55,9 @@ PrimitivesOrReason CentralizePrimitives(const Eigen::Matrix3Xd& points, const st
     throw std::invalid_argument("CentralizePrimitives: " + std::to_string(confidences.size()) + " confidences for " +
                                 std::to_string(labels.size()) + " labels");
   }
-  auto weight = [&](int i) { return confidences.empty() ? 1.0 : static_cast<double>(confidences[static_cast<size_t>(i)]); };
+  auto weight = [&](int i) {
+    return confidences.empty() ? 1.0 : static_cast<double>(confidences[static_cast<size_t>(i)]);
+  };
   std::map<int, std::vector<int>> members;
   std::vector<int> used;
   for (size_t i = 0; i < labels.size(); ++i) {
@@ -64,8 +67,8 @@ PrimitivesOrReason CentralizePrimitives(const Eigen::Matrix3Xd& points, const st
   }
   PrimitivesOrReason result;
   if (static_cast<int>(used.size()) < options.min_points) {
-    result.reason = std::to_string(used.size()) + " labelled points, fewer than min_points " +
-                    std::to_string(options.min_points);
+    result.reason =
+        std::to_string(used.size()) + " labelled points, fewer than min_points " + std::to_string(options.min_points);
     return result;
   }
   const double outlier_radius = options.outlier_radius_relative * RmsExtent(points, used);

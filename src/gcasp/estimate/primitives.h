@@ -7,11 +7,10 @@
 // the object), and the mean is weighted by confidence.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "gcasp/segment/primitive_labels.h"  // kDustLabel
 

@@ -3,20 +3,19 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
-#include "gcasp/geometry/similarity.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/pose_error.h"
+#include "gcasp/geometry/similarity.h"
 #include "gcasp/io/nocs_dataset.h"
 #include "gcasp/scene/model_lookup.h"
 #include "gcasp/shape/shape_eval.h"
@@ -84,11 +83,11 @@ std::map<std::string, CachedLatent> ReadOracleCache(const fs::path& path) {
 void WriteOracleCache(const fs::path& path, const std::map<std::string, CachedLatent>& cache) {
   nlohmann::json entries = nlohmann::json::array();
   for (const auto& [key, value] : cache) {
-    entries.push_back({{"key", key}, {"z", value.z}, {"chamfer", value.chamfer}, {"chamfer_points", value.chamfer_points}});
+    entries.push_back(
+        {{"key", key}, {"z", value.z}, {"chamfer", value.chamfer}, {"chamfer_points", value.chamfer_points}});
   }
   WriteTextAtomically(path, nlohmann::json{{"format", kOracleCacheFormat}, {"entries", entries}}.dump() + "\n");
 }
-
 
 // What one ReadDatasetObservations did for the oracle: z* taken from the
 // training latents, the cache or fitted, and the fits by mesh content.
@@ -124,8 +123,8 @@ OracleShape MakeOracleShape(const CategoryModel& cm, const fs::path& model_path,
     return shape;
   }
   shape.mesh_in_object = meshes.Load(model_path).mesh_in_object;
-  const std::string key = OracleKey(model_path, cm.model.provenance().weights_sha256, options) +
-                          (trained >= 0 ? "/trained" : "");
+  const std::string key =
+      OracleKey(model_path, cm.model.provenance().weights_sha256, options) + (trained >= 0 ? "/trained" : "");
   auto cached = cache.find(key);
   if (cached != cache.end() && static_cast<int>(cached->second.z.size()) == cm.decoder.latent_dim()) {
     shape.z = Eigen::Map<const LatentCode>(cached->second.z.data(), cm.decoder.latent_dim());
@@ -359,7 +358,8 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     out.frame_names.push_back(name);
     progress.Advance(1, name);
   }
-  if (!options.oracle_cache.empty() && counts.fitted + counts.measured > 0) WriteOracleCache(options.oracle_cache, cache);
+  if (!options.oracle_cache.empty() && counts.fitted + counts.measured > 0)
+    WriteOracleCache(options.oracle_cache, cache);
   LOG(INFO) << "oracle z*: " << out.oracle_shapes.size() << " meshes (" << counts.trained << " training latents, "
             << counts.cached << " from the cache, " << counts.fitted << " fitted)";
   return out;
@@ -400,8 +400,9 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
       const LabelledPoints labelled = LabelObject(object, observations, options, network.get(), i);
       ObjectEstimateOptions estimate_options = options.estimate;
       estimate_options.random_shape_seed = options.estimate.random_shape_seed + i;
-      const ObjectEstimateOrReason estimate = EstimateObject(gt.category, cm.decoder, &cm.model, labelled.points_in_camera,
-                                                             labelled.labels, estimate_options, labelled.confidences);
+      const ObjectEstimateOrReason estimate =
+          EstimateObject(gt.category, cm.decoder, &cm.model, labelled.points_in_camera, labelled.labels,
+                         estimate_options, labelled.confidences);
       if (!estimate.estimate) {
         record.reason = estimate.reason;
       } else {
@@ -417,8 +418,9 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
                                                  gt.category, gt.handle_visible);
         record.rotation_error_deg = error.rotation_deg;
         record.translation_error_cm = error.translation_cm;
-        record.iou_exact = SymmetricNocsBoxIoU(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(), e.size,
-                                               gt.nocs_size, gt.category, gt.category, gt.handle_visible, IouMode::kExact);
+        record.iou_exact =
+            SymmetricNocsBoxIoU(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(), e.size, gt.nocs_size,
+                                gt.category, gt.category, gt.handle_visible, IouMode::kExact);
         if (options.measure_shape && !e.mesh.Empty()) {
           record.chamfer = SurfaceChamfer(e.mesh, oracle.mesh_in_object, options.chamfer_points, options.seed);
         }

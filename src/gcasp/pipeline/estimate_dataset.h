@@ -3,27 +3,25 @@
 // ground truth, so that `gcasp eval` scores them.
 //
 // Labels: kNetwork, the segmentation network's (segment/); or kOracle (for
-// synthetic frames with ground truth, the estimator's ceiling): each point in the object's (imperfect) mask gets the nearest
-// sphere of g_c(z*) placed by the ground-truth pose, z* the shape's training
-// latent or the latent fitted to the object's ground-truth mesh; points
-// outside its exact mask are dust.
+// synthetic frames with ground truth, the estimator's ceiling): each point in the object's (imperfect) mask gets the
+// nearest sphere of g_c(z*) placed by the ground-truth pose, z* the shape's training latent or the latent fitted to the
+// object's ground-truth mesh; points outside its exact mask are dust.
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "gcasp/core/frame.h"
 #include "gcasp/core/resources.h"
-#include "gcasp/eval/map.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/estimate/oracle_labels.h"
-#include "gcasp/segment/segmentation_model.h"
+#include "gcasp/eval/map.h"
 #include "gcasp/mesh/triangle_mesh.h"
+#include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/latent_fit.h"
 #include "gcasp/shape/shape_model.h"
 #include "gcasp/shape/sphere_decoder.h"

@@ -29,8 +29,12 @@ std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base)
       e.primitives.min_confidence = robust ? 0.2 : 0.0;
       e.primitives.outlier_radius_relative = robust ? 0.25 : 0.0;
       e.shape.ransac_hypotheses = ransac ? kRansacHypotheses : 0;
-      v.push_back({std::string("network") + (robust ? "_robust" : "") + (ransac ? "_ransac" : ""), "network",
-                   LabelSource::kNetwork, {}, e, 0});
+      v.push_back({std::string("network") + (robust ? "_robust" : "") + (ransac ? "_ransac" : ""),
+                   "network",
+                   LabelSource::kNetwork,
+                   {},
+                   e,
+                   0});
     }
   }
   return v;

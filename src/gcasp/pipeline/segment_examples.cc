@@ -34,8 +34,8 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
   for (const ObservedObject& object : observations.objects) {
     if (object.oracle_shape < 0) continue;  // its reason is among the problems
     const ObjectPose& gt = object.ground_truth;
-    const std::string name = observations.frame_names[object.frame_index] + " instance " +
-                             std::to_string(gt.instance_id);
+    const std::string name =
+        observations.frame_names[object.frame_index] + " instance " + std::to_string(gt.instance_id);
     int on = 0;
     for (char c : object.on_object) on += c != 0;
     if (on < options.min_object_points) {
@@ -44,7 +44,8 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
     }
     const auto& spheres = observations.oracle_shapes[static_cast<size_t>(object.oracle_shape)].spheres;
     Eigen::Matrix3Xd centers(3, static_cast<Eigen::Index>(spheres.size()));
-    for (size_t i = 0; i < spheres.size(); ++i) centers.col(static_cast<Eigen::Index>(i)) = spheres[i].center.cast<double>();
+    for (size_t i = 0; i < spheres.size(); ++i)
+      centers.col(static_cast<Eigen::Index>(i)) = spheres[i].center.cast<double>();
     SegmentExample e;
     e.frame = observations.frame_names[object.frame_index];
     e.instance_id = gt.instance_id;
@@ -56,12 +57,13 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
       const double yaw = 2.0 * std::numbers::pi * k / options.yaw_steps;
       const std::vector<int> labels =
           NearestPrimitiveLabels(object.points_in_camera, object.on_object, gt.camera_from_object, centers, yaw);
-      for (size_t p = 0; p < labels.size(); ++p) e.labels(k, static_cast<Eigen::Index>(p)) = static_cast<int16_t>(labels[p]);
+      for (size_t p = 0; p < labels.size(); ++p)
+        e.labels(k, static_cast<Eigen::Index>(p)) = static_cast<int16_t>(labels[p]);
     }
     out.examples.push_back(std::move(e));
   }
-  LOG(INFO) << "segmentation examples: " << out.examples.size() << " objects from "
-            << observations.frame_names.size() << " frames";
+  LOG(INFO) << "segmentation examples: " << out.examples.size() << " objects from " << observations.frame_names.size()
+            << " frames";
   return result;
 }
 

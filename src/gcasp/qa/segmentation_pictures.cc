@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "gcasp/core/backproject.h"
 #include "gcasp/segment/primitive_labels.h"
@@ -99,8 +98,8 @@ cv::Scalar LabelColor(int label) {
   return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
 }
 
-cv::Mat DrawPointLabels(const cv::Mat& image_bgr, const Intrinsics& intrinsics, const Eigen::Matrix3Xd& points_in_camera,
-                        const std::vector<int>& labels, int radius) {
+cv::Mat DrawPointLabels(const cv::Mat& image_bgr, const Intrinsics& intrinsics,
+                        const Eigen::Matrix3Xd& points_in_camera, const std::vector<int>& labels, int radius) {
   if (labels.size() != static_cast<size_t>(points_in_camera.cols())) {
     throw std::invalid_argument("DrawPointLabels: " + std::to_string(labels.size()) + " labels for " +
                                 std::to_string(points_in_camera.cols()) + " points");

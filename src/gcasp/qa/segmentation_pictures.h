@@ -2,13 +2,12 @@
 // and its labels drawn on the observed points of a frame.
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
+#include <opencv2/core/mat.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core/mat.hpp>
 
 #include "gcasp/core/camera.h"
 #include "gcasp/io/dataset.h"
@@ -38,8 +37,8 @@ cv::Scalar LabelColor(int label);
 
 // Draws points (3xN, camera frame) over a copy of `image_bgr` as dots in the
 // colour of their labels (N values).
-cv::Mat DrawPointLabels(const cv::Mat& image_bgr, const Intrinsics& intrinsics, const Eigen::Matrix3Xd& points_in_camera,
-                        const std::vector<int>& labels, int radius = 2);
+cv::Mat DrawPointLabels(const cv::Mat& image_bgr, const Intrinsics& intrinsics,
+                        const Eigen::Matrix3Xd& points_in_camera, const std::vector<int>& labels, int radius = 2);
 
 // A frame's colour image (grey when it has none) with the network's labels
 // on each annotated instance's points (its mask's; the imperfect mask where

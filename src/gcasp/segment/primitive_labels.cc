@@ -1,9 +1,8 @@
 #include "gcasp/segment/primitive_labels.h"
 
+#include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Geometry>
 
 namespace gcasp {
 

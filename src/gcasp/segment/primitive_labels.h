@@ -5,9 +5,8 @@
 // is trained on, and the estimator's oracle.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "gcasp/core/sim3.h"
 

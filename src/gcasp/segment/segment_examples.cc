@@ -2,9 +2,8 @@
 
 #include <cstring>
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/segment/primitive_labels.h"

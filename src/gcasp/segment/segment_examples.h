@@ -9,13 +9,12 @@
 // set, so the loss takes the best; other objects use set 0 only.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "gcasp/core/category.h"
 

@@ -1,10 +1,9 @@
 #include "gcasp/segment/segment_input.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
-
-#include <Eigen/Geometry>
 
 namespace gcasp {
 namespace {

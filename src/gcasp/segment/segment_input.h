@@ -11,11 +11,10 @@
 // wall metres behind the object stays a bounded input.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace gcasp {
 

@@ -4,12 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <numeric>
 #include <random>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
@@ -33,7 +32,8 @@ void SegmentTrainingOptions::Check() const {
     throw std::invalid_argument("SegmentTrainingOptions.final_learning_rate_factor must be in (0, 1]");
   }
   if (!(center_shift >= 0)) throw std::invalid_argument("SegmentTrainingOptions.center_shift must be >= 0");
-  if (!(scale_jitter >= 0 && scale_jitter < 1)) throw std::invalid_argument("SegmentTrainingOptions.scale_jitter must be in [0, 1)");
+  if (!(scale_jitter >= 0 && scale_jitter < 1))
+    throw std::invalid_argument("SegmentTrainingOptions.scale_jitter must be in [0, 1)");
   if (!(point_jitter >= 0)) throw std::invalid_argument("SegmentTrainingOptions.point_jitter must be >= 0");
   if (!(checkpoint_minutes > 0)) throw std::invalid_argument("SegmentTrainingOptions.checkpoint_minutes must be > 0");
 }
@@ -80,7 +80,8 @@ SegmentCounts CountExample(const SegmentExample& e, const PointLabels& labels) {
 SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const SegmentExamples& examples,
                                          int max_examples) {
   SegmentationMetrics m;
-  const size_t n = max_examples > 0 ? std::min<size_t>(max_examples, examples.examples.size()) : examples.examples.size();
+  const size_t n =
+      max_examples > 0 ? std::min<size_t>(max_examples, examples.examples.size()) : examples.examples.size();
   std::map<Category, SegmentCounts> per_category;
   SegmentCounts all;
   const auto start = std::chrono::steady_clock::now();
@@ -111,12 +112,9 @@ std::string SegmentationMetricsJson(const SegmentationMetrics& m, int indent) {
                                                  {"dust_precision", m.dust_per_category.at(category).first},
                                                  {"dust_recall", m.dust_per_category.at(category).second}};
   }
-  return nlohmann::json{{"objects", m.num_objects},
-                        {"points", m.num_points},
-                        {"accuracy", m.accuracy},
-                        {"dust_precision", m.dust_precision},
-                        {"dust_recall", m.dust_recall},
-                        {"ms_per_object", 1e3 * m.seconds_per_object},
+  return nlohmann::json{{"objects", m.num_objects},     {"points", m.num_points},
+                        {"accuracy", m.accuracy},       {"dust_precision", m.dust_precision},
+                        {"dust_recall", m.dust_recall}, {"ms_per_object", 1e3 * m.seconds_per_object},
                         {"per_category", per_category}}
       .dump(indent);
 }
@@ -124,10 +122,10 @@ std::string SegmentationMetricsJson(const SegmentationMetrics& m, int indent) {
 namespace {
 
 struct Batch {
-  torch::Tensor points;     // [B, N, 3]
-  torch::Tensor labels;     // [B, K, N], class indices (dust = N_c)
-  torch::Tensor symmetric;  // [B] bool
-  torch::Tensor categories; // [B, 6]
+  torch::Tensor points;      // [B, N, 3]
+  torch::Tensor labels;      // [B, K, N], class indices (dust = N_c)
+  torch::Tensor symmetric;   // [B] bool
+  torch::Tensor categories;  // [B, 6]
 };
 
 // The examples `chosen`, each with a fresh draw of points and a perturbed
@@ -192,7 +190,6 @@ int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples) {
   for (unsigned char c : j.dump()) hash = (hash ^ c) * 1099511628211ull;
   return static_cast<int64_t>(hash >> 1);
 }
-
 
 void AppendLog(const fs::path& path, const nlohmann::json& line) {
   if (path.empty()) return;
@@ -318,8 +315,8 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
         progress.held_out = EvaluateSegmentation(result.model, held_out, o.held_out_max);
         network->train();
       }
-      nlohmann::json line = {{"step", step}, {"epoch", progress.epoch}, {"loss", progress.loss},
-                             {"seconds", progress.seconds}};
+      nlohmann::json line = {
+          {"step", step}, {"epoch", progress.epoch}, {"loss", progress.loss}, {"seconds", progress.seconds}};
       if (progress.has_metrics) line["held_out"] = nlohmann::json::parse(SegmentationMetricsJson(progress.held_out));
       AppendLog(o.log_path, line);
       if (on_progress) on_progress(progress);

@@ -114,11 +114,11 @@ struct SegmentTrainingResult {
   int64_t steps_done = 0;
   int epochs_done = 0;  // complete epochs
   bool finished = false;
-  double seconds = 0.0;  // in total, resumed runs included
-  double examples_per_second = 0.0;  // this run
-  SegmentationMetrics held_out;      // of the final network (if held-out examples)
+  double seconds = 0.0;                                 // in total, resumed runs included
+  double examples_per_second = 0.0;                     // this run
+  SegmentationMetrics held_out;                         // of the final network (if held-out examples)
   std::map<Category, std::string> shape_models_sha256;  // of the examples
-  std::string data_command;                              // of the examples
+  std::string data_command;                             // of the examples
 };
 
 using SegmentProgressCallback = std::function<void(const SegmentTrainingProgress&)>;

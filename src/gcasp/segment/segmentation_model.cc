@@ -1,10 +1,9 @@
 #include "gcasp/segment/segmentation_model.h"
 
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/segment/primitive_labels.h"
@@ -52,12 +51,11 @@ PartSegmenterImpl::PartSegmenterImpl(const SegmentationArchitecture& a) : archit
   const int w = a.width;
   const bool edge = a.kind == SegmentationKind::kEdgeConv;
   first_point = register_module("first_point", torch::nn::Linear(3, w));
-  first_category = register_module("first_category",
-                                   torch::nn::Linear(torch::nn::LinearOptions(kNumCategories, w).bias(false)));
+  first_category =
+      register_module("first_category", torch::nn::Linear(torch::nn::LinearOptions(kNumCategories, w).bias(false)));
   first_norm = register_module("first_norm", torch::nn::BatchNorm1d(w));
   if (edge) {
-    first_neighbour =
-        register_module("first_neighbour", torch::nn::Linear(torch::nn::LinearOptions(3, w).bias(false)));
+    first_neighbour = register_module("first_neighbour", torch::nn::Linear(torch::nn::LinearOptions(3, w).bias(false)));
     edge_second = register_module("edge_second", torch::nn::Linear(w, w));
     edge_norm = register_module("edge_norm", torch::nn::BatchNorm1d(w));
   }
@@ -67,8 +65,8 @@ PartSegmenterImpl::PartSegmenterImpl(const SegmentationArchitecture& a) : archit
   norm3 = register_module("norm3", torch::nn::BatchNorm1d(8 * w));
   head_local = register_module("head_local", torch::nn::Linear(3 * w, 4 * w));
   head_global = register_module("head_global", torch::nn::Linear(torch::nn::LinearOptions(8 * w, 4 * w).bias(false)));
-  head_category = register_module(
-      "head_category", torch::nn::Linear(torch::nn::LinearOptions(kNumCategories, 4 * w).bias(false)));
+  head_category =
+      register_module("head_category", torch::nn::Linear(torch::nn::LinearOptions(kNumCategories, 4 * w).bias(false)));
   head_norm1 = register_module("head_norm1", torch::nn::BatchNorm1d(4 * w));
   head2 = register_module("head2", torch::nn::Linear(4 * w, 2 * w));
   head_norm2 = register_module("head_norm2", torch::nn::BatchNorm1d(2 * w));
@@ -82,7 +80,7 @@ torch::Tensor PartSegmenterImpl::forward(const torch::Tensor& points, const torc
     // EdgeConv: h(x_i, x_j - x_i) = A x_i + B (x_j - x_i) = (A - B) x_i + B x_j,
     // so both parts are per-point maps and only B x_j is gathered per edge.
     const int64_t b = points.size(0), n = points.size(1), k = architecture.neighbours;
-    const torch::Tensor distances = torch::cdist(points, points);                         // [B, N, N]
+    const torch::Tensor distances = torch::cdist(points, points);                            // [B, N, N]
     const torch::Tensor neighbours = std::get<1>(distances.topk(k, -1, /*largest=*/false));  // [B, N, k]
     const torch::Tensor centre_part = first_point(points) - first_neighbour(points) + first_category(category);
     const torch::Tensor neighbour_part = first_neighbour(points);  // [B, N, w]
@@ -186,22 +184,22 @@ void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& 
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : provenance.metrics) metrics[name] = value;
   nlohmann::json shape_models = nlohmann::json::object();
-  for (const auto& [category, sha] : provenance.shape_models_sha256) shape_models[std::string(gcasp::Name(category))] = sha;
-  const nlohmann::json manifest = {
-      {"format", kManifestFormat},
-      {"version", kManifestVersion},
-      {"architecture", ArchitectureJson(impl_->architecture)},
-      {"weights", {{"file", kWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
-      {"shape_models_sha256", shape_models},
-      {"training",
-       {{"command", provenance.training_command},
-        {"data_command", provenance.data_command},
-        {"seed", provenance.seed},
-        {"epochs", provenance.epochs},
-        {"steps", provenance.steps},
-        {"seconds", provenance.training_seconds},
-        {"held_out", metrics},
-        {"notes", provenance.notes}}}};
+  for (const auto& [category, sha] : provenance.shape_models_sha256)
+    shape_models[std::string(gcasp::Name(category))] = sha;
+  const nlohmann::json manifest = {{"format", kManifestFormat},
+                                   {"version", kManifestVersion},
+                                   {"architecture", ArchitectureJson(impl_->architecture)},
+                                   {"weights", {{"file", kWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
+                                   {"shape_models_sha256", shape_models},
+                                   {"training",
+                                    {{"command", provenance.training_command},
+                                     {"data_command", provenance.data_command},
+                                     {"seed", provenance.seed},
+                                     {"epochs", provenance.epochs},
+                                     {"steps", provenance.steps},
+                                     {"seconds", provenance.training_seconds},
+                                     {"held_out", metrics},
+                                     {"notes", provenance.notes}}}};
   WriteTextAtomically(dir / "manifest.json", manifest.dump(2) + "\n");
 }
 
@@ -220,8 +218,10 @@ SegmentationModel SegmentationModel::Load(const fs::path& dir) {
   fs::path weights;
   std::string sha256;
   try {
-    if (manifest.at("format").get<std::string>() != kManifestFormat) fail("format is not " + std::string(kManifestFormat));
-    if (manifest.at("version").get<int>() != kManifestVersion) fail("version is not " + std::to_string(kManifestVersion));
+    if (manifest.at("format").get<std::string>() != kManifestFormat)
+      fail("format is not " + std::string(kManifestFormat));
+    if (manifest.at("version").get<int>() != kManifestVersion)
+      fail("version is not " + std::to_string(kManifestVersion));
     const auto& a = manifest.at("architecture");
     impl->architecture.kind = ParseSegmentationKind(a.at("kind").get<std::string>());
     impl->architecture.num_points = a.at("num_points").get<int>();
@@ -241,16 +241,19 @@ SegmentationModel SegmentationModel::Load(const fs::path& dir) {
     impl->provenance.epochs = t.at("epochs").get<int>();
     impl->provenance.steps = t.at("steps").get<int64_t>();
     impl->provenance.training_seconds = t.at("seconds").get<double>();
-    for (const auto& [name, value] : t.at("held_out").items()) impl->provenance.metrics.emplace_back(name, value.get<double>());
+    for (const auto& [name, value] : t.at("held_out").items())
+      impl->provenance.metrics.emplace_back(name, value.get<double>());
     impl->provenance.notes = t.at("notes").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     fail(std::string("bad manifest: ") + e.what());
   } catch (const std::invalid_argument& e) {
     fail(std::string("bad manifest: ") + e.what());
   }
-  if (!fs::exists(weights)) throw std::runtime_error(weights.string() + ": weights file named by the manifest is missing");
+  if (!fs::exists(weights))
+    throw std::runtime_error(weights.string() + ": weights file named by the manifest is missing");
   const std::string actual = Sha256OfFile(weights);
-  if (actual != sha256) throw std::runtime_error(weights.string() + ": sha256 " + actual + " differs from the manifest's " + sha256);
+  if (actual != sha256)
+    throw std::runtime_error(weights.string() + ": sha256 " + actual + " differs from the manifest's " + sha256);
   impl->provenance.weights_sha256 = sha256;
   impl->network = PartSegmenter(impl->architecture);
   torch::serialize::InputArchive archive;

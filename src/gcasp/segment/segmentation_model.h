@@ -16,6 +16,7 @@
 //              point's k nearest neighbours, so local geometry enters.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -23,8 +24,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "gcasp/core/category.h"
 

@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"

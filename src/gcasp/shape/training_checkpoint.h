@@ -8,13 +8,13 @@
 // seconds so far. It is written atomically.
 #pragma once
 
+#include <torch/torch.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <torch/torch.h>
 
 namespace gcasp {
 
