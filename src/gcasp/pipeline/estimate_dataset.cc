@@ -123,6 +123,11 @@ OracleShape MakeOracleShape(const CategoryModel& cm, const fs::path& model_path,
     return shape;
   }
   shape.mesh_in_object = meshes.Load(model_path).mesh_in_object;
+  if (options.labels == LabelSource::kNetwork && trained < 0) {
+    // The network's labels need no z*: only the mesh, for the chamfer
+    // distance of the estimate (z*'s own chamfer stays unmeasured).
+    return shape;
+  }
   const std::string key =
       OracleKey(model_path, cm.model.provenance().weights_sha256, options) + (trained >= 0 ? "/trained" : "");
   auto cached = cache.find(key);

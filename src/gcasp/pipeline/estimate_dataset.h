@@ -61,6 +61,8 @@ struct DatasetEstimateOptions {
   // Leave out (as a problem) every object whose shape is not a training
   // shape, instead of fitting its z* (training data needs no fits).
   bool training_shapes_only = false;
+  // With kNetwork labels z* is taken only where it is free (training
+  // shapes), not fitted.
   // A JSON file keeping z* (and its chamfer) per ground-truth mesh, model
   // weights and fit settings, read when present and rewritten with new
   // entries (empty: none). z* costs seconds per mesh; the estimate
