@@ -20,7 +20,9 @@
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/chamfer.h"
 #include "gcasp/eval/map.h"
+#include "gcasp/io/dataset.h"
 #include "gcasp/mesh/marching_cubes.h"
+#include "gcasp/pipeline/reconstruct.h"
 #include "gcasp/render/renderer.h"
 #include "gcasp/segment/segment_training.h"
 #include "gcasp/segment/segmentation_model.h"
@@ -282,6 +284,67 @@ void BenchSegment(int runs, const std::filesystem::path& segment_dir) {
 
 }  // namespace
 
+// `gcasp reconstruct`'s per-frame job on synthetic 640x480 frames of 5
+// objects (held-out shapes of the data engine): read, segment, estimate,
+// mesh, render, export and write everything, as one frame of a run.
+void BenchReconstruct(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_reconstruct";
+  std::filesystem::remove_all(dir);
+  ShapeMeshOptions mesh;
+  mesh.resolution = 96;
+  SceneDatasetOptions data;
+  data.output_dir = dir / "data";
+  data.split = "val";
+  data.count = 3 * (runs + 1);  // placement may fit fewer than 5: those frames are skipped
+  data.seed = 321;
+  data.scene.min_objects = data.scene.max_objects = 5;
+  data.scene.max_distractors = 0;
+  GenerateSceneDataset(ShapePool::Generate(2, 200000, mesh), data);
+  const auto dataset = OpenDataset(data.output_dir, {.read_coord = false});
+  ReconstructOptions options;
+  options.output_dir = dir / "out";
+  options.models_root = models;
+  options.segmentation_model = segmentation;
+  PipelineModels networks(models, segmentation);
+  for (const CategoryInfo& c : AllCategories()) networks.Shape(c.category);
+  networks.Segmentation();
+  Renderer renderer;
+  std::vector<double> total, read, estimate, scene;
+  std::map<std::string, std::vector<double>> stages;
+  int objects = 0, timed = -1;
+  for (size_t i = 0; i < dataset->NumFrames() && timed < runs; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const FrameData frame = dataset->ReadFrame(i);
+    if (frame.frame.instances.size() != 5) continue;
+    const double read_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const ReconstructedFrame r = ReconstructFrame(frame, networks, renderer, options, "bench");
+    if (++timed == 0) continue;  // warm-up
+    total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    read.push_back(read_ms);
+    estimate.push_back(r.estimate_ms);
+    scene.push_back(r.scene_ms);
+    std::map<std::string, double> sum;
+    for (const ObjectReconstruction& o : r.objects.objects) {
+      sum["observe"] += o.observe_ms, sum["segment"] += o.segment_ms, sum["shape"] += o.shape_ms;
+      sum["pose"] += o.pose_ms, sum["mesh"] += o.mesh_ms;
+    }
+    for (const auto& [stage, ms] : sum) stages[stage].push_back(ms);
+    objects += static_cast<int>(r.objects.objects.size());
+  }
+  nlohmann::json breakdown = {
+      {"read", Median(read)}, {"estimate_all_objects", Median(estimate)}, {"render_export_write", Median(scene)}};
+  for (const auto& [stage, ms] : stages) breakdown[stage + "_all_objects"] = Median(ms);
+  Report("reconstruct_frame", total,
+         {{"width", 640},
+          {"height", 480},
+          {"objects_per_frame", static_cast<double>(objects) / total.size()},
+          {"median_stage_ms", breakdown},
+          {"goal_ms", 500},
+          {"torch_threads", TorchDefaultThreads()},
+          {"note", "per frame, files written (scene.glb, scene.ply, objects/*.ply, overlay, residual, result.json)"}});
+  std::filesystem::remove_all(dir);
+}
+
 std::function<int()> RegisterBenchCommand(CLI::App& app) {
   struct Flags {
     std::string stage;
@@ -291,8 +354,8 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     LatentMeshOptions mesh;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou",   "map",  "chamfer",  "backproject", "render", "sdf",
-                                           "synth", "mesh", "estimate", "segment",     "all"};
+  const std::vector<std::string> stages = {"iou",   "map",  "chamfer",  "backproject", "render",      "sdf",
+                                           "synth", "mesh", "estimate", "segment",     "reconstruct", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
@@ -411,6 +474,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     if (all || flags->stage == "mesh") BenchMesh(runs(21), flags->models, flags->mesh);
     if (all || flags->stage == "estimate") BenchEstimate(runs(31), flags->models);
     if (all || flags->stage == "segment") BenchSegment(runs(21), flags->segmentation);
+    if (all || flags->stage == "reconstruct") BenchReconstruct(runs(10), flags->models, flags->segmentation);
     return 0;
   };
 }

@@ -24,6 +24,8 @@ std::function<int()> RegisterShapeCommand(CLI::App& app);
 std::function<int()> RegisterEstimateCommand(CLI::App& app);
 std::function<int()> RegisterAblateCommand(CLI::App& app);
 std::function<int()> RegisterSegmentCommand(CLI::App& app);
+std::function<int()> RegisterReconstructCommand(CLI::App& app);
+std::function<int()> RegisterReportCommand(CLI::App& app);
 
 // The command line this process was started with (for manifests).
 const std::string& CommandLine();

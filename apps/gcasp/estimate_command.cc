@@ -42,13 +42,13 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--oracle-cache", o.oracle_cache, "z* cache file, read and updated (default: none)");
   app.add_option("--max-frames", o.max_frames, "Frames (0: all)")->capture_default_str();
-  app.add_option("--max-points", o.max_points_per_object, "Points per object (0: all)")->capture_default_str();
+  app.add_option("--max-points", o.observe.max_points_per_object, "Points per object (0: all)")->capture_default_str();
   app.add_flag("--exact-masks", flags->no_imperfect, "Use the exact masks instead of the imperfect ones");
   app.add_flag("--no-shape-metrics", flags->no_mesh, "Skip the per-object chamfer distances");
   app.add_option("--seed", o.seed, "Seed")->capture_default_str();
   return [flags]() -> int {
     DatasetEstimateOptions options = flags->options;
-    options.use_imperfect_masks = !flags->no_imperfect;
+    options.observe.use_imperfect_masks = !flags->no_imperfect;
     options.measure_shape = !flags->no_mesh;
     options.labels = flags->labels == "network" ? LabelSource::kNetwork : LabelSource::kOracle;
     const DatasetEstimateResult result = EstimateDataset(options);

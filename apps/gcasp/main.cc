@@ -47,12 +47,17 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(name, description);
     commands.emplace_back(sub, register_fn(*sub));
   };
+  add("reconstruct",
+      "The whole job per frame: segment, estimate, mesh, export glTF/PLY, render against the depth; index.html",
+      gcasp::RegisterReconstructCommand);
+  add("report", "Rebuild summary.json, predictions.json and index.html of a reconstruct output (after shards)",
+      gcasp::RegisterReportCommand);
   add("eval", "Score predictions against ground truth with the NOCS benchmark (mAP)",
       gcasp::RegisterEvalCommand);
   add("inspect", "Read a dataset (NOCS layout or capture folder) and report/visualise each object",
       gcasp::RegisterInspectCommand);
   add("bench", "Time a stage; prints one JSON object per line", gcasp::RegisterBenchCommand);
-  add("render", "Render a dataset's objects (ground truth) and compare with the observed depth; export glTF/PLY",
+  add("render", "Render a dataset's objects (ground truth or predictions) against the observed depth; export glTF/PLY",
       gcasp::RegisterRenderCommand);
   add("synth", "Generate training data: procedural shapes and synthetic RGB-D scenes", gcasp::RegisterSynthCommand);
   add("train", "Train a network (shape: the shape model of a category; segment: the segmentation network)",

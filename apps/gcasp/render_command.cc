@@ -1,4 +1,5 @@
-// `gcasp render`: renders every frame of a dataset with its objects and
+// `gcasp render`: renders every frame of a dataset with its objects (ground
+// truth or predictions) and
 // writes exports, pictures and agreement numbers (gcasp/qa/render_qa.h).
 #include <iostream>
 #include <string>
@@ -22,7 +23,8 @@ std::function<int()> RegisterRenderCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   app.add_option("--objects", flags->options.objects,
-                 "Objects to render: gt (the dataset's ground truth); estimator predictions come later")
+                 "Objects to render: gt (the dataset's ground truth) or a predictions file (PRED.json of gcasp "
+                 "estimate, predictions.json of gcasp reconstruct; drawn as boxes)")
       ->capture_default_str();
   app.add_option("--out", flags->options.output_dir, "Output folder: <out>/<frame>/... and <out>/summary.json")
       ->capture_default_str();

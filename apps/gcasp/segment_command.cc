@@ -27,12 +27,12 @@ std::function<int()> RegisterSegmentCommand(CLI::App& app) {
   auto ef = std::make_shared<ExampleFlags>();
   CLI::App* examples = app.add_subcommand("examples", "Label the objects of a dataset with ground truth for training");
   DatasetEstimateOptions& d = ef->options.dataset;
-  d.max_points_per_object = 2048;
+  d.observe.max_points_per_object = 2048;
   examples->add_option("--data", d.data_dir, "NOCS-layout dataset root with ground truth")->required();
   examples->add_option("--out", ef->out, "Examples file to write")->required();
   examples->add_option("--models", d.models_root, "Shape models root")->capture_default_str();
   examples->add_option("--max-frames", d.max_frames, "Frames (0: all)")->capture_default_str();
-  examples->add_option("--max-points", d.max_points_per_object, "Points kept per object (0: all)")
+  examples->add_option("--max-points", d.observe.max_points_per_object, "Points kept per object (0: all)")
       ->capture_default_str();
   examples->add_option("--yaw-steps", ef->options.yaw_steps, "Label sets per object (turns about y)")
       ->capture_default_str();

@@ -236,13 +236,15 @@ TEST_F(EvalInputTest, WriteReadRoundTripIsExact) {
       f.pred_scores.push_back(uniform(rng));
     }
   }
-  // frames[2] is empty.
+  // frames[2] is empty; frames[0] has a name, the others none.
+  frames[0].name = "CAMERA/val/00000/0000";
   const fs::path path = dir_ / "out" / "frames.json";
   WriteEvalFrames(path, frames);
   const std::vector<EvalFrame> back = ReadEvalFrames(path);
   ASSERT_EQ(back.size(), frames.size());
   for (size_t k = 0; k < frames.size(); ++k) {
     SCOPED_TRACE(k);
+    EXPECT_EQ(back[k].name, frames[k].name);
     EXPECT_EQ(back[k].gt_categories, frames[k].gt_categories);
     EXPECT_EQ(back[k].gt_camera_from_object, frames[k].gt_camera_from_object);
     EXPECT_EQ(back[k].gt_sizes, frames[k].gt_sizes);
@@ -256,6 +258,7 @@ TEST_F(EvalInputTest, WriteReadRoundTripIsExact) {
   std::ifstream in(path);
   const json root = json::parse(in);
   ASSERT_TRUE(root.contains("frames"));
+  EXPECT_FALSE(root["frames"][1].contains("name"));
   EXPECT_EQ(root["frames"][0]["gt_class_ids"], json({1, 2, 3, 4, 5, 6}));
   EXPECT_EQ(root["frames"][0]["gt_RTs"][0].size(), 4u);
   EXPECT_EQ(root["frames"][0]["gt_RTs"][0][3], json({0.0, 0.0, 0.0, 1.0}));

@@ -139,5 +139,16 @@ TEST_F(CaptureTest, DepthScaleIsApplied) {
   EXPECT_NEAR(hi, 0.5, 1e-6);
 }
 
+TEST_F(CaptureTest, AFrameWithoutAMaskHasNoInstancesAndSaysWhy) {
+  nlohmann::json j = Index();
+  j["frames"][0].erase("mask");
+  WriteIndex(j);
+  const FrameData data = CaptureDataset(dir_).ReadFrame(0);
+  EXPECT_TRUE(data.frame.instances.empty());
+  EXPECT_NO_THROW(data.frame.Check());
+  ASSERT_EQ(data.problems.size(), 1u);
+  EXPECT_NE(data.problems[0].find("has no mask"), std::string::npos) << data.problems[0];
+}
+
 }  // namespace
 }  // namespace gcasp

@@ -41,7 +41,7 @@ SegmentExampleOptions Options() {
   SegmentExampleOptions o;
   o.dataset.data_dir = TrainingShapeDataset();
   o.dataset.models_root = fs::path(GCASP_SOURCE_DIR) / "assets/models/shape";
-  o.dataset.max_points_per_object = 1500;
+  o.dataset.observe.max_points_per_object = 1500;
   o.dataset.training_shapes_only = true;
   o.yaw_steps = 4;
   return o;

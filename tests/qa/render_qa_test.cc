@@ -171,10 +171,37 @@ TEST(RenderFrameTest, AWrongPoseShowsInTheNumbers) {
   EXPECT_TRUE(fs::exists(options.output_dir / "tabletop/0000/result.json"));
 }
 
+TEST(PredictedSceneTest, BoxesFindTheirInstancesByCategoryAndPosition) {
+  const TabletopFrame t = MakeTabletopFrame();
+  // The ground truth as predictions, in reverse order, and one extra can
+  // that has no instance left.
+  EvalFrame predictions;
+  for (auto it = t.scene.objects.rbegin(); it != t.scene.objects.rend(); ++it) {
+    predictions.pred_categories.push_back(it->pose.category);
+    predictions.pred_camera_from_object.push_back(it->pose.camera_from_object.ToMatrix());
+    predictions.pred_sizes.push_back(it->pose.nocs_size);
+    predictions.pred_scores.push_back(0.5);
+  }
+  predictions.pred_categories.push_back(Category::kCan);
+  predictions.pred_camera_from_object.push_back(t.scene.objects[0].pose.camera_from_object.ToMatrix());
+  predictions.pred_sizes.push_back(t.scene.objects[0].pose.nocs_size);
+  predictions.pred_scores.push_back(0.1);
+  std::vector<std::string> problems;
+  const Scene scene = PredictedScene(t.data, predictions, &problems);
+  ASSERT_EQ(scene.objects.size(), 5u);
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(scene.objects[k].pose.instance_id, t.scene.objects[3 - k].pose.instance_id) << k;
+    EXPECT_EQ(scene.objects[k].mesh_source, "box");
+  }
+  EXPECT_EQ(scene.objects[4].pose.instance_id, kNoInstance);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("prediction 4 (can)"), std::string::npos) << problems[0];
+}
+
 TEST(RenderQaOptionsTest, CheckNamesTheField) {
   RenderQaOptions options;
   EXPECT_NO_THROW(options.Check());
-  options.objects = "predictions.json";
+  options.objects = "";
   try {
     options.Check();
     FAIL();

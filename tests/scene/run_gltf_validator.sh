@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ctest wrapper: validates every .glb in a folder with the Khronos glTF
+# ctest wrapper: validates every .glb in a folder (and below) with the Khronos glTF
 # validator. Exits 77 (ctest: skipped) when node or the validator is absent.
 # Usage: run_gltf_validator.sh DIR_WITH_GLB VALIDATOR_PACKAGE_DIR
 set -euo pipefail
@@ -13,8 +13,8 @@ if [[ ! -d "$package" ]]; then
   echo "SKIP: the glTF validator is not installed at $package; install it with: npm install --prefix build/node gltf-validator"
   exit 77
 fi
-shopt -s nullglob
-files=("$dir"/*.glb)
+shopt -s nullglob globstar
+files=("$dir"/**/*.glb)
 if ((${#files[@]} == 0)); then
   echo "no .glb files in $dir (the writer test did not run?)"
   exit 1

@@ -26,6 +26,8 @@ struct InstanceAnnotation {
   // Dataset-specific model name (NOCS: "synset/model_id" or the REAL model),
   // empty if unknown.
   std::string model;
+  // The detector's score of the mask (1 for annotated masks), in [0, 1].
+  double score = 1.0;
 };
 
 // A known (ground truth) or estimated object in the camera frame.

@@ -94,6 +94,10 @@ std::vector<Eigen::Vector3d> ReadSizes(const json& frame, const char* name) {
 EvalFrame ReadFrame(const json& f) {
   if (!f.is_object()) throw FieldError("is not an object");
   EvalFrame frame;
+  if (f.contains("name")) {
+    if (!f["name"].is_string()) throw FieldError("name is not a string");
+    frame.name = f["name"].get<std::string>();
+  }
   frame.gt_categories = ReadClassIds(f, "gt_class_ids");
   frame.gt_camera_from_object = ReadMatrices(f, "gt_RTs");
   frame.gt_sizes = ReadSizes(f, "gt_scales");
@@ -165,6 +169,7 @@ void WriteEvalFrames(const std::filesystem::path& path, const std::vector<EvalFr
   json out = json::array();
   for (const EvalFrame& frame : frames) {
     json f;
+    if (!frame.name.empty()) f["name"] = frame.name;
     f["gt_class_ids"] = json::array();
     f["gt_RTs"] = json::array();
     f["gt_scales"] = json::array();

@@ -1,7 +1,8 @@
 // Reading and writing benchmark files: frames of ground truth and
 // predictions in the JSON layout of the reference fixture
 // ({"frames": [{gt_class_ids, gt_RTs, gt_scales, gt_handle_visibility,
-//   pred_class_ids, pred_RTs, pred_scales, pred_scores}, ...]}).
+//   pred_class_ids, pred_RTs, pred_scales, pred_scores}, ...]}), with an
+// optional "name" per frame (gcasp writes it; the reference has none).
 #pragma once
 
 #include <filesystem>

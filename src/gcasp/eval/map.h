@@ -7,6 +7,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,11 @@ namespace gcasp {
 // them. Matrices are 4x4 [sR | t] camera_from_object in metres; sizes are
 // NOCS box extents.
 struct EvalFrame {
+  // The frame's name in its dataset (e.g. "CAMERA/val/00000/0000"); empty
+  // when unknown. Not used by the metrics; lets `gcasp render --objects`
+  // find a prediction's frame.
+  std::string name;
+
   std::vector<Category> gt_categories;
   std::vector<Eigen::Matrix4d> gt_camera_from_object;
   std::vector<Eigen::Vector3d> gt_sizes;

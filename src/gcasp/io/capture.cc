@@ -81,13 +81,12 @@ CaptureDataset::CaptureDataset(fs::path root) : root_(std::move(root)) {
       } else {
         throw std::runtime_error(where + ": no intrinsics (top level or per frame)");
       }
-      for (const char* key : {"depth", "mask"}) {
-        if (!f.contains(key) || !f[key].is_string()) {
-          throw std::runtime_error(where + "." + key + " is missing or not a path");
-        }
+      if (!f.contains("depth") || !f["depth"].is_string()) {
+        throw std::runtime_error(where + ".depth is missing or not a path");
       }
+      if (f.contains("mask") && !f["mask"].is_string()) throw std::runtime_error(where + ".mask is not a path");
       entry.depth = root_ / f["depth"].get<std::string>();
-      entry.mask = root_ / f["mask"].get<std::string>();
+      if (f.contains("mask")) entry.mask = root_ / f["mask"].get<std::string>();
       if (f.contains("color")) entry.color = root_ / f["color"].get<std::string>();
       if (f.contains("instances")) {
         for (size_t k = 0; k < f["instances"].size(); ++k) {
@@ -139,6 +138,13 @@ FrameData CaptureDataset::ReadFrame(size_t index) const {
   }
   depth.convertTo(frame.depth_m, CV_32F, depth_scale_m_);
 
+  if (entry.mask.empty()) {
+    // No mask: no instances (a detector's masks may be added, detections.h).
+    frame.instance_ids = cv::Mat(h, w, CV_32SC1, cv::Scalar(kNoInstance));
+    data.problems.push_back(root_.string() + "/" + kIndexFile + ": frame '" + entry.name +
+                            "' has no mask (give it one, or a detector's results: gcasp reconstruct --detections)");
+    return data;
+  }
   const cv::Mat mask = ReadImageUnchanged(entry.mask);
   CheckImageSize(mask, w, h, entry.mask, "mask");
   if (mask.channels() != 1 || (mask.depth() != CV_8U && mask.depth() != CV_16U)) {

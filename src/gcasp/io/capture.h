@@ -11,7 +11,9 @@
 //       {"name": "0000",
 //        "color": "color/0000.png",  // 8-bit RGB/BGR PNG or JPEG; optional
 //        "depth": "depth/0000.png",  // 16-bit single channel; 0 = invalid
-//        "mask": "mask/0000.png",    // 8- or 16-bit single channel ids
+//        "mask": "mask/0000.png",    // 8- or 16-bit single channel ids;
+//                                    // optional (masks from a detector:
+//                                    // detections.h)
 //        "instances": [{"id": 1, "category": "mug"},
 //                      {"id": 2, "category": "bowl"}],
 //        "intrinsics": {...}         // optional per-frame override

@@ -7,7 +7,7 @@
 
 namespace gcasp {
 
-std::unique_ptr<Dataset> OpenDataset(const std::filesystem::path& root) {
+std::unique_ptr<Dataset> OpenDataset(const std::filesystem::path& root, const NocsReadOptions& nocs) {
   if (!std::filesystem::is_directory(root)) {
     throw std::runtime_error(root.string() + ": not a folder");
   }
@@ -15,7 +15,7 @@ std::unique_ptr<Dataset> OpenDataset(const std::filesystem::path& root) {
     return std::make_unique<CaptureDataset>(root);
   }
   if (std::filesystem::is_directory(root / "CAMERA") || std::filesystem::is_directory(root / "Real")) {
-    return std::make_unique<NocsDataset>(root);
+    return std::make_unique<NocsDataset>(root, nocs);
   }
   throw std::runtime_error(root.string() + ": neither a capture folder (no " +
                            CaptureDataset::kIndexFile +

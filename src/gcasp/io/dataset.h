@@ -29,6 +29,17 @@ struct FrameData {
   std::vector<std::string> problems;
 };
 
+// What a NOCS-layout dataset reads besides colour, depth, masks and meta.
+struct NocsReadOptions {
+  // Use camera_full_depths/<split>/<scene>/<frame>_composed.png (CAMERA
+  // frames composed with a real background) instead of _depth.png.
+  bool use_composed_depth = false;
+  // Also read _coord.png when present.
+  bool read_coord = true;
+  // Also read _mask_imperfect.png (gcasp's synthetic frames) when present.
+  bool read_imperfect_mask = true;
+};
+
 class Dataset {
  public:
   virtual ~Dataset() = default;
@@ -44,7 +55,8 @@ class Dataset {
 
 // Opens a folder: a capture folder (has capture.json) or a NOCS-layout root
 // (has CAMERA/ or Real/ with *_meta.txt frames). Throws std::runtime_error
-// naming the folder when it is neither.
-std::unique_ptr<Dataset> OpenDataset(const std::filesystem::path& root);
+// naming the folder when it is neither. `nocs` says what a NOCS-layout
+// dataset reads besides the frames.
+std::unique_ptr<Dataset> OpenDataset(const std::filesystem::path& root, const NocsReadOptions& nocs = {});
 
 }  // namespace gcasp

@@ -63,16 +63,7 @@ std::string NocsAnnotationSplit(const std::string& frame_name);
 // <root>/gts/<annotation split>/results_<annotation split>_<scene>_<frame>.json
 std::filesystem::path NocsGroundTruthPath(const std::filesystem::path& root, const std::string& frame_name);
 
-struct NocsReadOptions {
-  // Use camera_full_depths/<split>/<scene>/<frame>_composed.png (CAMERA
-  // frames composed with a real background) instead of _depth.png.
-  bool use_composed_depth = false;
-  // Also read _coord.png when present.
-  bool read_coord = true;
-  // Also read _mask_imperfect.png (gcasp's synthetic frames) when present.
-  bool read_imperfect_mask = true;
-};
-
+// NocsReadOptions: dataset.h.
 class NocsDataset : public Dataset {
  public:
   // Lists every frame below root/CAMERA and root/Real (sorted). Throws if the

@@ -1,10 +1,13 @@
-# Whole-dataset pipelines (gcasp estimate, gcasp ablate, segmentation examples): io and scene lookups around the
+# The per-frame pipeline and the whole-dataset jobs (gcasp reconstruct, estimate, ablate, segmentation examples): io and scene lookups around the
 # estimator.
 gcasp_add_library(
   NAME pipeline
   SRCS
     estimate_dataset.cc
+    frame_pipeline.cc
+    reconstruct.cc
+    reconstruct_report.cc
     estimate_study.cc
     segment_examples.cc
-  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::estimate gcasp::shape gcasp::segment
+  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::estimate gcasp::io gcasp::qa gcasp::render gcasp::shape gcasp::segment
   PRIVATE_DEPS gcasp::io gcasp::scene gcasp::mesh opencv_core nlohmann_json::nlohmann_json)

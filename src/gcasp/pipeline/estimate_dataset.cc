@@ -28,20 +28,14 @@ void DatasetEstimateOptions::Check() const {
   oracle.Check();
   estimate.Check();
   oracle_fit.Check();
-  if (max_points_per_object < 0) throw std::invalid_argument("DatasetEstimateOptions.max_points_per_object must be >= 0");
+  observe.Check();
+  if (min_points < 1) throw std::invalid_argument("DatasetEstimateOptions.min_points must be >= 1");
   if (oracle_surface_points < 100) throw std::invalid_argument("DatasetEstimateOptions.oracle_surface_points must be >= 100");
   if (max_frames < 0) throw std::invalid_argument("DatasetEstimateOptions.max_frames must be >= 0");
   if (chamfer_points < 100) throw std::invalid_argument("DatasetEstimateOptions.chamfer_points must be >= 100");
 }
 
 namespace {
-
-// A stable 64-bit FNV-1a of a string (seeds that do not depend on order).
-uint64_t Fnv1a(const std::string& text) {
-  uint64_t h = 14695981039346656037ULL;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
 
 constexpr const char* kOracleCacheFormat = "gcasp-oracle-latents/1";
 
@@ -144,7 +138,7 @@ OracleShape MakeOracleShape(const CategoryModel& cm, const fs::path& model_path,
     shape.z = same->second;
     ++counts.cached;
   } else {
-    std::mt19937_64 surface_rng(options.seed + Fnv1a(model_path.filename().string()));
+    std::mt19937_64 surface_rng(options.seed + StableHash(model_path.filename().string()));
     const Eigen::Matrix3Xf surface =
         shape.mesh_in_object.SampleSurface(options.oracle_surface_points, surface_rng).cast<float>();
     shape.z = FitLatentToSurface(cm.model, surface, options.oracle_fit).z;
@@ -169,51 +163,16 @@ OracleShape MakeOracleShape(const CategoryModel& cm, const fs::path& model_path,
   return shape;
 }
 
-// The segmentation network, checked against the shape models its labels
-// refer to.
-std::unique_ptr<SegmentationModel> LoadSegmentation(const DatasetEstimateOptions& options,
-                                                    const DatasetObservations& observations) {
-  auto model = std::make_unique<SegmentationModel>(SegmentationModel::Load(options.segmentation_model));
-  const auto& made_with = model->provenance().shape_models_sha256;
-  for (const auto& [category, cm] : observations.models) {
-    const auto it = made_with.find(category);
-    if (it == made_with.end() || it->second != cm->model.provenance().weights_sha256) {
-      throw std::runtime_error((options.segmentation_model / "manifest.json").string() + ": trained for another " +
-                               std::string(Name(category)) + " shape model than " +
-                               ShapeModelDir(options.models_root, category).string() +
-                               " (its labels name that model's spheres); retrain it or use the models it names");
-    }
-  }
-  return model;
-}
-
-// The labelled points of one object: the oracle's on all its points, or the
-// network's on the points it sampled.
-struct LabelledPoints {
-  Eigen::Matrix3Xd points_in_camera;
-  std::vector<int> labels;
-  std::vector<float> confidences;  // empty: all 1
-};
-
-LabelledPoints LabelObject(const ObservedObject& object, const DatasetObservations& observations,
-                           const DatasetEstimateOptions& options, const SegmentationModel* network, size_t index) {
-  LabelledPoints out;
-  if (network) {
-    const PointLabels labels = network->Segment(object.ground_truth.category, object.points_in_camera);
-    out.points_in_camera.resize(3, static_cast<Eigen::Index>(labels.labels.size()));
-    for (size_t i = 0; i < labels.labels.size(); ++i) {
-      out.points_in_camera.col(static_cast<Eigen::Index>(i)) = object.points_in_camera.col(labels.source_index[i]);
-    }
-    out.labels = labels.labels;
-    out.confidences = labels.confidences;
-    return out;
-  }
+// The oracle's labels of one object (all its points).
+LabelledPoints OracleLabelsOf(const ObservedObject& object, const DatasetObservations& observations,
+                              const DatasetEstimateOptions& options, size_t index) {
   const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
   OracleLabelOptions oracle_options = options.oracle;
   oracle_options.seed = options.oracle.seed + index;
-  out.points_in_camera = object.points_in_camera;
-  out.labels = OracleLabels(object.points_in_camera, object.on_object, object.ground_truth.camera_from_object,
-                            oracle.spheres, oracle_options);
+  LabelledPoints out;
+  out.points_in_camera = object.points.points_in_camera;
+  out.labels = OracleLabels(object.points.points_in_camera, object.points.on_object,
+                            object.ground_truth.camera_from_object, oracle.spheres, oracle_options);
   return out;
 }
 
@@ -262,23 +221,14 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
   options.Check();
   NocsReadOptions read;
   read.read_coord = options.ground_truth_from_coord;
-  read.read_imperfect_mask = options.use_imperfect_masks;
+  read.read_imperfect_mask = options.observe.use_imperfect_masks;
   const NocsDataset dataset(options.data_dir, read);
   DatasetObservations out;
-  auto model_of = [&](Category c) -> const CategoryModel& {
-    auto& slot = out.models[c];
-    if (!slot) {
-      ShapeModel model = ShapeModel::Load(ShapeModelDir(options.models_root, c));
-      SphereDecoder decoder = SphereDecoder::FromModel(model);
-      slot = std::make_shared<const CategoryModel>(CategoryModel{std::move(model), std::move(decoder)});
-    }
-    return *slot;
-  };
+  out.models = std::make_shared<PipelineModels>(options.models_root, options.segmentation_model);
   std::map<std::string, CachedLatent> cache = ReadOracleCache(options.oracle_cache);
   OracleRun counts;
   std::map<fs::path, int> oracle_of_mesh;
   ObjectModelCache meshes;
-  std::mt19937_64 rng(options.seed);
 
   const size_t n_frames = options.max_frames > 0 ? std::min<size_t>(options.max_frames, dataset.NumFrames())
                                                  : dataset.NumFrames();
@@ -304,8 +254,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     }
     const size_t frame_index = out.frames.size();
     EvalFrame eval;
-    const cv::Mat& exact = data.frame.instance_ids;
-    const cv::Mat& mask = data.imperfect_instance_ids.empty() ? exact : data.imperfect_instance_ids;
+    eval.name = name;
     for (const ObjectPose& gt : data.ground_truth) {
       eval.gt_categories.push_back(gt.category);
       eval.gt_camera_from_object.push_back(gt.camera_from_object.ToMatrix());
@@ -316,7 +265,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       object.frame_index = frame_index;
       object.ground_truth = gt;
       try {
-        const CategoryModel& cm = model_of(gt.category);
+        const CategoryModel& cm = out.models->Shape(gt.category);
         // The oracle's z*, once per mesh.
         const auto model_path = FindObjectModel(options.data_dir, name, gt);
         if (!model_path) throw std::runtime_error("no mesh for model '" + gt.model + "' (the oracle needs it)");
@@ -330,29 +279,8 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
         }
         object.oracle_shape = it->second;
 
-        // The object's points: its (imperfect) mask; on the object where
-        // the exact mask says so.
-        cv::Mat selected = (mask == gt.instance_id);
-        BackprojectedPoints points = BackprojectDepth(data.frame.depth_m, data.frame.intrinsics, selected);
-        std::vector<char> on_object;
-        on_object.reserve(points.pixels.size());
-        for (const auto& px : points.pixels) on_object.push_back(exact.at<int32_t>(px.y(), px.x()) == gt.instance_id);
-        if (options.max_points_per_object > 0 && points.points_in_camera.cols() > options.max_points_per_object) {
-          std::vector<Eigen::Index> order(static_cast<size_t>(points.points_in_camera.cols()));
-          std::iota(order.begin(), order.end(), 0);
-          std::shuffle(order.begin(), order.end(), rng);
-          order.resize(static_cast<size_t>(options.max_points_per_object));
-          Eigen::Matrix3Xd kept(3, static_cast<Eigen::Index>(order.size()));
-          std::vector<char> kept_on(order.size());
-          for (size_t q = 0; q < order.size(); ++q) {
-            kept.col(static_cast<Eigen::Index>(q)) = points.points_in_camera.col(order[q]);
-            kept_on[q] = on_object[static_cast<size_t>(order[q])];
-          }
-          points.points_in_camera = std::move(kept);
-          on_object = std::move(kept_on);
-        }
-        object.points_in_camera = std::move(points.points_in_camera);
-        object.on_object = std::move(on_object);
+        object.points =
+            ObserveInstance(data, gt.instance_id, options.observe, ObservationSeed(options.seed, name, gt.instance_id));
       } catch (const std::exception& e) {
         object.reason = e.what();
         out.problems.push_back(name + " instance " + std::to_string(gt.instance_id) + ": " + e.what());
@@ -381,8 +309,13 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
   result.frame_names.assign(observations.frame_names.begin(),
                             observations.frame_names.begin() + static_cast<long>(n_frames));
   result.problems = observations.problems;
-  const std::unique_ptr<SegmentationModel> network =
-      options.labels == LabelSource::kNetwork ? LoadSegmentation(options, observations) : nullptr;
+  FramePipelineOptions pipeline;
+  pipeline.observe = options.observe;
+  pipeline.estimate = options.estimate;
+  pipeline.min_points = options.min_points;
+  // Load (and check) the network first: a network made for other shape
+  // models fails the run, not every object.
+  if (options.labels == LabelSource::kNetwork) observations.models->Segmentation();
   for (size_t i = 0; i < observations.objects.size(); ++i) {
     const ObservedObject& object = observations.objects[i];
     if (object.frame_index >= n_frames) break;
@@ -392,47 +325,41 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
     record.instance_id = gt.instance_id;
     record.category = gt.category;
     record.model = gt.model;
-    record.num_points = static_cast<int>(object.points_in_camera.cols());
+    record.num_points = static_cast<int>(object.points.points_in_camera.cols());
     if (object.oracle_shape < 0) {
       record.reason = object.reason;
       result.objects.push_back(std::move(record));
       continue;
     }
-    try {
-      const CategoryModel& cm = *observations.models.at(gt.category);
-      const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
-      record.oracle_chamfer = oracle.chamfer;
-      const LabelledPoints labelled = LabelObject(object, observations, options, network.get(), i);
-      ObjectEstimateOptions estimate_options = options.estimate;
-      estimate_options.random_shape_seed = options.estimate.random_shape_seed + i;
-      const ObjectEstimateOrReason estimate =
-          EstimateObject(gt.category, cm.decoder, &cm.model, labelled.points_in_camera, labelled.labels,
-                         estimate_options, labelled.confidences);
-      if (!estimate.estimate) {
-        record.reason = estimate.reason;
-      } else {
-        const ObjectEstimate& e = *estimate.estimate;
-        record.summary = e.summary;
-        record.score = e.score;
-        EvalFrame& eval = result.frames[object.frame_index];
-        eval.pred_categories.push_back(gt.category);
-        eval.pred_camera_from_object.push_back(e.camera_from_object.ToMatrix());
-        eval.pred_sizes.push_back(e.size);
-        eval.pred_scores.push_back(e.score);
-        const PoseError error = ComputePoseError(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(),
-                                                 gt.category, gt.handle_visible);
-        record.rotation_error_deg = error.rotation_deg;
-        record.translation_error_cm = error.translation_cm;
-        record.iou_exact =
-            SymmetricNocsBoxIoU(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(), e.size, gt.nocs_size,
-                                gt.category, gt.category, gt.handle_visible, IouMode::kExact);
-        if (options.measure_shape && !e.mesh.Empty()) {
-          record.chamfer = SurfaceChamfer(e.mesh, oracle.mesh_in_object, options.chamfer_points, options.seed);
-        }
-      }
-    } catch (const std::exception& e) {
-      record.reason = e.what();
-      result.problems.push_back(record.frame + " instance " + std::to_string(gt.instance_id) + ": " + e.what());
+    const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
+    record.oracle_chamfer = oracle.chamfer;
+    std::optional<LabelledPoints> oracle_labels;
+    if (options.labels == LabelSource::kOracle) oracle_labels = OracleLabelsOf(object, observations, options, i);
+    pipeline.estimate.random_shape_seed = options.estimate.random_shape_seed + i;
+    const ObjectReconstruction reconstruction =
+        EstimateObservedObject({gt.instance_id, gt.category, gt.model}, object.points, *observations.models, pipeline,
+                               oracle_labels ? &*oracle_labels : nullptr);
+    if (!reconstruction.estimate) {
+      record.reason = reconstruction.reason;
+      result.objects.push_back(std::move(record));
+      continue;
+    }
+    const ObjectEstimate& e = *reconstruction.estimate;
+    record.summary = e.summary;
+    record.score = e.score;
+    EvalFrame& eval = result.frames[object.frame_index];
+    eval.pred_categories.push_back(gt.category);
+    eval.pred_camera_from_object.push_back(e.camera_from_object.ToMatrix());
+    eval.pred_sizes.push_back(e.size);
+    eval.pred_scores.push_back(e.score);
+    const PoseError error = ComputePoseError(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(),
+                                             gt.category, gt.handle_visible);
+    record.rotation_error_deg = error.rotation_deg;
+    record.translation_error_cm = error.translation_cm;
+    record.iou_exact = SymmetricNocsBoxIoU(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(), e.size,
+                                           gt.nocs_size, gt.category, gt.category, gt.handle_visible, IouMode::kExact);
+    if (options.measure_shape && !e.mesh.Empty()) {
+      record.chamfer = SurfaceChamfer(e.mesh, oracle.mesh_in_object, options.chamfer_points, options.seed);
     }
     result.objects.push_back(std::move(record));
   }

@@ -21,6 +21,7 @@
 #include "gcasp/estimate/oracle_labels.h"
 #include "gcasp/eval/map.h"
 #include "gcasp/mesh/triangle_mesh.h"
+#include "gcasp/pipeline/frame_pipeline.h"
 #include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/latent_fit.h"
 #include "gcasp/shape/shape_model.h"
@@ -45,11 +46,10 @@ struct DatasetEstimateOptions {
   // similarity from the map's object coordinates to the depth, the size
   // from its model.
   bool ground_truth_from_coord = true;
-  // Use the frames' imperfect masks where present (as a detector's would
-  // be: background enters the object's points).
-  bool use_imperfect_masks = true;
-  // At most this many points per object, drawn at random (0: all); >= 0.
-  int max_points_per_object = 3000;
+  // The objects' points (imperfect masks, at most 3000 points) and the
+  // estimator's minimum of them; the points' draw is seeded with `seed`.
+  ObserveOptions observe;
+  int min_points = 30;
   // z* of the oracle: fit to this many surface points of the mesh (150
   // steps of 2048 points: z* is only used to place the labels' spheres).
   LatentFitOptions oracle_fit = {.iterations = 150, .points_per_iteration = 2048};
@@ -120,12 +120,6 @@ EstimateTimings SummarizeEstimates(const std::vector<ObjectRecord>& objects);
 // The two halves of EstimateDataset, for running many estimator settings
 // on the same observations (gcasp ablate).
 
-// A category's shape model and its Eigen g_c.
-struct CategoryModel {
-  ShapeModel model;
-  SphereDecoder decoder;
-};
-
 // The oracle's z* of one ground-truth mesh.
 struct OracleShape {
   std::filesystem::path mesh_path;
@@ -136,12 +130,11 @@ struct OracleShape {
 };
 
 // One annotated object as observed: its points (the imperfect mask's, at
-// most max_points_per_object) and which of them are the object's.
+// most max_points_per_object; frame_pipeline.h, ObserveInstance).
 struct ObservedObject {
   size_t frame_index = 0;  // into DatasetObservations::frames
   ObjectPose ground_truth;
-  Eigen::Matrix3Xd points_in_camera;
-  std::vector<char> on_object;
+  ObservedPoints points;
   int oracle_shape = -1;  // into oracle_shapes; < 0 with `reason`
   std::string reason;     // why it cannot be estimated
 };
@@ -151,7 +144,10 @@ struct DatasetObservations {
   std::vector<EvalFrame> frames;  // ground truth only
   std::vector<ObservedObject> objects;
   std::vector<OracleShape> oracle_shapes;
-  std::map<Category, std::shared_ptr<const CategoryModel>> models;
+  // The shape models of the categories read (and the network, loaded by
+  // EstimateObservations when its labels are asked for): a cache shared by
+  // every estimate over these observations.
+  std::shared_ptr<PipelineModels> models;
   std::vector<std::string> problems;
 };
 

@@ -24,7 +24,7 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
   SegmentExamples& out = result.examples;
   out.yaw_steps = options.yaw_steps;
   out.num_primitives = -1;
-  for (const auto& [category, model] : observations.models) {
+  for (const auto& [category, model] : observations.models->shapes()) {
     out.shape_models_sha256[category] = model->model.provenance().weights_sha256;
     if (out.num_primitives >= 0 && model->decoder.num_spheres() != out.num_primitives) {
       throw std::runtime_error("MakeSegmentExamples: the shape models have different sphere counts");
@@ -37,7 +37,7 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
     const std::string name =
         observations.frame_names[object.frame_index] + " instance " + std::to_string(gt.instance_id);
     int on = 0;
-    for (char c : object.on_object) on += c != 0;
+    for (char c : object.points.on_object) on += c != 0;
     if (on < options.min_object_points) {
       result.problems.push_back(name + ": " + std::to_string(on) + " points on the object (left out)");
       continue;
@@ -51,12 +51,12 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
     e.instance_id = gt.instance_id;
     e.category = gt.category;
     e.symmetric = IsSymmetricAboutY(gt.category, gt.handle_visible);
-    e.points_in_camera = object.points_in_camera.cast<float>();
-    e.labels.resize(options.yaw_steps, object.points_in_camera.cols());
+    e.points_in_camera = object.points.points_in_camera.cast<float>();
+    e.labels.resize(options.yaw_steps, object.points.points_in_camera.cols());
     for (int k = 0; k < options.yaw_steps; ++k) {
       const double yaw = 2.0 * std::numbers::pi * k / options.yaw_steps;
       const std::vector<int> labels =
-          NearestPrimitiveLabels(object.points_in_camera, object.on_object, gt.camera_from_object, centers, yaw);
+          NearestPrimitiveLabels(object.points.points_in_camera, object.points.on_object, gt.camera_from_object, centers, yaw);
       for (size_t p = 0; p < labels.size(); ++p)
         e.labels(k, static_cast<Eigen::Index>(p)) = static_cast<int16_t>(labels[p]);
     }

@@ -17,7 +17,7 @@ namespace gcasp {
 
 struct SegmentExampleOptions {
   // Frames, models, masks and the oracle's z* as for the estimator; its
-  // max_points_per_object caps the points kept per object.
+  // observe.max_points_per_object caps the points kept per object.
   DatasetEstimateOptions dataset;
   // Label sets per object (turns of 360 / yaw_steps degrees); >= 1.
   int yaw_steps = 6;

@@ -9,5 +9,5 @@ gcasp_add_library(
     render_qa.cc
     shape_report.cc
     segmentation_pictures.cc
-  PUBLIC_DEPS gcasp::core gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render gcasp::shape gcasp::segment
-  PRIVATE_DEPS gcasp::eval opencv_imgproc nlohmann_json::nlohmann_json )
+  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render gcasp::shape gcasp::segment
+  PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json )

@@ -2,15 +2,17 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
-
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
+#include "gcasp/eval/eval_input.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -49,9 +51,8 @@ std::string Format(const Eigen::Vector3d& v) {
 
 void RenderQaOptions::Check() const {
   if (output_dir.empty()) throw std::invalid_argument("RenderQaOptions::output_dir must not be empty");
-  if (objects != "gt") {
-    throw std::invalid_argument("RenderQaOptions::objects must be \"gt\" (predictions are not supported yet), got \"" +
-                                objects + "\"");
+  if (objects.empty()) {
+    throw std::invalid_argument("RenderQaOptions.objects is empty (\"gt\" or a predictions file)");
   }
   if (max_frames < 0) throw std::invalid_argument("RenderQaOptions::max_frames must be >= 0");
   render.Check();
@@ -95,6 +96,47 @@ Scene GroundTruthScene(const FrameData& data, const fs::path& dataset_root, Obje
       object.mesh_source = "box";
     }
     scene.objects.push_back(std::move(object));
+  }
+  return scene;
+}
+
+Scene PredictedScene(const FrameData& data, const EvalFrame& predictions, std::vector<std::string>* problems) {
+  predictions.Check();
+  Scene scene;
+  scene.frame_name = data.frame.name;
+  scene.intrinsics = data.frame.intrinsics;
+  // Mask centroids of the instances, pixels.
+  std::map<int32_t, Eigen::Vector2d> centroids;
+  for (const InstanceAnnotation& instance : data.frame.instances) {
+    const cv::Moments m = cv::moments(data.frame.InstanceMask(instance.instance_id), true);
+    if (m.m00 > 0) centroids[instance.instance_id] = Eigen::Vector2d(m.m10 / m.m00, m.m01 / m.m00);
+  }
+  const Intrinsics& k = data.frame.intrinsics;
+  for (size_t p = 0; p < predictions.pred_categories.size(); ++p) {
+    SceneObject object;
+    object.pose.category = predictions.pred_categories[p];
+    object.pose.camera_from_object = Sim3d::FromMatrix(predictions.pred_camera_from_object[p]);
+    object.pose.nocs_size = predictions.pred_sizes[p];
+    object.pose.score = predictions.pred_scores[p];
+    object.mesh_in_object = BoxMesh(object.pose.nocs_size);
+    object.mesh_source = "box";
+    const Eigen::Vector3d t = object.pose.camera_from_object.translation;
+    double best = std::numeric_limits<double>::infinity();
+    if (t.z() > 0) {
+      const Eigen::Vector2d pixel(k.fx * t.x() / t.z() + k.cx, k.fy * t.y() / t.z() + k.cy);
+      for (const InstanceAnnotation& instance : data.frame.instances) {
+        const auto c = centroids.find(instance.instance_id);
+        if (instance.category != object.pose.category || c == centroids.end()) continue;
+        const double d = (c->second - pixel).norm();
+        if (d < best) best = d, object.pose.instance_id = instance.instance_id;
+      }
+    }
+    if (object.pose.instance_id != kNoInstance)
+      centroids.erase(object.pose.instance_id);
+    else
+      problems->push_back("prediction " + std::to_string(p) + " (" + std::string(Name(object.pose.category)) +
+                          "): no instance of its category left to compare with");
+    if ((object.pose.nocs_size.array() > 0.0).all()) scene.objects.push_back(std::move(object));
   }
   return scene;
 }
@@ -158,7 +200,7 @@ FrameRenderResult RenderFrame(const FrameData& data, const Scene& scene, Rendere
                          ToBgr(DepthResidualImage(rendered.depth_m, observed, options.residual, outlines)));
   }
   result.ok = true;
-  WriteTextAtomically(dir / "result.json", FrameResultJson(result));
+  if (options.write_result_json) WriteTextAtomically(dir / "result.json", FrameResultJson(result));
   return result;
 }
 
@@ -191,6 +233,18 @@ RenderQaSummary RenderDataset(const Dataset& dataset, const fs::path& dataset_ro
   Renderer renderer;
   VLOG(1) << renderer.Describe();
   ObjectModelCache models;
+  // Predictions by frame name, when they are what is rendered.
+  std::map<std::string, EvalFrame> predictions;
+  if (options.objects != "gt") {
+    for (EvalFrame& f : ReadEvalFrames(options.objects)) {
+      if (f.name.empty()) {
+        throw std::runtime_error(options.objects +
+                                 ": a frame without a name (predictions need frame names to be "
+                                 "rendered; gcasp estimate and gcasp reconstruct write them)");
+      }
+      predictions[f.name] = std::move(f);
+    }
+  }
   Progress progress("render", n);
   nlohmann::json frames = nlohmann::json::array();
   for (size_t i = 0; i < n; ++i) {
@@ -199,7 +253,16 @@ RenderQaSummary RenderDataset(const Dataset& dataset, const fs::path& dataset_ro
     try {
       const FrameData data = dataset.ReadFrame(i);
       std::vector<std::string> problems;
-      const Scene scene = GroundTruthScene(data, dataset_root, models, options.box_when_mesh_missing, &problems);
+      Scene scene;
+      if (options.objects == "gt") {
+        scene = GroundTruthScene(data, dataset_root, models, options.box_when_mesh_missing, &problems);
+      } else if (const auto found = predictions.find(result.name); found != predictions.end()) {
+        scene = PredictedScene(data, found->second, &problems);
+      } else {
+        scene.frame_name = data.frame.name;
+        scene.intrinsics = data.frame.intrinsics;
+        problems.push_back("no predictions for this frame in " + options.objects);
+      }
       for (const std::string& p : problems) LOG(WARNING) << result.name << ": " << p;
       // RenderFrame keeps the frame's own problems; add the scene's.
       FrameData with_problems = data;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "gcasp/eval/map.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/qa/depth_compare.h"
 #include "gcasp/qa/overlay.h"
@@ -29,16 +30,20 @@ namespace gcasp {
 struct RenderQaOptions {
   // Results go to <output_dir>/<frame name>/ and <output_dir>/summary.json.
   std::filesystem::path output_dir = "outputs";
-  // Which objects to render: "gt" (the dataset's ground truth) is the only
-  // source until the estimator writes predictions.
+  // Which objects to render: "gt" (the dataset's ground truth, with its
+  // meshes), or the path of a predictions file (gcasp eval's format with
+  // frame names, as gcasp estimate and gcasp reconstruct write it; drawn as
+  // boxes).
   std::string objects = "gt";
   // Render at most this many frames (0 = all); >= 0.
   int max_frames = 0;
   // Write scene.glb / scene.ply and objects/*.ply / overlay.png and
-  // depth_residual.png. result.json is always written.
+  // depth_residual.png.
   bool write_glb = true;
   bool write_ply = true;
   bool write_images = true;
+  // Write result.json (a caller that adds to it writes its own, last).
+  bool write_result_json = true;
   // An object whose mesh is not found is drawn as its box (else left out);
   // either way the frame's problems say so.
   bool box_when_mesh_missing = true;
@@ -85,6 +90,12 @@ struct RenderQaSummary {
 Scene GroundTruthScene(const FrameData& data, const std::filesystem::path& dataset_root,
                        ObjectModelCache& models, bool box_when_mesh_missing,
                        std::vector<std::string>* problems);
+
+// The predicted objects of one frame (`predictions`: its pred_* lists) as
+// boxes. Each is compared with the mask of the instance of its category
+// whose mask's centroid is nearest to its projected centre (one prediction
+// per instance); one with none gets no mask (and a problem).
+Scene PredictedScene(const FrameData& data, const EvalFrame& predictions, std::vector<std::string>* problems);
 
 // Renders `scene` (the scene of `data`'s frame), compares it with the
 // observation and writes the frame's files. Object k of the scene is

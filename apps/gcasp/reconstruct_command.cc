@@ -1,0 +1,152 @@
+// `gcasp reconstruct` (the whole job per frame, pipeline/reconstruct.h) and
+// `gcasp report` (summary, predictions and index.html from the per-frame
+// results, pipeline/reconstruct_report.h).
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/io/dataset.h"
+#include "gcasp/io/detections.h"
+#include "gcasp/pipeline/reconstruct.h"
+#include "gcasp/pipeline/reconstruct_report.h"
+
+namespace gcasp {
+namespace {
+
+// "K/N" with 0 <= K < N.
+Shard ParseShard(const std::string& text) {
+  Shard shard;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || !in.eof() || shard.count < 1 || shard.index < 0 ||
+      shard.index >= shard.count) {
+    throw CLI::ValidationError("--shard", "'" + text + "' is not K/N with 0 <= K < N (e.g. 0/4)");
+  }
+  return shard;
+}
+
+void PrintReport(const ReconstructionReport& report, const std::filesystem::path& out) {
+  std::cout << report.num_frames << " frames (" << report.num_failed_frames << " failed), " << report.num_objects
+            << " objects, " << report.num_no_answer << " without an answer";
+  if (report.median_ms.count("total")) std::cout << "; median " << report.median_ms.at("total") << " ms per frame";
+  std::cout << "\n";
+  for (const std::string& f : report.failures) std::cout << "  " << f << "\n";
+  std::cout << "wrote " << (out / "summary.json").string() << ", " << (out / "predictions.json").string() << ", "
+            << (out / "index.html").string() << "\n";
+}
+
+}  // namespace
+
+std::function<int()> RegisterReconstructCommand(CLI::App& app) {
+  struct Flags {
+    std::string data, shard;
+    DetectionOptions detections;
+    std::vector<std::string> category_map;
+    ReconstructOptions options;
+    double residual_range_cm = 5.0;
+    bool no_glb = false, no_ply = false, no_images = false, no_report = false;
+  };
+  auto flags = std::make_shared<Flags>();
+  ReconstructOptions& o = flags->options;
+  app.add_option("--data", flags->data, "Dataset folder: NOCS layout or capture folder (capture.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--out", o.output_dir,
+                 "Output folder: <out>/<frame>/..., summary.json, "
+                 "predictions.json, index.html")
+      ->required();
+  app.add_option("--detections", flags->detections.path,
+                 "Instance masks from a detector: COCO-format results JSON "
+                 "(replaces the dataset's masks)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--category-map", flags->category_map,
+                 "Detector category -> NOCS class, e.g. 44=bottle cup=mug "
+                 "(default: the detector's names)");
+  app.add_option("--min-score", flags->detections.min_score, "Detections scoring lower are left out")
+      ->capture_default_str();
+  app.add_option("--shard", flags->shard,
+                 "Only frames K, K+N, ... (K/N); default: "
+                 "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set");
+  app.add_flag("--force", o.force, "Redo frames whose result exists for the same settings");
+  app.add_option("--models", o.models_root, "Shape models root")->capture_default_str();
+  app.add_option("--segmentation", o.segmentation_model, "Segmentation network folder")->capture_default_str();
+  app.add_option("--max-frames", o.max_frames, "Frames of the shard (0: all)")->capture_default_str();
+  app.add_option("--max-points", o.pipeline.observe.max_points_per_object, "Points per object (0: all)")
+      ->capture_default_str();
+  app.add_option("--min-confidence", o.pipeline.estimate.primitives.min_confidence, "Drop labels of lower confidence")
+      ->capture_default_str();
+  app.add_option("--mesh-resolution", o.pipeline.estimate.mesh.resolution, "Grid points per side of g_f's mesh")
+      ->capture_default_str();
+  app.add_option("--seed", o.pipeline.seed, "Seed of the points' draw")->capture_default_str();
+  app.add_option("--residual-range-cm", flags->residual_range_cm, "Depth residual colour scale (+- cm)")
+      ->capture_default_str();
+  app.add_flag("--no-glb", flags->no_glb, "Do not write scene.glb");
+  app.add_flag("--no-ply", flags->no_ply, "Do not write scene.ply and objects/*.ply");
+  app.add_flag("--no-images", flags->no_images, "Do not write overlay.png and depth_residual.png");
+  app.add_flag("--no-report", flags->no_report,
+               "Do not rebuild summary.json, predictions.json and index.html "
+               "(gcasp report does)");
+  return [flags]() -> int {
+    ReconstructOptions options = flags->options;
+    if (!flags->shard.empty()) {
+      options.shard = ParseShard(flags->shard);
+    } else if (const auto slurm = ShardFromSlurmEnvironment()) {
+      options.shard = *slurm;
+    }
+    options.render.write_glb = !flags->no_glb;
+    options.render.write_ply = !flags->no_ply;
+    options.render.write_images = !flags->no_images;
+    options.render.residual.range_m = flags->residual_range_cm / 100.0;
+    options.Check();
+    std::unique_ptr<Dataset> dataset = OpenDataset(flags->data, {.read_coord = false});
+    if (!flags->detections.path.empty()) {
+      DetectionOptions detections = flags->detections;
+      for (const std::string& pair : flags->category_map) {
+        const size_t eq = pair.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          throw CLI::ValidationError("--category-map", "'" + pair + "' is not FROM=CLASS");
+        }
+        detections.category_map[pair.substr(0, eq)] = pair.substr(eq + 1);
+      }
+      dataset = std::make_unique<DetectionDataset>(std::move(dataset), Detections::Load(detections));
+    }
+    LOG(INFO) << dataset->Describe() << "; shard " << options.shard.index << "/" << options.shard.count;
+    const ReconstructRunSummary run = Reconstruct(*dataset, options);
+    std::cout << "shard " << options.shard.index << "/" << options.shard.count << ": " << run.num_frames
+              << " frames: " << run.num_done << " reconstructed, " << run.num_skipped << " done before, "
+              << run.num_failed << " failed; " << run.num_estimated << " of " << run.num_objects
+              << " objects estimated\n";
+    if (flags->no_report || options.shard.count > 1) {
+      std::cout << "run `gcasp report " << options.output_dir.string()
+                << "` for summary.json, predictions.json and index.html\n";
+    } else {
+      PrintReport(WriteReconstructionReport(options.output_dir), options.output_dir);
+    }
+    return run.num_failed == run.num_frames && run.num_frames > 0 ? 1 : 0;
+  };
+}
+
+std::function<int()> RegisterReportCommand(CLI::App& app) {
+  struct Flags {
+    std::filesystem::path out;
+    ReconstructionReportOptions options;
+    bool no_html = false;
+  };
+  auto flags = std::make_shared<Flags>();
+  app.add_option("out", flags->out, "Output folder of gcasp reconstruct (one or more shards)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--title", flags->options.title, "Page title (default: the folder's name)");
+  app.add_flag("--no-html", flags->no_html, "Only summary.json and predictions.json");
+  return [flags]() -> int {
+    ReconstructionReportOptions options = flags->options;
+    options.write_html = !flags->no_html;
+    const ReconstructionReport report = WriteReconstructionReport(flags->out, options);
+    PrintReport(report, flags->out);
+    return report.num_frames > 0 ? 0 : 1;
+  };
+}
+
+}  // namespace gcasp

@@ -1,0 +1,200 @@
+#include "gcasp/pipeline/frame_pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include "gcasp/core/backproject.h"
+#include "gcasp/core/logging.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+namespace {
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+uint64_t StableHash(const std::string& text) {
+  uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+uint64_t ObservationSeed(uint64_t seed, const std::string& frame_name, int32_t instance_id) {
+  return seed ^ StableHash(frame_name + "#" + std::to_string(instance_id));
+}
+
+void ObserveOptions::Check() const {
+  if (max_points_per_object < 0) throw std::invalid_argument("ObserveOptions.max_points_per_object must be >= 0");
+}
+
+ObservedPoints ObserveInstance(const FrameData& data, int32_t instance_id, const ObserveOptions& options,
+                               uint64_t seed) {
+  options.Check();
+  const cv::Mat& exact = data.frame.instance_ids;
+  const cv::Mat& mask =
+      options.use_imperfect_masks && !data.imperfect_instance_ids.empty() ? data.imperfect_instance_ids : exact;
+  const cv::Mat selected = (mask == instance_id);
+  BackprojectedPoints points = BackprojectDepth(data.frame.depth_m, data.frame.intrinsics, selected);
+  ObservedPoints out;
+  out.on_object.reserve(points.pixels.size());
+  for (const auto& px : points.pixels) out.on_object.push_back(exact.at<int32_t>(px.y(), px.x()) == instance_id);
+  const Eigen::Index n = points.points_in_camera.cols();
+  if (options.max_points_per_object == 0 || n <= options.max_points_per_object) {
+    out.points_in_camera = std::move(points.points_in_camera);
+    return out;
+  }
+  std::vector<Eigen::Index> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(static_cast<size_t>(options.max_points_per_object));
+  out.points_in_camera.resize(3, static_cast<Eigen::Index>(order.size()));
+  std::vector<char> kept_on(order.size());
+  for (size_t q = 0; q < order.size(); ++q) {
+    out.points_in_camera.col(static_cast<Eigen::Index>(q)) = points.points_in_camera.col(order[q]);
+    kept_on[q] = out.on_object[static_cast<size_t>(order[q])];
+  }
+  out.on_object = std::move(kept_on);
+  return out;
+}
+
+PipelineModels::PipelineModels(fs::path models_root, fs::path segmentation_dir)
+    : models_root_(std::move(models_root)), segmentation_dir_(std::move(segmentation_dir)) {}
+
+const CategoryModel& PipelineModels::Shape(Category category) {
+  const auto found = shapes_.find(category);
+  if (found != shapes_.end()) return *found->second;
+  ShapeModel model = ShapeModel::Load(ShapeModelDir(models_root_, category));
+  SphereDecoder decoder = SphereDecoder::FromModel(model);
+  auto& slot = shapes_[category];
+  slot = std::make_shared<const CategoryModel>(CategoryModel{std::move(model), std::move(decoder)});
+  try {
+    if (segmentation_) CheckSegmentationFor(category);
+  } catch (...) {
+    shapes_.erase(category);
+    throw;
+  }
+  return *shapes_.at(category);
+}
+
+const SegmentationModel& PipelineModels::Segmentation() {
+  if (!segmentation_) {
+    segmentation_ = std::make_unique<SegmentationModel>(SegmentationModel::Load(segmentation_dir_));
+    try {
+      for (const auto& [category, cm] : shapes_) CheckSegmentationFor(category);
+    } catch (...) {
+      segmentation_.reset();
+      throw;
+    }
+  }
+  return *segmentation_;
+}
+
+void PipelineModels::CheckSegmentationFor(Category category) const {
+  const auto& made_with = segmentation_->provenance().shape_models_sha256;
+  const auto it = made_with.find(category);
+  if (it == made_with.end() || it->second != shapes_.at(category)->model.provenance().weights_sha256) {
+    throw std::runtime_error((segmentation_dir_ / "manifest.json").string() + ": trained for another " +
+                             std::string(Name(category)) + " shape model than " +
+                             ShapeModelDir(models_root_, category).string() +
+                             " (its labels name that model's spheres); retrain it or use the models "
+                             "it names");
+  }
+}
+
+std::string PipelineModels::WeightsKey() const {
+  std::string key;
+  for (const auto& [category, cm] : shapes_) {
+    key += std::string(Name(category)) + ":" + cm->model.provenance().weights_sha256 + ";";
+  }
+  if (segmentation_) key += "segment:" + segmentation_->provenance().weights_sha256;
+  return key;
+}
+
+LabelledPoints SegmentPoints(const SegmentationModel& network, Category category,
+                             const Eigen::Matrix3Xd& points_in_camera) {
+  const PointLabels labels = network.Segment(category, points_in_camera);
+  LabelledPoints out;
+  out.points_in_camera.resize(3, static_cast<Eigen::Index>(labels.labels.size()));
+  for (size_t i = 0; i < labels.labels.size(); ++i) {
+    out.points_in_camera.col(static_cast<Eigen::Index>(i)) = points_in_camera.col(labels.source_index[i]);
+  }
+  out.labels = labels.labels;
+  out.confidences = labels.confidences;
+  return out;
+}
+
+void FramePipelineOptions::Check() const {
+  observe.Check();
+  estimate.Check();
+  if (min_points < 1) throw std::invalid_argument("FramePipelineOptions.min_points must be >= 1");
+}
+
+ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, const ObservedPoints& points,
+                                            PipelineModels& models, const FramePipelineOptions& options,
+                                            const LabelledPoints* labels) {
+  options.Check();
+  ObjectReconstruction out;
+  out.instance = instance;
+  out.num_points = static_cast<int>(points.points_in_camera.cols());
+  if (out.num_points < options.min_points) {
+    out.reason = std::to_string(out.num_points) + " observed points (fewer than " + std::to_string(options.min_points) +
+                 ": too little valid depth in its mask)";
+    return out;
+  }
+  try {
+    const CategoryModel& cm = models.Shape(instance.category);
+    LabelledPoints network_labels;
+    if (!labels) {
+      const auto start = std::chrono::steady_clock::now();
+      network_labels = SegmentPoints(models.Segmentation(), instance.category, points.points_in_camera);
+      out.segment_ms = MillisecondsSince(start);
+      labels = &network_labels;
+    }
+    ObjectEstimateOrReason estimate = EstimateObject(instance.category, cm.decoder, &cm.model, labels->points_in_camera,
+                                                     labels->labels, options.estimate, labels->confidences);
+    if (!estimate.estimate) {
+      out.reason = estimate.reason;
+      return out;
+    }
+    out.estimate = std::move(estimate.estimate);
+    const ObjectEstimateSummary& s = out.estimate->summary;
+    out.shape_ms = 1e3 * s.shape_seconds;
+    out.pose_ms = 1e3 * s.pose_seconds;
+    out.mesh_ms = 1e3 * s.mesh_seconds;
+  } catch (const std::exception& e) {
+    out.reason = e.what();
+  }
+  return out;
+}
+
+FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModels& models,
+                                            const FramePipelineOptions& options) {
+  options.Check();
+  FrameReconstruction out;
+  out.name = data.frame.name;
+  out.problems = data.problems;
+  for (const InstanceAnnotation& instance : data.frame.instances) {
+    const auto start = std::chrono::steady_clock::now();
+    const ObservedPoints points = ObserveInstance(data, instance.instance_id, options.observe,
+                                                  ObservationSeed(options.seed, data.frame.name, instance.instance_id));
+    const double observe_ms = MillisecondsSince(start);
+    ObjectReconstruction object = EstimateObservedObject(instance, points, models, options);
+    object.observe_ms = observe_ms;
+    if (!object.estimate) {
+      out.problems.push_back(data.frame.name + " instance " + std::to_string(instance.instance_id) + " (" +
+                             std::string(Name(instance.category)) + "): " + object.reason);
+    }
+    out.objects.push_back(std::move(object));
+  }
+  return out;
+}
+
+}  // namespace gcasp

@@ -1,0 +1,151 @@
+// The per-frame job every command shares: for each annotated instance of a
+// frame, observe (its masked depth as points) → label (the segmentation
+// network, or labels the caller brings: the oracle's) → estimate (shape,
+// pose, size; estimate/object_estimator.h) → mesh (g_f on the 48³ grid).
+// `gcasp reconstruct` renders and exports what comes out (reconstruct.h);
+// `gcasp estimate` scores it (estimate_dataset.h). Neither has a copy of a
+// stage: they call the functions below.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gcasp/core/frame.h"
+#include "gcasp/core/resources.h"
+#include "gcasp/estimate/object_estimator.h"
+#include "gcasp/io/dataset.h"
+#include "gcasp/segment/segmentation_model.h"
+#include "gcasp/shape/shape_model.h"
+#include "gcasp/shape/sphere_decoder.h"
+
+namespace gcasp {
+
+// A stable 64-bit FNV-1a hash of a string: seeds that depend on a frame's
+// name, not on the order frames are processed in (shards give the same
+// results as one process).
+uint64_t StableHash(const std::string& text);
+
+// The seed of one instance's point draw: `seed` with its frame and id.
+uint64_t ObservationSeed(uint64_t seed, const std::string& frame_name, int32_t instance_id);
+
+struct ObserveOptions {
+  // Use the frame's imperfect masks where it has them (as a detector's
+  // would be: background enters the object's points); else the exact ones.
+  bool use_imperfect_masks = true;
+  // At most this many points per object, drawn at random (0: all); >= 0.
+  int max_points_per_object = 3000;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+// One instance's observed points and which of them the exact mask puts on
+// the object (all of them when the frame has no imperfect masks).
+struct ObservedPoints {
+  Eigen::Matrix3Xd points_in_camera;
+  std::vector<char> on_object;
+};
+
+// Back-projects the valid depth of instance `instance_id`'s mask and draws
+// at most max_points_per_object of its points with `seed`.
+ObservedPoints ObserveInstance(const FrameData& data, int32_t instance_id, const ObserveOptions& options,
+                               uint64_t seed);
+
+// A category's shape model and its Eigen g_c.
+struct CategoryModel {
+  ShapeModel model;
+  SphereDecoder decoder;
+};
+
+// The networks of the pipeline: the shape model of each category (loaded
+// when first asked for) and the segmentation network (loaded when first
+// asked for, and checked against the shape models its labels name).
+// Not thread-safe.
+class PipelineModels {
+ public:
+  PipelineModels(std::filesystem::path models_root, std::filesystem::path segmentation_dir);
+
+  // Throws std::runtime_error when the model cannot be loaded.
+  const CategoryModel& Shape(Category category);
+  // Throws std::runtime_error when the network cannot be loaded or was
+  // trained for other shape models than those under models_root (checked
+  // for every category loaded so far and every one loaded later).
+  const SegmentationModel& Segmentation();
+  // The categories loaded so far.
+  const std::map<Category, std::shared_ptr<const CategoryModel>>& shapes() const { return shapes_; }
+  // The sha256 of every shape model loaded so far and of the network (when
+  // loaded), "<category>:<sha>" joined: what a cached result depends on.
+  std::string WeightsKey() const;
+
+ private:
+  void CheckSegmentationFor(Category category) const;
+
+  std::filesystem::path models_root_, segmentation_dir_;
+  std::map<Category, std::shared_ptr<const CategoryModel>> shapes_;
+  std::unique_ptr<SegmentationModel> segmentation_;
+};
+
+// Points with a primitive label each (kDustLabel for dust) and, from the
+// network, a confidence each (empty: all 1).
+struct LabelledPoints {
+  Eigen::Matrix3Xd points_in_camera;
+  std::vector<int> labels;
+  std::vector<float> confidences;
+};
+
+// The network's labels of the observed points (on its own draw of them).
+LabelledPoints SegmentPoints(const SegmentationModel& network, Category category,
+                             const Eigen::Matrix3Xd& points_in_camera);
+
+// What the pipeline made of one instance.
+struct ObjectReconstruction {
+  InstanceAnnotation instance;
+  int num_points = 0;
+  // Empty with `reason` when there is no answer (too few points or
+  // primitives, a failed RANSAC, a model that cannot be loaded).
+  std::optional<ObjectEstimate> estimate;
+  std::string reason;
+  // Wall time of each stage, milliseconds (mesh: within the estimate).
+  double observe_ms = 0.0, segment_ms = 0.0, shape_ms = 0.0, pose_ms = 0.0, mesh_ms = 0.0;
+};
+
+struct FramePipelineOptions {
+  ObserveOptions observe;
+  ObjectEstimateOptions estimate;
+  // Objects with fewer observed points get no answer; >= 1.
+  int min_points = 30;
+  // Seeds the points' draw (with the frame's name and the instance id).
+  uint64_t seed = 0;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+// Labels (`labels` when given, else the network's), estimates and meshes
+// one observed object. Bad options throw std::invalid_argument; everything
+// else that goes wrong is the object's `reason`.
+ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, const ObservedPoints& points,
+                                            PipelineModels& models, const FramePipelineOptions& options,
+                                            const LabelledPoints* labels = nullptr);
+
+struct FrameReconstruction {
+  std::string name;
+  // One per annotated instance of the frame, by increasing id.
+  std::vector<ObjectReconstruction> objects;
+  // The frame's own problems (FrameData::problems) and each object's
+  // reason, naming the frame and instance.
+  std::vector<std::string> problems;
+};
+
+// Observes and estimates every annotated instance of the frame with the
+// network's labels. One object that fails does not stop the others.
+FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModels& models,
+                                            const FramePipelineOptions& options);
+
+}  // namespace gcasp

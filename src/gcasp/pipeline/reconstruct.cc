@@ -1,0 +1,251 @@
+#include "gcasp/pipeline/reconstruct.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/core/progress.h"
+#include "gcasp/scene/scene.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+namespace {
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A non-negative integer environment variable, or nullopt when unset.
+std::optional<int> EnvironmentInt(const char* name) {
+  const char* value = std::getenv(name);
+  if (!value || !*value) return std::nullopt;
+  char* end = nullptr;
+  const long v = std::strtol(value, &end, 10);
+  if (*end != '\0' || v < 0 || v > 1000000) {
+    throw std::invalid_argument(std::string(name) + "='" + value + "' is not a non-negative integer");
+  }
+  return static_cast<int>(v);
+}
+
+nlohmann::json MatrixJson(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+nlohmann::json VectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// The frame's scene: every estimated object with its decoded mesh (its box
+// when the mesh is empty), posed by its estimate.
+Scene EstimatedScene(const FrameData& data, const FrameReconstruction& objects) {
+  Scene scene;
+  scene.frame_name = data.frame.name;
+  scene.intrinsics = data.frame.intrinsics;
+  for (const ObjectReconstruction& o : objects.objects) {
+    if (!o.estimate) continue;
+    const ObjectEstimate& e = *o.estimate;
+    SceneObject object;
+    object.pose.instance_id = o.instance.instance_id;
+    object.pose.category = o.instance.category;
+    object.pose.camera_from_object = e.camera_from_object;
+    object.pose.nocs_size = e.size;
+    object.pose.score = e.score;
+    object.mesh_in_object = e.mesh.Empty() ? BoxMesh(e.size) : e.mesh;
+    object.mesh_source = e.mesh.Empty() ? "box" : "estimate";
+    scene.objects.push_back(std::move(object));
+  }
+  return scene;
+}
+
+// result.json: the render's per-object agreement (FrameResultJson) with
+// each object's estimate, the instances without one, the ground truth and
+// the settings key.
+std::string ReconstructionResultJson(const FrameData& data, const FrameReconstruction& objects,
+                                     const FrameRenderResult& render, const std::string& settings_key,
+                                     double total_ms) {
+  nlohmann::json j = nlohmann::json::parse(FrameResultJson(render));
+  size_t k = 0;
+  nlohmann::json no_answer = nlohmann::json::array();
+  for (const ObjectReconstruction& o : objects.objects) {
+    if (!o.estimate) {
+      no_answer.push_back({{"instance_id", o.instance.instance_id},
+                           {"category", std::string(Name(o.instance.category))},
+                           {"num_points", o.num_points},
+                           {"reason", o.reason}});
+      continue;
+    }
+    const ObjectEstimate& e = *o.estimate;
+    nlohmann::json& out = j["objects"].at(k++);
+    out["camera_from_object"] = MatrixJson(e.camera_from_object.ToMatrix());
+    out["size_m"] = VectorJson(e.camera_from_object.scale * e.size);
+    out["nocs_size"] = VectorJson(e.size);
+    out["latent"] = std::vector<float>(e.z.data(), e.z.data() + e.z.size());
+    out["num_points"] = o.num_points;
+    out["mask_score"] = o.instance.score;
+    out["timings_ms"] = {{"observe", o.observe_ms},
+                         {"segment", o.segment_ms},
+                         {"shape", o.shape_ms},
+                         {"pose", o.pose_ms},
+                         {"mesh", o.mesh_ms}};
+    out["summary"] = {{"shape_iterations", e.summary.shape.iterations},
+                      {"shape_stop_reason", e.summary.shape.stop_reason},
+                      {"ransac_iterations", e.summary.ransac_iterations},
+                      {"inliers", e.summary.num_inliers},
+                      {"inlier_rmse_m", e.summary.inlier_rmse_m}};
+  }
+  j["no_answer"] = no_answer;
+  nlohmann::json truth = nlohmann::json::array();
+  for (const ObjectPose& gt : data.ground_truth) {
+    truth.push_back({{"instance_id", gt.instance_id},
+                     {"category", std::string(Name(gt.category))},
+                     {"camera_from_object", MatrixJson(gt.camera_from_object.ToMatrix())},
+                     {"nocs_size", VectorJson(gt.nocs_size)},
+                     {"handle_visible", gt.handle_visible}});
+  }
+  if (!data.ground_truth.empty()) j["ground_truth"] = truth;
+  j["problems"] = objects.problems;
+  j["settings_key"] = settings_key;
+  j["total_ms"] = total_ms;
+  return j.dump(1) + "\n";
+}
+
+// Whether <dir>/result.json holds a complete result made with `key`.
+bool HasCompleteResult(const fs::path& dir, const std::string& key) {
+  const fs::path path = dir / "result.json";
+  if (!fs::exists(path)) return false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
+    return j.value("ok", false) && j.value("settings_key", "") == key;
+  } catch (const std::exception& e) {
+    LOG(WARNING) << path.string() << ": unreadable (" << e.what() << "); the frame is redone";
+    return false;
+  }
+}
+
+void WriteFailedResult(const fs::path& dir, const std::string& name, const std::string& error, const std::string& key) {
+  const nlohmann::json j = {
+      {"name", name}, {"ok", false}, {"error", error}, {"objects", nlohmann::json::array()}, {"settings_key", key}};
+  WriteTextAtomically(dir / "result.json", j.dump(1) + "\n");
+}
+
+}  // namespace
+
+std::optional<Shard> ShardFromSlurmEnvironment() {
+  const std::optional<int> id = EnvironmentInt("SLURM_ARRAY_TASK_ID");
+  const std::optional<int> count = EnvironmentInt("SLURM_ARRAY_TASK_COUNT");
+  if (!id || !count) return std::nullopt;
+  const int min = EnvironmentInt("SLURM_ARRAY_TASK_MIN").value_or(0);
+  const Shard shard{*id - min, *count};
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw std::invalid_argument("SLURM_ARRAY_TASK_ID=" + std::to_string(*id) + " (min " + std::to_string(min) +
+                                ") is outside SLURM_ARRAY_TASK_COUNT=" + std::to_string(*count) +
+                                " (gcasp reconstruct needs a dense array, e.g. --array=0-3)");
+  }
+  return shard;
+}
+
+void ReconstructOptions::Check() const {
+  if (output_dir.empty()) throw std::invalid_argument("ReconstructOptions.output_dir is empty");
+  pipeline.Check();
+  render.Check();
+  if (shard.count < 1) throw std::invalid_argument("ReconstructOptions.shard.count must be >= 1");
+  if (shard.index < 0 || shard.index >= shard.count) {
+    throw std::invalid_argument("ReconstructOptions.shard.index must be in [0, shard.count)");
+  }
+  if (max_frames < 0) throw std::invalid_argument("ReconstructOptions.max_frames must be >= 0");
+}
+
+std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
+  const ObjectEstimateOptions& e = o.pipeline.estimate;
+  const nlohmann::json settings = {
+      {"observe", {o.pipeline.observe.use_imperfect_masks, o.pipeline.observe.max_points_per_object}},
+      {"min_points", o.pipeline.min_points},
+      {"seed", o.pipeline.seed},
+      {"primitives",
+       {e.primitives.min_points_per_label, e.primitives.min_labels, e.primitives.min_points,
+        e.primitives.min_confidence, e.primitives.outlier_radius_relative}},
+      {"shape",
+       {static_cast<int>(e.shape_source), e.shape.num_descriptors, e.shape.iterations, e.shape.learning_rate,
+        e.shape.latent_weight, e.shape.relative_tolerance, e.shape.ransac_hypotheses, e.shape.seed}},
+      {"ransac", {e.ransac.max_iterations, e.inlier_threshold_relative, e.ransac.seed}},
+      {"mesh", {e.decode_mesh, e.mesh.resolution, e.mesh.thin_offset_cells}},
+      {"render", {o.render.write_glb, o.render.write_ply, o.render.write_images, o.render.residual.range_m}},
+      {"weights", models.WeightsKey()}};
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(StableHash(settings.dump())));
+  return hex;
+}
+
+ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
+                                    const ReconstructOptions& options, const std::string& settings_key) {
+  if (data.frame.instances.empty()) {
+    throw std::runtime_error(data.frame.name + ": no instance masks with a category" +
+                             (data.problems.empty() ? std::string() : " (" + data.problems.front() + ")") +
+                             "; reconstruct needs them: a mask and instances per frame "
+                             "(capture.json, NOCS _mask.png "
+                             "+ _meta.txt) or a detector's results (--detections FILE, COCO "
+                             "format)");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  ReconstructedFrame out;
+  out.objects = ReconstructFrameObjects(data, models, options.pipeline);
+  out.estimate_ms = MillisecondsSince(start);
+  const auto scene_start = std::chrono::steady_clock::now();
+  const Scene scene = EstimatedScene(data, out.objects);
+  RenderQaOptions render = options.render;
+  render.output_dir = options.output_dir;
+  render.write_result_json = false;
+  FrameData with_problems = data;
+  with_problems.problems = out.objects.problems;
+  out.render = RenderFrame(with_problems, scene, renderer, render);
+  WriteTextAtomically(options.output_dir / data.frame.name / "result.json",
+                      ReconstructionResultJson(data, out.objects, out.render, settings_key, MillisecondsSince(start)));
+  out.scene_ms = MillisecondsSince(scene_start);
+  return out;
+}
+
+ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptions& options) {
+  options.Check();
+  PipelineModels models(options.models_root, options.segmentation_model);
+  for (const CategoryInfo& c : AllCategories()) models.Shape(c.category);
+  models.Segmentation();
+  const std::string key = ReconstructSettingsKey(options, models);
+  std::vector<size_t> frames;
+  for (size_t i = static_cast<size_t>(options.shard.index); i < dataset.NumFrames();
+       i += static_cast<size_t>(options.shard.count)) {
+    if (options.max_frames > 0 && frames.size() >= static_cast<size_t>(options.max_frames)) break;
+    frames.push_back(i);
+  }
+  ReconstructRunSummary summary;
+  summary.num_frames = static_cast<int>(frames.size());
+  Renderer renderer;
+  Progress progress("reconstruct", frames.size());
+  for (const size_t i : frames) {
+    const std::string& name = dataset.FrameName(i);
+    const fs::path dir = options.output_dir / name;
+    if (!options.force && HasCompleteResult(dir, key)) {
+      ++summary.num_skipped;
+      progress.Advance(1, name + " (done before)");
+      continue;
+    }
+    try {
+      const FrameData data = dataset.ReadFrame(i);
+      const ReconstructedFrame result = ReconstructFrame(data, models, renderer, options, key);
+      ++summary.num_done;
+      summary.num_objects += static_cast<int>(data.frame.instances.size());
+      summary.num_estimated += static_cast<int>(result.render.objects.size());
+    } catch (const std::exception& e) {
+      LOG(ERROR) << name << ": " << e.what();
+      WriteFailedResult(dir, name, e.what(), key);
+      ++summary.num_failed;
+    }
+    progress.Advance(1, name);
+  }
+  return summary;
+}
+
+}  // namespace gcasp

@@ -1,0 +1,97 @@
+// `gcasp reconstruct`: the whole job per frame of a dataset (NOCS layout or
+// a capture folder): segment → estimate → 48³ mesh per object
+// (frame_pipeline.h) → posed scene → export and render against the observed
+// depth (qa/render_qa.h). Under <output_dir>/<frame name>/:
+//   scene.glb, scene.ply, objects/*.ply, overlay.png, depth_residual.png
+//   result.json   the frame's objects as `gcasp render` writes them, each
+//                 also with camera_from_object (4×4, metres; its scale is
+//                 the box diagonal), size_m (metric box extents along the
+//                 object's x, y, z), nocs_size, latent, timings_ms; the
+//                 instances without an answer and why; the ground truth
+//                 when the data has it; the settings it was made with.
+// result.json is written last, so a frame is complete exactly when its
+// result.json exists; every file is written under a temporary name and
+// renamed. The run's summary, predictions and index.html are made from the
+// result files by WriteReconstructionReport (reconstruct_report.h).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gcasp/io/dataset.h"
+#include "gcasp/pipeline/frame_pipeline.h"
+#include "gcasp/qa/render_qa.h"
+
+namespace gcasp {
+
+// Frames k, k + n, k + 2n, ... of a dataset (0 <= k < n).
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+
+// SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT when both are set (with
+// SLURM_ARRAY_TASK_MIN, when set, subtracted from the id); nullopt when
+// not set. Throws std::invalid_argument naming the variable when one is
+// malformed or the id is outside the count.
+std::optional<Shard> ShardFromSlurmEnvironment();
+
+struct ReconstructOptions {
+  // Results go to <output_dir>/<frame name>/.
+  std::filesystem::path output_dir;
+  // Models: shape models root and segmentation network folder.
+  std::filesystem::path models_root = DefaultShapeModelsRoot();
+  std::filesystem::path segmentation_model = DefaultSegmentationModelDir();
+  // Observation, estimation and meshing (the mesh resolution is
+  // pipeline.estimate.mesh.resolution, 48 by default).
+  FramePipelineOptions pipeline;
+  // Export, render and picture settings (its output_dir is ignored).
+  RenderQaOptions render;
+  Shard shard;
+  // Redo frames whose complete result exists for the same settings.
+  bool force = false;
+  // At most this many frames of the shard (0: all); >= 0.
+  int max_frames = 0;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+struct ReconstructRunSummary {
+  int num_frames = 0;     // in the shard (after max_frames)
+  int num_done = 0;       // reconstructed in this run
+  int num_skipped = 0;    // complete from an earlier run with the same settings
+  int num_failed = 0;     // could not be read or rendered (result.json says why)
+  int num_objects = 0;    // annotated instances in the frames done
+  int num_estimated = 0;  // of those, with an answer
+};
+
+// The key result.json records of the settings and weights a frame was made
+// with; a frame is skipped when its result.json holds the same key.
+std::string ReconstructSettingsKey(const ReconstructOptions& options, const PipelineModels& models);
+
+// Reconstructs the shard's frames of `dataset`. A frame that fails is
+// written as failed (result.json with "ok": false and the error) and the
+// others go on. Throws std::runtime_error when a model cannot be loaded
+// (they are all loaded first, so that nothing runs with a missing one).
+ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptions& options);
+
+// What ReconstructFrame did: the objects, the render's agreement, and the
+// wall time of its halves (estimate: observe, segment, shape, pose, mesh
+// of every object; scene: render, agreement, exports, pictures, result).
+struct ReconstructedFrame {
+  FrameReconstruction objects;
+  FrameRenderResult render;
+  double estimate_ms = 0.0, scene_ms = 0.0;
+};
+
+// The per-frame step of Reconstruct (for tests and the bench): observes,
+// estimates, meshes, renders and writes the frame's files, result.json
+// last. Throws std::runtime_error for a frame without instance masks (saying
+// what is needed), and what the stages throw for a frame that cannot be done.
+ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
+                                    const ReconstructOptions& options, const std::string& settings_key);
+
+}  // namespace gcasp

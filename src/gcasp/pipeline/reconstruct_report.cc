@@ -1,0 +1,357 @@
+#include "gcasp/pipeline/reconstruct_report.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "gcasp/core/category.h"
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
+#include "gcasp/eval/eval_input.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// One frame's result.json as read, with where it lies.
+struct FrameFile {
+  fs::path dir;  // relative to the output folder
+  json result;   // {"ok": false, "error": ...} when unreadable
+};
+
+std::vector<FrameFile> ReadFrameResults(const fs::path& output_dir) {
+  if (!fs::is_directory(output_dir)) throw std::runtime_error(output_dir.string() + ": not a folder");
+  std::vector<FrameFile> frames;
+  for (auto it = fs::recursive_directory_iterator(output_dir); it != fs::recursive_directory_iterator(); ++it) {
+    if (it->is_directory() && it.depth() == 0 && it->path().filename() == "report") {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_regular_file() || it->path().filename() != "result.json") continue;
+    FrameFile f;
+    f.dir = fs::relative(it->path().parent_path(), output_dir);
+    try {
+      f.result = json::parse(ReadTextFile(it->path()));
+      if (!f.result.contains("name") || !f.result.contains("objects")) throw std::runtime_error("no name or objects");
+    } catch (const std::exception& e) {
+      f.result = {{"name", f.dir.generic_string()},
+                  {"ok", false},
+                  {"objects", json::array()},
+                  {"error", it->path().string() + ": unreadable result (" + e.what() + ")"}};
+    }
+    frames.push_back(std::move(f));
+  }
+  std::sort(frames.begin(), frames.end(), [](const FrameFile& a, const FrameFile& b) {
+    return a.result.at("name").get<std::string>() < b.result.at("name").get<std::string>();
+  });
+  return frames;
+}
+
+Eigen::Matrix4d MatrixFromJson(const json& rows) {
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = rows.at(r).at(c).get<double>();
+  return m;
+}
+
+Eigen::Vector3d VectorFromJson(const json& v) {
+  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
+}
+
+EvalFrame EvalFrameOf(const json& result) {
+  EvalFrame frame;
+  frame.name = result.at("name").get<std::string>();
+  for (const json& gt : result.value("ground_truth", json::array())) {
+    frame.gt_categories.push_back(ParseCategory(gt.at("category").get<std::string>()));
+    frame.gt_camera_from_object.push_back(MatrixFromJson(gt.at("camera_from_object")));
+    frame.gt_sizes.push_back(VectorFromJson(gt.at("nocs_size")));
+    frame.gt_handle_visible.push_back(gt.value("handle_visible", true));
+  }
+  for (const json& o : result.at("objects")) {
+    if (!o.contains("camera_from_object")) continue;
+    frame.pred_categories.push_back(ParseCategory(o.at("category").get<std::string>()));
+    frame.pred_camera_from_object.push_back(MatrixFromJson(o.at("camera_from_object")));
+    frame.pred_sizes.push_back(VectorFromJson(o.at("nocs_size")));
+    frame.pred_scores.push_back(o.value("score", 1.0));
+  }
+  return frame;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// The QA order: failed frames first, then the share of pixels within 2 cm
+// (none measured counts as 0), then the depth error, largest first.
+bool WorseQa(const json& a, const json& b) {
+  if (a.value("ok", false) != b.value("ok", false)) return !a.value("ok", false);
+  auto within = [](const json& r) {
+    const json& f = r.value("frame", json::object());
+    return f.contains("within_2cm") && f["within_2cm"].is_number() ? f["within_2cm"].get<double>() : 0.0;
+  };
+  auto mae = [](const json& r) {
+    const json& f = r.value("frame", json::object());
+    return f.contains("depth_mae_m") && f["depth_mae_m"].is_number() ? f["depth_mae_m"].get<double>() : 1e9;
+  };
+  if (within(a) != within(b)) return within(a) < within(b);
+  return mae(a) > mae(b);
+}
+
+std::string Base64(const std::string& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const uint32_t b0 = static_cast<unsigned char>(bytes[i]);
+    const uint32_t b1 = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
+    const uint32_t b2 = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
+    const uint32_t v = (b0 << 16) | (b1 << 8) | b2;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+// <dir>/scene.glb.js for the page's 3D view, unless it is newer than the glb.
+bool WriteSceneScript(const fs::path& dir, const std::string& name) {
+  const fs::path glb = dir / "scene.glb", script = dir / "scene.glb.js";
+  if (!fs::exists(glb)) return false;
+  if (fs::exists(script) && fs::last_write_time(script) >= fs::last_write_time(glb)) return true;
+  WriteTextAtomically(script,
+                      "window.gcaspSceneLoaded(" + json(name).dump() + ", \"" + Base64(ReadTextFile(glb)) + "\");\n");
+  return true;
+}
+
+// JSON for a <script> element: "</" cannot end it early.
+std::string ScriptSafe(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string HtmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+constexpr const char* kStyle = R"(
+body { font: 14px system-ui, sans-serif; margin: 1.5em; color: #222; }
+table { border-collapse: collapse; margin: 0.5em 0 1.5em; }
+th, td { border-bottom: 1px solid #ddd; padding: 3px 8px; text-align: right; }
+th { cursor: pointer; background: #f3f3f3; position: sticky; top: 0; }
+th[data-order=asc]::after { content: " \25B2"; } th[data-order=desc]::after { content: " \25BC"; }
+td:nth-child(2), td:last-child { text-align: left; }
+tr.failed td { background: #fde2e2; } tr.selected td { background: #e2ecfd; }
+tbody tr { cursor: pointer; }
+img.thumb { height: 72px; display: block; }
+#view-canvas { width: 720px; height: 540px; background: #20242a; color: #ddd; }
+.note { color: #666; }
+)";
+
+// Records uncaught errors and console.error calls in <body data-errors>,
+// so that a test reading the page's DOM sees them.
+constexpr const char* kErrorRecorder = R"(<script>
+(function () {
+  const record = (text) => { document.body.dataset.errors = (document.body.dataset.errors || '') + text + '; '; };
+  window.addEventListener('error', (e) => record(e.message));
+  const original = console.error;
+  console.error = (...args) => { record(args.join(' ')); original.apply(console, args); };
+})();
+</script>
+)";
+
+std::string PageHtml(const std::string& title, const json& data) {
+  return "<!doctype html>\n<html lang=\"en\"><head><meta "
+         "charset=\"utf-8\">\n<title>" +
+         HtmlEscape(title) + "</title>\n<style>" + kStyle + "</style></head>\n<body>\n<h1>" + HtmlEscape(title) +
+         "</h1>\n" + kErrorRecorder +
+         "<p id=\"summary\"></p>\n<h2>3D view: <span "
+         "id=\"view-title\"></span></h2>\n"
+         "<p class=\"note\">Drag to orbit, scroll to zoom; click a frame or "
+         "object row to show its scene.</p>\n"
+         "<div id=\"view-canvas\"></div>\n"
+         "<h2>Frames (worst depth agreement first)</h2>\n<table "
+         "id=\"frames\"><thead><tr><th>QA rank</th><th>frame</th>"
+         "<th>overlay</th><th>depth residual</th><th>objects</th><th>no "
+         "answer</th><th>depth MAE mm</th>"
+         "<th>&le;1 cm %</th><th>&le;2 cm %</th><th>&le;5 cm "
+         "%</th><th>silhouette IoU</th><th>ms</th>"
+         "<th>problems</th></tr></thead><tbody></tbody></table>\n"
+         "<h2>Objects</h2>\n<table "
+         "id=\"objects\"><thead><tr><th>frame</th><th>object</th><th>category</"
+         "th>"
+         "<th>score</th><th>size cm</th><th>depth MAE mm</th><th>&le;1 cm "
+         "%</th><th>&le;2 cm %</th>"
+         "<th>&le;5 cm %</th><th>silhouette IoU</th><th>ms segment / shape / "
+         "pose / mesh</th></tr></thead>"
+         "<tbody></tbody></table>\n<script id=\"report-data\" "
+         "type=\"application/json\">" +
+         ScriptSafe(data.dump()) +
+         "</script>\n<script src=\"report/viewer.js\"></script>\n<script "
+         "src=\"report/report.js\"></script>\n"
+         "</body></html>\n";
+}
+
+}  // namespace
+
+namespace {
+
+// Copies the agreement numbers of `from` (a result's "frame" or object).
+void CopyAgreement(const json& from, json& to) {
+  for (const char* key : {"depth_mae_m", "within_1cm", "within_2cm", "within_5cm", "silhouette_iou"}) {
+    to[key] = from.contains(key) ? from[key] : json(nullptr);
+  }
+}
+
+// The page's data: frames worst QA first (with their directory and QA
+// rank), every estimated object with its frame's index in that order.
+json PageData(const std::vector<FrameFile>& frames, const fs::path& output_dir, bool write_scenes) {
+  std::vector<size_t> order(frames.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return WorseQa(frames[a].result, frames[b].result); });
+  json page_frames = json::array(), page_objects = json::array();
+  for (size_t rank = 0; rank < order.size(); ++rank) {
+    const FrameFile& f = frames[order[rank]];
+    const json& r = f.result;
+    const bool ok = r.value("ok", false);
+    json frame = {{"name", r.at("name")},
+                  {"dir", f.dir.generic_string()},
+                  {"ok", ok},
+                  {"qa_rank", rank + 1},
+                  {"num_objects", r.at("objects").size()},
+                  {"num_no_answer", r.value("no_answer", json::array()).size()},
+                  {"total_ms", r.value("total_ms", 0.0)},
+                  {"error", r.value("error", "")},
+                  {"problems", r.value("problems", json::array())}};
+    CopyAgreement(r.value("frame", json::object()), frame);
+    frame["has_glb"] = ok && write_scenes && WriteSceneScript(output_dir / f.dir, r.at("name").get<std::string>());
+    for (const json& o : r.at("objects")) {
+      json object = {{"frame_index", rank},
+                     {"name", o.value("name", "")},
+                     {"category", o.value("category", "")},
+                     {"score", o.value("score", 0.0)},
+                     {"size_m", o.value("size_m", json(nullptr))},
+                     {"timings_ms", o.value("timings_ms", json::object())}};
+      CopyAgreement(o, object);
+      page_objects.push_back(object);
+    }
+    page_frames.push_back(frame);
+  }
+  return {{"frames", page_frames}, {"objects", page_objects}};
+}
+
+void CopyScript(const fs::path& from, const fs::path& to) {
+  if (!fs::exists(from)) {
+    throw std::runtime_error(from.string() +
+                             ": the report's script is missing (set "
+                             "GCASP_ASSETS to the assets folder)");
+  }
+  WriteTextAtomically(to, ReadTextFile(from));
+}
+
+}  // namespace
+
+ReconstructionReport WriteReconstructionReport(const fs::path& output_dir, const ReconstructionReportOptions& options) {
+  const std::vector<FrameFile> frames = ReadFrameResults(output_dir);
+  ReconstructionReport report;
+  report.num_frames = static_cast<int>(frames.size());
+  std::map<std::string, std::vector<double>> stage_ms;
+  std::vector<EvalFrame> predictions;
+  json summary_frames = json::array();
+  for (const FrameFile& f : frames) {
+    const json& r = f.result;
+    const std::string name = r.at("name").get<std::string>();
+    const bool ok = r.value("ok", false);
+    json entry = {{"name", name}, {"ok", ok}, {"num_objects", r.at("objects").size()}};
+    if (!ok) {
+      ++report.num_failed_frames;
+      report.failures.push_back(name + ": " + r.value("error", "failed"));
+      entry["error"] = r.value("error", "failed");
+      summary_frames.push_back(entry);
+      continue;
+    }
+    CopyAgreement(r.value("frame", json::object()), entry);
+    summary_frames.push_back(entry);
+    try {
+      predictions.push_back(EvalFrameOf(r));
+    } catch (const std::exception& e) {
+      report.failures.push_back(name + ": result.json has a malformed object or ground truth (" + e.what() + ")");
+    }
+    for (const json& o : r.at("objects")) {
+      ++report.num_objects;
+      const json timings = o.value("timings_ms", json::object());
+      for (const auto& [stage, ms] : timings.items()) stage_ms[stage].push_back(ms.get<double>());
+    }
+    for (const json& n : r.value("no_answer", json::array())) {
+      ++report.num_no_answer;
+      report.failures.push_back(name + " instance " + std::to_string(n.value("instance_id", -1)) + " (" +
+                                n.value("category", "") + "): " + n.value("reason", ""));
+    }
+    stage_ms["render"].push_back(r.value("render_ms", 0.0));
+    stage_ms["total"].push_back(r.value("total_ms", 0.0));
+  }
+  for (const auto& [stage, values] : stage_ms) report.median_ms[stage] = Median(values);
+
+  WriteEvalFrames(output_dir / "predictions.json", predictions);
+  const json summary = {{"format", "gcasp-reconstruction-summary/1"},
+                        {"num_frames", report.num_frames},
+                        {"num_failed_frames", report.num_failed_frames},
+                        {"num_objects", report.num_objects},
+                        {"num_no_answer", report.num_no_answer},
+                        {"failures", report.failures},
+                        {"median_ms", report.median_ms},
+                        {"frames", summary_frames}};
+  WriteTextAtomically(output_dir / "summary.json", summary.dump(1) + "\n");
+  if (!options.write_html) return report;
+
+  CopyScript(options.assets_dir / "viewer.js", output_dir / "report" / "viewer.js");
+  CopyScript(options.assets_dir / "report.js", output_dir / "report" / "report.js");
+  json data = PageData(frames, output_dir, true);
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "%d frames (%d failed), %d objects estimated, %d without an "
+                "answer; median %.0f ms per frame.",
+                report.num_frames, report.num_failed_frames, report.num_objects, report.num_no_answer,
+                report.median_ms.count("total") ? report.median_ms.at("total") : 0.0);
+  data["summary_line"] = line;
+  const std::string title =
+      options.title.empty() ? "gcasp reconstruct: " + fs::absolute(output_dir).lexically_normal().filename().string()
+                            : options.title;
+  WriteTextAtomically(output_dir / "index.html", PageHtml(title, data));
+  return report;
+}
+
+}  // namespace gcasp

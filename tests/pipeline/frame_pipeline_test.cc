@@ -1,0 +1,127 @@
+// The per-frame stages: observing an instance's points, the models' checks,
+// and one object through segment → estimate → mesh.
+#include "gcasp/pipeline/frame_pipeline.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "gcasp/core/file_util.h"
+#include "support/scene_dataset.h"
+#include "support/test_data.h"
+
+#ifndef GCASP_SOURCE_DIR
+#error "GCASP_SOURCE_DIR must be defined"
+#endif
+
+namespace gcasp {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kShapeModels = fs::path(GCASP_SOURCE_DIR) / "assets/models/shape";
+const fs::path kSegmentation = fs::path(GCASP_SOURCE_DIR) / "assets/models/segment";
+
+// A frame whose instance 1 covers a 20×10 block at 1 m, of which the
+// exact mask keeps the left half.
+FrameData BlockFrame() {
+  FrameData data;
+  RgbdFrame& f = data.frame;
+  f.name = "block";
+  f.intrinsics = {.width = 64, .height = 48, .fx = 60, .fy = 60, .cx = 32, .cy = 24};
+  f.depth_m = cv::Mat(48, 64, CV_32FC1, cv::Scalar(1.0f));
+  f.instance_ids = cv::Mat(48, 64, CV_32SC1, cv::Scalar(kNoInstance));
+  data.imperfect_instance_ids = f.instance_ids.clone();
+  data.imperfect_instance_ids(cv::Rect(10, 10, 20, 10)).setTo(1);
+  f.instance_ids(cv::Rect(10, 10, 10, 10)).setTo(1);
+  f.instances = {{1, Category::kCan, ""}};
+  return data;
+}
+
+TEST(ObserveInstance, TakesTheImperfectMaskAndFlagsTheExactOne) {
+  const FrameData data = BlockFrame();
+  const ObservedPoints all = ObserveInstance(data, 1, {.max_points_per_object = 0}, 0);
+  ASSERT_EQ(all.points_in_camera.cols(), 200);
+  int on = 0;
+  for (char c : all.on_object) on += c;
+  EXPECT_EQ(on, 100);
+  EXPECT_NEAR(all.points_in_camera.row(2).mean(), 1.0, 1e-6);
+
+  const ObservedPoints exact = ObserveInstance(data, 1, {.use_imperfect_masks = false, .max_points_per_object = 0}, 0);
+  EXPECT_EQ(exact.points_in_camera.cols(), 100);
+
+  // A draw of 50: deterministic for the seed, another seed another draw.
+  const ObservedPoints a = ObserveInstance(data, 1, {.max_points_per_object = 50}, 7);
+  const ObservedPoints b = ObserveInstance(data, 1, {.max_points_per_object = 50}, 7);
+  const ObservedPoints c = ObserveInstance(data, 1, {.max_points_per_object = 50}, 8);
+  ASSERT_EQ(a.points_in_camera.cols(), 50);
+  EXPECT_EQ(a.points_in_camera, b.points_in_camera);
+  EXPECT_NE(a.points_in_camera, c.points_in_camera);
+  EXPECT_NE(ObservationSeed(0, "block", 1), ObservationSeed(0, "block", 2));
+}
+
+TEST(EstimateObservedObject, TooFewPointsIsANoAnswerWithTheReason) {
+  FrameData data = BlockFrame();
+  data.frame.depth_m.setTo(0.0f);
+  data.frame.depth_m(cv::Rect(10, 10, 2, 2)).setTo(1.0f);
+  PipelineModels models(kShapeModels, kSegmentation);
+  const ObservedPoints points = ObserveInstance(data, 1, {}, 0);
+  const ObjectReconstruction r = EstimateObservedObject(data.frame.instances[0], points, models, {});
+  EXPECT_FALSE(r.estimate);
+  EXPECT_EQ(r.num_points, 4);
+  EXPECT_THAT(r.reason, HasSubstr("4 observed points"));
+}
+
+TEST(ReconstructFrameObjects, EstimatesEveryInstanceOfASyntheticFrame) {
+  const fs::path dir = testing::MakeTempDir("frame_pipeline_data");
+  testing::WriteSmallSceneDataset(dir, {.frames = 1, .seed = 11});
+  const auto dataset = OpenDataset(dir);
+  const FrameData data = dataset->ReadFrame(0);
+  PipelineModels models(kShapeModels, kSegmentation);
+  const FrameReconstruction r = ReconstructFrameObjects(data, models, {});
+  ASSERT_EQ(r.objects.size(), data.frame.instances.size());
+  ASSERT_FALSE(r.objects.empty());
+  int near = 0;
+  for (const ObjectReconstruction& o : r.objects) {
+    ASSERT_TRUE(o.estimate) << o.reason;
+    EXPECT_GT(o.segment_ms, 0.0);
+    EXPECT_FALSE(o.estimate->mesh.Empty());
+    // Network labels: the box centre within 5 cm of the ground truth for
+    // all objects but one (the network's measured accuracy: README).
+    for (const ObjectPose& gt : data.ground_truth) {
+      if (gt.instance_id != o.instance.instance_id) continue;
+      const double error = (o.estimate->camera_from_object.translation - gt.camera_from_object.translation).norm();
+      near += error < 0.05;
+      RecordProperty(std::string(Name(o.instance.category)) + "_" + std::to_string(gt.instance_id) + "_cm",
+                     std::to_string(100 * error));
+    }
+  }
+  EXPECT_GE(near, static_cast<int>(r.objects.size()) - 1);
+  EXPECT_THAT(models.WeightsKey(), HasSubstr("segment:"));
+}
+
+TEST(PipelineModels, RefusesANetworkMadeForOtherShapeModels) {
+  const fs::path dir = testing::MakeTempDir("frame_pipeline_network");
+  fs::copy(kSegmentation, dir, fs::copy_options::recursive);
+  nlohmann::json manifest = nlohmann::json::parse(ReadTextFile(dir / "manifest.json"));
+  manifest["shape_models_sha256"]["mug"] = std::string(64, '0');
+  WriteTextAtomically(dir / "manifest.json", manifest.dump(1));
+  PipelineModels models(kShapeModels, dir);
+  models.Shape(Category::kBowl);
+  EXPECT_NO_THROW(models.Segmentation());
+  EXPECT_THROW(
+      {
+        try {
+          models.Shape(Category::kMug);
+        } catch (const std::runtime_error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("trained for another mug shape model"));
+          throw;
+        }
+      },
+      std::runtime_error);
+}
+
+}  // namespace
+}  // namespace gcasp
