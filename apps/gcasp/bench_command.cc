@@ -15,6 +15,7 @@
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/resources.h"
+#include "gcasp/core/statistics.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/estimate/oracle_labels.h"
 #include "gcasp/eval/box_iou.h"
@@ -48,12 +49,6 @@ std::vector<double> Time(int runs, F&& fn) {
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   return ms;
-}
-
-// The middle of the sorted values (the upper one of an even count).
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
 }
 
 void Report(const std::string& stage, const std::vector<double>& ms, nlohmann::json extra = {}) {
@@ -284,23 +279,54 @@ void BenchSegment(int runs, const std::filesystem::path& segment_dir) {
 
 }  // namespace
 
-// `gcasp reconstruct`'s per-frame job on synthetic 640x480 frames of 5
-// objects (held-out shapes of the data engine): read, segment, estimate,
-// mesh, render, export and write everything, as one frame of a run.
-void BenchReconstruct(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_reconstruct";
+// Synthetic 640x480 frames of 5 objects (held-out shapes of the data
+// engine; placement may fit fewer than 5: generate three times as many)
+// under <dir>/data, for the reconstruct and refine benches.
+std::unique_ptr<Dataset> BenchFrames(const std::filesystem::path& dir, int count) {
   std::filesystem::remove_all(dir);
   ShapeMeshOptions mesh;
   mesh.resolution = 96;
   SceneDatasetOptions data;
   data.output_dir = dir / "data";
   data.split = "val";
-  data.count = 3 * (runs + 1);  // placement may fit fewer than 5: those frames are skipped
+  data.count = 3 * count;
   data.seed = 321;
   data.scene.min_objects = data.scene.max_objects = 5;
   data.scene.max_distractors = 0;
   GenerateSceneDataset(ShapePool::Generate(2, 200000, mesh), data);
-  const auto dataset = OpenDataset(data.output_dir, {.read_coord = false});
+  return OpenDataset(data.output_dir, {.read_coord = false});
+}
+
+// The refinement against depth per object, on the pipeline's own estimates
+// (network labels) of BenchFrames.
+void BenchRefine(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_refine";
+  const auto dataset = BenchFrames(dir, 4);
+  PipelineModels networks(models, segmentation);
+  FramePipelineOptions options;
+  options.refine = RefineMode::kPose;
+  std::map<std::string, std::vector<double>> ms;
+  for (size_t i = 0; i < dataset->NumFrames() && ms["all"].size() < static_cast<size_t>(runs); ++i) {
+    for (const ObjectReconstruction& o : ReconstructFrameObjects(dataset->ReadFrame(i), networks, options).objects) {
+      if (!o.refine || i == 0) continue;  // the first frame warms up
+      ms["all"].push_back(o.refine_ms);
+      ms[std::string(Name(o.instance.category))].push_back(o.refine_ms);
+    }
+  }
+  nlohmann::json per_category;
+  for (const auto& [name, values] : ms) per_category[name] = Median(values);
+  Report("refine_object", ms["all"],
+         {{"median_ms_by_category", per_category},
+          {"goal_ms", 30},
+          {"note", "RefinePoseToDepth per object: 500 points, free space, 4 turns for camera/laptop/mug"}});
+  std::filesystem::remove_all(dir);
+}
+
+// `gcasp reconstruct`'s per-frame job on BenchFrames: read, segment,
+// estimate, mesh, render, export and write everything, as one frame of a run.
+void BenchReconstruct(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_reconstruct";
+  const auto dataset = BenchFrames(dir, runs + 1);
   ReconstructOptions options;
   options.output_dir = dir / "out";
   options.models_root = models;
@@ -354,8 +380,8 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     LatentMeshOptions mesh;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou",   "map",  "chamfer",  "backproject", "render",      "sdf",
-                                           "synth", "mesh", "estimate", "segment",     "reconstruct", "all"};
+  const std::vector<std::string> stages = {"iou",  "map",      "chamfer", "backproject", "render", "sdf", "synth",
+                                           "mesh", "estimate", "segment", "reconstruct", "refine", "all"};
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
@@ -475,6 +501,7 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
     if (all || flags->stage == "estimate") BenchEstimate(runs(31), flags->models);
     if (all || flags->stage == "segment") BenchSegment(runs(21), flags->segmentation);
     if (all || flags->stage == "reconstruct") BenchReconstruct(runs(10), flags->models, flags->segmentation);
+    if (all || flags->stage == "refine") BenchRefine(runs(40), flags->models, flags->segmentation);
     return 0;
   };
 }

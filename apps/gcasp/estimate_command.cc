@@ -11,6 +11,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   struct Flags {
     DatasetEstimateOptions options;
     std::string labels = "network";
+    std::string refine = "none";
     std::filesystem::path out;
     bool no_imperfect = false;
     bool no_mesh = false;
@@ -21,6 +22,9 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   app.add_option("--labels", flags->labels,
                  "Primitive labels: network (the segmentation network), oracle (synthetic frames with ground truth)")
       ->check(CLI::IsMember({"network", "oracle"}))
+      ->capture_default_str();
+  app.add_option("--refine", flags->refine, "Refine each estimate against the depth: none or pose")
+      ->check(CLI::IsMember({"none", "pose"}))
       ->capture_default_str();
   app.add_option("--segmentation", o.segmentation_model, "Segmentation network folder")->capture_default_str();
   app.add_option("--min-confidence", o.estimate.primitives.min_confidence,
@@ -51,6 +55,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
     options.observe.use_imperfect_masks = !flags->no_imperfect;
     options.measure_shape = !flags->no_mesh;
     options.labels = flags->labels == "network" ? LabelSource::kNetwork : LabelSource::kOracle;
+    options.refine = ParseRefineMode(flags->refine);
     const DatasetEstimateResult result = EstimateDataset(options);
     WriteEvalFrames(flags->out, result.frames);
     std::filesystem::path records = flags->out;

@@ -41,7 +41,7 @@ void PrintReport(const ReconstructionReport& report, const std::filesystem::path
 
 std::function<int()> RegisterReconstructCommand(CLI::App& app) {
   struct Flags {
-    std::string data, shard;
+    std::string data, shard, refine = "none";
     DetectionOptions detections;
     std::vector<std::string> category_map;
     ReconstructOptions options;
@@ -77,6 +77,9 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--min-confidence", o.pipeline.estimate.primitives.min_confidence, "Drop labels of lower confidence")
       ->capture_default_str();
+  app.add_option("--refine", flags->refine, "Refine each estimate against the depth: none or pose")
+      ->check(CLI::IsMember({"none", "pose"}))
+      ->capture_default_str();
   app.add_option("--mesh-resolution", o.pipeline.estimate.mesh.resolution, "Grid points per side of g_f's mesh")
       ->capture_default_str();
   app.add_option("--seed", o.pipeline.seed, "Seed of the points' draw")->capture_default_str();
@@ -90,6 +93,7 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
                "(gcasp report does)");
   return [flags]() -> int {
     ReconstructOptions options = flags->options;
+    options.pipeline.refine = ParseRefineMode(flags->refine);
     if (!flags->shard.empty()) {
       options.shard = ParseShard(flags->shard);
     } else if (const auto slurm = ShardFromSlurmEnvironment()) {

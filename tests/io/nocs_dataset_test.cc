@@ -1,13 +1,14 @@
 #include "gcasp/io/nocs_dataset.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/nocs.h"
+#include "gcasp/core/statistics.h"
 #include "gcasp/geometry/similarity.h"
 #include "support/test_data.h"
 
@@ -15,11 +16,6 @@ namespace gcasp {
 namespace {
 
 namespace fs = std::filesystem;
-
-double Median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 // Distances between back-projected depth and coord map under a pose.
 std::vector<double> CoordDepthDistances(const FrameData& data, int instance_id, const Sim3d& camera_from_object) {

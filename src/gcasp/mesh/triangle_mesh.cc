@@ -128,4 +128,26 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng, std::v
   return points;
 }
 
+TriangleMesh BoxMesh(const Eigen::Vector3d& size) {
+  if (!(size.allFinite() && (size.array() > 0.0).all())) {
+    throw std::invalid_argument("BoxMesh: size must be finite and positive");
+  }
+  TriangleMesh box;
+  box.vertices.resize(3, 8);
+  for (int i = 0; i < 8; ++i) {
+    box.vertices.col(i) =
+        0.5 * size.cwiseProduct(Eigen::Vector3d((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1));
+  }
+  // Vertex i has x, y, z = +size/2 where bit 0, 1, 2 of i is set.
+  constexpr int kFaces[12][3] = {{0, 4, 6}, {0, 6, 2},   // -x
+                                 {1, 3, 7}, {1, 7, 5},   // +x
+                                 {0, 1, 5}, {0, 5, 4},   // -y
+                                 {2, 6, 7}, {2, 7, 3},   // +y
+                                 {0, 2, 3}, {0, 3, 1},   // -z
+                                 {4, 5, 7}, {4, 7, 6}};  // +z
+  box.faces.resize(3, 12);
+  for (int f = 0; f < 12; ++f) box.faces.col(f) << kFaces[f][0], kFaces[f][1], kFaces[f][2];
+  return box;
+}
+
 }  // namespace gcasp

@@ -48,4 +48,8 @@ struct TriangleMesh {
   Eigen::Matrix3Xd SampleSurface(int n, std::mt19937_64& rng, std::vector<int>* face_of_point = nullptr) const;
 };
 
+// A closed box with extents `size` centred at the origin (12 triangles,
+// outward). Throws std::invalid_argument unless size is finite and > 0.
+TriangleMesh BoxMesh(const Eigen::Vector3d& size);
+
 }  // namespace gcasp

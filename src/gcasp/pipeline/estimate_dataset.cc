@@ -13,10 +13,12 @@
 #include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
 #include "gcasp/core/progress.h"
+#include "gcasp/core/statistics.h"
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/pose_error.h"
 #include "gcasp/geometry/similarity.h"
 #include "gcasp/io/nocs_dataset.h"
+#include "gcasp/pipeline/records_json.h"
 #include "gcasp/scene/model_lookup.h"
 #include "gcasp/shape/shape_eval.h"
 
@@ -29,6 +31,7 @@ void DatasetEstimateOptions::Check() const {
   estimate.Check();
   oracle_fit.Check();
   observe.Check();
+  depth_refine.Check();
   if (min_points < 1) throw std::invalid_argument("DatasetEstimateOptions.min_points must be >= 1");
   if (oracle_surface_points < 100) throw std::invalid_argument("DatasetEstimateOptions.oracle_surface_points must be >= 100");
   if (max_frames < 0) throw std::invalid_argument("DatasetEstimateOptions.max_frames must be >= 0");
@@ -289,6 +292,13 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     }
     out.frames.push_back(std::move(eval));
     out.frame_names.push_back(name);
+    if (options.refine != RefineMode::kNone) {
+      RgbdFrame depth;
+      depth.name = name;
+      depth.intrinsics = data.frame.intrinsics;
+      depth.depth_m = data.frame.depth_m;
+      out.depth_frames.push_back(std::move(depth));
+    }
     progress.Advance(1, name);
   }
   if (!options.oracle_cache.empty() && counts.fitted + counts.measured > 0)
@@ -313,6 +323,11 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
   pipeline.observe = options.observe;
   pipeline.estimate = options.estimate;
   pipeline.min_points = options.min_points;
+  pipeline.refine = options.refine;
+  pipeline.depth_refine = options.depth_refine;
+  if (options.refine != RefineMode::kNone && observations.depth_frames.size() != observations.frames.size()) {
+    throw std::invalid_argument("EstimateObservations: a refinement needs observations read with one (their depth)");
+  }
   // Load (and check) the network first: a network made for other shape
   // models fails the run, not every object.
   if (options.labels == LabelSource::kNetwork) observations.models->Segmentation();
@@ -336,9 +351,10 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
     std::optional<LabelledPoints> oracle_labels;
     if (options.labels == LabelSource::kOracle) oracle_labels = OracleLabelsOf(object, observations, options, i);
     pipeline.estimate.random_shape_seed = options.estimate.random_shape_seed + i;
-    const ObjectReconstruction reconstruction =
-        EstimateObservedObject({gt.instance_id, gt.category, gt.model}, object.points, *observations.models, pipeline,
-                               oracle_labels ? &*oracle_labels : nullptr);
+    const ObjectReconstruction reconstruction = EstimateObservedObject(
+        {gt.instance_id, gt.category, gt.model}, object.points, *observations.models, pipeline,
+        oracle_labels ? &*oracle_labels : nullptr,
+        observations.depth_frames.empty() ? nullptr : &observations.depth_frames[object.frame_index]);
     if (!reconstruction.estimate) {
       record.reason = reconstruction.reason;
       result.objects.push_back(std::move(record));
@@ -346,6 +362,7 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
     }
     const ObjectEstimate& e = *reconstruction.estimate;
     record.summary = e.summary;
+    record.refine = reconstruction.refine;
     record.score = e.score;
     EvalFrame& eval = result.frames[object.frame_index];
     eval.pred_categories.push_back(gt.category);
@@ -376,14 +393,13 @@ EstimateTimings SummarizeEstimates(const std::vector<ObjectRecord>& objects) {
   double iterations = 0;
   for (const ObjectRecord& r : objects) {
     if (!r.reason.empty()) continue;
-    ms.push_back(1e3 * (r.summary.shape_seconds + r.summary.pose_seconds));
+    ms.push_back(1e3 * (r.summary.shape_seconds + r.summary.pose_seconds + (r.refine ? r.refine->seconds : 0.0)));
     iterations += r.summary.shape.ransac_total_iterations > 0 ? r.summary.shape.ransac_total_iterations
                                                               : r.summary.shape.iterations;
   }
   t.num_estimated = static_cast<int>(ms.size());
   if (!ms.empty()) {
-    std::sort(ms.begin(), ms.end());
-    t.median_ms = ms[ms.size() / 2];
+    t.median_ms = Median(ms);
     t.mean_iterations = iterations / static_cast<double>(ms.size());
   }
   return t;
@@ -411,6 +427,7 @@ std::string ObjectRecordsJson(const DatasetEstimateResult& result) {
                       {"shape_seconds", r.summary.shape_seconds},
                       {"pose_seconds", r.summary.pose_seconds},
                       {"mesh_seconds", r.summary.mesh_seconds}};
+      if (r.refine) j["refine"] = RefineSummaryJson(*r.refine);
     }
     if (r.rotation_error_deg >= 0) {
       j["rotation_error_deg"] = r.rotation_error_deg;

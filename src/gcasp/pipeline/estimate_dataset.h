@@ -50,6 +50,10 @@ struct DatasetEstimateOptions {
   // estimator's minimum of them; the points' draw is seeded with `seed`.
   ObserveOptions observe;
   int min_points = 30;
+  // Refinement of each estimate against the depth (frame_pipeline.h); with
+  // it the frames' depth is kept with the observations (free space).
+  RefineMode refine = RefineMode::kNone;
+  DepthRefineOptions depth_refine;
   // z* of the oracle: fit to this many surface points of the mesh (150
   // steps of 2048 points: z* is only used to place the labels' spheres).
   LatentFitOptions oracle_fit = {.iterations = 150, .points_per_iteration = 2048};
@@ -89,6 +93,8 @@ struct ObjectRecord {
   std::string reason;
   int num_points = 0;
   ObjectEstimateSummary summary;
+  // The refinement against the depth, when it ran.
+  std::optional<DepthRefineSummary> refine;
   double score = 0.0;
   // Chamfer (SPD convention, NOCS units squared) of the estimated shape and
   // of z*'s decoded shape to the ground-truth mesh; negative when unmeasured.
@@ -108,7 +114,7 @@ struct DatasetEstimateResult {
 };
 
 // Over the objects with an estimate: their number, the median milliseconds
-// of shape + pose per object and the mean shape optimisation steps (with
+// of shape + pose + refinement per object and the mean shape optimisation steps (with
 // descriptor RANSAC, of all hypotheses); zeros when there are none.
 struct EstimateTimings {
   int num_estimated = 0;
@@ -142,6 +148,9 @@ struct ObservedObject {
 struct DatasetObservations {
   std::vector<std::string> frame_names;
   std::vector<EvalFrame> frames;  // ground truth only
+  // Per frame its depth and intrinsics (the rest empty), when read with a
+  // refinement; else empty.
+  std::vector<RgbdFrame> depth_frames;
   std::vector<ObservedObject> objects;
   std::vector<OracleShape> oracle_shapes;
   // The shape models of the categories read (and the network, loaded by

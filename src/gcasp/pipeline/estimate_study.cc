@@ -40,6 +40,40 @@ std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base)
   return v;
 }
 
+std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, bool network) {
+  std::vector<EstimateVariant> v;
+  for (const LabelSource labels : {LabelSource::kOracle, LabelSource::kNetwork}) {
+    if (labels == LabelSource::kNetwork && !network) continue;
+    const std::string prefix = labels == LabelSource::kOracle ? "oracle" : "network";
+    auto add = [&](const std::string& name, RefineMode mode, const DepthRefineOptions& refine) {
+      EstimateVariant variant{prefix + name, "refine", labels, {}, base, 0};
+      variant.refine = mode;
+      variant.depth_refine = refine;
+      v.push_back(std::move(variant));
+    };
+    const DepthRefineOptions full;
+    add("_refine_none", RefineMode::kNone, full);
+    add("_refine_pose", RefineMode::kPose, full);
+    DepthRefineOptions o = full;
+    o.free_space_weight = 0;
+    add("_refine_pose_no_free_space", RefineMode::kPose, o);
+    o = full;
+    o.try_turns = false;
+    add("_refine_pose_no_turns", RefineMode::kPose, o);
+    o = full;
+    o.refine_scale = false;
+    add("_refine_pose_no_scale", RefineMode::kPose, o);
+    o.try_turns = false;
+    add("_refine_pose_rigid", RefineMode::kPose, o);
+    o = full;
+    o.refine_rotation = false;
+    add("_refine_translation_scale", RefineMode::kPose, o);
+    o.refine_scale = false;
+    add("_refine_translation", RefineMode::kPose, o);
+  }
+  return v;
+}
+
 std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, int heavy_frames, bool network) {
   std::vector<EstimateVariant> v;
   auto add = [&](std::string name, std::string group, const ObjectEstimateOptions& e,
@@ -93,6 +127,7 @@ std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, i
   if (network) {
     for (EstimateVariant& n : NetworkAblations(base)) v.push_back(std::move(n));
   }
+  for (EstimateVariant& r : RefineAblations(base, network)) v.push_back(std::move(r));
   return v;
 }
 
@@ -111,6 +146,7 @@ void EstimateStudyOptions::Check() const {
     if (v.max_frames < 0) throw std::invalid_argument("EstimateStudyOptions.variants[" + v.name + "].max_frames < 0");
     v.oracle.Check();
     v.estimate.Check();
+    v.depth_refine.Check();
   }
 }
 
@@ -149,7 +185,12 @@ std::string CategoryLabel(int c) { return c == kNumCategories ? "mean" : std::st
 EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
   options.Check();
   fs::create_directories(options.output_dir);
-  const DatasetObservations observations = ReadDatasetObservations(options.dataset);
+  // Keep the frames' depth when a variant refines against it.
+  DatasetEstimateOptions read = options.dataset;
+  for (const EstimateVariant& v : options.variants) {
+    if (v.refine != RefineMode::kNone) read.refine = v.refine;
+  }
+  const DatasetObservations observations = ReadDatasetObservations(read);
   EstimateStudyResult study;
   study.problems = observations.problems;
   study.num_objects = static_cast<int>(observations.objects.size());
@@ -170,6 +211,8 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
     o.labels = variant.labels;
     o.oracle = variant.oracle;
     o.estimate = variant.estimate;
+    o.refine = variant.refine;
+    o.depth_refine = variant.depth_refine;
     const DatasetEstimateResult r = EstimateObservations(observations, o, variant.max_frames);
     WriteEvalFrames(options.output_dir / (variant.name + ".json"), r.frames);
     WriteTextAtomically(options.output_dir / (variant.name + ".objects.json"), ObjectRecordsJson(r));
@@ -231,7 +274,7 @@ std::string EstimateStudyMarkdown(const EstimateStudyResult& result) {
   auto pct = [](double x) { return x * 100.0; };
   md << "# Estimator ablations (" << result.num_objects << " objects)\n\n";
   md << "APs in %, mean of the six categories, legacy IoU (exact IoU75 beside); CD x1e-3 (NOCS, SPD convention), "
-        "mean of the categories; ms = median shape + pose per object.\n\n";
+        "mean of the categories; ms = median shape + pose + refinement per object.\n\n";
   std::string group;
   for (const VariantOutcome& v : result.variants) {
     if (v.group != group) {

@@ -28,6 +28,9 @@ struct EstimateVariant {
   ObjectEstimateOptions estimate;
   // Only the first this many frames (for costly variants); 0: all.
   int max_frames = 0;
+  // Refinement against the depth after the estimate.
+  RefineMode refine = RefineMode::kNone;
+  DepthRefineOptions depth_refine;
 };
 
 // The ablations of the issue around `base` (the method's settings):
@@ -42,6 +45,12 @@ std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, i
 // outliers beyond 0.25 of the extent left out ("robust"); each with and
 // without RANSAC over descriptor subsets.
 std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base);
+// The refinement rows (group "refine"), with the oracle's labels and, with
+// `network`, the network's: none; pose (rotation, translation, scale, free
+// space, turns about y); pose without free space; pose without turns; pose
+// without scale; rigid (neither scale nor turns); translation and scale;
+// translation alone.
+std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, bool network);
 
 struct EstimateStudyOptions {
   // The dataset, the oracle and what every variant shares (its `oracle`
@@ -63,7 +72,7 @@ struct VariantOutcome {
   std::array<StandardMetrics, kNumCategories + 1> legacy{}, exact{};
   // Mean chamfer (x1e-3, NOCS) of the estimated shapes; < 0 when none.
   std::array<double, kNumCategories + 1> chamfer_x1e3{};
-  double median_ms = 0.0;        // shape + pose per object
+  double median_ms = 0.0;        // shape + pose + refinement per object
   double mean_iterations = 0.0;  // shape optimisation steps (all hypotheses)
 };
 

@@ -8,6 +8,7 @@
 
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/segment/primitive_labels.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -131,15 +132,27 @@ LabelledPoints SegmentPoints(const SegmentationModel& network, Category category
   return out;
 }
 
+const char* Name(RefineMode mode) { return mode == RefineMode::kPose ? "pose" : "none"; }
+
+RefineMode ParseRefineMode(const std::string& name) {
+  if (name == "none") return RefineMode::kNone;
+  if (name == "pose") return RefineMode::kPose;
+  throw std::invalid_argument("unknown refinement '" + name + "' (none or pose)");
+}
+
 void FramePipelineOptions::Check() const {
   observe.Check();
   estimate.Check();
+  depth_refine.Check();
   if (min_points < 1) throw std::invalid_argument("FramePipelineOptions.min_points must be >= 1");
+  if (refine != RefineMode::kNone && !estimate.decode_mesh) {
+    throw std::invalid_argument("FramePipelineOptions.refine needs estimate.decode_mesh (it refines the mesh's pose)");
+  }
 }
 
 ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, const ObservedPoints& points,
                                             PipelineModels& models, const FramePipelineOptions& options,
-                                            const LabelledPoints* labels) {
+                                            const LabelledPoints* labels, const RgbdFrame* frame) {
   options.Check();
   ObjectReconstruction out;
   out.instance = instance;
@@ -169,6 +182,22 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
     out.shape_ms = 1e3 * s.shape_seconds;
     out.pose_ms = 1e3 * s.pose_seconds;
     out.mesh_ms = 1e3 * s.mesh_seconds;
+    if (options.refine == RefineMode::kPose && !out.estimate->mesh.Empty()) {
+      // The points the labels put on the object (not dust: the background
+      // an imperfect mask takes in would pull the shape onto the table).
+      Eigen::Matrix3Xd on_object(3, labels->points_in_camera.cols());
+      Eigen::Index n = 0;
+      for (Eigen::Index i = 0; i < labels->points_in_camera.cols(); ++i) {
+        if (labels->labels[static_cast<size_t>(i)] != kDustLabel) on_object.col(n++) = labels->points_in_camera.col(i);
+      }
+      DepthRefineOptions refine = options.depth_refine;
+      refine.seed = options.depth_refine.seed ^ static_cast<uint64_t>(instance.instance_id);
+      const DepthRefineResult refined = RefinePoseToDepth(out.estimate->mesh, out.estimate->camera_from_object,
+                                                          instance.category, on_object.leftCols(n), frame, refine);
+      out.estimate->camera_from_object = refined.camera_from_object;
+      out.refine = refined.summary;
+      out.refine_ms = 1e3 * refined.summary.seconds;
+    }
   } catch (const std::exception& e) {
     out.reason = e.what();
   }
@@ -186,7 +215,7 @@ FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModel
     const ObservedPoints points = ObserveInstance(data, instance.instance_id, options.observe,
                                                   ObservationSeed(options.seed, data.frame.name, instance.instance_id));
     const double observe_ms = MillisecondsSince(start);
-    ObjectReconstruction object = EstimateObservedObject(instance, points, models, options);
+    ObjectReconstruction object = EstimateObservedObject(instance, points, models, options, nullptr, &data.frame);
     object.observe_ms = observe_ms;
     if (!object.estimate) {
       out.problems.push_back(data.frame.name + " instance " + std::to_string(instance.instance_id) + " (" +

@@ -20,6 +20,7 @@
 #include "gcasp/core/resources.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/io/dataset.h"
+#include "gcasp/refine/depth_refine.h"
 #include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/shape_model.h"
 #include "gcasp/shape/sphere_decoder.h"
@@ -111,15 +112,30 @@ struct ObjectReconstruction {
   // primitives, a failed RANSAC, a model that cannot be loaded).
   std::optional<ObjectEstimate> estimate;
   std::string reason;
+  // The refinement against the depth, when it ran (options.refine).
+  std::optional<DepthRefineSummary> refine;
   // Wall time of each stage, milliseconds (mesh: within the estimate).
-  double observe_ms = 0.0, segment_ms = 0.0, shape_ms = 0.0, pose_ms = 0.0, mesh_ms = 0.0;
+  double observe_ms = 0.0, segment_ms = 0.0, shape_ms = 0.0, pose_ms = 0.0, mesh_ms = 0.0, refine_ms = 0.0;
 };
+
+// What is refined against the observed depth after the estimate.
+enum class RefineMode {
+  kNone,  // the estimate as it is
+  kPose,  // rotation, translation and scale (refine/depth_refine.h)
+};
+const char* Name(RefineMode mode);
+// "none" or "pose"; throws std::invalid_argument naming the valid ones.
+RefineMode ParseRefineMode(const std::string& name);
 
 struct FramePipelineOptions {
   ObserveOptions observe;
   ObjectEstimateOptions estimate;
   // Objects with fewer observed points get no answer; >= 1.
   int min_points = 30;
+  // Refinement against the depth (of the decoded mesh: needs
+  // estimate.decode_mesh).
+  RefineMode refine = RefineMode::kNone;
+  DepthRefineOptions depth_refine;
   // Seeds the points' draw (with the frame's name and the instance id).
   uint64_t seed = 0;
 
@@ -127,12 +143,13 @@ struct FramePipelineOptions {
   void Check() const;
 };
 
-// Labels (`labels` when given, else the network's), estimates and meshes
-// one observed object. Bad options throw std::invalid_argument; everything
+// Labels (`labels` when given, else the network's), estimates, meshes and
+// refines one observed object; `frame` (may be null) gives the refinement
+// its free-space term. Bad options throw std::invalid_argument; everything
 // else that goes wrong is the object's `reason`.
 ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, const ObservedPoints& points,
                                             PipelineModels& models, const FramePipelineOptions& options,
-                                            const LabelledPoints* labels = nullptr);
+                                            const LabelledPoints* labels = nullptr, const RgbdFrame* frame = nullptr);
 
 struct FrameReconstruction {
   std::string name;

@@ -8,6 +8,7 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
+#include "gcasp/pipeline/records_json.h"
 #include "gcasp/scene/scene.h"
 
 namespace gcasp {
@@ -161,6 +162,7 @@ void ReconstructOptions::Check() const {
 
 std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
   const ObjectEstimateOptions& e = o.pipeline.estimate;
+  const DepthRefineOptions& r = o.pipeline.depth_refine;
   const nlohmann::json settings = {
       {"observe", {o.pipeline.observe.use_imperfect_masks, o.pipeline.observe.max_points_per_object}},
       {"min_points", o.pipeline.min_points},
@@ -173,6 +175,10 @@ std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineMo
         e.shape.latent_weight, e.shape.relative_tolerance, e.shape.ransac_hypotheses, e.shape.seed}},
       {"ransac", {e.ransac.max_iterations, e.inlier_threshold_relative, e.ransac.seed}},
       {"mesh", {e.decode_mesh, e.mesh.resolution, e.mesh.thin_offset_cells}},
+      {"refine",
+       {Name(o.pipeline.refine), r.max_iterations, r.max_points, r.huber_m, r.max_distance_m, r.free_space_samples,
+        r.free_space_weight, r.free_space_margin_m, r.refine_rotation, r.refine_scale, r.try_turns, r.turn_cost_ratio,
+        r.seed}},
       {"render", {o.render.write_glb, o.render.write_ply, o.render.write_images, o.render.residual.range_m}},
       {"weights", models.WeightsKey()}};
   char hex[17];

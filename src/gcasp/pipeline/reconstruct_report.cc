@@ -7,6 +7,7 @@
 #include "gcasp/core/category.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/statistics.h"
 #include "gcasp/eval/eval_input.h"
 
 namespace gcasp {
@@ -77,12 +78,6 @@ EvalFrame EvalFrameOf(const json& result) {
     frame.pred_scores.push_back(o.value("score", 1.0));
   }
   return frame;
-}
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
 }
 
 // The QA order: failed frames first, then the share of pixels within 2 cm

@@ -1,16 +1,16 @@
 #include "gcasp/qa/inspect.h"
 
 #include <algorithm>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
 #include "gcasp/core/progress.h"
+#include "gcasp/core/statistics.h"
 #include "gcasp/io/ply.h"
 
 namespace gcasp {
@@ -26,13 +26,6 @@ cv::Vec3b InstanceColor(size_t index) {
                                        {70, 240, 240}, {240, 50, 230}, {210, 245, 60},
                                        {250, 190, 212}};
   return kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
-}
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
-  return values[mid];
 }
 
 // The instance's points with the colour of their pixels.

@@ -55,8 +55,4 @@ inline Eigen::Vector3d CategoryColor01(Category category) {
   return Eigen::Vector3d(c[0], c[1], c[2]) / 255.0;
 }
 
-// A closed box with extents `size` centred at the origin (12 triangles,
-// outward). The shape of an object whose mesh is unknown.
-TriangleMesh BoxMesh(const Eigen::Vector3d& size);
-
 }  // namespace gcasp

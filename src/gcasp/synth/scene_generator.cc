@@ -31,25 +31,6 @@ constexpr double kMillimetresPerMetre = 1000.0;
 constexpr int kTableId = 1000, kFloorId = 1001, kWallId = 1002;
 
 // ------------------------------------------------------------- meshes
-TriangleMesh BoxMesh(const Eigen::Vector3d& half) {
-  TriangleMesh m;
-  m.vertices.resize(3, 8);
-  for (int i = 0; i < 8; ++i) {
-    m.vertices.col(i) << ((i & 1) ? half.x() : -half.x()), ((i & 2) ? half.y() : -half.y()),
-        ((i & 4) ? half.z() : -half.z());
-  }
-  m.faces.resize(3, 12);
-  m.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
-      2, 3, 5, 7, 1, 5, 3, 7, 4, 6, 5, 7,         //
-      3, 1, 7, 6, 5, 4, 7, 6, 6, 2, 7, 3;
-  // Orient every face outwards.
-  for (int f = 0; f < 12; ++f) {
-    const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)),
-                          c = m.vertices.col(m.faces(2, f));
-    if ((b - a).cross(c - a).dot((a + b + c) / 3.0) < 0.0) std::swap(m.faces(1, f), m.faces(2, f));
-  }
-  return m;
-}
 
 // A surface of revolution / parametric grid: (u, v) in [0,1]^2 -> point.
 TriangleMesh GridMesh(int nu, int nv, const std::function<Eigen::Vector3d(double, double)>& f) {
@@ -189,7 +170,7 @@ void SceneDatasetOptions::Check() const {
 }
 
 void ShapePool::MakeDistractors() {
-  distractors_.push_back(std::make_shared<RayCastShape>(BoxMesh({0.5, 0.5, 0.5})));
+  distractors_.push_back(std::make_shared<RayCastShape>(BoxMesh({1.0, 1.0, 1.0})));
   distractors_.push_back(std::make_shared<RayCastShape>(SphereMesh(0.5)));
   distractors_.push_back(std::make_shared<RayCastShape>(CylinderMesh(0.5, 1.0)));
   distractors_.push_back(std::make_shared<RayCastShape>(TorusMesh(0.35, 0.15)));
@@ -296,12 +277,16 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   // The table (top at y = 0), the floor and a wall.
   const double table_half_x = Uniform(rng, 0.4, 0.8), table_half_z = Uniform(rng, 0.35, 0.6);
   RayCaster caster;
-  caster.AddMesh(BoxMesh({table_half_x, 0.015, table_half_z}).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, -0.015, 0})), kTableId);
-  caster.AddMesh(BoxMesh({6.0, 0.01, 6.0}).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, -0.76, 0})), kFloorId);
+  caster.AddMesh(BoxMesh({2 * table_half_x, 0.03, 2 * table_half_z})
+                     .Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, -0.015, 0})),
+                 kTableId);
+  caster.AddMesh(BoxMesh({12.0, 0.02, 12.0}).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, -0.76, 0})),
+                 kFloorId);
   const double wall_angle = Uniform(rng, 0, 2 * M_PI), wall_distance = Uniform(rng, 1.2, 3.0);
-  caster.AddMesh(BoxMesh({6.0, 3.0, 0.01}).Transformed(Sim3d(
-                     1.0, Eigen::Matrix3d(Eigen::AngleAxisd(wall_angle, Eigen::Vector3d::UnitY())),
-                     Eigen::Vector3d(wall_distance * std::sin(wall_angle), 1.0, wall_distance * std::cos(wall_angle)))),
+  caster.AddMesh(BoxMesh({12.0, 6.0, 0.02})
+                     .Transformed(Sim3d(1.0, Eigen::Matrix3d(Eigen::AngleAxisd(wall_angle, Eigen::Vector3d::UnitY())),
+                                        Eigen::Vector3d(wall_distance * std::sin(wall_angle), 1.0,
+                                                        wall_distance * std::cos(wall_angle)))),
                  kWallId);
 
   // Objects: category shapes, then distractors, placed without overlap.

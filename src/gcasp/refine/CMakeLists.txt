@@ -1,0 +1,7 @@
+# Refinement of estimates against the observed depth (below pipeline/, above estimate/).
+gcasp_add_library(
+  NAME refine
+  SRCS
+    depth_refine.cc
+  PUBLIC_DEPS gcasp::core gcasp::mesh
+  PRIVATE_DEPS gcasp::raycast)
