@@ -41,7 +41,7 @@ void PrintReport(const ReconstructionReport& report, const std::filesystem::path
 
 std::function<int()> RegisterReconstructCommand(CLI::App& app) {
   struct Flags {
-    std::string data, shard, refine = "none";
+    std::string data, shard, refine = "none", labels = "network";
     DetectionOptions detections;
     std::vector<std::string> category_map;
     ReconstructOptions options;
@@ -77,6 +77,11 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--min-confidence", o.pipeline.estimate.primitives.min_confidence, "Drop labels of lower confidence")
       ->capture_default_str();
+  app.add_option("--labels", flags->labels,
+                 "Primitive labels: network, or oracle (synthetic frames with ground truth and meshes)")
+      ->check(CLI::IsMember({"network", "oracle"}))
+      ->capture_default_str();
+  app.add_option("--oracle-cache", o.oracle_cache, "Oracle labels: z* cache file, read and updated");
   app.add_option("--refine", flags->refine, "Refine each estimate against the depth: none or pose")
       ->check(CLI::IsMember({"none", "pose"}))
       ->capture_default_str();
@@ -94,6 +99,8 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
   return [flags]() -> int {
     ReconstructOptions options = flags->options;
     options.pipeline.refine = ParseRefineMode(flags->refine);
+    options.labels = flags->labels == "oracle" ? LabelSource::kOracle : LabelSource::kNetwork;
+    options.data_dir = flags->data;
     if (!flags->shard.empty()) {
       options.shard = ParseShard(flags->shard);
     } else if (const auto slurm = ShardFromSlurmEnvironment()) {

@@ -219,6 +219,46 @@ TEST(Reconstruct, ABadFrameIsReportedAndTheOthersGoOn) {
   EXPECT_THAT(damaged.failures.front(), HasSubstr("unreadable result"));
 }
 
+TEST(Reconstruct, OracleLabelsGiveTheCeilingAndNameWhatIsMissing) {
+  // Training shapes (z* is their training latent): the oracle's estimates
+  // are near the ground truth.
+  const fs::path data = testing::MakeTempDir("reconstruct_oracle_data");
+  testing::WriteSmallSceneDataset(data, {.first_shape_seed = 0, .frames = 2, .seed = 9});
+  const fs::path out = testing::MakeTempDir("reconstruct_oracle");
+  ReconstructOptions options = Options(out);
+  options.labels = LabelSource::kOracle;
+  options.data_dir = data;
+  options.render.write_images = false;
+  const ReconstructRunSummary run = Reconstruct(*OpenDataset(data, {.read_coord = false}), options);
+  EXPECT_EQ(run.num_failed, 0);
+  EXPECT_EQ(run.num_estimated, run.num_objects);
+  WriteReconstructionReport(out, ReportOptions());
+  const std::vector<EvalFrame> frames = ReadEvalFrames(out / "predictions.json");
+  int near = 0, total = 0;
+  for (const EvalFrame& f : frames) {
+    for (size_t g = 0; g < f.gt_categories.size(); ++g, ++total) {
+      for (size_t p = 0; p < f.pred_categories.size(); ++p) {
+        const Eigen::Vector3d dt =
+            f.pred_camera_from_object[p].block<3, 1>(0, 3) - f.gt_camera_from_object[g].block<3, 1>(0, 3);
+        near += f.pred_categories[p] == f.gt_categories[g] && dt.norm() < 0.01;
+      }
+    }
+  }
+  EXPECT_GE(total, 4);
+  EXPECT_EQ(near, total) << "every object within 1 cm of its ground truth";
+
+  // A capture has no ground truth: every instance says why it has none.
+  const fs::path capture_out = testing::MakeTempDir("reconstruct_oracle_capture");
+  options.output_dir = capture_out;
+  options.data_dir = fs::path(GCASP_SOURCE_DIR) / "assets/examples/tabletop";
+  const auto capture = OpenDataset(options.data_dir);
+  const ReconstructRunSummary none = Reconstruct(*capture, options);
+  EXPECT_EQ(none.num_estimated, 0);
+  const json r = ReadJson(capture_out / capture->FrameName(0) / "result.json");
+  ASSERT_FALSE(r.at("no_answer").empty());
+  EXPECT_THAT(r.at("no_answer")[0].at("reason").get<std::string>(), HasSubstr("no ground truth"));
+}
+
 TEST(ShardFromSlurmEnvironment, ReadsTheArrayTaskAndRejectsBadValues) {
   ::unsetenv("SLURM_ARRAY_TASK_ID");
   ::unsetenv("SLURM_ARRAY_TASK_COUNT");

@@ -166,19 +166,6 @@ OracleShape MakeOracleShape(const CategoryModel& cm, const fs::path& model_path,
   return shape;
 }
 
-// The oracle's labels of one object (all its points).
-LabelledPoints OracleLabelsOf(const ObservedObject& object, const DatasetObservations& observations,
-                              const DatasetEstimateOptions& options, size_t index) {
-  const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
-  OracleLabelOptions oracle_options = options.oracle;
-  oracle_options.seed = options.oracle.seed + index;
-  LabelledPoints out;
-  out.points_in_camera = object.points.points_in_camera;
-  out.labels = OracleLabels(object.points.points_in_camera, object.points.on_object,
-                            object.ground_truth.camera_from_object, oracle.spheres, oracle_options);
-  return out;
-}
-
 // Ground truth of a frame that has a NOCS coordinate map but no ground-truth
 // file (REAL275 training frames): per instance, the similarity that maps the
 // map's object coordinates onto the back-projected depth (RANSAC-Umeyama,
@@ -220,6 +207,59 @@ std::vector<ObjectPose> GroundTruthFromCoordMap(const FrameData& data, const fs:
 
 }  // namespace
 
+struct OracleShapes::Impl {
+  DatasetEstimateOptions options;
+  PipelineModels& models;
+  std::map<std::string, CachedLatent> cache;
+  OracleRun counts;
+  std::map<fs::path, int> of_mesh;
+  ObjectModelCache meshes;
+  std::vector<OracleShape> shapes;
+};
+
+OracleShapes::OracleShapes(const DatasetEstimateOptions& options, PipelineModels& models)
+    : impl_(new Impl{options, models, ReadOracleCache(options.oracle_cache), {}, {}, {}, {}}) {}
+
+OracleShapes::~OracleShapes() = default;
+
+int OracleShapes::ShapeFor(const std::string& frame_name, const ObjectPose& gt) {
+  Impl& m = *impl_;
+  const CategoryModel& cm = m.models.Shape(gt.category);
+  const auto model_path = FindObjectModel(m.options.data_dir, frame_name, gt);
+  if (!model_path) throw std::runtime_error("no mesh for model '" + gt.model + "' (the oracle needs it)");
+  const auto found = m.of_mesh.find(*model_path);
+  if (found != m.of_mesh.end()) return found->second;
+  if (m.options.training_shapes_only && TrainingShapeIndex(cm.model, gt.model) < 0) {
+    throw std::runtime_error("'" + gt.model + "' is not a training shape of the model (training_shapes_only)");
+  }
+  m.shapes.push_back(MakeOracleShape(cm, *model_path, gt, m.options, m.cache, m.meshes, m.counts));
+  return m.of_mesh[*model_path] = static_cast<int>(m.shapes.size()) - 1;
+}
+
+const OracleShape& OracleShapes::shape(int index) const { return impl_->shapes.at(static_cast<size_t>(index)); }
+
+std::vector<OracleShape> OracleShapes::TakeShapes() { return std::move(impl_->shapes); }
+
+ObjectModelCache& OracleShapes::meshes() { return impl_->meshes; }
+
+void OracleShapes::Finish() {
+  const Impl& m = *impl_;
+  if (!m.options.oracle_cache.empty() && m.counts.fitted + m.counts.measured > 0) {
+    WriteOracleCache(m.options.oracle_cache, m.cache);
+  }
+  LOG(INFO) << "oracle z*: " << m.of_mesh.size() << " meshes (" << m.counts.trained << " training latents, "
+            << m.counts.cached << " from the cache, " << m.counts.fitted << " fitted)";
+}
+
+LabelledPoints OracleLabelsFor(const ObservedPoints& points, const ObjectPose& ground_truth, const OracleShape& shape,
+                               const OracleLabelOptions& options) {
+  LabelledPoints out;
+  out.points_in_camera = points.points_in_camera;
+  out.labels =
+      OracleLabels(points.points_in_camera, points.on_object, ground_truth.camera_from_object, shape.spheres, options);
+  return out;
+}
+
 DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& options) {
   options.Check();
   NocsReadOptions read;
@@ -228,10 +268,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
   const NocsDataset dataset(options.data_dir, read);
   DatasetObservations out;
   out.models = std::make_shared<PipelineModels>(options.models_root, options.segmentation_model);
-  std::map<std::string, CachedLatent> cache = ReadOracleCache(options.oracle_cache);
-  OracleRun counts;
-  std::map<fs::path, int> oracle_of_mesh;
-  ObjectModelCache meshes;
+  OracleShapes oracle(options, *out.models);
 
   const size_t n_frames = options.max_frames > 0 ? std::min<size_t>(options.max_frames, dataset.NumFrames())
                                                  : dataset.NumFrames();
@@ -248,7 +285,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     }
     for (const auto& p : data.problems) out.problems.push_back(p);
     if (data.ground_truth.empty() && options.ground_truth_from_coord && !data.nocs_coord.empty()) {
-      data.ground_truth = GroundTruthFromCoordMap(data, options.data_dir, meshes, out.problems);
+      data.ground_truth = GroundTruthFromCoordMap(data, options.data_dir, oracle.meshes(), out.problems);
     }
     if (data.ground_truth.empty()) {
       out.problems.push_back(name + ": no ground truth; the oracle needs it (frame skipped)");
@@ -268,19 +305,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       object.frame_index = frame_index;
       object.ground_truth = gt;
       try {
-        const CategoryModel& cm = out.models->Shape(gt.category);
-        // The oracle's z*, once per mesh.
-        const auto model_path = FindObjectModel(options.data_dir, name, gt);
-        if (!model_path) throw std::runtime_error("no mesh for model '" + gt.model + "' (the oracle needs it)");
-        auto it = oracle_of_mesh.find(*model_path);
-        if (it == oracle_of_mesh.end() && options.training_shapes_only && TrainingShapeIndex(cm.model, gt.model) < 0) {
-          throw std::runtime_error("'" + gt.model + "' is not a training shape of the model (training_shapes_only)");
-        }
-        if (it == oracle_of_mesh.end()) {
-          out.oracle_shapes.push_back(MakeOracleShape(cm, *model_path, gt, options, cache, meshes, counts));
-          it = oracle_of_mesh.emplace(*model_path, static_cast<int>(out.oracle_shapes.size()) - 1).first;
-        }
-        object.oracle_shape = it->second;
+        object.oracle_shape = oracle.ShapeFor(name, gt);  // z*, once per mesh
 
         object.points =
             ObserveInstance(data, gt.instance_id, options.observe, ObservationSeed(options.seed, name, gt.instance_id));
@@ -301,10 +326,8 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     }
     progress.Advance(1, name);
   }
-  if (!options.oracle_cache.empty() && counts.fitted + counts.measured > 0)
-    WriteOracleCache(options.oracle_cache, cache);
-  LOG(INFO) << "oracle z*: " << out.oracle_shapes.size() << " meshes (" << counts.trained << " training latents, "
-            << counts.cached << " from the cache, " << counts.fitted << " fitted)";
+  oracle.Finish();
+  out.oracle_shapes = oracle.TakeShapes();
   return out;
 }
 
@@ -349,7 +372,11 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
     const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
     record.oracle_chamfer = oracle.chamfer;
     std::optional<LabelledPoints> oracle_labels;
-    if (options.labels == LabelSource::kOracle) oracle_labels = OracleLabelsOf(object, observations, options, i);
+    if (options.labels == LabelSource::kOracle) {
+      OracleLabelOptions oracle_options = options.oracle;
+      oracle_options.seed = options.oracle.seed + i;
+      oracle_labels = OracleLabelsFor(object.points, gt, oracle, oracle_options);
+    }
     pipeline.estimate.random_shape_seed = options.estimate.random_shape_seed + i;
     const ObjectReconstruction reconstruction = EstimateObservedObject(
         {gt.instance_id, gt.category, gt.model}, object.points, *observations.models, pipeline,

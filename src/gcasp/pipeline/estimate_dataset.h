@@ -22,6 +22,7 @@
 #include "gcasp/eval/map.h"
 #include "gcasp/mesh/triangle_mesh.h"
 #include "gcasp/pipeline/frame_pipeline.h"
+#include "gcasp/scene/model_lookup.h"
 #include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/latent_fit.h"
 #include "gcasp/shape/shape_model.h"
@@ -159,6 +160,38 @@ struct DatasetObservations {
   std::shared_ptr<PipelineModels> models;
   std::vector<std::string> problems;
 };
+
+// The oracle's z* of the ground-truth meshes of frames read one at a time,
+// made once per mesh: the shape's own training latent, the cache's, or a
+// fit (options.oracle_fit); shared by ReadDatasetObservations and
+// `gcasp reconstruct --labels oracle`. Finish() writes the cache.
+class OracleShapes {
+ public:
+  // Uses options' data_dir (meshes under its obj_models/), models_root,
+  // oracle_cache, oracle_fit, use_training_latents, training_shapes_only,
+  // measure_shape, chamfer_points, labels and seed.
+  OracleShapes(const DatasetEstimateOptions& options, PipelineModels& models);
+  ~OracleShapes();
+  // The index of the z* of ground-truth object `gt` of frame `frame_name`.
+  // Throws std::runtime_error naming the problem (no mesh; not a training
+  // shape under training_shapes_only).
+  int ShapeFor(const std::string& frame_name, const ObjectPose& gt);
+  const OracleShape& shape(int index) const;
+  std::vector<OracleShape> TakeShapes();
+  // The meshes read so far (by path).
+  ObjectModelCache& meshes();
+  // Writes the cache when new entries went in, and logs the counts.
+  void Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The oracle's labels of an instance's points: the nearest sphere of its
+// z* under its ground-truth pose; dust off its exact mask (oracle_labels.h).
+LabelledPoints OracleLabelsFor(const ObservedPoints& points, const ObjectPose& ground_truth, const OracleShape& shape,
+                               const OracleLabelOptions& options);
 
 // Reads the frames, the objects' points and the oracle's z* (fitting what
 // the cache lacks). Throws std::runtime_error when the dataset or a needed

@@ -205,7 +205,7 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
 }
 
 FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModels& models,
-                                            const FramePipelineOptions& options) {
+                                            const FramePipelineOptions& options, const InstanceLabeller& labeller) {
   options.Check();
   FrameReconstruction out;
   out.name = data.frame.name;
@@ -215,7 +215,17 @@ FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModel
     const ObservedPoints points = ObserveInstance(data, instance.instance_id, options.observe,
                                                   ObservationSeed(options.seed, data.frame.name, instance.instance_id));
     const double observe_ms = MillisecondsSince(start);
-    ObjectReconstruction object = EstimateObservedObject(instance, points, models, options, nullptr, &data.frame);
+    ObjectReconstruction object;
+    std::optional<LabelledPoints> labels;
+    std::string reason;
+    if (labeller) labels = labeller(data, instance, points, &reason);
+    if (labeller && !labels) {
+      object.instance = instance;
+      object.num_points = static_cast<int>(points.points_in_camera.cols());
+      object.reason = reason;
+    } else {
+      object = EstimateObservedObject(instance, points, models, options, labels ? &*labels : nullptr, &data.frame);
+    }
     object.observe_ms = observe_ms;
     if (!object.estimate) {
       out.problems.push_back(data.frame.name + " instance " + std::to_string(instance.instance_id) + " (" +

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -160,9 +161,16 @@ struct FrameReconstruction {
   std::vector<std::string> problems;
 };
 
+// Labels that replace the network's for one instance of a frame (the
+// oracle's: gcasp reconstruct --labels oracle); nullopt with `reason` set
+// when there are none (the instance then has no answer).
+using InstanceLabeller = std::function<std::optional<LabelledPoints>(
+    const FrameData& data, const InstanceAnnotation& instance, const ObservedPoints& points, std::string* reason)>;
+
 // Observes and estimates every annotated instance of the frame with the
-// network's labels. One object that fails does not stop the others.
+// network's labels, or the labeller's when one is given. One object that
+// fails does not stop the others.
 FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModels& models,
-                                            const FramePipelineOptions& options);
+                                            const FramePipelineOptions& options, const InstanceLabeller& labeller = {});
 
 }  // namespace gcasp

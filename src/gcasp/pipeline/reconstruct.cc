@@ -1,5 +1,6 @@
 #include "gcasp/pipeline/reconstruct.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -114,6 +115,27 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
   return j.dump(1) + "\n";
 }
 
+// The oracle's labels of an instance from its frame's ground truth.
+InstanceLabeller OracleLabeller(OracleShapes& shapes, const OracleLabelOptions& options) {
+  return [&shapes, options](const FrameData& data, const InstanceAnnotation& instance, const ObservedPoints& points,
+                            std::string* reason) -> std::optional<LabelledPoints> {
+    const auto gt = std::find_if(data.ground_truth.begin(), data.ground_truth.end(),
+                                 [&](const ObjectPose& p) { return p.instance_id == instance.instance_id; });
+    if (gt == data.ground_truth.end()) {
+      *reason = "no ground truth for this instance (the oracle's labels need it)";
+      return std::nullopt;
+    }
+    try {
+      OracleLabelOptions o = options;
+      o.seed = options.seed ^ StableHash(data.frame.name + "#" + std::to_string(instance.instance_id));
+      return OracleLabelsFor(points, *gt, shapes.shape(shapes.ShapeFor(data.frame.name, *gt)), o);
+    } catch (const std::runtime_error& e) {
+      *reason = e.what();
+      return std::nullopt;
+    }
+  };
+}
+
 // Whether <dir>/result.json holds a complete result made with `key`.
 bool HasCompleteResult(const fs::path& dir, const std::string& key) {
   const fs::path path = dir / "result.json";
@@ -158,6 +180,10 @@ void ReconstructOptions::Check() const {
     throw std::invalid_argument("ReconstructOptions.shard.index must be in [0, shard.count)");
   }
   if (max_frames < 0) throw std::invalid_argument("ReconstructOptions.max_frames must be >= 0");
+  oracle.Check();
+  if (labels == LabelSource::kOracle && data_dir.empty()) {
+    throw std::invalid_argument("ReconstructOptions.data_dir is empty (oracle labels need the ground-truth meshes)");
+  }
 }
 
 std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
@@ -166,6 +192,9 @@ std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineMo
   const nlohmann::json settings = {
       {"observe", {o.pipeline.observe.use_imperfect_masks, o.pipeline.observe.max_points_per_object}},
       {"min_points", o.pipeline.min_points},
+      {"labels",
+       {o.labels == LabelSource::kOracle ? "oracle" : "network", o.oracle.flip_fraction, o.oracle.dust_fraction,
+        o.oracle.seed}},
       {"seed", o.pipeline.seed},
       {"primitives",
        {e.primitives.min_points_per_label, e.primitives.min_labels, e.primitives.min_points,
@@ -187,7 +216,8 @@ std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineMo
 }
 
 ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
-                                    const ReconstructOptions& options, const std::string& settings_key) {
+                                    const ReconstructOptions& options, const std::string& settings_key,
+                                    const InstanceLabeller& labeller) {
   if (data.frame.instances.empty()) {
     throw std::runtime_error(data.frame.name + ": no instance masks with a category" +
                              (data.problems.empty() ? std::string() : " (" + data.problems.front() + ")") +
@@ -198,7 +228,7 @@ ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& model
   }
   const auto start = std::chrono::steady_clock::now();
   ReconstructedFrame out;
-  out.objects = ReconstructFrameObjects(data, models, options.pipeline);
+  out.objects = ReconstructFrameObjects(data, models, options.pipeline, labeller);
   out.estimate_ms = MillisecondsSince(start);
   const auto scene_start = std::chrono::steady_clock::now();
   const Scene scene = EstimatedScene(data, out.objects);
@@ -218,8 +248,20 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
   options.Check();
   PipelineModels models(options.models_root, options.segmentation_model);
   for (const CategoryInfo& c : AllCategories()) models.Shape(c.category);
-  models.Segmentation();
+  if (options.labels == LabelSource::kNetwork) models.Segmentation();
   const std::string key = ReconstructSettingsKey(options, models);
+  std::unique_ptr<OracleShapes> oracle;
+  InstanceLabeller labeller;
+  if (options.labels == LabelSource::kOracle) {
+    DatasetEstimateOptions d;
+    d.data_dir = options.data_dir;
+    d.models_root = options.models_root;
+    d.labels = LabelSource::kOracle;
+    d.oracle_cache = options.oracle_cache;
+    d.measure_shape = false;
+    oracle = std::make_unique<OracleShapes>(d, models);
+    labeller = OracleLabeller(*oracle, options.oracle);
+  }
   std::vector<size_t> frames;
   for (size_t i = static_cast<size_t>(options.shard.index); i < dataset.NumFrames();
        i += static_cast<size_t>(options.shard.count)) {
@@ -240,7 +282,7 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
     }
     try {
       const FrameData data = dataset.ReadFrame(i);
-      const ReconstructedFrame result = ReconstructFrame(data, models, renderer, options, key);
+      const ReconstructedFrame result = ReconstructFrame(data, models, renderer, options, key, labeller);
       ++summary.num_done;
       summary.num_objects += static_cast<int>(data.frame.instances.size());
       summary.num_estimated += static_cast<int>(result.render.objects.size());
@@ -251,6 +293,7 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
     }
     progress.Advance(1, name);
   }
+  if (oracle) oracle->Finish();
   return summary;
 }
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "gcasp/io/dataset.h"
+#include "gcasp/pipeline/estimate_dataset.h"
 #include "gcasp/pipeline/frame_pipeline.h"
 #include "gcasp/qa/render_qa.h"
 
@@ -41,6 +42,15 @@ std::optional<Shard> ShardFromSlurmEnvironment();
 struct ReconstructOptions {
   // Results go to <output_dir>/<frame name>/.
   std::filesystem::path output_dir;
+  // Primitive labels: the network's, or (for synthetic data with ground
+  // truth and meshes, the estimator's ceiling) the oracle's, with z* per
+  // mesh from the cache file `oracle_cache` when given (estimate_dataset.h).
+  LabelSource labels = LabelSource::kNetwork;
+  OracleLabelOptions oracle;
+  std::filesystem::path oracle_cache;
+  // The dataset's root, where the oracle finds the ground-truth meshes
+  // (obj_models/); needed with oracle labels only.
+  std::filesystem::path data_dir;
   // Models: shape models root and segmentation network folder.
   std::filesystem::path models_root = DefaultShapeModelsRoot();
   std::filesystem::path segmentation_model = DefaultSegmentationModelDir();
@@ -92,6 +102,7 @@ struct ReconstructedFrame {
 // last. Throws std::runtime_error for a frame without instance masks (saying
 // what is needed), and what the stages throw for a frame that cannot be done.
 ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
-                                    const ReconstructOptions& options, const std::string& settings_key);
+                                    const ReconstructOptions& options, const std::string& settings_key,
+                                    const InstanceLabeller& labeller = {});
 
 }  // namespace gcasp
