@@ -27,6 +27,22 @@ Shard ParseShard(const std::string& text) {
   return shard;
 }
 
+// The dataset, its masks replaced by a detector's when `detections` names a
+// file; `category_map` holds FROM=CLASS pairs.
+std::unique_ptr<Dataset> OpenWithDetections(const std::string& data, DetectionOptions detections,
+                                            const std::vector<std::string>& category_map) {
+  std::unique_ptr<Dataset> dataset = OpenDataset(data, {.read_coord = false});
+  if (detections.path.empty()) return dataset;
+  for (const std::string& pair : category_map) {
+    const size_t eq = pair.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw CLI::ValidationError("--category-map", "'" + pair + "' is not FROM=CLASS");
+    }
+    detections.category_map[pair.substr(0, eq)] = pair.substr(eq + 1);
+  }
+  return std::make_unique<DetectionDataset>(std::move(dataset), Detections::Load(detections));
+}
+
 void PrintReport(const ReconstructionReport& report, const std::filesystem::path& out) {
   std::cout << report.num_frames << " frames (" << report.num_failed_frames << " failed), " << report.num_objects
             << " objects, " << report.num_no_answer << " without an answer";
@@ -111,18 +127,7 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
     options.render.write_images = !flags->no_images;
     options.render.residual.range_m = flags->residual_range_cm / 100.0;
     options.Check();
-    std::unique_ptr<Dataset> dataset = OpenDataset(flags->data, {.read_coord = false});
-    if (!flags->detections.path.empty()) {
-      DetectionOptions detections = flags->detections;
-      for (const std::string& pair : flags->category_map) {
-        const size_t eq = pair.find('=');
-        if (eq == std::string::npos || eq == 0) {
-          throw CLI::ValidationError("--category-map", "'" + pair + "' is not FROM=CLASS");
-        }
-        detections.category_map[pair.substr(0, eq)] = pair.substr(eq + 1);
-      }
-      dataset = std::make_unique<DetectionDataset>(std::move(dataset), Detections::Load(detections));
-    }
+    const std::unique_ptr<Dataset> dataset = OpenWithDetections(flags->data, flags->detections, flags->category_map);
     LOG(INFO) << dataset->Describe() << "; shard " << options.shard.index << "/" << options.shard.count;
     const ReconstructRunSummary run = Reconstruct(*dataset, options);
     std::cout << "shard " << options.shard.index << "/" << options.shard.count << ": " << run.num_frames
