@@ -13,13 +13,9 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
-namespace {
-
 double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
-
-}  // namespace
 
 uint64_t StableHash(const std::string& text) {
   uint64_t h = 14695981039346656037ULL;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -32,6 +33,9 @@ namespace gcasp {
 // name, not on the order frames are processed in (shards give the same
 // results as one process).
 uint64_t StableHash(const std::string& text);
+
+// Wall time since `start`, milliseconds (the stages' timings).
+double MillisecondsSince(std::chrono::steady_clock::time_point start);
 
 // The seed of one instance's point draw: `seed` with its frame and id.
 uint64_t ObservationSeed(uint64_t seed, const std::string& frame_name, int32_t instance_id);

@@ -17,10 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double MillisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 // A non-negative integer environment variable, or nullopt when unset.
 std::optional<int> EnvironmentInt(const char* name) {
   const char* value = std::getenv(name);
@@ -127,7 +123,7 @@ InstanceLabeller OracleLabeller(OracleShapes& shapes, const OracleLabelOptions& 
     }
     try {
       OracleLabelOptions o = options;
-      o.seed = options.seed ^ StableHash(data.frame.name + "#" + std::to_string(instance.instance_id));
+      o.seed = ObservationSeed(options.seed, data.frame.name, instance.instance_id);
       return OracleLabelsFor(points, *gt, shapes.shape(shapes.ShapeFor(data.frame.name, *gt)), o);
     } catch (const std::runtime_error& e) {
       *reason = e.what();
