@@ -297,28 +297,33 @@ std::unique_ptr<Dataset> BenchFrames(const std::filesystem::path& dir, int count
   return OpenDataset(data.output_dir, {.read_coord = false});
 }
 
-// The refinement against depth per object, on the pipeline's own estimates
-// (network labels) of BenchFrames.
+// The refinements against depth per object (pose, then joint), on the
+// pipeline's own estimates (network labels) of BenchFrames.
 void BenchRefine(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_refine";
   const auto dataset = BenchFrames(dir, 4);
   PipelineModels networks(models, segmentation);
-  FramePipelineOptions options;
-  options.refine = RefineMode::kPose;
-  std::map<std::string, std::vector<double>> ms;
-  for (size_t i = 0; i < dataset->NumFrames() && ms["all"].size() < static_cast<size_t>(runs); ++i) {
-    for (const ObjectReconstruction& o : ReconstructFrameObjects(dataset->ReadFrame(i), networks, options).objects) {
-      if (!o.refine || i == 0) continue;  // the first frame warms up
-      ms["all"].push_back(o.refine_ms);
-      ms[std::string(Name(o.instance.category))].push_back(o.refine_ms);
+  for (const RefineMode mode : {RefineMode::kPose, RefineMode::kJoint}) {
+    FramePipelineOptions options;
+    options.refine = mode;
+    std::map<std::string, std::vector<double>> ms;
+    for (size_t i = 0; i < dataset->NumFrames() && ms["all"].size() < static_cast<size_t>(runs); ++i) {
+      for (const ObjectReconstruction& o : ReconstructFrameObjects(dataset->ReadFrame(i), networks, options).objects) {
+        if (!o.refine || i == 0) continue;  // the first frame warms up
+        ms["all"].push_back(o.refine_ms);
+        ms[std::string(Name(o.instance.category))].push_back(o.refine_ms);
+      }
     }
+    nlohmann::json per_category;
+    for (const auto& [name, values] : ms) per_category[name] = Median(values);
+    const bool pose = mode == RefineMode::kPose;
+    Report(pose ? "refine_object" : "refine_joint_object", ms["all"],
+           {{"median_ms_by_category", per_category},
+            {"goal_ms", 30},
+            {"note", pose ? "RefinePoseToDepth per object: 500 points, free space, 4 turns for camera/laptop/mug"
+                          : "RefineShapeToDepth per object: 300 points, 300 free-space samples, z along 16 "
+                            "directions with the pose; its mesh decoded after (not timed here)"}});
   }
-  nlohmann::json per_category;
-  for (const auto& [name, values] : ms) per_category[name] = Median(values);
-  Report("refine_object", ms["all"],
-         {{"median_ms_by_category", per_category},
-          {"goal_ms", 30},
-          {"note", "RefinePoseToDepth per object: 500 points, free space, 4 turns for camera/laptop/mug"}});
   std::filesystem::remove_all(dir);
 }
 

@@ -23,8 +23,9 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
                  "Primitive labels: network (the segmentation network), oracle (synthetic frames with ground truth)")
       ->check(CLI::IsMember({"network", "oracle"}))
       ->capture_default_str();
-  app.add_option("--refine", flags->refine, "Refine each estimate against the depth: none or pose")
-      ->check(CLI::IsMember({"none", "pose"}))
+  app.add_option("--refine", flags->refine,
+                 "Refine each estimate against the depth: none, pose (the mesh's pose) or joint (shape z and pose)")
+      ->check(CLI::IsMember({"none", "pose", "joint"}))
       ->capture_default_str();
   app.add_option("--segmentation", o.segmentation_model, "Segmentation network folder")->capture_default_str();
   app.add_option("--min-confidence", o.estimate.primitives.min_confidence,

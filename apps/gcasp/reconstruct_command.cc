@@ -98,8 +98,9 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
       ->check(CLI::IsMember({"network", "oracle"}))
       ->capture_default_str();
   app.add_option("--oracle-cache", o.oracle_cache, "Oracle labels: z* cache file, read and updated");
-  app.add_option("--refine", flags->refine, "Refine each estimate against the depth: none or pose")
-      ->check(CLI::IsMember({"none", "pose"}))
+  app.add_option("--refine", flags->refine,
+                 "Refine each estimate against the depth: none, pose (the mesh's pose) or joint (shape z and pose)")
+      ->check(CLI::IsMember({"none", "pose", "joint"}))
       ->capture_default_str();
   app.add_option("--mesh-resolution", o.pipeline.estimate.mesh.resolution, "Grid points per side of g_f's mesh")
       ->capture_default_str();

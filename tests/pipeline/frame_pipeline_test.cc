@@ -102,6 +102,37 @@ TEST(ReconstructFrameObjects, EstimatesEveryInstanceOfASyntheticFrame) {
   EXPECT_THAT(models.WeightsKey(), HasSubstr("segment:"));
 }
 
+TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
+  const fs::path dir = testing::MakeTempDir("frame_pipeline_joint");
+  testing::WriteSmallSceneDataset(dir, {.frames = 1, .seed = 11});
+  const FrameData data = OpenDataset(dir)->ReadFrame(0);
+  PipelineModels models(kShapeModels, kSegmentation);
+  const FrameReconstruction plain = ReconstructFrameObjects(data, models, {});
+  FramePipelineOptions options;
+  options.refine = RefineMode::kJoint;
+  const FrameReconstruction joint = ReconstructFrameObjects(data, models, options);
+  ASSERT_EQ(joint.objects.size(), plain.objects.size());
+  for (size_t i = 0; i < joint.objects.size(); ++i) {
+    const ObjectReconstruction& o = joint.objects[i];
+    ASSERT_TRUE(o.estimate) << o.reason;
+    ASSERT_TRUE(o.refine);
+    EXPECT_LT(o.refine->final_cost, o.refine->initial_cost);
+    EXPECT_GT(o.refine->latent_change, 0.0);
+    EXPECT_GT(o.refine_ms, 0.0);
+    // The same estimate before the refinement (same draw, same labels),
+    // and the mesh and box are those of the refined z.
+    const ObjectEstimate& before = *plain.objects[i].estimate;
+    EXPECT_NE(o.estimate->z, before.z);
+    ASSERT_FALSE(o.estimate->mesh.Empty());
+    EXPECT_TRUE(o.estimate->size.isApprox(o.estimate->mesh.Bounds().sizes()));
+    EXPECT_TRUE(o.estimate->mesh.vertices.cols() != before.mesh.vertices.cols() ||
+                o.estimate->mesh.vertices != before.mesh.vertices);
+  }
+  EXPECT_EQ(ParseRefineMode("joint"), RefineMode::kJoint);
+  EXPECT_STREQ(Name(ParseRefineMode("joint")), "joint");
+  EXPECT_THROW(ParseRefineMode("shape"), std::invalid_argument);
+}
+
 TEST(PipelineModels, RefusesANetworkMadeForOtherShapeModels) {
   const fs::path dir = testing::MakeTempDir("frame_pipeline_network");
   fs::copy(kSegmentation, dir, fs::copy_options::recursive);

@@ -78,12 +78,17 @@ ObjectEstimateOrReason EstimateObject(Category category, const SphereDecoder& de
   e.summary.inlier_rmse_m = pose->inlier_rmse;
   e.score = static_cast<double>(pose->num_inliers) / static_cast<double>(e.primitives.labels.size());
 
-  start = std::chrono::steady_clock::now();
+  DecodeEstimateShape(decoder, options.decode_mesh ? model : nullptr, options.mesh, e);
+  out.estimate = std::move(e);
+  return out;
+}
+
+void DecodeEstimateShape(const SphereDecoder& decoder, const ShapeModel* model, const LatentMeshOptions& options,
+                         ObjectEstimate& e) {
+  const auto start = std::chrono::steady_clock::now();
+  e.mesh = model != nullptr ? ExtractLatentMesh(*model, e.z, options).mesh : TriangleMesh{};
   Eigen::AlignedBox3d box;
-  if (options.decode_mesh && model != nullptr) {
-    e.mesh = ExtractLatentMesh(*model, e.z, options.mesh).mesh;
-    if (!e.mesh.Empty()) box = e.mesh.Bounds();
-  }
+  if (!e.mesh.Empty()) box = e.mesh.Bounds();
   if (box.isEmpty()) {
     for (const Sphere& s : decoder.Spheres(e.z)) {
       box.extend(s.center.cast<double>() - Eigen::Vector3d::Constant(s.radius));
@@ -92,8 +97,6 @@ ObjectEstimateOrReason EstimateObject(Category category, const SphereDecoder& de
   }
   e.size = box.sizes();
   e.summary.mesh_seconds = Seconds(start);
-  out.estimate = std::move(e);
-  return out;
 }
 
 }  // namespace gcasp

@@ -88,4 +88,10 @@ ObjectEstimateOrReason EstimateObject(Category category, const SphereDecoder& de
                                       const ObjectEstimateOptions& options = {},
                                       const std::vector<float>& confidences = {});
 
+// Decodes the shape of `estimate.z`: its mesh with `model` (null: none),
+// its NOCS box size (the mesh's bounds, or g_c's spheres' without a mesh)
+// and summary.mesh_seconds. For a z changed after EstimateObject.
+void DecodeEstimateShape(const SphereDecoder& decoder, const ShapeModel* model, const LatentMeshOptions& options,
+                         ObjectEstimate& estimate);
+
 }  // namespace gcasp

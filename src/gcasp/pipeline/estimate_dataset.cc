@@ -32,6 +32,7 @@ void DatasetEstimateOptions::Check() const {
   oracle_fit.Check();
   observe.Check();
   depth_refine.Check();
+  shape_refine.Check();
   if (min_points < 1) throw std::invalid_argument("DatasetEstimateOptions.min_points must be >= 1");
   if (oracle_surface_points < 100) throw std::invalid_argument("DatasetEstimateOptions.oracle_surface_points must be >= 100");
   if (max_frames < 0) throw std::invalid_argument("DatasetEstimateOptions.max_frames must be >= 0");
@@ -348,6 +349,7 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
   pipeline.min_points = options.min_points;
   pipeline.refine = options.refine;
   pipeline.depth_refine = options.depth_refine;
+  pipeline.shape_refine = options.shape_refine;
   if (options.refine != RefineMode::kNone && observations.depth_frames.size() != observations.frames.size()) {
     throw std::invalid_argument("EstimateObservations: a refinement needs observations read with one (their depth)");
   }

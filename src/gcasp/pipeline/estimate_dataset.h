@@ -55,6 +55,7 @@ struct DatasetEstimateOptions {
   // it the frames' depth is kept with the observations (free space).
   RefineMode refine = RefineMode::kNone;
   DepthRefineOptions depth_refine;
+  ShapeRefineOptions shape_refine;
   // z* of the oracle: fit to this many surface points of the mesh (150
   // steps of 2048 points: z* is only used to place the labels' spheres).
   LatentFitOptions oracle_fit = {.iterations = 150, .points_per_iteration = 2048};

@@ -70,6 +70,20 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     add("_refine_translation_scale", RefineMode::kPose, o);
     o.refine_scale = false;
     add("_refine_translation", RefineMode::kPose, o);
+    auto add_joint = [&](const std::string& name, const ShapeRefineOptions& refine) {
+      EstimateVariant variant{prefix + name, "refine", labels, {}, base, 0};
+      variant.refine = RefineMode::kJoint;
+      variant.shape_refine = refine;
+      v.push_back(std::move(variant));
+    };
+    const ShapeRefineOptions joint;
+    add_joint("_refine_joint", joint);
+    ShapeRefineOptions j = joint;
+    j.free_space_weight = 0;
+    add_joint("_refine_joint_no_free_space", j);
+    j = joint;
+    j.refine_pose = false;
+    add_joint("_refine_shape", j);
   }
   return v;
 }
@@ -147,6 +161,7 @@ void EstimateStudyOptions::Check() const {
     v.oracle.Check();
     v.estimate.Check();
     v.depth_refine.Check();
+    v.shape_refine.Check();
   }
 }
 
@@ -213,6 +228,7 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
     o.estimate = variant.estimate;
     o.refine = variant.refine;
     o.depth_refine = variant.depth_refine;
+    o.shape_refine = variant.shape_refine;
     const DatasetEstimateResult r = EstimateObservations(observations, o, variant.max_frames);
     WriteEvalFrames(options.output_dir / (variant.name + ".json"), r.frames);
     WriteTextAtomically(options.output_dir / (variant.name + ".objects.json"), ObjectRecordsJson(r));

@@ -31,6 +31,7 @@ struct EstimateVariant {
   // Refinement against the depth after the estimate.
   RefineMode refine = RefineMode::kNone;
   DepthRefineOptions depth_refine;
+  ShapeRefineOptions shape_refine;
 };
 
 // The ablations of the issue around `base` (the method's settings):
@@ -49,7 +50,8 @@ std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base)
 // `network`, the network's: none; pose (rotation, translation, scale, free
 // space, turns about y); pose without free space; pose without turns; pose
 // without scale; rigid (neither scale nor turns); translation and scale;
-// translation alone.
+// translation alone; joint (z and pose); joint without free space; shape
+// (z alone).
 std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, bool network);
 
 struct EstimateStudyOptions {

@@ -71,7 +71,8 @@ const CategoryModel& PipelineModels::Shape(Category category) {
   ShapeModel model = ShapeModel::Load(ShapeModelDir(models_root_, category));
   SphereDecoder decoder = SphereDecoder::FromModel(model);
   auto& slot = shapes_[category];
-  slot = std::make_shared<const CategoryModel>(CategoryModel{std::move(model), std::move(decoder)});
+  LatentPrior prior = MakeLatentPrior(model);
+  slot = std::make_shared<const CategoryModel>(CategoryModel{std::move(model), std::move(decoder), std::move(prior)});
   try {
     if (segmentation_) CheckSegmentationFor(category);
   } catch (...) {
@@ -128,23 +129,77 @@ LabelledPoints SegmentPoints(const SegmentationModel& network, Category category
   return out;
 }
 
-const char* Name(RefineMode mode) { return mode == RefineMode::kPose ? "pose" : "none"; }
+const char* Name(RefineMode mode) {
+  switch (mode) {
+    case RefineMode::kNone:
+      return "none";
+    case RefineMode::kPose:
+      return "pose";
+    case RefineMode::kJoint:
+      return "joint";
+  }
+  LOG(FATAL) << "unknown RefineMode " << static_cast<int>(mode);
+}
 
 RefineMode ParseRefineMode(const std::string& name) {
-  if (name == "none") return RefineMode::kNone;
-  if (name == "pose") return RefineMode::kPose;
-  throw std::invalid_argument("unknown refinement '" + name + "' (none or pose)");
+  for (const RefineMode mode : {RefineMode::kNone, RefineMode::kPose, RefineMode::kJoint}) {
+    if (name == Name(mode)) return mode;
+  }
+  throw std::invalid_argument("unknown refinement '" + name + "' (none, pose or joint)");
 }
 
 void FramePipelineOptions::Check() const {
   observe.Check();
   estimate.Check();
   depth_refine.Check();
+  shape_refine.Check();
   if (min_points < 1) throw std::invalid_argument("FramePipelineOptions.min_points must be >= 1");
-  if (refine != RefineMode::kNone && !estimate.decode_mesh) {
+  if (refine == RefineMode::kPose && !estimate.decode_mesh) {
     throw std::invalid_argument("FramePipelineOptions.refine needs estimate.decode_mesh (it refines the mesh's pose)");
   }
 }
+
+namespace {
+
+// The points the labels put on the object (not dust: the background an
+// imperfect mask takes in would pull the shape onto the table).
+Eigen::Matrix3Xd OnObjectPoints(const LabelledPoints& labels) {
+  Eigen::Matrix3Xd on_object(3, labels.points_in_camera.cols());
+  Eigen::Index n = 0;
+  for (Eigen::Index i = 0; i < labels.points_in_camera.cols(); ++i) {
+    if (labels.labels[static_cast<size_t>(i)] != kDustLabel) on_object.col(n++) = labels.points_in_camera.col(i);
+  }
+  return on_object.leftCols(n);
+}
+
+// options.refine's refinement of `out.estimate` (decoded, for kJoint, after
+// the refinement of z).
+void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, const RgbdFrame* frame,
+                        const FramePipelineOptions& options, ObjectReconstruction& out) {
+  ObjectEstimate& e = *out.estimate;
+  const uint64_t object_seed = static_cast<uint64_t>(out.instance.instance_id);
+  if (options.refine == RefineMode::kPose && !e.mesh.Empty()) {
+    DepthRefineOptions refine = options.depth_refine;
+    refine.seed ^= object_seed;
+    const DepthRefineResult refined =
+        RefinePoseToDepth(e.mesh, e.camera_from_object, out.instance.category, OnObjectPoints(labels), frame, refine);
+    e.camera_from_object = refined.camera_from_object;
+    out.refine = refined.summary;
+  } else if (options.refine == RefineMode::kJoint) {
+    ShapeRefineOptions refine = options.shape_refine;
+    refine.seed ^= object_seed;
+    const ShapeRefineResult refined =
+        RefineShapeToDepth(cm.model, cm.prior, e.z, e.camera_from_object, OnObjectPoints(labels), frame, refine);
+    e.z = refined.z;
+    e.camera_from_object = refined.camera_from_object;
+    out.refine = refined.summary;
+    DecodeEstimateShape(cm.decoder, options.estimate.decode_mesh ? &cm.model : nullptr, options.estimate.mesh, e);
+    out.mesh_ms = 1e3 * e.summary.mesh_seconds;
+  }
+  if (out.refine) out.refine_ms = 1e3 * out.refine->seconds;
+}
+
+}  // namespace
 
 ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, const ObservedPoints& points,
                                             PipelineModels& models, const FramePipelineOptions& options,
@@ -167,8 +222,11 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
       out.segment_ms = MillisecondsSince(start);
       labels = &network_labels;
     }
+    ObjectEstimateOptions estimate_options = options.estimate;
+    // The joint refinement changes z: its mesh is decoded once, after it.
+    if (options.refine == RefineMode::kJoint) estimate_options.decode_mesh = false;
     ObjectEstimateOrReason estimate = EstimateObject(instance.category, cm.decoder, &cm.model, labels->points_in_camera,
-                                                     labels->labels, options.estimate, labels->confidences);
+                                                     labels->labels, estimate_options, labels->confidences);
     if (!estimate.estimate) {
       out.reason = estimate.reason;
       return out;
@@ -178,22 +236,7 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
     out.shape_ms = 1e3 * s.shape_seconds;
     out.pose_ms = 1e3 * s.pose_seconds;
     out.mesh_ms = 1e3 * s.mesh_seconds;
-    if (options.refine == RefineMode::kPose && !out.estimate->mesh.Empty()) {
-      // The points the labels put on the object (not dust: the background
-      // an imperfect mask takes in would pull the shape onto the table).
-      Eigen::Matrix3Xd on_object(3, labels->points_in_camera.cols());
-      Eigen::Index n = 0;
-      for (Eigen::Index i = 0; i < labels->points_in_camera.cols(); ++i) {
-        if (labels->labels[static_cast<size_t>(i)] != kDustLabel) on_object.col(n++) = labels->points_in_camera.col(i);
-      }
-      DepthRefineOptions refine = options.depth_refine;
-      refine.seed = options.depth_refine.seed ^ static_cast<uint64_t>(instance.instance_id);
-      const DepthRefineResult refined = RefinePoseToDepth(out.estimate->mesh, out.estimate->camera_from_object,
-                                                          instance.category, on_object.leftCols(n), frame, refine);
-      out.estimate->camera_from_object = refined.camera_from_object;
-      out.refine = refined.summary;
-      out.refine_ms = 1e3 * refined.summary.seconds;
-    }
+    RefineAgainstDepth(cm, *labels, frame, options, out);
   } catch (const std::exception& e) {
     out.reason = e.what();
   }

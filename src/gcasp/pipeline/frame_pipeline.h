@@ -23,6 +23,7 @@
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/refine/depth_refine.h"
+#include "gcasp/refine/shape_refine.h"
 #include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/shape_model.h"
 #include "gcasp/shape/sphere_decoder.h"
@@ -63,10 +64,11 @@ struct ObservedPoints {
 ObservedPoints ObserveInstance(const FrameData& data, int32_t instance_id, const ObserveOptions& options,
                                uint64_t seed);
 
-// A category's shape model and its Eigen g_c.
+// A category's shape model, its Eigen g_c and its latents' Gaussian.
 struct CategoryModel {
   ShapeModel model;
   SphereDecoder decoder;
+  LatentPrior prior;
 };
 
 // The networks of the pipeline: the shape model of each category (loaded
@@ -125,11 +127,12 @@ struct ObjectReconstruction {
 
 // What is refined against the observed depth after the estimate.
 enum class RefineMode {
-  kNone,  // the estimate as it is
-  kPose,  // rotation, translation and scale (refine/depth_refine.h)
+  kNone,   // the estimate as it is
+  kPose,   // rotation, translation and scale of the decoded mesh (refine/depth_refine.h)
+  kJoint,  // z with rotation, translation and scale through g_f (refine/shape_refine.h)
 };
 const char* Name(RefineMode mode);
-// "none" or "pose"; throws std::invalid_argument naming the valid ones.
+// "none", "pose" or "joint"; throws std::invalid_argument naming the valid ones.
 RefineMode ParseRefineMode(const std::string& name);
 
 struct FramePipelineOptions {
@@ -137,10 +140,12 @@ struct FramePipelineOptions {
   ObjectEstimateOptions estimate;
   // Objects with fewer observed points get no answer; >= 1.
   int min_points = 30;
-  // Refinement against the depth (of the decoded mesh: needs
-  // estimate.decode_mesh).
+  // Refinement against the depth: kPose refines the decoded mesh's pose
+  // (needs estimate.decode_mesh) with depth_refine; kJoint refines z and
+  // the pose with shape_refine, then decodes the mesh of the refined z.
   RefineMode refine = RefineMode::kNone;
   DepthRefineOptions depth_refine;
+  ShapeRefineOptions shape_refine;
   // Seeds the points' draw (with the frame's name and the instance id).
   uint64_t seed = 0;
 

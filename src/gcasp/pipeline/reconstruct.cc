@@ -182,9 +182,30 @@ void ReconstructOptions::Check() const {
   }
 }
 
+namespace {
+
+// The refinement's mode and the options it uses.
+nlohmann::json RefineSettings(const FramePipelineOptions& o) {
+  nlohmann::json settings = {Name(o.refine)};
+  if (o.refine == RefineMode::kPose) {
+    const DepthRefineOptions& r = o.depth_refine;
+    settings.push_back({r.max_iterations, r.max_points, r.huber_m, r.max_distance_m, r.free_space_samples,
+                        r.free_space_weight, r.free_space_margin_m, r.refine_rotation, r.refine_scale, r.try_turns,
+                        r.turn_cost_ratio, r.seed});
+  } else if (o.refine == RefineMode::kJoint) {
+    const ShapeRefineOptions& r = o.shape_refine;
+    settings.push_back({r.max_iterations, r.relative_tolerance, r.max_points, r.huber_m, r.max_distance_m,
+                        r.free_space_samples, r.free_space_weight, r.free_space_margin_m, r.free_space_extent,
+                        r.refine_latent, r.refine_pose, r.latent_components, r.latent_prior_weight,
+                        r.translation_prior_m, r.log_scale_prior, r.seed});
+  }
+  return settings;
+}
+
+}  // namespace
+
 std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
   const ObjectEstimateOptions& e = o.pipeline.estimate;
-  const DepthRefineOptions& r = o.pipeline.depth_refine;
   const nlohmann::json settings = {
       {"observe", {o.pipeline.observe.use_imperfect_masks, o.pipeline.observe.max_points_per_object}},
       {"min_points", o.pipeline.min_points},
@@ -200,10 +221,7 @@ std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineMo
         e.shape.latent_weight, e.shape.relative_tolerance, e.shape.ransac_hypotheses, e.shape.seed}},
       {"ransac", {e.ransac.max_iterations, e.inlier_threshold_relative, e.ransac.seed}},
       {"mesh", {e.decode_mesh, e.mesh.resolution, e.mesh.thin_offset_cells}},
-      {"refine",
-       {Name(o.pipeline.refine), r.max_iterations, r.max_points, r.huber_m, r.max_distance_m, r.free_space_samples,
-        r.free_space_weight, r.free_space_margin_m, r.refine_rotation, r.refine_scale, r.try_turns, r.turn_cost_ratio,
-        r.seed}},
+      {"refine", RefineSettings(o.pipeline)},
       {"render", {o.render.write_glb, o.render.write_ply, o.render.write_images, o.render.residual.range_m}},
       {"weights", models.WeightsKey()}};
   char hex[17];

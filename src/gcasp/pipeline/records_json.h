@@ -19,6 +19,7 @@ inline nlohmann::json RefineSummaryJson(const DepthRefineSummary& s) {
           {"inlier_rmse_m", s.inlier_rmse_m},
           {"initial_free_space_violations", s.initial_free_space_violations},
           {"final_free_space_violations", s.final_free_space_violations},
+          {"latent_change", s.latent_change},
           {"seconds", s.seconds}};
 }
 

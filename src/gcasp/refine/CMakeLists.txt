@@ -3,5 +3,6 @@ gcasp_add_library(
   NAME refine
   SRCS
     depth_refine.cc
-  PUBLIC_DEPS gcasp::core gcasp::mesh
+    shape_refine.cc
+  PUBLIC_DEPS gcasp::core gcasp::mesh gcasp::shape
   PRIVATE_DEPS gcasp::raycast)

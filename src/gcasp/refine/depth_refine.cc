@@ -11,19 +11,16 @@
 #include <vector>
 
 #include "gcasp/raycast/closest_point_tree.h"
+#include "gcasp/refine/refine_internal.h"
 
 namespace gcasp {
 
 namespace {
 
+using refine_internal::RobustCost;
+using refine_internal::RobustWeight;
 using Vector7d = Eigen::Matrix<double, 7, 1>;
 using Matrix7d = Eigen::Matrix<double, 7, 7>;
-
-// The truncated Huber cost of a residual.
-double RobustCost(double r, double huber, double cap) {
-  const double a = std::min(std::abs(r), cap);
-  return a <= huber ? 0.5 * a * a : huber * (a - 0.5 * huber);
-}
 
 // d X / d theta for a point X = t + Y of the object, theta = (rotation
 // about t, translation, log scale): [-[Y]x, I, Y].
@@ -80,7 +77,7 @@ class RefineProblem {
       e.cost += RobustCost(r, huber, cap);
       if (distance < huber) ++e.inliers, e.inlier_sq += distance * distance;
       if (!with_system) continue;
-      const double w = std::abs(r) <= huber ? 1.0 : huber / std::abs(r);
+      const double w = RobustWeight(r, huber);
       const Eigen::Matrix<double, 1, 7> j = -n.transpose() * PointJacobian(q - pose.translation);
       e.hessian.noalias() += w * j.transpose() * j;
       e.gradient.noalias() += w * r * j.transpose();
@@ -109,7 +106,7 @@ class RefineProblem {
       ++e.violations;
       e.cost += weight * RobustCost(r, huber, cap);
       if (!with_system) continue;
-      const double w = weight * (std::abs(r) <= huber ? 1.0 : huber / std::abs(r));
+      const double w = weight * RobustWeight(r, huber);
       const Eigen::Matrix<double, 1, 7> j = PointJacobian(x - pose.translation).row(2);
       e.hessian.noalias() += w * j.transpose() * j;
       e.gradient.noalias() += w * r * j.transpose();
@@ -124,12 +121,7 @@ class RefineProblem {
 };
 
 Sim3d Apply(const Sim3d& pose, const Vector7d& step) {
-  const Eigen::Vector3d omega = step.head<3>();
-  const double angle = omega.norm();
-  const Eigen::Quaterniond turn =
-      angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega / angle)) : Eigen::Quaterniond::Identity();
-  return Sim3d(pose.scale * std::exp(step(6)), (turn * pose.rotation).normalized(),
-               pose.translation + step.segment<3>(3));
+  return refine_internal::ApplyPoseStep(pose, step.head<3>(), step.segment<3>(3), step(6));
 }
 
 struct Hypothesis {
@@ -206,15 +198,7 @@ DepthRefineResult RefinePoseToDepth(const TriangleMesh& mesh_in_object, const Si
   const auto start = std::chrono::steady_clock::now();
   DepthRefineResult result{camera_from_object, {}};
   DepthRefineSummary& s = result.summary;
-  Eigen::Matrix3Xd points = points_in_camera;
-  if (options.max_points > 0 && points.cols() > options.max_points) {
-    std::vector<Eigen::Index> order(static_cast<size_t>(points.cols()));
-    std::iota(order.begin(), order.end(), 0);
-    std::mt19937_64 rng(options.seed);
-    std::shuffle(order.begin(), order.end(), rng);
-    points.resize(3, options.max_points);
-    for (int i = 0; i < options.max_points; ++i) points.col(i) = points_in_camera.col(order[static_cast<size_t>(i)]);
-  }
+  const Eigen::Matrix3Xd points = refine_internal::DrawColumns(points_in_camera, options.max_points, options.seed);
   s.num_points = static_cast<int>(points.cols());
   if (points.cols() == 0) {
     s.stop_reason = "no_points";

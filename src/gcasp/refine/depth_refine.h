@@ -76,6 +76,9 @@ struct DepthRefineSummary {
   double inlier_rmse_m = 0.0;
   // Samples in front of the observed depth, before and after.
   int initial_free_space_violations = 0, final_free_space_violations = 0;
+  // Joint refinement only (refine/shape_refine.h): how far z moved, in the
+  // training latents' standard deviations.
+  double latent_change = 0.0;
   double seconds = 0.0;
 };
 

@@ -272,6 +272,49 @@ Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& poi
   return result / kNetworkFromNocs;
 }
 
+ShapeModel::SdfDerivatives ShapeModel::SdfWithDerivatives(const LatentCode& z, const Eigen::Matrix3Xf& points) const {
+  CheckLatent(*this, z);
+  const Eigen::Index n = points.cols(), dim = z.size();
+  SdfDerivatives out;
+  out.sdf.resize(n);
+  out.d_latent.resize(dim, n);
+  out.d_point.resize(3, n);
+  // Blocks of points shared out among the threads as in Sdf, each through
+  // g_f and back on one thread. One z row per point, so that one backward
+  // pass of the summed distances gives every point its own gradient (the
+  // points do not interact); the weights need none.
+  constexpr Eigen::Index kBlock = 128;
+  auto run_block = [&](Eigen::Index block) {
+    const Eigen::Index begin = block * kBlock, count = std::min(kBlock, n - begin);
+    const Eigen::Matrix3Xf x_block = points.middleCols(begin, count) * kNetworkFromNocs;
+    const torch::Tensor z_rows = ToTensor(z).expand({count, dim}).contiguous().requires_grad_(true);
+    const torch::Tensor x = ToTensor(x_block).requires_grad_(true);
+    const torch::Tensor distances = impl_->fine->forward(z_rows, x);
+    const auto grads = torch::autograd::grad({distances.sum()}, {z_rows, x});
+    // Network units are twice NOCS units for both x and the distance: the
+    // distance and d/dz halve, d/dx is unchanged.
+    const torch::Tensor sdf = (distances.detach() / kNetworkFromNocs).contiguous();
+    const torch::Tensor d_latent = (grads[0] / kNetworkFromNocs).contiguous();  // [count, L], row-major
+    const torch::Tensor d_point = grads[1].contiguous();                        // [count, 3]
+    std::copy_n(sdf.data_ptr<float>(), count, out.sdf.data() + begin);
+    std::copy_n(d_latent.data_ptr<float>(), count * dim, out.d_latent.data() + begin * dim);  // L x count
+    std::copy_n(d_point.data_ptr<float>(), count * 3, out.d_point.data() + begin * 3);
+  };
+  const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
+  std::exception_ptr error;  // the first, rethrown after the region
+#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
+  for (Eigen::Index block = 0; block < blocks; ++block) {
+    try {
+      run_block(block);
+    } catch (...) {
+#pragma omp critical(gcasp_shape_sdf_derivatives_error)
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
 std::vector<Sphere> ShapeModel::Spheres(const LatentCode& z) const {
   CheckLatent(*this, z);
   torch::InferenceMode inference;

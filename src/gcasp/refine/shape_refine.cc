@@ -1,0 +1,309 @@
+#include "gcasp/refine/shape_refine.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gcasp/refine/refine_internal.h"
+
+namespace gcasp {
+
+namespace {
+
+using refine_internal::RobustCost;
+using refine_internal::RobustWeight;
+
+constexpr int kPoseParameters = 7;  // rotation, translation, log scale
+
+// [Y]x, the cross-product matrix: [Y]x w = Y x w.
+Eigen::Matrix3d Skew(const Eigen::Vector3d& y) {
+  Eigen::Matrix3d m;
+  m << 0, -y.z(), y.y(), y.z(), 0, -y.x(), -y.y(), y.x(), 0;
+  return m;
+}
+
+// Points of the object's NOCS cube, placed by the estimate, that lie in
+// front of the observed depth by more than the margin: the shape must not
+// reach them. Fixed in the camera frame, so that the pose moves the shape
+// away from them.
+Eigen::Matrix3Xd FreeSpaceSamples(const Sim3d& camera_from_object, const RgbdFrame* frame,
+                                  const ShapeRefineOptions& options) {
+  if (frame == nullptr || frame->depth_m.empty() || options.free_space_samples == 0 || options.free_space_weight == 0) {
+    return {};
+  }
+  std::mt19937_64 rng(options.seed + 1);
+  std::uniform_real_distribution<double> uniform(-options.free_space_extent, options.free_space_extent);
+  const Intrinsics& k = frame->intrinsics;
+  Eigen::Matrix3Xd samples(3, options.free_space_samples);
+  Eigen::Index n = 0;
+  for (int i = 0; i < options.free_space_samples; ++i) {
+    const Eigen::Vector3d x = camera_from_object * Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
+    if (x.z() <= 1e-3) continue;
+    const int u = static_cast<int>(std::floor(k.fx * x.x() / x.z() + k.cx));
+    const int v = static_cast<int>(std::floor(k.fy * x.y() / x.z() + k.cy));
+    if (u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
+    const float observed = frame->depth_m.at<float>(v, u);
+    if (observed > 0.0f && x.z() < observed - options.free_space_margin_m) samples.col(n++) = x;
+  }
+  return samples.leftCols(n);
+}
+
+// Where the optimiser stands: the pose, and z as z0 plus a step along the
+// prior's directions, b - b0 in whitened units.
+struct State {
+  Sim3d pose;
+  Eigen::VectorXd b;
+};
+
+struct Evaluation {
+  double cost = 0.0;
+  Eigen::MatrixXd hessian;
+  Eigen::VectorXd gradient;
+  int inliers = 0, violations = 0;
+  double inlier_sq = 0.0;
+};
+
+class ShapeProblem {
+ public:
+  ShapeProblem(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z0, const Sim3d& start,
+               Eigen::Matrix3Xd points, Eigen::Matrix3Xd free_space, const ShapeRefineOptions& options)
+      : model_(model),
+        z0_(z0),
+        points_(std::move(points)),
+        free_(std::move(free_space)),
+        options_(options),
+        start_(start) {
+    const Eigen::Index all = prior.basis.cols();
+    const Eigen::Index k =
+        options.latent_components == 0 ? all : std::min<Eigen::Index>(options.latent_components, all);
+    const Eigen::MatrixXd basis = prior.basis.leftCols(k).cast<double>();
+    const Eigen::VectorXd stddev = prior.stddev.head(k).cast<double>();
+    b0_ = (basis.transpose() * (z0 - prior.mean).cast<double>()).cwiseQuotient(stddev);
+    // z = z0 + directions * (b - b0).
+    directions_ = basis * stddev.asDiagonal();
+  }
+
+  int NumParameters() const { return kPoseParameters + static_cast<int>(b0_.size()); }
+  const Eigen::VectorXd& b0() const { return b0_; }
+
+  LatentCode Latent(const State& s) const { return z0_ + (directions_ * (s.b - b0_)).cast<float>(); }
+
+  Evaluation Evaluate(const State& s) const {
+    const int m = NumParameters();
+    Evaluation e;
+    e.hessian = Eigen::MatrixXd::Zero(m, m);
+    e.gradient = Eigen::VectorXd::Zero(m);
+    const Eigen::Index n = points_.cols(), total = n + free_.cols();
+    const Sim3d object_from_camera = s.pose.Inverse();
+    Eigen::Matrix3Xf x(3, total);
+    for (Eigen::Index i = 0; i < total; ++i) {
+      x.col(i) = (object_from_camera * (i < n ? points_.col(i) : free_.col(i - n))).cast<float>();
+    }
+    const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(Latent(s), x);
+    const Eigen::Matrix3d rotation = s.pose.RotationMatrix();
+    const double huber = options_.huber_m, cap = options_.max_distance_m;
+    Eigen::RowVectorXd j(m);
+    for (Eigen::Index i = 0; i < total; ++i) {
+      const bool surface = i < n;
+      const double r = s.pose.scale * g.sdf(i);
+      if (!surface && r >= 0.0) continue;  // a free-space sample outside the shape: as it should be
+      const double weight = surface ? 1.0 : options_.free_space_weight;
+      if (!surface) ++e.violations;
+      e.cost += weight * RobustCost(r, huber, cap);
+      if (surface && std::abs(r) < huber) ++e.inliers, e.inlier_sq += r * r;
+      if (std::abs(r) >= cap) continue;  // truncated: no pull
+      const Eigen::Vector3d grad = g.d_point.col(i).cast<double>();
+      const Eigen::Vector3d normal = rotation * grad;  // d r / d p, camera frame
+      const Eigen::Vector3d y = (surface ? points_.col(i) : free_.col(i - n)) - s.pose.translation;
+      j.head<3>() = normal.transpose() * Skew(y);
+      j.segment<3>(3) = -normal.transpose();
+      j(6) = s.pose.scale * (g.sdf(i) - grad.dot(x.col(i).cast<double>()));
+      j.tail(m - kPoseParameters) = s.pose.scale * (g.d_latent.col(i).cast<double>().transpose() * directions_);
+      const double w = weight * RobustWeight(r, huber);
+      e.hessian.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), w);
+      e.gradient.noalias() += w * r * j.transpose();
+    }
+    const Eigen::MatrixXd full = e.hessian.selfadjointView<Eigen::Lower>();
+    e.hessian = full;
+    // The prior on z's whitened coordinates.
+    const double prior = options_.latent_prior_weight * huber * huber;
+    e.cost += 0.5 * prior * s.b.squaredNorm();
+    e.hessian.bottomRightCorner(m - kPoseParameters, m - kPoseParameters).diagonal().array() += prior;
+    e.gradient.tail(m - kPoseParameters) += prior * s.b;
+    AddPosePrior(s.pose, e);
+    return e;
+  }
+
+ private:
+  const ShapeModel& model_;
+  const LatentCode& z0_;
+  Eigen::Matrix3Xd points_, free_;
+  const ShapeRefineOptions& options_;
+  // The estimate's translation and log scale, each a residual of its own
+  // (the rotation step turns about the object's origin: t moves with dt
+  // alone).
+  void AddPosePrior(const Sim3d& pose, Evaluation& e) const {
+    const double huber = options_.huber_m;
+    if (options_.translation_prior_m > 0) {
+      const double w = huber * huber / (options_.translation_prior_m * options_.translation_prior_m);
+      const Eigen::Vector3d d = pose.translation - start_.translation;
+      e.cost += 0.5 * w * d.squaredNorm();
+      e.hessian.block<3, 3>(3, 3).diagonal().array() += w;
+      e.gradient.segment<3>(3) += w * d;
+    }
+    if (options_.log_scale_prior > 0) {
+      const double w = huber * huber / (options_.log_scale_prior * options_.log_scale_prior);
+      const double d = std::log(pose.scale / start_.scale);
+      e.cost += 0.5 * w * d * d;
+      e.hessian(6, 6) += w;
+      e.gradient(6) += w * d;
+    }
+  }
+
+  Eigen::VectorXd b0_;
+  Eigen::MatrixXd directions_;  // L x K
+  Sim3d start_;
+};
+
+State Apply(const State& s, const Eigen::VectorXd& step) {
+  return {refine_internal::ApplyPoseStep(s.pose, step.head<3>(), step.segment<3>(3), step(6)),
+          s.b + step.tail(step.size() - kPoseParameters)};
+}
+
+struct Solution {
+  State state;
+  Evaluation evaluation;
+  double initial_cost = 0.0;
+  int initial_violations = 0;
+  int iterations = 0;
+  std::string stop_reason = "max_iterations";
+};
+
+// Levenberg-Marquardt from `start`; parameters not refined are held.
+Solution Solve(const ShapeProblem& problem, const State& start, const ShapeRefineOptions& options) {
+  Solution h{start, problem.Evaluate(start)};
+  h.initial_cost = h.evaluation.cost;
+  h.initial_violations = h.evaluation.violations;
+  const int m = problem.NumParameters();
+  double lambda = 1e-3;
+  bool improved = false;
+  for (h.iterations = 0; h.iterations < options.max_iterations; ++h.iterations) {
+    Eigen::MatrixXd a = h.evaluation.hessian;
+    Eigen::VectorXd b = -h.evaluation.gradient;
+    for (int k = 0; k < m; ++k) {
+      if (k < kPoseParameters ? options.refine_pose : options.refine_latent) continue;
+      a.row(k).setZero();
+      a.col(k).setZero();
+      a(k, k) = 1.0;
+      b(k) = 0.0;
+    }
+    a.diagonal() += lambda * (a.diagonal().array() + 1e-9).matrix();
+    const Eigen::VectorXd step = a.ldlt().solve(b);
+    const State candidate = Apply(h.state, step);
+    Evaluation e = problem.Evaluate(candidate);
+    if (e.cost < h.evaluation.cost) {
+      const double gain = (h.evaluation.cost - e.cost) / std::max(h.evaluation.cost, 1e-12);
+      h.state = candidate;
+      h.evaluation = std::move(e);
+      improved = true;
+      lambda = std::max(lambda / 3.0, 1e-7);
+      if (gain < options.relative_tolerance) {
+        h.stop_reason = "converged";
+        ++h.iterations;
+        return h;
+      }
+    } else {
+      lambda *= 10.0;
+      if (lambda > 1e6) {
+        h.stop_reason = improved ? "converged" : "no_improvement";
+        return h;
+      }
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+LatentPrior MakeLatentPrior(const ShapeModel& model) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(model.LatentCovariance().cast<double>());
+  const Eigen::VectorXd& values = eigen.eigenvalues();  // ascending
+  const int dim = static_cast<int>(values.size());
+  const double floor = 1e-9 * std::max(values(dim - 1), 1e-30);
+  int kept = 0;
+  while (kept < dim && values(dim - 1 - kept) > floor) ++kept;
+  LatentPrior prior;
+  prior.mean = model.LatentMean();
+  prior.basis.resize(dim, kept);
+  prior.stddev.resize(kept);
+  for (int k = 0; k < kept; ++k) {
+    prior.basis.col(k) = eigen.eigenvectors().col(dim - 1 - k).cast<float>();
+    prior.stddev(k) = static_cast<float>(std::sqrt(values(dim - 1 - k)));
+  }
+  return prior;
+}
+
+void ShapeRefineOptions::Check() const {
+  if (max_iterations < 1) throw std::invalid_argument("ShapeRefineOptions.max_iterations must be >= 1");
+  if (!(relative_tolerance >= 0)) throw std::invalid_argument("ShapeRefineOptions.relative_tolerance must be >= 0");
+  if (max_points < 0) throw std::invalid_argument("ShapeRefineOptions.max_points must be >= 0");
+  if (!(huber_m > 0)) throw std::invalid_argument("ShapeRefineOptions.huber_m must be > 0");
+  if (!(max_distance_m > huber_m)) throw std::invalid_argument("ShapeRefineOptions.max_distance_m must be > huber_m");
+  if (free_space_samples < 0) throw std::invalid_argument("ShapeRefineOptions.free_space_samples must be >= 0");
+  if (!(free_space_weight >= 0)) throw std::invalid_argument("ShapeRefineOptions.free_space_weight must be >= 0");
+  if (!(free_space_margin_m >= 0)) throw std::invalid_argument("ShapeRefineOptions.free_space_margin_m must be >= 0");
+  if (!(free_space_extent > 0)) throw std::invalid_argument("ShapeRefineOptions.free_space_extent must be > 0");
+  if (!refine_latent && !refine_pose) {
+    throw std::invalid_argument("ShapeRefineOptions.refine_latent and refine_pose are both off");
+  }
+  if (latent_components < 0) throw std::invalid_argument("ShapeRefineOptions.latent_components must be >= 0");
+  if (!(latent_prior_weight >= 0)) throw std::invalid_argument("ShapeRefineOptions.latent_prior_weight must be >= 0");
+  if (!(translation_prior_m >= 0)) throw std::invalid_argument("ShapeRefineOptions.translation_prior_m must be >= 0");
+  if (!(log_scale_prior >= 0)) throw std::invalid_argument("ShapeRefineOptions.log_scale_prior must be >= 0");
+}
+
+ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
+                                     const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
+                                     const RgbdFrame* frame, const ShapeRefineOptions& options) {
+  options.Check();
+  const int dim = model.architecture().latent_dim;
+  if (z.size() != dim || prior.mean.size() != dim || prior.basis.rows() != dim ||
+      prior.basis.cols() != prior.stddev.size()) {
+    throw std::invalid_argument("RefineShapeToDepth: latent or prior not of the model's latent size " +
+                                std::to_string(dim));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  ShapeRefineResult result{z, camera_from_object, {}};
+  DepthRefineSummary& s = result.summary;
+  Eigen::Matrix3Xd points = refine_internal::DrawColumns(points_in_camera, options.max_points, options.seed);
+  s.num_points = static_cast<int>(points.cols());
+  if (points.cols() == 0) {
+    s.stop_reason = "no_points";
+    return result;
+  }
+  const ShapeProblem problem(model, prior, z, camera_from_object, std::move(points),
+                             FreeSpaceSamples(camera_from_object, frame, options), options);
+  const State initial{camera_from_object, problem.b0()};
+  const Solution best = Solve(problem, initial, options);
+  s.initial_cost = best.initial_cost;
+  s.initial_free_space_violations = best.initial_violations;
+  result.z = problem.Latent(best.state);
+  result.camera_from_object = best.state.pose;
+  s.latent_change = (best.state.b - problem.b0()).norm();
+  s.iterations = best.iterations;
+  s.final_cost = best.evaluation.cost;
+  s.stop_reason = best.stop_reason;
+  s.num_inliers = best.evaluation.inliers;
+  s.inlier_rmse_m = best.evaluation.inliers ? std::sqrt(best.evaluation.inlier_sq / best.evaluation.inliers) : 0.0;
+  s.final_free_space_violations = best.evaluation.violations;
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace gcasp

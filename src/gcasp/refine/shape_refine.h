@@ -1,0 +1,113 @@
+// Joint refinement of an estimated object's shape and pose against the
+// observed depth: the latent z, rotation, translation and scale that make
+// g_f's surface pass through the object's observed points, with no surface
+// in front of the observed depth, z kept on the training latents'
+// distribution and the pose near the estimate where the points leave them
+// free.
+//
+// Cost (Levenberg-Marquardt over rotation, translation, log scale and z's
+// coordinates along the principal directions of the training latents, in
+// units of their standard deviations):
+//  - data: for each observed point, its signed distance to the surface in
+//    metres, scale * g_f(z, object_from_camera * p); Huber-weighted, and
+//    truncated at max_distance_m (points that far are background inside an
+//    imperfect mask: they cost the same whatever the shape);
+//  - free space: samples of the object's NOCS cube that project onto an
+//    observed pixel and lie more than free_space_margin_m in front of its
+//    depth must be outside the shape; one inside costs its depth below
+//    the surface, scale * -g_f, Huber-weighted like a point. This keeps the
+//    shape inside the silhouette and behind the visible surface;
+//  - priors: 0.5 * latent_prior_weight * huber_m^2 * |b|^2, b = z's
+//    coordinates in the training latents' Gaussian (mean 0, unit
+//    variance); the estimate's pose as a measurement,
+//    0.5 * huber_m^2 * (|t - t0|^2 / translation_prior_m^2 +
+//    log(s / s0)^2 / log_scale_prior^2). A shape
+//    seen from one side may grow on its hidden side (into the table, say)
+//    and take the box's centre with it; these keep such moves costly where
+//    the points leave them free.
+// The shape model is evaluated with its derivatives (ShapeModel::
+// SdfWithDerivatives) once per LM step on max_points + free_space_samples
+// points. Symmetric categories keep their free yaw (LM's damping holds the
+// unobservable direction). No mesh is needed: decode the mesh of the
+// refined z afterwards.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "gcasp/core/frame.h"
+#include "gcasp/core/sim3.h"
+#include "gcasp/refine/depth_refine.h"
+#include "gcasp/shape/shape_model.h"
+
+namespace gcasp {
+
+// The training latents' Gaussian in principal coordinates:
+// z = mean + basis * diag(stddev) * b.
+struct LatentPrior {
+  LatentCode mean;
+  Eigen::MatrixXf basis;   // L x K, orthonormal columns, largest variance first
+  Eigen::VectorXf stddev;  // K
+};
+
+// The prior of `model` along all its principal directions with variance
+// (fewer training shapes than dimensions leave some without).
+LatentPrior MakeLatentPrior(const ShapeModel& model);
+
+struct ShapeRefineOptions {
+  // Levenberg-Marquardt steps; >= 1.
+  int max_iterations = 8;
+  // Stop when a step lowers the cost by less than this share of it; >= 0.
+  double relative_tolerance = 1e-3;
+  // Observed points used, a fixed draw (0: all); >= 0.
+  int max_points = 300;
+  // Huber threshold of a point's distance, metres; > 0.
+  double huber_m = 0.005;
+  // Points farther from the surface cost as much as at this distance and
+  // pull no more, metres; > huber_m.
+  double max_distance_m = 0.03;
+  // Free space: samples of the object's NOCS cube (0: off; also off without
+  // a frame), their weight each relative to an observed point's, and the
+  // margin in front of the observed depth they may come, metres.
+  int free_space_samples = 300;
+  double free_space_weight = 1.0;
+  double free_space_margin_m = 0.01;
+  // Half the side of the cube the free-space samples fill, NOCS units
+  // (shapes lie within +-0.5); > 0.
+  double free_space_extent = 0.55;
+  // What is refined: z, and rotation, translation and scale. At least one.
+  bool refine_latent = true;
+  bool refine_pose = true;
+  // z moves along this many of the prior's leading directions (0: all).
+  int latent_components = 16;
+  // Weight of the prior on z's whitened coordinates; >= 0.
+  double latent_prior_weight = 10.0;
+  // The estimate's translation and log scale as measurements with these
+  // standard deviations (metres; 0: no prior); >= 0.
+  double translation_prior_m = 0.01;
+  double log_scale_prior = 0.05;
+  // Seeds the draws of points and free-space samples.
+  uint64_t seed = 0;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+struct ShapeRefineResult {
+  LatentCode z;
+  Sim3d camera_from_object;
+  // As the pose refinement's (hypothesis always 0; the costs include the
+  // prior; free-space violations are samples inside the shape).
+  DepthRefineSummary summary;
+};
+
+// Refines `z` and `camera_from_object` (the NOCS frame of `model`'s shape to
+// the camera) against `points_in_camera` (the object's observed points, not
+// dust) and, when `frame` is given, its depth (free space). Throws
+// std::invalid_argument for bad options or a prior of another latent size;
+// with no points the estimate comes back unchanged ("no_points").
+ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
+                                     const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
+                                     const RgbdFrame* frame, const ShapeRefineOptions& options = {});
+
+}  // namespace gcasp

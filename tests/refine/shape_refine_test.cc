@@ -1,0 +1,254 @@
+// Joint refinement of z and the pose through g_f, on the bundled mug model:
+// a shape of the model comes back from a perturbed z and pose, z alone moves
+// when the pose is held (from one side's points), and the free-space term
+// alone pushes the shape out of space the depth shows empty.
+#include "gcasp/refine/shape_refine.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "gcasp/mesh/triangle_mesh.h"
+#include "gcasp/shape/shape_mesh.h"
+#include "gcasp/shape/shape_model.h"
+
+#ifndef GCASP_SOURCE_DIR
+#error "GCASP_SOURCE_DIR must be defined"
+#endif
+
+namespace gcasp {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+const ShapeModel& Mug() {
+  static const ShapeModel model =
+      ShapeModel::Load(ShapeModelDir(fs::path(GCASP_SOURCE_DIR) / "assets/models/shape", Category::kMug));
+  return model;
+}
+
+// A solid shape (a mug's walls are thin: little of its volume to test
+// free space with).
+const ShapeModel& Can() {
+  static const ShapeModel model =
+      ShapeModel::Load(ShapeModelDir(fs::path(GCASP_SOURCE_DIR) / "assets/models/shape", Category::kCan));
+  return model;
+}
+
+const LatentPrior& MugPrior() {
+  static const LatentPrior prior = MakeLatentPrior(Mug());
+  return prior;
+}
+
+Sim3d TruePose() {
+  const Eigen::Quaterniond r(Eigen::AngleAxisd(2.4, Eigen::Vector3d(0.2, 1.0, -0.1).normalized()));
+  return Sim3d(0.15, r, Eigen::Vector3d(0.03, -0.02, 0.7));
+}
+
+// z = mean + basis * diag(stddev) * b for the first coordinates given.
+LatentCode LatentAt(const std::vector<float>& b) {
+  const LatentPrior& p = MugPrior();
+  LatentCode z = p.mean;
+  for (size_t k = 0; k < b.size(); ++k) z += p.basis.col(static_cast<Eigen::Index>(k)) * p.stddev(k) * b[k];
+  return z;
+}
+
+// Surface points of z's mesh, placed by `pose`; with `visible_only`, those
+// on faces turned to the camera (at the origin): one side of the object, as
+// a depth camera sees it.
+Eigen::Matrix3Xd SurfacePoints(const LatentCode& z, const Sim3d& pose, int n, bool visible_only = true) {
+  const TriangleMesh mesh = ExtractLatentMesh(Mug(), z).mesh;
+  std::mt19937_64 rng(5);
+  std::vector<int> faces;
+  const Eigen::Matrix3Xd samples = mesh.SampleSurface(n, rng, &faces);
+  Eigen::Matrix3Xd visible(3, n);
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < samples.cols(); ++i) {
+    const Eigen::Vector3i f = mesh.faces.col(faces[static_cast<size_t>(i)]);
+    const Eigen::Vector3d a = mesh.vertices.col(f(0)), b = mesh.vertices.col(f(1)), c = mesh.vertices.col(f(2));
+    const Eigen::Vector3d normal = pose.RotationMatrix() * (b - a).cross(c - a);
+    const Eigen::Vector3d p = pose * Eigen::Vector3d(samples.col(i));
+    if (!visible_only || normal.dot(-p) > 0) visible.col(k++) = p;
+  }
+  return visible.leftCols(k);
+}
+
+// z's whitened coordinates along the first `k` directions.
+Eigen::VectorXd Whitened(const LatentCode& z, int k) {
+  const LatentPrior& p = MugPrior();
+  return (p.basis.leftCols(k).transpose() * (z - p.mean)).cwiseQuotient(p.stddev.head(k)).cast<double>();
+}
+
+// RMS of g_f(z) at the points (metres, through the pose): how far they lie
+// off the shape.
+double RmsDistance(const LatentCode& z, const Sim3d& pose, const Eigen::Matrix3Xd& points_in_camera) {
+  const Eigen::Matrix3Xf x =
+      (pose.Inverse().ToMatrix() * points_in_camera.colwise().homogeneous()).topRows(3).cast<float>();
+  return pose.scale * std::sqrt(Mug().Sdf(z, x).squaredNorm() / static_cast<double>(x.cols()));
+}
+
+double AngleDeg(const Sim3d& a, const Sim3d& b) {
+  return Eigen::AngleAxisd(a.rotation.inverse() * b.rotation).angle() * 180.0 / kPi;
+}
+
+TEST(MakeLatentPrior, OrthonormalDirectionsByDecreasingVariance) {
+  const LatentPrior& p = MugPrior();
+  ASSERT_EQ(p.mean.size(), Mug().architecture().latent_dim);
+  ASSERT_GE(p.basis.cols(), 16);
+  EXPECT_LT(
+      (p.basis.transpose() * p.basis - Eigen::MatrixXf::Identity(p.basis.cols(), p.basis.cols())).cwiseAbs().maxCoeff(),
+      1e-4);
+  for (Eigen::Index k = 1; k < p.stddev.size(); ++k) EXPECT_LE(p.stddev(k), p.stddev(k - 1));
+  // The directions span the covariance: u^T C u is the variance of each.
+  const Eigen::MatrixXf c = Mug().LatentCovariance();
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(p.basis.col(k).dot(c * p.basis.col(k)), p.stddev(k) * p.stddev(k), 1e-3 * p.stddev(0) * p.stddev(0));
+  }
+}
+
+TEST(SdfWithDerivatives, MatchesSdfAndFiniteDifferences) {
+  const LatentCode z = LatentAt({0.5f, -0.3f});
+  const Eigen::Matrix3Xf x = Eigen::Matrix3Xf::Random(3, 7) * 0.4f;
+  const ShapeModel::SdfDerivatives d = Mug().SdfWithDerivatives(z, x);
+  EXPECT_LT((d.sdf - Mug().Sdf(z, x)).cwiseAbs().maxCoeff(), 1e-5);
+  const float h = 1e-3f;
+  for (int axis = 0; axis < 3; ++axis) {
+    Eigen::Matrix3Xf xp = x, xm = x;
+    xp.row(axis).array() += h;
+    xm.row(axis).array() -= h;
+    const Eigen::VectorXf numeric = (Mug().Sdf(z, xp) - Mug().Sdf(z, xm)) / (2 * h);
+    EXPECT_LT((numeric - d.d_point.row(axis).transpose()).cwiseAbs().maxCoeff(), 2e-2) << "axis " << axis;
+  }
+  const Eigen::VectorXf u = MugPrior().basis.col(0);
+  const Eigen::VectorXf numeric = (Mug().Sdf(z + h * u, x) - Mug().Sdf(z - h * u, x)) / (2 * h);
+  EXPECT_LT((numeric - d.d_latent.transpose() * u).cwiseAbs().maxCoeff(), 2e-2);
+}
+
+TEST(RefineShapeToDepth, APerturbedShapeAndPoseComeBack) {
+  const LatentCode z_true = LatentAt({1.0f, -0.8f, 0.6f});
+  const Sim3d truth = TruePose();
+  const Eigen::Matrix3Xd points = SurfacePoints(z_true, truth, 2000, /*visible_only=*/false);
+  const LatentCode z_start = LatentAt({0.2f, 0.0f, 0.0f});
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(3.0 * kPi / 180, Eigen::Vector3d(1, 0.5, -0.3).normalized()));
+  const Sim3d start(truth.scale * 1.03, tilt * truth.rotation,
+                    truth.translation + Eigen::Vector3d(0.006, -0.004, 0.008));
+  ShapeRefineOptions options;
+  options.max_iterations = 20;
+  // Clean points: the priors only bias the answer.
+  options.translation_prior_m = options.log_scale_prior = 0;
+  options.latent_prior_weight = 0.1;
+  const ShapeRefineResult r = RefineShapeToDepth(Mug(), MugPrior(), z_start, start, points, nullptr, options);
+
+  EXPECT_LT(AngleDeg(r.camera_from_object, truth), 1.0);
+  EXPECT_LT((r.camera_from_object.translation - truth.translation).norm(), 2e-3);
+  EXPECT_NEAR(r.camera_from_object.scale / truth.scale, 1.0, 0.01);
+  // The shape: half the way back to the truth or better, along the
+  // directions it may move, and the points on its surface.
+  const double start_error = (Whitened(z_start, 16) - Whitened(z_true, 16)).norm();
+  EXPECT_LT((Whitened(r.z, 16) - Whitened(z_true, 16)).norm(), 0.5 * start_error);
+  EXPECT_LT(RmsDistance(r.z, r.camera_from_object, points), 1e-3);
+  EXPECT_GT(RmsDistance(z_start, start, points), 4e-3);
+  EXPECT_GT(r.summary.latent_change, 0.3);
+  EXPECT_LT(r.summary.final_cost, 0.1 * r.summary.initial_cost);
+  EXPECT_EQ(r.summary.num_points, options.max_points);
+  EXPECT_GT(r.summary.num_inliers, options.max_points * 9 / 10);
+  EXPECT_GT(r.summary.iterations, 0);
+  EXPECT_FALSE(r.summary.stop_reason.empty());
+}
+
+TEST(RefineShapeToDepth, HeldPoseMovesOnlyTheShape) {
+  const LatentCode z_true = LatentAt({1.0f, -0.8f});
+  const Sim3d truth = TruePose();
+  const Eigen::Matrix3Xd points = SurfacePoints(z_true, truth, 4000);
+  ShapeRefineOptions options;
+  options.refine_pose = false;
+  const LatentCode z_start = LatentAt({});
+  const ShapeRefineResult r = RefineShapeToDepth(Mug(), MugPrior(), z_start, truth, points, nullptr, options);
+  EXPECT_EQ(r.camera_from_object.ToMatrix(), truth.ToMatrix());
+  EXPECT_LT(RmsDistance(r.z, truth, points), 0.5 * RmsDistance(z_start, truth, points));
+  // Along the directions left out, z does not move.
+  const LatentPrior& p = MugPrior();
+  const Eigen::VectorXf rest = p.basis.rightCols(p.basis.cols() - 16).transpose() * (r.z - z_start);
+  EXPECT_LT(rest.cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(RefineShapeToDepth, FreeSpacePushesTheShapeBehindTheObservedDepth) {
+  // The free-space term alone: the depth shows a wall through the object's
+  // centre (its front half is where the depth says there is nothing), the
+  // one observed point lies far from the shape (truncated: no pull), and the
+  // shape is held. The pose must go back until the shape is behind the
+  // wall, to within the margin.
+  const LatentCode z = Can().LatentMean();
+  const LatentPrior prior = MakeLatentPrior(Can());
+  const Sim3d start = TruePose();
+  RgbdFrame frame;
+  frame.intrinsics = {.width = 160, .height = 120, .fx = 150, .fy = 150, .cx = 80, .cy = 60};
+  frame.depth_m = cv::Mat(120, 160, CV_32F, cv::Scalar(static_cast<float>(start.translation.z())));
+  const Eigen::Matrix3Xd far_point = Eigen::Vector3d(0.5, 0.4, 1.2);
+  ShapeRefineOptions options;
+  options.refine_latent = false;
+  options.translation_prior_m = options.log_scale_prior = 0;
+  options.free_space_samples = 3000;
+  options.max_iterations = 30;
+  const ShapeRefineResult with = RefineShapeToDepth(Can(), prior, z, start, far_point, &frame, options);
+  EXPECT_GT(with.summary.initial_free_space_violations, 50);
+  EXPECT_LT(with.summary.final_free_space_violations, with.summary.initial_free_space_violations / 10);
+  // What of the shape was in front of the wall, less the margin, is gone
+  // but for what fits between the samples (~1.1 cm apart): its nearest
+  // vertex was 4 cm in front of the wall.
+  const TriangleMesh mesh = ExtractLatentMesh(Can(), z).mesh;
+  auto nearest = [&](const Sim3d& pose) {
+    double z_min = 1e9;
+    for (Eigen::Index i = 0; i < mesh.vertices.cols(); ++i) {
+      z_min = std::min(z_min, (pose * Eigen::Vector3d(mesh.vertices.col(i))).z());
+    }
+    return z_min;
+  };
+  const double wall = start.translation.z();
+  EXPECT_LT(nearest(start), wall - 0.035);
+  EXPECT_GT(nearest(with.camera_from_object), wall - options.free_space_margin_m - 0.011);
+  EXPECT_LT(nearest(with.camera_from_object), wall);
+  // Without the depth nothing pulls: the estimate stays.
+  const ShapeRefineResult without = RefineShapeToDepth(Can(), prior, z, start, far_point, nullptr, options);
+  EXPECT_EQ(without.summary.initial_free_space_violations, 0);
+  EXPECT_EQ(without.summary.stop_reason, "no_improvement");
+  EXPECT_EQ(without.camera_from_object.ToMatrix(), start.ToMatrix());
+}
+
+TEST(RefineShapeToDepth, NoPointsLeavesTheEstimate) {
+  const LatentCode z = LatentAt({0.3f});
+  const ShapeRefineResult r =
+      RefineShapeToDepth(Mug(), MugPrior(), z, TruePose(), Eigen::Matrix3Xd(3, 0), nullptr, ShapeRefineOptions{});
+  EXPECT_EQ(r.summary.stop_reason, "no_points");
+  EXPECT_EQ(r.z, z);
+  EXPECT_EQ(r.camera_from_object.ToMatrix(), TruePose().ToMatrix());
+}
+
+TEST(ShapeRefineOptions, CheckNamesTheField) {
+  ShapeRefineOptions o;
+  o.refine_latent = o.refine_pose = false;
+  EXPECT_THROW(
+      {
+        try {
+          o.Check();
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("refine_latent"), std::string::npos);
+          throw;
+        }
+      },
+      std::invalid_argument);
+  o = {};
+  o.max_distance_m = o.huber_m;
+  EXPECT_THROW(o.Check(), std::invalid_argument);
+  LatentPrior wrong = MugPrior();
+  wrong.mean.resize(3);
+  EXPECT_THROW(RefineShapeToDepth(Mug(), wrong, MugPrior().mean, TruePose(), Eigen::Matrix3Xd::Zero(3, 5), nullptr),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gcasp
