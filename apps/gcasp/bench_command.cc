@@ -371,17 +371,167 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
   std::filesystem::remove_all(dir);
 }
 
-std::function<int()> RegisterBenchCommand(CLI::App& app) {
-  struct Flags {
-    std::string stage;
-    int runs = 0;
-    std::filesystem::path models = DefaultShapeModelsRoot();
-    std::filesystem::path segmentation = DefaultSegmentationModelDir();
-    LatentMeshOptions mesh;
+namespace {
+
+struct BenchFlags {
+  std::string stage;
+  int runs = 0;
+  std::filesystem::path models = DefaultShapeModelsRoot();
+  std::filesystem::path segmentation = DefaultSegmentationModelDir();
+  LatentMeshOptions mesh;
+};
+
+// --runs, or the stage's default where it is 0.
+int Runs(const BenchFlags& flags, int fallback) { return flags.runs > 0 ? flags.runs : fallback; }
+
+// NocsBoxIoU, legacy and exact, on one pair of boxes.
+void BenchIou(const BenchFlags& flags, std::mt19937& rng) {
+  const Eigen::Matrix4d a = RandomPose(rng), b = RandomPose(rng);
+  const Eigen::Vector3d size(0.5, 0.6, 0.6);
+  for (const auto& [name, mode] :
+       {std::pair{"iou_legacy", IouMode::kLegacy}, std::pair{"iou_exact", IouMode::kExact}}) {
+    constexpr int kPairs = 1000;
+    Report(name,
+           Time(Runs(flags, 21),
+                [&] {
+                  double sink = 0.0;
+                  for (int i = 0; i < kPairs; ++i) sink += NocsBoxIoU(a, b, size, size, mode);
+                  if (sink < 0) std::cerr << sink;
+                }),
+           {{"pairs_per_run", kPairs}});
+  }
+}
+
+// ComputeMap on 100 random frames.
+void BenchMap(const BenchFlags& flags, std::mt19937& rng) {
+  const std::vector<EvalFrame> frames = RandomFrames(100, rng);
+  Report("map", Time(Runs(flags, 5), [&] { ComputeMap(frames); }), {{"frames", 100}, {"objects_per_frame", 5}});
+}
+
+// ChamferDistance of two random clouds.
+void BenchChamfer(const BenchFlags& flags, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 0.1);
+  Eigen::Matrix3Xd a(3, 1024), b(3, 1024);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = n(rng), b.data()[i] = n(rng);
+  Report("chamfer", Time(Runs(flags, 51), [&] { ChamferDistance(a, b); }), {{"points", 1024}});
+}
+
+// BackprojectDepth of a 640x480 depth image.
+void BenchBackproject(const BenchFlags& flags, std::mt19937&) {
+  const Intrinsics intrinsics = NocsRealIntrinsics();
+  cv::Mat depth(intrinsics.height, intrinsics.width, CV_32F, cv::Scalar(0.8f));
+  Report("backproject", Time(Runs(flags, 51), [&] { BackprojectDepth(depth, intrinsics); }),
+         {{"pixels", intrinsics.width * intrinsics.height}});
+}
+
+// Draw + read-back of depth, ids, colour and normals at 640x480 (the scene
+// is uploaded once, outside the timing).
+void BenchRender(const BenchFlags& flags, std::mt19937&) {
+  const Intrinsics intrinsics = NocsCameraIntrinsics();
+  const std::vector<RenderObject> objects = RenderBenchObjects();
+  int triangles = 0;
+  for (const RenderObject& o : objects) triangles += o.mesh.NumFaces();
+  Renderer renderer;
+  renderer.SetScene(objects);
+  RenderedImages last;
+  const nlohmann::json extra = {{"width", intrinsics.width},
+                                {"height", intrinsics.height},
+                                {"objects", objects.size()},
+                                {"triangles", triangles},
+                                {"renderer", renderer.Describe()}};
+  const std::vector<double> ms = Time(Runs(flags, 31), [&] { last = renderer.Render(intrinsics); });
+  nlohmann::json with_coverage = extra;
+  with_coverage["covered_pixels"] = cv::countNonZero(last.ids >= 0);
+  with_coverage["outputs"] = "depth, ids, colour, normals";
+  Report("render", ms, with_coverage);
+  RenderOptions depth_only;
+  depth_only.read_color = depth_only.read_normals = false;
+  nlohmann::json depth_extra = extra;
+  depth_extra["outputs"] = "depth, ids";
+  Report("render_depth_ids", Time(Runs(flags, 31), [&] { renderer.Render(intrinsics, depth_only); }), depth_extra);
+}
+
+// SDF training samples (default counts: 2 x 65536 near, 32768 uniform) of
+// the data engine's shape of seed 1 of each category.
+void BenchSdf(const BenchFlags& flags, std::mt19937&) {
+  const SdfSamplingOptions options;
+  const int n = options.num_near_coarse + options.num_near_fine + options.num_uniform;
+  for (const CategoryInfo& info : AllCategories()) {
+    const CanonicalShape shape = MeshShape(GenerateShape(info.category, 1));
+    const std::vector<double> ms = Time(Runs(flags, 5), [&] { SampleSdf(shape.mesh, options); });
+    Report("sdf_sampling_" + std::string(info.name), ms,
+           {{"samples", n}, {"faces", shape.mesh.NumFaces()}, {"samples_per_s", n / (Median(ms) / 1000.0)}});
+  }
+}
+
+// Frames of 5 objects at 640x480, every output written (PNGs, JSON), in
+// parallel as `gcasp synth scenes` runs; the shape pool is built outside
+// the timing.
+void BenchSynth(const BenchFlags& flags, std::mt19937&) {
+  ShapeMeshOptions mesh;
+  mesh.resolution = 160;
+  const ShapePool pool = ShapePool::Generate(4, 900, mesh);
+  SceneDatasetOptions options;
+  options.output_dir = std::filesystem::temp_directory_path() / "gcasp_bench_synth";
+  options.count = Runs(flags, 60);
+  options.scene.min_objects = options.scene.max_objects = 5;
+  options.scene.max_distractors = 0;
+  // A dataset writes each shape's model.obj once; a first pass writes
+  // them all, so that the timed passes measure frames.
+  std::filesystem::remove_all(options.output_dir);
+  {
+    SceneDatasetOptions warm = options;
+    warm.count = 120;
+    warm.seed = 99;
+    GenerateSceneDataset(pool, warm);
+  }
+  std::vector<double> seconds;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    for (const char* part : {"CAMERA", "Real", "gts"}) std::filesystem::remove_all(options.output_dir / part);
+    options.seed = 100 + repeat;
+    seconds.push_back(GenerateSceneDataset(pool, options).seconds);
+  }
+  std::filesystem::remove_all(options.output_dir);
+  const double median_s = Median(seconds);
+  Report("synth_scenes", {1000.0 * median_s / options.count},
+         {{"frames", options.count},
+          {"objects_per_frame", 5},
+          {"width", 640},
+          {"height", 480},
+          {"frames_per_s", options.count / median_s},
+          {"repeats", 3},
+          {"note", "median_ms is wall time per frame with all cores (3 repeats); shape models written beforehand"}});
+}
+
+// The stages in the order `all` runs them; the first ones draw from one
+// random stream in turn.
+using BenchStage = void (*)(const BenchFlags&, std::mt19937&);
+const std::vector<std::pair<std::string, BenchStage>>& BenchStages() {
+  static const std::vector<std::pair<std::string, BenchStage>> stages = {
+      {"iou", BenchIou},
+      {"map", BenchMap},
+      {"chamfer", BenchChamfer},
+      {"backproject", BenchBackproject},
+      {"render", BenchRender},
+      {"sdf", BenchSdf},
+      {"synth", BenchSynth},
+      {"mesh", [](const BenchFlags& f, std::mt19937&) { BenchMesh(Runs(f, 21), f.models, f.mesh); }},
+      {"estimate", [](const BenchFlags& f, std::mt19937&) { BenchEstimate(Runs(f, 31), f.models); }},
+      {"segment", [](const BenchFlags& f, std::mt19937&) { BenchSegment(Runs(f, 21), f.segmentation); }},
+      {"reconstruct",
+       [](const BenchFlags& f, std::mt19937&) { BenchReconstruct(Runs(f, 10), f.models, f.segmentation); }},
+      {"refine", [](const BenchFlags& f, std::mt19937&) { BenchRefine(Runs(f, 40), f.models, f.segmentation); }},
   };
-  auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> stages = {"iou",  "map",      "chamfer", "backproject", "render", "sdf", "synth",
-                                           "mesh", "estimate", "segment", "reconstruct", "refine", "all"};
+  return stages;
+}
+
+}  // namespace
+
+std::function<int()> RegisterBenchCommand(CLI::App& app) {
+  auto flags = std::make_shared<BenchFlags>();
+  std::vector<std::string> stages;
+  for (const auto& [name, stage] : BenchStages()) stages.push_back(name);
+  stages.push_back("all");
   app.add_option("stage", flags->stage, "Stage to time")->required()->check(CLI::IsMember(stages));
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
@@ -395,113 +545,9 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
   app.add_option("--mesh-sphere-margin", flags->mesh.sphere_margin, "Mesh stage: sphere margin")->capture_default_str();
   return [flags]() {
     std::mt19937 rng(7);
-    const bool all = flags->stage == "all";
-    auto runs = [&](int fallback) { return flags->runs > 0 ? flags->runs : fallback; };
-    if (all || flags->stage == "iou") {
-      const Eigen::Matrix4d a = RandomPose(rng), b = RandomPose(rng);
-      const Eigen::Vector3d size(0.5, 0.6, 0.6);
-      for (const auto& [name, mode] : {std::pair{"iou_legacy", IouMode::kLegacy},
-                                       std::pair{"iou_exact", IouMode::kExact}}) {
-        constexpr int kPairs = 1000;
-        Report(name, Time(runs(21), [&] {
-                 double sink = 0.0;
-                 for (int i = 0; i < kPairs; ++i) sink += NocsBoxIoU(a, b, size, size, mode);
-                 if (sink < 0) std::cerr << sink;
-               }),
-               {{"pairs_per_run", kPairs}});
-      }
+    for (const auto& [name, stage] : BenchStages()) {
+      if (flags->stage == "all" || flags->stage == name) stage(*flags, rng);
     }
-    if (all || flags->stage == "map") {
-      const std::vector<EvalFrame> frames = RandomFrames(100, rng);
-      Report("map", Time(runs(5), [&] { ComputeMap(frames); }), {{"frames", 100}, {"objects_per_frame", 5}});
-    }
-    if (all || flags->stage == "chamfer") {
-      std::normal_distribution<double> n(0.0, 0.1);
-      Eigen::Matrix3Xd a(3, 1024), b(3, 1024);
-      for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = n(rng), b.data()[i] = n(rng);
-      Report("chamfer", Time(runs(51), [&] { ChamferDistance(a, b); }), {{"points", 1024}});
-    }
-    if (all || flags->stage == "backproject") {
-      const Intrinsics intrinsics = NocsRealIntrinsics();
-      cv::Mat depth(intrinsics.height, intrinsics.width, CV_32F, cv::Scalar(0.8f));
-      Report("backproject", Time(runs(51), [&] { BackprojectDepth(depth, intrinsics); }),
-             {{"pixels", intrinsics.width * intrinsics.height}});
-    }
-    if (all || flags->stage == "render") {
-      // Draw + read-back of depth, ids, colour and normals at 640x480 (the
-      // scene is uploaded once, outside the timing).
-      const Intrinsics intrinsics = NocsCameraIntrinsics();
-      const std::vector<RenderObject> objects = RenderBenchObjects();
-      int triangles = 0;
-      for (const RenderObject& o : objects) triangles += o.mesh.NumFaces();
-      Renderer renderer;
-      renderer.SetScene(objects);
-      RenderedImages last;
-      const nlohmann::json extra = {{"width", intrinsics.width}, {"height", intrinsics.height},
-                                    {"objects", objects.size()},  {"triangles", triangles},
-                                    {"renderer", renderer.Describe()}};
-      const std::vector<double> ms = Time(runs(31), [&] { last = renderer.Render(intrinsics); });
-      nlohmann::json with_coverage = extra;
-      with_coverage["covered_pixels"] = cv::countNonZero(last.ids >= 0);
-      with_coverage["outputs"] = "depth, ids, colour, normals";
-      Report("render", ms, with_coverage);
-      RenderOptions depth_only;
-      depth_only.read_color = depth_only.read_normals = false;
-      nlohmann::json depth_extra = extra;
-      depth_extra["outputs"] = "depth, ids";
-      Report("render_depth_ids", Time(runs(31), [&] { renderer.Render(intrinsics, depth_only); }), depth_extra);
-    }
-    if (all || flags->stage == "sdf") {
-      // SDF training samples (default counts: 2 x 65536 near, 32768
-      // uniform) of the data engine's shape of seed 1 of each category.
-      const SdfSamplingOptions options;
-      const int n = options.num_near_coarse + options.num_near_fine + options.num_uniform;
-      for (const CategoryInfo& info : AllCategories()) {
-        const CanonicalShape shape = MeshShape(GenerateShape(info.category, 1));
-        const std::vector<double> ms = Time(runs(5), [&] { SampleSdf(shape.mesh, options); });
-        Report("sdf_sampling_" + std::string(info.name), ms,
-               {{"samples", n}, {"faces", shape.mesh.NumFaces()}, {"samples_per_s", n / (Median(ms) / 1000.0)}});
-      }
-    }
-    if (all || flags->stage == "synth") {
-      // Frames of 5 objects at 640x480, every output written (PNGs, JSON),
-      // in parallel as `gcasp synth scenes` runs; the shape pool is built
-      // outside the timing.
-      ShapeMeshOptions mesh;
-      mesh.resolution = 160;
-      const ShapePool pool = ShapePool::Generate(4, 900, mesh);
-      SceneDatasetOptions options;
-      options.output_dir = std::filesystem::temp_directory_path() / "gcasp_bench_synth";
-      options.count = flags->runs > 0 ? flags->runs : 60;
-      options.scene.min_objects = options.scene.max_objects = 5;
-      options.scene.max_distractors = 0;
-      // A dataset writes each shape's model.obj once; a first pass writes
-      // them all, so that the timed passes measure frames.
-      std::filesystem::remove_all(options.output_dir);
-      {
-        SceneDatasetOptions warm = options;
-        warm.count = 120;
-        warm.seed = 99;
-        GenerateSceneDataset(pool, warm);
-      }
-      std::vector<double> seconds;
-      for (int repeat = 0; repeat < 3; ++repeat) {
-        for (const char* part : {"CAMERA", "Real", "gts"}) std::filesystem::remove_all(options.output_dir / part);
-        options.seed = 100 + repeat;
-        seconds.push_back(GenerateSceneDataset(pool, options).seconds);
-      }
-      std::filesystem::remove_all(options.output_dir);
-      const double median_s = Median(seconds);
-      Report("synth_scenes", {1000.0 * median_s / options.count},
-             {{"frames", options.count}, {"objects_per_frame", 5}, {"width", 640}, {"height", 480},
-              {"frames_per_s", options.count / median_s}, {"repeats", 3},
-              {"note", "median_ms is wall time per frame with all cores (3 repeats); shape models written beforehand"}});
-    }
-    if (all || flags->stage == "mesh") BenchMesh(runs(21), flags->models, flags->mesh);
-    if (all || flags->stage == "estimate") BenchEstimate(runs(31), flags->models);
-    if (all || flags->stage == "segment") BenchSegment(runs(21), flags->segmentation);
-    if (all || flags->stage == "reconstruct") BenchReconstruct(runs(10), flags->models, flags->segmentation);
-    if (all || flags->stage == "refine") BenchRefine(runs(40), flags->models, flags->segmentation);
     return 0;
   };
 }

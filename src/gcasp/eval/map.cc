@@ -146,168 +146,185 @@ StandardMetrics GetStandardMetrics(const MapResult& result, std::optional<Catego
   return m;
 }
 
-MapResult ComputeMap(const std::vector<EvalFrame>& frames, const MapOptions& options) {
-  options.Check();
-  const std::vector<double>& iou_thresholds = options.iou_thresholds;
-  // As the reference, 360 degrees and 100 cm are appended (and not reported).
-  std::vector<double> degree_thresholds = options.degree_thresholds;
-  degree_thresholds.push_back(360.0);
-  std::vector<double> shift_thresholds = options.shift_thresholds_cm;
-  shift_thresholds.push_back(100.0);
-  const size_t num_iou = iou_thresholds.size();
-  const size_t num_degree = degree_thresholds.size();
-  const size_t num_shift = shift_thresholds.size();
-  const size_t pose_iou_index =
-      options.use_matches_for_pose
-          ? IndexOf(iou_thresholds, options.iou_pose_threshold, "iou_pose_threshold")
-          : 0;
+namespace {
 
-  MapResult result;
-  result.iou_thresholds = iou_thresholds;
-  result.degree_thresholds = options.degree_thresholds;
-  result.shift_thresholds_cm = options.shift_thresholds_cm;
-  std::array<std::vector<ApAccumulator>, kNumCategories> iou_acc, pose_acc;
-  for (int c = 0; c < kNumCategories; ++c) {
-    iou_acc[c].resize(num_iou);
-    pose_acc[c].resize(num_degree * num_shift);
+// The thresholds ComputeMap matches at: the options', with 360 degrees and
+// 100 cm appended as the reference does (and not reported).
+struct Thresholds {
+  std::vector<double> iou, degree, shift;
+  size_t pose_iou_index = 0;  // the pose IoU threshold's index (use_matches_for_pose)
+};
+
+Thresholds MatchThresholds(const MapOptions& options) {
+  Thresholds t;
+  t.iou = options.iou_thresholds;
+  t.degree = options.degree_thresholds;
+  t.degree.push_back(360.0);
+  t.shift = options.shift_thresholds_cm;
+  t.shift.push_back(100.0);
+  t.pose_iou_index =
+      options.use_matches_for_pose ? IndexOf(t.iou, options.iou_pose_threshold, "iou_pose_threshold") : 0;
+  return t;
+}
+
+// The accumulators of every class: iou[c][t], pose[c][d * num_shift + s].
+struct Accumulators {
+  std::array<std::vector<ApAccumulator>, kNumCategories> iou, pose;
+};
+
+// One frame's ground truth and predictions of `category`, the predictions
+// by decreasing score.
+void GatherClass(const EvalFrame& frame, Category category, ClassObjects& gt, ClassObjects& pred) {
+  for (size_t j = 0; j < frame.gt_categories.size(); ++j) {
+    if (frame.gt_categories[j] != category) continue;
+    gt.rts.push_back(frame.gt_camera_from_object[j]);
+    gt.sizes.push_back(frame.gt_sizes[j]);
+    // The reference reads handle visibility for mugs only.
+    gt.handle_visible.push_back(category == Category::kMug ? frame.gt_handle_visible[j] : true);
   }
+  ClassObjects unsorted;
+  for (size_t i = 0; i < frame.pred_categories.size(); ++i) {
+    if (frame.pred_categories[i] != category) continue;
+    unsorted.rts.push_back(frame.pred_camera_from_object[i]);
+    unsorted.sizes.push_back(frame.pred_sizes[i]);
+    unsorted.scores.push_back(frame.pred_scores[i]);
+  }
+  for (int i : ArgsortDescendingLikeNumpy(unsorted.scores)) {
+    pred.rts.push_back(unsorted.rts[i]);
+    pred.sizes.push_back(unsorted.sizes[i]);
+    pred.scores.push_back(unsorted.scores[i]);
+  }
+}
 
-  for (const EvalFrame& frame : frames) {
-    frame.Check();
-    for (const CategoryInfo& info : AllCategories()) {
-      const Category category = info.category;
-      const int c = info.id - 1;
-      ClassObjects gt, pred;
-      for (size_t j = 0; j < frame.gt_categories.size(); ++j) {
-        if (frame.gt_categories[j] != category) continue;
-        gt.rts.push_back(frame.gt_camera_from_object[j]);
-        gt.sizes.push_back(frame.gt_sizes[j]);
-        // The reference reads handle visibility for mugs only.
-        gt.handle_visible.push_back(category == Category::kMug ? frame.gt_handle_visible[j] : true);
-      }
-      for (size_t i = 0; i < frame.pred_categories.size(); ++i) {
-        if (frame.pred_categories[i] != category) continue;
-        pred.rts.push_back(frame.pred_camera_from_object[i]);
-        pred.sizes.push_back(frame.pred_sizes[i]);
-        pred.scores.push_back(frame.pred_scores[i]);
-      }
-      const size_t num_gt = gt.rts.size();
-      result.num_gt[c] += static_cast<int>(num_gt);
-      result.num_pred[c] += static_cast<int>(pred.rts.size());
+// Appends one frame's matched flags and scores (predictions in order) and
+// its ground-truth count to `acc`.
+void Accumulate(const std::vector<int>& pred_match, const std::vector<double>& scores, size_t num_gt,
+                ApAccumulator& acc) {
+  for (size_t i = 0; i < pred_match.size(); ++i) {
+    acc.matched.push_back(pred_match[i] > -1);
+    acc.scores.push_back(scores[i]);
+  }
+  acc.num_gt += static_cast<int>(num_gt);
+}
 
-      // Predictions by decreasing score.
-      {
-        const std::vector<int> order = ArgsortDescendingLikeNumpy(pred.scores);
-        ClassObjects sorted;
-        for (int i : order) {
-          sorted.rts.push_back(pred.rts[i]);
-          sorted.sizes.push_back(pred.sizes[i]);
-          sorted.scores.push_back(pred.scores[i]);
-        }
-        pred = std::move(sorted);
-      }
-      const size_t num_pred = pred.rts.size();
-
-      // IoU overlaps, stored in float32 as the reference does.
-      std::vector<std::vector<float>> overlaps(num_pred, std::vector<float>(num_gt));
-      for (size_t i = 0; i < num_pred; ++i) {
-        for (size_t j = 0; j < num_gt; ++j) {
-          overlaps[i][j] = static_cast<float>(SymmetricNocsBoxIoU(
-              pred.rts[i], gt.rts[j], pred.sizes[i], gt.sizes[j], category, category,
-              gt.handle_visible[j], options.iou_mode));
-        }
-      }
-      std::vector<std::vector<int>> iou_pred_match(num_iou, std::vector<int>(num_pred, -1));
-      std::vector<std::vector<int>> iou_gt_match(num_iou, std::vector<int>(num_gt, -1));
-      for (size_t t = 0; t < num_iou; ++t) {
-        const double threshold = iou_thresholds[t];
-        for (size_t i = 0; i < num_pred; ++i) {
-          for (int j : ArgsortDescendingLikeNumpy(overlaps[i])) {
-            if (overlaps[i][j] < 0.0f) break;  // no overlap defined
-            if (iou_gt_match[t][j] > -1) continue;
-            const double iou = overlaps[i][j];
-            if (iou < threshold) break;
-            if (iou > threshold) {
-              iou_gt_match[t][j] = static_cast<int>(i);
-              iou_pred_match[t][i] = j;
-              break;
-            }
-          }
-        }
-        ApAccumulator& acc = iou_acc[c][t];
-        for (size_t i = 0; i < num_pred; ++i) {
-          acc.matched.push_back(iou_pred_match[t][i] > -1);
-          acc.scores.push_back(pred.scores[i]);
-        }
-        acc.num_gt += static_cast<int>(num_gt);
-      }
-
-      // Pose matching among the pairs matched at the pose IoU threshold.
-      ClassObjects pose_gt, pose_pred;
-      for (size_t i = 0; i < num_pred; ++i) {
-        if (options.use_matches_for_pose && iou_pred_match[pose_iou_index][i] < 0) continue;
-        pose_pred.rts.push_back(pred.rts[i]);
-        pose_pred.scores.push_back(pred.scores[i]);
-      }
-      for (size_t j = 0; j < num_gt; ++j) {
-        if (options.use_matches_for_pose && iou_gt_match[pose_iou_index][j] < 0) continue;
-        pose_gt.rts.push_back(gt.rts[j]);
-        pose_gt.handle_visible.push_back(gt.handle_visible[j]);
-      }
-      const size_t pose_num_pred = pose_pred.rts.size();
-      const size_t pose_num_gt = pose_gt.rts.size();
-      std::vector<std::vector<PoseError>> errors(pose_num_pred, std::vector<PoseError>(pose_num_gt));
-      std::vector<std::vector<int>> candidates(pose_num_pred);
-      for (size_t i = 0; i < pose_num_pred; ++i) {
-        std::vector<double> sum(pose_num_gt);
-        for (size_t j = 0; j < pose_num_gt; ++j) {
-          errors[i][j] = ComputePoseError(pose_pred.rts[i], pose_gt.rts[j], category,
-                                          pose_gt.handle_visible[j]);
-          sum[j] = errors[i][j].rotation_deg + errors[i][j].translation_cm;
-        }
-        candidates[i] = ArgsortAscending(sum);
-      }
-      for (size_t d = 0; d < num_degree; ++d) {
-        for (size_t s = 0; s < num_shift; ++s) {
-          std::vector<int> gt_match(pose_num_gt, -1);
-          std::vector<int> pred_match(pose_num_pred, -1);
-          for (size_t i = 0; i < pose_num_pred; ++i) {
-            for (int j : candidates[i]) {
-              if (gt_match[j] > -1) continue;
-              if (errors[i][j].rotation_deg > degree_thresholds[d] ||
-                  errors[i][j].translation_cm > shift_thresholds[s]) {
-                continue;
-              }
-              gt_match[j] = static_cast<int>(i);
-              pred_match[i] = j;
-              break;
-            }
-          }
-          ApAccumulator& acc = pose_acc[c][d * num_shift + s];
-          for (size_t i = 0; i < pose_num_pred; ++i) {
-            acc.matched.push_back(pred_match[i] > -1);
-            acc.scores.push_back(pose_pred.scores[i]);
-          }
-          acc.num_gt += static_cast<int>(pose_num_gt);
+// Greedy IoU matching at every IoU threshold, accumulated into `acc` (one
+// per threshold). Returns the ground truth matched to each prediction
+// (-1: none), per threshold; `gt_match` gets the reverse.
+std::vector<std::vector<int>> MatchByIou(const ClassObjects& gt, const ClassObjects& pred, Category category,
+                                         const Thresholds& thresholds, IouMode iou_mode,
+                                         std::vector<ApAccumulator>& acc, std::vector<std::vector<int>>& gt_match) {
+  const size_t num_gt = gt.rts.size(), num_pred = pred.rts.size(), num_iou = thresholds.iou.size();
+  // IoU overlaps, stored in float32 as the reference does.
+  std::vector<std::vector<float>> overlaps(num_pred, std::vector<float>(num_gt));
+  for (size_t i = 0; i < num_pred; ++i) {
+    for (size_t j = 0; j < num_gt; ++j) {
+      overlaps[i][j] = static_cast<float>(SymmetricNocsBoxIoU(pred.rts[i], gt.rts[j], pred.sizes[i], gt.sizes[j],
+                                                              category, category, gt.handle_visible[j], iou_mode));
+    }
+  }
+  std::vector<std::vector<int>> pred_match(num_iou, std::vector<int>(num_pred, -1));
+  gt_match.assign(num_iou, std::vector<int>(num_gt, -1));
+  for (size_t t = 0; t < num_iou; ++t) {
+    const double threshold = thresholds.iou[t];
+    for (size_t i = 0; i < num_pred; ++i) {
+      for (int j : ArgsortDescendingLikeNumpy(overlaps[i])) {
+        if (overlaps[i][j] < 0.0f) break;  // no overlap defined
+        if (gt_match[t][j] > -1) continue;
+        const double iou = overlaps[i][j];
+        if (iou < threshold) break;
+        if (iou > threshold) {
+          gt_match[t][j] = static_cast<int>(i);
+          pred_match[t][i] = j;
+          break;
         }
       }
     }
+    Accumulate(pred_match[t], pred.scores, num_gt, acc[t]);
   }
+  return pred_match;
+}
 
-  // APs per class and their mean (sum, then divide, as np.mean); the
-  // appended 360/100 thresholds are dropped.
+// Greedy pose matching (candidates by rotation + translation error) at
+// every degree and shift threshold, accumulated into `acc`.
+void MatchByPose(const ClassObjects& gt, const ClassObjects& pred, Category category, const Thresholds& thresholds,
+                 std::vector<ApAccumulator>& acc) {
+  const size_t num_pred = pred.rts.size(), num_gt = gt.rts.size(), num_shift = thresholds.shift.size();
+  std::vector<std::vector<PoseError>> errors(num_pred, std::vector<PoseError>(num_gt));
+  std::vector<std::vector<int>> candidates(num_pred);
+  for (size_t i = 0; i < num_pred; ++i) {
+    std::vector<double> sum(num_gt);
+    for (size_t j = 0; j < num_gt; ++j) {
+      errors[i][j] = ComputePoseError(pred.rts[i], gt.rts[j], category, gt.handle_visible[j]);
+      sum[j] = errors[i][j].rotation_deg + errors[i][j].translation_cm;
+    }
+    candidates[i] = ArgsortAscending(sum);
+  }
+  for (size_t d = 0; d < thresholds.degree.size(); ++d) {
+    for (size_t s = 0; s < num_shift; ++s) {
+      std::vector<int> gt_match(num_gt, -1);
+      std::vector<int> pred_match(num_pred, -1);
+      for (size_t i = 0; i < num_pred; ++i) {
+        for (int j : candidates[i]) {
+          if (gt_match[j] > -1) continue;
+          if (errors[i][j].rotation_deg > thresholds.degree[d] || errors[i][j].translation_cm > thresholds.shift[s]) {
+            continue;
+          }
+          gt_match[j] = static_cast<int>(i);
+          pred_match[i] = j;
+          break;
+        }
+      }
+      Accumulate(pred_match, pred.scores, num_gt, acc[d * num_shift + s]);
+    }
+  }
+}
+
+// One frame's objects of one class: IoU matching, then pose matching among
+// the pairs matched at the pose IoU threshold.
+void EvaluateClass(const EvalFrame& frame, const CategoryInfo& info, const MapOptions& options,
+                   const Thresholds& thresholds, MapResult& result, Accumulators& acc) {
+  const Category category = info.category;
+  const int c = info.id - 1;
+  ClassObjects gt, pred;
+  GatherClass(frame, category, gt, pred);
+  result.num_gt[c] += static_cast<int>(gt.rts.size());
+  result.num_pred[c] += static_cast<int>(pred.rts.size());
+
+  std::vector<std::vector<int>> iou_gt_match;
+  const std::vector<std::vector<int>> iou_pred_match =
+      MatchByIou(gt, pred, category, thresholds, options.iou_mode, acc.iou[c], iou_gt_match);
+
+  const size_t pose_iou_index = thresholds.pose_iou_index;
+  ClassObjects pose_gt, pose_pred;
+  for (size_t i = 0; i < pred.rts.size(); ++i) {
+    if (options.use_matches_for_pose && iou_pred_match[pose_iou_index][i] < 0) continue;
+    pose_pred.rts.push_back(pred.rts[i]);
+    pose_pred.scores.push_back(pred.scores[i]);
+  }
+  for (size_t j = 0; j < gt.rts.size(); ++j) {
+    if (options.use_matches_for_pose && iou_gt_match[pose_iou_index][j] < 0) continue;
+    pose_gt.rts.push_back(gt.rts[j]);
+    pose_gt.handle_visible.push_back(gt.handle_visible[j]);
+  }
+  MatchByPose(pose_gt, pose_pred, category, thresholds, acc.pose[c]);
+}
+
+// APs per class and their mean (sum, then divide, as np.mean); the
+// appended 360/100 thresholds are dropped.
+void ComputeAps(const Accumulators& acc, const MapOptions& options, const Thresholds& thresholds, MapResult& result) {
+  const size_t num_iou = thresholds.iou.size(), num_shift = thresholds.shift.size();
   const size_t reported_degree = options.degree_thresholds.size();
   const size_t reported_shift = options.shift_thresholds_cm.size();
   result.iou_ap[kNumCategories].assign(num_iou, 0.0);
   result.pose_ap[kNumCategories].assign(reported_degree * reported_shift, 0.0);
   for (int c = 0; c < kNumCategories; ++c) {
     for (size_t t = 0; t < num_iou; ++t) {
-      result.iou_ap[c].push_back(ComputeAp(iou_acc[c][t]));
+      result.iou_ap[c].push_back(ComputeAp(acc.iou[c][t]));
       result.iou_ap[kNumCategories][t] += result.iou_ap[c][t];
     }
     for (size_t d = 0; d < reported_degree; ++d) {
       for (size_t s = 0; s < reported_shift; ++s) {
-        const double ap = ComputeAp(pose_acc[c][d * num_shift + s]);
+        const double ap = ComputeAp(acc.pose[c][d * num_shift + s]);
         result.pose_ap[c].push_back(ap);
         result.pose_ap[kNumCategories][d * reported_shift + s] += ap;
       }
@@ -315,6 +332,27 @@ MapResult ComputeMap(const std::vector<EvalFrame>& frames, const MapOptions& opt
   }
   for (double& ap : result.iou_ap[kNumCategories]) ap /= kNumCategories;
   for (double& ap : result.pose_ap[kNumCategories]) ap /= kNumCategories;
+}
+
+}  // namespace
+
+MapResult ComputeMap(const std::vector<EvalFrame>& frames, const MapOptions& options) {
+  options.Check();
+  const Thresholds thresholds = MatchThresholds(options);
+  MapResult result;
+  result.iou_thresholds = options.iou_thresholds;
+  result.degree_thresholds = options.degree_thresholds;
+  result.shift_thresholds_cm = options.shift_thresholds_cm;
+  Accumulators acc;
+  for (int c = 0; c < kNumCategories; ++c) {
+    acc.iou[c].resize(thresholds.iou.size());
+    acc.pose[c].resize(thresholds.degree.size() * thresholds.shift.size());
+  }
+  for (const EvalFrame& frame : frames) {
+    frame.Check();
+    for (const CategoryInfo& info : AllCategories()) EvaluateClass(frame, info, options, thresholds, result, acc);
+  }
+  ComputeAps(acc, options, thresholds, result);
   return result;
 }
 

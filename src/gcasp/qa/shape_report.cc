@@ -141,114 +141,115 @@ cv::Mat RenderSpheresThumbnail(const std::vector<Sphere>& spheres, int size) {
   return bgr;
 }
 
-ShapeReport RunShapeReport(const ShapeReportOptions& options) {
-  options.Check();
-  const ShapeModel model = ShapeModel::Load(options.model_dir);
-  ShapeReport report;
-  report.category = model.category();
-  const Category category = model.category();
-  const std::string synset(Info(category).shapenet_synset);
-  const ShapeEvalOptions& eval = options.eval;
-  const LatentCode mean = model.LatentMean();
-  const TriangleMesh mean_mesh = ExtractLatentMesh(model, mean, eval.mesh).mesh;
+namespace {
 
-  // Training shapes from their own latents.
+// Training shapes from their own latents.
+std::vector<ShapeReconstruction> EvaluateTraining(const ShapeModel& model, const ShapeReportOptions& options,
+                                                  const std::string& synset) {
+  std::vector<ShapeReconstruction> training;
   const auto& ids = model.training_shape_ids();
-  {
-    const int n = std::min<int>(options.num_training, static_cast<int>(ids.size()));
-    Progress progress("training shapes", static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      ShapeReconstruction r;
+  const int n = std::min<int>(options.num_training, static_cast<int>(ids.size()));
+  Progress progress("training shapes", static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    ShapeReconstruction r;
+    r.name = ids[static_cast<size_t>(i)];
+    try {
+      const TriangleMesh reference = ReadMesh(options.library_dir / synset / r.name / "model.obj");
+      r = CompareWithReference(model, model.TrainingLatent(i), reference, options.eval);
       r.name = ids[static_cast<size_t>(i)];
-      try {
-        const TriangleMesh reference = ReadMesh(options.library_dir / synset / r.name / "model.obj");
-        r = CompareWithReference(model, model.TrainingLatent(i), reference, eval);
-        r.name = ids[static_cast<size_t>(i)];
-      } catch (const std::exception& e) {
-        r.error = e.what();
-      }
-      report.training.push_back(std::move(r));
-      progress.Advance(1, ids[static_cast<size_t>(i)]);
+    } catch (const std::exception& e) {
+      r.error = e.what();
     }
+    training.push_back(std::move(r));
+    progress.Advance(1, ids[static_cast<size_t>(i)]);
   }
+  return training;
+}
 
-  // Held-out shapes by fitting; the mean shape against each.
-  if (!options.held_out_dir.empty()) {
-    const std::vector<std::string> held = ListLibraryShapes(options.held_out_dir, category, options.num_held_out, {"model.obj", "sdf_samples.bin"});
-    if (held.empty()) LOG(WARNING) << options.held_out_dir.string() << ": no held-out shapes of " << Name(category);
-    Progress progress("held-out shapes", held.size());
-    for (const std::string& id : held) {
-      ShapeReconstruction r, m;
-      try {
-        const fs::path dir = options.held_out_dir / synset / id;
-        const TriangleMesh reference = ReadMesh(dir / "model.obj");
-        const SdfSamples samples = ReadSdfSamples(dir / "sdf_samples.bin");
-        r = FitAndCompare(model, samples.points, samples.distances, reference, eval);
-        m.z = mean;
-        m.mesh = mean_mesh;
-        m.chamfer = SurfaceChamfer(mean_mesh, reference, eval.chamfer_points, eval.seed);
-      } catch (const std::exception& e) {
-        r.error = m.error = e.what();
-      }
-      r.name = m.name = id;
-      report.held_out.push_back(std::move(r));
-      report.mean_vs_held_out.push_back(std::move(m));
-      progress.Advance(1, id);
+// Held-out shapes by fitting; the mean shape (`mean`, meshed as
+// `mean_mesh`) against each.
+void EvaluateHeldOut(const ShapeModel& model, const ShapeReportOptions& options, const std::string& synset,
+                     const LatentCode& mean, const TriangleMesh& mean_mesh, ShapeReport& report) {
+  const Category category = model.category();
+  const ShapeEvalOptions& eval = options.eval;
+  const std::vector<std::string> held =
+      ListLibraryShapes(options.held_out_dir, category, options.num_held_out, {"model.obj", "sdf_samples.bin"});
+  if (held.empty()) LOG(WARNING) << options.held_out_dir.string() << ": no held-out shapes of " << Name(category);
+  Progress progress("held-out shapes", held.size());
+  for (const std::string& id : held) {
+    ShapeReconstruction r, m;
+    try {
+      const fs::path dir = options.held_out_dir / synset / id;
+      const TriangleMesh reference = ReadMesh(dir / "model.obj");
+      const SdfSamples samples = ReadSdfSamples(dir / "sdf_samples.bin");
+      r = FitAndCompare(model, samples.points, samples.distances, reference, eval);
+      m.z = mean;
+      m.mesh = mean_mesh;
+      m.chamfer = SurfaceChamfer(mean_mesh, reference, eval.chamfer_points, eval.seed);
+    } catch (const std::exception& e) {
+      r.error = m.error = e.what();
     }
+    r.name = m.name = id;
+    report.held_out.push_back(std::move(r));
+    report.mean_vs_held_out.push_back(std::move(m));
+    progress.Advance(1, id);
   }
+}
 
-  // Real objects: oriented into the NOCS frame by the coverage search, then
-  // fitted from surface points.
-  if (!options.real_data_dir.empty() && fs::exists(options.real_data_dir)) {
-    CoverageOptions coverage;
-    coverage.data_dir = options.real_data_dir;
-    coverage.categories = {category};
-    coverage.library_dir = options.library_dir;
-    coverage.count_per_category = options.real_orientation_shapes;
-    const std::vector<RealObject> reals = ReadRealObjects(coverage);
-    const std::vector<GeneratedSample> generated = MakeGeneratedSamples(category, coverage);
-    Progress progress("real objects", reals.size());
-    for (const RealObject& real : reals) {
-      ShapeReconstruction r;
-      try {
-        const CoverageMatch match = MatchRealObject(real, generated, coverage);
-        std::mt19937_64 rng(eval.seed);
-        const Eigen::Matrix3Xd surface =
-            match.real_nocs.Empty() ? match.real_points_nocs : match.real_nocs.SampleSurface(eval.chamfer_points, rng);
-        Eigen::Matrix3Xd fit_points = surface;
-        if (fit_points.cols() > 20000) fit_points = fit_points.leftCols(20000);
-        const LatentFitResult fit = FitLatentToSurface(model, fit_points.cast<float>(), eval.fit);
-        r.z = fit.z;
-        r.fit = fit.summary;
-        r.mesh = ExtractLatentMesh(model, fit.z, eval.mesh).mesh;
-        if (r.mesh.Empty()) {
-          r.error = "the decoded surface is empty";
-        } else {
-          std::mt19937_64 rng2(eval.seed + 1);
-          r.chamfer = ChamferDistance(r.mesh.SampleSurface(eval.chamfer_points, rng2), surface);
-        }
-      } catch (const std::exception& e) {
-        r.error = e.what();
-      }
-      r.name = real.name;
-      report.real.push_back(std::move(r));
-      progress.Advance(1, real.name);
+// One real object, oriented into the NOCS frame by the coverage search,
+// then fitted from surface points, into `r` (what is done when a step
+// throws stays there).
+void FitRealObject(const ShapeModel& model, const ShapeEvalOptions& eval, const RealObject& real,
+                   const std::vector<GeneratedSample>& generated, const CoverageOptions& coverage,
+                   ShapeReconstruction& r) {
+  const CoverageMatch match = MatchRealObject(real, generated, coverage);
+  std::mt19937_64 rng(eval.seed);
+  const Eigen::Matrix3Xd surface =
+      match.real_nocs.Empty() ? match.real_points_nocs : match.real_nocs.SampleSurface(eval.chamfer_points, rng);
+  // At most 20000 points (not `m = m.leftCols(n)`: the resize frees what it copies).
+  const Eigen::Matrix3Xd fit_points = surface.leftCols(std::min<Eigen::Index>(surface.cols(), 20000));
+  const LatentFitResult fit = FitLatentToSurface(model, fit_points.cast<float>(), eval.fit);
+  r.z = fit.z;
+  r.fit = fit.summary;
+  r.mesh = ExtractLatentMesh(model, fit.z, eval.mesh).mesh;
+  if (r.mesh.Empty()) {
+    r.error = "the decoded surface is empty";
+  } else {
+    std::mt19937_64 rng2(eval.seed + 1);
+    r.chamfer = ChamferDistance(r.mesh.SampleSurface(eval.chamfer_points, rng2), surface);
+  }
+}
+
+// Real objects of the model's category under options.real_data_dir.
+std::vector<ShapeReconstruction> EvaluateReal(const ShapeModel& model, const ShapeReportOptions& options) {
+  CoverageOptions coverage;
+  coverage.data_dir = options.real_data_dir;
+  coverage.categories = {model.category()};
+  coverage.library_dir = options.library_dir;
+  coverage.count_per_category = options.real_orientation_shapes;
+  const std::vector<RealObject> reals = ReadRealObjects(coverage);
+  const std::vector<GeneratedSample> generated = MakeGeneratedSamples(model.category(), coverage);
+  std::vector<ShapeReconstruction> real_fits;
+  Progress progress("real objects", reals.size());
+  for (const RealObject& real : reals) {
+    ShapeReconstruction r;
+    try {
+      FitRealObject(model, options.eval, real, generated, coverage, r);
+    } catch (const std::exception& e) {
+      r.error = e.what();
     }
-  } else if (!options.real_data_dir.empty()) {
-    report.skipped.push_back(options.real_data_dir.string() + " not found: real objects skipped");
+    r.name = real.name;
+    real_fits.push_back(std::move(r));
+    progress.Advance(1, real.name);
   }
+  return real_fits;
+}
 
-  // Sphere consistency over training latents.
-  {
-    std::vector<LatentCode> latents;
-    const int n = std::min<int>(options.num_consistency, static_cast<int>(ids.size()));
-    for (int i = 0; i < n; ++i) latents.push_back(model.TrainingLatent(i));
-    if (latents.size() >= 2) report.consistency = MeasureSphereConsistency(model, latents);
-  }
-
-  // report.json
+// report.json.
+void WriteReportJson(const ShapeModel& model, const ShapeReportOptions& options, const ShapeReport& report) {
+  const ShapeEvalOptions& eval = options.eval;
   nlohmann::json j;
-  j["category"] = std::string(Name(category));
+  j["category"] = std::string(Name(model.category()));
   j["model"] = options.model_dir.string();
   j["mesh_resolution"] = eval.mesh.resolution;
   j["chamfer_points"] = eval.chamfer_points;
@@ -272,71 +273,113 @@ ShapeReport RunShapeReport(const ShapeReportOptions& options) {
                              {"chance_identity_share", 1.0 / model.architecture().num_spheres}};
   j["skipped"] = report.skipped;
   WriteTextAtomically(options.output_dir / "report.json", j.dump(2) + "\n");
+}
 
-  // sheet.png: mean + random shapes; training pairs; held-out pairs; real.
-  const Eigen::Vector3d gt_color(0.85, 0.75, 0.6), model_color(0.65, 0.75, 0.9);
+const Eigen::Vector3d kGtColor(0.85, 0.75, 0.6), kModelColor(0.65, 0.75, 0.9);
+
+// Tiles of a contact sheet and the labels under them.
+struct Sheet {
   std::vector<cv::Mat> tiles;
   std::vector<std::string> labels;
-  tiles.push_back(Tile(mean_mesh, model_color));
-  labels.push_back("mean z");
-  {
-    std::mt19937_64 rng(options.eval.seed + 11);
-    for (int i = 0; i < options.num_random; ++i) {
-      const LatentCode z = SampleLatent(model, rng);
-      tiles.push_back(Tile(ExtractLatentMesh(model, z, eval.mesh).mesh, model_color));
-      labels.push_back("random " + std::to_string(i));
+};
+
+// Up to `max_pairs` pairs of tiles: the ground truth (from `lib`), then the
+// reconstruction with its chamfer distance.
+void AddPairs(const std::vector<ShapeReconstruction>& list, const std::string& kind, const fs::path& lib,
+              const std::string& synset, int max_pairs, Sheet& sheet) {
+  int added = 0;
+  for (const auto& r : list) {
+    if (added >= max_pairs) break;
+    if (!r.error.empty()) continue;
+    try {
+      sheet.tiles.push_back(Tile(ReadMesh(lib / synset / r.name / "model.obj"), kGtColor));
+    } catch (const std::exception&) {
+      continue;
     }
+    sheet.labels.push_back("gt " + r.name);
+    sheet.tiles.push_back(Tile(r.mesh, kModelColor));
+    char text[64];
+    std::snprintf(text, sizeof(text), "%s CD %.2f", kind.c_str(), r.chamfer * 1e3);
+    sheet.labels.push_back(text);
+    ++added;
   }
-  auto add_pairs = [&](const std::vector<ShapeReconstruction>& list, const std::string& kind, const fs::path& lib,
-                       int max_pairs) {
-    int added = 0;
-    for (const auto& r : list) {
-      if (added >= max_pairs) break;
-      if (!r.error.empty()) continue;
-      try {
-        tiles.push_back(Tile(ReadMesh(lib / synset / r.name / "model.obj"), gt_color));
-      } catch (const std::exception&) {
-        continue;
-      }
-      labels.push_back("gt " + r.name);
-      tiles.push_back(Tile(r.mesh, model_color));
-      char text[64];
-      std::snprintf(text, sizeof(text), "%s CD %.2f", kind.c_str(), r.chamfer * 1e3);
-      labels.push_back(text);
-      ++added;
-    }
-  };
-  add_pairs(report.training, "train", options.library_dir, 8);
-  if (!options.held_out_dir.empty()) add_pairs(report.held_out, "held-out", options.held_out_dir, 8);
+}
+
+// sheet.png: mean + random shapes; training pairs; held-out pairs; real.
+void WriteShapeSheet(const ShapeModel& model, const ShapeReportOptions& options, const std::string& synset,
+                     const TriangleMesh& mean_mesh, const ShapeReport& report) {
+  Sheet sheet;
+  sheet.tiles.push_back(Tile(mean_mesh, kModelColor));
+  sheet.labels.push_back("mean z");
+  std::mt19937_64 rng(options.eval.seed + 11);
+  for (int i = 0; i < options.num_random; ++i) {
+    const LatentCode z = SampleLatent(model, rng);
+    sheet.tiles.push_back(Tile(ExtractLatentMesh(model, z, options.eval.mesh).mesh, kModelColor));
+    sheet.labels.push_back("random " + std::to_string(i));
+  }
+  AddPairs(report.training, "train", options.library_dir, synset, 8, sheet);
+  if (!options.held_out_dir.empty()) AddPairs(report.held_out, "held-out", options.held_out_dir, synset, 8, sheet);
   for (const auto& r : report.real) {
     if (!r.error.empty()) continue;
-    tiles.push_back(Tile(r.mesh, model_color));
+    sheet.tiles.push_back(Tile(r.mesh, kModelColor));
     // The file name only, shortened to fit under the tile.
     std::string short_name = r.name.substr(r.name.rfind('/') + 1);
     if (short_name.size() > 18) short_name = short_name.substr(0, 17) + "~";
     char text[96];
     std::snprintf(text, sizeof(text), "%s CD %.2f", short_name.c_str(), r.chamfer * 1e3);
-    labels.push_back(text);
+    sheet.labels.push_back(text);
   }
-  WriteImageAtomically(options.output_dir / "sheet.png", MakeContactSheet(tiles, labels, 8));
+  WriteImageAtomically(options.output_dir / "sheet.png", MakeContactSheet(sheet.tiles, sheet.labels, 8));
+}
 
-  // spheres.png: 8 training shapes, mesh above spheres.
-  tiles.clear();
-  labels.clear();
+// spheres.png: 8 training shapes, mesh above spheres.
+void WriteSpheresSheet(const ShapeModel& model, const ShapeReportOptions& options, const ShapeReport& report) {
+  Sheet sheet;
   const int n_spheres = std::min<int>(8, static_cast<int>(report.training.size()));
   for (int pass = 0; pass < 2; ++pass) {
     for (int i = 0; i < n_spheres; ++i) {
       const auto& r = report.training[static_cast<size_t>(i)];
       if (pass == 0) {
-        tiles.push_back(Tile(r.mesh, model_color));
-        labels.push_back(r.name);
+        sheet.tiles.push_back(Tile(r.mesh, kModelColor));
+        sheet.labels.push_back(r.name);
       } else {
-        tiles.push_back(RenderSpheresThumbnail(model.Spheres(model.TrainingLatent(i))));
-        labels.push_back("g_c spheres");
+        sheet.tiles.push_back(RenderSpheresThumbnail(model.Spheres(model.TrainingLatent(i))));
+        sheet.labels.push_back("g_c spheres");
       }
     }
   }
-  if (!tiles.empty()) WriteImageAtomically(options.output_dir / "spheres.png", MakeContactSheet(tiles, labels, n_spheres));
+  if (!sheet.tiles.empty()) {
+    WriteImageAtomically(options.output_dir / "spheres.png", MakeContactSheet(sheet.tiles, sheet.labels, n_spheres));
+  }
+}
+
+}  // namespace
+
+ShapeReport RunShapeReport(const ShapeReportOptions& options) {
+  options.Check();
+  const ShapeModel model = ShapeModel::Load(options.model_dir);
+  ShapeReport report;
+  report.category = model.category();
+  const std::string synset(Info(model.category()).shapenet_synset);
+  const LatentCode mean = model.LatentMean();
+  const TriangleMesh mean_mesh = ExtractLatentMesh(model, mean, options.eval.mesh).mesh;
+
+  report.training = EvaluateTraining(model, options, synset);
+  if (!options.held_out_dir.empty()) EvaluateHeldOut(model, options, synset, mean, mean_mesh, report);
+  if (!options.real_data_dir.empty() && fs::exists(options.real_data_dir)) {
+    report.real = EvaluateReal(model, options);
+  } else if (!options.real_data_dir.empty()) {
+    report.skipped.push_back(options.real_data_dir.string() + " not found: real objects skipped");
+  }
+  // Sphere consistency over training latents.
+  std::vector<LatentCode> latents;
+  const int n = std::min<int>(options.num_consistency, static_cast<int>(model.training_shape_ids().size()));
+  for (int i = 0; i < n; ++i) latents.push_back(model.TrainingLatent(i));
+  if (latents.size() >= 2) report.consistency = MeasureSphereConsistency(model, latents);
+
+  WriteReportJson(model, options, report);
+  WriteShapeSheet(model, options, synset, mean_mesh, report);
+  WriteSpheresSheet(model, options, report);
   return report;
 }
 

@@ -280,67 +280,75 @@ TriangleMesh GeneratedMesh(const GeneratedSample& shape, const CoverageOptions& 
   return MeshShape(GenerateShape(shape.category, shape.seed), mesh_options).mesh;
 }
 
-CoverageMatch MatchRealObject(const RealObject& real, const std::vector<GeneratedSample>& generated,
-                              const CoverageOptions& options) {
-  options.Check();
-  std::vector<int> shapes;
-  for (int i = 0; i < static_cast<int>(generated.size()); ++i) {
-    if (generated[i].category == real.category) shapes.push_back(i);
-  }
-  if (shapes.empty()) {
-    throw std::invalid_argument("MatchRealObject: no generated " + std::string(Name(real.category)) + " shapes");
-  }
-  // Surface samples in the file frame, in random order (prefixes are random subsets).
-  std::mt19937_64 rng(options.seed ^ HashName(real.name));
-  const bool is_cloud = real.mesh.Empty();
-  if (is_cloud && real.points.cols() == 0) throw std::invalid_argument(real.name + ": neither mesh nor points");
-  const Eigen::Matrix3Xd& extent_points = is_cloud ? real.points : real.mesh.vertices;
-  Eigen::Matrix3Xd samples;
-  if (is_cloud) {
-    std::vector<int> order(real.points.cols());
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), rng);
-    if (static_cast<int>(order.size()) > options.num_samples) order.resize(options.num_samples);
-    samples.resize(3, static_cast<Eigen::Index>(order.size()));
-    for (size_t i = 0; i < order.size(); ++i) samples.col(static_cast<Eigen::Index>(i)) = real.points.col(order[i]);
-  } else {
-    samples = real.mesh.SampleSurface(options.num_samples, rng);
-  }
-  const int num_coarse = std::min<int>(options.num_coarse_samples, static_cast<int>(samples.cols()));
+namespace {
 
-  // Coarse pass: every (shape, axis-aligned rotation) on a subset.
+// What MatchRealObject compares: the real object's surface samples (file
+// frame, random order: prefixes are random subsets) against the generated
+// shapes of its category. Pair k is shape k / num_rotations under
+// rotation k % num_rotations.
+struct MatchInput {
+  const std::vector<GeneratedSample>& generated;
+  std::vector<int> shapes{};              // indices into `generated`
+  const Eigen::Matrix3Xd& extent_points;  // whose box the normalisation centres
+  Eigen::Matrix3Xd samples{};
+  int num_coarse = 0;                                // samples in the coarse passes
+  std::vector<Eigen::Matrix3Xf> coarse_generated{};  // per shape, num_coarse samples
   const std::vector<Eigen::Matrix3d>& rotations = AxisAlignedRotations();
-  const int num_rotations = static_cast<int>(rotations.size());
-  auto coarse_points = [&](const Eigen::Matrix3d& rotation) -> Eigen::Matrix3Xf {
+  int num_rotations = static_cast<int>(rotations.size());
+
+  const GeneratedSample& ShapeOf(int pair) const { return generated[shapes[pair / num_rotations]]; }
+  const Eigen::Matrix3d& RotationOf(int pair) const { return rotations[pair % num_rotations]; }
+  // The coarse subset of the samples in the NOCS frame under `rotation`.
+  Eigen::Matrix3Xf CoarsePoints(const Eigen::Matrix3d& rotation) const {
     return (NormalizationAfter(rotation, extent_points) * samples.leftCols(num_coarse)).cast<float>();
-  };
-  std::vector<Eigen::Matrix3Xf> coarse(num_rotations);
-  for (int r = 0; r < num_rotations; ++r) coarse[r] = coarse_points(rotations[r]);
-  std::vector<Eigen::Matrix3Xf> coarse_generated(shapes.size());
-  for (size_t i = 0; i < shapes.size(); ++i) {
-    coarse_generated[i] = generated[shapes[i]].samples.leftCols(num_coarse).cast<float>();
   }
-  const int num_pairs = static_cast<int>(shapes.size()) * num_rotations;
-  std::vector<double> coarse_cd(num_pairs);
+};
+
+// Surface samples of a real object: a random subset of its points, or
+// samples of its mesh.
+Eigen::Matrix3Xd SampleRealObject(const RealObject& real, const CoverageOptions& options) {
+  std::mt19937_64 rng(options.seed ^ HashName(real.name));
+  if (!real.mesh.Empty()) return real.mesh.SampleSurface(options.num_samples, rng);
+  std::vector<int> order(real.points.cols());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  if (static_cast<int>(order.size()) > options.num_samples) order.resize(options.num_samples);
+  Eigen::Matrix3Xd samples(3, static_cast<Eigen::Index>(order.size()));
+  for (size_t i = 0; i < order.size(); ++i) samples.col(static_cast<Eigen::Index>(i)) = real.points.col(order[i]);
+  return samples;
+}
+
+// Coarse pass: every (shape, axis-aligned rotation) pair on the coarse
+// subset; its distances go to `coarse_cd`. Returns the candidates: the best
+// pairs overall and the best pair of each variant.
+std::vector<int> CoarseCandidates(const MatchInput& in, const CoverageOptions& options,
+                                  std::vector<double>& coarse_cd) {
+  std::vector<Eigen::Matrix3Xf> coarse(in.num_rotations);
+  for (int r = 0; r < in.num_rotations; ++r) coarse[r] = in.CoarsePoints(in.rotations[r]);
+  const int num_pairs = static_cast<int>(in.shapes.size()) * in.num_rotations;
+  coarse_cd.assign(num_pairs, 0.0);
 #pragma omp parallel for schedule(dynamic, 8)
   for (int k = 0; k < num_pairs; ++k) {
-    coarse_cd[k] = BruteForceChamfer(coarse[k % num_rotations], coarse_generated[k / num_rotations]);
+    coarse_cd[k] = BruteForceChamfer(coarse[k % in.num_rotations], in.coarse_generated[k / in.num_rotations]);
   }
   std::vector<int> order(num_pairs);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return coarse_cd[a] < coarse_cd[b]; });
-  // Candidates: the best pairs overall and the best pair of each variant.
   std::vector<int> candidates(order.begin(), order.begin() + std::min(num_pairs, options.num_candidates));
   std::map<std::string, int> best_of_variant;
-  for (int k : order) best_of_variant.emplace(generated[shapes[k / num_rotations]].variant, k);
+  for (int k : order) best_of_variant.emplace(in.ShapeOf(k).variant, k);
   for (const auto& [variant, k] : best_of_variant) {
     if (std::find(candidates.begin(), candidates.end(), k) == candidates.end()) candidates.push_back(k);
   }
+  return candidates;
+}
 
-  // The yaw sweep where y is not a symmetry axis, on the coarse subset:
-  // each candidate keeps its best yaw.
+// The yaw sweep where y is not a symmetry axis, on the coarse subset: each
+// candidate's best yaw (0 where none beats the axis-aligned rotation).
+std::vector<double> BestYaws(const MatchInput& in, Category category, const CoverageOptions& options,
+                             const std::vector<int>& candidates, const std::vector<double>& coarse_cd) {
   std::vector<double> yaws = {0.0};
-  if (options.yaw_step_deg > 0.0 && !IsSymmetricAboutY(real.category, true)) {
+  if (options.yaw_step_deg > 0.0 && !IsSymmetricAboutY(category, true)) {
     for (double yaw = options.yaw_step_deg; yaw <= 45.0 + 1e-9; yaw += options.yaw_step_deg) {
       yaws.push_back(yaw);
       if (yaw < 45.0 - 1e-9) yaws.push_back(-yaw);
@@ -354,53 +362,68 @@ CoverageMatch MatchRealObject(const RealObject& real, const std::vector<Generate
       const int k = candidates[c];
       double best = coarse_cd[k];
       for (size_t y = 1; y < yaws.size(); ++y) {
-        const double cd = BruteForceChamfer(coarse_points(YawAboutY(yaws[y]) * rotations[k % num_rotations]),
-                                            coarse_generated[k / num_rotations]);
+        const double cd = BruteForceChamfer(in.CoarsePoints(YawAboutY(yaws[y]) * in.RotationOf(k)),
+                                            in.coarse_generated[k / in.num_rotations]);
         if (cd < best) best = cd, best_yaw[c] = yaws[y];
       }
     }
   }
-  // Fine pass: all samples, each candidate at its best yaw (and at 0).
-  struct Trial {
-    int candidate;
-    double yaw;
-    double cd = 0.0;
-  };
+  return best_yaw;
+}
+
+// A candidate (index into the candidates) at a yaw, and its distance.
+struct Trial {
+  int candidate;
+  double yaw;
+  double cd = 0.0;
+};
+
+// Fine pass: all samples, each candidate at its best yaw (and at 0).
+std::vector<Trial> FineTrials(const MatchInput& in, const std::vector<int>& candidates,
+                              const std::vector<double>& best_yaw) {
   std::vector<Trial> trials;
-  for (int c = 0; c < num_candidates; ++c) {
+  for (int c = 0; c < static_cast<int>(candidates.size()); ++c) {
     trials.push_back({c, 0.0});
     if (best_yaw[c] != 0.0) trials.push_back({c, best_yaw[c]});
   }
 #pragma omp parallel for schedule(dynamic, 1)
   for (int t = 0; t < static_cast<int>(trials.size()); ++t) {
     const int k = candidates[trials[t].candidate];
-    const Eigen::Matrix3d rotation = YawAboutY(trials[t].yaw) * rotations[k % num_rotations];
-    const Sim3d nocs_from_file = NormalizationAfter(rotation, extent_points);
-    trials[t].cd = BruteForceChamfer((nocs_from_file * samples).cast<float>(),
-                                     generated[shapes[k / num_rotations]].samples.cast<float>());
+    const Eigen::Matrix3d rotation = YawAboutY(trials[t].yaw) * in.RotationOf(k);
+    const Sim3d nocs_from_file = NormalizationAfter(rotation, in.extent_points);
+    trials[t].cd = BruteForceChamfer((nocs_from_file * in.samples).cast<float>(), in.ShapeOf(k).samples.cast<float>());
   }
-  // The reported distances: eval's ChamferDistance of each variant's best trial.
-  {
-    std::map<std::string, int> best_trial;
-    for (int t = 0; t < static_cast<int>(trials.size()); ++t) {
-      const std::string& variant = generated[shapes[candidates[trials[t].candidate] / num_rotations]].variant;
-      auto [it, inserted] = best_trial.emplace(variant, t);
-      if (!inserted && trials[t].cd < trials[it->second].cd) it->second = t;
-    }
-    std::vector<int> best(best_trial.size());
-    std::transform(best_trial.begin(), best_trial.end(), best.begin(), [](const auto& kv) { return kv.second; });
+  return trials;
+}
+
+// The reported distances: each variant's best trial, its distance eval's
+// ChamferDistance.
+std::vector<Trial> ExactBestOfVariants(const MatchInput& in, const std::vector<int>& candidates,
+                                       std::vector<Trial> trials) {
+  std::map<std::string, int> best_trial;
+  for (int t = 0; t < static_cast<int>(trials.size()); ++t) {
+    const std::string& variant = in.ShapeOf(candidates[trials[t].candidate]).variant;
+    auto [it, inserted] = best_trial.emplace(variant, t);
+    if (!inserted && trials[t].cd < trials[it->second].cd) it->second = t;
+  }
+  std::vector<int> best(best_trial.size());
+  std::transform(best_trial.begin(), best_trial.end(), best.begin(), [](const auto& kv) { return kv.second; });
 #pragma omp parallel for schedule(dynamic, 1)
-    for (int i = 0; i < static_cast<int>(best.size()); ++i) {
-      Trial& trial = trials[best[i]];
-      const int k = candidates[trial.candidate];
-      const Sim3d nocs_from_file =
-          NormalizationAfter(YawAboutY(trial.yaw) * rotations[k % num_rotations], extent_points);
-      trial.cd = ChamferDistance(nocs_from_file * samples, generated[shapes[k / num_rotations]].samples);
-    }
-    std::vector<Trial> exact;
-    for (int t : best) exact.push_back(trials[t]);
-    trials = std::move(exact);
+  for (int i = 0; i < static_cast<int>(best.size()); ++i) {
+    Trial& trial = trials[best[i]];
+    const int k = candidates[trial.candidate];
+    const Sim3d nocs_from_file = NormalizationAfter(YawAboutY(trial.yaw) * in.RotationOf(k), in.extent_points);
+    trial.cd = ChamferDistance(nocs_from_file * in.samples, in.ShapeOf(k).samples);
   }
+  std::vector<Trial> exact;
+  for (int t : best) exact.push_back(trials[t]);
+  return exact;
+}
+
+// The match of the best trial, with the distances per variant, both
+// one-sided terms and the real object in the NOCS frame.
+CoverageMatch BestMatch(const RealObject& real, const MatchInput& in, const std::vector<int>& candidates,
+                        const std::vector<Trial>& trials) {
   CoverageMatch match;
   match.name = real.name;
   match.source = real.source;
@@ -409,7 +432,7 @@ CoverageMatch MatchRealObject(const RealObject& real, const std::vector<Generate
   match.chamfer = std::numeric_limits<double>::infinity();
   for (const Trial& trial : trials) {
     const int k = candidates[trial.candidate];
-    const GeneratedSample& g = generated[shapes[k / num_rotations]];
+    const GeneratedSample& g = in.ShapeOf(k);
     auto [it, inserted] = match.chamfer_per_variant.emplace(g.variant, trial.cd);
     if (!inserted) it->second = std::min(it->second, trial.cd);
     if (trial.cd < match.chamfer) {
@@ -417,25 +440,48 @@ CoverageMatch MatchRealObject(const RealObject& real, const std::vector<Generate
       match.model_id = g.model_id;
       match.variant = g.variant;
       match.seed = g.seed;
-      match.axis_rotation = k % num_rotations;
+      match.axis_rotation = k % in.num_rotations;
       match.yaw_deg = trial.yaw;
     }
   }
-  const Eigen::Matrix3d rotation = YawAboutY(match.yaw_deg) * rotations[match.axis_rotation];
-  match.nocs_from_file = NormalizationAfter(rotation, extent_points);
-  {
-    const auto nearest = std::find_if(shapes.begin(), shapes.end(),
-                                      [&](int i) { return generated[i].model_id == match.model_id; });
-    const Eigen::Matrix3Xd real_nocs = match.nocs_from_file * samples;
-    match.real_to_generated = MeanSquaredNearestDistance(real_nocs, generated[*nearest].samples);
-    match.generated_to_real = MeanSquaredNearestDistance(generated[*nearest].samples, real_nocs);
-  }
-  if (is_cloud) {
+  const Eigen::Matrix3d rotation = YawAboutY(match.yaw_deg) * in.rotations[match.axis_rotation];
+  match.nocs_from_file = NormalizationAfter(rotation, in.extent_points);
+  const auto nearest = std::find_if(in.shapes.begin(), in.shapes.end(),
+                                    [&](int i) { return in.generated[i].model_id == match.model_id; });
+  const Eigen::Matrix3Xd real_nocs = match.nocs_from_file * in.samples;
+  match.real_to_generated = MeanSquaredNearestDistance(real_nocs, in.generated[*nearest].samples);
+  match.generated_to_real = MeanSquaredNearestDistance(in.generated[*nearest].samples, real_nocs);
+  if (real.mesh.Empty()) {
     match.real_points_nocs = match.nocs_from_file * real.points;
   } else {
     match.real_nocs = real.mesh.Transformed(match.nocs_from_file);
   }
   return match;
+}
+
+}  // namespace
+
+CoverageMatch MatchRealObject(const RealObject& real, const std::vector<GeneratedSample>& generated,
+                              const CoverageOptions& options) {
+  options.Check();
+  const bool is_cloud = real.mesh.Empty();
+  MatchInput in{.generated = generated, .extent_points = is_cloud ? real.points : real.mesh.vertices};
+  for (int i = 0; i < static_cast<int>(generated.size()); ++i) {
+    if (generated[i].category == real.category) in.shapes.push_back(i);
+  }
+  if (in.shapes.empty()) {
+    throw std::invalid_argument("MatchRealObject: no generated " + std::string(Name(real.category)) + " shapes");
+  }
+  if (is_cloud && real.points.cols() == 0) throw std::invalid_argument(real.name + ": neither mesh nor points");
+  in.samples = SampleRealObject(real, options);
+  in.num_coarse = std::min<int>(options.num_coarse_samples, static_cast<int>(in.samples.cols()));
+  for (int i : in.shapes) in.coarse_generated.push_back(generated[i].samples.leftCols(in.num_coarse).cast<float>());
+
+  std::vector<double> coarse_cd;
+  const std::vector<int> candidates = CoarseCandidates(in, options, coarse_cd);
+  const std::vector<double> best_yaw = BestYaws(in, real.category, options, candidates, coarse_cd);
+  const std::vector<Trial> trials = ExactBestOfVariants(in, candidates, FineTrials(in, candidates, best_yaw));
+  return BestMatch(real, in, candidates, trials);
 }
 
 CoverageResult RunCoverage(const CoverageOptions& options) {

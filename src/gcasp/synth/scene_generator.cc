@@ -265,18 +265,18 @@ double TextureSin(double x) {
   return t * (1.0 + t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0 - t2 / 5040.0)));
 }
 
-}  // namespace
+// ------------------------------------------------------------- frame stages
+// GenerateSceneFrame's stages, in the order they draw from the frame's
+// stream: each takes `rng` and makes its draws in the order they always had,
+// so that a seed's frames stay the same.
 
-SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int index,
-                                  const Intrinsics& intrinsics) {
-  options.Check();
-  intrinsics.Check();
-  std::mt19937_64 rng = FrameRng(seed, index);
-  SyntheticFrame out;
+// The room's table (top at y = 0), added with the floor and a wall.
+struct Table {
+  double half_x, half_z;
+};
 
-  // The table (top at y = 0), the floor and a wall.
+Table AddRoom(std::mt19937_64& rng, RayCaster& caster) {
   const double table_half_x = Uniform(rng, 0.4, 0.8), table_half_z = Uniform(rng, 0.35, 0.6);
-  RayCaster caster;
   caster.AddMesh(BoxMesh({2 * table_half_x, 0.03, 2 * table_half_z})
                      .Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, -0.015, 0})),
                  kTableId);
@@ -288,8 +288,84 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
                                         Eigen::Vector3d(wall_distance * std::sin(wall_angle), 1.0,
                                                         wall_distance * std::cos(wall_angle)))),
                  kWallId);
+  return {table_half_x, table_half_z};
+}
 
-  // Objects: category shapes, then distractors, placed without overlap.
+// Object k's shape, metric scale and colours: a category shape from the
+// pool or (`distractor`) a primitive. False when the drawn category has no
+// shapes in the pool.
+bool DrawObject(const ShapePool& pool, const SceneOptions& options, bool distractor, std::mt19937_64& rng, Placed& p,
+                double& scale) {
+  if (!distractor) {
+    p.category = static_cast<Category>(UniformInt(rng, 1, kNumCategories));
+    const std::vector<PooledShape>& shapes = pool.Of(p.category);
+    if (shapes.empty()) return false;
+    p.pooled = &shapes[UniformInt(rng, 0, static_cast<int>(shapes.size()) - 1)];
+    p.shape = p.pooled->shape;
+    scale = p.pooled->metric_diagonal_m * Uniform(rng, 1.0 - options.size_jitter, 1.0 + options.size_jitter);
+    p.color = CategoryColor(p.category, rng);
+    p.label_color = UniformVector(rng, Eigen::Vector3d::Constant(0.1), Eigen::Vector3d::Constant(1.0));
+    const double centre = Uniform(rng, -0.2, 0.1), half = Uniform(rng, 0.05, 0.2);
+    p.label_low = centre - half;
+    p.label_high = p.category == Category::kBottle || p.category == Category::kCan ? centre + half : centre - half;
+  } else {
+    const auto& distractors = pool.distractors();
+    p.shape = distractors[UniformInt(rng, 0, static_cast<int>(distractors.size()) - 1)];
+    scale = Uniform(rng, 0.05, 0.2);
+    p.color = UniformVector(rng, Eigen::Vector3d::Constant(0.05), Eigen::Vector3d::Constant(1.0));
+    p.label_low = p.label_high = 0;
+  }
+  return true;
+}
+
+// Orientation: upright with a random yaw, or tilted, or lying.
+Eigen::Matrix3d DrawOrientation(const SceneOptions& options, std::mt19937_64& rng) {
+  Eigen::Matrix3d rotation = Eigen::AngleAxisd(Uniform(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const double pose_draw = Uniform(rng, 0, 1);
+  if (pose_draw < options.lying_probability) {
+    const Eigen::Vector3d axis = Uniform(rng, 0, 1) < 0.5 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+    rotation = rotation * Eigen::AngleAxisd(M_PI / 2, axis).toRotationMatrix();
+  } else if (pose_draw < options.lying_probability + options.tilted_probability) {
+    const double a = Uniform(rng, 0, 2 * M_PI);
+    rotation =
+        rotation * Eigen::AngleAxisd(Uniform(rng, 10, 35) * kDegrees, Eigen::Vector3d(std::cos(a), 0, std::sin(a)))
+                       .toRotationMatrix();
+  }
+  return rotation;
+}
+
+// Rests `p` (its mesh scaled by `scale`, turned by `rotation`) on the table
+// where its footprint overlaps none of `footprints`, trying 60 spots; adds
+// its footprint. False when no spot was free.
+bool RestOnTable(const Table& table, double scale, const Eigen::Matrix3d& rotation, std::mt19937_64& rng,
+                 std::vector<std::pair<Eigen::Vector2d, double>>& footprints, Placed& p) {
+  const TriangleMesh* mesh = &p.shape->mesh();
+  // Resting height and footprint without rotating every vertex: with
+  // d = R^T y, a vertex's height is v.d and its squared horizontal
+  // distance from the axis |v|^2 - (v.d)^2.
+  const Eigen::Vector3d up_in_object = rotation.transpose() * Eigen::Vector3d::UnitY();
+  const Eigen::RowVectorXd heights = up_in_object.transpose() * mesh->vertices;
+  const double lowest = scale * heights.minCoeff();
+  const double radius =
+      scale * std::sqrt(std::max(0.0, (mesh->vertices.colwise().squaredNorm() - heights.cwiseAbs2()).maxCoeff()));
+  bool ok = false;
+  Eigen::Vector2d xz;
+  for (int attempt = 0; attempt < 60 && !ok; ++attempt) {
+    const double z = Uniform(rng, -0.75, 0.75) * (table.half_z - radius);  // z first (see Uniform)
+    xz = Eigen::Vector2d(Uniform(rng, -0.75, 0.75) * (table.half_x - radius), z);
+    ok = radius < std::min(table.half_x, table.half_z);
+    for (const auto& [c, r] : footprints) ok = ok && (c - xz).norm() > r + radius + 0.01;
+  }
+  if (!ok) return false;
+  footprints.push_back({xz, radius});
+  p.world_from_object = Sim3d(scale, rotation, Eigen::Vector3d(xz.x(), -lowest, xz.y()));
+  return true;
+}
+
+// Objects: category shapes, then distractors, placed without overlap.
+// Instance ids are 1 + the draw index, with gaps where placement failed.
+std::vector<Placed> PlaceObjects(const ShapePool& pool, const SceneOptions& options, const Table& table,
+                                 std::mt19937_64& rng) {
   const int num_objects = UniformInt(rng, options.min_objects, options.max_objects);
   const int num_distractors = UniformInt(rng, 0, options.max_distractors);
   std::vector<Placed> placed;
@@ -299,73 +375,42 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     Placed p{};
     p.instance_id = k + 1;
     p.distractor = distractor;
-    const TriangleMesh* mesh;
     double scale;
-    if (!distractor) {
-      p.category = static_cast<Category>(UniformInt(rng, 1, kNumCategories));
-      const std::vector<PooledShape>& shapes = pool.Of(p.category);
-      if (shapes.empty()) continue;
-      p.pooled = &shapes[UniformInt(rng, 0, static_cast<int>(shapes.size()) - 1)];
-      p.shape = p.pooled->shape;
-      mesh = &p.shape->mesh();
-      scale = p.pooled->metric_diagonal_m * Uniform(rng, 1.0 - options.size_jitter, 1.0 + options.size_jitter);
-      p.color = CategoryColor(p.category, rng);
-      p.label_color = UniformVector(rng, Eigen::Vector3d::Constant(0.1), Eigen::Vector3d::Constant(1.0));
-      const double centre = Uniform(rng, -0.2, 0.1), half = Uniform(rng, 0.05, 0.2);
-      p.label_low = centre - half;
-      p.label_high = p.category == Category::kBottle || p.category == Category::kCan ? centre + half : centre - half;
-    } else {
-      const auto& distractors = pool.distractors();
-      p.shape = distractors[UniformInt(rng, 0, static_cast<int>(distractors.size()) - 1)];
-      mesh = &p.shape->mesh();
-      scale = Uniform(rng, 0.05, 0.2);
-      p.color = UniformVector(rng, Eigen::Vector3d::Constant(0.05), Eigen::Vector3d::Constant(1.0));
-      p.label_low = p.label_high = 0;
-    }
-    // Orientation: upright with a random yaw, or tilted, or lying.
-    Eigen::Matrix3d rotation = Eigen::AngleAxisd(Uniform(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitY()).toRotationMatrix();
-    const double pose_draw = Uniform(rng, 0, 1);
-    if (pose_draw < options.lying_probability) {
-      const Eigen::Vector3d axis = Uniform(rng, 0, 1) < 0.5 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
-      rotation = rotation * Eigen::AngleAxisd(M_PI / 2, axis).toRotationMatrix();
-    } else if (pose_draw < options.lying_probability + options.tilted_probability) {
-      const double a = Uniform(rng, 0, 2 * M_PI);
-      rotation = rotation * Eigen::AngleAxisd(Uniform(rng, 10, 35) * kDegrees,
-                                              Eigen::Vector3d(std::cos(a), 0, std::sin(a))).toRotationMatrix();
-    }
-    // Resting height and footprint without rotating every vertex: with
-    // d = R^T y, a vertex's height is v.d and its squared horizontal
-    // distance from the axis |v|^2 - (v.d)^2.
-    const Eigen::Vector3d up_in_object = rotation.transpose() * Eigen::Vector3d::UnitY();
-    const Eigen::RowVectorXd heights = up_in_object.transpose() * mesh->vertices;
-    const double lowest = scale * heights.minCoeff();
-    const double radius =
-        scale * std::sqrt(std::max(0.0, (mesh->vertices.colwise().squaredNorm() - heights.cwiseAbs2()).maxCoeff()));
-    bool ok = false;
-    Eigen::Vector2d xz;
-    for (int attempt = 0; attempt < 60 && !ok; ++attempt) {
-      const double z = Uniform(rng, -0.75, 0.75) * (table_half_z - radius);  // z first (see Uniform)
-      xz = Eigen::Vector2d(Uniform(rng, -0.75, 0.75) * (table_half_x - radius), z);
-      ok = radius < std::min(table_half_x, table_half_z);
-      for (const auto& [c, r] : footprints) ok = ok && (c - xz).norm() > r + radius + 0.01;
-    }
-    if (!ok) continue;
-    footprints.push_back({xz, radius});
-    p.world_from_object = Sim3d(scale, rotation, Eigen::Vector3d(xz.x(), -lowest, xz.y()));
-    placed.push_back(p);
+    if (!DrawObject(pool, options, distractor, rng, p, scale)) continue;
+    const Eigen::Matrix3d rotation = DrawOrientation(options, rng);
+    if (RestOnTable(table, scale, rotation, rng, footprints, p)) placed.push_back(p);
   }
-  for (const Placed& p : placed) caster.AddInstance(p.shape, p.world_from_object, p.instance_id);
-  caster.Commit();
-  if (placed.empty()) throw std::runtime_error("scene " + std::to_string(index) + ": nothing could be placed");
+  return placed;
+}
 
-  // Camera: look at the objects from a random direction, with a small roll;
-  // retry until some category object is visible.
+// Category objects with more than 200 pixels in `ids`.
+int CountVisibleObjects(const cv::Mat& ids, const std::vector<Placed>& placed) {
+  // Pixels per id in one pass over the id image.
+  std::vector<int> pixels;
+  for (int v = 0; v < ids.rows; ++v) {
+    const int32_t* row = ids.ptr<int32_t>(v);
+    for (int u = 0; u < ids.cols; ++u) {
+      if (row[u] < 0) continue;
+      if (row[u] >= static_cast<int>(pixels.size())) pixels.resize(row[u] + 1, 0);
+      ++pixels[row[u]];
+    }
+  }
+  int visible = 0;
+  for (const Placed& p : placed) {
+    visible += !p.distractor && p.instance_id < static_cast<int>(pixels.size()) && pixels[p.instance_id] > 200;
+  }
+  return visible;
+}
+
+// Camera: look at the objects from a random direction, with a small roll;
+// retry (8 times at most) until some category object is visible. Sets
+// `camera_from_world`; returns its render.
+DepthImages PlaceCamera(const RayCaster& caster, const std::vector<Placed>& placed, const SceneOptions& options,
+                        const Intrinsics& intrinsics, const Eigen::Matrix3Xd& unit_rays, std::mt19937_64& rng,
+                        Sim3d& camera_from_world) {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const Placed& p : placed) centroid += p.world_from_object.translation;
   centroid /= static_cast<double>(placed.size());
-  // Each pixel's unit ray (camera frame), for the renders, the shading and
-  // the sensor.
-  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
   DepthImages images;
   for (int attempt = 0; attempt < 8; ++attempt) {
     const double distance = Uniform(rng, options.min_camera_distance_m, options.max_camera_distance_m);
@@ -376,53 +421,76 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
                                                                     std::cos(elevation) * std::cos(azimuth));
     const Sim3d roll(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(Uniform(rng, -5, 5) * kDegrees, Eigen::Vector3d::UnitZ())),
                      Eigen::Vector3d::Zero());
-    out.camera_from_world = roll * CameraLookAt(eye, target);
-    images = caster.Render(intrinsics, out.camera_from_world, unit_rays);
-    // Pixels per id in one pass over the id image.
-    std::vector<int> pixels;
-    for (int v = 0; v < images.ids.rows; ++v) {
-      const int32_t* row = images.ids.ptr<int32_t>(v);
-      for (int u = 0; u < images.ids.cols; ++u) {
-        if (row[u] < 0) continue;
-        if (row[u] >= static_cast<int>(pixels.size())) pixels.resize(row[u] + 1, 0);
-        ++pixels[row[u]];
-      }
-    }
-    int visible = 0;
-    for (const Placed& p : placed) {
-      visible += !p.distractor && p.instance_id < static_cast<int>(pixels.size()) && pixels[p.instance_id] > 200;
-    }
-    if (visible > 0) break;
+    camera_from_world = roll * CameraLookAt(eye, target);
+    images = caster.Render(intrinsics, camera_from_world, unit_rays);
+    if (CountVisibleObjects(images.ids, placed) > 0) break;
   }
+  return images;
+}
 
-  // Images.
-  RgbdFrame& frame = out.frame;
-  frame.intrinsics = intrinsics;
-  const int w = intrinsics.width, h = intrinsics.height;
-  out.depth_clean_m = images.depth_m.clone();
-  frame.instance_ids = cv::Mat(h, w, CV_32S, cv::Scalar(kNoInstance));
-  out.nocs_coord = cv::Mat(h, w, CV_32FC3, cv::Scalar::all(0));
-  cv::Mat color(h, w, CV_32FC3, cv::Scalar::all(0));
-  // Instance ids are 1 + the draw index, with gaps where placement failed.
+// The placed objects by instance id (null in the gaps), with their
+// object_from_world transforms.
+struct ObjectsById {
+  std::vector<const Placed*> placed;
+  std::vector<Sim3d> object_from_world;
   int max_id = 0;
-  for (const Placed& p : placed) max_id = std::max(max_id, p.instance_id);
-  std::vector<const Placed*> by_id(max_id + 1, nullptr);
-  for (const Placed& p : placed) by_id[p.instance_id] = &p;
-  std::vector<Sim3d> object_from_world(max_id + 1);
-  for (const Placed& p : placed) object_from_world[p.instance_id] = p.world_from_object.Inverse();
+};
+
+ObjectsById IndexById(const std::vector<Placed>& placed) {
+  ObjectsById index;
+  for (const Placed& p : placed) index.max_id = std::max(index.max_id, p.instance_id);
+  index.placed.assign(index.max_id + 1, nullptr);
+  for (const Placed& p : placed) index.placed[p.instance_id] = &p;
+  index.object_from_world.resize(index.max_id + 1);
+  for (const Placed& p : placed) index.object_from_world[p.instance_id] = p.world_from_object.Inverse();
+  return index;
+}
+
+// The light and the background's colours.
+struct Lighting {
+  Eigen::Vector3d light_in_camera;
+  double ambient, exposure;
+  Eigen::Vector3d table_color, floor_color, wall_color;
+  double grain;  // the table texture's frequency
+};
+
+Lighting DrawLighting(const Sim3d& camera_from_world, std::mt19937_64& rng) {
+  Lighting l;
   const double light_z = Uniform(rng, -0.6, 0.6);  // z first (see Uniform)
   const Eigen::Vector3d light_in_world = Eigen::Vector3d(Uniform(rng, -0.6, 0.6), 1.0, light_z).normalized();
-  const Eigen::Vector3d light_in_camera = out.camera_from_world.RotationMatrix() * light_in_world;
-  const double ambient = Uniform(rng, 0.25, 0.45), exposure = Uniform(rng, 0.85, 1.15);
-  const Eigen::Vector3d table_color = UniformVector(rng, {0.35, 0.3, 0.25}, {0.85, 0.7, 0.6});
-  const Eigen::Vector3d floor_color = UniformVector(rng, {0.2, 0.2, 0.2}, {0.5, 0.45, 0.4});
-  const Eigen::Vector3d wall_color = UniformVector(rng, {0.6, 0.6, 0.6}, {0.95, 0.95, 0.9});
-  const double grain = Uniform(rng, 20, 60);
+  l.light_in_camera = camera_from_world.RotationMatrix() * light_in_world;
+  l.ambient = Uniform(rng, 0.25, 0.45), l.exposure = Uniform(rng, 0.85, 1.15);
+  l.table_color = UniformVector(rng, {0.35, 0.3, 0.25}, {0.85, 0.7, 0.6});
+  l.floor_color = UniformVector(rng, {0.2, 0.2, 0.2}, {0.5, 0.45, 0.4});
+  l.wall_color = UniformVector(rng, {0.6, 0.6, 0.6}, {0.95, 0.95, 0.9});
+  l.grain = Uniform(rng, 20, 60);
+  return l;
+}
+
+// One visible pixel's colour: `albedo` lit by the light (Lambert and a
+// Blinn-Phong highlight of weight `specular`), seen along `view`.
+Eigen::Vector3d ShadePixel(const Lighting& l, const Eigen::Vector3d& albedo, double specular,
+                           const Eigen::Vector3d& normal, const Eigen::Vector3d& view) {
+  const double diffuse = std::max(0.0, normal.dot(l.light_in_camera));
+  const Eigen::Vector3d half = (l.light_in_camera + view).normalized();
+  // Blinn-Phong highlight, exponent 32 by repeated squaring (pow is costly here).
+  double h1 = std::max(0.0, normal.dot(half));
+  h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1;
+  const double highlight = specular * h1;
+  return l.exposure * (albedo * (l.ambient + (1.0 - l.ambient) * diffuse) + Eigen::Vector3d::Constant(highlight));
+}
+
+// Shading: the linear colour image (CV_32FC3, not yet blurred or noisy);
+// fills the exact instance ids and the objects' NOCS coordinates of `out`.
+cv::Mat ShadeImage(const DepthImages& images, const ObjectsById& objects, const Lighting& l,
+                   const Eigen::Matrix3Xd& unit_rays, SyntheticFrame& out) {
+  const int w = out.frame.instance_ids.cols, h = out.frame.instance_ids.rows;
+  cv::Mat color(h, w, CV_32FC3, cv::Scalar::all(0));
   for (int v = 0; v < h; ++v) {
     const int32_t* ids_row = images.ids.ptr<int32_t>(v);
     const cv::Vec3f* points_row = images.points_in_world.ptr<cv::Vec3f>(v);
     const cv::Vec3f* normals_row = images.normals_in_camera.ptr<cv::Vec3f>(v);
-    int32_t* instance_row = frame.instance_ids.ptr<int32_t>(v);
+    int32_t* instance_row = out.frame.instance_ids.ptr<int32_t>(v);
     cv::Vec3f* coord_row = out.nocs_coord.ptr<cv::Vec3f>(v);
     cv::Vec3f* color_row = color.ptr<cv::Vec3f>(v);
     for (int u = 0; u < w; ++u) {
@@ -437,15 +505,16 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
       Eigen::Vector3d albedo;
       double specular = 0.0;
       if (id == kTableId) {
-        albedo = table_color * (0.85 + 0.15 * TextureSin(grain * p_world.x() + 3.0 * TextureSin(7.0 * p_world.z())));
+        albedo =
+            l.table_color * (0.85 + 0.15 * TextureSin(l.grain * p_world.x() + 3.0 * TextureSin(7.0 * p_world.z())));
       } else if (id == kFloorId) {
-        albedo = floor_color;
+        albedo = l.floor_color;
       } else if (id == kWallId) {
-        albedo = wall_color;
+        albedo = l.wall_color;
       } else {
-        const Placed& p = *by_id[id];
+        const Placed& p = *objects.placed[id];
         instance_row[u] = id;
-        const Eigen::Vector3d in_object = object_from_world[id] * p_world;
+        const Eigen::Vector3d in_object = objects.object_from_world[id] * p_world;
         if (!p.distractor) {
           const Eigen::Vector3d c = in_object + Eigen::Vector3d::Constant(0.5);
           coord_row[u] = cv::Vec3f(c.x(), c.y(), c.z());
@@ -453,129 +522,177 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
         albedo = in_object.y() > p.label_low && in_object.y() < p.label_high ? p.label_color : p.color;
         specular = p.distractor ? 0.1 : 0.35;
       }
-      const double diffuse = std::max(0.0, normal.dot(light_in_camera));
-      const Eigen::Vector3d half = (light_in_camera + view).normalized();
-      // Blinn-Phong highlight, exponent 32 by repeated squaring (pow is costly here).
-      double h1 = std::max(0.0, normal.dot(half));
-      h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1, h1 *= h1;
-      const double highlight = specular * h1;
-      const Eigen::Vector3d rgb = exposure * (albedo * (ambient + (1.0 - ambient) * diffuse) + Eigen::Vector3d::Constant(highlight));
+      const Eigen::Vector3d rgb = ShadePixel(l, albedo, specular, normal, view);
       color_row[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
     }
   }
-  // Camera noise and a slight blur.
+  return color;
+}
+
+// Camera noise and a slight blur; the 8-bit colour image.
+cv::Mat ApplyCameraNoise(cv::Mat color, std::mt19937_64& rng) {
   cv::GaussianBlur(color, color, cv::Size(3, 3), 0.6);
-  cv::Mat noise(h, w, CV_32FC3);
+  cv::Mat noise(color.rows, color.cols, CV_32FC3);
   cv::RNG noise_rng(rng());  // local, so frames do not share OpenCV's global stream
   noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.01);
   color += noise;
-  color.convertTo(frame.color, CV_8UC3, 255.0);
+  cv::Mat color8;
+  color.convertTo(color8, CV_8UC3, 255.0);
+  return color8;
+}
 
-  // The depth sensor.
-  frame.depth_m = out.depth_clean_m.clone();
-  if (options.sensor.enabled) {
-    const SensorModelOptions& s = options.sensor;
-    // Per-pixel draws from OpenCV's multiply-with-carry generator, seeded
-    // from the frame's stream: its Ziggurat normals cost a fraction of
-    // std::normal_distribution's.
-    cv::RNG pixel_rng(rng());
-    const double cos_grazing_start = std::cos(s.grazing_start_deg * kDegrees);
-    cv::Mat noisy = frame.depth_m.clone();
-    for (int v = 0; v < h; ++v) {
-      const float* clean_row = out.depth_clean_m.ptr<float>(v);
-      const float* clean_above = out.depth_clean_m.ptr<float>(std::max(v - 1, 0));
-      const float* clean_below = out.depth_clean_m.ptr<float>(std::min(v + 1, h - 1));
-      const cv::Vec3f* normals_row = images.normals_in_camera.ptr<cv::Vec3f>(v);
-      float* noisy_row = noisy.ptr<float>(v);
-      for (int u = 0; u < w; ++u) {
-        const float z = clean_row[u];
-        if (z <= 0.0f) continue;
-        // Grazing angle.
-        const cv::Vec3f nc = normals_row[u];
-        const Eigen::Vector3d ray = unit_rays.col(static_cast<Eigen::Index>(v) * w + u);
-        const double cosine = std::min(1.0, std::abs(ray.dot(Eigen::Vector3d(nc[0], nc[1], nc[2]))));
-        double p_grazing = 0.0;
-        if (cosine < cos_grazing_start) {  // acos only where it matters
-          const double angle = std::acos(cosine) / kDegrees;
-          p_grazing = std::clamp((angle - s.grazing_start_deg) / (s.grazing_end_deg - s.grazing_start_deg), 0.0, 1.0);
-        }
-        // Depth edge: a 4-neighbour without depth or beyond the jump.
-        auto far_from = [&](float zn) { return zn <= 0.0f || std::abs(zn - z) > s.edge_jump_m; };
-        const bool edge = (u + 1 < w && far_from(clean_row[u + 1])) || (u > 0 && far_from(clean_row[u - 1])) ||
-                          (v + 1 < h && far_from(clean_below[u])) || (v > 0 && far_from(clean_above[u]));
-        const double drop = 1.0 - (1.0 - p_grazing) * (1.0 - (edge ? s.edge_dropout : 0.0));
-        if (drop > 0.0 && pixel_rng.uniform(0.0, 1.0) < drop) {
-          noisy_row[u] = 0.0f;
-          continue;
-        }
-        const double sigma = s.noise_base_m + s.noise_quadratic * (z - s.noise_z0_m) * (z - s.noise_z0_m);
-        double noisy_z = z + pixel_rng.gaussian(sigma);
-        if (noisy_z < s.min_depth_m || noisy_z > s.max_depth_m) noisy_z = 0.0;
-        // Millimetre quantisation, as the uint16 file stores it.
-        noisy_row[u] = static_cast<float>(std::round(noisy_z * kMillimetresPerMetre) / kMillimetresPerMetre);
-      }
-    }
-    const int holes = UniformInt(rng, 0, s.max_holes);
-    for (int k = 0; k < holes; ++k) {
-      // Last argument first (see Uniform).
-      const int centre_v = UniformInt(rng, 0, h - 1);
-      const cv::Point centre(UniformInt(rng, 0, w - 1), centre_v);
-      const int axis_v = static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px));
-      const cv::Size axes(static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px)), axis_v);
-      cv::ellipse(noisy, centre, axes, Uniform(rng, 0, 180), 0, 360, cv::Scalar(0), cv::FILLED);
-    }
-    frame.depth_m = noisy;
+// The chance that the sensor returns no depth at a pixel seen at `cosine`
+// (|ray . normal|) for its grazing angle, from 0 at grazing_start_deg to 1
+// at grazing_end_deg.
+double GrazingDropout(const SensorModelOptions& s, double cos_grazing_start, double cosine) {
+  double p_grazing = 0.0;
+  if (cosine < cos_grazing_start) {  // acos only where it matters
+    const double angle = std::acos(cosine) / kDegrees;
+    p_grazing = std::clamp((angle - s.grazing_start_deg) / (s.grazing_end_deg - s.grazing_start_deg), 0.0, 1.0);
   }
+  return p_grazing;
+}
 
-  // Per-instance pixel counts and boxes in one pass; the mask work below is
-  // done on those boxes only.
-  std::vector<int> pixel_count(max_id + 1, 0);
-  std::vector<cv::Rect> box_of(max_id + 1);
-  {
-    std::vector<int> u0(max_id + 1, w), v0(max_id + 1, h), u1(max_id + 1, -1), v1(max_id + 1, -1);
-    for (int v = 0; v < h; ++v) {
-      const int32_t* row = frame.instance_ids.ptr<int32_t>(v);
-      for (int u = 0; u < w; ++u) {
-        const int id = row[u];
-        if (id < 0) continue;
-        ++pixel_count[id];
-        u0[id] = std::min(u0[id], u), u1[id] = std::max(u1[id], u);
-        v0[id] = std::min(v0[id], v), v1[id] = std::max(v1[id], v);
+// The sensor's per-pixel model on the clean depth: dropout at grazing
+// angles and depth edges, depth-dependent noise, range limits and
+// millimetre quantisation.
+cv::Mat ApplyPixelNoise(const cv::Mat& clean, const cv::Mat& normals_in_camera, const Eigen::Matrix3Xd& unit_rays,
+                        const SensorModelOptions& s, std::mt19937_64& rng) {
+  const int w = clean.cols, h = clean.rows;
+  // Per-pixel draws from OpenCV's multiply-with-carry generator, seeded
+  // from the frame's stream: its Ziggurat normals cost a fraction of
+  // std::normal_distribution's.
+  cv::RNG pixel_rng(rng());
+  const double cos_grazing_start = std::cos(s.grazing_start_deg * kDegrees);
+  cv::Mat noisy = clean.clone();
+  for (int v = 0; v < h; ++v) {
+    const float* clean_row = clean.ptr<float>(v);
+    const float* clean_above = clean.ptr<float>(std::max(v - 1, 0));
+    const float* clean_below = clean.ptr<float>(std::min(v + 1, h - 1));
+    const cv::Vec3f* normals_row = normals_in_camera.ptr<cv::Vec3f>(v);
+    float* noisy_row = noisy.ptr<float>(v);
+    for (int u = 0; u < w; ++u) {
+      const float z = clean_row[u];
+      if (z <= 0.0f) continue;
+      const cv::Vec3f nc = normals_row[u];
+      const Eigen::Vector3d ray = unit_rays.col(static_cast<Eigen::Index>(v) * w + u);
+      const double cosine = std::min(1.0, std::abs(ray.dot(Eigen::Vector3d(nc[0], nc[1], nc[2]))));
+      const double p_grazing = GrazingDropout(s, cos_grazing_start, cosine);
+      // Depth edge: a 4-neighbour without depth or beyond the jump.
+      auto far_from = [&](float zn) { return zn <= 0.0f || std::abs(zn - z) > s.edge_jump_m; };
+      const bool edge = (u + 1 < w && far_from(clean_row[u + 1])) || (u > 0 && far_from(clean_row[u - 1])) ||
+                        (v + 1 < h && far_from(clean_below[u])) || (v > 0 && far_from(clean_above[u]));
+      const double drop = 1.0 - (1.0 - p_grazing) * (1.0 - (edge ? s.edge_dropout : 0.0));
+      if (drop > 0.0 && pixel_rng.uniform(0.0, 1.0) < drop) {
+        noisy_row[u] = 0.0f;
+        continue;
       }
-    }
-    for (int id = 0; id <= max_id; ++id) {
-      if (pixel_count[id] > 0) box_of[id] = cv::Rect(u0[id], v0[id], u1[id] - u0[id] + 1, v1[id] - v0[id] + 1);
+      const double sigma = s.noise_base_m + s.noise_quadratic * (z - s.noise_z0_m) * (z - s.noise_z0_m);
+      double noisy_z = z + pixel_rng.gaussian(sigma);
+      if (noisy_z < s.min_depth_m || noisy_z > s.max_depth_m) noisy_z = 0.0;
+      // Millimetre quantisation, as the uint16 file stores it.
+      noisy_row[u] = static_cast<float>(std::round(noisy_z * kMillimetresPerMetre) / kMillimetresPerMetre);
     }
   }
-  const cv::Rect image_rect(0, 0, w, h);
+  return noisy;
+}
 
-  // Imperfect masks.
-  out.imperfect_ids = cv::Mat(h, w, CV_32S, cv::Scalar(kNoInstance));
+// The depth sensor: the per-pixel model, then elliptical holes.
+cv::Mat ApplySensorModel(const cv::Mat& clean, const cv::Mat& normals_in_camera, const Eigen::Matrix3Xd& unit_rays,
+                         const SensorModelOptions& s, std::mt19937_64& rng) {
+  const int w = clean.cols, h = clean.rows;
+  cv::Mat noisy = ApplyPixelNoise(clean, normals_in_camera, unit_rays, s, rng);
+  const int holes = UniformInt(rng, 0, s.max_holes);
+  for (int k = 0; k < holes; ++k) {
+    // Last argument first (see Uniform).
+    const int centre_v = UniformInt(rng, 0, h - 1);
+    const cv::Point centre(UniformInt(rng, 0, w - 1), centre_v);
+    const int axis_v = static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px));
+    const cv::Size axes(static_cast<int>(Uniform(rng, s.hole_radius_min_px, s.hole_radius_max_px)), axis_v);
+    cv::ellipse(noisy, centre, axes, Uniform(rng, 0, 180), 0, 360, cv::Scalar(0), cv::FILLED);
+  }
+  return noisy;
+}
+
+// Per-instance pixel counts and bounding boxes (indexed by id, up to
+// max_id), in one pass over the exact instance ids.
+struct InstanceBoxes {
+  std::vector<int> pixel_count;
+  std::vector<cv::Rect> box;
+};
+
+InstanceBoxes MeasureInstances(const cv::Mat& instance_ids, int max_id) {
+  const int w = instance_ids.cols, h = instance_ids.rows;
+  InstanceBoxes out{std::vector<int>(max_id + 1, 0), std::vector<cv::Rect>(max_id + 1)};
+  std::vector<int> u0(max_id + 1, w), v0(max_id + 1, h), u1(max_id + 1, -1), v1(max_id + 1, -1);
+  for (int v = 0; v < h; ++v) {
+    const int32_t* row = instance_ids.ptr<int32_t>(v);
+    for (int u = 0; u < w; ++u) {
+      const int id = row[u];
+      if (id < 0) continue;
+      ++out.pixel_count[id];
+      u0[id] = std::min(u0[id], u), u1[id] = std::max(u1[id], u);
+      v0[id] = std::min(v0[id], v), v1[id] = std::max(v1[id], v);
+    }
+  }
+  for (int id = 0; id <= max_id; ++id) {
+    if (out.pixel_count[id] > 0) out.box[id] = cv::Rect(u0[id], v0[id], u1[id] - u0[id] + 1, v1[id] - v0[id] + 1);
+  }
+  return out;
+}
+
+// Imperfect masks, as a detector might give them: per visible object its
+// box cut in on each side, or its exact mask dilated. Only the instances'
+// boxes are worked on.
+cv::Mat MakeImperfectMasks(const cv::Mat& instance_ids, const std::vector<Placed>& placed, const InstanceBoxes& boxes,
+                           const MaskNoiseOptions& mask, std::mt19937_64& rng) {
+  const cv::Rect image_rect(0, 0, instance_ids.cols, instance_ids.rows);
+  cv::Mat imperfect(instance_ids.rows, instance_ids.cols, CV_32S, cv::Scalar(kNoInstance));
   for (const Placed& p : placed) {
-    if (pixel_count[p.instance_id] == 0) continue;
-    const cv::Rect box = box_of[p.instance_id];
-    if (Uniform(rng, 0, 1) < options.mask.box_probability) {
+    if (boxes.pixel_count[p.instance_id] == 0) continue;
+    const cv::Rect box = boxes.box[p.instance_id];
+    if (Uniform(rng, 0, 1) < mask.box_probability) {
       // The box, cut in on each side as a detector's box might be.
-      const int l = UniformInt(rng, 0, options.mask.max_box_crop_px), r = UniformInt(rng, 0, options.mask.max_box_crop_px);
-      const int t = UniformInt(rng, 0, options.mask.max_box_crop_px), b = UniformInt(rng, 0, options.mask.max_box_crop_px);
+      const int l = UniformInt(rng, 0, mask.max_box_crop_px), r = UniformInt(rng, 0, mask.max_box_crop_px);
+      const int t = UniformInt(rng, 0, mask.max_box_crop_px), b = UniformInt(rng, 0, mask.max_box_crop_px);
       const cv::Rect cut(box.x + l, box.y + t, std::max(1, box.width - l - r), std::max(1, box.height - t - b));
-      out.imperfect_ids(cut & image_rect).setTo(p.instance_id);
+      imperfect(cut & image_rect).setTo(p.instance_id);
     } else {
-      const int radius = UniformInt(rng, 0, options.mask.max_dilation_px);
-      const cv::Rect roi = cv::Rect(box.x - radius, box.y - radius, box.width + 2 * radius, box.height + 2 * radius) & image_rect;
-      const cv::Mat exact = frame.instance_ids(roi) == p.instance_id;
+      const int radius = UniformInt(rng, 0, mask.max_dilation_px);
+      const cv::Rect roi =
+          cv::Rect(box.x - radius, box.y - radius, box.width + 2 * radius, box.height + 2 * radius) & image_rect;
+      const cv::Mat exact = instance_ids(roi) == p.instance_id;
       cv::Mat dilated = exact;
       if (radius > 0) {
         cv::dilate(exact, dilated, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)));
       }
-      cv::Mat target = out.imperfect_ids(roi);
+      cv::Mat target = imperfect(roi);
       target.setTo(p.instance_id, dilated);
     }
   }
+  return imperfect;
+}
 
-  // Ground truth of the visible category objects.
+// Whether a mug's handle is visible: at least 20 pixels of it, the handle
+// being what lies beyond the round body at +x (NOCS frame).
+bool MugHandleVisible(const Placed& p, const cv::Rect& box, const cv::Mat& instance_ids, const cv::Mat& nocs_coord) {
+  const double body_radius = 0.5 * p.pooled->nocs_size.z();
+  const double body_right = -0.5 * p.pooled->nocs_size.x() + 2.0 * body_radius;
+  int handle_pixels = 0;
+  for (int v = box.y; v < box.y + box.height; ++v)
+    for (int u = box.x; u < box.x + box.width; ++u)
+      if (instance_ids.at<int32_t>(v, u) == p.instance_id &&
+          nocs_coord.at<cv::Vec3f>(v, u)[0] - 0.5 > body_right + 0.01)
+        ++handle_pixels;
+  return handle_pixels >= 20;
+}
+
+// Ground truth of the visible category objects (and the ids of the visible
+// distractors), then the frame's instances: every visible object with a
+// category.
+void AddGroundTruth(const std::vector<Placed>& placed, const InstanceBoxes& boxes, SyntheticFrame& out) {
   for (const Placed& p : placed) {
-    if (pixel_count[p.instance_id] == 0) continue;
+    if (boxes.pixel_count[p.instance_id] == 0) continue;
     if (p.distractor) {
       out.distractor_ids.push_back(p.instance_id);
       continue;
@@ -587,22 +704,52 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
     gt.nocs_size = p.pooled->nocs_size;
     gt.model = std::string(Info(p.category).shapenet_synset) + "/" + p.pooled->model_id;
     if (p.category == Category::kMug) {
-      // The handle is what lies beyond the round body at +x (NOCS frame).
-      const double body_radius = 0.5 * p.pooled->nocs_size.z();
-      const double body_right = -0.5 * p.pooled->nocs_size.x() + 2.0 * body_radius;
-      const cv::Rect box = box_of[p.instance_id];
-      int handle_pixels = 0;
-      for (int v = box.y; v < box.y + box.height; ++v)
-        for (int u = box.x; u < box.x + box.width; ++u)
-          if (frame.instance_ids.at<int32_t>(v, u) == p.instance_id &&
-              out.nocs_coord.at<cv::Vec3f>(v, u)[0] - 0.5 > body_right + 0.01) ++handle_pixels;
-      gt.handle_visible = handle_pixels >= 20;
+      gt.handle_visible = MugHandleVisible(p, boxes.box[p.instance_id], out.frame.instance_ids, out.nocs_coord);
     }
     out.ground_truth.push_back(gt);
     out.variants.push_back(p.pooled->variant);
   }
-  // Instances: every visible object with a category.
-  for (const ObjectPose& gt : out.ground_truth) frame.instances.push_back({gt.instance_id, gt.category, gt.model});
+  for (const ObjectPose& gt : out.ground_truth) out.frame.instances.push_back({gt.instance_id, gt.category, gt.model});
+}
+
+}  // namespace
+
+SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int index,
+                                  const Intrinsics& intrinsics) {
+  options.Check();
+  intrinsics.Check();
+  std::mt19937_64 rng = FrameRng(seed, index);
+  SyntheticFrame out;
+
+  RayCaster caster;
+  const Table table = AddRoom(rng, caster);
+  const std::vector<Placed> placed = PlaceObjects(pool, options, table, rng);
+  for (const Placed& p : placed) caster.AddInstance(p.shape, p.world_from_object, p.instance_id);
+  caster.Commit();
+  if (placed.empty()) throw std::runtime_error("scene " + std::to_string(index) + ": nothing could be placed");
+
+  // Each pixel's unit ray (camera frame), for the renders, the shading and
+  // the sensor.
+  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
+  const DepthImages images = PlaceCamera(caster, placed, options, intrinsics, unit_rays, rng, out.camera_from_world);
+
+  RgbdFrame& frame = out.frame;
+  frame.intrinsics = intrinsics;
+  const int w = intrinsics.width, h = intrinsics.height;
+  out.depth_clean_m = images.depth_m.clone();
+  frame.instance_ids = cv::Mat(h, w, CV_32S, cv::Scalar(kNoInstance));
+  out.nocs_coord = cv::Mat(h, w, CV_32FC3, cv::Scalar::all(0));
+  const ObjectsById objects = IndexById(placed);
+  const Lighting lighting = DrawLighting(out.camera_from_world, rng);
+  frame.color = ApplyCameraNoise(ShadeImage(images, objects, lighting, unit_rays, out), rng);
+
+  frame.depth_m = options.sensor.enabled
+                      ? ApplySensorModel(out.depth_clean_m, images.normals_in_camera, unit_rays, options.sensor, rng)
+                      : out.depth_clean_m.clone();
+
+  const InstanceBoxes boxes = MeasureInstances(frame.instance_ids, objects.max_id);
+  out.imperfect_ids = MakeImperfectMasks(frame.instance_ids, placed, boxes, options.mask, rng);
+  AddGroundTruth(placed, boxes, out);
   return out;
 }
 
