@@ -32,11 +32,6 @@ find_package(embree 3 REQUIRED)
 if(GCASP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
-if(GCASP_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-endif()
-# zlib: the PNG writer's compressor (io/png_writer.cc).
-find_package(ZLIB REQUIRED)
 # Off-screen OpenGL (src/gcasp/render): OSMesa only. It exports every GL
 # entry point itself, so nothing links libGL / OpenGL::GL, and no loader.
 find_package(PkgConfig REQUIRED)

@@ -21,11 +21,9 @@ packages=(
   libopenblas0-openmp    # BLAS for libtorch (the pthread variant is ~35x slower here)
   libgoogle-glog-dev     # logging and invariant checks
   libssl-dev             # SHA-256 of model weights
-  zlib1g-dev             # PNG compression (synthetic frames)
   nlohmann-json3-dev     # JSON
   libcli11-dev           # command line
   libgtest-dev libgmock-dev  # tests
-  libbenchmark-dev       # micro-benchmarks
 )
 # Node.js and npm run the Khronos glTF validator (npm package gltf-validator);
 # a machine that already has them (e.g. from NodeSource) keeps its own.

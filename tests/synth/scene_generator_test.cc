@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "gcasp/core/backproject.h"
@@ -135,6 +136,36 @@ TEST(SceneGenerator, ImperfectMasksStayNearTheExactOnes) {
       EXPECT_EQ((outer & box), outer) << "instance " << gt.instance_id;
     }
   }
+}
+
+bool SamePixels(const cv::Mat& a, const cv::Mat& b) {
+  return !a.empty() && a.type() == b.type() && a.size() == b.size() && cv::norm(a, b, cv::NORM_INF) == 0.0;
+}
+
+// Every PNG of a written frame decodes to the frame's own pixels: colour in
+// OpenCV's BGR order, depth in uint16 millimetres, masks and coordinates as
+// the NOCS encodings.
+TEST(SceneGenerator, WrittenPngsHoldTheFramesPixels) {
+  const fs::path dir = testing::MakeTempDir("synth_png");
+  const SyntheticFrame data = GenerateSceneFrame(TestPool(), SceneOptions(), 5, 2, NocsCameraIntrinsics());
+  WriteSceneFrame(dir, "val", 0, 0, data, /*write_clean_depth=*/true);
+  const fs::path prefix = dir / SceneFrameName(data.frame.intrinsics, "val", 0, 0);
+  auto read = [&](const char* suffix) { return cv::imread(prefix.string() + suffix, cv::IMREAD_UNCHANGED); };
+  cv::Mat bgr, depth_mm, clean_mm;
+  cv::cvtColor(data.frame.color, bgr, cv::COLOR_RGB2BGR);
+  data.frame.depth_m.convertTo(depth_mm, CV_16U, 1000.0);
+  data.depth_clean_m.convertTo(clean_mm, CV_16U, 1000.0);
+  EXPECT_TRUE(SamePixels(read("_color.png"), bgr));
+  EXPECT_TRUE(SamePixels(read("_depth.png"), depth_mm));
+  EXPECT_TRUE(SamePixels(read("_depth_clean.png"), clean_mm));
+  EXPECT_TRUE(SamePixels(read("_mask.png"), EncodeNocsMask(data.frame.instance_ids)));
+  EXPECT_TRUE(SamePixels(read("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids)));
+  EXPECT_TRUE(SamePixels(read("_coord.png"), EncodeNocsCoord(data.nocs_coord)));
+  // Written atomically: no temporary is left beside the files.
+  for (const auto& entry : fs::directory_iterator(prefix.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+  fs::remove_all(dir);
 }
 
 // Written in the NOCS layout, the foundation's reader reads it back.

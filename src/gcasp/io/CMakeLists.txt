@@ -7,6 +7,5 @@ gcasp_add_library(
     dataset.cc
     detections.cc
     ply.cc
-    png_writer.cc
   PUBLIC_DEPS gcasp::core opencv_core
-  PRIVATE_DEPS opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  PRIVATE_DEPS opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)

@@ -258,8 +258,6 @@ std::string Renderer::Describe() const {
   return "OpenGL " + text(GL_VERSION) + " (" + text(GL_RENDERER) + ")";
 }
 
-size_t Renderer::NumObjects() const { return impl_->objects.size(); }
-
 void Renderer::SetScene(const std::vector<RenderObject>& objects) {
   for (size_t k = 0; k < objects.size(); ++k) {
     const RenderObject& o = objects[k];

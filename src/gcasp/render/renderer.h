@@ -77,7 +77,6 @@ class Renderer {
   void SetScene(const std::vector<RenderObject>& objects);
   // Moves object `index` of the last SetScene without uploading again.
   void SetPose(size_t index, const Sim3d& camera_from_mesh);
-  size_t NumObjects() const;
 
   // Draws the scene at `intrinsics` and reads the images back.
   RenderedImages Render(const Intrinsics& intrinsics, const RenderOptions& options = {});

@@ -11,13 +11,13 @@
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/io/nocs_dataset.h"
-#include "gcasp/io/png_writer.h"
 #include "gcasp/mesh/mesh_io.h"
 #include "gcasp/synth/shape_library.h"
 
@@ -759,21 +759,24 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   const fs::path prefix = root / name;
   auto file = [&](const char* suffix) { return fs::path(prefix.string() + suffix); };
   const RgbdFrame& frame = data.frame;
-  // PNG encoding is a large part of a frame's cost (io/png_writer.h):
-  // the noisy colour and depth images, where deflate finds few matches,
-  // coded as literals only; the flat rest (noise-free depth, masks,
-  // coordinate maps) run-length, PngOptions' default.
-  const PngOptions literals{.strategy = PngStrategy::kHuffmanOnly};
-  // The colour image is RGB, PNG's order: written as it is.
-  WritePngAtomically(file("_color.png"), frame.color, {.strategy = PngStrategy::kHuffmanOnly, .rgb_order = true});
+  // PNGs through OpenCV (libpng) at zlib level 1 with the Sub filter:
+  // OpenCV's settings when IMWRITE_PNG_COMPRESSION is not given (giving it
+  // switches libpng to adaptive filtering, about twice as slow here). The
+  // noisy colour image, where deflate finds few matches, Huffman-only; the
+  // rest run-length (on the noisy depth as fast and 0-17 % smaller).
+  const std::vector<int> huffman_only = {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY};
+  const std::vector<int> run_length = {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE};
+  cv::Mat bgr;
+  cv::cvtColor(frame.color, bgr, cv::COLOR_RGB2BGR);  // the frame's colour is RGB
+  WriteImageAtomically(file("_color.png"), bgr, huffman_only);
   cv::Mat depth_mm, clean_mm;
   frame.depth_m.convertTo(depth_mm, CV_16U, kMillimetresPerMetre);
   if (write_clean_depth) data.depth_clean_m.convertTo(clean_mm, CV_16U, kMillimetresPerMetre);
-  WritePngAtomically(file("_depth.png"), depth_mm, literals);
-  if (write_clean_depth) WritePngAtomically(file("_depth_clean.png"), clean_mm);
-  WritePngAtomically(file("_mask.png"), EncodeNocsMask(frame.instance_ids));
-  WritePngAtomically(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids));
-  WritePngAtomically(file("_coord.png"), EncodeNocsCoord(data.nocs_coord));
+  WriteImageAtomically(file("_depth.png"), depth_mm, run_length);
+  if (write_clean_depth) WriteImageAtomically(file("_depth_clean.png"), clean_mm, run_length);
+  WriteImageAtomically(file("_mask.png"), EncodeNocsMask(frame.instance_ids), run_length);
+  WriteImageAtomically(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids), run_length);
+  WriteImageAtomically(file("_coord.png"), EncodeNocsCoord(data.nocs_coord), run_length);
 
   std::string meta;
   for (const ObjectPose& gt : data.ground_truth) {
