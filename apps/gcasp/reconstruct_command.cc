@@ -57,7 +57,7 @@ void PrintReport(const ReconstructionReport& report, const std::filesystem::path
 
 std::function<int()> RegisterReconstructCommand(CLI::App& app) {
   struct Flags {
-    std::string data, shard, refine = "none", labels = "network";
+    std::string data, shard, refine = "joint", labels = "network";
     DetectionOptions detections;
     std::vector<std::string> category_map;
     ReconstructOptions options;
