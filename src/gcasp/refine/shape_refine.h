@@ -21,13 +21,13 @@
 //    coordinates in the training latents' Gaussian (mean 0, unit
 //    variance); the estimate's pose as a measurement,
 //    0.5 * huber_m^2 * (|t - t0|^2 / translation_prior_m^2 +
-//    log(s / s0)^2 / log_scale_prior^2). A shape
-//    seen from one side may grow on its hidden side (into the table, say)
-//    and take the box's centre with it; these keep such moves costly where
-//    the points leave them free.
+//    log(s / s0)^2 / log_scale_prior^2). A shape seen from one side may
+//    grow on its hidden side (into the table, say) and take the box's
+//    centre with it; these keep such moves costly where the points leave
+//    them free.
 // The shape model is evaluated with its derivatives (ShapeModel::
-// SdfWithDerivatives) once per LM step on max_points + free_space_samples
-// points. Symmetric categories keep their free yaw (LM's damping holds the
+// SdfWithDerivatives) once per LM step on max_points points and the
+// free-space samples in front of the depth (of free_space_samples drawn). Symmetric categories keep their free yaw (LM's damping holds the
 // unobservable direction). No mesh is needed: decode the mesh of the
 // refined z afterwards.
 #pragma once
