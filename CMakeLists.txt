@@ -15,8 +15,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(GCASP_BUILD_TESTS "Build the unit tests" ON)
 option(GCASP_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# Hardening builds, each in a build folder of its own (scripts/run_sanitizers.sh, scripts/run_fuzzers.sh).
+option(GCASP_SANITIZE "Compile everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GCASP_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Sanitizers)
 include(Dependencies)
 include(GcaspHelpers)
 
@@ -29,4 +33,8 @@ add_subdirectory(apps)
 if(GCASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GCASP_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -7,6 +7,7 @@ gcasp_add_library(
     primitive_labels.cc
     segment_input.cc
     segment_examples.cc
+    segmentation_manifest.cc
     segmentation_model.cc
     segment_training.cc
   PUBLIC_DEPS gcasp::core Eigen3::Eigen

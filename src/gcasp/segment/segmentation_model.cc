@@ -9,15 +9,13 @@
 #include "gcasp/segment/primitive_labels.h"
 #include "gcasp/segment/segment_input.h"
 #include "gcasp/segment/segment_networks.h"
+#include "gcasp/segment/segmentation_manifest.h"
 #include "gcasp/shape/torch_threads.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kManifestFormat = "gcasp-segmentation-model";
-constexpr int kManifestVersion = 1;
-constexpr const char* kWeightsFile = "weights.pt";
 // The draw of the points at inference (any fixed value; part of the model's
 // behaviour, so not an option).
 constexpr uint64_t kInferenceSeed = 0x5e6e17;
@@ -29,23 +27,6 @@ torch::Tensor Normed(torch::nn::BatchNorm1d& norm, const torch::Tensor& x) {
 }
 
 }  // namespace
-
-const char* Name(SegmentationKind kind) { return kind == SegmentationKind::kPointNet ? "pointnet" : "edgeconv"; }
-
-SegmentationKind ParseSegmentationKind(const std::string& name) {
-  if (name == "pointnet") return SegmentationKind::kPointNet;
-  if (name == "edgeconv") return SegmentationKind::kEdgeConv;
-  throw std::invalid_argument("unknown segmentation architecture '" + name + "' (pointnet or edgeconv)");
-}
-
-void SegmentationArchitecture::Check() const {
-  if (num_points < 16) throw std::invalid_argument("SegmentationArchitecture.num_points must be >= 16");
-  if (num_primitives < 4) throw std::invalid_argument("SegmentationArchitecture.num_primitives must be >= 4");
-  if (width < 8) throw std::invalid_argument("SegmentationArchitecture.width must be >= 8");
-  if (neighbours < 2 || neighbours > 64) {
-    throw std::invalid_argument("SegmentationArchitecture.neighbours must be in [2, 64]");
-  }
-}
 
 PartSegmenterImpl::PartSegmenterImpl(const SegmentationArchitecture& a) : architecture(a) {
   const int w = a.width;
@@ -175,7 +156,7 @@ nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
 
 void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& provenance) const {
   fs::create_directories(dir);
-  const fs::path weights = dir / kWeightsFile;
+  const fs::path weights = dir / kSegmentationWeightsFile;
   WriteAtomically(weights, [&](const fs::path& temporary) {
     torch::serialize::OutputArchive archive;
     for (const auto& [name, tensor] : SegmenterTensors(impl_->network)) archive.write(name, tensor.detach());
@@ -186,10 +167,10 @@ void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& 
   nlohmann::json shape_models = nlohmann::json::object();
   for (const auto& [category, sha] : provenance.shape_models_sha256)
     shape_models[std::string(gcasp::Name(category))] = sha;
-  const nlohmann::json manifest = {{"format", kManifestFormat},
-                                   {"version", kManifestVersion},
+  const nlohmann::json manifest = {{"format", kSegmentationManifestFormat},
+                                   {"version", kSegmentationManifestVersion},
                                    {"architecture", ArchitectureJson(impl_->architecture)},
-                                   {"weights", {{"file", kWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
+                                   {"weights", {{"file", kSegmentationWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
                                    {"shape_models_sha256", shape_models},
                                    {"training",
                                     {{"command", provenance.training_command},
@@ -205,50 +186,12 @@ void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& 
 
 SegmentationModel SegmentationModel::Load(const fs::path& dir) {
   UseAllCoresForTorch();
-  const fs::path manifest_path = dir / "manifest.json";
-  if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no segmentation model manifest");
-  auto fail = [&](const std::string& what) { throw std::runtime_error(manifest_path.string() + ": " + what); };
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(ReadTextFile(manifest_path));
-  } catch (const nlohmann::json::exception& e) {
-    fail(std::string("not JSON: ") + e.what());
-  }
+  SegmentationManifest manifest = ReadSegmentationManifest(dir);
+  const fs::path& weights = manifest.weights;
+  const std::string& sha256 = manifest.weights_sha256;
   auto impl = std::make_unique<Impl>();
-  fs::path weights;
-  std::string sha256;
-  try {
-    if (manifest.at("format").get<std::string>() != kManifestFormat)
-      fail("format is not " + std::string(kManifestFormat));
-    if (manifest.at("version").get<int>() != kManifestVersion)
-      fail("version is not " + std::to_string(kManifestVersion));
-    const auto& a = manifest.at("architecture");
-    impl->architecture.kind = ParseSegmentationKind(a.at("kind").get<std::string>());
-    impl->architecture.num_points = a.at("num_points").get<int>();
-    impl->architecture.num_primitives = a.at("num_primitives").get<int>();
-    impl->architecture.width = a.at("width").get<int>();
-    impl->architecture.neighbours = a.at("neighbours").get<int>();
-    impl->architecture.Check();
-    weights = dir / manifest.at("weights").at("file").get<std::string>();
-    sha256 = manifest.at("weights").at("sha256").get<std::string>();
-    for (const auto& [name, sha] : manifest.at("shape_models_sha256").items()) {
-      impl->provenance.shape_models_sha256[ParseCategory(name)] = sha.get<std::string>();
-    }
-    const auto& t = manifest.at("training");
-    impl->provenance.training_command = t.at("command").get<std::string>();
-    impl->provenance.data_command = t.at("data_command").get<std::string>();
-    impl->provenance.seed = t.at("seed").get<uint64_t>();
-    impl->provenance.epochs = t.at("epochs").get<int>();
-    impl->provenance.steps = t.at("steps").get<int64_t>();
-    impl->provenance.training_seconds = t.at("seconds").get<double>();
-    for (const auto& [name, value] : t.at("held_out").items())
-      impl->provenance.metrics.emplace_back(name, value.get<double>());
-    impl->provenance.notes = t.at("notes").get<std::string>();
-  } catch (const nlohmann::json::exception& e) {
-    fail(std::string("bad manifest: ") + e.what());
-  } catch (const std::invalid_argument& e) {
-    fail(std::string("bad manifest: ") + e.what());
-  }
+  impl->architecture = manifest.architecture;
+  impl->provenance = std::move(manifest.provenance);
   if (!fs::exists(weights))
     throw std::runtime_error(weights.string() + ": weights file named by the manifest is missing");
   const std::string actual = Sha256OfFile(weights);

@@ -4,6 +4,7 @@ find_package(OpenMP REQUIRED)
 gcasp_add_library(
   NAME shape
   SRCS
+    shape_manifest.cc
     shape_model.cc
     shape_training.cc
     latent_fit.cc

@@ -13,28 +13,10 @@
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/shape/networks.h"
+#include "gcasp/shape/shape_manifest.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
-namespace {
-
-constexpr const char* kManifestFormat = "gcasp-shape-model";
-constexpr int kManifestVersion = 1;
-constexpr const char* kWeightsFile = "weights.pt";
-
-}  // namespace
-
-void ShapeModelArchitecture::Check() const {
-  if (latent_dim < 1) throw std::invalid_argument("ShapeModelArchitecture.latent_dim must be >= 1");
-  if (num_spheres != 64 && num_spheres != 128 && num_spheres != 256 && num_spheres != 512) {
-    throw std::invalid_argument("ShapeModelArchitecture.num_spheres must be 64, 128, 256 or 512");
-  }
-  if (fine_depth < 2) throw std::invalid_argument("ShapeModelArchitecture.fine_depth must be >= 2");
-  if (fine_width < 8) throw std::invalid_argument("ShapeModelArchitecture.fine_width must be >= 8");
-  if (coarse_depth < 1) throw std::invalid_argument("ShapeModelArchitecture.coarse_depth must be >= 1");
-  if (coarse_width < 8) throw std::invalid_argument("ShapeModelArchitecture.coarse_width must be >= 8");
-}
-
 // ---------------------------------------------------------------- networks
 
 FineDecoderImpl::FineDecoderImpl(int latent_dim, int width, int depth) {
@@ -333,7 +315,7 @@ nlohmann::json ArchitectureJson(const ShapeModelArchitecture& a) {
 }  // namespace
 
 void ShapeModel::Save(const fs::path& dir, const ShapeModelProvenance& provenance) const {
-  const fs::path weights = dir / kWeightsFile;
+  const fs::path weights = dir / kShapeModelWeightsFile;
   WriteAtomically(weights, [&](const fs::path& temporary) {
     torch::serialize::OutputArchive archive;
     for (const auto& [name, tensor] : impl_->NamedTensors()) archive.write(name, tensor.detach());
@@ -342,11 +324,11 @@ void ShapeModel::Save(const fs::path& dir, const ShapeModelProvenance& provenanc
   nlohmann::json losses = nlohmann::json::object();
   for (const auto& [name, value] : provenance.final_losses) losses[name] = value;
   const nlohmann::json manifest = {
-      {"format", kManifestFormat},
-      {"version", kManifestVersion},
+      {"format", kShapeModelManifestFormat},
+      {"version", kShapeModelManifestVersion},
       {"category", std::string(Name(impl_->category))},
       {"architecture", ArchitectureJson(impl_->architecture)},
-      {"weights", {{"file", kWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
+      {"weights", {{"file", kShapeModelWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
       {"training",
        {{"command", provenance.training_command},
         {"data_command", provenance.data_command},
@@ -363,63 +345,16 @@ void ShapeModel::Save(const fs::path& dir, const ShapeModelProvenance& provenanc
 
 ShapeModel ShapeModel::Load(const fs::path& dir) {
   UseAllCoresForTorch();
-  const fs::path manifest_path = dir / "manifest.json";
-  if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no model manifest");
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(ReadTextFile(manifest_path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(manifest_path.string() + ": not JSON: " + e.what());
-  }
-  auto fail = [&](const std::string& what) { throw std::runtime_error(manifest_path.string() + ": " + what); };
-  ShapeModelArchitecture architecture;
-  Category category = Category::kBottle;
-  std::vector<std::string> shape_ids;
-  ShapeModelProvenance provenance;
-  fs::path weights;
-  std::string sha256;
-  try {
-    if (manifest.at("format").get<std::string>() != kManifestFormat) fail("format is not " + std::string(kManifestFormat));
-    const int version = manifest.at("version").get<int>();
-    if (version != kManifestVersion) {
-      fail("version " + std::to_string(version) + ", this build reads version " + std::to_string(kManifestVersion));
-    }
-    const auto name = manifest.at("category").get<std::string>();
-    const auto parsed = CategoryFromName(name);
-    if (!parsed) fail("unknown category '" + name + "'");
-    category = *parsed;
-    const auto& a = manifest.at("architecture");
-    architecture.latent_dim = a.at("latent_dim").get<int>();
-    architecture.num_spheres = a.at("num_spheres").get<int>();
-    architecture.fine_depth = a.at("fine_depth").get<int>();
-    architecture.fine_width = a.at("fine_width").get<int>();
-    architecture.coarse_depth = a.at("coarse_depth").get<int>();
-    architecture.coarse_width = a.at("coarse_width").get<int>();
-    weights = dir / manifest.at("weights").at("file").get<std::string>();
-    sha256 = manifest.at("weights").at("sha256").get<std::string>();
-    shape_ids = manifest.at("training_shapes").get<std::vector<std::string>>();
-    const auto& t = manifest.at("training");
-    provenance.training_command = t.at("command").get<std::string>();
-    provenance.data_command = t.at("data_command").get<std::string>();
-    provenance.seed = t.at("seed").get<uint64_t>();
-    provenance.epochs = t.at("epochs").get<int>();
-    provenance.training_seconds = t.at("seconds").get<double>();
-    for (const auto& [key, value] : t.at("final_losses").items()) provenance.final_losses.emplace_back(key, value.get<double>());
-    provenance.notes = t.value("notes", "");
-  } catch (const nlohmann::json::exception& e) {
-    fail(std::string("bad manifest: ") + e.what());
-  }
-  try {
-    architecture.Check();
-  } catch (const std::invalid_argument& e) {
-    fail(e.what());
-  }
+  ShapeModelManifest manifest = ReadShapeModelManifest(dir);
+  const fs::path& weights = manifest.weights;
+  const std::string& sha256 = manifest.weights_sha256;
+  ShapeModelProvenance& provenance = manifest.provenance;
   if (!fs::exists(weights)) throw std::runtime_error(weights.string() + ": weights file named by the manifest is missing");
   const std::string actual = Sha256OfFile(weights);
   if (actual != sha256) {
     throw std::runtime_error(weights.string() + ": sha256 " + actual + " differs from the manifest's " + sha256);
   }
-  ShapeModel model(category, architecture, shape_ids, 0);
+  ShapeModel model(manifest.category, manifest.architecture, manifest.training_shape_ids, 0);
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(weights.string());

@@ -1,0 +1,78 @@
+#include "gcasp/segment/segmentation_manifest.h"
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "gcasp/core/file_util.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+const char* Name(SegmentationKind kind) { return kind == SegmentationKind::kPointNet ? "pointnet" : "edgeconv"; }
+
+SegmentationKind ParseSegmentationKind(const std::string& name) {
+  if (name == "pointnet") return SegmentationKind::kPointNet;
+  if (name == "edgeconv") return SegmentationKind::kEdgeConv;
+  throw std::invalid_argument("unknown segmentation architecture '" + name + "' (pointnet or edgeconv)");
+}
+
+void SegmentationArchitecture::Check() const {
+  if (num_points < 16) throw std::invalid_argument("SegmentationArchitecture.num_points must be >= 16");
+  if (num_primitives < 4) throw std::invalid_argument("SegmentationArchitecture.num_primitives must be >= 4");
+  if (width < 8) throw std::invalid_argument("SegmentationArchitecture.width must be >= 8");
+  if (neighbours < 2 || neighbours > 64) {
+    throw std::invalid_argument("SegmentationArchitecture.neighbours must be in [2, 64]");
+  }
+}
+
+SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
+  const fs::path manifest_path = dir / "manifest.json";
+  if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no segmentation model manifest");
+  auto fail = [&](const std::string& what) { throw std::runtime_error(manifest_path.string() + ": " + what); };
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(ReadTextFile(manifest_path));
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("not JSON: ") + e.what());
+  }
+  SegmentationManifest result;
+  SegmentationArchitecture& architecture = result.architecture;
+  SegmentationProvenance& provenance = result.provenance;
+  try {
+    if (manifest.at("format").get<std::string>() != kSegmentationManifestFormat) {
+      fail("format is not " + std::string(kSegmentationManifestFormat));
+    }
+    if (manifest.at("version").get<int>() != kSegmentationManifestVersion) {
+      fail("version is not " + std::to_string(kSegmentationManifestVersion));
+    }
+    const auto& a = manifest.at("architecture");
+    architecture.kind = ParseSegmentationKind(a.at("kind").get<std::string>());
+    architecture.num_points = a.at("num_points").get<int>();
+    architecture.num_primitives = a.at("num_primitives").get<int>();
+    architecture.width = a.at("width").get<int>();
+    architecture.neighbours = a.at("neighbours").get<int>();
+    architecture.Check();
+    result.weights = dir / manifest.at("weights").at("file").get<std::string>();
+    result.weights_sha256 = manifest.at("weights").at("sha256").get<std::string>();
+    for (const auto& [name, sha] : manifest.at("shape_models_sha256").items()) {
+      provenance.shape_models_sha256[ParseCategory(name)] = sha.get<std::string>();
+    }
+    const auto& t = manifest.at("training");
+    provenance.training_command = t.at("command").get<std::string>();
+    provenance.data_command = t.at("data_command").get<std::string>();
+    provenance.seed = t.at("seed").get<uint64_t>();
+    provenance.epochs = t.at("epochs").get<int>();
+    provenance.steps = t.at("steps").get<int64_t>();
+    provenance.training_seconds = t.at("seconds").get<double>();
+    for (const auto& [name, value] : t.at("held_out").items())
+      provenance.metrics.emplace_back(name, value.get<double>());
+    provenance.notes = t.at("notes").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("bad manifest: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    fail(std::string("bad manifest: ") + e.what());
+  }
+  return result;
+}
+
+}  // namespace gcasp

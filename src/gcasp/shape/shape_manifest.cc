@@ -1,0 +1,79 @@
+#include "gcasp/shape/shape_manifest.h"
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "gcasp/core/file_util.h"
+
+namespace gcasp {
+namespace fs = std::filesystem;
+
+void ShapeModelArchitecture::Check() const {
+  if (latent_dim < 1) throw std::invalid_argument("ShapeModelArchitecture.latent_dim must be >= 1");
+  if (num_spheres != 64 && num_spheres != 128 && num_spheres != 256 && num_spheres != 512) {
+    throw std::invalid_argument("ShapeModelArchitecture.num_spheres must be 64, 128, 256 or 512");
+  }
+  if (fine_depth < 2) throw std::invalid_argument("ShapeModelArchitecture.fine_depth must be >= 2");
+  if (fine_width < 8) throw std::invalid_argument("ShapeModelArchitecture.fine_width must be >= 8");
+  if (coarse_depth < 1) throw std::invalid_argument("ShapeModelArchitecture.coarse_depth must be >= 1");
+  if (coarse_width < 8) throw std::invalid_argument("ShapeModelArchitecture.coarse_width must be >= 8");
+}
+
+ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
+  const fs::path manifest_path = dir / "manifest.json";
+  if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no model manifest");
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(ReadTextFile(manifest_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(manifest_path.string() + ": not JSON: " + e.what());
+  }
+  auto fail = [&](const std::string& what) { throw std::runtime_error(manifest_path.string() + ": " + what); };
+  ShapeModelManifest result;
+  ShapeModelArchitecture& architecture = result.architecture;
+  ShapeModelProvenance& provenance = result.provenance;
+  try {
+    if (manifest.at("format").get<std::string>() != kShapeModelManifestFormat) {
+      fail("format is not " + std::string(kShapeModelManifestFormat));
+    }
+    const int version = manifest.at("version").get<int>();
+    if (version != kShapeModelManifestVersion) {
+      fail("version " + std::to_string(version) + ", this build reads version " +
+           std::to_string(kShapeModelManifestVersion));
+    }
+    const auto name = manifest.at("category").get<std::string>();
+    const auto parsed = CategoryFromName(name);
+    if (!parsed) fail("unknown category '" + name + "'");
+    result.category = *parsed;
+    const auto& a = manifest.at("architecture");
+    architecture.latent_dim = a.at("latent_dim").get<int>();
+    architecture.num_spheres = a.at("num_spheres").get<int>();
+    architecture.fine_depth = a.at("fine_depth").get<int>();
+    architecture.fine_width = a.at("fine_width").get<int>();
+    architecture.coarse_depth = a.at("coarse_depth").get<int>();
+    architecture.coarse_width = a.at("coarse_width").get<int>();
+    result.weights = dir / manifest.at("weights").at("file").get<std::string>();
+    result.weights_sha256 = manifest.at("weights").at("sha256").get<std::string>();
+    result.training_shape_ids = manifest.at("training_shapes").get<std::vector<std::string>>();
+    const auto& t = manifest.at("training");
+    provenance.training_command = t.at("command").get<std::string>();
+    provenance.data_command = t.at("data_command").get<std::string>();
+    provenance.seed = t.at("seed").get<uint64_t>();
+    provenance.epochs = t.at("epochs").get<int>();
+    provenance.training_seconds = t.at("seconds").get<double>();
+    for (const auto& [key, value] : t.at("final_losses").items()) {
+      provenance.final_losses.emplace_back(key, value.get<double>());
+    }
+    provenance.notes = t.value("notes", "");
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("bad manifest: ") + e.what());
+  }
+  try {
+    architecture.Check();
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  return result;
+}
+
+}  // namespace gcasp

@@ -1,0 +1,33 @@
+// The manifest.json of a shape model folder (ShapeModel::Save writes it, ShapeModel::Load reads it), read
+// without libtorch: tests/fuzz links this file alone.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gcasp/core/category.h"
+#include "gcasp/shape/shape_model.h"
+
+namespace gcasp {
+
+inline constexpr const char* kShapeModelManifestFormat = "gcasp-shape-model";
+inline constexpr int kShapeModelManifestVersion = 1;
+inline constexpr const char* kShapeModelWeightsFile = "weights.pt";
+
+struct ShapeModelManifest {
+  Category category = Category::kBottle;
+  ShapeModelArchitecture architecture;  // checked
+  // The weights file: a file name in the model's folder (never a path out of it).
+  std::filesystem::path weights;
+  std::string weights_sha256;
+  std::vector<std::string> training_shape_ids;
+  // As written; its weights_sha256 is left empty (Load sets it once the weights match).
+  ShapeModelProvenance provenance;
+};
+
+// Reads and checks <dir>/manifest.json. Throws std::runtime_error naming the file and the field when it is
+// missing, not JSON, of another format or version, or has a missing, mistyped or out-of-range field.
+ShapeModelManifest ReadShapeModelManifest(const std::filesystem::path& dir);
+
+}  // namespace gcasp
