@@ -302,5 +302,26 @@ TEST_F(EvalInputTest, MapResultToJsonHoldsTheStandardMetrics) {
   }
 }
 
+// Found by tests/fuzz/eval_input_fuzzer (its own find, crash-dfeb29e8...): a number too large for a double is an
+// out_of_range error of the JSON parser, not a parse_error; it escaped ReadEvalFrames without the file's name.
+TEST_F(EvalInputTest, NumberOverflowNamesTheFile) {
+  const fs::path path = Write("overflow.json", "5e555555555");
+  std::string message;
+  try {
+    ReadEvalFrames(path);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find(path.string() + ": invalid JSON"), std::string::npos) << message;
+  const fs::path in_frame = Write("overflow_in_frame.json", R"({"frames": [{"pred_scores": [1e400]}]})");
+  message.clear();
+  try {
+    ReadEvalFrames(in_frame);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find(in_frame.string() + ": invalid JSON"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace gcasp

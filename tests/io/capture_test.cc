@@ -150,5 +150,30 @@ TEST_F(CaptureTest, AFrameWithoutAMaskHasNoInstancesAndSaysWhy) {
   EXPECT_NE(data.problems[0].find("has no mask"), std::string::npos) << data.problems[0];
 }
 
+// Found with tests/fuzz/capture_fuzzer (UBSan, on a hand-written input): a float out of int's range (1e300) for an
+// integer field was cast to int, undefined behaviour (UBSan aborts); a fraction was truncated silently.
+TEST_F(CaptureTest, NonIntegerIntegersNameTheField) {
+  nlohmann::json j = Index();
+  j["intrinsics"]["width"] = 1e300;
+  WriteIndex(j);
+  std::string error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("capture.json: intrinsics.width = 1e+300 is not an integer"), std::string::npos) << error;
+  j = Index();
+  j["intrinsics"]["height"] = 240.5;
+  WriteIndex(j);
+  error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("capture.json: intrinsics.height = 240.5 is not an integer"), std::string::npos) << error;
+  j = Index();
+  j["mask_background"] = -1e300;
+  WriteIndex(j);
+  error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("capture.json: mask_background = -1e+300 is not an integer"), std::string::npos) << error;
+  // Integral floats are integers.
+  j = Index();
+  j["intrinsics"]["width"] = 320.0;
+  WriteIndex(j);
+  EXPECT_EQ(CaptureDataset(dir_).NumFrames(), 1u);
+}
+
 }  // namespace
 }  // namespace gcasp

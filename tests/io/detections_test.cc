@@ -171,5 +171,39 @@ TEST_F(DetectionsTest, ErrorsNameTheFileAndTheDetection) {
   EXPECT_THROW(Detections::Load(options), std::runtime_error);
 }
 
+// Found with tests/fuzz/detections_fuzzer (UBSan, on a hand-written input): a 13-character number shifted an int64 by
+// 65 bits (undefined behaviour), and runs beyond 2^32 - 1 wrapped when stored.
+TEST(DecodeCocoRleString, OverlongNumbersAndRunsThrow) {
+  EXPECT_THROW(DecodeCocoRleString("oooooooooooo@"), std::invalid_argument);
+  EXPECT_THROW(DecodeCocoRleString(EncodeCocoRle({0, int64_t{1} << 33})), std::invalid_argument);
+  EXPECT_EQ(DecodeCocoRleString(EncodeCocoRle({0, 4294967295})), (std::vector<uint32_t>{0, 4294967295u}));
+}
+
+// Found with tests/fuzz/detections_fuzzer (UBSan, on a hand-written input): segmentation.size of 1e300 was cast to int
+// (undefined behaviour).
+TEST_F(DetectionsTest, NonIntegerSizesAndCountsNameTheDetection) {
+  DetectionOptions options;
+  options.path = Write(json::array(
+      {{{"image_id", 1}, {"category_name", "can"}, {"segmentation", {{"size", {1e300, 8}}, {"counts", "0"}}}}}));
+  std::string message;
+  try {
+    Detections::Load(options);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_THAT(message, HasSubstr("detections.json: detection 0: segmentation.size[0] = 1e+300 is not an integer"));
+  options.path = Write(json::array({{{"image_id", 1},
+                                     {"category_name", "can"},
+                                     {"segmentation", {{"size", {6, 8}}, {"counts", {1, 5000000000}}}}}}));
+  message.clear();
+  try {
+    Detections::Load(options);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_THAT(message, HasSubstr("detection 0: segmentation.counts[1] = 5000000000 is not an integer in [0, "
+                                 "4294967295]"));
+}
+
 }  // namespace
 }  // namespace gcasp

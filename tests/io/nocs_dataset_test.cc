@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -219,6 +220,40 @@ TEST(NocsDataset, RealFrameCoordMapAlignsWithDepth) {
     in >> extents.x() >> extents.y() >> extents.z();
     EXPECT_NEAR(fit->target_from_source.scale, extents.norm(), 0.1 * extents.norm()) << instance.model;
   }
+}
+
+// Found with tests/fuzz/nocs_frame_fuzzer (UBSan, on hand-written inputs): a class or instance id of 1e300 in the
+// ground truth was cast to int (undefined behaviour; UBSan aborts).
+TEST(NocsDataset, NonIntegerIdsInTheGroundTruthNameTheFile) {
+  const fs::path root = testing::MakeTempDir("nocs_gt_ids");
+  WriteSyntheticNocsFrame(root, "1 6 03797390 abc\n2 1 02876657 def\n");
+  const NocsDataset dataset(root);
+  const fs::path gt_path = NocsGroundTruthPath(root, "CAMERA/val/00000/0000");
+  fs::create_directories(gt_path.parent_path());
+  const nlohmann::json rt = {{0.1, 0, 0, 0}, {0, 0.1, 0, 0}, {0, 0, 0.1, 0.8}, {0, 0, 0, 1}};
+  nlohmann::json gt = {{"gt_class_ids", {1e300}}, {"gt_RTs", {rt}}, {"gt_scales", {{0.3, 0.9, 0.3}}}};
+  auto error = [&] {
+    std::ofstream(gt_path) << gt.dump();
+    try {
+      dataset.ReadFrame(0);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string message = error();
+  EXPECT_NE(message.find(gt_path.string() + ": malformed ground truth: gt_class_ids[0] = 1e+300 is not an integer"),
+            std::string::npos)
+      << message;
+  gt["gt_class_ids"] = {6};
+  gt["instance_ids"] = {-1e300};
+  message = error();
+  EXPECT_NE(message.find(gt_path.string() + ": malformed ground truth: instance_ids[0] = -1e+300 is not an integer"),
+            std::string::npos)
+      << message;
+  gt["instance_ids"] = {1};
+  EXPECT_EQ(error(), "");
+  fs::remove_all(root);
 }
 
 }  // namespace

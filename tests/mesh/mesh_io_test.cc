@@ -280,5 +280,18 @@ TEST_F(MeshIo, WriteToAnUnwritablePathThrowsNamingIt) {
   EXPECT_NE(message.find((dir_ / "file").string()), std::string::npos) << message;
 }
 
+// Found with tests/fuzz/mesh_fuzzer (UBSan, on a hand-written input): a PLY vertex colour of nan was cast to uint8_t
+// (undefined behaviour; UBSan aborts).
+TEST_F(MeshIo, NonFiniteVertexColourThrowsNamingIt) {
+  const fs::path path = dir_ / "nan_colour.ply";
+  WriteBytes(path,
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+             "property float red\nproperty float green\nproperty float blue\nelement face 1\n"
+             "property list uchar int vertex_indices\nend_header\n0 0 0 nan 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n");
+  const std::string message = ThrownMessage([&] { ReadMesh(path); });
+  EXPECT_NE(message.find(path.string() + ": vertex 0 of mesh 0 has a non-finite colour"), std::string::npos)
+      << message;
+}
+
 }  // namespace
 }  // namespace gcasp
