@@ -143,7 +143,7 @@ std::vector<EvalFrame> ReadEvalFrames(const std::filesystem::path& path) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond a double's range
     throw std::runtime_error(path.string() + ": invalid JSON: " + e.what());
   }
   const json* frames = &root;

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_number.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/io/image_io.h"
 
@@ -27,8 +28,12 @@ Intrinsics ParseIntrinsics(const json& j, const std::string& where) {
     }
     return j[key].get<double>();
   };
-  intrinsics.width = static_cast<int>(number("width"));
-  intrinsics.height = static_cast<int>(number("height"));
+  auto integer = [&](const char* key) {
+    number(key);
+    return JsonInteger<int>(j[key], where + "." + key);
+  };
+  intrinsics.width = integer("width");
+  intrinsics.height = integer("height");
   intrinsics.fx = number("fx");
   intrinsics.fy = number("fy");
   intrinsics.cx = number("cx");
@@ -61,7 +66,7 @@ CaptureDataset::CaptureDataset(fs::path root) : root_(std::move(root)) {
         throw std::runtime_error("depth_scale_m must be finite and > 0");
       }
     }
-    if (j.contains("mask_background")) mask_background_ = j["mask_background"].get<int>();
+    if (j.contains("mask_background")) mask_background_ = JsonInteger<int>(j["mask_background"], "mask_background");
     if (!j.contains("frames") || !j["frames"].is_array()) {
       throw std::runtime_error("'frames' is missing or not an array");
     }

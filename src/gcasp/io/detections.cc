@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_number.h"
 #include "gcasp/core/logging.h"
 
 namespace gcasp {
@@ -41,17 +42,15 @@ bool KeyMatches(const Detection& d, const std::string& frame_name) {
 void ReadSegmentation(const json& s, Detection& d) {
   if (s.is_object()) {
     const json& size = s.at("size");
-    d.height = size.at(0).get<int>();
-    d.width = size.at(1).get<int>();
+    d.height = JsonInteger<int>(size.at(0), "segmentation.size[0]");
+    d.width = JsonInteger<int>(size.at(1), "segmentation.size[1]");
     if (d.width <= 0 || d.height <= 0) throw std::invalid_argument("segmentation.size must be positive");
     const json& counts = s.at("counts");
     if (counts.is_string()) {
       d.rle_counts = DecodeCocoRleString(counts.get<std::string>());
     } else {
-      for (const json& c : counts) {
-        const int64_t v = c.get<int64_t>();
-        if (v < 0) throw std::invalid_argument("segmentation.counts holds a negative run");
-        d.rle_counts.push_back(static_cast<uint32_t>(v));
+      for (size_t i = 0; i < counts.size(); ++i) {
+        d.rle_counts.push_back(JsonInteger<uint32_t>(counts.at(i), "segmentation.counts[" + std::to_string(i) + "]"));
       }
     }
   } else if (s.is_array()) {
@@ -97,11 +96,13 @@ std::vector<uint32_t> DecodeCocoRleString(const std::string& counts) {
       more = (c & 0x20) != 0;
       ++p;
       ++k;
-      if (!more && (c & 0x10)) x |= -(int64_t{1} << (5 * k));
+      // 12 characters hold 60 bits, more than any run needs; the sign extension below shifts by 5 k < 64.
       if (k > 12) throw std::invalid_argument("RLE string has a number too long");
+      if (!more && (c & 0x10)) x |= -(int64_t{1} << (5 * k));
     }
-    if (runs.size() > 2) x += runs[runs.size() - 2];
+    if (runs.size() > 2) x += runs[runs.size() - 2];  // |x| < 2^60, runs < 2^32: no overflow
     if (x < 0) throw std::invalid_argument("RLE string decodes to a negative run");
+    if (x > int64_t{UINT32_MAX}) throw std::invalid_argument("RLE string decodes to a run of 2^32 or more");
     runs.push_back(x);
   }
   return std::vector<uint32_t>(runs.begin(), runs.end());

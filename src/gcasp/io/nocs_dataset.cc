@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_number.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/io/image_io.h"
 
@@ -55,7 +56,9 @@ std::vector<int> GroundTruthInstanceIds(const nlohmann::json& gt, size_t num_ent
     if (!list.is_array() || list.size() != num_entries) {
       throw std::runtime_error(gt_path.string() + ": instance_ids does not match gt_class_ids");
     }
-    for (size_t k = 0; k < num_entries; ++k) ids[k] = list[k].get<int>();
+    for (size_t k = 0; k < num_entries; ++k) {
+      ids[k] = JsonInteger<int>(list[k], "instance_ids[" + std::to_string(k) + "]");
+    }
     return ids;
   }
   if (gt.contains("obj_list") && gt["obj_list"].is_array() && gt["obj_list"].size() == num_entries) {
@@ -322,7 +325,7 @@ FrameData NocsDataset::ReadFrame(const std::string& name) const {
       const std::vector<int> ids = GroundTruthInstanceIds(gt, n, meta, ids_in_mask, gt_path);
       for (size_t k = 0; k < n; ++k) {
         const std::string where = gt_path.string() + ": entry " + std::to_string(k);
-        const auto category = CategoryFromId(class_ids[k].get<int>());
+        const auto category = CategoryFromId(JsonInteger<int>(class_ids[k], "gt_class_ids[" + std::to_string(k) + "]"));
         if (!category) {
           data.problems.push_back(where + ": unknown class id " + class_ids[k].dump());
           continue;

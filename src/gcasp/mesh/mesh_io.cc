@@ -1,6 +1,8 @@
 #include "gcasp/mesh/mesh_io.h"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -49,6 +51,10 @@ TriangleMesh ReadMesh(const std::filesystem::path& path) {
       part.vertex_colors.resize(3, mesh->mNumVertices);
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiColor4D& c = mesh->mColors[0][v];
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) {
+          throw std::runtime_error(path.string() + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
+                                   " has a non-finite colour");
+        }
         part.vertex_colors.col(v) << static_cast<uint8_t>(std::clamp(c.r, 0.0f, 1.0f) * 255.0f + 0.5f),
             static_cast<uint8_t>(std::clamp(c.g, 0.0f, 1.0f) * 255.0f + 0.5f),
             static_cast<uint8_t>(std::clamp(c.b, 0.0f, 1.0f) * 255.0f + 0.5f);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_number.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -42,15 +43,15 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
     if (manifest.at("format").get<std::string>() != kSegmentationManifestFormat) {
       fail("format is not " + std::string(kSegmentationManifestFormat));
     }
-    if (manifest.at("version").get<int>() != kSegmentationManifestVersion) {
+    if (JsonInteger<int>(manifest, "version", "") != kSegmentationManifestVersion) {
       fail("version is not " + std::to_string(kSegmentationManifestVersion));
     }
     const auto& a = manifest.at("architecture");
     architecture.kind = ParseSegmentationKind(a.at("kind").get<std::string>());
-    architecture.num_points = a.at("num_points").get<int>();
-    architecture.num_primitives = a.at("num_primitives").get<int>();
-    architecture.width = a.at("width").get<int>();
-    architecture.neighbours = a.at("neighbours").get<int>();
+    architecture.num_points = JsonInteger<int>(a, "num_points", "architecture");
+    architecture.num_primitives = JsonInteger<int>(a, "num_primitives", "architecture");
+    architecture.width = JsonInteger<int>(a, "width", "architecture");
+    architecture.neighbours = JsonInteger<int>(a, "neighbours", "architecture");
     architecture.Check();
     result.weights = dir / manifest.at("weights").at("file").get<std::string>();
     result.weights_sha256 = manifest.at("weights").at("sha256").get<std::string>();
@@ -60,9 +61,9 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
     const auto& t = manifest.at("training");
     provenance.training_command = t.at("command").get<std::string>();
     provenance.data_command = t.at("data_command").get<std::string>();
-    provenance.seed = t.at("seed").get<uint64_t>();
-    provenance.epochs = t.at("epochs").get<int>();
-    provenance.steps = t.at("steps").get<int64_t>();
+    provenance.seed = JsonInteger<uint64_t>(t, "seed", "training");
+    provenance.epochs = JsonInteger<int>(t, "epochs", "training");
+    provenance.steps = JsonInteger<int64_t>(t, "steps", "training");
     provenance.training_seconds = t.at("seconds").get<double>();
     for (const auto& [name, value] : t.at("held_out").items())
       provenance.metrics.emplace_back(name, value.get<double>());

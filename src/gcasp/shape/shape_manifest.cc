@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_number.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -36,7 +37,7 @@ ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
     if (manifest.at("format").get<std::string>() != kShapeModelManifestFormat) {
       fail("format is not " + std::string(kShapeModelManifestFormat));
     }
-    const int version = manifest.at("version").get<int>();
+    const int version = JsonInteger<int>(manifest, "version", "");
     if (version != kShapeModelManifestVersion) {
       fail("version " + std::to_string(version) + ", this build reads version " +
            std::to_string(kShapeModelManifestVersion));
@@ -46,20 +47,20 @@ ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
     if (!parsed) fail("unknown category '" + name + "'");
     result.category = *parsed;
     const auto& a = manifest.at("architecture");
-    architecture.latent_dim = a.at("latent_dim").get<int>();
-    architecture.num_spheres = a.at("num_spheres").get<int>();
-    architecture.fine_depth = a.at("fine_depth").get<int>();
-    architecture.fine_width = a.at("fine_width").get<int>();
-    architecture.coarse_depth = a.at("coarse_depth").get<int>();
-    architecture.coarse_width = a.at("coarse_width").get<int>();
+    architecture.latent_dim = JsonInteger<int>(a, "latent_dim", "architecture");
+    architecture.num_spheres = JsonInteger<int>(a, "num_spheres", "architecture");
+    architecture.fine_depth = JsonInteger<int>(a, "fine_depth", "architecture");
+    architecture.fine_width = JsonInteger<int>(a, "fine_width", "architecture");
+    architecture.coarse_depth = JsonInteger<int>(a, "coarse_depth", "architecture");
+    architecture.coarse_width = JsonInteger<int>(a, "coarse_width", "architecture");
     result.weights = dir / manifest.at("weights").at("file").get<std::string>();
     result.weights_sha256 = manifest.at("weights").at("sha256").get<std::string>();
     result.training_shape_ids = manifest.at("training_shapes").get<std::vector<std::string>>();
     const auto& t = manifest.at("training");
     provenance.training_command = t.at("command").get<std::string>();
     provenance.data_command = t.at("data_command").get<std::string>();
-    provenance.seed = t.at("seed").get<uint64_t>();
-    provenance.epochs = t.at("epochs").get<int>();
+    provenance.seed = JsonInteger<uint64_t>(t, "seed", "training");
+    provenance.epochs = JsonInteger<int>(t, "epochs", "training");
     provenance.training_seconds = t.at("seconds").get<double>();
     for (const auto& [key, value] : t.at("final_losses").items()) {
       provenance.final_losses.emplace_back(key, value.get<double>());
