@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 
+#include "gcasp/core/file_util.h"
 #include "gcasp/segment/primitive_labels.h"
 #include "gcasp/segment/segment_training.h"
 
@@ -138,6 +139,18 @@ TEST(SegmentationModel, SavesAndLoadsTheSameNetworkAndRefusesTamperedWeights) {
     EXPECT_THAT(e.what(), HasSubstr("sha256"));
   }
   EXPECT_THROW(SegmentationModel::Load(dir / "absent"), std::runtime_error);
+  // A weights file out of the network's folder is refused unread (Load used to hash /dev/zero forever).
+  const std::string manifest = ReadTextFile(dir / "manifest.json");
+  const std::string named = "\"file\": \"weights.pt\"";
+  ASSERT_NE(manifest.find(named), std::string::npos) << manifest;
+  for (const std::string file : {"/dev/zero", "../save/weights.pt", "sub/weights.pt"}) {
+    std::string changed = manifest;
+    changed.replace(changed.find(named), named.size(), "\"file\": \"" + file + "\"");
+    WriteTextAtomically(dir / "manifest.json", changed);
+    EXPECT_THAT([&] { SegmentationModel::Load(dir); },
+                ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("is not a file name in the network's folder")))
+        << file;
+  }
   fs::remove_all(dir);
 }
 

@@ -216,6 +216,16 @@ TEST_F(TrainedSphereModel, SaveLoadRoundTripAndManifestChecks) {
   { std::ofstream(dir / "tampered" / "weights.pt", std::ios::app | std::ios::binary) << 'x'; }
   EXPECT_THAT([&] { ShapeModel::Load(dir / "tampered"); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("sha256")));
+  // A weights file out of the model's folder is refused unread (Load used to hash /dev/zero forever).
+  fs::copy(dir / "m", dir / "outside");
+  manifest = nlohmann::json::parse(ReadTextFile(dir / "outside" / "manifest.json"));
+  for (const char* file : {"/dev/zero", "../m/weights.pt", "sub/weights.pt", "..", ""}) {
+    manifest["weights"]["file"] = file;
+    WriteTextAtomically(dir / "outside" / "manifest.json", manifest.dump());
+    EXPECT_THAT([&] { ShapeModel::Load(dir / "outside"); },
+                ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("is not a file name in the model's folder")))
+        << file;
+  }
 }
 
 TEST_F(TrainedSphereModel, EigenSphereDecoderMatchesTheNetwork) {
