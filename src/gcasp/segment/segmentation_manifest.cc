@@ -53,7 +53,12 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
     architecture.width = JsonInteger<int>(a, "width", "architecture");
     architecture.neighbours = JsonInteger<int>(a, "neighbours", "architecture");
     architecture.Check();
-    result.weights = dir / manifest.at("weights").at("file").get<std::string>();
+    // A plain file name: a path out of the folder could name anything, /dev/zero too (whose sha256 never ends).
+    const std::string file = manifest.at("weights").at("file").get<std::string>();
+    if (file.empty() || file == "." || file == ".." || fs::path(file) != fs::path(file).filename()) {
+      fail("weights.file '" + file + "' is not a file name in the network's folder");
+    }
+    result.weights = dir / file;
     result.weights_sha256 = manifest.at("weights").at("sha256").get<std::string>();
     for (const auto& [name, sha] : manifest.at("shape_models_sha256").items()) {
       provenance.shape_models_sha256[ParseCategory(name)] = sha.get<std::string>();

@@ -53,7 +53,12 @@ ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
     architecture.fine_width = JsonInteger<int>(a, "fine_width", "architecture");
     architecture.coarse_depth = JsonInteger<int>(a, "coarse_depth", "architecture");
     architecture.coarse_width = JsonInteger<int>(a, "coarse_width", "architecture");
-    result.weights = dir / manifest.at("weights").at("file").get<std::string>();
+    // A plain file name: a path out of the folder could name anything, /dev/zero too (whose sha256 never ends).
+    const std::string file = manifest.at("weights").at("file").get<std::string>();
+    if (file.empty() || file == "." || file == ".." || fs::path(file) != fs::path(file).filename()) {
+      fail("weights.file '" + file + "' is not a file name in the model's folder");
+    }
+    result.weights = dir / file;
     result.weights_sha256 = manifest.at("weights").at("sha256").get<std::string>();
     result.training_shape_ids = manifest.at("training_shapes").get<std::vector<std::string>>();
     const auto& t = manifest.at("training");
