@@ -16,7 +16,7 @@ gcasp_add_fuzzer(capture DEPS gcasp::io opencv_imgcodecs)
 gcasp_add_fuzzer(detections DEPS gcasp::io)
 gcasp_add_fuzzer(nocs_meta DEPS gcasp::io)
 gcasp_add_fuzzer(nocs_image DEPS gcasp::io)
-gcasp_add_fuzzer(nocs_frame DEPS gcasp::io opencv_imgcodecs)
+gcasp_add_fuzzer(nocs_frame DEPS gcasp::io)
 gcasp_add_fuzzer(eval_input DEPS gcasp::eval)
 gcasp_add_fuzzer(mesh DEPS gcasp::mesh)
 # The manifest readers without the rest of shape/ and segment/ (libtorch): their own source files.

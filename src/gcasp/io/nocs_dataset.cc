@@ -170,6 +170,61 @@ cv::Mat ReadNocsCoord(const fs::path& path, int width, int height) {
   return coord;
 }
 
+std::vector<ObjectPose> ReadNocsGroundTruth(const fs::path& gt_path, const std::vector<NocsMetaEntry>& meta,
+                                            const std::set<int>& ids_in_mask, const RgbdFrame& frame,
+                                            std::vector<std::string>* problems) {
+  std::vector<ObjectPose> ground_truth;
+  nlohmann::json gt;
+  try {
+    gt = nlohmann::json::parse(ReadTextFile(gt_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(gt_path.string() + ": invalid JSON: " + e.what());
+  }
+  try {
+    const auto& class_ids = gt.at("gt_class_ids");
+    const auto& rts = gt.at("gt_RTs");
+    const auto& scales = gt.at("gt_scales");
+    const size_t n = class_ids.size();
+    if (rts.size() != n || scales.size() != n) {
+      throw std::runtime_error(gt_path.string() + ": gt_RTs/gt_scales lengths differ from gt_class_ids");
+    }
+    const nlohmann::json* handles = nullptr;
+    for (const char* key : {"handle_visibility", "gt_handle_visibility"}) {
+      if (gt.contains(key) && gt[key].size() == n) handles = &gt[key];
+    }
+    const std::vector<int> ids = GroundTruthInstanceIds(gt, n, meta, ids_in_mask, gt_path);
+    for (size_t k = 0; k < n; ++k) {
+      const std::string where = gt_path.string() + ": entry " + std::to_string(k);
+      const auto category = CategoryFromId(JsonInteger<int>(class_ids[k], "gt_class_ids[" + std::to_string(k) + "]"));
+      if (!category) {
+        problems->push_back(where + ": unknown class id " + class_ids[k].dump());
+        continue;
+      }
+      Eigen::Matrix4d m;
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) m(r, c) = rts[k].at(r).at(c).get<double>();
+      }
+      ObjectPose pose;
+      pose.instance_id = ids[k];
+      pose.category = *category;
+      try {
+        pose.camera_from_object = Sim3d::FromMatrix(m, 1e-3);
+      } catch (const std::invalid_argument& e) {
+        problems->push_back(where + ": gt_RTs: " + e.what());
+        continue;
+      }
+      pose.nocs_size = Eigen::Vector3d(scales[k].at(0).get<double>(), scales[k].at(1).get<double>(),
+                                       scales[k].at(2).get<double>());
+      if (handles != nullptr) pose.handle_visible = (*handles)[k].get<double>() != 0.0;
+      if (const InstanceAnnotation* instance = frame.FindInstance(ids[k])) pose.model = instance->model;
+      ground_truth.push_back(pose);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(gt_path.string() + ": malformed ground truth: " + e.what());
+  }
+  return ground_truth;
+}
+
 NocsDataset::NocsDataset(fs::path root, NocsReadOptions options)
     : root_(std::move(root)), options_(options) {
   bool any_part = false;
@@ -303,56 +358,7 @@ FrameData NocsDataset::ReadFrame(const std::string& name) const {
 
   // Ground truth, when the dataset has it for this frame.
   const fs::path gt_path = GroundTruthPath(name);
-  if (fs::exists(gt_path)) {
-    nlohmann::json gt;
-    try {
-      gt = nlohmann::json::parse(ReadTextFile(gt_path));
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error(gt_path.string() + ": invalid JSON: " + e.what());
-    }
-    try {
-      const auto& class_ids = gt.at("gt_class_ids");
-      const auto& rts = gt.at("gt_RTs");
-      const auto& scales = gt.at("gt_scales");
-      const size_t n = class_ids.size();
-      if (rts.size() != n || scales.size() != n) {
-        throw std::runtime_error(gt_path.string() + ": gt_RTs/gt_scales lengths differ from gt_class_ids");
-      }
-      const nlohmann::json* handles = nullptr;
-      for (const char* key : {"handle_visibility", "gt_handle_visibility"}) {
-        if (gt.contains(key) && gt[key].size() == n) handles = &gt[key];
-      }
-      const std::vector<int> ids = GroundTruthInstanceIds(gt, n, meta, ids_in_mask, gt_path);
-      for (size_t k = 0; k < n; ++k) {
-        const std::string where = gt_path.string() + ": entry " + std::to_string(k);
-        const auto category = CategoryFromId(JsonInteger<int>(class_ids[k], "gt_class_ids[" + std::to_string(k) + "]"));
-        if (!category) {
-          data.problems.push_back(where + ": unknown class id " + class_ids[k].dump());
-          continue;
-        }
-        Eigen::Matrix4d m;
-        for (int r = 0; r < 4; ++r) {
-          for (int c = 0; c < 4; ++c) m(r, c) = rts[k].at(r).at(c).get<double>();
-        }
-        ObjectPose pose;
-        pose.instance_id = ids[k];
-        pose.category = *category;
-        try {
-          pose.camera_from_object = Sim3d::FromMatrix(m, 1e-3);
-        } catch (const std::invalid_argument& e) {
-          data.problems.push_back(where + ": gt_RTs: " + e.what());
-          continue;
-        }
-        pose.nocs_size = Eigen::Vector3d(scales[k].at(0).get<double>(), scales[k].at(1).get<double>(),
-                                         scales[k].at(2).get<double>());
-        if (handles != nullptr) pose.handle_visible = (*handles)[k].get<double>() != 0.0;
-        if (const InstanceAnnotation* instance = frame.FindInstance(ids[k])) pose.model = instance->model;
-        data.ground_truth.push_back(pose);
-      }
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error(gt_path.string() + ": malformed ground truth: " + e.what());
-    }
-  }
+  if (fs::exists(gt_path)) data.ground_truth = ReadNocsGroundTruth(gt_path, meta, ids_in_mask, frame, &data.problems);
   for (const std::string& problem : data.problems) LOG(WARNING) << problem;
   return data;
 }

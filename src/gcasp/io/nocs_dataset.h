@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,15 @@ cv::Mat EncodeNocsCoord(const cv::Mat& nocs_coord);
 std::string NocsAnnotationSplit(const std::string& frame_name);
 // <root>/gts/<annotation split>/results_<annotation split>_<scene>_<frame>.json
 std::filesystem::path NocsGroundTruthPath(const std::filesystem::path& root, const std::string& frame_name);
+
+// The ground truth of a frame from its gts/ JSON (NocsGroundTruthPath): one pose per entry, for the instance
+// that "instance_ids" or "obj_list" names, or else (NOCS order) the annotated instances of `meta` present in
+// `ids_in_mask`, by id; the model named by `frame`'s instance. Entries with an unknown class id or an invalid
+// pose are dropped with a message in `problems` naming the file. Throws std::runtime_error naming the file
+// when it cannot be read, is not JSON or is malformed (missing fields, lengths that differ, non-integer ids).
+std::vector<ObjectPose> ReadNocsGroundTruth(const std::filesystem::path& gt_path,
+                                            const std::vector<NocsMetaEntry>& meta, const std::set<int>& ids_in_mask,
+                                            const RgbdFrame& frame, std::vector<std::string>* problems);
 
 // NocsReadOptions: dataset.h.
 class NocsDataset : public Dataset {
