@@ -293,5 +293,26 @@ TEST_F(MeshIo, NonFiniteVertexColourThrowsNamingIt) {
       << message;
 }
 
+
+// Found by tests/fuzz/mesh_fuzzer (its own find, timeout-60730ad4...): assimp 5.2's PLY reader never returns
+// when the header has no line starting with the token end_header ("end_headerq3o0 0 255 0 0", no end_header at
+// all, "comment end_header"): ReadMesh hung.
+TEST_F(MeshIo, PlyHeaderWithoutEndHeaderThrowsNamingIt) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  int k = 0;
+  for (const std::string& bad : {"end_headerx\n", "", "comment end_header\n"}) {
+    const fs::path path = dir_ / ("no_end_header_" + std::to_string(k++) + ".ply");
+    WriteBytes(path, header + bad + body);
+    const std::string message = ThrownMessage([&] { ReadMesh(path); });
+    EXPECT_NE(message.find(path.string() + ": PLY header has no end_header line"), std::string::npos) << message;
+  }
+  // Trailing blanks after end_header are fine.
+  const fs::path good = dir_ / "end_header_blanks.ply";
+  WriteBytes(good, header + "end_header \r\n" + body);
+  EXPECT_EQ(ReadMesh(good).NumFaces(), 1);
+}
 }  // namespace
 }  // namespace gcasp
