@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -18,8 +20,30 @@ namespace gcasp {
 
 static_assert(std::endian::native == std::endian::little, "PLY writer assumes little-endian");
 
+namespace {
+
+// assimp 5.2's PLY reader never returns when no header line starts with the token end_header (it loops at the
+// end of the file), so a PLY file's header is checked first. A file is PLY by its magic ("ply") or extension.
+void CheckPlyHeader(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) return;  // empty or unreadable: assimp says so
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (line.compare(0, 3, "ply") != 0 && extension != ".ply") return;
+  while (std::getline(in, line)) {
+    std::istringstream tokens(line);
+    std::string first;
+    if (tokens >> first && first == "end_header") return;
+  }
+  throw std::runtime_error(path.string() + ": PLY header has no end_header line");
+}
+
+}  // namespace
+
 TriangleMesh ReadMesh(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": file not found");
+  CheckPlyHeader(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
