@@ -314,5 +314,22 @@ TEST_F(MeshIo, PlyHeaderWithoutEndHeaderThrowsNamingIt) {
   WriteBytes(good, header + "end_header \r\n" + body);
   EXPECT_EQ(ReadMesh(good).NumFaces(), 1);
 }
+
+// Found by tests/fuzz/mesh_fuzzer (its own find, crash-f96da034...): a PLY whose header repeats properties makes
+// assimp's TriangulateProcess fail an internal assertion, and Debian's assimp (built with ASSIMP_BUILD_DEBUG)
+// aborts the process.
+TEST_F(MeshIo, PlyThatTripsAnAssimpAssertionThrowsNamingIt) {
+  const fs::path path = dir_ / "assimp_assertion.ply";
+  static const char kBytes[] =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty flo\nproperty float x\n"
+      "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "element face 1\nproperty list uchar at y\nproperty float z\nproperty uchar red\n"
+      "property uchar green\nproperty uchar blue\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0 255 0 0\n1 \n0 1 0 0 0 2\000\000\000\00055\n3 0 1 2\n";
+  WriteBytes(path, std::string(kBytes, sizeof(kBytes) - 1));
+  const std::string message = ThrownMessage([&] { ReadMesh(path); });
+  EXPECT_NE(message.find(path.string() + ": cannot read mesh: assimp's internal check failed"), std::string::npos)
+      << message;
+}
 }  // namespace
 }  // namespace gcasp
