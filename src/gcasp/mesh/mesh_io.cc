@@ -16,6 +16,19 @@
 
 #include "gcasp/core/file_util.h"
 
+// Debian's assimp is built with ASSIMP_BUILD_DEBUG: a failed internal assertion (ai_assert) calls
+// Assimp::aiAssertViolation, which aborts the process, and malformed files reach some (tests/mesh: a PLY that
+// makes TriangulateProcess assert). Its handler cannot be replaced (setAiAssertHandler is not exported), so this
+// definition interposes it: the assertion throws, and Importer::ReadFile, which catches every exception of the
+// import and its post-processing, returns no scene with this message as the error. Linked into every program
+// that reads meshes (ReadMesh is in this file).
+namespace Assimp {
+void aiAssertViolation(const char* expression, const char* file, int line) {
+  throw std::runtime_error(std::string("assimp's internal check failed: ") + expression + " (" + file + ":" +
+                           std::to_string(line) + ")");
+}
+}  // namespace Assimp
+
 namespace gcasp {
 
 static_assert(std::endian::native == std::endian::little, "PLY writer assumes little-endian");
