@@ -256,5 +256,28 @@ TEST(NocsDataset, NonIntegerIdsInTheGroundTruthNameTheFile) {
   fs::remove_all(root);
 }
 
+
+// Found by tests/fuzz/nocs_image_fuzzer (its own find, crash-17f8aac9...): an image whose header claims a width
+// beyond OpenCV's limit (here "BM", a BMP header, before PNG bytes) makes cv::imread throw cv::Exception, which
+// escaped the readers without the file's name.
+TEST(NocsDataset, ImageBeyondOpenCvsSizeLimitNamesTheFile) {
+  const fs::path dir = testing::MakeTempDir("nocs_huge_png");
+  const fs::path path = dir / "0000_depth.png";
+  static const char kPng[] =
+      "\x42\x4d\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x04\x00\x31"
+      "\x01\x02\x08\x01\x18\x00\x00\x00\x00\x00\x03\x08\x00\x00\x00\x00\x91\x9f\xf1\x1a\x00\x00\x00\x10"
+      "\x49\x44\x41\x54\x78\x9c\x63\xf8\xcf\xc8\xf4\x9f\x01\x4e\x00\x00\x2d\x24\x06\x04\x88\x11\x3f\x8a"
+      "\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82";
+  std::ofstream(path, std::ios::binary).write(kPng, sizeof(kPng) - 1);
+  std::string message;
+  try {
+    ReadNocsDepth(path, 640, 480);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find(path.string() + ": cannot read image"), std::string::npos) << message;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gcasp
