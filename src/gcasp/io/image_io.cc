@@ -12,7 +12,12 @@ cv::Mat ReadImageUnchanged(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error(path.string() + ": file not found");
   }
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  cv::Mat image;
+  try {
+    image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {  // e.g. a header whose size exceeds OpenCV's limits
+    throw std::runtime_error(path.string() + ": cannot read image: " + e.what());
+  }
   if (image.empty()) {
     throw std::runtime_error(path.string() + ": cannot read image (unreadable or not an image)");
   }
