@@ -153,25 +153,21 @@ TEST_F(CaptureTest, AFrameWithoutAMaskHasNoInstancesAndSaysWhy) {
 // Found with tests/fuzz/capture_fuzzer (UBSan, on a hand-written input): a float out of int's range (1e300) for an
 // integer field was cast to int, undefined behaviour (UBSan aborts); a fraction was truncated silently.
 TEST_F(CaptureTest, NonIntegerIntegersNameTheField) {
-  nlohmann::json j = Index();
-  j["intrinsics"]["width"] = 1e300;
-  WriteIndex(j);
-  std::string error = ErrorOf([&] { CaptureDataset{dir_}; });
+  const nlohmann::json original = Index();
+  auto error_with = [&](const char* object, const char* key, double value) {
+    nlohmann::json j = original;
+    (object[0] ? j[object][key] : j[key]) = value;
+    WriteIndex(j);
+    return ErrorOf([&] { CaptureDataset{dir_}; });
+  };
+  std::string error = error_with("intrinsics", "width", 1e300);
   EXPECT_NE(error.find("capture.json: intrinsics.width = 1e+300 is not an integer"), std::string::npos) << error;
-  j = Index();
-  j["intrinsics"]["height"] = 240.5;
-  WriteIndex(j);
-  error = ErrorOf([&] { CaptureDataset{dir_}; });
+  error = error_with("intrinsics", "height", 240.5);
   EXPECT_NE(error.find("capture.json: intrinsics.height = 240.5 is not an integer"), std::string::npos) << error;
-  j = Index();
-  j["mask_background"] = -1e300;
-  WriteIndex(j);
-  error = ErrorOf([&] { CaptureDataset{dir_}; });
+  error = error_with("", "mask_background", -1e300);
   EXPECT_NE(error.find("capture.json: mask_background = -1e+300 is not an integer"), std::string::npos) << error;
   // Integral floats are integers.
-  j = Index();
-  j["intrinsics"]["width"] = 320.0;
-  WriteIndex(j);
+  EXPECT_EQ(error_with("intrinsics", "width", 320.0), "");
   EXPECT_EQ(CaptureDataset(dir_).NumFrames(), 1u);
 }
 

@@ -227,7 +227,8 @@ TEST_F(MeshIo, MissingFileThrowsNamingIt) {
 
 TEST_F(MeshIo, GarbageFilesThrowNamingThem) {
   const fs::path ply = dir_ / "garbage.ply";
-  WriteBytes(ply, std::string("\x01\x02garbage\xff\xfe not a mesh", 24));
+  static const char kGarbage[] = "\x01\x02garbage\xff\xfe not a mesh";
+  WriteBytes(ply, std::string(kGarbage, sizeof(kGarbage) - 1));
   std::string message = ThrownMessage([&] { ReadMesh(ply); });
   EXPECT_NE(message.find(ply.string()), std::string::npos) << message;
 
