@@ -3,7 +3,8 @@
 # Idempotent: when everything is present it only checks and exits (a second or two).
 # Usage: scripts/setup.sh [--tests]   (as root, or with sudo available)
 #   --tests  also what the test suite runs against: headless Chromium and python3 (the report's browser test)
-#            and a one-node Slurm (slurm-wlm, munge; started by scripts/start_slurm.sh)
+#            and a one-node Slurm (slurm-wlm, munge; started by scripts/start_slurm.sh), and clang 14 with
+#            libFuzzer and the sanitizer runtimes (scripts/run_fuzzers.sh; llvm-14: llvm-symbolizer for reports)
 set -euo pipefail
 
 packages=(
@@ -30,7 +31,9 @@ packages=(
 # Node.js and npm run the Khronos glTF validator (npm package gltf-validator);
 # a machine that already has them (e.g. from NodeSource) keeps its own.
 if ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
-if [[ "${1:-}" == "--tests" ]]; then packages+=(python3 chromium slurm-wlm munge); fi
+if [[ "${1:-}" == "--tests" ]]; then
+  packages+=(python3 chromium slurm-wlm munge clang-14 libclang-rt-14-dev llvm-14)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
