@@ -38,7 +38,8 @@ for t in "${targets[@]}"; do
   [[ -n "${GCASP_FUZZ_RUNS:-}" ]] && runs=(-runs="$GCASP_FUZZ_RUNS")
   t0=$(date +%s)
   rc=0
-  "$build/fuzz/${t}_fuzzer" -max_total_time="$seconds" "${runs[@]}" -timeout=20 -rss_limit_mb=2560 \
+  # The target's scratch folder goes to the work folder (libFuzzer's exit skips the cleanup at exit).
+  TMPDIR="$dir" "$build/fuzz/${t}_fuzzer" -max_total_time="$seconds" "${runs[@]}" -timeout=20 -rss_limit_mb=2560 \
     -print_final_stats=1 -artifact_prefix="$dir/" "$dir/corpus" "tests/fuzz/corpus/$t" >"$dir/log" 2>&1 || rc=$?
   execs=$(awk '/stat::number_of_executed_units/ {print $2}' "$dir/log")
   echo "fuzz: $t: rc $rc, ${execs:-?} executions in $(($(date +%s) - t0)) s," \

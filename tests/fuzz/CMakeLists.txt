@@ -9,8 +9,10 @@ function(gcasp_add_fuzzer name)
   target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name}_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME fuzz_${name}_seeds COMMAND ${name}_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-  set_tests_properties(fuzz_${name}_seeds PROPERTIES
-                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  # The leak suppressions of run_fuzzers.sh; the scratch folders in the build folder.
+  set(environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+                  "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(fuzz_${name}_seeds PROPERTIES ENVIRONMENT "${environment}")
   set(GCASP_FUZZERS ${GCASP_FUZZERS} ${name}_fuzzer PARENT_SCOPE)
 endfunction()
 

@@ -16,7 +16,8 @@
 
 namespace gcasp::fuzz {
 
-// A fresh folder under $TMPDIR for this process (removed at exit).
+// A fresh folder under $TMPDIR for this process, removed at exit where libFuzzer lets atexit handlers run (it
+// does not after -max_total_time: scripts/run_fuzzers.sh and ctest point TMPDIR into the build folder).
 inline const std::filesystem::path& ScratchDir() {
   static const std::filesystem::path dir = [] {
     std::string pattern = (std::filesystem::temp_directory_path() / "gcasp-fuzz-XXXXXX").string();
