@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -219,6 +220,63 @@ TEST(NocsDataset, RealFrameCoordMapAlignsWithDepth) {
     in >> extents.x() >> extents.y() >> extents.z();
     EXPECT_NEAR(fit->target_from_source.scale, extents.norm(), 0.1 * extents.norm()) << instance.model;
   }
+}
+
+// Found with tests/fuzz/nocs_frame_fuzzer (UBSan, on hand-written inputs): a class or instance id of 1e300 in the
+// ground truth was cast to int (undefined behaviour; UBSan aborts).
+TEST(NocsDataset, NonIntegerIdsInTheGroundTruthNameTheFile) {
+  const fs::path root = testing::MakeTempDir("nocs_gt_ids");
+  WriteSyntheticNocsFrame(root, "1 6 03797390 abc\n2 1 02876657 def\n");
+  const NocsDataset dataset(root);
+  const fs::path gt_path = NocsGroundTruthPath(root, "CAMERA/val/00000/0000");
+  fs::create_directories(gt_path.parent_path());
+  const nlohmann::json rt = {{0.1, 0, 0, 0}, {0, 0.1, 0, 0}, {0, 0, 0.1, 0.8}, {0, 0, 0, 1}};
+  nlohmann::json gt = {{"gt_class_ids", {1e300}}, {"gt_RTs", {rt}}, {"gt_scales", {{0.3, 0.9, 0.3}}}};
+  auto error = [&] {
+    std::ofstream(gt_path) << gt.dump();
+    try {
+      dataset.ReadFrame(0);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string message = error();
+  EXPECT_NE(message.find(gt_path.string() + ": malformed ground truth: gt_class_ids[0] = 1e+300 is not an integer"),
+            std::string::npos)
+      << message;
+  gt["gt_class_ids"] = {6};
+  gt["instance_ids"] = {-1e300};
+  message = error();
+  EXPECT_NE(message.find(gt_path.string() + ": malformed ground truth: instance_ids[0] = -1e+300 is not an integer"),
+            std::string::npos)
+      << message;
+  gt["instance_ids"] = {1};
+  EXPECT_EQ(error(), "");
+  fs::remove_all(root);
+}
+
+
+// Found by tests/fuzz/nocs_image_fuzzer (its own find, crash-17f8aac9...): an image whose header claims a width
+// beyond OpenCV's limit (here "BM", a BMP header, before PNG bytes) makes cv::imread throw cv::Exception, which
+// escaped the readers without the file's name.
+TEST(NocsDataset, ImageBeyondOpenCvsSizeLimitNamesTheFile) {
+  const fs::path dir = testing::MakeTempDir("nocs_huge_png");
+  const fs::path path = dir / "0000_depth.png";
+  static const char kPng[] =
+      "\x42\x4d\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x04\x00\x31"
+      "\x01\x02\x08\x01\x18\x00\x00\x00\x00\x00\x03\x08\x00\x00\x00\x00\x91\x9f\xf1\x1a\x00\x00\x00\x10"
+      "\x49\x44\x41\x54\x78\x9c\x63\xf8\xcf\xc8\xf4\x9f\x01\x4e\x00\x00\x2d\x24\x06\x04\x88\x11\x3f\x8a"
+      "\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82";
+  std::ofstream(path, std::ios::binary).write(kPng, sizeof(kPng) - 1);
+  std::string message;
+  try {
+    ReadNocsDepth(path, 640, 480);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find(path.string() + ": cannot read image"), std::string::npos) << message;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -227,7 +227,8 @@ TEST_F(MeshIo, MissingFileThrowsNamingIt) {
 
 TEST_F(MeshIo, GarbageFilesThrowNamingThem) {
   const fs::path ply = dir_ / "garbage.ply";
-  WriteBytes(ply, std::string("\x01\x02garbage\xff\xfe not a mesh", 24));
+  static const char kGarbage[] = "\x01\x02garbage\xff\xfe not a mesh";
+  WriteBytes(ply, std::string(kGarbage, sizeof(kGarbage) - 1));
   std::string message = ThrownMessage([&] { ReadMesh(ply); });
   EXPECT_NE(message.find(ply.string()), std::string::npos) << message;
 
@@ -280,5 +281,56 @@ TEST_F(MeshIo, WriteToAnUnwritablePathThrowsNamingIt) {
   EXPECT_NE(message.find((dir_ / "file").string()), std::string::npos) << message;
 }
 
+// Found with tests/fuzz/mesh_fuzzer (UBSan, on a hand-written input): a PLY vertex colour of nan was cast to uint8_t
+// (undefined behaviour; UBSan aborts).
+TEST_F(MeshIo, NonFiniteVertexColourThrowsNamingIt) {
+  const fs::path path = dir_ / "nan_colour.ply";
+  WriteBytes(path,
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+             "property float red\nproperty float green\nproperty float blue\nelement face 1\n"
+             "property list uchar int vertex_indices\nend_header\n0 0 0 nan 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n");
+  const std::string message = ThrownMessage([&] { ReadMesh(path); });
+  EXPECT_NE(message.find(path.string() + ": vertex 0 of mesh 0 has a non-finite colour"), std::string::npos)
+      << message;
+}
+
+
+// Found by tests/fuzz/mesh_fuzzer (its own find, timeout-60730ad4...): assimp 5.2's PLY reader never returns
+// when the header has no line starting with the token end_header ("end_headerq3o0 0 255 0 0", no end_header at
+// all, "comment end_header"): ReadMesh hung.
+TEST_F(MeshIo, PlyHeaderWithoutEndHeaderThrowsNamingIt) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  int k = 0;
+  for (const std::string& bad : {"end_headerx\n", "", "comment end_header\n"}) {
+    const fs::path path = dir_ / ("no_end_header_" + std::to_string(k++) + ".ply");
+    WriteBytes(path, header + bad + body);
+    const std::string message = ThrownMessage([&] { ReadMesh(path); });
+    EXPECT_NE(message.find(path.string() + ": PLY header has no end_header line"), std::string::npos) << message;
+  }
+  // Trailing blanks after end_header are fine.
+  const fs::path good = dir_ / "end_header_blanks.ply";
+  WriteBytes(good, header + "end_header \r\n" + body);
+  EXPECT_EQ(ReadMesh(good).NumFaces(), 1);
+}
+
+// Found by tests/fuzz/mesh_fuzzer (its own find, crash-f96da034...): a PLY whose header repeats properties makes
+// assimp's TriangulateProcess fail an internal assertion, and Debian's assimp (built with ASSIMP_BUILD_DEBUG)
+// aborts the process.
+TEST_F(MeshIo, PlyThatTripsAnAssimpAssertionThrowsNamingIt) {
+  const fs::path path = dir_ / "assimp_assertion.ply";
+  static const char kBytes[] =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty flo\nproperty float x\n"
+      "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "element face 1\nproperty list uchar at y\nproperty float z\nproperty uchar red\n"
+      "property uchar green\nproperty uchar blue\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n0 0 0 255 0 0\n1 \n0 1 0 0 0 2\000\000\000\00055\n3 0 1 2\n";
+  WriteBytes(path, std::string(kBytes, sizeof(kBytes) - 1));
+  const std::string message = ThrownMessage([&] { ReadMesh(path); });
+  EXPECT_NE(message.find(path.string() + ": cannot read mesh: assimp's internal check failed"), std::string::npos)
+      << message;
+}
 }  // namespace
 }  // namespace gcasp

@@ -1,8 +1,12 @@
 #include "gcasp/mesh/mesh_io.h"
 
+#include <algorithm>
 #include <bit>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -12,12 +16,47 @@
 
 #include "gcasp/core/file_util.h"
 
+// Debian's assimp is built with ASSIMP_BUILD_DEBUG: a failed internal assertion (ai_assert) calls
+// Assimp::aiAssertViolation, which aborts the process, and malformed files reach some (tests/mesh: a PLY that
+// makes TriangulateProcess assert). Its handler cannot be replaced (setAiAssertHandler is not exported), so this
+// definition interposes it: the assertion throws, and Importer::ReadFile, which catches every exception of the
+// import and its post-processing, returns no scene with this message as the error. Linked into every program
+// that reads meshes (ReadMesh is in this file).
+namespace Assimp {
+void aiAssertViolation(const char* expression, const char* file, int line) {
+  throw std::runtime_error(std::string("assimp's internal check failed: ") + expression + " (" + file + ":" +
+                           std::to_string(line) + ")");
+}
+}  // namespace Assimp
+
 namespace gcasp {
 
 static_assert(std::endian::native == std::endian::little, "PLY writer assumes little-endian");
 
+namespace {
+
+// assimp 5.2's PLY reader never returns when no header line starts with the token end_header (it loops at the
+// end of the file), so a PLY file's header is checked first. A file is PLY by its magic ("ply") or extension.
+void CheckPlyHeader(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) return;  // empty or unreadable: assimp says so
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (line.compare(0, 3, "ply") != 0 && extension != ".ply") return;
+  while (std::getline(in, line)) {
+    std::istringstream tokens(line);
+    std::string first;
+    if (tokens >> first && first == "end_header") return;
+  }
+  throw std::runtime_error(path.string() + ": PLY header has no end_header line");
+}
+
+}  // namespace
+
 TriangleMesh ReadMesh(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": file not found");
+  CheckPlyHeader(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
@@ -49,6 +88,10 @@ TriangleMesh ReadMesh(const std::filesystem::path& path) {
       part.vertex_colors.resize(3, mesh->mNumVertices);
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiColor4D& c = mesh->mColors[0][v];
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) {
+          throw std::runtime_error(path.string() + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
+                                   " has a non-finite colour");
+        }
         part.vertex_colors.col(v) << static_cast<uint8_t>(std::clamp(c.r, 0.0f, 1.0f) * 255.0f + 0.5f),
             static_cast<uint8_t>(std::clamp(c.g, 0.0f, 1.0f) * 255.0f + 0.5f),
             static_cast<uint8_t>(std::clamp(c.b, 0.0f, 1.0f) * 255.0f + 0.5f);
