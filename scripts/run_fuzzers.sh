@@ -19,7 +19,7 @@ fi
 
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
-    -DCMAKE_CXX_COMPILER=clang++-14 -DGCASP_BUILD_FUZZERS=ON -DGCASP_BUILD_TESTS=OFF -DGCASP_BUILD_BENCHMARKS=OFF
+    -DCMAKE_CXX_COMPILER=clang++-14 -DGCASP_BUILD_FUZZERS=ON -DGCASP_BUILD_TESTS=OFF
 fi
 start=$(date +%s)
 cmake --build "$build" -j "${GCASP_FUZZ_JOBS:-2}" --target "${targets[@]/%/_fuzzer}"

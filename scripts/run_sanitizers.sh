@@ -14,7 +14,7 @@ if ((${#tests[@]} == 0)); then tests=(core_test geometry_test io_test eval_test 
 
 start=$(date +%s)
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCASP_SANITIZE=ON -DGCASP_BUILD_BENCHMARKS=OFF
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCASP_SANITIZE=ON
 fi
 cmake --build "$build" -j "${GCASP_ASAN_JOBS:-2}" --target "${tests[@]}"
 built=$(date +%s)
