@@ -12,12 +12,8 @@
 // whose float distance comes within a rounding margin of the best; those
 // are then evaluated exactly in double (Ericson's test), so that the answer
 // is the exact closest point (ties: the larger triangle) whatever the
-// rounding. Why not
-// Embree: on the data engine's meshes (`gcasp bench sdf`, a 215k-face mug,
-// 163840 queries, 2 cores) its point queries (rtcPointQuery, one callback
-// per primitive) took ~420 ms against ~190 ms here (measured before the
-// oriented boxes, which took another 10-17 % off the whole sampling), and
-// its SAH builder (rtcBuildBVH) with leaves like these ~77 ms against ~27.
+// rounding. Why a tree of our own and not Embree's point queries or CGAL's
+// AABB tree: measured, README "Synthetic data".
 #pragma once
 
 #include <limits>
