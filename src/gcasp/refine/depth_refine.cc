@@ -124,54 +124,14 @@ Sim3d Apply(const Sim3d& pose, const Vector7d& step) {
   return refine_internal::ApplyPoseStep(pose, step.head<3>(), step.segment<3>(3), step(6));
 }
 
-struct Hypothesis {
-  Sim3d pose;
-  Evaluation evaluation;
-  int iterations = 0;
-  std::string stop_reason;
-};
+using Hypothesis = refine_internal::LmSolution<Sim3d, Evaluation>;
 
-// Levenberg-Marquardt from `start`.
+// Levenberg-Marquardt from `start`, rotation and scale held unless refined.
 Hypothesis Solve(const RefineProblem& problem, const Sim3d& start, const DepthRefineOptions& options) {
-  Hypothesis h{start, problem.Evaluate(start, true)};
-  double lambda = 1e-3;
-  bool improved = false;
-  h.stop_reason = "max_iterations";
-  for (h.iterations = 0; h.iterations < options.max_iterations; ++h.iterations) {
-    Matrix7d a = h.evaluation.hessian;
-    Vector7d b = -h.evaluation.gradient;
-    // Frozen parameters: their rows and columns out of the system.
-    for (int k = 0; k < 7; ++k) {
-      if ((k < 3 && options.refine_rotation) || (k >= 3 && k < 6) || (k == 6 && options.refine_scale)) continue;
-      a.row(k).setZero();
-      a.col(k).setZero();
-      a(k, k) = 1.0;
-      b(k) = 0.0;
-    }
-    a.diagonal() += lambda * (a.diagonal().array() + 1e-9).matrix();
-    const Vector7d step = a.ldlt().solve(b);
-    const Sim3d candidate = Apply(h.pose, step);
-    Evaluation e = problem.Evaluate(candidate, true);
-    if (e.cost < h.evaluation.cost) {
-      const double gain = (h.evaluation.cost - e.cost) / std::max(h.evaluation.cost, 1e-12);
-      h.pose = candidate;
-      h.evaluation = std::move(e);
-      improved = true;
-      lambda = std::max(lambda / 3.0, 1e-7);
-      if (gain < options.relative_tolerance) {
-        h.stop_reason = "converged";
-        ++h.iterations;
-        return h;
-      }
-    } else {
-      lambda *= 10.0;
-      if (lambda > 1e6) {
-        h.stop_reason = improved ? "converged" : "no_improvement";
-        return h;
-      }
-    }
-  }
-  return h;
+  const auto held = [&](int k) { return (k < 3 && !options.refine_rotation) || (k == 6 && !options.refine_scale); };
+  return refine_internal::LevenbergMarquardt(
+      start, problem.Evaluate(start, true), [&](const Sim3d& pose) { return problem.Evaluate(pose, true); }, Apply,
+      held, options.max_iterations, options.relative_tolerance);
 }
 
 }  // namespace
@@ -221,7 +181,7 @@ DepthRefineResult RefinePoseToDepth(const TriangleMesh& mesh_in_object, const Si
       s.hypothesis = k;
     }
   }
-  result.camera_from_object = best.pose;
+  result.camera_from_object = best.state;
   s.iterations = best.iterations;
   s.final_cost = best.evaluation.cost;
   s.stop_reason = best.stop_reason;

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <numeric>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "gcasp/core/sim3.h"
@@ -45,6 +47,66 @@ inline Eigen::Matrix3Xd DrawColumns(const Eigen::Matrix3Xd& points, int max_colu
   Eigen::Matrix3Xd drawn(3, max_columns);
   for (int i = 0; i < max_columns; ++i) drawn.col(i) = points.col(order[static_cast<size_t>(i)]);
   return drawn;
+}
+
+// Where Levenberg-Marquardt stopped: the last accepted state and its
+// evaluation, the steps taken (rejected ones included), and why
+// ("converged", "max_iterations" or "no_improvement").
+template <typename State, typename Evaluation>
+struct LmSolution {
+  State state;
+  Evaluation evaluation;
+  int iterations = 0;
+  std::string stop_reason = "max_iterations";
+};
+
+// Levenberg-Marquardt from `start`, whose evaluation is `first`.
+// `evaluate(state)` returns an Evaluation with `cost` and the Gauss-Newton
+// `hessian` and `gradient` (Eigen, one row per parameter); `apply(state,
+// step)` the state after a step; parameters k with held(k) stay. Stops when
+// a step lowers the cost by less than relative_tolerance of it, or when the
+// damping grows past 1e6 without an accepted step.
+template <typename State, typename Evaluation, typename Evaluate, typename Apply, typename Held>
+LmSolution<State, Evaluation> LevenbergMarquardt(const State& start, Evaluation first, const Evaluate& evaluate,
+                                                 const Apply& apply, const Held& held, int max_iterations,
+                                                 double relative_tolerance) {
+  LmSolution<State, Evaluation> h{start, std::move(first)};
+  double lambda = 1e-3;
+  bool improved = false;
+  for (h.iterations = 0; h.iterations < max_iterations; ++h.iterations) {
+    auto a = h.evaluation.hessian;
+    auto b = (-h.evaluation.gradient).eval();
+    for (Eigen::Index k = 0; k < b.size(); ++k) {
+      if (!held(static_cast<int>(k))) continue;
+      a.row(k).setZero();
+      a.col(k).setZero();
+      a(k, k) = 1.0;
+      b(k) = 0.0;
+    }
+    a.diagonal() += lambda * (a.diagonal().array() + 1e-9).matrix();
+    const auto step = a.ldlt().solve(b).eval();
+    const State candidate = apply(h.state, step);
+    Evaluation e = evaluate(candidate);
+    if (e.cost < h.evaluation.cost) {
+      const double gain = (h.evaluation.cost - e.cost) / std::max(h.evaluation.cost, 1e-12);
+      h.state = candidate;
+      h.evaluation = std::move(e);
+      improved = true;
+      lambda = std::max(lambda / 3.0, 1e-7);
+      if (gain < relative_tolerance) {
+        h.stop_reason = "converged";
+        ++h.iterations;
+        return h;
+      }
+    } else {
+      lambda *= 10.0;
+      if (lambda > 1e6) {
+        h.stop_reason = improved ? "converged" : "no_improvement";
+        return h;
+      }
+    }
+  }
+  return h;
 }
 
 }  // namespace gcasp::refine_internal

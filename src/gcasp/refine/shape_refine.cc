@@ -176,57 +176,14 @@ State Apply(const State& s, const Eigen::VectorXd& step) {
           s.b + step.tail(step.size() - kPoseParameters)};
 }
 
-struct Solution {
-  State state;
-  Evaluation evaluation;
-  double initial_cost = 0.0;
-  int initial_violations = 0;
-  int iterations = 0;
-  std::string stop_reason = "max_iterations";
-};
+using Solution = refine_internal::LmSolution<State, Evaluation>;
 
-// Levenberg-Marquardt from `start`; parameters not refined are held.
-Solution Solve(const ShapeProblem& problem, const State& start, const ShapeRefineOptions& options) {
-  Solution h{start, problem.Evaluate(start)};
-  h.initial_cost = h.evaluation.cost;
-  h.initial_violations = h.evaluation.violations;
-  const int m = problem.NumParameters();
-  double lambda = 1e-3;
-  bool improved = false;
-  for (h.iterations = 0; h.iterations < options.max_iterations; ++h.iterations) {
-    Eigen::MatrixXd a = h.evaluation.hessian;
-    Eigen::VectorXd b = -h.evaluation.gradient;
-    for (int k = 0; k < m; ++k) {
-      if (k < kPoseParameters ? options.refine_pose : options.refine_latent) continue;
-      a.row(k).setZero();
-      a.col(k).setZero();
-      a(k, k) = 1.0;
-      b(k) = 0.0;
-    }
-    a.diagonal() += lambda * (a.diagonal().array() + 1e-9).matrix();
-    const Eigen::VectorXd step = a.ldlt().solve(b);
-    const State candidate = Apply(h.state, step);
-    Evaluation e = problem.Evaluate(candidate);
-    if (e.cost < h.evaluation.cost) {
-      const double gain = (h.evaluation.cost - e.cost) / std::max(h.evaluation.cost, 1e-12);
-      h.state = candidate;
-      h.evaluation = std::move(e);
-      improved = true;
-      lambda = std::max(lambda / 3.0, 1e-7);
-      if (gain < options.relative_tolerance) {
-        h.stop_reason = "converged";
-        ++h.iterations;
-        return h;
-      }
-    } else {
-      lambda *= 10.0;
-      if (lambda > 1e6) {
-        h.stop_reason = improved ? "converged" : "no_improvement";
-        return h;
-      }
-    }
-  }
-  return h;
+// Levenberg-Marquardt from `start`; the parameters not refined are held.
+Solution Solve(const ShapeProblem& problem, const State& start, Evaluation first, const ShapeRefineOptions& options) {
+  const auto held = [&](int k) { return k < kPoseParameters ? !options.refine_pose : !options.refine_latent; };
+  return refine_internal::LevenbergMarquardt(
+      start, std::move(first), [&](const State& s) { return problem.Evaluate(s); }, Apply, held, options.max_iterations,
+      options.relative_tolerance);
 }
 
 }  // namespace
@@ -290,9 +247,10 @@ ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior&
   const ShapeProblem problem(model, prior, z, camera_from_object, std::move(points),
                              FreeSpaceSamples(camera_from_object, frame, options), options);
   const State initial{camera_from_object, problem.b0()};
-  const Solution best = Solve(problem, initial, options);
-  s.initial_cost = best.initial_cost;
-  s.initial_free_space_violations = best.initial_violations;
+  const Evaluation first = problem.Evaluate(initial);
+  s.initial_cost = first.cost;
+  s.initial_free_space_violations = first.violations;
+  const Solution best = Solve(problem, initial, first, options);
   result.z = problem.Latent(best.state);
   result.camera_from_object = best.state.pose;
   s.latent_change = (best.state.b - problem.b0()).norm();
