@@ -86,8 +86,8 @@
       cell(row, fixed(o.within_2cm, 0, 100), o.within_2cm);
       cell(row, fixed(o.within_5cm, 0, 100), o.within_5cm);
       cell(row, fixed(o.silhouette_iou, 2, 1), o.silhouette_iou);
-      const total = ['observe', 'segment', 'shape', 'pose', 'mesh'].reduce((s, k) => s + (t[k] || 0), 0);
-      cell(row, ['segment', 'shape', 'pose', 'mesh'].map((k) => fixed(t[k], 0, 1)).join(' / '), total);
+      const total = ['observe', 'segment', 'shape', 'pose', 'refine', 'mesh'].reduce((s, k) => s + (t[k] || 0), 0);
+      cell(row, ['segment', 'shape', 'pose', 'refine', 'mesh'].map((k) => fixed(t[k], 0, 1)).join(' / '), total);
       row.addEventListener('click', () => select(o.frame_index));
     });
   }

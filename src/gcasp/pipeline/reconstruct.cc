@@ -88,7 +88,9 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
                          {"segment", o.segment_ms},
                          {"shape", o.shape_ms},
                          {"pose", o.pose_ms},
+                         {"refine", o.refine_ms},
                          {"mesh", o.mesh_ms}};
+    if (o.refine) out["refine"] = RefineSummaryJson(*o.refine);
     out["summary"] = {{"shape_iterations", e.summary.shape.iterations},
                       {"shape_stop_reason", e.summary.shape.stop_reason},
                       {"ransac_iterations", e.summary.ransac_iterations},

@@ -210,7 +210,7 @@ std::string PageHtml(const std::string& title, const json& data) {
          "<th>score</th><th>size cm</th><th>depth MAE mm</th><th>&le;1 cm "
          "%</th><th>&le;2 cm %</th>"
          "<th>&le;5 cm %</th><th>silhouette IoU</th><th>ms segment / shape / "
-         "pose / mesh</th></tr></thead>"
+         "pose / refine / mesh</th></tr></thead>"
          "<tbody></tbody></table>\n<script id=\"report-data\" "
          "type=\"application/json\">" +
          ScriptSafe(data.dump()) +
