@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <random>
 
 #include "gcasp/mesh/triangle_mesh.h"
+#include "support/visible_points.h"
 
 namespace gcasp {
 namespace {
@@ -22,19 +22,7 @@ Sim3d TruePose() {
 
 // Points of the box's faces that face the camera (at the origin).
 Eigen::Matrix3Xd VisiblePoints(const TriangleMesh& mesh, const Sim3d& pose, int n) {
-  std::mt19937_64 rng(3);
-  std::vector<int> faces;
-  const Eigen::Matrix3Xd samples = mesh.SampleSurface(n, rng, &faces);
-  Eigen::Matrix3Xd visible(3, n);
-  Eigen::Index k = 0;
-  for (Eigen::Index i = 0; i < samples.cols(); ++i) {
-    const Eigen::Vector3i f = mesh.faces.col(faces[static_cast<size_t>(i)]);
-    const Eigen::Vector3d a = mesh.vertices.col(f(0)), b = mesh.vertices.col(f(1)), c = mesh.vertices.col(f(2));
-    const Eigen::Vector3d normal = pose.RotationMatrix() * (b - a).cross(c - a);
-    const Eigen::Vector3d p = pose * Eigen::Vector3d(samples.col(i));
-    if (normal.dot(-p) > 0) visible.col(k++) = p;
-  }
-  return visible.leftCols(k);
+  return testing::PosedSurfacePoints(mesh, pose, n, 3);
 }
 
 double AngleDeg(const Sim3d& a, const Sim3d& b) {

@@ -9,11 +9,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
-#include <random>
 
 #include "gcasp/mesh/triangle_mesh.h"
 #include "gcasp/shape/shape_mesh.h"
 #include "gcasp/shape/shape_model.h"
+#include "support/visible_points.h"
 
 #ifndef GCASP_SOURCE_DIR
 #error "GCASP_SOURCE_DIR must be defined"
@@ -61,20 +61,7 @@ LatentCode LatentAt(const std::vector<float>& b) {
 // on faces turned to the camera (at the origin): one side of the object, as
 // a depth camera sees it.
 Eigen::Matrix3Xd SurfacePoints(const LatentCode& z, const Sim3d& pose, int n, bool visible_only = true) {
-  const TriangleMesh mesh = ExtractLatentMesh(Mug(), z).mesh;
-  std::mt19937_64 rng(5);
-  std::vector<int> faces;
-  const Eigen::Matrix3Xd samples = mesh.SampleSurface(n, rng, &faces);
-  Eigen::Matrix3Xd visible(3, n);
-  Eigen::Index k = 0;
-  for (Eigen::Index i = 0; i < samples.cols(); ++i) {
-    const Eigen::Vector3i f = mesh.faces.col(faces[static_cast<size_t>(i)]);
-    const Eigen::Vector3d a = mesh.vertices.col(f(0)), b = mesh.vertices.col(f(1)), c = mesh.vertices.col(f(2));
-    const Eigen::Vector3d normal = pose.RotationMatrix() * (b - a).cross(c - a);
-    const Eigen::Vector3d p = pose * Eigen::Vector3d(samples.col(i));
-    if (!visible_only || normal.dot(-p) > 0) visible.col(k++) = p;
-  }
-  return visible.leftCols(k);
+  return testing::PosedSurfacePoints(ExtractLatentMesh(Mug(), z).mesh, pose, n, 5, visible_only);
 }
 
 // z's whitened coordinates along the first `k` directions.

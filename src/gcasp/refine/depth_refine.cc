@@ -91,17 +91,12 @@ class RefineProblem {
   // - (observed - margin)) < 0, weighted like a point.
   void AddFreeSpace(const Sim3d& pose, bool with_system, Evaluation& e) const {
     if (samples_.cols() == 0) return;
-    const Intrinsics& k = frame_->intrinsics;
     const double weight = options_.free_space_weight, huber = options_.huber_m, cap = options_.max_distance_m;
     for (Eigen::Index i = 0; i < samples_.cols(); ++i) {
       const Eigen::Vector3d x = pose * Eigen::Vector3d(samples_.col(i));
-      if (x.z() <= 1e-3) continue;
-      const int u = static_cast<int>(std::floor(k.fx * x.x() / x.z() + k.cx));
-      const int v = static_cast<int>(std::floor(k.fy * x.y() / x.z() + k.cy));
-      if (u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
-      const float observed = frame_->depth_m.at<float>(v, u);
-      if (observed <= 0.0f) continue;
-      const double r = x.z() - (observed - options_.free_space_margin_m);
+      const std::optional<float> observed = refine_internal::ObservedDepthAt(*frame_, x);
+      if (!observed) continue;
+      const double r = x.z() - (*observed - options_.free_space_margin_m);
       if (r >= 0.0) continue;
       ++e.violations;
       e.cost += weight * RobustCost(r, huber, cap);
@@ -182,12 +177,7 @@ DepthRefineResult RefinePoseToDepth(const TriangleMesh& mesh_in_object, const Si
     }
   }
   result.camera_from_object = best.state;
-  s.iterations = best.iterations;
-  s.final_cost = best.evaluation.cost;
-  s.stop_reason = best.stop_reason;
-  s.num_inliers = best.evaluation.inliers;
-  s.inlier_rmse_m = best.evaluation.inliers ? std::sqrt(best.evaluation.inlier_sq / best.evaluation.inliers) : 0.0;
-  s.final_free_space_violations = best.evaluation.violations;
+  refine_internal::SummarizeSolution(best, s);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

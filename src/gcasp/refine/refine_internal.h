@@ -8,12 +8,15 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "gcasp/core/frame.h"
 #include "gcasp/core/sim3.h"
+#include "gcasp/refine/depth_refine.h"
 
 namespace gcasp::refine_internal {
 
@@ -35,6 +38,20 @@ inline Sim3d ApplyPoseStep(const Sim3d& pose, const Eigen::Vector3d& omega, cons
   const Eigen::Quaterniond turn =
       angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega / angle)) : Eigen::Quaterniond::Identity();
   return Sim3d(pose.scale * std::exp(log_scale), (turn * pose.rotation).normalized(), pose.translation + translation);
+}
+
+// The observed depth (metres) of the pixel a camera-frame point projects
+// into; nothing for a point behind the camera, outside the image or on a
+// pixel without depth.
+inline std::optional<float> ObservedDepthAt(const RgbdFrame& frame, const Eigen::Vector3d& point_in_camera) {
+  if (point_in_camera.z() <= 1e-3) return std::nullopt;
+  const Intrinsics& k = frame.intrinsics;
+  const Eigen::Vector2d pixel = k.Project(point_in_camera);
+  const int u = static_cast<int>(std::floor(pixel.x())), v = static_cast<int>(std::floor(pixel.y()));
+  if (u < 0 || v < 0 || u >= k.width || v >= k.height) return std::nullopt;
+  const float observed = frame.depth_m.at<float>(v, u);
+  if (observed <= 0.0f) return std::nullopt;
+  return observed;
 }
 
 // At most `max_columns` columns of `points` (0: all), a fixed draw of `seed`.
@@ -107,6 +124,18 @@ LmSolution<State, Evaluation> LevenbergMarquardt(const State& start, Evaluation 
     }
   }
   return h;
+}
+
+// The summary's fields of the kept solution: steps, final cost, why it
+// stopped, inliers and their RMS, free-space violations.
+template <typename State, typename Evaluation>
+void SummarizeSolution(const LmSolution<State, Evaluation>& best, DepthRefineSummary& s) {
+  s.iterations = best.iterations;
+  s.final_cost = best.evaluation.cost;
+  s.stop_reason = best.stop_reason;
+  s.num_inliers = best.evaluation.inliers;
+  s.inlier_rmse_m = best.evaluation.inliers ? std::sqrt(best.evaluation.inlier_sq / best.evaluation.inliers) : 0.0;
+  s.final_free_space_violations = best.evaluation.violations;
 }
 
 }  // namespace gcasp::refine_internal

@@ -39,17 +39,12 @@ Eigen::Matrix3Xd FreeSpaceSamples(const Sim3d& camera_from_object, const RgbdFra
   }
   std::mt19937_64 rng(options.seed + 1);
   std::uniform_real_distribution<double> uniform(-options.free_space_extent, options.free_space_extent);
-  const Intrinsics& k = frame->intrinsics;
   Eigen::Matrix3Xd samples(3, options.free_space_samples);
   Eigen::Index n = 0;
   for (int i = 0; i < options.free_space_samples; ++i) {
     const Eigen::Vector3d x = camera_from_object * Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
-    if (x.z() <= 1e-3) continue;
-    const int u = static_cast<int>(std::floor(k.fx * x.x() / x.z() + k.cx));
-    const int v = static_cast<int>(std::floor(k.fy * x.y() / x.z() + k.cy));
-    if (u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
-    const float observed = frame->depth_m.at<float>(v, u);
-    if (observed > 0.0f && x.z() < observed - options.free_space_margin_m) samples.col(n++) = x;
+    const std::optional<float> observed = refine_internal::ObservedDepthAt(*frame, x);
+    if (observed && x.z() < *observed - options.free_space_margin_m) samples.col(n++) = x;
   }
   return samples.leftCols(n);
 }
@@ -107,6 +102,8 @@ class ShapeProblem {
     }
     const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(Latent(s), x);
     const Eigen::Matrix3d rotation = s.pose.RotationMatrix();
+    // d sdf / d b for every point at once (N x K), not one row at a time.
+    const Eigen::MatrixXd d_b = g.d_latent.cast<double>().transpose() * directions_;
     const double huber = options_.huber_m, cap = options_.max_distance_m;
     Eigen::RowVectorXd j(m);
     for (Eigen::Index i = 0; i < total; ++i) {
@@ -124,7 +121,7 @@ class ShapeProblem {
       j.head<3>() = normal.transpose() * Skew(y);
       j.segment<3>(3) = -normal.transpose();
       j(6) = s.pose.scale * (g.sdf(i) - grad.dot(x.col(i).cast<double>()));
-      j.tail(m - kPoseParameters) = s.pose.scale * (g.d_latent.col(i).cast<double>().transpose() * directions_);
+      j.tail(m - kPoseParameters) = s.pose.scale * d_b.row(i);
       const double w = weight * RobustWeight(r, huber);
       e.hessian.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), w);
       e.gradient.noalias() += w * r * j.transpose();
@@ -254,12 +251,7 @@ ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior&
   result.z = problem.Latent(best.state);
   result.camera_from_object = best.state.pose;
   s.latent_change = (best.state.b - problem.b0()).norm();
-  s.iterations = best.iterations;
-  s.final_cost = best.evaluation.cost;
-  s.stop_reason = best.stop_reason;
-  s.num_inliers = best.evaluation.inliers;
-  s.inlier_rmse_m = best.evaluation.inliers ? std::sqrt(best.evaluation.inlier_sq / best.evaluation.inliers) : 0.0;
-  s.final_free_space_violations = best.evaluation.violations;
+  refine_internal::SummarizeSolution(best, s);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
