@@ -41,13 +41,14 @@ inline Sim3d ApplyPoseStep(const Sim3d& pose, const Eigen::Vector3d& omega, cons
 }
 
 // The observed depth (metres) of the pixel a camera-frame point projects
-// into; nothing for a point behind the camera, outside the image or on a
-// pixel without depth.
+// into (pixel centres are at integer coordinates: the nearest one); nothing
+// for a point behind the camera, outside the image or on a pixel without
+// depth.
 inline std::optional<float> ObservedDepthAt(const RgbdFrame& frame, const Eigen::Vector3d& point_in_camera) {
   if (point_in_camera.z() <= 1e-3) return std::nullopt;
   const Intrinsics& k = frame.intrinsics;
   const Eigen::Vector2d pixel = k.Project(point_in_camera);
-  const int u = static_cast<int>(std::floor(pixel.x())), v = static_cast<int>(std::floor(pixel.y()));
+  const int u = static_cast<int>(std::floor(pixel.x() + 0.5)), v = static_cast<int>(std::floor(pixel.y() + 0.5));
   if (u < 0 || v < 0 || u >= k.width || v >= k.height) return std::nullopt;
   const float observed = frame.depth_m.at<float>(v, u);
   if (observed <= 0.0f) return std::nullopt;

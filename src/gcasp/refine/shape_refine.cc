@@ -94,20 +94,32 @@ class ShapeProblem {
     Evaluation e;
     e.hessian = Eigen::MatrixXd::Zero(m, m);
     e.gradient = Eigen::VectorXd::Zero(m);
-    const Eigen::Index n = points_.cols(), total = n + free_.cols();
+    const LatentCode z = Latent(s);
     const Sim3d object_from_camera = s.pose.Inverse();
-    Eigen::Matrix3Xf x(3, total);
-    for (Eigen::Index i = 0; i < total; ++i) {
-      x.col(i) = (object_from_camera * (i < n ? points_.col(i) : free_.col(i - n))).cast<float>();
+    // The points that pull: every surface point, and the free-space samples
+    // inside the shape. Most samples are outside it (no cost, no pull), so
+    // g_f alone sorts them before the derivatives, which cost ~3x as much.
+    std::vector<Eigen::Index> pulled;  // columns of points_, then n + columns of free_
+    const Eigen::Index n = points_.cols();
+    pulled.reserve(static_cast<size_t>(n + free_.cols()));
+    for (Eigen::Index i = 0; i < n; ++i) pulled.push_back(i);
+    if (free_.cols() > 0) {
+      const Eigen::VectorXf free_sdf = model_.Sdf(z, (object_from_camera * free_).cast<float>());
+      for (Eigen::Index i = 0; i < free_.cols(); ++i) {
+        if (free_sdf(i) < 0.0f) pulled.push_back(n + i);
+      }
     }
-    const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(Latent(s), x);
+    const auto camera_point = [&](Eigen::Index k) { return k < n ? points_.col(k) : free_.col(k - n); };
+    Eigen::Matrix3Xf x(3, static_cast<Eigen::Index>(pulled.size()));
+    for (Eigen::Index i = 0; i < x.cols(); ++i) x.col(i) = (object_from_camera * camera_point(pulled[i])).cast<float>();
+    const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(z, x);
     const Eigen::Matrix3d rotation = s.pose.RotationMatrix();
     // d sdf / d b for every point at once (N x K), not one row at a time.
     const Eigen::MatrixXd d_b = g.d_latent.cast<double>().transpose() * directions_;
     const double huber = options_.huber_m, cap = options_.max_distance_m;
     Eigen::RowVectorXd j(m);
-    for (Eigen::Index i = 0; i < total; ++i) {
-      const bool surface = i < n;
+    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+      const bool surface = pulled[i] < n;
       const double r = s.pose.scale * g.sdf(i);
       if (!surface && r >= 0.0) continue;  // a free-space sample outside the shape: as it should be
       const double weight = surface ? 1.0 : options_.free_space_weight;
@@ -117,7 +129,7 @@ class ShapeProblem {
       if (std::abs(r) >= cap) continue;  // truncated: no pull
       const Eigen::Vector3d grad = g.d_point.col(i).cast<double>();
       const Eigen::Vector3d normal = rotation * grad;  // d r / d p, camera frame
-      const Eigen::Vector3d y = (surface ? points_.col(i) : free_.col(i - n)) - s.pose.translation;
+      const Eigen::Vector3d y = camera_point(pulled[i]) - s.pose.translation;
       j.head<3>() = normal.transpose() * Skew(y);
       j.segment<3>(3) = -normal.transpose();
       j(6) = s.pose.scale * (g.sdf(i) - grad.dot(x.col(i).cast<double>()));
