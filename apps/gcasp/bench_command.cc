@@ -154,6 +154,8 @@ void BenchMesh(int runs, const std::filesystem::path& models, const LatentMeshOp
       // every grid point, over the same latents.
       LatentMeshOptions dense = options;  // the same grid, every point evaluated
       dense.band_scale = 1e9;
+      dense.refinement = SdfGridRefinement::kLevels;
+      dense.finest_band_scale = -1.0;
       int differ = 0;
       for (int i = 0; i <= n; ++i) {
         const LatentCode z = model.TrainingLatent(i % num_latents);
@@ -165,13 +167,13 @@ void BenchMesh(int runs, const std::filesystem::path& models, const LatentMeshOp
               {"band_scale", options.band_scale},
               {"sphere_margin", options.sphere_margin},
               {"finest_band_scale", options.finest_band_scale},
-              {"track_surface", options.track_surface},
+              {"refinement", options.refinement == SdfGridRefinement::kLevelsTrackingSurface ? "track" : "levels"},
               {"sdf_evaluations_per_object", evaluations / (n + 1)},
               {"faces_per_object", faces / (n + 1)},
               {"meshes_differing_from_dense", differ},
               {"meshes_compared", n + 1},
-              {"architecture", {{"fine_depth", model.architecture().fine_depth},
-                                {"fine_width", model.architecture().fine_width}}}});
+              {"architecture",
+               {{"fine_depth", model.architecture().fine_depth}, {"fine_width", model.architecture().fine_width}}}});
     }
 }
 
@@ -544,8 +546,13 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--mesh-coarse", flags->mesh.coarse_factor, "Mesh stage: coarse grid step")->capture_default_str();
   app.add_option("--mesh-band", flags->mesh.band_scale, "Mesh stage: band scale")->capture_default_str();
-  app.add_flag("!--mesh-no-track", flags->mesh.track_surface, "Mesh stage: evaluate every point of the last level's cells");
-  app.add_option("--mesh-finest-band", flags->mesh.finest_band_scale, "Mesh stage: last level's band scale")
+  app.add_option("--mesh-refinement", flags->mesh.refinement,
+                 "Mesh stage: levels (every point the bands leave at the last level) or track (follow the surface)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, SdfGridRefinement>{
+          {"levels", SdfGridRefinement::kLevels}, {"track", SdfGridRefinement::kLevelsTrackingSurface}}))
+      ->default_str("track");
+  app.add_option("--mesh-finest-band", flags->mesh.finest_band_scale,
+                 "Mesh stage, --mesh-refinement levels: last level's band scale (-1: the band scale; 0: sign changes)")
       ->capture_default_str();
   app.add_option("--mesh-sphere-margin", flags->mesh.sphere_margin, "Mesh stage: sphere margin")->capture_default_str();
   return [flags]() {

@@ -13,13 +13,9 @@ namespace gcasp {
 namespace {
 
 using testing::Pose;
+using testing::RandomRotation;
 
 Eigen::Matrix3d RotY(double angle) { return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-
-Eigen::Matrix3d RandomRotation(std::mt19937_64* rng) {
-  std::normal_distribution<double> normal;
-  return Eigen::Quaterniond(normal(*rng), normal(*rng), normal(*rng), normal(*rng)).normalized().toRotationMatrix();
-}
 
 // An independent transcription of the reference's asymmetric_3d_iou:
 //   bbox = get_3d_bbox(scale) (3x8), transform_coordinates_3d(bbox, RT),

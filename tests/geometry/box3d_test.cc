@@ -1,14 +1,18 @@
 #include "gcasp/geometry/box3d.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include "support/poses.h"
 
 namespace gcasp {
 namespace {
+
+using testing::RandomRotation;
 
 Eigen::Matrix3d RotZ(double angle) { return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
@@ -22,12 +26,6 @@ OrientedBox Box(const Eigen::Vector3d& center, const Eigen::Matrix3d& rotation,
 }
 
 OrientedBox UnitCube() { return Box(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Ones()); }
-
-Eigen::Matrix3d RandomRotation(std::mt19937_64* rng) {
-  std::normal_distribution<double> normal;
-  Eigen::Quaterniond q(normal(*rng), normal(*rng), normal(*rng), normal(*rng));
-  return q.normalized().toRotationMatrix();
-}
 
 TEST(BoxCornersTest, OrderOfTheNocsGet3dBbox) {
   const Eigen::Vector3d size(2.0, 4.0, 6.0);

@@ -78,6 +78,14 @@ TEST(SdfGridOptions, CheckNamesTheField) {
   o = {};
   o.margin = 0;
   EXPECT_NE(message(o).find("margin"), std::string::npos);
+  // The last level's band is a kLevels option; the other modes refuse it.
+  o = {};
+  o.finest_band_scale = 0.0;
+  EXPECT_NE(message(o).find("finest_band_scale"), std::string::npos);
+  o.refinement = SdfGridRefinement::kLevelsTrackingSurface;
+  EXPECT_NE(message(o).find("finest_band_scale"), std::string::npos);
+  o.refinement = SdfGridRefinement::kLevels;
+  EXPECT_NO_THROW(o.Check());
 }
 
 TEST(SampleSdfGrid, RejectsEmptyBoundsAndBadOptions) {
@@ -257,7 +265,7 @@ void ExpectHierarchicalMatches(const PointSdf& f, const char* name, double band_
     SCOPED_TRACE("coarse_factor " + std::to_string(c));
     SdfGridOptions options = Options(c, band_scale);
     const SdfGridResult at_once = SampleSdfGrid(Batch(f), kBounds, options);
-    options.hierarchical = true;
+    options.refinement = SdfGridRefinement::kLevels;
     long calls = 0;
     const SdfGridResult levels = SampleSdfGrid(Batch(f, &calls), kBounds, options);
     EXPECT_EQ(calls, levels.num_evaluations);
@@ -294,10 +302,11 @@ void ExpectTrackingMatches(const PointSdf& f, const char* name) {
   for (int c : {4, 8}) {
     SCOPED_TRACE("coarse_factor " + std::to_string(c));
     SdfGridOptions options = Options(c, 1.1);
-    options.hierarchical = true;
+    options.refinement = SdfGridRefinement::kLevels;
     options.finest_band_scale = 0.0;
     const SdfGridResult untracked = SampleSdfGrid(Batch(f), kBounds, options);
-    options.track_surface = true;
+    options.refinement = SdfGridRefinement::kLevelsTrackingSurface;
+    options.finest_band_scale = -1.0;
     long calls = 0;
     const SdfGridResult tracked = SampleSdfGrid(Batch(f, &calls), kBounds, options);
     EXPECT_EQ(calls, tracked.num_evaluations);
@@ -323,7 +332,7 @@ TEST(SampleSdfGrid, HierarchicalAsksTheGuardBeyondTheTrustedDistance) {
     return std::abs(d) < 0.02 ? d : (d > 0 ? 1.0 : -1.0);
   };
   SdfGridOptions options = Options(8, 1.0);
-  options.hierarchical = true;
+  options.refinement = SdfGridRefinement::kLevels;
   options.trusted_distance = 0.02;
   const SdfGridResult full = SampleSdfGrid(Batch(liar), kBounds, Options(1));
   const SdfGridResult unguarded = SampleSdfGrid(Batch(liar), kBounds, options);

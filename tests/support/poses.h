@@ -26,4 +26,11 @@ inline Eigen::Matrix3d RandomRotation(uint64_t seed) {
       .toRotationMatrix();
 }
 
+// The next uniformly drawn rotation of a stream (normalised Gaussian
+// quaternion), for tests that draw many from one generator.
+inline Eigen::Matrix3d RandomRotation(std::mt19937_64* rng) {
+  std::normal_distribution<double> normal;
+  return Eigen::Quaterniond(normal(*rng), normal(*rng), normal(*rng), normal(*rng)).normalized().toRotationMatrix();
+}
+
 }  // namespace gcasp::testing

@@ -15,6 +15,9 @@ void SdfGridOptions::Check() const {
   if (!(band_scale >= 1.0)) throw std::invalid_argument("SdfGridOptions.band_scale must be >= 1");
   if (!(trusted_distance > 0)) throw std::invalid_argument("SdfGridOptions.trusted_distance must be > 0");
   if (margin < 1) throw std::invalid_argument("SdfGridOptions.margin must be >= 1");
+  if (refinement != SdfGridRefinement::kLevels && finest_band_scale != -1.0) {
+    throw std::invalid_argument("SdfGridOptions.finest_band_scale applies to refinement kLevels only");
+  }
 }
 
 namespace {
@@ -39,7 +42,7 @@ void EvaluateAt(const BatchSdf& sdf, const std::vector<size_t>& indices, std::ve
   }
 }
 
-// The last level by surface continuation (SdfGridOptions::track_surface):
+// The last level by surface continuation (SdfGridRefinement::kLevelsTrackingSurface):
 // `cells` are the lowest corners of the 2-cells with a sign change;
 // `evaluated` marks the points holding a true value (updated).
 void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vector3i>& cells,
@@ -270,16 +273,18 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
       }
   for (int step = options.coarse_factor / 2; step >= 1; step /= 2) {
     const int cell = 2 * step;
-    const double scale = (step == 1 && options.finest_band_scale >= 0) ? options.finest_band_scale : options.band_scale;
+    const bool track = options.refinement == SdfGridRefinement::kLevelsTrackingSurface;
+    const double finest = track ? 0.0 : options.finest_band_scale;
+    const double scale = (step == 1 && finest >= 0) ? finest : options.band_scale;
     if (scale > 0) {
       RefineLevelPointwise(sdf, options, step, scale, &evaluated, &clearance, result);
       continue;
     }
     // The last level with band scale 0: the cells whose corners change
-    // sign, every new point of them or (track_surface) the surface followed
+    // sign, every new point of them or (tracking) the surface followed
     // from them.
     std::vector<Eigen::Vector3i> sign_cells;
-    std::vector<char> evaluate(options.track_surface ? 0 : total, 0);  // the points to evaluate, without tracking
+    std::vector<char> evaluate(track ? 0 : total, 0);  // the points to evaluate, without tracking
     for (int k = 0; k + cell < size.z(); k += cell)
       for (int j = 0; j + cell < size.y(); j += cell)
         for (int i = 0; i + cell < size.x(); i += cell) {
@@ -290,7 +295,7 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
             negative |= v <= 0;
           }
           if (!(positive && negative)) continue;
-          if (options.track_surface) {
+          if (track) {
             sign_cells.emplace_back(i, j, k);
             continue;
           }
@@ -302,7 +307,7 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
                 evaluate[grid.Index(i + di, j + dj, k + dk)] = 1;
               }
         }
-    if (options.track_surface) {
+    if (track) {
       TrackSurfaceAtFinestLevel(sdf, sign_cells, &evaluated, result);
     } else {
       std::vector<size_t> indices;
@@ -362,7 +367,7 @@ SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& boun
   auto coarse = [&](int i, int j, int k) {
     return coarse_values(i + coarse_size.x() * (j + coarse_size.y() * static_cast<Eigen::Index>(k)));
   };
-  if (options.hierarchical && c > 1) {
+  if (options.refinement != SdfGridRefinement::kBand && c > 1) {
     // The levels fill in every other point.
     for (int k = 0; k < coarse_size.z(); ++k)
       for (int j = 0; j < coarse_size.y(); ++j)

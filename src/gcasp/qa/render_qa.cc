@@ -6,10 +6,10 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/format.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/eval/eval_input.h"
@@ -38,13 +38,6 @@ cv::Mat ToBgr(const cv::Mat& rgb) {
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   return bgr;
-}
-
-std::string Format(const Eigen::Vector3d& v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return s.str();
 }
 
 }  // namespace
@@ -80,8 +73,9 @@ Scene GroundTruthScene(const FrameData& data, const fs::path& dataset_root, Obje
         for (const std::string& w : model.warnings) problems->push_back(w);
         const Eigen::Vector3d size_difference = model.normalization.nocs_size - pose.nocs_size;
         if (size_difference.cwiseAbs().maxCoeff() > 0.02) {
-          problems->push_back(what + ": the mesh's NOCS box " + Format(model.normalization.nocs_size) +
-                              " differs from the annotated size " + Format(pose.nocs_size) + " (" + path->string() + ")");
+          problems->push_back(what + ": the mesh's NOCS box " + FormatVector(model.normalization.nocs_size) +
+                              " differs from the annotated size " + FormatVector(pose.nocs_size) + " (" +
+                              path->string() + ")");
         }
       } catch (const std::runtime_error& e) {
         problems->push_back(what + ": " + e.what());
@@ -156,15 +150,15 @@ FrameRenderResult RenderFrame(const FrameData& data, const Scene& scene, Rendere
   std::vector<RenderObject> objects;
   for (size_t k = 0; k < scene.objects.size(); ++k) {
     const SceneObject& o = scene.objects[k];
-    objects.push_back({o.mesh_in_object, o.pose.camera_from_object, static_cast<int>(k), CategoryColor01(o.pose.category)});
+    objects.push_back(
+        {o.mesh_in_object, o.pose.camera_from_object, static_cast<int>(k), CategoryColor01(o.pose.category)});
   }
   renderer.SetScene(objects);
   const auto start = std::chrono::steady_clock::now();
   const RenderedImages rendered = renderer.Render(frame.intrinsics, options.render);
   result.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  const cv::Mat observed =
-      frame.depth_m.empty() ? cv::Mat::zeros(rendered.depth_m.size(), CV_32FC1) : frame.depth_m;
+  const cv::Mat observed = frame.depth_m.empty() ? cv::Mat::zeros(rendered.depth_m.size(), CV_32FC1) : frame.depth_m;
   DepthAgreementSums pooled;
   cv::Mat all_masks = cv::Mat::zeros(rendered.depth_m.size(), CV_8UC1);
   cv::Mat outlines = cv::Mat::zeros(rendered.depth_m.size(), CV_8UC1);
@@ -173,7 +167,8 @@ FrameRenderResult RenderFrame(const FrameData& data, const Scene& scene, Rendere
     const cv::Mat mask = frame.instance_ids.empty() || pose.instance_id < 0
                              ? cv::Mat::zeros(rendered.depth_m.size(), CV_8UC1)
                              : frame.InstanceMask(pose.instance_id);
-    const DepthAgreementSums sums = CountDepthAgreement(rendered.depth_m, rendered.ids, static_cast<int>(k), observed, mask);
+    const DepthAgreementSums sums =
+        CountDepthAgreement(rendered.depth_m, rendered.ids, static_cast<int>(k), observed, mask);
     pooled += sums;
     all_masks |= mask;
     cv::Mat gradient;
@@ -275,7 +270,9 @@ RenderQaSummary RenderDataset(const Dataset& dataset, const fs::path& dataset_ro
       ++summary.num_failed_frames;
     }
     summary.num_objects += static_cast<int>(result.objects.size());
-    nlohmann::json f = {{"name", result.name}, {"ok", result.ok}, {"num_objects", result.objects.size()},
+    nlohmann::json f = {{"name", result.name},
+                        {"ok", result.ok},
+                        {"num_objects", result.objects.size()},
                         {"frame", AgreementJson(result.frame)}};
     if (!result.ok) f["error"] = result.error;
     frames.push_back(f);

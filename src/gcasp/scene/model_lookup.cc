@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "gcasp/core/format.h"
 #include "gcasp/mesh/mesh_io.h"
 
 namespace gcasp {
@@ -25,12 +25,6 @@ std::vector<double> ReadNumbers(const fs::path& path) {
   double x = 0.0;
   while (in >> x) numbers.push_back(x);
   return numbers;
-}
-
-std::string Format(const Eigen::Vector3d& v) {
-  std::ostringstream s;
-  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return s.str();
 }
 
 }  // namespace
@@ -99,9 +93,9 @@ ObjectModel LoadObjectModel(const fs::path& path) {
   if (sidecar_extents) {
     constexpr double kTolerance = 0.01;  // relative to the box diagonal
     if ((*sidecar_extents - model_extents).cwiseAbs().maxCoeff() > kTolerance * n.box_diagonal) {
-      model.warnings.push_back(sidecar.string() + ": box extents " + Format(*sidecar_extents) +
-                               " disagree with the mesh's " + Format(model_extents) + " (" +
-                               path.string() + "); using the mesh's");
+      model.warnings.push_back(sidecar.string() + ": box extents " + FormatVector(*sidecar_extents) +
+                               " disagree with the mesh's " + FormatVector(model_extents) + " (" + path.string() +
+                               "); using the mesh's");
     }
   }
   return model;

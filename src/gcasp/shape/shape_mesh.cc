@@ -17,6 +17,12 @@ void LatentMeshOptions::Check() const {
   if (!(band_scale >= 1.0)) throw std::invalid_argument("LatentMeshOptions.band_scale must be >= 1");
   if (!(trusted_distance > 0)) throw std::invalid_argument("LatentMeshOptions.trusted_distance must be > 0");
   if (!(sphere_margin >= 0)) throw std::invalid_argument("LatentMeshOptions.sphere_margin must be >= 0");
+  if (refinement == SdfGridRefinement::kBand) {
+    throw std::invalid_argument("LatentMeshOptions.refinement must be kLevels or kLevelsTrackingSurface");
+  }
+  if (refinement != SdfGridRefinement::kLevels && finest_band_scale != -1.0) {
+    throw std::invalid_argument("LatentMeshOptions.finest_band_scale applies to refinement kLevels only");
+  }
   if (!(half_extent > 0)) throw std::invalid_argument("LatentMeshOptions.half_extent must be > 0");
   if (!(thin_offset_cells >= 0)) throw std::invalid_argument("LatentMeshOptions.thin_offset_cells must be >= 0");
 }
@@ -28,9 +34,8 @@ LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z,
   grid_options.coarse_factor = options.coarse_factor;
   grid_options.band_scale = options.band_scale;
   grid_options.margin = 1;
-  grid_options.hierarchical = true;
+  grid_options.refinement = options.refinement;
   grid_options.finest_band_scale = options.finest_band_scale;
-  grid_options.track_surface = options.track_surface;
   grid_options.trusted_distance = options.trusted_distance;
   // g_c's spheres for the guard: centres and squared reach (radius plus
   // margin), laid out for a plain loop with an early exit.

@@ -3,6 +3,7 @@
 // then marching cubes (mesh/marching_cubes.h).
 #pragma once
 
+#include "gcasp/mesh/sdf_grid.h"
 #include "gcasp/mesh/triangle_mesh.h"
 #include "gcasp/shape/shape_model.h"
 
@@ -12,24 +13,23 @@ struct LatentMeshOptions {
   // Grid points along each side of the canonical cube; >= 8.
   int resolution = 48;
   // Coarse grid step in fine cells (a power of two); refinement goes level
-  // by level (mesh/sdf_grid.h, hierarchical). 1: evaluate everywhere. On
+  // by level (mesh/sdf_grid.h, kLevels). 1: evaluate everywhere. On
   // `gcasp bench mesh`, 8 evaluates ~12 % fewer points than 4 and is faster
   // than 16 (2 % fewer points, more network calls), with the same meshes.
   int coarse_factor = 8;
   // The Lipschitz bound assumed of g_f when points are decided without
-  // evaluation from a neighbour's value (mesh/sdf_grid.h, hierarchical);
+  // evaluation from a neighbour's value (mesh/sdf_grid.h, kLevels);
   // >= 1.
   double band_scale = 1.1;
-  // The last level's band scale (mesh/sdf_grid.h); negative: band_scale.
-  // 0 (sign changes only, with track_surface) evaluates about half the
-  // points of -1; `gcasp bench mesh` counts the meshes this changes against
-  // evaluating every grid point (none on the bundled models).
-  double finest_band_scale = 0.0;
-  // With finest_band_scale 0: follow the surface at the last level and
-  // evaluate only the corners of the cells it crosses (mesh/sdf_grid.h,
-  // track_surface); `gcasp bench mesh` checks the meshes against full
-  // evaluation.
-  bool track_surface = true;
+  // kLevelsTrackingSurface: the last level follows the surface and
+  // evaluates only the corners of the cells it crosses; `gcasp bench mesh`
+  // checks the meshes against evaluating every grid point. kLevels with
+  // finest_band_scale (mesh/sdf_grid.h) is the alternative; kBand is
+  // refused (the guard of g_c's spheres below works level by level).
+  SdfGridRefinement refinement = SdfGridRefinement::kLevelsTrackingSurface;
+  // kLevels only: the last level's band scale; negative: band_scale; 0: the
+  // sign-changing cells only, which evaluates about half the points of -1.
+  double finest_band_scale = -1.0;
   // g_f is trained on distances clamped at 0.1 network units (0.05 NOCS):
   // beyond that its magnitudes are not distances. A point decided on a
   // clearance beyond this is evaluated all the same when its cell comes
