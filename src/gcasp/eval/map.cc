@@ -12,25 +12,22 @@
 namespace gcasp {
 namespace {
 
+// The indices that sort `values` ascending, ties in index order (stable).
+template <typename T>
+std::vector<int> ArgsortAscending(const std::vector<T>& values) {
+  std::vector<int> order(values.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return values[a] < values[b]; });
+  return order;
+}
+
 // The reference sorts with numpy's argsort, which for the short per-frame
 // arrays is an insertion sort (stable); "[::-1]" then reverses. This
 // reproduces its order, ties included.
 template <typename T>
 std::vector<int> ArgsortDescendingLikeNumpy(const std::vector<T>& values) {
-  std::vector<int> order(values.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return values[a] < values[b]; });
+  std::vector<int> order = ArgsortAscending(values);
   std::reverse(order.begin(), order.end());
-  return order;
-}
-
-template <typename T>
-std::vector<int> ArgsortAscending(const std::vector<T>& values) {
-  std::vector<int> order(values.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return values[a] < values[b]; });
   return order;
 }
 
