@@ -18,7 +18,19 @@ namespace gcasp {
 namespace fs = std::filesystem;
 
 namespace {
+
 constexpr int kRansacHypotheses = 8;
+
+// A variant with the rest of its fields at their defaults.
+EstimateVariant Variant(std::string name, std::string group, LabelSource labels, const ObjectEstimateOptions& estimate) {
+  EstimateVariant v;
+  v.name = std::move(name);
+  v.group = std::move(group);
+  v.labels = labels;
+  v.estimate = estimate;
+  return v;
+}
+
 }  // namespace
 
 std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base) {
@@ -29,12 +41,8 @@ std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base)
       e.primitives.min_confidence = robust ? 0.2 : 0.0;
       e.primitives.outlier_radius_relative = robust ? 0.25 : 0.0;
       e.shape.ransac_hypotheses = ransac ? kRansacHypotheses : 0;
-      v.push_back({std::string("network") + (robust ? "_robust" : "") + (ransac ? "_ransac" : ""),
-                   "network",
-                   LabelSource::kNetwork,
-                   {},
-                   e,
-                   0});
+      v.push_back(Variant(std::string("network") + (robust ? "_robust" : "") + (ransac ? "_ransac" : ""), "network",
+                          LabelSource::kNetwork, e));
     }
   }
   return v;
@@ -46,7 +54,7 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     if (labels == LabelSource::kNetwork && !network) continue;
     const std::string prefix = labels == LabelSource::kOracle ? "oracle" : "network";
     auto add = [&](const std::string& name, RefineMode mode, const DepthRefineOptions& refine) {
-      EstimateVariant variant{prefix + name, "refine", labels, {}, base, 0};
+      EstimateVariant variant = Variant(prefix + name, "refine", labels, base);
       variant.refine = mode;
       variant.depth_refine = refine;
       v.push_back(std::move(variant));
@@ -71,7 +79,7 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     o.refine_scale = false;
     add("_refine_translation", RefineMode::kPose, o);
     auto add_joint = [&](const std::string& name, const ShapeRefineOptions& refine) {
-      EstimateVariant variant{prefix + name, "refine", labels, {}, base, 0};
+      EstimateVariant variant = Variant(prefix + name, "refine", labels, base);
       variant.refine = RefineMode::kJoint;
       variant.shape_refine = refine;
       v.push_back(std::move(variant));
@@ -84,6 +92,13 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     j = joint;
     j.refine_pose = false;
     add_joint("_refine_shape", j);
+    // The cost's two knobs: points through g_f's derivatives, and steps.
+    j = joint;
+    j.max_points = 200;
+    add_joint("_refine_joint_200_points", j);
+    j = joint;
+    j.max_iterations = 8;
+    add_joint("_refine_joint_8_steps", j);
   }
   return v;
 }
@@ -92,7 +107,10 @@ std::vector<EstimateVariant> PaperAblations(const ObjectEstimateOptions& base, i
   std::vector<EstimateVariant> v;
   auto add = [&](std::string name, std::string group, const ObjectEstimateOptions& e,
                  const OracleLabelOptions& oracle = {}, int max_frames = 0) {
-    v.push_back({std::move(name), std::move(group), LabelSource::kOracle, oracle, e, max_frames});
+    EstimateVariant variant = Variant(std::move(name), std::move(group), LabelSource::kOracle, e);
+    variant.oracle = oracle;
+    variant.max_frames = max_frames;
+    v.push_back(std::move(variant));
   };
   // Shape: the method against no optimisation.
   add("optimised", "shape", base);

@@ -56,7 +56,7 @@ LatentPrior MakeLatentPrior(const ShapeModel& model);
 
 struct ShapeRefineOptions {
   // Levenberg-Marquardt steps; >= 1.
-  int max_iterations = 8;
+  int max_iterations = 5;
   // Stop when a step lowers the cost by less than this share of it; >= 0.
   double relative_tolerance = 1e-3;
   // Observed points used, a fixed draw (0: all); >= 0.
