@@ -134,8 +134,10 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
     std::cout << "shard " << options.shard.index << "/" << options.shard.count << ": " << run.num_frames
               << " frames: " << run.num_done << " reconstructed, " << run.num_skipped << " done before, "
               << run.num_failed << " failed; " << run.num_estimated << " of " << run.num_objects
-              << " objects estimated\n";
-    if (flags->no_report || options.shard.count > 1) {
+              << " objects estimated";
+    if (run.num_locked > 0) std::cout << "; " << run.num_locked << " left to another process that holds them";
+    std::cout << "\n";
+    if (flags->no_report || options.shard.count > 1 || run.num_locked > 0) {
       std::cout << "run `gcasp report " << options.output_dir.string()
                 << "` for summary.json, predictions.json and index.html\n";
     } else {

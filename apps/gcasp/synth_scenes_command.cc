@@ -39,8 +39,10 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
     const ShapePool pool = f->shapes.empty() ? ShapePool::Generate(f->pool, f->options.seed * 1000, mesh)
                                              : ShapePool::Load(f->shapes);
     const SceneDatasetSummary summary = GenerateSceneDataset(pool, f->options);
-    std::cout << summary.num_frames << " frames (" << summary.num_failed << " failed), " << summary.num_objects
-              << " objects in " << summary.seconds << " s -> " << f->options.output_dir.string() << "\n";
+    std::cout << summary.num_frames << " frames (" << summary.num_failed << " failed";
+    if (summary.num_locked > 0) std::cout << ", " << summary.num_locked << " left to another process that holds them";
+    std::cout << "), " << summary.num_objects << " objects in " << summary.seconds << " s -> "
+              << f->options.output_dir.string() << "\n";
     return summary.num_failed == 0 ? 0 : 1;
   };
 }

@@ -1,7 +1,10 @@
 #include "gcasp/core/file_util.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -10,6 +13,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "gcasp/core/file_lock.h"
 #include "support/test_data.h"
 
 namespace gcasp {
@@ -171,6 +175,65 @@ TEST_F(FileUtilTest, ReadTextFileOfAMissingFileNamesIt) {
 // Disabled so that the suite stays green until the fix.
 TEST_F(FileUtilTest, ReadTextFileOfADirectoryThrows) {
   EXPECT_THROW(ReadTextFile(dir_), std::runtime_error);
+}
+
+TEST_F(FileUtilTest, FileSinkNamesTheFileAndTheReasonOfAFullDisk) {
+  // /dev/full accepts the open and fails every write with ENOSPC.
+  FileSink out("/dev/full", dir_ / "result.json");
+  out.Write("some bytes");
+  try {
+    out.Close();  // the buffered bytes reach write(2) here
+    FAIL() << "no throw";
+  } catch (const FileWriteError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write " + (dir_ / "result.json").string() + ": No space left on device");
+  }
+  // Large writes bypass the buffer and fail at once.
+  FileSink big("/dev/full", "big.bin");
+  EXPECT_THROW(big.Write(std::string(3 << 20, 'x')), FileWriteError);
+}
+
+TEST_F(FileUtilTest, WriteErrorsNameTheFinalFile) {
+  fs::create_directories(dir_ / "read_only");
+  fs::permissions(dir_ / "read_only", fs::perms::owner_read | fs::perms::owner_exec);
+  if (::access((dir_ / "read_only").c_str(), W_OK) == 0) GTEST_SKIP() << "running as root: permissions do not apply";
+  try {
+    WriteTextAtomically(dir_ / "read_only" / "result.json", "{}");
+    FAIL() << "no throw";
+  } catch (const FileWriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + (dir_ / "read_only" / "result.json").string()),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(FileUtilTest, RemoveStaleTemporariesRemovesOnlyTemporariesWithThePrefix) {
+  for (const char* name :
+       {".result.tmp123-4.json", ".result.tmp9-0", "result.json", ".result.tmpx.json", ".scene.tmp1-2.glb", ".lock"}) {
+    WriteTextAtomically(dir_ / name, "x");
+  }
+  EXPECT_EQ(RemoveStaleTemporaries(dir_, "result"), 2);
+  EXPECT_EQ(ListAll(dir_),
+            (std::vector<std::string>{".lock", ".result.tmpx.json", ".scene.tmp1-2.glb", "result.json"}));
+  EXPECT_EQ(RemoveStaleTemporaries(dir_), 1);
+  EXPECT_EQ(ListAll(dir_), (std::vector<std::string>{".lock", ".result.tmpx.json", "result.json"}));
+  EXPECT_EQ(RemoveStaleTemporaries(dir_ / "missing"), 0);
+}
+
+TEST_F(FileUtilTest, FileLockIsExclusiveUntilReleased) {
+  const fs::path path = dir_ / "frame" / ".lock";
+  std::optional<FileLock> first = FileLock::TryLock(path);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->path(), path);
+  // flock(2) locks belong to open files: a second open in the same process conflicts as another process would.
+  EXPECT_FALSE(FileLock::TryLock(path).has_value());
+  FileLock moved = std::move(*first);
+  first.reset();
+  EXPECT_FALSE(FileLock::TryLock(path).has_value());  // the moved-to lock still holds it
+  { FileLock released = std::move(moved); }
+  EXPECT_TRUE(FileLock::TryLock(path).has_value());
+  EXPECT_TRUE(fs::exists(path));  // the lock file stays
+  const FileLock waited = FileLock::Lock(path);
+  EXPECT_FALSE(FileLock::TryLock(path).has_value());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ gcasp_add_library(
     nocs.cc
     backproject.cc
     file_util.cc
+    file_lock.cc
     logging.cc
     progress.cc
     resources.cc

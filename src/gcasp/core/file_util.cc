@@ -1,8 +1,12 @@
 #include "gcasp/core/file_util.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -14,20 +18,71 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
-void WriteAtomically(const fs::path& path,
-                     const std::function<void(const fs::path&)>& write) {
+void ThrowWriteError(const fs::path& path, int error_number) {
+  throw FileWriteError("cannot write " + path.string() + ": " +
+                       (error_number != 0 ? std::strerror(error_number) : "I/O error"));
+}
+
+FileSink::FileSink(const fs::path& path, const fs::path& reported_path) : reported_path_(reported_path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) ThrowWriteError(reported_path_, errno);
+  buffer_.reserve(kBufferSize);
+}
+
+FileSink::~FileSink() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void FileSink::Write(const void* data, size_t size) {
+  if (fd_ < 0) throw std::logic_error("FileSink::Write after Close: " + reported_path_.string());
+  if (buffer_.size() + size > kBufferSize) Flush();
+  if (size >= kBufferSize) {
+    WriteAll(static_cast<const char*>(data), size);
+  } else {
+    buffer_.append(static_cast<const char*>(data), size);
+  }
+}
+
+void FileSink::Flush() {
+  WriteAll(buffer_.data(), buffer_.size());
+  buffer_.clear();
+}
+
+void FileSink::WriteAll(const char* data, size_t size) {
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd_, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    // write(2) returning 0 for a non-empty buffer means no room was left.
+    if (n <= 0) ThrowWriteError(reported_path_, n < 0 ? errno : ENOSPC);
+    done += static_cast<size_t>(n);
+  }
+}
+
+void FileSink::Close() {
+  Flush();
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) ThrowWriteError(reported_path_, errno);
+}
+
+void WriteAtomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   static std::atomic<int> counter{0};
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  const fs::path temporary =
-      path.parent_path() / ("." + path.stem().string() + ".tmp" +
-                            std::to_string(::getpid()) + "-" +
-                            std::to_string(counter++) + path.extension().string());
+  if (path.has_parent_path()) {
+    std::error_code error;
+    fs::create_directories(path.parent_path(), error);
+    if (error) ThrowWriteError(path, error.value());
+  }
+  const fs::path temporary = path.parent_path() / ("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) +
+                                                   "-" + std::to_string(counter++) + path.extension().string());
   try {
     write(temporary);
     if (!fs::exists(temporary)) {
       throw std::runtime_error("writing " + path.string() + " produced no file");
     }
-    fs::rename(temporary, path);
+    std::error_code error;
+    fs::rename(temporary, path, error);
+    if (error) ThrowWriteError(path, error.value());
   } catch (...) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
@@ -35,22 +90,41 @@ void WriteAtomically(const fs::path& path,
   }
 }
 
+int RemoveStaleTemporaries(const fs::path& dir, const std::string& stem_prefix) {
+  std::error_code error;
+  if (!fs::is_directory(dir, error)) return 0;
+  int removed = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 2 || name[0] != '.' || name.compare(1, stem_prefix.size(), stem_prefix) != 0) continue;
+    const size_t tmp = name.rfind(".tmp");
+    if (tmp == std::string::npos || tmp + 4 >= name.size() ||
+        !std::isdigit(static_cast<unsigned char>(name[tmp + 4])) || !entry.is_regular_file(error)) {
+      continue;
+    }
+    if (fs::remove(entry.path(), error)) ++removed;
+  }
+  return removed;
+}
+
 void WriteTextAtomically(const fs::path& path, std::string_view contents) {
   WriteAtomically(path, [&](const fs::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.close();
-    if (!out) throw std::runtime_error("error writing " + path.string());
+    FileSink out(temporary, path);
+    out.Write(contents);
+    out.Close();
   });
 }
 
 void WriteImageAtomically(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
-  WriteAtomically(path, [&](const fs::path& temporary) {
-    if (!cv::imwrite(temporary.string(), image, params)) {
-      throw std::runtime_error("OpenCV could not write image " + path.string());
-    }
-  });
+  std::vector<uchar> bytes;
+  bool encoded = false;
+  try {
+    encoded = cv::imencode(path.extension().string(), image, bytes, params);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error("OpenCV could not encode image " + path.string() + ": " + e.what());
+  }
+  if (!encoded) throw std::runtime_error("OpenCV could not encode image " + path.string());
+  WriteTextAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 std::string ReadTextFile(const fs::path& path) {

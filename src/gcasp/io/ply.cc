@@ -24,17 +24,15 @@ void WritePointCloudPly(const std::filesystem::path& path, const Eigen::Matrix3X
   if (has_colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   header += "end_header\n";
   WriteAtomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
-    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    FileSink out(temporary, path);
+    out.Write(header);
     for (Eigen::Index i = 0; i < points.cols(); ++i) {
       const float xyz[3] = {static_cast<float>(points(0, i)), static_cast<float>(points(1, i)),
                             static_cast<float>(points(2, i))};
-      out.write(reinterpret_cast<const char*>(xyz), sizeof(xyz));
-      if (has_colors) out.write(reinterpret_cast<const char*>(colors.col(i).data()), 3);
+      out.Write(xyz, sizeof(xyz));
+      if (has_colors) out.Write(colors.col(i).data(), 3);
     }
-    out.close();
-    if (!out) throw std::runtime_error("error writing " + path.string());
+    out.Close();
   });
 }
 

@@ -121,23 +121,21 @@ void WriteMeshPly(const std::filesystem::path& path, const TriangleMesh& mesh) {
   header += "element face " + std::to_string(mesh.NumFaces()) + "\n";
   header += "property list uchar int vertex_indices\nend_header\n";
   WriteAtomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
-    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    FileSink out(temporary, path);
+    out.Write(header);
     for (int v = 0; v < mesh.NumVertices(); ++v) {
       const float xyz[3] = {static_cast<float>(mesh.vertices(0, v)), static_cast<float>(mesh.vertices(1, v)),
                             static_cast<float>(mesh.vertices(2, v))};
-      out.write(reinterpret_cast<const char*>(xyz), sizeof(xyz));
-      if (colors) out.write(reinterpret_cast<const char*>(mesh.vertex_colors.col(v).data()), 3);
+      out.Write(xyz, sizeof(xyz));
+      if (colors) out.Write(mesh.vertex_colors.col(v).data(), 3);
     }
     for (int f = 0; f < mesh.NumFaces(); ++f) {
       const uint8_t three = 3;
-      out.write(reinterpret_cast<const char*>(&three), 1);
+      out.Write(&three, 1);
       const int32_t idx[3] = {mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f)};
-      out.write(reinterpret_cast<const char*>(idx), sizeof(idx));
+      out.Write(idx, sizeof(idx));
     }
-    out.close();
-    if (!out) throw std::runtime_error("error writing " + path.string());
+    out.Close();
   });
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "gcasp/core/file_lock.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
@@ -296,12 +297,39 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
       progress.Advance(1, name + " (done before)");
       continue;
     }
+    // One process per frame: shards and other runs on the same folder leave
+    // a frame another process holds to it. The result is checked again under
+    // the lock, since that process may have finished the frame meanwhile.
+    const std::optional<FileLock> lock = FileLock::TryLock(dir / kFrameLockFile);
+    if (!lock) {
+      LOG(WARNING) << name << ": skipped, another process is reconstructing it (" << (dir / kFrameLockFile).string()
+                   << " is held)";
+      ++summary.num_locked;
+      progress.Advance(1, name + " (another process)");
+      continue;
+    }
+    if (!options.force && HasCompleteResult(dir, key)) {
+      ++summary.num_skipped;
+      progress.Advance(1, name + " (done before)");
+      continue;
+    }
+    // What a killed run left: its temporaries (not those of scene.glb.js,
+    // which `gcasp report` writes under its own lock), and an old result
+    // that would mark the frame complete while its files are being replaced.
+    for (const char* stem : {"scene.tmp", "overlay.tmp", "depth_residual.tmp", "result.tmp"}) {
+      RemoveStaleTemporaries(dir, stem);
+    }
+    RemoveStaleTemporaries(dir / "objects");
+    std::error_code ignored;
+    fs::remove(dir / "result.json", ignored);
     try {
       const FrameData data = dataset.ReadFrame(i);
       const ReconstructedFrame result = ReconstructFrame(data, models, renderer, options, key, labeller);
       ++summary.num_done;
       summary.num_objects += static_cast<int>(data.frame.instances.size());
       summary.num_estimated += static_cast<int>(result.render.objects.size());
+    } catch (const FileWriteError&) {
+      throw;  // a full disk fails every frame after it: the run stops, naming the file
     } catch (const std::exception& e) {
       LOG(ERROR) << name << ": " << e.what();
       WriteFailedResult(dir, name, e.what(), key);

@@ -69,10 +69,15 @@ struct ReconstructOptions {
   void Check() const;
 };
 
+// The lock file of a frame, <output_dir>/<frame name>/.lock (file_lock.h):
+// held by the process reconstructing the frame.
+inline constexpr const char* kFrameLockFile = ".lock";
+
 struct ReconstructRunSummary {
   int num_frames = 0;     // in the shard (after max_frames)
   int num_done = 0;       // reconstructed in this run
   int num_skipped = 0;    // complete from an earlier run with the same settings
+  int num_locked = 0;     // left to another process that held the frame's lock
   int num_failed = 0;     // could not be read or rendered (result.json says why)
   int num_objects = 0;    // annotated instances in the frames done
   int num_estimated = 0;  // of those, with an answer
@@ -84,8 +89,11 @@ std::string ReconstructSettingsKey(const ReconstructOptions& options, const Pipe
 
 // Reconstructs the shard's frames of `dataset`. A frame that fails is
 // written as failed (result.json with "ok": false and the error) and the
-// others go on. Throws std::runtime_error when a model cannot be loaded
-// (they are all loaded first, so that nothing runs with a missing one).
+// others go on. A frame whose lock another process holds is left to it.
+// Throws std::runtime_error when a model cannot be loaded (they are all
+// loaded first, so that nothing runs with a missing one), and
+// FileWriteError when a file cannot be written (a full disk): the frame
+// then has no result.json, so a later run redoes it.
 ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptions& options);
 
 // What ReconstructFrame did: the objects, the render's agreement, and the

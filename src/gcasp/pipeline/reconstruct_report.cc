@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/category.h"
+#include "gcasp/core/file_lock.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/statistics.h"
@@ -114,8 +115,11 @@ std::string Base64(const std::string& bytes) {
 }
 
 // <dir>/scene.glb.js for the page's 3D view, unless it is newer than the glb.
+// Only the report writes it, under the report's lock: what a killed report
+// left of it goes.
 bool WriteSceneScript(const fs::path& dir, const std::string& name) {
   const fs::path glb = dir / "scene.glb", script = dir / "scene.glb.js";
+  RemoveStaleTemporaries(dir, "scene.glb.tmp");
   if (!fs::exists(glb)) return false;
   if (fs::exists(script) && fs::last_write_time(script) >= fs::last_write_time(glb)) return true;
   WriteTextAtomically(script,
@@ -280,6 +284,9 @@ void CopyScript(const fs::path& from, const fs::path& to) {
 }  // namespace
 
 ReconstructionReport WriteReconstructionReport(const fs::path& output_dir, const ReconstructionReportOptions& options) {
+  // One report writer at a time, which may then remove what a killed one left.
+  const FileLock lock = FileLock::Lock(output_dir / ".report.lock");
+  RemoveStaleTemporaries(output_dir);
   const std::vector<FrameFile> frames = ReadFrameResults(output_dir);
   ReconstructionReport report;
   report.num_frames = static_cast<int>(frames.size());

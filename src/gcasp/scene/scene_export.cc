@@ -270,20 +270,17 @@ void WriteSceneGlb(const fs::path& path, const Scene& scene, const GlbExportOpti
   options.Check();
   scene.Check();
   const std::unique_ptr<aiScene> ai = BuildAssimpScene(scene);
-  WriteAtomically(path, [&](const fs::path& temporary) {
-    Assimp::Exporter exporter;
-    if (exporter.Export(ai.get(), "glb2", temporary.string()) != AI_SUCCESS) {
-      throw std::runtime_error(path.string() + ": assimp cannot write glTF: " + exporter.GetErrorString());
-    }
-    Glb glb = ParseGlb(ReadTextFile(temporary), path);
-    Augment(glb.json, scene, options);
-    if (!glb.json.contains("buffers")) glb.bin.clear();
-    const std::string bytes = SerializeGlb(glb);
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) throw std::runtime_error("error writing " + path.string());
-  });
+  // Exported to memory: assimp does not check its file writes (a full disk
+  // would give a short file); ours do.
+  Assimp::Exporter exporter;
+  const aiExportDataBlob* blob = exporter.ExportToBlob(ai.get(), "glb2");
+  if (blob == nullptr || blob->data == nullptr) {
+    throw std::runtime_error(path.string() + ": assimp cannot write glTF: " + exporter.GetErrorString());
+  }
+  Glb glb = ParseGlb(std::string(static_cast<const char*>(blob->data), blob->size), path);
+  Augment(glb.json, scene, options);
+  if (!glb.json.contains("buffers")) glb.bin.clear();
+  WriteTextAtomically(path, SerializeGlb(glb));
 }
 
 ScenePlyFiles WriteScenePly(const fs::path& merged_path, const fs::path& objects_dir, const Scene& scene) {

@@ -15,13 +15,13 @@ namespace {
 constexpr char kMagic[8] = {'G', 'C', 'S', 'E', 'G', '0', '0', '1'};
 
 template <typename T>
-void Put(std::ofstream& out, const T& value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+void Put(FileSink& out, const T& value) {
+  out.Write(&value, sizeof(T));
 }
 
-void PutString(std::ofstream& out, const std::string& text) {
+void PutString(FileSink& out, const std::string& text) {
   Put(out, static_cast<uint32_t>(text.size()));
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.Write(text);
 }
 
 class Reader {
@@ -66,8 +66,8 @@ void WriteSegmentExamples(const fs::path& path, const SegmentExamples& examples)
                                  {"data_command", examples.data_command},
                                  {"count", examples.examples.size()}};
   WriteAtomically(path, [&](const fs::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out.write(kMagic, sizeof(kMagic));
+    FileSink out(temporary, path);
+    out.Write(kMagic, sizeof(kMagic));
     PutString(out, header.dump());
     for (const SegmentExample& e : examples.examples) {
       if (e.labels.rows() != examples.yaw_steps || e.labels.cols() != e.points_in_camera.cols()) {
@@ -79,12 +79,10 @@ void WriteSegmentExamples(const fs::path& path, const SegmentExamples& examples)
       Put(out, static_cast<uint8_t>(Id(e.category)));
       Put(out, static_cast<uint8_t>(e.symmetric));
       Put(out, static_cast<uint32_t>(e.points_in_camera.cols()));
-      out.write(reinterpret_cast<const char*>(e.points_in_camera.data()),
-                static_cast<std::streamsize>(sizeof(float) * e.points_in_camera.size()));
-      out.write(reinterpret_cast<const char*>(e.labels.data()),
-                static_cast<std::streamsize>(sizeof(int16_t) * e.labels.size()));
+      out.Write(e.points_in_camera.data(), sizeof(float) * e.points_in_camera.size());
+      out.Write(e.labels.data(), sizeof(int16_t) * e.labels.size());
     }
-    if (!out.flush()) throw std::runtime_error(temporary.string() + ": write failed");
+    out.Close();
   });
 }
 

@@ -1,12 +1,14 @@
 #include "gcasp/segment/segment_training.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -196,7 +198,8 @@ void AppendLog(const fs::path& path, const nlohmann::json& line) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   std::ofstream out(path, std::ios::app);
   out << line.dump() << "\n";
-  if (!out) throw std::runtime_error(path.string() + ": cannot append to the training log");
+  out.close();
+  if (!out) ThrowWriteError(path, errno);
 }
 
 }  // namespace
@@ -232,6 +235,9 @@ SegmentExamples ReadTrainingExamples(const fs::path& path, int batch) {
 SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& options,
                                              const SegmentProgressCallback& on_progress) {
   options.Check();
+  // One trainer per checkpoint: a second one refuses, naming the lock file.
+  std::optional<FileLock> checkpoint_lock;
+  if (!options.checkpoint_path.empty()) checkpoint_lock = LockTrainingCheckpoint(options.checkpoint_path);
   const SegmentExamples data = ReadTrainingExamples(options.examples_path, options.batch);
   SegmentExamples held_out;
   auto read_held_out = [&] {

@@ -11,6 +11,7 @@
 #include "gcasp/segment/segment_networks.h"
 #include "gcasp/segment/segmentation_manifest.h"
 #include "gcasp/shape/torch_threads.h"
+#include "gcasp/shape/training_checkpoint.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -119,6 +120,16 @@ PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd
   const Eigen::Matrix3Xf cloud = ToCloudFrame(ComputeCloudFrame(sampled), sampled);
 
   torch::InferenceMode inference;
+  // The network on one libtorch thread: its probabilities, which weight the
+  // primitive centres, then do not depend on the process's thread count
+  // (with two they differed in the last bits, and every estimate with them).
+  // 1024 points take ~2.5 ms so (measured with a training run on the other
+  // core, where two threads took 7-200 ms).
+  struct OneThread {
+    const int before = at::get_num_threads();
+    OneThread() { at::set_num_threads(1); }
+    ~OneThread() { at::set_num_threads(before); }
+  } one_thread;
   const torch::Tensor input =
       torch::from_blob(const_cast<float*>(cloud.data()), {1, n, 3}, torch::kFloat32);  // column-major 3xN = [N, 3]
   const torch::Tensor logits = impl_->network->forward(input, CategoryOneHot({category}))[0];  // [N, C]
@@ -157,11 +168,9 @@ nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
 void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& provenance) const {
   fs::create_directories(dir);
   const fs::path weights = dir / kSegmentationWeightsFile;
-  WriteAtomically(weights, [&](const fs::path& temporary) {
-    torch::serialize::OutputArchive archive;
-    for (const auto& [name, tensor] : SegmenterTensors(impl_->network)) archive.write(name, tensor.detach());
-    archive.save_to(temporary.string());
-  });
+  torch::serialize::OutputArchive archive;
+  for (const auto& [name, tensor] : SegmenterTensors(impl_->network)) archive.write(name, tensor.detach());
+  SaveArchiveAtomically(weights, archive);
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : provenance.metrics) metrics[name] = value;
   nlohmann::json shape_models = nlohmann::json::object();

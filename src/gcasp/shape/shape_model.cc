@@ -14,6 +14,7 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/shape/networks.h"
 #include "gcasp/shape/shape_manifest.h"
+#include "gcasp/shape/training_checkpoint.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -359,11 +360,9 @@ nlohmann::json ArchitectureJson(const ShapeModelArchitecture& a) {
 
 void ShapeModel::Save(const fs::path& dir, const ShapeModelProvenance& provenance) const {
   const fs::path weights = dir / kShapeModelWeightsFile;
-  WriteAtomically(weights, [&](const fs::path& temporary) {
-    torch::serialize::OutputArchive archive;
-    for (const auto& [name, tensor] : impl_->NamedTensors()) archive.write(name, tensor.detach());
-    archive.save_to(temporary.string());
-  });
+  torch::serialize::OutputArchive archive;
+  for (const auto& [name, tensor] : impl_->NamedTensors()) archive.write(name, tensor.detach());
+  SaveArchiveAtomically(weights, archive);
   nlohmann::json losses = nlohmann::json::object();
   for (const auto& [name, value] : provenance.final_losses) losses[name] = value;
   const nlohmann::json manifest = {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -159,6 +160,9 @@ std::vector<std::string> FindTrainingShapes(const fs::path& library_dir, Categor
 
 ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const EpochCallback& on_epoch) {
   options.Check();
+  // One trainer per checkpoint: a second one refuses, naming the lock file.
+  std::optional<FileLock> checkpoint_lock;
+  if (!options.checkpoint_path.empty()) checkpoint_lock = LockTrainingCheckpoint(options.checkpoint_path);
   // libtorch's default thread count for the whole run (networks.h), restored after.
   struct ThreadsGuard {
     int before = at::get_num_threads();

@@ -1,5 +1,6 @@
 #include "gcasp/shape/training_checkpoint.h"
 
+#include <optional>
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
@@ -7,19 +8,40 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
+void SaveArchiveAtomically(const fs::path& path, torch::serialize::OutputArchive& archive) {
+  WriteAtomically(path, [&](const fs::path& temporary) {
+    FileSink out(temporary, path);
+    archive.save_to([&out](const void* data, size_t size) -> size_t {
+      out.Write(data, size);
+      return size;
+    });
+    out.Close();
+  });
+}
+
+FileLock LockTrainingCheckpoint(const fs::path& checkpoint) {
+  const fs::path lock_path = checkpoint.string() + ".lock";
+  std::optional<FileLock> lock = FileLock::TryLock(lock_path);
+  if (!lock) {
+    throw std::runtime_error(lock_path.string() + " is held: another process is training with the checkpoint " +
+                             checkpoint.string() + "; wait for it to end or pass another --checkpoint");
+  }
+  RemoveStaleTemporaries(checkpoint.parent_path().empty() ? fs::path(".") : checkpoint.parent_path(),
+                         checkpoint.stem().string() + ".tmp");
+  return std::move(*lock);
+}
+
 void SaveTrainingCheckpoint(const fs::path& path, const CheckpointTensors& tensors, torch::optim::Optimizer& optimizer,
                             int64_t options_key, const std::string& counter_name, int64_t counter, double seconds) {
-  WriteAtomically(path, [&](const fs::path& temporary) {
-    torch::serialize::OutputArchive archive;
-    for (const auto& [name, tensor] : tensors) archive.write("model." + name, tensor.detach());
-    torch::serialize::OutputArchive optimizer_archive;
-    optimizer.save(optimizer_archive);
-    archive.write("optimizer", optimizer_archive);
-    archive.write("options_key", torch::tensor({options_key}, torch::kInt64));
-    archive.write(counter_name, torch::tensor({counter}, torch::kInt64));
-    archive.write("seconds", torch::tensor({seconds}, torch::kFloat64));
-    archive.save_to(temporary.string());
-  });
+  torch::serialize::OutputArchive archive;
+  for (const auto& [name, tensor] : tensors) archive.write("model." + name, tensor.detach());
+  torch::serialize::OutputArchive optimizer_archive;
+  optimizer.save(optimizer_archive);
+  archive.write("optimizer", optimizer_archive);
+  archive.write("options_key", torch::tensor({options_key}, torch::kInt64));
+  archive.write(counter_name, torch::tensor({counter}, torch::kInt64));
+  archive.write("seconds", torch::tensor({seconds}, torch::kFloat64));
+  SaveArchiveAtomically(path, archive);
 }
 
 std::pair<int64_t, double> LoadTrainingCheckpoint(const fs::path& path, const CheckpointTensors& tensors,

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "gcasp/core/file_lock.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
@@ -778,14 +780,6 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   WriteImageAtomically(file("_mask_imperfect.png"), EncodeNocsMask(data.imperfect_ids), run_length);
   WriteImageAtomically(file("_coord.png"), EncodeNocsCoord(data.nocs_coord), run_length);
 
-  std::string meta;
-  for (const ObjectPose& gt : data.ground_truth) {
-    meta += std::to_string(gt.instance_id) + " " + std::to_string(Id(gt.category)) + " " +
-            gt.model.substr(0, gt.model.find('/')) + " " + gt.model.substr(gt.model.find('/') + 1) + "\n";
-  }
-  for (int id : data.distractor_ids) meta += std::to_string(id) + " 0 00000000 distractor_" + std::to_string(id) + "\n";
-  WriteTextAtomically(file("_meta.txt"), meta);
-
   nlohmann::json gt = {{"gt_class_ids", nlohmann::json::array()}, {"gt_RTs", nlohmann::json::array()},
                        {"gt_scales", nlohmann::json::array()},    {"handle_visibility", nlohmann::json::array()},
                        {"instance_ids", nlohmann::json::array()}, {"model_ids", nlohmann::json::array()},
@@ -808,7 +802,123 @@ void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, 
   for (int r = 0; r < 4; ++r) cw_rows.push_back({cw(r, 0), cw(r, 1), cw(r, 2), cw(r, 3)});
   gt["camera_from_world"] = cw_rows;
   WriteTextAtomically(NocsGroundTruthPath(root, name), gt.dump(1) + "\n");
+  // _meta.txt last: readers find frames by it, so they never see one that
+  // is not complete.
+  std::string meta;
+  for (const ObjectPose& o : data.ground_truth) {
+    meta += std::to_string(o.instance_id) + " " + std::to_string(Id(o.category)) + " " +
+            o.model.substr(0, o.model.find('/')) + " " + o.model.substr(o.model.find('/') + 1) + "\n";
+  }
+  for (int id : data.distractor_ids) meta += std::to_string(id) + " 0 00000000 distractor_" + std::to_string(id) + "\n";
+  WriteTextAtomically(file("_meta.txt"), meta);
 }
+
+namespace {
+
+// synth_manifest.json: the options and the frames complete on disk (not only
+// this process's, so that the last of several processes on one folder
+// writes the whole count).
+void WriteSceneManifest(const SceneDatasetOptions& options, const SceneDatasetSummary& summary);
+
+// A frame is complete when its _meta.txt, written last, and its ground truth
+// exist (older versions wrote the ground truth last; a frame they left with
+// _meta.txt but no ground truth is redone).
+bool SceneFrameComplete(const fs::path& root, const std::string& name) {
+  return fs::exists(NocsGroundTruthPath(root, name)) && fs::exists(root / (name + "_meta.txt"));
+}
+
+// The frame's shapes under obj_models/<split>/<model>/, those not complete
+// yet (params.json is written last). Each folder is written under its lock,
+// waiting for a process that writes the same shape; `written` (guarded by
+// `mutex`) skips the shapes this process has seen complete.
+void WriteFrameShapes(const ShapePool& pool, const fs::path& root, const std::string& name, const SyntheticFrame& data,
+                      std::set<std::string>& written, std::mutex& mutex) {
+  for (const ObjectPose& gt : data.ground_truth) {
+    const fs::path dir = root / "obj_models" / NocsAnnotationSplit(name) / gt.model;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (written.count(dir.string())) continue;
+    }
+    const FileLock lock = FileLock::Lock(dir / ".lock");
+    if (!fs::exists(dir / "params.json")) {
+      RemoveStaleTemporaries(dir);
+      for (const PooledShape& p : pool.Of(gt.category)) {
+        if (std::string(Info(p.category).shapenet_synset) + "/" + p.model_id != gt.model) continue;
+        WriteMeshObj(dir / "model.obj", p.shape->mesh());
+        const nlohmann::json params = {{"category", std::string(Name(p.category))}, {"variant", p.variant},
+                                       {"model_id", p.model_id}, {"metric_diagonal_m", p.metric_diagonal_m},
+                                       {"nocs_size", {p.nocs_size.x(), p.nocs_size.y(), p.nocs_size.z()}}};
+        WriteTextAtomically(dir / "params.json", params.dump(2) + "\n");
+      }
+    }
+    std::lock_guard<std::mutex> guard(mutex);
+    written.insert(dir.string());
+  }
+}
+
+// The temporaries a killed run left of frame `name` ("<scene>/<frame>"):
+// its files are "<frame>_*" in the scene folder and its ground truth's
+// "results_..._<scene>_<frame>.json" in gts/.
+void RemoveFrameTemporaries(const fs::path& root, const std::string& name) {
+  const fs::path prefix = root / name;
+  RemoveStaleTemporaries(prefix.parent_path(), prefix.filename().string() + "_");
+  const fs::path gt = NocsGroundTruthPath(root, name);
+  RemoveStaleTemporaries(gt.parent_path(), gt.stem().string() + ".tmp");
+}
+
+void WriteSceneManifest(const SceneDatasetOptions& options, const SceneDatasetSummary& summary) {
+  // One writer at a time, which may then remove what a killed one left.
+  const FileLock lock = FileLock::Lock(options.output_dir / ".synth_manifest.lock");
+  RemoveStaleTemporaries(options.output_dir, "synth_manifest.tmp");
+  int complete = 0;
+  for (int i = 0; i < options.count; ++i) {
+    const int scene = i / options.frames_per_scene, frame = i % options.frames_per_scene;
+    const Intrinsics intrinsics = SceneIntrinsics(options.scene, options.seed, scene);
+    complete += SceneFrameComplete(options.output_dir, SceneFrameName(intrinsics, options.split, scene, frame));
+  }
+  const nlohmann::json manifest = {{"generator", "gcasp synth scenes"}, {"split", options.split},
+                                   {"count", options.count}, {"seed", options.seed},
+                                   {"frames_per_scene", options.frames_per_scene},
+                                   {"num_frames", complete}, {"num_failed", summary.num_failed}};
+  WriteTextAtomically(options.output_dir / "synth_manifest.json", manifest.dump(2) + "\n");
+}
+
+// What became of a frame of GenerateSceneDataset.
+struct SceneFrameOutcome {
+  enum Status { kWritten, kKept, kLocked } status = kWritten;
+  std::string name;
+  int num_objects = 0;  // written
+};
+
+// Frame `i`: kept when complete, left when another process holds its lock
+// (<scene folder>/.<frame>.lock), else generated and written with its
+// shapes. Under the lock the frame is checked again, since its holder may
+// have finished it meanwhile, and a killed run's temporaries are removed.
+SceneFrameOutcome GenerateOneSceneFrame(const ShapePool& pool, const SceneDatasetOptions& options, int i,
+                                        std::set<std::string>& written_models, std::mutex& mutex) {
+  const int scene = i / options.frames_per_scene, frame = i % options.frames_per_scene;
+  const Intrinsics intrinsics = SceneIntrinsics(options.scene, options.seed, scene);
+  SceneFrameOutcome out;
+  out.name = SceneFrameName(intrinsics, options.split, scene, frame);
+  const fs::path& root = options.output_dir;
+  if (SceneFrameComplete(root, out.name)) return {SceneFrameOutcome::kKept, out.name, 0};
+  const fs::path lock_path = (root / out.name).parent_path() / ("." + fs::path(out.name).filename().string() + ".lock");
+  const std::optional<FileLock> lock = FileLock::TryLock(lock_path);
+  if (!lock) {
+    LOG(WARNING) << out.name << ": skipped, another process is writing it (" << lock_path.string() << " is held)";
+    return {SceneFrameOutcome::kLocked, out.name, 0};
+  }
+  if (SceneFrameComplete(root, out.name)) return {SceneFrameOutcome::kKept, out.name, 0};
+  RemoveFrameTemporaries(root, out.name);
+  const SyntheticFrame data = GenerateSceneFrame(pool, options.scene, options.seed, i, intrinsics);
+  // The shapes first, so that a complete frame always has its shapes.
+  WriteFrameShapes(pool, root, out.name, data, written_models, mutex);
+  WriteSceneFrame(root, options.split, scene, frame, data, options.write_clean_depth);
+  out.num_objects = static_cast<int>(data.ground_truth.size());
+  return out;
+}
+
+}  // namespace
 
 SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatasetOptions& options) {
   options.Check();
@@ -816,46 +926,28 @@ SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatas
   SceneDatasetSummary summary;
   std::mutex mutex;
   Progress progress("scenes", options.count);
-  // Shapes: written once each, under the split's obj_models folder.
-  std::set<std::string> written_models;
+  std::set<std::string> written_models;  // shape folders seen complete
+  std::string write_error;               // the first file that could not be written: the run stops
 #pragma omp parallel for schedule(dynamic, 1)
   for (int i = 0; i < options.count; ++i) {
-    const int scene = i / options.frames_per_scene, frame = i % options.frames_per_scene;
-    const Intrinsics intrinsics = SceneIntrinsics(options.scene, options.seed, scene);
-    const std::string name = SceneFrameName(intrinsics, options.split, scene, frame);
-    // Resume: a frame whose ground truth (written last) exists is complete.
-    if (fs::exists(NocsGroundTruthPath(options.output_dir, name))) {
+    {
       std::lock_guard<std::mutex> lock(mutex);
-      ++summary.num_frames;
-      progress.Advance(1, "kept");
-      continue;
+      if (!write_error.empty()) continue;
     }
     try {
-      const SyntheticFrame data = GenerateSceneFrame(pool, options.scene, options.seed, i, intrinsics);
-      WriteSceneFrame(options.output_dir, options.split, scene, frame, data, options.write_clean_depth);
-      for (const ObjectPose& gt : data.ground_truth) {
-        const fs::path dir = options.output_dir / "obj_models" / NocsAnnotationSplit(name) / gt.model;
-        bool first;
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          first = written_models.insert(dir.string()).second;
-        }
-        if (!first) continue;
-        if (!fs::exists(dir / "model.obj")) {
-          for (const PooledShape& p : pool.Of(gt.category)) {
-            if (std::string(Info(p.category).shapenet_synset) + "/" + p.model_id != gt.model) continue;
-            WriteMeshObj(dir / "model.obj", p.shape->mesh());
-            const nlohmann::json params = {{"category", std::string(Name(p.category))}, {"variant", p.variant},
-                                           {"model_id", p.model_id}, {"metric_diagonal_m", p.metric_diagonal_m},
-                                           {"nocs_size", {p.nocs_size.x(), p.nocs_size.y(), p.nocs_size.z()}}};
-            WriteTextAtomically(dir / "params.json", params.dump(2) + "\n");
-          }
-        }
-      }
+      const SceneFrameOutcome outcome = GenerateOneSceneFrame(pool, options, i, written_models, mutex);
       std::lock_guard<std::mutex> lock(mutex);
-      ++summary.num_frames;
-      summary.num_objects += static_cast<int>(data.ground_truth.size());
-      progress.Advance(1, name);
+      if (outcome.status == SceneFrameOutcome::kLocked) {
+        ++summary.num_locked;
+        progress.Advance(1, "another process");
+      } else {
+        ++summary.num_frames;
+        summary.num_objects += outcome.num_objects;
+        progress.Advance(1, outcome.status == SceneFrameOutcome::kKept ? "kept" : outcome.name);
+      }
+    } catch (const FileWriteError& e) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (write_error.empty()) write_error = e.what();
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex);
       ++summary.num_failed;
@@ -863,12 +955,9 @@ SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatas
       progress.Advance(1);
     }
   }
+  if (!write_error.empty()) throw FileWriteError(write_error);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json manifest = {{"generator", "gcasp synth scenes"}, {"split", options.split},
-                                   {"count", options.count}, {"seed", options.seed},
-                                   {"frames_per_scene", options.frames_per_scene},
-                                   {"num_frames", summary.num_frames}, {"num_failed", summary.num_failed}};
-  WriteTextAtomically(options.output_dir / "synth_manifest.json", manifest.dump(2) + "\n");
+  WriteSceneManifest(options, summary);
   return summary;
 }
 

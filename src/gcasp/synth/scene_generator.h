@@ -155,15 +155,19 @@ struct SceneDatasetOptions {
 };
 
 struct SceneDatasetSummary {
-  int num_frames = 0;
-  int num_objects = 0;
+  int num_frames = 0;   // complete: written by this run or kept from an earlier one
+  int num_objects = 0;  // in the frames written by this run
   int num_failed = 0;
+  int num_locked = 0;  // left to another process that held the frame's lock
   double seconds = 0.0;
 };
 
 // Generates and writes `count` frames (in parallel; deterministic for the
 // seed), plus the shapes used under obj_models/. Frames already complete on
-// disk are kept, so an interrupted run resumes.
+// disk are kept, so an interrupted run resumes. Each frame is written under
+// its lock, <scene folder>/.<frame>.lock (file_lock.h); a frame another
+// process holds is left to it. Throws FileWriteError (after the frames in
+// flight) when a file cannot be written.
 SceneDatasetSummary GenerateSceneDataset(const ShapePool& pool, const SceneDatasetOptions& options);
 
 // Writes one frame in the layout above (every file atomically).

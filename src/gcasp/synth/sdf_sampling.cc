@@ -140,17 +140,15 @@ SdfSamples SampleSdf(const TriangleMesh& mesh_nocs, const SdfSamplingOptions& op
 void WriteSdfSamples(const std::filesystem::path& path, const SdfSamples& samples) {
   static_assert(std::endian::native == std::endian::little);
   WriteAtomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot open " + temporary.string());
-    out.write(kMagic, sizeof(kMagic));
+    FileSink out(temporary, path);
+    out.Write(kMagic, sizeof(kMagic));
     const int32_t counts[3] = {samples.num_near_coarse, samples.num_near_fine, samples.num_uniform};
-    out.write(reinterpret_cast<const char*>(counts), sizeof(counts));
+    out.Write(counts, sizeof(counts));
     for (Eigen::Index i = 0; i < samples.points.cols(); ++i) {
       const float record[4] = {samples.points(0, i), samples.points(1, i), samples.points(2, i), samples.distances(i)};
-      out.write(reinterpret_cast<const char*>(record), sizeof(record));
+      out.Write(record, sizeof(record));
     }
-    out.close();
-    if (!out) throw std::runtime_error("error writing " + path.string());
+    out.Close();
   });
 }
 
