@@ -12,8 +12,8 @@ with the differences listed otherwise.
 
 --numbers-within R (for what is deterministic only up to float rounding):
 the same files must exist, and each .json file must hold the same structure
-with every number within R * max(1, |expected|) (timings apart); other files
-are not compared.
+with every number within R * max(1, |expected|), integers (counts) within 2
+as well (timings apart); other files are not compared.
 """
 import json
 import os
@@ -57,7 +57,10 @@ def numbers_within(x, y, tolerance, where):
         return None
     numbers = (int, float)
     if isinstance(x, numbers) and isinstance(y, numbers) and not isinstance(x, bool):
-        if abs(x - y) <= tolerance * max(1.0, abs(x)):
+        # Counts (pixels, inliers) of small objects move by whole units: two
+        # of them are within the tolerance however small the count.
+        slack = 2 if isinstance(x, int) and isinstance(y, int) else 0
+        if abs(x - y) <= max(slack, tolerance * max(1.0, abs(x))):
             return None
         return "%s: %r against %r" % (where, x, y)
     return None if x == y else "%s: %r against %r" % (where, x, y)

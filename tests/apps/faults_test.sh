@@ -236,7 +236,8 @@ run_determinism() {
   "$gcasp" report "$work/shards/out" > /dev/null
   compare "$ref/out" "$work/shards/out"
   # 1 thread against 2: byte-identical with --refine pose; with the default joint refinement libtorch's g_f gradients
-  # differ in the last bits between the two (README), so the numbers agree to 1 % and the files are the same ones.
+  # differ in the last bits between the two (README), so the numbers agree to 1 % (counts to 2) and the files are the
+  # same ones.
   OMP_NUM_THREADS=1 "$gcasp" "${recon[@]}" --data "$ref/data" --out "$work/one_thread/out" > "$work/t1.log" 2>&1
   compare "$ref/out" "$work/one_thread/out" --numbers-within 0.01
   for t in 1 2; do
