@@ -1,10 +1,12 @@
 #include "gcasp/shape/shape_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <numbers>
+#include <omp.h>
 #include <stdexcept>
 #include <thread>
 
@@ -263,12 +265,15 @@ ShapeModel::SdfDerivatives ShapeModel::SdfWithDerivatives(const LatentCode& z, c
   out.d_latent.resize(dim, n);
   out.d_point.resize(3, n);
   // Blocks of points shared out among the threads as in Sdf, each through
-  // g_f and back on one thread. One z row per point, so that one backward
-  // pass of the summed distances gives every point its own gradient (the
-  // points do not interact); the weights need none.
-  constexpr Eigen::Index kBlock = 128;
+  // g_f and back on one thread: one block per thread (the refinements' few
+  // hundred points then take one round, not two of unequal length), at
+  // most 512 points each. One z row per point, so that one backward pass of
+  // the summed distances gives every point its own gradient (the points do
+  // not interact); the weights need none.
+  const Eigen::Index threads = std::max(1, omp_get_max_threads());
+  const Eigen::Index block_size = std::clamp<Eigen::Index>((n + threads - 1) / threads, 32, 512);
   auto run_block = [&](Eigen::Index block) {
-    const Eigen::Index begin = block * kBlock, count = std::min(kBlock, n - begin);
+    const Eigen::Index begin = block * block_size, count = std::min(block_size, n - begin);
     const Eigen::Matrix3Xf x_block = points.middleCols(begin, count) * kNetworkFromNocs;
     const torch::Tensor z_rows = ToTensor(z).expand({count, dim}).contiguous().requires_grad_(true);
     const torch::Tensor x = ToTensor(x_block).requires_grad_(true);
@@ -283,7 +288,7 @@ ShapeModel::SdfDerivatives ShapeModel::SdfWithDerivatives(const LatentCode& z, c
     std::copy_n(d_latent.data_ptr<float>(), count * dim, out.d_latent.data() + begin * dim);  // L x count
     std::copy_n(d_point.data_ptr<float>(), count * 3, out.d_point.data() + begin * 3);
   };
-  const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
+  const Eigen::Index blocks = (n + block_size - 1) / block_size;
   std::exception_ptr error;  // the first, rethrown after the region
 #pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
   for (Eigen::Index block = 0; block < blocks; ++block) {
