@@ -99,7 +99,9 @@ class SegmentationModel {
 
   // Labels `num_points` points drawn from the object's cloud (3xN camera
   // frame, metres, N >= 1). Throws std::invalid_argument for an empty cloud.
-  // Thread-compatible (const).
+  // Runs the network on one libtorch thread, so that the labels do not
+  // depend on the process's thread count: it sets libtorch's (process-wide)
+  // thread count for the call, so calls must not overlap in time.
   PointLabels Segment(Category category, const Eigen::Matrix3Xd& points_in_camera) const;
 
   // For the training code of this folder only.
