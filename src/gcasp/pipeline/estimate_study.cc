@@ -93,9 +93,11 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     j.refine_pose = false;
     add_joint("_refine_shape", j);
     // The cost's two knobs: points through g_f's derivatives, and steps.
-    j = joint;
-    j.max_points = 200;
-    add_joint("_refine_joint_200_points", j);
+    for (const int points : {200, 250}) {
+      j = joint;
+      j.max_points = points;
+      add_joint("_refine_joint_" + std::to_string(points) + "_points", j);
+    }
     j = joint;
     j.max_iterations = 8;
     add_joint("_refine_joint_8_steps", j);

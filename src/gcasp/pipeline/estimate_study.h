@@ -51,7 +51,7 @@ std::vector<EstimateVariant> NetworkAblations(const ObjectEstimateOptions& base)
 // space, turns about y); pose without free space; pose without turns; pose
 // without scale; rigid (neither scale nor turns); translation and scale;
 // translation alone; joint (z and pose); joint without free space; shape
-// (z alone); joint on 200 points; joint with at most 8 steps.
+// (z alone); joint on 200 and on 250 points; joint with at most 8 steps.
 std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, bool network);
 
 struct EstimateStudyOptions {

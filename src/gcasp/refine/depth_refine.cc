@@ -125,8 +125,9 @@ using Hypothesis = refine_internal::LmSolution<Sim3d, Evaluation>;
 Hypothesis Solve(const RefineProblem& problem, const Sim3d& start, const DepthRefineOptions& options) {
   const auto held = [&](int k) { return (k < 3 && !options.refine_rotation) || (k == 6 && !options.refine_scale); };
   return refine_internal::LevenbergMarquardt(
-      start, problem.Evaluate(start, true), [&](const Sim3d& pose) { return problem.Evaluate(pose, true); }, Apply,
-      held, options.max_iterations, options.relative_tolerance);
+      start, problem.Evaluate(start, true),
+      [&](const Sim3d& pose, bool derivatives) { return problem.Evaluate(pose, derivatives); }, Apply, held,
+      options.max_iterations, options.relative_tolerance);
 }
 
 }  // namespace

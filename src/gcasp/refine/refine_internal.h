@@ -79,8 +79,9 @@ struct LmSolution {
 };
 
 // Levenberg-Marquardt from `start`, whose evaluation is `first`.
-// `evaluate(state)` returns an Evaluation with `cost` and the Gauss-Newton
-// `hessian` and `gradient` (Eigen, one row per parameter); `apply(state,
+// `evaluate(state, derivatives)` returns an Evaluation with `cost` and,
+// when `derivatives`, the Gauss-Newton `hessian` and `gradient` (Eigen, one
+// row per parameter; the last step's candidate needs none); `apply(state,
 // step)` the state after a step; parameters k with held(k) stay. Stops when
 // a step lowers the cost by less than relative_tolerance of it, or when the
 // damping grows past 1e6 without an accepted step.
@@ -104,7 +105,7 @@ LmSolution<State, Evaluation> LevenbergMarquardt(const State& start, Evaluation 
     a.diagonal() += lambda * (a.diagonal().array() + 1e-9).matrix();
     const auto step = a.ldlt().solve(b).eval();
     const State candidate = apply(h.state, step);
-    Evaluation e = evaluate(candidate);
+    Evaluation e = evaluate(candidate, h.iterations + 1 < max_iterations);
     if (e.cost < h.evaluation.cost) {
       const double gain = (h.evaluation.cost - e.cost) / std::max(h.evaluation.cost, 1e-12);
       h.state = candidate;

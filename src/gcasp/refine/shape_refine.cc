@@ -89,7 +89,9 @@ class ShapeProblem {
 
   LatentCode Latent(const State& s) const { return z0_ + (directions_ * (s.b - b0_)).cast<float>(); }
 
-  Evaluation Evaluate(const State& s) const {
+  // The cost at `s` and, with `derivatives`, its Gauss-Newton system.
+  Evaluation Evaluate(const State& s, bool derivatives = true) const {
+    if (!derivatives) return Cost(s);
     const int m = NumParameters();
     Evaluation e;
     e.hessian = Eigen::MatrixXd::Zero(m, m);
@@ -140,12 +142,31 @@ class ShapeProblem {
     }
     const Eigen::MatrixXd full = e.hessian.selfadjointView<Eigen::Lower>();
     e.hessian = full;
-    // The prior on z's whitened coordinates.
-    const double prior = options_.latent_prior_weight * huber * huber;
-    e.cost += 0.5 * prior * s.b.squaredNorm();
-    e.hessian.bottomRightCorner(m - kPoseParameters, m - kPoseParameters).diagonal().array() += prior;
-    e.gradient.tail(m - kPoseParameters) += prior * s.b;
-    AddPosePrior(s.pose, e);
+    AddPriors(s, e);
+    return e;
+  }
+
+  // The cost alone (g_f without derivatives), as Evaluate counts it.
+  Evaluation Cost(const State& s) const {
+    Evaluation e;
+    const Sim3d object_from_camera = s.pose.Inverse();
+    const Eigen::Index n = points_.cols();
+    Eigen::Matrix3Xf x(3, n + free_.cols());
+    x.leftCols(n) = (object_from_camera * points_).cast<float>();
+    x.rightCols(free_.cols()) = (object_from_camera * free_).cast<float>();
+    const Eigen::VectorXf sdf = model_.Sdf(Latent(s), x);
+    const double huber = options_.huber_m, cap = options_.max_distance_m;
+    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+      const double r = s.pose.scale * sdf(i);
+      if (i < n) {
+        e.cost += RobustCost(r, huber, cap);
+        if (std::abs(r) < huber) ++e.inliers, e.inlier_sq += r * r;
+      } else if (r < 0.0) {
+        ++e.violations;
+        e.cost += options_.free_space_weight * RobustCost(r, huber, cap);
+      }
+    }
+    AddPriors(s, e);
     return e;
   }
 
@@ -154,24 +175,38 @@ class ShapeProblem {
   const LatentCode& z0_;
   Eigen::Matrix3Xd points_, free_;
   const ShapeRefineOptions& options_;
-  // The estimate's translation and log scale, each a residual of its own
-  // (the rotation step turns about the object's origin: t moves with dt
-  // alone).
-  void AddPosePrior(const Sim3d& pose, Evaluation& e) const {
+  // The Gaussian prior on z's whitened coordinates, and the estimate's
+  // translation and log scale, each a residual of its own (the rotation
+  // step turns about the object's origin: t moves with dt alone). Adds to
+  // the Gauss-Newton system only where Evaluate made one.
+  void AddPriors(const State& s, Evaluation& e) const {
+    const bool system = e.hessian.size() > 0;
+    const int m = NumParameters();
     const double huber = options_.huber_m;
+    const double prior = options_.latent_prior_weight * huber * huber;
+    e.cost += 0.5 * prior * s.b.squaredNorm();
+    if (system) {
+      e.hessian.bottomRightCorner(m - kPoseParameters, m - kPoseParameters).diagonal().array() += prior;
+      e.gradient.tail(m - kPoseParameters) += prior * s.b;
+    }
+    const Sim3d& pose = s.pose;
     if (options_.translation_prior_m > 0) {
       const double w = huber * huber / (options_.translation_prior_m * options_.translation_prior_m);
       const Eigen::Vector3d d = pose.translation - start_.translation;
       e.cost += 0.5 * w * d.squaredNorm();
-      e.hessian.block<3, 3>(3, 3).diagonal().array() += w;
-      e.gradient.segment<3>(3) += w * d;
+      if (system) {
+        e.hessian.block<3, 3>(3, 3).diagonal().array() += w;
+        e.gradient.segment<3>(3) += w * d;
+      }
     }
     if (options_.log_scale_prior > 0) {
       const double w = huber * huber / (options_.log_scale_prior * options_.log_scale_prior);
       const double d = std::log(pose.scale / start_.scale);
       e.cost += 0.5 * w * d * d;
-      e.hessian(6, 6) += w;
-      e.gradient(6) += w * d;
+      if (system) {
+        e.hessian(6, 6) += w;
+        e.gradient(6) += w * d;
+      }
     }
   }
 
@@ -191,8 +226,8 @@ using Solution = refine_internal::LmSolution<State, Evaluation>;
 Solution Solve(const ShapeProblem& problem, const State& start, Evaluation first, const ShapeRefineOptions& options) {
   const auto held = [&](int k) { return k < kPoseParameters ? !options.refine_pose : !options.refine_latent; };
   return refine_internal::LevenbergMarquardt(
-      start, std::move(first), [&](const State& s) { return problem.Evaluate(s); }, Apply, held, options.max_iterations,
-      options.relative_tolerance);
+      start, std::move(first), [&](const State& s, bool derivatives) { return problem.Evaluate(s, derivatives); },
+      Apply, held, options.max_iterations, options.relative_tolerance);
 }
 
 }  // namespace
