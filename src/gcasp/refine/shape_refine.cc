@@ -100,7 +100,7 @@ class ShapeProblem {
     const Sim3d object_from_camera = s.pose.Inverse();
     // The points that pull: every surface point, and the free-space samples
     // inside the shape. Most samples are outside it (no cost, no pull), so
-    // g_f alone sorts them before the derivatives, which cost ~3x as much.
+    // g_f alone sorts them first: the derivatives add a backward pass.
     std::vector<Eigen::Index> pulled;  // columns of points_, then n + columns of free_
     const Eigen::Index n = points_.cols();
     pulled.reserve(static_cast<size_t>(n + free_.cols()));
