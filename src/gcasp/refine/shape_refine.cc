@@ -123,11 +123,8 @@ class ShapeProblem {
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       const bool surface = pulled[i] < n;
       const double r = s.pose.scale * g.sdf(i);
-      if (!surface && r >= 0.0) continue;  // a free-space sample outside the shape: as it should be
+      if (!AddResidualCost(surface, r, e)) continue;
       const double weight = surface ? 1.0 : options_.free_space_weight;
-      if (!surface) ++e.violations;
-      e.cost += weight * RobustCost(r, huber, cap);
-      if (surface && std::abs(r) < huber) ++e.inliers, e.inlier_sq += r * r;
       if (std::abs(r) >= cap) continue;  // truncated: no pull
       const Eigen::Vector3d grad = g.d_point.col(i).cast<double>();
       const Eigen::Vector3d normal = rotation * grad;  // d r / d p, camera frame
@@ -155,17 +152,7 @@ class ShapeProblem {
     x.leftCols(n) = (object_from_camera * points_).cast<float>();
     x.rightCols(free_.cols()) = (object_from_camera * free_).cast<float>();
     const Eigen::VectorXf sdf = model_.Sdf(Latent(s), x);
-    const double huber = options_.huber_m, cap = options_.max_distance_m;
-    for (Eigen::Index i = 0; i < x.cols(); ++i) {
-      const double r = s.pose.scale * sdf(i);
-      if (i < n) {
-        e.cost += RobustCost(r, huber, cap);
-        if (std::abs(r) < huber) ++e.inliers, e.inlier_sq += r * r;
-      } else if (r < 0.0) {
-        ++e.violations;
-        e.cost += options_.free_space_weight * RobustCost(r, huber, cap);
-      }
-    }
+    for (Eigen::Index i = 0; i < x.cols(); ++i) AddResidualCost(i < n, s.pose.scale * sdf(i), e);
     AddPriors(s, e);
     return e;
   }
@@ -175,6 +162,23 @@ class ShapeProblem {
   const LatentCode& z0_;
   Eigen::Matrix3Xd points_, free_;
   const ShapeRefineOptions& options_;
+  // Adds the cost of a residual r (metres): a surface point's, counted as
+  // an inlier within the Huber distance, or a free-space sample's inside
+  // the shape (r < 0, a violation). False for a sample outside the shape:
+  // as it should be, no cost and no pull.
+  bool AddResidualCost(bool surface, double r, Evaluation& e) const {
+    const double huber = options_.huber_m, cap = options_.max_distance_m;
+    if (surface) {
+      e.cost += RobustCost(r, huber, cap);
+      if (std::abs(r) < huber) ++e.inliers, e.inlier_sq += r * r;
+      return true;
+    }
+    if (r >= 0.0) return false;
+    ++e.violations;
+    e.cost += options_.free_space_weight * RobustCost(r, huber, cap);
+    return true;
+  }
+
   // The Gaussian prior on z's whitened coordinates, and the estimate's
   // translation and log scale, each a residual of its own (the rotation
   // step turns about the object's origin: t moves with dt alone). Adds to
