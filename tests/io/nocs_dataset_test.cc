@@ -125,7 +125,7 @@ TEST(NocsDataset, MissingAndMalformedFilesNameTheFile) {
     dataset.ReadFrame(0);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("0000_depth.png: cannot read image"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0000_depth.png: not a PNG or JPEG image"), std::string::npos) << e.what();
   }
   fs::remove_all(root);
 }
@@ -258,8 +258,8 @@ TEST(NocsDataset, NonIntegerIdsInTheGroundTruthNameTheFile) {
 
 
 // Found by tests/fuzz/nocs_image_fuzzer (its own find, crash-17f8aac9...): an image whose header claims a width
-// beyond OpenCV's limit (here "BM", a BMP header, before PNG bytes) makes cv::imread throw cv::Exception, which
-// escaped the readers without the file's name.
+// beyond OpenCV's limit (here "BM", a BMP header, before PNG bytes) made cv::imread throw cv::Exception, which
+// escaped the readers without the file's name. Such a file is no longer given to OpenCV at all.
 TEST(NocsDataset, ImageBeyondOpenCvsSizeLimitNamesTheFile) {
   const fs::path dir = testing::MakeTempDir("nocs_huge_png");
   const fs::path path = dir / "0000_depth.png";
@@ -275,7 +275,7 @@ TEST(NocsDataset, ImageBeyondOpenCvsSizeLimitNamesTheFile) {
   } catch (const std::runtime_error& e) {
     message = e.what();
   }
-  EXPECT_NE(message.find(path.string() + ": cannot read image"), std::string::npos) << message;
+  EXPECT_EQ(message, path.string() + ": not a PNG or JPEG image");
   fs::remove_all(dir);
 }
 

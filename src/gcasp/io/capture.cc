@@ -132,11 +132,9 @@ FrameData CaptureDataset::ReadFrame(size_t index) const {
   const int w = entry.intrinsics.width, h = entry.intrinsics.height;
 
   if (!entry.color.empty()) {
-    frame.color = ReadColorRgb(entry.color);
-    CheckImageSize(frame.color, w, h, entry.color, "colour image");
+    frame.color = ReadColorRgb(entry.color, cv::Size(w, h));
   }
-  const cv::Mat depth = ReadImageUnchanged(entry.depth);
-  CheckImageSize(depth, w, h, entry.depth, "depth image");
+  const cv::Mat depth = ReadImageUnchanged(entry.depth, cv::Size(w, h), "depth image");
   if (depth.type() != CV_16UC1) {
     throw std::runtime_error(entry.depth.string() + ": depth must be 16-bit single channel, got OpenCV type " +
                              std::to_string(depth.type()));
@@ -150,8 +148,7 @@ FrameData CaptureDataset::ReadFrame(size_t index) const {
                             "' has no mask (give it one, or a detector's results: gcasp reconstruct --detections)");
     return data;
   }
-  const cv::Mat mask = ReadImageUnchanged(entry.mask);
-  CheckImageSize(mask, w, h, entry.mask, "mask");
+  const cv::Mat mask = ReadImageUnchanged(entry.mask, cv::Size(w, h), "mask");
   if (mask.channels() != 1 || (mask.depth() != CV_8U && mask.depth() != CV_16U)) {
     throw std::runtime_error(entry.mask.string() + ": mask must be 8- or 16-bit single channel");
   }

@@ -114,8 +114,7 @@ std::vector<NocsMetaEntry> ReadNocsMeta(const fs::path& path, std::vector<std::s
 }
 
 cv::Mat ReadNocsDepth(const fs::path& path, int width, int height) {
-  const cv::Mat raw = ReadImageUnchanged(path);
-  CheckImageSize(raw, width, height, path, "depth image");
+  const cv::Mat raw = ReadImageUnchanged(path, cv::Size(width, height), "depth image");
   if (raw.type() == CV_16UC1) return ToMetres(raw);
   if (raw.depth() == CV_8U && (raw.channels() == 3 || raw.channels() == 4)) {
     cv::Mat channels[4];
@@ -133,8 +132,7 @@ cv::Mat ReadNocsDepth(const fs::path& path, int width, int height) {
 }
 
 cv::Mat ReadNocsMask(const fs::path& path, int width, int height) {
-  const cv::Mat raw = ReadImageUnchanged(path);
-  CheckImageSize(raw, width, height, path, "mask");
+  const cv::Mat raw = ReadImageUnchanged(path, cv::Size(width, height), "mask");
   if (raw.depth() != CV_8U) {
     throw std::runtime_error(path.string() + ": mask must have 8-bit channels");
   }
@@ -151,8 +149,7 @@ cv::Mat ReadNocsMask(const fs::path& path, int width, int height) {
 }
 
 cv::Mat ReadNocsCoord(const fs::path& path, int width, int height) {
-  const cv::Mat raw = ReadImageUnchanged(path);
-  CheckImageSize(raw, width, height, path, "coord map");
+  const cv::Mat raw = ReadImageUnchanged(path, cv::Size(width, height), "coord map");
   if (raw.depth() != CV_8U || raw.channels() < 3) {
     throw std::runtime_error(path.string() + ": coord map must be 8-bit with 3 or 4 channels");
   }
@@ -318,8 +315,7 @@ FrameData NocsDataset::ReadFrame(const std::string& name) const {
   frame.intrinsics = IntrinsicsFor(name);
   const int w = frame.intrinsics.width, h = frame.intrinsics.height;
 
-  frame.color = ReadColorRgb(file("_color.png"));
-  CheckImageSize(frame.color, w, h, file("_color.png"), "colour image");
+  frame.color = ReadColorRgb(file("_color.png"), cv::Size(w, h));
   const fs::path depth_path =
       options_.use_composed_depth
           ? root_ / "camera_full_depths" / parts.split / parts.scene / (parts.frame + "_composed.png")
