@@ -216,7 +216,8 @@ TEST(Reconstruct, ABadFrameIsReportedAndTheOthersGoOn) {
   std::ofstream(out / first / "result.json", std::ios::trunc) << "{\"name\": ";
   const ReconstructionReport damaged = WriteReconstructionReport(out, ReportOptions());
   EXPECT_EQ(damaged.num_failed_frames, 2);
-  EXPECT_THAT(damaged.failures.front(), HasSubstr("unreadable result"));
+  EXPECT_THAT(damaged.failures.front(),
+              HasSubstr("unreadable result: " + (out / first / "result.json").string() + ": invalid JSON"));
 }
 
 TEST(Reconstruct, OracleLabelsGiveTheCeilingAndNameWhatIsMissing) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 
 namespace gcasp {
 namespace {
@@ -139,13 +140,7 @@ json StandardToJson(const StandardMetrics& m) {
 }  // namespace
 
 std::vector<EvalFrame> ReadEvalFrames(const std::filesystem::path& path) {
-  const std::string text = ReadTextFile(path);
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond a double's range
-    throw std::runtime_error(path.string() + ": invalid JSON: " + e.what());
-  }
+  json root = ReadJsonFile(path);
   const json* frames = &root;
   if (root.is_object()) {
     if (!root.contains("frames")) throw std::runtime_error(path.string() + ": no 'frames' array");

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/json_number.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/io/image_io.h"
@@ -50,12 +51,7 @@ Intrinsics ParseIntrinsics(const json& j, const std::string& where) {
 
 CaptureDataset::CaptureDataset(fs::path root) : root_(std::move(root)) {
   const fs::path index = root_ / kIndexFile;
-  json j;
-  try {
-    j = json::parse(ReadTextFile(index));
-  } catch (const json::exception& e) {
-    throw std::runtime_error(index.string() + ": invalid JSON: " + e.what());
-  }
+  json j = ReadJsonFile(index);
   try {
     if (!j.is_object()) throw std::runtime_error("top level is not an object");
     std::optional<Intrinsics> default_intrinsics;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/json_number.h"
 #include "gcasp/core/logging.h"
 
@@ -147,12 +148,7 @@ Detections Detections::Load(const DetectionOptions& options) {
   options.Check();
   Detections out;
   out.path_ = options.path;
-  json root;
-  try {
-    root = json::parse(ReadTextFile(options.path));
-  } catch (const json::exception& e) {
-    throw std::runtime_error(options.path.string() + ": invalid JSON: " + e.what());
-  }
+  json root = ReadJsonFile(options.path);
   std::map<std::string, std::string> image_files, category_names;
   const json* list = &root;
   try {

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/json_number.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/io/image_io.h"
@@ -171,12 +172,7 @@ std::vector<ObjectPose> ReadNocsGroundTruth(const fs::path& gt_path, const std::
                                             const std::set<int>& ids_in_mask, const RgbdFrame& frame,
                                             std::vector<std::string>* problems) {
   std::vector<ObjectPose> ground_truth;
-  nlohmann::json gt;
-  try {
-    gt = nlohmann::json::parse(ReadTextFile(gt_path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(gt_path.string() + ": invalid JSON: " + e.what());
-  }
+  nlohmann::json gt = ReadJsonFile(gt_path);
   try {
     const auto& class_ids = gt.at("gt_class_ids");
     const auto& rts = gt.at("gt_RTs");

@@ -10,6 +10,7 @@
 
 #include "gcasp/core/backproject.h"
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
 #include "gcasp/core/progress.h"
@@ -62,7 +63,7 @@ std::map<std::string, CachedLatent> ReadOracleCache(const fs::path& path) {
   std::map<std::string, CachedLatent> cache;
   if (path.empty() || !fs::exists(path)) return cache;
   try {
-    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
+    const nlohmann::json j = ReadJsonFile(path);
     if (j.value("format", "") != kOracleCacheFormat) {
       LOG(WARNING) << path.string() << ": not a " << kOracleCacheFormat << " file; ignored (will be rewritten)";
       return cache;

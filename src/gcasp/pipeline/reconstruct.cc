@@ -8,6 +8,7 @@
 
 #include "gcasp/core/file_lock.h"
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/pipeline/records_json.h"
@@ -140,7 +141,7 @@ bool HasCompleteResult(const fs::path& dir, const std::string& key) {
   const fs::path path = dir / "result.json";
   if (!fs::exists(path)) return false;
   try {
-    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(path));
+    const nlohmann::json j = ReadJsonFile(path);
     return j.value("ok", false) && j.value("settings_key", "") == key;
   } catch (const std::exception& e) {
     LOG(WARNING) << path.string() << ": unreadable (" << e.what() << "); the frame is redone";

@@ -7,6 +7,7 @@
 #include "gcasp/core/category.h"
 #include "gcasp/core/file_lock.h"
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/statistics.h"
 #include "gcasp/eval/eval_input.h"
@@ -35,13 +36,15 @@ std::vector<FrameFile> ReadFrameResults(const fs::path& output_dir) {
     FrameFile f;
     f.dir = fs::relative(it->path().parent_path(), output_dir);
     try {
-      f.result = json::parse(ReadTextFile(it->path()));
-      if (!f.result.contains("name") || !f.result.contains("objects")) throw std::runtime_error("no name or objects");
+      f.result = ReadJsonFile(it->path());
+      if (!f.result.contains("name") || !f.result.contains("objects")) {
+        throw std::runtime_error(it->path().string() + ": no name or objects");
+      }
     } catch (const std::exception& e) {
       f.result = {{"name", f.dir.generic_string()},
                   {"ok", false},
                   {"objects", json::array()},
-                  {"error", it->path().string() + ": unreadable result (" + e.what() + ")"}};
+                  {"error", "unreadable result: " + std::string(e.what())}};
     }
     frames.push_back(std::move(f));
   }

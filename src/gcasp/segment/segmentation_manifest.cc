@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/json_number.h"
 
 namespace gcasp {
@@ -30,12 +31,7 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
   const fs::path manifest_path = dir / "manifest.json";
   if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no segmentation model manifest");
   auto fail = [&](const std::string& what) { throw std::runtime_error(manifest_path.string() + ": " + what); };
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(ReadTextFile(manifest_path));
-  } catch (const nlohmann::json::exception& e) {
-    fail(std::string("not JSON: ") + e.what());
-  }
+  nlohmann::json manifest = ReadJsonFile(manifest_path);
   SegmentationManifest result;
   SegmentationArchitecture& architecture = result.architecture;
   SegmentationProvenance& provenance = result.provenance;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/json_number.h"
 
 namespace gcasp {
@@ -23,12 +24,7 @@ void ShapeModelArchitecture::Check() const {
 ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
   const fs::path manifest_path = dir / "manifest.json";
   if (!fs::exists(manifest_path)) throw std::runtime_error(manifest_path.string() + ": no model manifest");
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(ReadTextFile(manifest_path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(manifest_path.string() + ": not JSON: " + e.what());
-  }
+  nlohmann::json manifest = ReadJsonFile(manifest_path);
   auto fail = [&](const std::string& what) { throw std::runtime_error(manifest_path.string() + ": " + what); };
   ShapeModelManifest result;
   ShapeModelArchitecture& architecture = result.architecture;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
 #include "gcasp/core/progress.h"
@@ -239,7 +240,7 @@ std::vector<GeneratedSample> MakeGeneratedSamples(Category category, const Cover
       g.category = category;
       g.model_id = model.filename().string();
       if (fs::exists(model / "params.json")) {
-        const auto params = nlohmann::json::parse(ReadTextFile(model / "params.json"));
+        const auto params = ReadJsonFile(model / "params.json");
         g.variant = params.value("variant", std::string());
         g.seed = params.value("seed", uint64_t{0});
       }

@@ -17,6 +17,7 @@
 
 #include "gcasp/core/file_lock.h"
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/io/nocs_dataset.h"
@@ -215,7 +216,7 @@ ShapePool ShapePool::Load(const fs::path& library_dir) {
     }
     std::sort(models.begin(), models.end());
     for (const fs::path& model : models) {
-      const auto params = nlohmann::json::parse(ReadTextFile(model / "params.json"));
+      const auto params = ReadJsonFile(model / "params.json");
       PooledShape p;
       p.category = info.category;
       p.model_id = model.filename().string();

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/mesh/mesh_io.h"
@@ -43,7 +44,7 @@ std::vector<ShapeRecord> GenerateShapeLibrary(const ShapeLibraryOptions& options
         const bool done = fs::exists(params_path) && fs::exists(dir / "model.obj") &&
                           (!options.write_sdf_samples || fs::exists(dir / "sdf_samples.bin"));
         if (done) {
-          const auto params = nlohmann::json::parse(ReadTextFile(params_path));
+          const auto params = ReadJsonFile(params_path);
           record.metric_diagonal_m = params.at("metric_diagonal_m").get<double>();
           record.num_faces = params.at("num_faces").get<int>();
           record.check.manifold = record.check.closed = record.check.outward = params.at("watertight").get<bool>();
