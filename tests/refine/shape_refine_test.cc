@@ -113,6 +113,14 @@ TEST(SdfWithDerivatives, MatchesSdfAndFiniteDifferences) {
   const Eigen::VectorXf u = MugPrior().basis.col(0);
   const Eigen::VectorXf numeric = (Mug().Sdf(z + h * u, x) - Mug().Sdf(z - h * u, x)) / (2 * h);
   EXPECT_LT((numeric - d.d_latent.transpose() * u).cwiseAbs().maxCoeff(), 2e-2);
+  // Along given directions: the same derivatives, projected.
+  const Eigen::MatrixXf directions = MugPrior().basis.leftCols(3);
+  const ShapeModel::SdfDerivatives along = Mug().SdfWithDerivatives(z, x, directions);
+  ASSERT_EQ(along.d_latent.rows(), 3);
+  EXPECT_LT((along.d_latent - directions.transpose() * d.d_latent).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(along.sdf, d.sdf);
+  EXPECT_EQ(along.d_point, d.d_point);
+  EXPECT_THROW(Mug().SdfWithDerivatives(z, x, Eigen::MatrixXf::Zero(5, 2)), std::invalid_argument);
 }
 
 TEST(RefineShapeToDepth, APerturbedShapeAndPoseComeBack) {

@@ -82,6 +82,7 @@ class ShapeProblem {
     b0_ = (basis.transpose() * (z0 - prior.mean).cast<double>()).cwiseQuotient(stddev);
     // z = z0 + directions * (b - b0).
     directions_ = basis * stddev.asDiagonal();
+    directions_float_ = directions_.cast<float>();
   }
 
   int NumParameters() const { return kPoseParameters + static_cast<int>(b0_.size()); }
@@ -114,10 +115,10 @@ class ShapeProblem {
     const auto camera_point = [&](Eigen::Index k) { return k < n ? points_.col(k) : free_.col(k - n); };
     Eigen::Matrix3Xf x(3, static_cast<Eigen::Index>(pulled.size()));
     for (Eigen::Index i = 0; i < x.cols(); ++i) x.col(i) = (object_from_camera * camera_point(pulled[i])).cast<float>();
-    const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(z, x);
+    // d sdf / d b along the directions straight from g_f (K x N).
+    const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(z, x, directions_float_);
     const Eigen::Matrix3d rotation = s.pose.RotationMatrix();
-    // d sdf / d b for every point at once (N x K), not one row at a time.
-    const Eigen::MatrixXd d_b = g.d_latent.cast<double>().transpose() * directions_;
+    const Eigen::MatrixXd d_b = g.d_latent.cast<double>().transpose();
     const double huber = options_.huber_m, cap = options_.max_distance_m;
     Eigen::RowVectorXd j(m);
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
@@ -216,6 +217,7 @@ class ShapeProblem {
 
   Eigen::VectorXd b0_;
   Eigen::MatrixXd directions_;  // L x K
+  Eigen::MatrixXf directions_float_;
   Sim3d start_;
 };
 

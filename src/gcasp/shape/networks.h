@@ -31,6 +31,16 @@ class FineDecoderImpl : public torch::nn::Module {
   // of OpenBLAS's sgemm under this workplace's OPENBLAS_CORETYPE=Haswell,
   // about equal to its AVX-512 kernel; the same values to ~1e-6.
   torch::Tensor Infer(const torch::Tensor& z, const torch::Tensor& x);
+  // Distances with their derivatives by the chain rule written out (no
+  // autograd graph), for one z ([1, L]) shared by all points x ([M, 3]):
+  // z's part of the layers that see it is computed once, not per point.
+  // d_latent: [M, L] d distance / d z, or [M, K] along the columns of
+  // `latent_directions` ([L, K]) where it is defined; d_point: [M, 3].
+  struct Derivatives {
+    torch::Tensor distance, d_latent, d_point;
+  };
+  Derivatives InferWithDerivatives(const torch::Tensor& z, const torch::Tensor& x,
+                                   const torch::Tensor& latent_directions);
 
   int skip_layer = 0;
   torch::nn::Linear first_z{nullptr}, first_x{nullptr};

@@ -96,6 +96,57 @@ torch::Tensor FineDecoderImpl::Infer(const torch::Tensor& z, const torch::Tensor
   return linear(h, *out).to_dense().squeeze(-1);
 }
 
+FineDecoderImpl::Derivatives FineDecoderImpl::InferWithDerivatives(const torch::Tensor& z, const torch::Tensor& x,
+                                                                   const torch::Tensor& latent_directions) {
+  torch::InferenceMode inference;
+  const int depth = static_cast<int>(hidden->size()) + 2;
+  std::vector<torch::nn::LinearImpl*> layers;  // layer k's width x width map, k >= 1 (skip_h at skip_layer)
+  layers.push_back(nullptr);
+  for (size_t next = 0; static_cast<int>(layers.size()) < depth;) {
+    layers.push_back(static_cast<int>(layers.size()) == skip_layer ? skip_h.get()
+                                                                   : hidden[next++]->as<torch::nn::Linear>());
+  }
+  // h W^T + b, the width x width products on oneDNN where libtorch has it (as Infer).
+  const bool onednn = at::hasMKLDNN() && x.size(0) > 0;
+  auto linear = [&](const torch::Tensor& h, const torch::Tensor& weight, const torch::Tensor& bias) {
+    return onednn ? torch::mkldnn_linear(h.to_mkldnn(), weight, bias).to_dense() : torch::linear(h, weight, bias);
+  };
+  // Forward, keeping where each ReLU let its input through.
+  std::vector<torch::Tensor> passed(static_cast<size_t>(depth));
+  torch::Tensor a = first_x(x) + first_z(z);
+  for (int layer = 0;; ++layer) {
+    passed[layer] = a > 0;
+    const torch::Tensor h = torch::relu(a);
+    if (layer + 1 == depth) {
+      a = out(h);
+      break;
+    }
+    const torch::nn::LinearImpl& next = *layers[layer + 1];
+    a = layer + 1 == skip_layer ? (linear(h, next.weight, next.bias) + skip_x(x) + skip_z(z)) * M_SQRT1_2
+                                : linear(h, next.weight, next.bias);
+  }
+  // Backward from d distance / d h = out's weights, the same for every point.
+  Derivatives d;
+  d.distance = a.squeeze(-1);
+  torch::Tensor g = out->weight.expand({x.size(0), out->weight.size(1)});
+  torch::Tensor d_from_skip;
+  for (int layer = depth - 1; layer >= 1; --layer) {
+    g = g * passed[layer];
+    if (layer == skip_layer) {
+      g = g * M_SQRT1_2;
+      d_from_skip = g;
+    }
+    g = linear(g, layers[layer]->weight.t().contiguous(), torch::Tensor());
+  }
+  g = g * passed[0];
+  d.d_point = torch::mm(g, first_x->weight) + torch::mm(d_from_skip, skip_x->weight);
+  const bool along = latent_directions.defined();
+  const torch::Tensor first = along ? torch::mm(first_z->weight, latent_directions) : first_z->weight;
+  const torch::Tensor skip = along ? torch::mm(skip_z->weight, latent_directions) : skip_z->weight;
+  d.d_latent = torch::mm(g, first) + torch::mm(d_from_skip, skip);
+  return d;
+}
+
 CoarseDecoderImpl::CoarseDecoderImpl(int latent_dim, int width, int depth, int spheres) : num_spheres(spheres) {
   mlp = register_module("mlp", torch::nn::Sequential());
   int in = latent_dim;
@@ -257,35 +308,46 @@ Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& poi
   return result / kNetworkFromNocs;
 }
 
-ShapeModel::SdfDerivatives ShapeModel::SdfWithDerivatives(const LatentCode& z, const Eigen::Matrix3Xf& points) const {
+ShapeModel::SdfDerivatives ShapeModel::SdfWithDerivatives(const LatentCode& z, const Eigen::Matrix3Xf& points,
+                                                          const Eigen::MatrixXf& latent_directions) const {
   CheckLatent(*this, z);
-  const Eigen::Index n = points.cols(), dim = z.size();
+  if (latent_directions.size() > 0 && latent_directions.rows() != z.size()) {
+    throw std::invalid_argument("ShapeModel::SdfWithDerivatives: latent_directions has " +
+                                std::to_string(latent_directions.rows()) + " rows, the latent " +
+                                std::to_string(z.size()));
+  }
+  const Eigen::Index n = points.cols();
+  const Eigen::Index columns = latent_directions.size() > 0 ? latent_directions.cols() : z.size();
   SdfDerivatives out;
   out.sdf.resize(n);
-  out.d_latent.resize(dim, n);
+  out.d_latent.resize(columns, n);
   out.d_point.resize(3, n);
+  const torch::Tensor z_tensor = ToTensor(z);
+  // [L, K] row-major from Eigen's column-major L x K.
+  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> directions = latent_directions;
+  const torch::Tensor directions_tensor =
+      latent_directions.size() > 0
+          ? torch::from_blob(const_cast<float*>(directions.data()), {directions.rows(), directions.cols()},
+                             torch::kFloat32)
+          : torch::Tensor();
   // Blocks of points shared out among the threads as in Sdf, each through
   // g_f and back on one thread: one block per thread (the refinements' few
   // hundred points then take one round, not two of unequal length), at
-  // most 512 points each. One z row per point, so that one backward pass of
-  // the summed distances gives every point its own gradient (the points do
-  // not interact); the weights need none.
+  // most 512 points each.
   const Eigen::Index threads = std::max(1, omp_get_max_threads());
   const Eigen::Index block_size = std::clamp<Eigen::Index>((n + threads - 1) / threads, 32, 512);
   auto run_block = [&](Eigen::Index block) {
     const Eigen::Index begin = block * block_size, count = std::min(block_size, n - begin);
-    const Eigen::Matrix3Xf x_block = points.middleCols(begin, count) * kNetworkFromNocs;
-    const torch::Tensor z_rows = ToTensor(z).expand({count, dim}).contiguous().requires_grad_(true);
-    const torch::Tensor x = ToTensor(x_block).requires_grad_(true);
-    const torch::Tensor distances = impl_->fine->forward(z_rows, x);
-    const auto grads = torch::autograd::grad({distances.sum()}, {z_rows, x});
+    Eigen::Matrix3Xf x_block = points.middleCols(begin, count) * kNetworkFromNocs;
+    const torch::Tensor x = torch::from_blob(x_block.data(), {count, 3}, torch::kFloat32);
+    const FineDecoderImpl::Derivatives d = impl_->fine->InferWithDerivatives(z_tensor, x, directions_tensor);
     // Network units are twice NOCS units for both x and the distance: the
     // distance and d/dz halve, d/dx is unchanged.
-    const torch::Tensor sdf = (distances.detach() / kNetworkFromNocs).contiguous();
-    const torch::Tensor d_latent = (grads[0] / kNetworkFromNocs).contiguous();  // [count, L], row-major
-    const torch::Tensor d_point = grads[1].contiguous();                        // [count, 3]
+    const torch::Tensor sdf = (d.distance / kNetworkFromNocs).contiguous();
+    const torch::Tensor d_latent = (d.d_latent / kNetworkFromNocs).contiguous();  // [count, K], row-major
+    const torch::Tensor d_point = d.d_point.contiguous();                         // [count, 3]
     std::copy_n(sdf.data_ptr<float>(), count, out.sdf.data() + begin);
-    std::copy_n(d_latent.data_ptr<float>(), count * dim, out.d_latent.data() + begin * dim);  // L x count
+    std::copy_n(d_latent.data_ptr<float>(), count * columns, out.d_latent.data() + begin * columns);  // K x count
     std::copy_n(d_point.data_ptr<float>(), count * 3, out.d_point.data() + begin * 3);
   };
   const Eigen::Index blocks = (n + block_size - 1) / block_size;

@@ -92,14 +92,18 @@ class ShapeModel {
   Eigen::VectorXf Sdf(const LatentCode& z, const Eigen::Matrix3Xf& points) const;
   // g_f and its first derivatives at `points` (3xN, NOCS frame), for
   // optimisers of z and of the pose (refine/): sdf (N, NOCS units),
-  // d_latent (L x N, d sdf / d z), d_point (3 x N, d sdf / d x: the
-  // surface normal direction near the surface). Thread-compatible (const).
+  // d_latent (L x N, d sdf / d z; or K x N, the derivatives along the
+  // columns of `latent_directions` (L x K) where it is not empty),
+  // d_point (3 x N, d sdf / d x: the surface normal direction near the
+  // surface). Throws std::invalid_argument for directions of another
+  // latent size. Thread-compatible (const).
   struct SdfDerivatives {
     Eigen::VectorXf sdf;
     Eigen::MatrixXf d_latent;
     Eigen::Matrix3Xf d_point;
   };
-  SdfDerivatives SdfWithDerivatives(const LatentCode& z, const Eigen::Matrix3Xf& points) const;
+  SdfDerivatives SdfWithDerivatives(const LatentCode& z, const Eigen::Matrix3Xf& points,
+                                    const Eigen::MatrixXf& latent_directions = {}) const;
   // g_c: the spheres, index i = semantic primitive i.
   std::vector<Sphere> Spheres(const LatentCode& z) const;
   // The smooth union of the spheres' signed distances (what g_c's loss fits).
