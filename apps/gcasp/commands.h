@@ -5,6 +5,8 @@
 
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -26,6 +28,11 @@ std::function<int()> RegisterAblateCommand(CLI::App& app);
 std::function<int()> RegisterSegmentCommand(CLI::App& app);
 std::function<int()> RegisterReconstructCommand(CLI::App& app);
 std::function<int()> RegisterReportCommand(CLI::App& app);
+
+// A subcommand and its action; for a command with several, the action of
+// the one chosen (exit code 1 when none was: require_subcommand prevents it).
+using Subcommand = std::pair<CLI::App*, std::function<int()>>;
+int RunChosen(const std::vector<Subcommand>& subcommands);
 
 // The command line this process was started with (for manifests).
 const std::string& CommandLine();

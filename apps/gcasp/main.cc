@@ -17,6 +17,13 @@ namespace {
 std::string command_line;
 }  // namespace
 
+int RunChosen(const std::vector<Subcommand>& subcommands) {
+  for (const auto& [sub, action] : subcommands) {
+    if (sub->parsed()) return action();
+  }
+  return 1;
+}
+
 const std::string& CommandLine() { return command_line; }
 
 void SetCommandLine(int argc, char** argv) {
@@ -42,7 +49,7 @@ int main(int argc, char** argv) {
   int verbosity = 0;
   app.add_flag("-v,--verbose", verbosity, "More log output (repeat for more)");
 
-  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  std::vector<gcasp::Subcommand> commands;
   auto add = [&](const char* name, const char* description, auto register_fn) {
     CLI::App* sub = app.add_subcommand(name, description);
     commands.emplace_back(sub, register_fn(*sub));
@@ -76,12 +83,9 @@ int main(int argc, char** argv) {
   }
   gcasp::InitLogging(argv[0], verbosity);
   try {
-    for (auto& [sub, action] : commands) {
-      if (sub->parsed()) return action();
-    }
+    return gcasp::RunChosen(commands);
   } catch (const std::exception& e) {
     LOG(ERROR) << e.what();
     return 1;
   }
-  return 0;
 }

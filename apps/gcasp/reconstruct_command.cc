@@ -53,36 +53,35 @@ void PrintReport(const ReconstructionReport& report, const std::filesystem::path
             << (out / "index.html").string() << "\n";
 }
 
-}  // namespace
+// The flags of `gcasp reconstruct` before they become ReconstructOptions.
+struct ReconstructFlags {
+  std::string data, shard, refine = "joint", labels = "network";
+  DetectionOptions detections;
+  std::vector<std::string> category_map;
+  ReconstructOptions options;
+  double residual_range_cm = 5.0;
+  bool no_glb = false, no_ply = false, no_images = false, no_report = false;
+};
 
-std::function<int()> RegisterReconstructCommand(CLI::App& app) {
-  struct Flags {
-    std::string data, shard, refine = "joint", labels = "network";
-    DetectionOptions detections;
-    std::vector<std::string> category_map;
-    ReconstructOptions options;
-    double residual_range_cm = 5.0;
-    bool no_glb = false, no_ply = false, no_images = false, no_report = false;
-  };
-  auto flags = std::make_shared<Flags>();
-  ReconstructOptions& o = flags->options;
-  app.add_option("--data", flags->data, "Dataset folder: NOCS layout or capture folder (capture.json)")
+void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
+  ReconstructOptions& o = flags.options;
+  app.add_option("--data", flags.data, "Dataset folder: NOCS layout or capture folder (capture.json)")
       ->required()
       ->check(CLI::ExistingDirectory);
   app.add_option("--out", o.output_dir,
                  "Output folder: <out>/<frame>/..., summary.json, "
                  "predictions.json, index.html")
       ->required();
-  app.add_option("--detections", flags->detections.path,
+  app.add_option("--detections", flags.detections.path,
                  "Instance masks from a detector: COCO-format results JSON "
                  "(replaces the dataset's masks)")
       ->check(CLI::ExistingFile);
-  app.add_option("--category-map", flags->category_map,
+  app.add_option("--category-map", flags.category_map,
                  "Detector category -> NOCS class, e.g. 44=bottle cup=mug "
                  "(default: the detector's names)");
-  app.add_option("--min-score", flags->detections.min_score, "Detections scoring lower are left out")
+  app.add_option("--min-score", flags.detections.min_score, "Detections scoring lower are left out")
       ->capture_default_str();
-  app.add_option("--shard", flags->shard,
+  app.add_option("--shard", flags.shard,
                  "Only frames K, K+N, ... (K/N); default: "
                  "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set");
   app.add_flag("--force", o.force, "Redo frames whose result exists for the same settings");
@@ -93,58 +92,70 @@ std::function<int()> RegisterReconstructCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--min-confidence", o.pipeline.estimate.primitives.min_confidence, "Drop labels of lower confidence")
       ->capture_default_str();
-  app.add_option("--labels", flags->labels,
+  app.add_option("--labels", flags.labels,
                  "Primitive labels: network, or oracle (synthetic frames with ground truth and meshes)")
       ->check(CLI::IsMember({"network", "oracle"}))
       ->capture_default_str();
   app.add_option("--oracle-cache", o.oracle_cache, "Oracle labels: z* cache file, read and updated");
-  app.add_option("--refine", flags->refine,
+  app.add_option("--refine", flags.refine,
                  "Refine each estimate against the depth: none, pose (the mesh's pose) or joint (shape z and pose)")
       ->check(CLI::IsMember({"none", "pose", "joint"}))
       ->capture_default_str();
   app.add_option("--mesh-resolution", o.pipeline.estimate.mesh.resolution, "Grid points per side of g_f's mesh")
       ->capture_default_str();
   app.add_option("--seed", o.pipeline.seed, "Seed of the points' draw")->capture_default_str();
-  app.add_option("--residual-range-cm", flags->residual_range_cm, "Depth residual colour scale (+- cm)")
+  app.add_option("--residual-range-cm", flags.residual_range_cm, "Depth residual colour scale (+- cm)")
       ->capture_default_str();
-  app.add_flag("--no-glb", flags->no_glb, "Do not write scene.glb");
-  app.add_flag("--no-ply", flags->no_ply, "Do not write scene.ply and objects/*.ply");
-  app.add_flag("--no-images", flags->no_images, "Do not write overlay.png and depth_residual.png");
-  app.add_flag("--no-report", flags->no_report,
+  app.add_flag("--no-glb", flags.no_glb, "Do not write scene.glb");
+  app.add_flag("--no-ply", flags.no_ply, "Do not write scene.ply and objects/*.ply");
+  app.add_flag("--no-images", flags.no_images, "Do not write overlay.png and depth_residual.png");
+  app.add_flag("--no-report", flags.no_report,
                "Do not rebuild summary.json, predictions.json and index.html "
                "(gcasp report does)");
-  return [flags]() -> int {
-    ReconstructOptions options = flags->options;
-    options.pipeline.refine = ParseRefineMode(flags->refine);
-    options.labels = flags->labels == "oracle" ? LabelSource::kOracle : LabelSource::kNetwork;
-    options.data_dir = flags->data;
-    if (!flags->shard.empty()) {
-      options.shard = ParseShard(flags->shard);
-    } else if (const auto slurm = ShardFromSlurmEnvironment()) {
-      options.shard = *slurm;
-    }
-    options.render.write_glb = !flags->no_glb;
-    options.render.write_ply = !flags->no_ply;
-    options.render.write_images = !flags->no_images;
-    options.render.residual.range_m = flags->residual_range_cm / 100.0;
-    options.Check();
-    const std::unique_ptr<Dataset> dataset = OpenWithDetections(flags->data, flags->detections, flags->category_map);
-    LOG(INFO) << dataset->Describe() << "; shard " << options.shard.index << "/" << options.shard.count;
-    const ReconstructRunSummary run = Reconstruct(*dataset, options);
-    std::cout << "shard " << options.shard.index << "/" << options.shard.count << ": " << run.num_frames
-              << " frames: " << run.num_done << " reconstructed, " << run.num_skipped << " done before, "
-              << run.num_failed << " failed; " << run.num_estimated << " of " << run.num_objects
-              << " objects estimated";
-    if (run.num_locked > 0) std::cout << "; " << run.num_locked << " left to another process that holds them";
-    std::cout << "\n";
-    if (flags->no_report || options.shard.count > 1 || run.num_locked > 0) {
-      std::cout << "run `gcasp report " << options.output_dir.string()
-                << "` for summary.json, predictions.json and index.html\n";
-    } else {
-      PrintReport(WriteReconstructionReport(options.output_dir), options.output_dir);
-    }
-    return run.num_failed == run.num_frames && run.num_frames > 0 ? 1 : 0;
-  };
+}
+
+void PrintRunSummary(const ReconstructRunSummary& run, const Shard& shard) {
+  std::cout << "shard " << shard.index << "/" << shard.count << ": " << run.num_frames << " frames: " << run.num_done
+            << " reconstructed, " << run.num_skipped << " done before, " << run.num_failed << " failed; "
+            << run.num_estimated << " of " << run.num_objects << " objects estimated";
+  if (run.num_locked > 0) std::cout << "; " << run.num_locked << " left to another process that holds them";
+  std::cout << "\n";
+}
+
+int RunReconstruct(const ReconstructFlags& flags) {
+  ReconstructOptions options = flags.options;
+  options.pipeline.refine = ParseRefineMode(flags.refine);
+  options.labels = flags.labels == "oracle" ? LabelSource::kOracle : LabelSource::kNetwork;
+  options.data_dir = flags.data;
+  if (!flags.shard.empty()) {
+    options.shard = ParseShard(flags.shard);
+  } else if (const auto slurm = ShardFromSlurmEnvironment()) {
+    options.shard = *slurm;
+  }
+  options.render.write_glb = !flags.no_glb;
+  options.render.write_ply = !flags.no_ply;
+  options.render.write_images = !flags.no_images;
+  options.render.residual.range_m = flags.residual_range_cm / 100.0;
+  options.Check();
+  const std::unique_ptr<Dataset> dataset = OpenWithDetections(flags.data, flags.detections, flags.category_map);
+  LOG(INFO) << dataset->Describe() << "; shard " << options.shard.index << "/" << options.shard.count;
+  const ReconstructRunSummary run = Reconstruct(*dataset, options);
+  PrintRunSummary(run, options.shard);
+  if (flags.no_report || options.shard.count > 1 || run.num_locked > 0) {
+    std::cout << "run `gcasp report " << options.output_dir.string()
+              << "` for summary.json, predictions.json and index.html\n";
+  } else {
+    PrintReport(WriteReconstructionReport(options.output_dir), options.output_dir);
+  }
+  return run.num_failed == run.num_frames && run.num_frames > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+std::function<int()> RegisterReconstructCommand(CLI::App& app) {
+  auto flags = std::make_shared<ReconstructFlags>();
+  AddReconstructFlags(app, *flags);
+  return [flags] { return RunReconstruct(*flags); };
 }
 
 std::function<int()> RegisterReportCommand(CLI::App& app) {

@@ -73,8 +73,12 @@ void WriteAtomically(const fs::path& path, const std::function<void(const fs::pa
     fs::create_directories(path.parent_path(), error);
     if (error) ThrowWriteError(path, error.value());
   }
-  const fs::path temporary = path.parent_path() / ("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                                                   "-" + std::to_string(counter++) + path.extension().string());
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "." + std::string.
+  std::string name = ".";
+  name += path.stem().string();
+  name += ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  name += path.extension().string();
+  const fs::path temporary = path.parent_path() / name;
   try {
     write(temporary);
     if (!fs::exists(temporary)) {

@@ -215,6 +215,49 @@ nlohmann::json MetricsJson(const StandardMetrics& m) {
 
 std::string CategoryLabel(int c) { return c == kNumCategories ? "mean" : std::string(Name(*CategoryFromId(c + 1))); }
 
+// A variant's metrics from its estimates: legacy and exact mAP per
+// category, chamfer distances, timings.
+VariantOutcome Outcome(const EstimateVariant& variant, const DatasetEstimateResult& r) {
+  VariantOutcome out;
+  out.name = variant.name;
+  out.group = variant.group;
+  out.num_frames = static_cast<int>(r.frames.size());
+  out.num_objects = static_cast<int>(r.objects.size());
+  const EstimateTimings timings = SummarizeEstimates(r.objects);
+  out.num_estimated = timings.num_estimated;
+  out.median_ms = timings.median_ms;
+  out.mean_iterations = timings.mean_iterations;
+  MapOptions exact_options;
+  exact_options.iou_mode = IouMode::kExact;
+  const MapResult legacy = ComputeMap(r.frames), exact = ComputeMap(r.frames, exact_options);
+  for (int c = 0; c <= kNumCategories; ++c) {
+    const std::optional<Category> cat =
+        c == kNumCategories ? std::nullopt : std::optional<Category>(*CategoryFromId(c + 1));
+    out.legacy[c] = GetStandardMetrics(legacy, cat);
+    out.exact[c] = GetStandardMetrics(exact, cat);
+  }
+  std::vector<std::pair<Category, double>> chamfers;
+  for (const ObjectRecord& rec : r.objects) chamfers.emplace_back(rec.category, rec.chamfer);
+  out.chamfer_x1e3 = MeanChamferX1e3(chamfers);
+  return out;
+}
+
+nlohmann::json OutcomeJson(const VariantOutcome& out) {
+  nlohmann::json j = {{"name", out.name},
+                      {"group", out.group},
+                      {"frames", out.num_frames},
+                      {"objects", out.num_objects},
+                      {"estimated", out.num_estimated},
+                      {"median_ms_shape_pose", out.median_ms},
+                      {"mean_shape_iterations", out.mean_iterations}};
+  for (int c = 0; c <= kNumCategories; ++c) {
+    j["legacy"][CategoryLabel(c)] = MetricsJson(out.legacy[c]);
+    j["exact"][CategoryLabel(c)] = MetricsJson(out.exact[c]);
+    j["chamfer_x1e3"][CategoryLabel(c)] = out.chamfer_x1e3[c];
+  }
+  return j;
+}
+
 }  // namespace
 
 EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
@@ -238,8 +281,6 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
     }
     study.oracle_chamfer_x1e3 = MeanChamferX1e3(oracle);
   }
-  MapOptions exact_options;
-  exact_options.iou_mode = IouMode::kExact;
   nlohmann::json variants_json = nlohmann::json::array();
   for (const EstimateVariant& variant : options.variants) {
     DatasetEstimateOptions o = options.dataset;
@@ -253,43 +294,13 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
     WriteEvalFrames(options.output_dir / (variant.name + ".json"), r.frames);
     WriteTextAtomically(options.output_dir / (variant.name + ".objects.json"), ObjectRecordsJson(r));
 
-    VariantOutcome out;
-    out.name = variant.name;
-    out.group = variant.group;
-    out.num_frames = static_cast<int>(r.frames.size());
-    out.num_objects = static_cast<int>(r.objects.size());
-    const EstimateTimings timings = SummarizeEstimates(r.objects);
-    out.num_estimated = timings.num_estimated;
-    out.median_ms = timings.median_ms;
-    out.mean_iterations = timings.mean_iterations;
-    const MapResult legacy = ComputeMap(r.frames), exact = ComputeMap(r.frames, exact_options);
-    for (int c = 0; c <= kNumCategories; ++c) {
-      const std::optional<Category> cat =
-          c == kNumCategories ? std::nullopt : std::optional<Category>(*CategoryFromId(c + 1));
-      out.legacy[c] = GetStandardMetrics(legacy, cat);
-      out.exact[c] = GetStandardMetrics(exact, cat);
-    }
-    std::vector<std::pair<Category, double>> chamfers;
-    for (const ObjectRecord& rec : r.objects) chamfers.emplace_back(rec.category, rec.chamfer);
-    out.chamfer_x1e3 = MeanChamferX1e3(chamfers);
+    VariantOutcome out = Outcome(variant, r);
     LOG(INFO) << "variant " << out.name << ": " << out.num_estimated << "/" << out.num_objects
               << " objects, IoU75 " << out.legacy[kNumCategories].iou75 * 100 << ", 5deg2cm "
               << out.legacy[kNumCategories].deg5_cm2 * 100 << ", CD " << out.chamfer_x1e3[kNumCategories]
               << "e-3, " << out.median_ms << " ms";
-
-    nlohmann::json j = {{"name", out.name},
-                        {"group", out.group},
-                        {"frames", out.num_frames},
-                        {"objects", out.num_objects},
-                        {"estimated", out.num_estimated},
-                        {"median_ms_shape_pose", out.median_ms},
-                        {"mean_shape_iterations", out.mean_iterations},
-                        {"predictions", variant.name + ".json"}};
-    for (int c = 0; c <= kNumCategories; ++c) {
-      j["legacy"][CategoryLabel(c)] = MetricsJson(out.legacy[c]);
-      j["exact"][CategoryLabel(c)] = MetricsJson(out.exact[c]);
-      j["chamfer_x1e3"][CategoryLabel(c)] = out.chamfer_x1e3[c];
-    }
+    nlohmann::json j = OutcomeJson(out);
+    j["predictions"] = variant.name + ".json";
     variants_json.push_back(j);
     study.variants.push_back(std::move(out));
     // Rewritten after every variant: an interrupted study keeps what it has.

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "gcasp/core/backproject.h"
+#include "gcasp/core/file_util.h"
+#include "gcasp/core/logging.h"
 #include "gcasp/segment/primitive_labels.h"
 
 namespace gcasp {
@@ -140,6 +142,25 @@ cv::Mat DrawFrameSegmentation(const FrameData& data, const SegmentationModel& mo
                 cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
   return image;
+}
+
+size_t WriteSegmentationPictures(const Dataset& dataset, const SegmentationModel& model,
+                                 const std::filesystem::path& out_dir, size_t max_frames) {
+  const size_t n = max_frames > 0 ? std::min(max_frames, dataset.NumFrames()) : dataset.NumFrames();
+  size_t drawn = 0;
+  for (size_t f = 0; f < n; ++f) {
+    try {
+      std::string name = dataset.FrameName(f);
+      std::replace(name.begin(), name.end(), '/', '_');
+      WriteImageAtomically(out_dir / (name + "_labels.png"), DrawFrameSegmentation(dataset.ReadFrame(f), model));
+      ++drawn;
+    } catch (const FileWriteError&) {
+      throw;  // a full disk fails every later frame too
+    } catch (const std::runtime_error& e) {
+      LOG(ERROR) << dataset.FrameName(f) << ": " << e.what();
+    }
+  }
+  return drawn;
 }
 
 }  // namespace gcasp

@@ -46,4 +46,11 @@ cv::Mat DrawPointLabels(const cv::Mat& image_bgr, const Intrinsics& intrinsics,
 // written beside it.
 cv::Mat DrawFrameSegmentation(const FrameData& data, const SegmentationModel& model);
 
+// DrawFrameSegmentation of the first `max_frames` frames of `dataset` (0:
+// all) as `out_dir`/<frame name, '/' as '_'>_labels.png. A frame that cannot
+// be read or drawn is logged and skipped; a picture that cannot be written
+// throws FileWriteError. Returns the number drawn.
+size_t WriteSegmentationPictures(const Dataset& dataset, const SegmentationModel& model,
+                                 const std::filesystem::path& out_dir, size_t max_frames = 0);
+
 }  // namespace gcasp

@@ -541,7 +541,101 @@ struct ClosestPointTree::Impl {
 
   // The closest point within `radius` (inclusive), else nothing.
   std::optional<ClosestPoint> Search(const Eigen::Vector3d& query, double radius) const;
+
+  // Block lanes within the search's limit, evaluated exactly later, in
+  // order of their float distances (most fall out of the limit by then;
+  // each exact test reads the lane's double triangle, which the float
+  // search need not touch).
+  struct Candidates {
+    struct Lane {
+      float squared;
+      size_t slot;
+    };
+    static constexpr int kMax = 64;
+    Lane lanes[kMax];
+    int size = 0;
+  };
+  // Evaluates the candidates within `*limit` exactly, nearest first,
+  // lowering the limit as the best improves; empties them.
+  void Flush(const Eigen::Vector3d& query, Candidates* candidates, Best* best, double* limit) const {
+    Candidates::Lane* lanes = candidates->lanes;
+    std::sort(lanes, lanes + candidates->size,
+              [](const Candidates::Lane& x, const Candidates::Lane& y) { return x.squared < y.squared; });
+    for (int c = 0; c < candidates->size; ++c) {
+      if (lanes[c].squared > *limit) break;
+      if (!Consider(query, lanes[c].slot, best)) continue;
+      *limit = std::min(*limit, SquaredLimit(std::sqrt(best->squared), 1));
+    }
+    candidates->size = 0;
+  }
+  // The float distances of a block's triangles: the nearest lowers the
+  // limit (with twice the margins, it bounds the exact best), and the lanes
+  // within it become candidates.
+  [[gnu::always_inline]] void VisitBlock(const Eigen::Vector3d& query, size_t block_index, Candidates* candidates,
+                                         Best* best, double* limit) const {
+    const Block& block = blocks[block_index];
+    const float px = static_cast<float>(query.x() - block.origin[0]),
+                py = static_cast<float>(query.y() - block.origin[1]),
+                pz = static_cast<float>(query.z() - block.origin[2]);
+    const Float8 squared = BlockSquaredDistances(block, Float8{} + px, Float8{} + py, Float8{} + pz);
+    const float nearest = MinLane(squared);
+    if (!(nearest <= *limit)) return;
+    *limit = std::min(*limit, SquaredLimit(std::sqrt(static_cast<double>(nearest)), 2));
+    if (candidates->size + kLeafSize > Candidates::kMax) Flush(query, candidates, best, limit);
+    // The lanes within the (double) limit: a float at most it is so.
+    const float limit_below = RoundDownLimit(*limit);
+    for (uint32_t within = LanesAtMost(squared, limit_below); within != 0; within &= within - 1) {
+      const int l = std::countr_zero(within);
+      const size_t slot = kLeafSize * block_index + l;
+      candidates->lanes[candidates->size++] = {squared[l], slot};
+      Prefetch(&exact[slot]);
+    }
+  }
+  // The answer for the best triangle the search found: its point, mesh,
+  // face and the pseudo-normal of the feature it lies on.
+  ClosestPoint ResultOf(const Best& best) const;
 };
+
+namespace {
+
+// The Morton-sorted triangles [begin, end) cut into up to kArity ranges, as
+// BuildRange describes; returns how many.
+int SplitRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t begin, size_t end,
+               std::pair<size_t, size_t> (&ranges)[kArity]) {
+  const size_t count = end - begin;
+  int num_ranges = 0;
+  if (count <= kArity * static_cast<size_t>(kLeafSize)) {
+    const size_t parts = (count + kLeafSize - 1) / kLeafSize;
+    for (size_t k = 0; k < parts; ++k) ranges[num_ranges++] = {begin + k * count / parts, begin + (k + 1) * count / parts};
+    return num_ranges;
+  }
+  ranges[num_ranges++] = {begin, end};
+  while (num_ranges < kArity) {
+    // Split the largest range.
+    int largest = 0;
+    for (int k = 1; k < num_ranges; ++k) {
+      if (ranges[k].second - ranges[k].first > ranges[largest].second - ranges[largest].first) largest = k;
+    }
+    const size_t first = ranges[largest].first, last = ranges[largest].second;
+    if (last - first <= static_cast<size_t>(kLeafSize)) break;
+    size_t split = first + (last - first) / 2;
+    const uint32_t differing = sorted[first].first ^ sorted[last - 1].first;
+    if (differing != 0) {
+      const uint32_t bit = 1u << (31 - std::countl_zero(differing));
+      split = static_cast<size_t>(std::partition_point(sorted.begin() + static_cast<std::ptrdiff_t>(first),
+                                                       sorted.begin() + static_cast<std::ptrdiff_t>(last),
+                                                       [bit](const auto& item) { return (item.first & bit) == 0; }) -
+                                  sorted.begin());
+    }
+    for (int k = num_ranges; k > largest + 1; --k) ranges[k] = ranges[k - 1];
+    ranges[largest] = {first, split};
+    ranges[largest + 1] = {split, last};
+    ++num_ranges;
+  }
+  return num_ranges;
+}
+
+}  // namespace
 
 // The hierarchy over triangles sorted along the Morton curve of their
 // centroids: a range is split where the highest differing code bit flips
@@ -554,36 +648,7 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::BuildRange(
   const size_t count = end - begin;
   if (count <= static_cast<size_t>(kLeafSize)) return MakeLeaf(sorted, begin, end);
   std::pair<size_t, size_t> ranges[kArity];
-  int num_ranges = 0;
-  if (count <= kArity * static_cast<size_t>(kLeafSize)) {
-    const size_t parts = (count + kLeafSize - 1) / kLeafSize;
-    for (size_t k = 0; k < parts; ++k) ranges[num_ranges++] = {begin + k * count / parts, begin + (k + 1) * count / parts};
-  } else {
-    ranges[num_ranges++] = {begin, end};
-    while (num_ranges < kArity) {
-      // Split the largest range.
-      int largest = 0;
-      for (int k = 1; k < num_ranges; ++k) {
-        if (ranges[k].second - ranges[k].first > ranges[largest].second - ranges[largest].first) largest = k;
-      }
-      const size_t first = ranges[largest].first, last = ranges[largest].second;
-      if (last - first <= static_cast<size_t>(kLeafSize)) break;
-      size_t split = first + (last - first) / 2;
-      const uint32_t differing = sorted[first].first ^ sorted[last - 1].first;
-      if (differing != 0) {
-        const uint32_t bit = 1u << (31 - std::countl_zero(differing));
-        split = static_cast<size_t>(
-            std::partition_point(sorted.begin() + static_cast<std::ptrdiff_t>(first),
-                                 sorted.begin() + static_cast<std::ptrdiff_t>(last),
-                                 [bit](const auto& item) { return (item.first & bit) == 0; }) -
-            sorted.begin());
-      }
-      for (int k = num_ranges; k > largest + 1; --k) ranges[k] = ranges[k - 1];
-      ranges[largest] = {first, split};
-      ranges[largest + 1] = {split, last};
-      ++num_ranges;
-    }
-  }
+  const int num_ranges = SplitRange(sorted, begin, end, ranges);
   const uint32_t index = static_cast<uint32_t>(nodes.size());
   nodes.emplace_back().occupied = 0;
   for (int l = 0; l < kArity; ++l) {
@@ -708,26 +773,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   // margins (it bounds the exact best), then the exact best's with the
   // margins. Exact distances beyond the radius are dropped at the end.
   double limit = SquaredLimit(radius, 1);
-  // Lanes within the limit, evaluated exactly after the traversal (most
-  // fall out of the limit by then; each exact test reads the lane's double
-  // triangle, which the float search need not touch).
-  struct Candidate {
-    float squared;
-    size_t slot;
-  };
-  constexpr int kMaxCandidates = 64;
-  Candidate candidates[kMaxCandidates];
-  int num_candidates = 0;
-  auto flush = [&] {
-    std::sort(candidates, candidates + num_candidates,
-              [](const Candidate& x, const Candidate& y) { return x.squared < y.squared; });
-    for (int c = 0; c < num_candidates; ++c) {
-      if (candidates[c].squared > limit) break;
-      if (!Consider(query, candidates[c].slot, &best)) continue;
-      limit = std::min(limit, SquaredLimit(std::sqrt(best.squared), 1));
-    }
-    num_candidates = 0;
-  };
+  Candidates candidates;
   const Float8 qx = Float8{} + static_cast<float>(query.x() - center.x()),
                qy = Float8{} + static_cast<float>(query.y() - center.y()),
                qz = Float8{} + static_cast<float>(query.z() - center.z());
@@ -752,25 +798,7 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
   };
   for (;;) {
     if (current.node & kLeafBit) {
-      const size_t block_index = current.node & ~kLeafBit;
-      const Block& block = blocks[block_index];
-      const float px = static_cast<float>(query.x() - block.origin[0]),
-                  py = static_cast<float>(query.y() - block.origin[1]),
-                  pz = static_cast<float>(query.z() - block.origin[2]);
-      const Float8 squared = BlockSquaredDistances(block, Float8{} + px, Float8{} + py, Float8{} + pz);
-      const float nearest = MinLane(squared);
-      if (nearest <= limit) {
-        limit = std::min(limit, SquaredLimit(std::sqrt(static_cast<double>(nearest)), 2));
-        if (num_candidates + kLeafSize > kMaxCandidates) flush();
-        // The lanes within the (double) limit: a float at most it is so.
-        const float limit_below = RoundDownLimit(limit);
-        for (uint32_t within = LanesAtMost(squared, limit_below); within != 0; within &= within - 1) {
-          const int l = std::countr_zero(within);
-          const size_t slot = kLeafSize * block_index + l;
-          candidates[num_candidates++] = {squared[l], slot};
-          Prefetch(&exact[slot]);
-        }
-      }
+      VisitBlock(query, current.node & ~kLeafBit, &candidates, &best, &limit);
     } else {
       const InnerNode& node = nodes[current.node];
       const Float8 squared = BoxSquaredDistances(node, qx, qy, qz);
@@ -804,8 +832,12 @@ std::optional<ClosestPoint> ClosestPointTree::Impl::Search(const Eigen::Vector3d
     // The nearest waiting node still within the limit.
     if (!pop()) break;
   }
-  flush();
+  Flush(query, &candidates, &best, &limit);
   if (best.slot == kNoSlot || best.squared > radius_squared) return std::nullopt;
+  return ResultOf(best);
+}
+
+ClosestPoint ClosestPointTree::Impl::ResultOf(const Best& best) const {
   const auto [m, f] = Triangle(exact[best.slot].triangle);
   ClosestPoint result;
   result.point = best.point;

@@ -261,9 +261,10 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
             << ", " << held_out.examples.size() << " held out (so far); " << Name(o.architecture.kind) << " width "
             << o.architecture.width << ", " << at::get_num_threads() << " threads";
 
-  SegmentTrainingResult result{SegmentationModel(o.architecture, o.seed)};
-  result.shape_models_sha256 = data.shape_models_sha256;
-  result.data_command = data.data_command;
+  SegmentTrainingResult result{.model = SegmentationModel(o.architecture, o.seed),
+                               .held_out = {},
+                               .shape_models_sha256 = data.shape_models_sha256,
+                               .data_command = data.data_command};
   PartSegmenter& network = result.model.impl().network;
   torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(o.learning_rate));
   const int64_t key = OptionsKey(o, data.examples.size());
@@ -312,8 +313,12 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
     const bool stop = (o.max_minutes_this_run > 0 && minutes_since(start) >= o.max_minutes_this_run) ||
                       (o.max_steps_this_run > 0 && steps_this_run >= o.max_steps_this_run);
     if (step % 50 == 0 || epoch_end || stop || step == total_steps) {
-      SegmentTrainingProgress progress{static_cast<int>((step - 1) / steps_per_epoch) + 1, step, total_steps,
-                                       loss_since_report / static_cast<double>(steps_since_report), result.seconds};
+      SegmentTrainingProgress progress{.epoch = static_cast<int>((step - 1) / steps_per_epoch) + 1,
+                                       .step = step,
+                                       .total_steps = total_steps,
+                                       .loss = loss_since_report / static_cast<double>(steps_since_report),
+                                       .seconds = result.seconds,
+                                       .held_out = {}};
       if (epoch_end) read_held_out();
       if (epoch_end && !held_out.examples.empty()) {
         network->eval();

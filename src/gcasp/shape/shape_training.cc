@@ -158,6 +158,126 @@ std::vector<std::string> FindTrainingShapes(const fs::path& library_dir, Categor
   return ids;
 }
 
+namespace {
+
+// Samples per shape of a batch: g_f's (near the surface at the two scales,
+// uniform in the sphere) and g_c's (uniform, near).
+struct SampleCounts {
+  int fine_near_coarse, fine_near_fine, fine_uniform, coarse_uniform, coarse_near;
+  int fine() const { return fine_near_coarse + fine_near_fine + fine_uniform; }
+  int coarse() const { return coarse_uniform + coarse_near; }
+};
+
+SampleCounts CountsOf(const ShapeTrainingOptions& o) {
+  const int pf = o.fine_points_per_shape, pc = o.coarse_points_per_shape;
+  const int near_coarse = static_cast<int>(0.45 * pf), near_fine = static_cast<int>(0.45 * pf);
+  return {near_coarse, near_fine, pf - near_coarse - near_fine, pc / 2, pc - pc / 2};
+}
+
+struct Batch {
+  int size = 0;
+  torch::Tensor shape_index;               // [b]
+  torch::Tensor fine_samples, coarse_samples;  // [b, P, 4]
+};
+
+// The shapes order[first, first + size) with samples drawn from each one's
+// segments (with replacement).
+Batch DrawBatch(const TrainingData& data, const std::vector<int>& order, int first, int size, const SampleCounts& c,
+                std::mt19937_64& rng) {
+  std::vector<int64_t> shape_index(static_cast<size_t>(size));
+  std::vector<int64_t> fine_index, coarse_index;
+  fine_index.reserve(static_cast<size_t>(size) * c.fine());
+  coarse_index.reserve(static_cast<size_t>(size) * c.coarse());
+  auto draw = [&](std::vector<int64_t>& out, int64_t begin, int64_t count, int n) {
+    std::uniform_int_distribution<int64_t> pick(0, count - 1);
+    for (int i = 0; i < n; ++i) out.push_back(begin + pick(rng));
+  };
+  for (int i = 0; i < size; ++i) {
+    const int s = order[static_cast<size_t>(first + i)];
+    shape_index[static_cast<size_t>(i)] = s;
+    const auto& seg = data.shapes[static_cast<size_t>(s)];
+    draw(fine_index, seg.near_coarse_begin, seg.near_coarse_count, c.fine_near_coarse);
+    draw(fine_index, seg.near_fine_begin, seg.near_fine_count, c.fine_near_fine);
+    draw(fine_index, seg.uniform_begin, seg.uniform_count, c.fine_uniform);
+    draw(coarse_index, seg.uniform_begin, seg.uniform_count, c.coarse_uniform);
+    draw(coarse_index, seg.near_coarse_begin, seg.near_coarse_count, c.coarse_near);
+  }
+  Batch batch;
+  batch.size = size;
+  batch.shape_index = torch::tensor(shape_index, torch::kInt64);
+  batch.fine_samples = data.samples.index_select(0, torch::tensor(fine_index, torch::kInt64)).view({size, c.fine(), 4});
+  batch.coarse_samples =
+      data.samples.index_select(0, torch::tensor(coarse_index, torch::kInt64)).view({size, c.coarse(), 4});
+  return batch;
+}
+
+// DualSDF's losses of a batch: g_f's clamped L1, g_c's against the shell
+// of the surface, sphere centres kept in the unit ball, and the variational
+// latents' KL divergence to N(0, I).
+struct Losses {
+  torch::Tensor fine, coarse, center, kl;
+};
+
+Losses BatchLosses(ShapeModel::Impl& m, const Batch& batch, const ShapeTrainingOptions& o) {
+  const float truncation = static_cast<float>(o.truncation);
+  const torch::Tensor mu = m.latent_mu.index_select(0, batch.shape_index);
+  const torch::Tensor logvar = m.latent_logvar.index_select(0, batch.shape_index);
+  const torch::Tensor z = mu + torch::exp(0.5 * logvar) * torch::randn_like(mu);  // [b, L]
+  Losses losses;
+  const torch::Tensor fine_pred = m.fine->forward(z.unsqueeze(1), batch.fine_samples.narrow(2, 0, 3));  // [b, pf]
+  losses.fine = ClampedL1(fine_pred, batch.fine_samples.select(2, 3), truncation);
+  const torch::Tensor spheres = m.coarse->forward(z);  // [b, N, 4]
+  const torch::Tensor coarse_pred = SphereUnionSdf(batch.coarse_samples.narrow(2, 0, 3), spheres);
+  const torch::Tensor coarse_target = batch.coarse_samples.select(2, 3).abs() - o.shell;
+  losses.coarse = ClampedL1(coarse_pred, coarse_target, truncation);
+  losses.center = torch::relu(spheres.narrow(2, 0, 3).norm(2, 2) - 1.0).pow(2).mean();
+  losses.kl = (0.5 * (mu.pow(2) + logvar.exp() - logvar - 1.0)).sum(1).mean();
+  return losses;
+}
+
+// Epoch `epoch` (0-based): the shapes shuffled into batches, one Adam step
+// each. Every draw is seeded by (seed, epoch), so that a resumed run repeats
+// what an uninterrupted one would have done. Returns the mean losses and
+// adds the g_f points seen to `fine_points`.
+ShapeTrainingEpoch TrainEpoch(ShapeModel::Impl& m, torch::optim::Adam& optimizer, const TrainingData& data,
+                              const ShapeTrainingOptions& o, int epoch, long* fine_points) {
+  const auto epoch_start = std::chrono::steady_clock::now();
+  torch::manual_seed(o.seed * 1000003ull + static_cast<uint64_t>(epoch));
+  std::mt19937_64 rng(o.seed * 7919ull + static_cast<uint64_t>(epoch) * 104729ull + 17);
+  SetLearningRates(optimizer, o, epoch);
+  const int num_shapes = static_cast<int>(data.shapes.size());
+  const int batch_size = std::min(o.shapes_per_batch, num_shapes);
+  const SampleCounts counts = CountsOf(o);
+  std::vector<int> order(static_cast<size_t>(num_shapes));
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  ShapeTrainingEpoch stats;
+  stats.epoch = epoch + 1;
+  int steps = 0;
+  for (int first = 0; first < num_shapes; first += batch_size) {
+    const Batch batch = DrawBatch(data, order, first, std::min(batch_size, num_shapes - first), counts, rng);
+    const Losses l = BatchLosses(m, batch, o);
+    const torch::Tensor loss = l.fine + o.coarse_weight * l.coarse + o.center_weight * l.center + o.kl_weight * l.kl;
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+    stats.fine_loss += l.fine.item<double>();
+    stats.coarse_loss += l.coarse.item<double>();
+    stats.center_loss += l.center.item<double>();
+    stats.kl += l.kl.item<double>();
+    *fine_points += static_cast<long>(batch.size) * counts.fine();
+    ++steps;
+  }
+  stats.fine_loss /= steps;
+  stats.coarse_loss /= steps;
+  stats.center_loss /= steps;
+  stats.kl /= steps;
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
+  return stats;
+}
+
+}  // namespace
+
 ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const EpochCallback& on_epoch) {
   options.Check();
   // One trainer per checkpoint: a second one refuses, naming the lock file.
@@ -189,19 +309,10 @@ ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const E
   if (!options.checkpoint_path.empty() && fs::exists(options.checkpoint_path)) {
     int64_t epochs = 0;
     std::tie(epochs, seconds_before) =
-        LoadTrainingCheckpoint(options.checkpoint_path, model.impl().NamedTensors(), optimizer, key, "epochs_done");
+        LoadTrainingCheckpoint(options.checkpoint_path, m.NamedTensors(), optimizer, key, "epochs_done");
     epochs_done = static_cast<int>(epochs);
     LOG(INFO) << "shape training: resumed " << options.checkpoint_path.string() << " at epoch " << epochs_done;
   }
-
-  const int num_shapes = static_cast<int>(ids.size());
-  const int batch = std::min(options.shapes_per_batch, num_shapes);
-  const int pf = options.fine_points_per_shape;
-  const int pf_coarse = static_cast<int>(0.45 * pf), pf_fine = static_cast<int>(0.45 * pf);
-  const int pf_uniform = pf - pf_coarse - pf_fine;
-  const int pc = options.coarse_points_per_shape;
-  const int pc_uniform = pc / 2, pc_near = pc - pc_uniform;
-  const float truncation = static_cast<float>(options.truncation);
 
   ShapeTrainingResult result{std::move(model), {}, epochs_done, false, seconds_before, epochs_done, 0.0};
   ShapeModel::Impl& mi = result.model.impl();
@@ -209,79 +320,7 @@ ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const E
   long fine_points = 0;
   int epochs_this_run = 0;
   while (epochs_done < options.epochs) {
-    const auto epoch_start = std::chrono::steady_clock::now();
-    // Every draw of an epoch is seeded by (seed, epoch): a resumed run
-    // repeats what an uninterrupted one would have done.
-    torch::manual_seed(options.seed * 1000003ull + static_cast<uint64_t>(epochs_done));
-    std::mt19937_64 rng(options.seed * 7919ull + static_cast<uint64_t>(epochs_done) * 104729ull + 17);
-    SetLearningRates(optimizer, options, epochs_done);
-    std::vector<int> order(static_cast<size_t>(num_shapes));
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), rng);
-    ShapeTrainingEpoch stats;
-    stats.epoch = epochs_done + 1;
-    int steps = 0;
-    for (int first = 0; first < num_shapes; first += batch) {
-      const int b = std::min(batch, num_shapes - first);
-      std::vector<int64_t> shape_index(static_cast<size_t>(b));
-      std::vector<int64_t> fine_index, coarse_index;
-      fine_index.reserve(static_cast<size_t>(b) * pf);
-      coarse_index.reserve(static_cast<size_t>(b) * pc);
-      auto draw = [&](std::vector<int64_t>& out, int64_t begin, int64_t count, int n) {
-        std::uniform_int_distribution<int64_t> pick(0, count - 1);
-        for (int i = 0; i < n; ++i) out.push_back(begin + pick(rng));
-      };
-      for (int i = 0; i < b; ++i) {
-        const int s = order[static_cast<size_t>(first + i)];
-        shape_index[static_cast<size_t>(i)] = s;
-        const auto& seg = data.shapes[static_cast<size_t>(s)];
-        draw(fine_index, seg.near_coarse_begin, seg.near_coarse_count, pf_coarse);
-        draw(fine_index, seg.near_fine_begin, seg.near_fine_count, pf_fine);
-        draw(fine_index, seg.uniform_begin, seg.uniform_count, pf_uniform);
-        draw(coarse_index, seg.uniform_begin, seg.uniform_count, pc_uniform);
-        draw(coarse_index, seg.near_coarse_begin, seg.near_coarse_count, pc_near);
-      }
-      const torch::Tensor fine_samples =
-          data.samples.index_select(0, torch::tensor(fine_index, torch::kInt64)).view({b, pf, 4});
-      const torch::Tensor coarse_samples =
-          data.samples.index_select(0, torch::tensor(coarse_index, torch::kInt64)).view({b, pc, 4});
-      const torch::Tensor index = torch::tensor(shape_index, torch::kInt64);
-
-      const torch::Tensor mu = mi.latent_mu.index_select(0, index);
-      const torch::Tensor logvar = mi.latent_logvar.index_select(0, index);
-      const torch::Tensor z = mu + torch::exp(0.5 * logvar) * torch::randn_like(mu);  // [b, L]
-
-      const torch::Tensor fine_pred = mi.fine->forward(z.unsqueeze(1), fine_samples.narrow(2, 0, 3));  // [b, pf]
-      const torch::Tensor fine_target = fine_samples.select(2, 3);
-      const torch::Tensor fine_loss = ClampedL1(fine_pred, fine_target, truncation);
-
-      const torch::Tensor spheres = mi.coarse->forward(z);  // [b, N, 4]
-      const torch::Tensor coarse_pred = SphereUnionSdf(coarse_samples.narrow(2, 0, 3), spheres);
-      const torch::Tensor coarse_target = coarse_samples.select(2, 3).abs() - options.shell;
-      const torch::Tensor coarse_loss = ClampedL1(coarse_pred, coarse_target, truncation);
-
-      const torch::Tensor center_excess = torch::relu(spheres.narrow(2, 0, 3).norm(2, 2) - 1.0);
-      const torch::Tensor center_loss = center_excess.pow(2).mean();
-      const torch::Tensor kl = (0.5 * (mu.pow(2) + logvar.exp() - logvar - 1.0)).sum(1).mean();
-
-      const torch::Tensor loss = fine_loss + options.coarse_weight * coarse_loss +
-                                 options.center_weight * center_loss + options.kl_weight * kl;
-      optimizer.zero_grad();
-      loss.backward();
-      optimizer.step();
-
-      stats.fine_loss += fine_loss.item<double>();
-      stats.coarse_loss += coarse_loss.item<double>();
-      stats.center_loss += center_loss.item<double>();
-      stats.kl += kl.item<double>();
-      fine_points += static_cast<long>(b) * pf;
-      ++steps;
-    }
-    stats.fine_loss /= steps;
-    stats.coarse_loss /= steps;
-    stats.center_loss /= steps;
-    stats.kl /= steps;
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
+    const ShapeTrainingEpoch stats = TrainEpoch(mi, optimizer, data, options, epochs_done, &fine_points);
     ++epochs_done;
     ++epochs_this_run;
     result.epochs.push_back(stats);
@@ -291,8 +330,8 @@ ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const E
     const bool stop = options.max_epochs_this_run > 0 && epochs_this_run >= options.max_epochs_this_run;
     if (!options.checkpoint_path.empty() &&
         (epochs_done % options.checkpoint_every_epochs == 0 || epochs_done == options.epochs || stop)) {
-      SaveTrainingCheckpoint(options.checkpoint_path, result.model.impl().NamedTensors(), optimizer, key, "epochs_done",
-                             epochs_done, result.seconds);
+      SaveTrainingCheckpoint(options.checkpoint_path, mi.NamedTensors(), optimizer, key, "epochs_done", epochs_done,
+                             result.seconds);
     }
     if (stop) break;
   }
