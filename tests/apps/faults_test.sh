@@ -3,7 +3,8 @@
 # Usage: faults_test.sh MODE GCASP SOURCE_DIR WORK_DIR [REFERENCE_DIR], MODE one of
 #   reference    the uninterrupted runs the others compare with (the tiny dataset and its reconstruction) in WORK_DIR,
 #                for REFERENCE_DIR
-#   kill         kill -9 in the middle of `synth scenes`, `reconstruct` and `train shape`; the same command again
+#   kill         kill -9 in the middle of `synth scenes`, `reconstruct`, `train shape` and `train segment`; the same
+#                command again
 #                resumes, removes the temporaries a kill leaves (one planted in each for sure), and its files equal
 #                an uninterrupted run's (timings apart)
 #   disk         a full disk (a small tmpfs) under `reconstruct`, `synth scenes` and a training checkpoint and model:
@@ -30,6 +31,11 @@ recon=(reconstruct --max-points 1000)
 shape_train=(train shape --category bottle --library "$work/lib" --epochs 400 --checkpoint-every 20 --checkpoint ckpt
              --out model --spheres 64 --latent-dim 16 --fine-width 32 --fine-depth 2 --coarse-width 32
              --fine-points 8192 --coarse-points 1024 --batch 2)
+# A tiny segmentation network on 7 objects of training shapes (their z* are the models' own latents): width 8,
+# 256 points, one step of 4 examples per epoch, 1500 epochs (6-10 s), a checkpoint at every epoch end.
+segment_synth=(synth scenes --count 4 --seed 0 --split train --pool 2 --pool-resolution 64 --max-objects 3)
+segment_train=(train segment --examples ../../seg/examples.bin --arch pointnet --width 8 --points 256 --epochs 1500
+               --batch 4 --threads 1 --checkpoint ckpt --out model)
 SECONDS=0
 
 # count DIR NAME: files named NAME (a glob) under DIR.
@@ -118,6 +124,29 @@ run_kill() {
   echo "train shape: killed -9, then $resumed of 400"
   compare "$work/ref/train/model" "$work/int/train/model"
   no_temporaries "$work/int/train"
+  # train segment: killed a second after its first checkpoint (one at every epoch end), then the same command again.
+  mkdir -p "$work/seg"
+  "$gcasp" "${segment_synth[@]}" --out "$work/seg/data" > "$work/seg/synth.log" 2>&1
+  "$gcasp" segment examples --data "$work/seg/data" --out "$work/seg/examples.bin" --training-shapes-only \
+    > "$work/seg/examples.log" 2>&1
+  mkdir -p "$work/ref/seg" "$work/int/seg"
+  (cd "$work/ref/seg" && "$gcasp" "${segment_train[@]}") > "$work/ref/seg_train.log" 2>&1
+  (cd "$work/int/seg" && exec "$gcasp" "${segment_train[@]}") > "$work/int/seg_train1.log" 2>&1 &
+  local pid=$!
+  while [[ ! -e "$work/int/seg/ckpt" ]]; do
+    kill -0 $pid 2>/dev/null || fail "train segment: ended before its first checkpoint"
+    sleep 0.02
+  done
+  sleep 1  # a second past the first checkpoint: some hundred of the 1500 steps
+  kill -9 $pid
+  wait $pid 2>/dev/null || true
+  [[ ! -e "$work/int/seg/model/weights.pt" ]] || fail "train segment: finished before the kill"
+  touch "$work/int/seg/.ckpt.tmp99999-0"
+  (cd "$work/int/seg" && "$gcasp" "${segment_train[@]}") > "$work/int/seg_train2.log" 2>&1
+  resumed="$(grep -o 'resumed .* at step [0-9]*' "$work/int/seg_train2.log")" || fail "train segment: no resume"
+  echo "train segment: killed -9, then $resumed of 1500"
+  compare "$work/ref/seg/model" "$work/int/seg/model"
+  no_temporaries "$work/int/seg"
 }
 
 run_disk() {
