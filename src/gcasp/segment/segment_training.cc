@@ -212,13 +212,94 @@ double LearningRate(const SegmentTrainingOptions& o, int64_t step, int64_t total
   return o.learning_rate * (f + (1.0 - f) * 0.5 * (1.0 + std::cos(std::numbers::pi * t)));
 }
 
-// The examples of an epoch in order, a function of the seed and the epoch.
-std::vector<int> EpochOrder(uint64_t seed, int epoch, int count) {
-  std::vector<int> order(static_cast<size_t>(count));
-  std::iota(order.begin(), order.end(), 0);
-  std::mt19937_64 rng(seed * 7919ull + static_cast<uint64_t>(epoch) * 104729ull + 17);
-  std::shuffle(order.begin(), order.end(), rng);
-  return order;
+// The examples of each epoch in order, a function of the seed and the epoch
+// (shuffled once per epoch).
+class EpochOrders {
+ public:
+  EpochOrders(uint64_t seed, int count) : seed_(seed), count_(count) {}
+  const std::vector<int>& Of(int epoch) {
+    if (epoch != epoch_) {
+      order_.resize(static_cast<size_t>(count_));
+      std::iota(order_.begin(), order_.end(), 0);
+      std::mt19937_64 rng(seed_ * 7919ull + static_cast<uint64_t>(epoch) * 104729ull + 17);
+      std::shuffle(order_.begin(), order_.end(), rng);
+      epoch_ = epoch;
+    }
+    return order_;
+  }
+
+ private:
+  uint64_t seed_;
+  int count_;
+  int epoch_ = -1;
+  std::vector<int> order_;
+};
+
+// The held-out examples, read once their file exists (a data job may still
+// be writing it when training starts).
+class HeldOutExamples {
+ public:
+  explicit HeldOutExamples(fs::path path) : path_(std::move(path)) { Get(); }
+  const SegmentExamples& Get() {
+    if (examples_.examples.empty() && !path_.empty() && fs::exists(path_)) {
+      examples_ = ReadSegmentExamples(path_);
+      LOG(INFO) << "segmentation training: " << examples_.examples.size() << " held-out examples from "
+                << path_.string();
+    }
+    return examples_;
+  }
+
+ private:
+  fs::path path_;
+  SegmentExamples examples_;
+};
+
+// One Adam step on the batch at `step` of the epoch's `order`, every draw
+// seeded by (seed, step); returns the batch's loss.
+double TrainStep(PartSegmenter& network, torch::optim::Adam& optimizer, const SegmentExamples& data,
+                 const std::vector<int>& order, int64_t step, int64_t steps_per_epoch, int64_t total_steps,
+                 const SegmentTrainingOptions& o) {
+  const auto first = order.begin() + (step % steps_per_epoch) * o.batch;
+  std::mt19937_64 rng(o.seed * 1000003ull + static_cast<uint64_t>(step));
+  torch::manual_seed(o.seed * 1000003ull + static_cast<uint64_t>(step));
+  const Batch batch = MakeBatch(data, std::vector<int>(first, first + o.batch), o, rng);
+  for (auto& group : optimizer.param_groups()) {
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(LearningRate(o, step, total_steps));
+  }
+  const torch::Tensor loss = BatchLoss(network->forward(batch.points, batch.categories), batch);
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+  return loss.item<double>();
+}
+
+// `progress` with the held-out metrics after an epoch, to the log and the
+// callback.
+void ReportProgress(SegmentTrainingProgress progress, bool epoch_end, SegmentationModel& model,
+                    HeldOutExamples& held_out, const SegmentTrainingOptions& o,
+                    const SegmentProgressCallback& on_progress) {
+  if (epoch_end && !held_out.Get().examples.empty()) {
+    PartSegmenter& network = model.impl().network;
+    network->eval();
+    progress.has_metrics = true;
+    progress.held_out = EvaluateSegmentation(model, held_out.Get(), o.held_out_max);
+    network->train();
+  }
+  nlohmann::json line = {
+      {"step", progress.step}, {"epoch", progress.epoch}, {"loss", progress.loss}, {"seconds", progress.seconds}};
+  if (progress.has_metrics) line["held_out"] = nlohmann::json::parse(SegmentationMetricsJson(progress.held_out));
+  AppendLog(o.log_path, line);
+  if (on_progress) on_progress(progress);
+}
+
+// The step and training seconds of the checkpoint at `path` (its weights
+// and optimizer state loaded), or 0 and 0 when there is none.
+std::pair<int64_t, double> Resume(const fs::path& path, PartSegmenter& network, torch::optim::Adam& optimizer,
+                                  int64_t key) {
+  if (path.empty() || !fs::exists(path)) return {0, 0.0};
+  const auto [step, seconds] = LoadTrainingCheckpoint(path, SegmenterTensors(network), optimizer, key, "steps");
+  LOG(INFO) << "segmentation training: resumed " << path.string() << " at step " << step;
+  return {step, seconds};
 }
 
 SegmentExamples ReadTrainingExamples(const fs::path& path, int batch) {
@@ -239,26 +320,14 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   std::optional<FileLock> checkpoint_lock;
   if (!options.checkpoint_path.empty()) checkpoint_lock = LockTrainingCheckpoint(options.checkpoint_path);
   const SegmentExamples data = ReadTrainingExamples(options.examples_path, options.batch);
-  SegmentExamples held_out;
-  auto read_held_out = [&] {
-    if (held_out.examples.empty() && !options.held_out_path.empty() && fs::exists(options.held_out_path)) {
-      held_out = ReadSegmentExamples(options.held_out_path);
-      LOG(INFO) << "segmentation training: " << held_out.examples.size() << " held-out examples from "
-                << options.held_out_path.string();
-    }
-  };
-  read_held_out();
+  HeldOutExamples held_out(options.held_out_path);
   SegmentTrainingOptions o = options;
   o.architecture.num_primitives = data.num_primitives;
   // The thread count for the whole run (restored after): the same options
   // give the same network whatever was loaded before in the process.
-  struct ThreadsGuard {
-    int before = at::get_num_threads();
-    explicit ThreadsGuard(int threads) { at::set_num_threads(threads > 0 ? threads : TorchDefaultThreads()); }
-    ~ThreadsGuard() { at::set_num_threads(before); }
-  } threads_guard(o.threads);
+  const ScopedTorchThreads threads(o.threads);
   LOG(INFO) << "segmentation training: " << data.examples.size() << " examples from " << o.examples_path.string()
-            << ", " << held_out.examples.size() << " held out (so far); " << Name(o.architecture.kind) << " width "
+            << ", " << held_out.Get().examples.size() << " held out (so far); " << Name(o.architecture.kind) << " width "
             << o.architecture.width << ", " << at::get_num_threads() << " threads";
 
   SegmentTrainingResult result{.model = SegmentationModel(o.architecture, o.seed),
@@ -268,13 +337,7 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   PartSegmenter& network = result.model.impl().network;
   torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(o.learning_rate));
   const int64_t key = OptionsKey(o, data.examples.size());
-  int64_t step = 0;
-  double seconds_before = 0.0;
-  if (!o.checkpoint_path.empty() && fs::exists(o.checkpoint_path)) {
-    std::tie(step, seconds_before) =
-        LoadTrainingCheckpoint(o.checkpoint_path, SegmenterTensors(network), optimizer, key, "steps");
-    LOG(INFO) << "segmentation training: resumed " << o.checkpoint_path.string() << " at step " << step;
-  }
+  auto [step, seconds_before] = Resume(o.checkpoint_path, network, optimizer, key);
   const int num = static_cast<int>(data.examples.size());
   const int64_t steps_per_epoch = num / o.batch;  // the last partial batch of an epoch is dropped
   const int64_t total_steps = steps_per_epoch * o.epochs;
@@ -285,52 +348,26 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   int64_t steps_this_run = 0, steps_since_report = 0;
   double loss_since_report = 0.0;
   network->train();
-  int order_epoch = -1;
-  std::vector<int> order;
+  EpochOrders orders(o.seed, num);
   while (step < total_steps) {
-    const int epoch = static_cast<int>(step / steps_per_epoch);
-    if (epoch != order_epoch) {
-      order = EpochOrder(o.seed, epoch, num);
-      order_epoch = epoch;
-    }
-    const auto first = order.begin() + (step % steps_per_epoch) * o.batch;
-    std::mt19937_64 rng(o.seed * 1000003ull + static_cast<uint64_t>(step));
-    torch::manual_seed(o.seed * 1000003ull + static_cast<uint64_t>(step));
-    const Batch batch = MakeBatch(data, std::vector<int>(first, first + o.batch), o, rng);
-    for (auto& group : optimizer.param_groups()) {
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(LearningRate(o, step, total_steps));
-    }
-    const torch::Tensor loss = BatchLoss(network->forward(batch.points, batch.categories), batch);
-    optimizer.zero_grad();
-    loss.backward();
-    optimizer.step();
+    const std::vector<int>& order = orders.Of(static_cast<int>(step / steps_per_epoch));
+    const double loss = TrainStep(network, optimizer, data, order, step, steps_per_epoch, total_steps, o);
     ++step;
     ++steps_this_run;
-    loss_since_report += loss.item<double>();
+    loss_since_report += loss;
     ++steps_since_report;
     result.seconds = seconds_before + minutes_since(start) * 60;
     const bool epoch_end = step % steps_per_epoch == 0;
     const bool stop = (o.max_minutes_this_run > 0 && minutes_since(start) >= o.max_minutes_this_run) ||
                       (o.max_steps_this_run > 0 && steps_this_run >= o.max_steps_this_run);
     if (step % 50 == 0 || epoch_end || stop || step == total_steps) {
-      SegmentTrainingProgress progress{.epoch = static_cast<int>((step - 1) / steps_per_epoch) + 1,
-                                       .step = step,
-                                       .total_steps = total_steps,
-                                       .loss = loss_since_report / static_cast<double>(steps_since_report),
-                                       .seconds = result.seconds,
-                                       .held_out = {}};
-      if (epoch_end) read_held_out();
-      if (epoch_end && !held_out.examples.empty()) {
-        network->eval();
-        progress.has_metrics = true;
-        progress.held_out = EvaluateSegmentation(result.model, held_out, o.held_out_max);
-        network->train();
-      }
-      nlohmann::json line = {
-          {"step", step}, {"epoch", progress.epoch}, {"loss", progress.loss}, {"seconds", progress.seconds}};
-      if (progress.has_metrics) line["held_out"] = nlohmann::json::parse(SegmentationMetricsJson(progress.held_out));
-      AppendLog(o.log_path, line);
-      if (on_progress) on_progress(progress);
+      ReportProgress({.epoch = static_cast<int>((step - 1) / steps_per_epoch) + 1,
+                      .step = step,
+                      .total_steps = total_steps,
+                      .loss = loss_since_report / static_cast<double>(steps_since_report),
+                      .seconds = result.seconds,
+                      .held_out = {}},
+                     epoch_end, result.model, held_out, o, on_progress);
       loss_since_report = 0.0;
       steps_since_report = 0;
     }
@@ -348,8 +385,9 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   result.finished = step >= total_steps;
   const double run_seconds = minutes_since(start) * 60;
   result.examples_per_second = run_seconds > 0 ? steps_this_run * o.batch / run_seconds : 0.0;
-  read_held_out();
-  if (!held_out.examples.empty()) result.held_out = EvaluateSegmentation(result.model, held_out, o.held_out_max);
+  if (!held_out.Get().examples.empty()) {
+    result.held_out = EvaluateSegmentation(result.model, held_out.Get(), o.held_out_max);
+  }
   return result;
 }
 

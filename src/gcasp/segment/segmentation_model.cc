@@ -11,6 +11,7 @@
 #include "gcasp/segment/segment_networks.h"
 #include "gcasp/segment/segmentation_manifest.h"
 #include "gcasp/shape/torch_threads.h"
+#include "gcasp/shape/weights_file.h"
 #include "gcasp/shape/training_checkpoint.h"
 
 namespace gcasp {
@@ -125,11 +126,7 @@ PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd
   // (with two they differed in the last bits, and every estimate with them).
   // 1024 points take ~2.5 ms so (measured with a training run on the other
   // core, where two threads took 7-200 ms).
-  struct OneThread {
-    const int before = at::get_num_threads();
-    OneThread() { at::set_num_threads(1); }
-    ~OneThread() { at::set_num_threads(before); }
-  } one_thread;
+  const ScopedTorchThreads one_thread(1);
   const torch::Tensor input =
       torch::from_blob(const_cast<float*>(cloud.data()), {1, n, 3}, torch::kFloat32);  // column-major 3xN = [N, 3]
   const torch::Tensor logits = impl_->network->forward(input, CategoryOneHot({category}))[0];  // [N, C]
@@ -201,31 +198,9 @@ SegmentationModel SegmentationModel::Load(const fs::path& dir) {
   auto impl = std::make_unique<Impl>();
   impl->architecture = manifest.architecture;
   impl->provenance = std::move(manifest.provenance);
-  if (!fs::exists(weights))
-    throw std::runtime_error(weights.string() + ": weights file named by the manifest is missing");
-  const std::string actual = Sha256OfFile(weights);
-  if (actual != sha256)
-    throw std::runtime_error(weights.string() + ": sha256 " + actual + " differs from the manifest's " + sha256);
   impl->provenance.weights_sha256 = sha256;
   impl->network = PartSegmenter(impl->architecture);
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(weights.string());
-  } catch (const c10::Error& e) {
-    throw std::runtime_error(weights.string() + ": not a libtorch archive: " + e.what_without_backtrace());
-  }
-  torch::NoGradGuard no_grad;
-  for (auto& [name, tensor] : SegmenterTensors(impl->network)) {
-    torch::Tensor stored;
-    if (!archive.try_read(name, stored)) throw std::runtime_error(weights.string() + ": tensor '" + name + "' missing");
-    if (stored.sizes() != tensor.sizes()) {
-      std::ostringstream message;
-      message << weights.string() << ": tensor '" << name << "' has shape " << stored.sizes()
-              << ", the manifest's architecture needs " << tensor.sizes();
-      throw std::runtime_error(message.str());
-    }
-    tensor.copy_(stored);
-  }
+  LoadWeightsFile(weights, sha256, SegmenterTensors(impl->network));
   impl->network->eval();
   return SegmentationModel(std::move(impl));
 }

@@ -12,6 +12,7 @@ gcasp_add_library(
     shape_eval.cc
     sphere_decoder.cc
     training_checkpoint.cc
+    weights_file.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh Eigen3::Eigen
   # eval: chamfer distances.
   # synth: the shape library's SDF sample files.

@@ -17,6 +17,7 @@
 #include "gcasp/shape/networks.h"
 #include "gcasp/shape/shape_manifest.h"
 #include "gcasp/shape/training_checkpoint.h"
+#include "gcasp/shape/weights_file.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -217,6 +218,12 @@ int TorchDefaultThreads() {
   static const int threads = at::get_num_threads();  // before any change below
   return threads;
 }
+
+ScopedTorchThreads::ScopedTorchThreads(int threads) : before_(at::get_num_threads()) {
+  at::set_num_threads(threads > 0 ? threads : TorchDefaultThreads());
+}
+
+ScopedTorchThreads::~ScopedTorchThreads() { at::set_num_threads(before_); }
 
 void UseAllCoresForTorch() {
   static std::once_flag once;
@@ -458,30 +465,8 @@ ShapeModel ShapeModel::Load(const fs::path& dir) {
   const fs::path& weights = manifest.weights;
   const std::string& sha256 = manifest.weights_sha256;
   ShapeModelProvenance& provenance = manifest.provenance;
-  if (!fs::exists(weights)) throw std::runtime_error(weights.string() + ": weights file named by the manifest is missing");
-  const std::string actual = Sha256OfFile(weights);
-  if (actual != sha256) {
-    throw std::runtime_error(weights.string() + ": sha256 " + actual + " differs from the manifest's " + sha256);
-  }
   ShapeModel model(manifest.category, manifest.architecture, manifest.training_shape_ids, 0);
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(weights.string());
-  } catch (const c10::Error& e) {
-    throw std::runtime_error(weights.string() + ": not a weights archive: " + e.what_without_backtrace());
-  }
-  torch::NoGradGuard no_grad;
-  for (auto& [name, tensor] : model.impl_->NamedTensors()) {
-    torch::Tensor stored;
-    if (!archive.try_read(name, stored)) throw std::runtime_error(weights.string() + ": tensor '" + name + "' missing");
-    if (stored.sizes() != tensor.sizes()) {
-      std::ostringstream message;
-      message << weights.string() << ": tensor '" << name << "' has shape " << stored.sizes() << ", the manifest's "
-              << "architecture needs " << tensor.sizes();
-      throw std::runtime_error(message.str());
-    }
-    tensor.copy_(stored);
-  }
+  LoadWeightsFile(weights, sha256, model.impl_->NamedTensors());
   provenance.weights_sha256 = sha256;
   model.impl_->provenance = provenance;
   return model;

@@ -284,11 +284,7 @@ ShapeTrainingResult TrainShapeModel(const ShapeTrainingOptions& options, const E
   std::optional<FileLock> checkpoint_lock;
   if (!options.checkpoint_path.empty()) checkpoint_lock = LockTrainingCheckpoint(options.checkpoint_path);
   // libtorch's default thread count for the whole run (networks.h), restored after.
-  struct ThreadsGuard {
-    int before = at::get_num_threads();
-    ThreadsGuard() { at::set_num_threads(TorchDefaultThreads()); }
-    ~ThreadsGuard() { at::set_num_threads(before); }
-  } threads_guard;
+  const ScopedTorchThreads threads(0);
   const std::vector<std::string> ids = FindTrainingShapes(options.library_dir, options.category, options.max_shapes);
   LOG(INFO) << "shape training: " << Name(options.category) << ", " << ids.size() << " shapes from "
             << options.library_dir.string();

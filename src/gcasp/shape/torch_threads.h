@@ -15,4 +15,17 @@ void UseAllCoresForTorch();
 // whether a model was loaded before in the same process.
 int TorchDefaultThreads();
 
+// libtorch's intra-op thread count set for the object's lifetime (threads
+// <= 0: TorchDefaultThreads()), the one before restored after.
+class ScopedTorchThreads {
+ public:
+  explicit ScopedTorchThreads(int threads);
+  ~ScopedTorchThreads();
+  ScopedTorchThreads(const ScopedTorchThreads&) = delete;
+  ScopedTorchThreads& operator=(const ScopedTorchThreads&) = delete;
+
+ private:
+  int before_;
+};
+
 }  // namespace gcasp
