@@ -168,11 +168,28 @@ OracleShape MakeOracleShape(const CategoryModel& cm, const fs::path& model_path,
   return shape;
 }
 
+// Whether a mug's handle is seen in `in_object` (observed object
+// coordinates, NOCS frame: centred on the box, handle towards +x): NOCS
+// counts a mug whose handle is hidden as symmetric about y
+// (gt_handle_visibility). The body is round and the handle thin, so the
+// body's diameter is the box's depth in z and the body ends at
+// x_min + depth; the handle is seen when at least 10 points lie beyond
+// that by 0.02 or more.
+bool MugHandleSeen(const Eigen::Matrix3Xd& in_object, const TriangleMesh& mesh_in_object) {
+  const Eigen::Vector3d lower = mesh_in_object.vertices.rowwise().minCoeff();
+  const Eigen::Vector3d upper = mesh_in_object.vertices.rowwise().maxCoeff();
+  const double body_ends = lower.x() + (upper.z() - lower.z());
+  int on_handle = 0;
+  for (Eigen::Index i = 0; i < in_object.cols(); ++i) on_handle += in_object(0, i) > body_ends + 0.02;
+  return on_handle >= 10;
+}
+
 // Ground truth of a frame that has a NOCS coordinate map but no ground-truth
 // file (REAL275 training frames): per instance, the similarity that maps the
 // map's object coordinates onto the back-projected depth (RANSAC-Umeyama,
-// 1 cm inliers), the NOCS size from the instance's model. Instances
-// without a model or a fit go to `problems`.
+// 1 cm inliers), the NOCS size from the instance's model, and for mugs
+// whether the handle is seen (MugHandleSeen). Instances without a model or
+// a fit go to `problems`.
 std::vector<ObjectPose> GroundTruthFromCoordMap(const FrameData& data, const fs::path& root, ObjectModelCache& meshes,
                                                 std::vector<std::string>& problems) {
   std::vector<ObjectPose> poses;
@@ -201,7 +218,9 @@ std::vector<ObjectPose> GroundTruthFromCoordMap(const FrameData& data, const fs:
       continue;
     }
     pose.camera_from_object = fit->target_from_source;
-    pose.nocs_size = meshes.Load(*model_path).normalization.nocs_size;
+    const ObjectModel& model = meshes.Load(*model_path);
+    pose.nocs_size = model.normalization.nocs_size;
+    if (pose.category == Category::kMug) pose.handle_visible = MugHandleSeen(in_object.leftCols(n), model.mesh_in_object);
     poses.push_back(pose);
   }
   return poses;
