@@ -323,8 +323,9 @@ void BenchRefine(int runs, const std::filesystem::path& models, const std::files
            {{"median_ms_by_category", per_category},
             {"goal_ms", 30},
             {"note", pose ? "RefinePoseToDepth per object: 500 points, free space, 4 turns for camera/laptop/mug"
-                          : "RefineShapeToDepth per object: 300 points, 300 free-space samples, z along 16 "
-                            "directions with the pose; its mesh decoded after (not timed here)"}});
+                          : "RefineShapeToDepth per object: 300 points, 150 free-space samples in the object's cube "
+                            "and 150 on the points' rays, z along 16 directions with the pose; its mesh decoded "
+                            "after (not timed here)"}});
   }
   std::filesystem::remove_all(dir);
 }

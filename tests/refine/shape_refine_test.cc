@@ -214,6 +214,36 @@ TEST(RefineShapeToDepth, FreeSpacePushesTheShapeBehindTheObservedDepth) {
   EXPECT_EQ(without.camera_from_object.ToMatrix(), start.ToMatrix());
 }
 
+TEST(RefineShapeToDepth, FreeSpaceOnTheRaysOfThePointsAlone) {
+  // As above, with the cube's samples off: the observed points lie on the
+  // wall where the shape stands in front of it, and only the samples on
+  // their rays (up to 5 cm in front) say that the space there is free.
+  const LatentCode z = Can().LatentMean();
+  const LatentPrior prior = MakeLatentPrior(Can());
+  const Sim3d start = TruePose();
+  const double wall = start.translation.z();
+  RgbdFrame frame;
+  frame.intrinsics = {.width = 160, .height = 120, .fx = 150, .fy = 150, .cx = 80, .cy = 60};
+  frame.depth_m = cv::Mat(120, 160, CV_32F, cv::Scalar(static_cast<float>(wall)));
+  Eigen::Matrix3Xd on_wall(3, 400);
+  for (int i = 0; i < 400; ++i) {
+    on_wall.col(i) = start.translation + Eigen::Vector3d(0.004 * (i % 20) - 0.04, 0.004 * (i / 20) - 0.04, 0.0);
+  }
+  ShapeRefineOptions options;
+  options.refine_latent = false;
+  options.translation_prior_m = options.log_scale_prior = 0;
+  options.free_space_samples = 0;
+  options.free_space_ray_samples = 2000;
+  options.max_iterations = 30;
+  const ShapeRefineResult r = RefineShapeToDepth(Can(), prior, z, start, on_wall, &frame, options);
+  EXPECT_GT(r.summary.initial_free_space_violations, 100);
+  EXPECT_LT(r.summary.final_free_space_violations, r.summary.initial_free_space_violations / 10);
+  EXPECT_GT(r.camera_from_object.translation.z(), start.translation.z() + 0.02);  // pushed back, behind the wall
+  options.free_space_ray_samples = 0;
+  EXPECT_EQ(RefineShapeToDepth(Can(), prior, z, start, on_wall, &frame, options).summary.initial_free_space_violations,
+            0);
+}
+
 TEST(RefineShapeToDepth, NoPointsLeavesTheEstimate) {
   const LatentCode z = LatentAt({0.3f});
   const ShapeRefineResult r =

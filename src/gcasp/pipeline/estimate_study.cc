@@ -101,6 +101,12 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     j = joint;
     j.max_iterations = 8;
     add_joint("_refine_joint_8_steps", j);
+    // Free space on the observed points' rays as well (150 more, or half of the 300).
+    j = joint;
+    j.free_space_ray_samples = 150;
+    add_joint("_refine_joint_rays_150", j);
+    j.free_space_samples = 150;
+    add_joint("_refine_joint_rays_half", j);
   }
   return v;
 }

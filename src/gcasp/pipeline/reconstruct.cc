@@ -202,6 +202,7 @@ nlohmann::json RefineSettings(const FramePipelineOptions& o) {
                         r.free_space_samples, r.free_space_weight, r.free_space_margin_m, r.free_space_extent,
                         r.refine_latent, r.refine_pose, r.latent_components, r.latent_prior_weight,
                         r.translation_prior_m, r.log_scale_prior, r.seed});
+    if (r.free_space_ray_samples > 0) settings.push_back({r.free_space_ray_samples, r.free_space_ray_depth_m});
   }
   return settings;
 }

@@ -32,20 +32,39 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& y) {
 // front of the observed depth by more than the margin: the shape must not
 // reach them. Fixed in the camera frame, so that the pose moves the shape
 // away from them.
-Eigen::Matrix3Xd FreeSpaceSamples(const Sim3d& camera_from_object, const RgbdFrame* frame,
-                                  const ShapeRefineOptions& options) {
-  if (frame == nullptr || frame->depth_m.empty() || options.free_space_samples == 0 || options.free_space_weight == 0) {
-    return {};
+// On the rays of observed points (camera frame), between the margin and
+// free_space_ray_depth_m in front of them: where a surface the points do
+// not show would lie in front of them. Kept where inside the cube.
+// Appends them to `samples` from column `*n` on.
+void AddRaySamples(const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
+                   const ShapeRefineOptions& options, Eigen::Matrix3Xd* samples, Eigen::Index* n) {
+  std::mt19937_64 rng(options.seed + 2);
+  std::uniform_int_distribution<Eigen::Index> pick(0, points_in_camera.cols() - 1);
+  std::uniform_real_distribution<double> ahead(options.free_space_margin_m,
+                                               std::max(options.free_space_ray_depth_m, options.free_space_margin_m));
+  const Sim3d object_from_camera = camera_from_object.Inverse();
+  for (int i = 0; i < options.free_space_ray_samples; ++i) {
+    const Eigen::Vector3d p = points_in_camera.col(pick(rng));
+    // Toward the camera by `ahead` in depth: the pixel's ray, scaled.
+    const Eigen::Vector3d x = p * std::max(0.0, 1.0 - ahead(rng) / p.z());
+    if ((object_from_camera * x).cwiseAbs().maxCoeff() <= options.free_space_extent) samples->col((*n)++) = x;
   }
+}
+
+Eigen::Matrix3Xd FreeSpaceSamples(const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
+                                  const RgbdFrame* frame, const ShapeRefineOptions& options) {
+  if (frame == nullptr || frame->depth_m.empty() || options.free_space_weight == 0) return {};
+  const int on_rays = points_in_camera.cols() > 0 ? options.free_space_ray_samples : 0;
+  Eigen::Matrix3Xd samples(3, options.free_space_samples + on_rays);
+  Eigen::Index n = 0;
   std::mt19937_64 rng(options.seed + 1);
   std::uniform_real_distribution<double> uniform(-options.free_space_extent, options.free_space_extent);
-  Eigen::Matrix3Xd samples(3, options.free_space_samples);
-  Eigen::Index n = 0;
   for (int i = 0; i < options.free_space_samples; ++i) {
     const Eigen::Vector3d x = camera_from_object * Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
     const std::optional<float> observed = refine_internal::ObservedDepthAt(*frame, x);
     if (observed && x.z() < *observed - options.free_space_margin_m) samples.col(n++) = x;
   }
+  if (on_rays > 0) AddRaySamples(camera_from_object, points_in_camera, options, &samples, &n);
   return samples.leftCols(n);
 }
 
@@ -266,6 +285,12 @@ void ShapeRefineOptions::Check() const {
   if (!(free_space_weight >= 0)) throw std::invalid_argument("ShapeRefineOptions.free_space_weight must be >= 0");
   if (!(free_space_margin_m >= 0)) throw std::invalid_argument("ShapeRefineOptions.free_space_margin_m must be >= 0");
   if (!(free_space_extent > 0)) throw std::invalid_argument("ShapeRefineOptions.free_space_extent must be > 0");
+  if (free_space_ray_samples < 0) {
+    throw std::invalid_argument("ShapeRefineOptions.free_space_ray_samples must be >= 0");
+  }
+  if (!(free_space_ray_depth_m >= 0)) {
+    throw std::invalid_argument("ShapeRefineOptions.free_space_ray_depth_m must be >= 0");
+  }
   if (!refine_latent && !refine_pose) {
     throw std::invalid_argument("ShapeRefineOptions.refine_latent and refine_pose are both off");
   }
@@ -294,8 +319,8 @@ ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior&
     s.stop_reason = "no_points";
     return result;
   }
-  const ShapeProblem problem(model, prior, z, camera_from_object, std::move(points),
-                             FreeSpaceSamples(camera_from_object, frame, options), options);
+  Eigen::Matrix3Xd free_space = FreeSpaceSamples(camera_from_object, points_in_camera, frame, options);
+  const ShapeProblem problem(model, prior, z, camera_from_object, std::move(points), std::move(free_space), options);
   const State initial{camera_from_object, problem.b0()};
   const Evaluation first = problem.Evaluate(initial);
   s.initial_cost = first.cost;

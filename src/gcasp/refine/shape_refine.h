@@ -12,7 +12,8 @@
 //    metres, scale * g_f(z, object_from_camera * p); Huber-weighted, and
 //    truncated at max_distance_m (points that far are background inside an
 //    imperfect mask: they cost the same whatever the shape);
-//  - free space: samples of the object's NOCS cube that project onto an
+//  - free space: samples of the object's NOCS cube, and of the rays of
+//    observed points just in front of them, that project onto an
 //    observed pixel and lie more than free_space_margin_m in front of its
 //    depth must be outside the shape; one inside costs its depth below
 //    the surface, scale * -g_f, Huber-weighted like a point. This keeps the
@@ -27,7 +28,8 @@
 //    them free.
 // The shape model is evaluated with its derivatives (ShapeModel::
 // SdfWithDerivatives) once per LM step on max_points points and the
-// free-space samples in front of the depth (of free_space_samples drawn). Symmetric categories keep their free yaw (LM's damping holds the
+// free-space samples inside the shape (g_f alone sorts the others out).
+// Symmetric categories keep their free yaw (LM's damping holds the
 // unobservable direction). No mesh is needed: decode the mesh of the
 // refined z afterwards.
 #pragma once
@@ -66,15 +68,22 @@ struct ShapeRefineOptions {
   // Points farther from the surface cost as much as at this distance and
   // pull no more, metres; > huber_m.
   double max_distance_m = 0.03;
-  // Free space: samples of the object's NOCS cube (0: off; also off without
-  // a frame), their weight each relative to an observed point's, and the
-  // margin in front of the observed depth they may come, metres.
-  int free_space_samples = 300;
+  // Free space: samples of the object's NOCS cube (with the ray samples
+  // below; none without a frame), their weight each relative to an
+  // observed point's (0: off), and the margin in front of the observed
+  // depth they may come, metres.
+  int free_space_samples = 150;
   double free_space_weight = 1.0;
   double free_space_margin_m = 0.01;
   // Half the side of the cube the free-space samples fill, NOCS units
   // (shapes lie within +-0.5); > 0.
   double free_space_extent = 0.55;
+  // More free-space samples on the rays of observed points, between the
+  // margin and free_space_ray_depth_m in front of them (where a surface
+  // the points do not show would hide them: the cube's samples are too
+  // sparse to catch a thin one); >= 0 each.
+  int free_space_ray_samples = 150;
+  double free_space_ray_depth_m = 0.05;
   // What is refined: z, and rotation, translation and scale. At least one.
   bool refine_latent = true;
   bool refine_pose = true;
