@@ -318,7 +318,8 @@ TEST_F(MeshIo, PlyHeaderWithoutEndHeaderThrowsNamingIt) {
 
 // Found by tests/fuzz/mesh_fuzzer (its own find, crash-f96da034...): a PLY whose header repeats properties makes
 // assimp's TriangulateProcess fail an internal assertion, and Debian's assimp (built with ASSIMP_BUILD_DEBUG)
-// aborts the process.
+// aborts the process. The interposed aiAssertViolation (mesh_io.cc) made that an error; the header check now
+// refuses this header before assimp reads it (the handler stays, for the other formats).
 TEST_F(MeshIo, PlyThatTripsAnAssimpAssertionThrowsNamingIt) {
   const fs::path path = dir_ / "assimp_assertion.ply";
   static const char kBytes[] =
@@ -329,8 +330,47 @@ TEST_F(MeshIo, PlyThatTripsAnAssimpAssertionThrowsNamingIt) {
       "end_header\n0 0 0 255 0 0\n1 \n0 1 0 0 0 2\000\000\000\00055\n3 0 1 2\n";
   WriteBytes(path, std::string(kBytes, sizeof(kBytes) - 1));
   const std::string message = ThrownMessage([&] { ReadMesh(path); });
-  EXPECT_NE(message.find(path.string() + ": cannot read mesh: assimp's internal check failed"), std::string::npos)
-      << message;
+  EXPECT_EQ(message, path.string() + ": PLY header line 5: 'property flo' is not a property of a known type");
 }
+// Found by tests/fuzz/mesh_fuzzer in its 30-minute run (crash-cac013ed..., kept in its corpus): an ASCII PLY whose
+// header holds bytes that are no PLY keyword ("property float z\x01yy", then binary junk) makes assimp 5.2 build a
+// scene that its post-processing reads out of bounds (SIGBUS). The header is now checked line by line against
+// the PLY grammar before assimp sees the file.
+TEST_F(MeshIo, PlyHeaderOutsideThePlyGrammarThrowsNamingTheLine) {
+  const fs::path corpus = fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/mesh/regression-ply-bus-error-in-assimp";
+  std::ifstream in(corpus, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path path = dir_ / "bus_error.ply";
+  WriteBytes(path, bytes.substr(1));  // the fuzzer's first byte picks the extension
+  EXPECT_EQ(ThrownMessage([&] { ReadMesh(path); }),
+            path.string() + ": PLY header line 6: byte 0x01 is not printable ASCII");
+  const std::string start = "ply\nformat ascii 1.0\n";
+  const std::string tail = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string vertex = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"ply\nformat ascii 2.0\n" + vertex + face + tail, "line 2: 'format ascii 2.0' is not a PLY 1.0 format"},
+      {start + "property float x\n" + vertex + face + tail, "line 3: a property before any element"},
+      {start + "element vertex 3\nproperty float x\nproperty float x\nproperty float y\nproperty float z\n" + face +
+           tail,
+       "line 5: property 'x' repeated"},
+      {start + "element vertex -3\n" + face + tail, "line 3: 'element vertex -3' is not an element with a count"},
+      {start + vertex + "element face 1\nproperty list uchar quad vertex_indices\n" + tail,
+       "line 8: 'property list uchar quad vertex_indices' is not a property of a known type"},
+      {start + "bogus\n" + vertex + face + tail, "line 3: 'bogus' is not a PLY header line"},
+  };
+  for (size_t k = 0; k < bad.size(); ++k) {
+    const fs::path file = dir_ / ("bad_header_" + std::to_string(k) + ".ply");
+    WriteBytes(file, bad[k].first);
+    EXPECT_EQ(ThrownMessage([&] { ReadMesh(file); }), file.string() + ": PLY header " + bad[k].second);
+  }
+  // Comments, obj_info, CR line ends and the spec's other type names are fine.
+  const fs::path good = dir_ / "good_header.ply";
+  WriteBytes(good, "ply\r\nformat ascii 1.0\r\ncomment made by hand\nobj_info x\nelement vertex 3\n"
+                   "property float32 x\nproperty float32 y\nproperty double z\nelement face 1\n"
+                   "property list uint8 int32 vertex_indices\n" + tail);
+  EXPECT_EQ(ReadMesh(good).NumFaces(), 1);
+}
+
 }  // namespace
 }  // namespace gcasp

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -35,8 +37,52 @@ static_assert(std::endian::native == std::endian::little, "PLY writer assumes li
 
 namespace {
 
+// One header line (without its end) against the PLY 1.0 grammar: comment, obj_info, element <name> <count>,
+// property <type> <name>, property list <type> <type> <name>. Throws naming the line; `properties` holds the
+// current element's property names (reset by each element).
+void CheckPlyHeaderLine(const std::string& line, int number, std::set<std::string>* properties,
+                        const std::filesystem::path& path) {
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(path.string() + ": PLY header line " + std::to_string(number) + ": " + what);
+  };
+  for (const char c : line) {
+    if (c < 0x20 || c > 0x7e) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      fail(std::string("byte ") + hex + " is not printable ASCII");
+    }
+  }
+  static const std::set<std::string> kTypes = {"char",  "uchar",  "short", "ushort",  "int",     "uint",
+                                               "float", "double", "int8",  "uint8",   "int16",   "uint16",
+                                               "int32", "uint32", "float32", "float64"};
+  std::istringstream in(line);
+  std::vector<std::string> t;
+  for (std::string token; in >> token;) t.push_back(token);
+  const std::string quoted = "'" + line + "'";
+  if (t.empty() || t[0] == "comment" || t[0] == "obj_info") return;
+  if (t[0] == "element") {
+    const bool count = t.size() == 3 && !t[2].empty() &&
+                       std::all_of(t[2].begin(), t[2].end(), [](char c) { return std::isdigit(c) != 0; });
+    if (!count) fail(quoted + " is not an element with a count");
+    properties->clear();
+    properties->insert("");  // an element has begun
+    return;
+  }
+  if (t[0] == "property") {
+    const bool scalar = t.size() == 3 && kTypes.count(t[1]);
+    const bool list = t.size() == 5 && t[1] == "list" && kTypes.count(t[2]) && kTypes.count(t[3]);
+    if (!scalar && !list) fail(quoted + " is not a property of a known type");
+    if (properties->empty()) fail("a property before any element");
+    if (!properties->insert(t.back()).second) fail("property '" + t.back() + "' repeated");
+    return;
+  }
+  fail(quoted + " is not a PLY header line");
+}
+
 // assimp 5.2's PLY reader never returns when no header line starts with the token end_header (it loops at the
-// end of the file), so a PLY file's header is checked first. A file is PLY by its magic ("ply") or extension.
+// end of the file), and builds scenes that its post-processing reads out of bounds from headers outside the
+// grammar (tests/mesh), so a PLY file's header is checked first: an end_header line, then every line before it.
+// A file is PLY by its magic ("ply") or extension.
 void CheckPlyHeader(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -44,12 +90,31 @@ void CheckPlyHeader(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (line.compare(0, 3, "ply") != 0 && extension != ".ply") return;
-  while (std::getline(in, line)) {
+  std::vector<std::string> header = {line};
+  bool ended = false;
+  while (!ended && std::getline(in, line)) {
     std::istringstream tokens(line);
     std::string first;
-    if (tokens >> first && first == "end_header") return;
+    ended = tokens >> first && first == "end_header";
+    if (!ended) header.push_back(line);
   }
-  throw std::runtime_error(path.string() + ": PLY header has no end_header line");
+  if (!ended) throw std::runtime_error(path.string() + ": PLY header has no end_header line");
+  auto chomp = [](std::string text) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    return text;
+  };
+  if (chomp(header[0]) != "ply") {
+    throw std::runtime_error(path.string() + ": PLY header line 1: '" + chomp(header[0]) + "' is not 'ply'");
+  }
+  const std::string format = header.size() > 1 ? chomp(header[1]) : "";
+  if (format != "format ascii 1.0" && format != "format binary_little_endian 1.0" &&
+      format != "format binary_big_endian 1.0") {
+    throw std::runtime_error(path.string() + ": PLY header line 2: '" + format + "' is not a PLY 1.0 format");
+  }
+  std::set<std::string> properties;
+  for (size_t i = 2; i < header.size(); ++i) {
+    CheckPlyHeaderLine(chomp(header[i]), static_cast<int>(i + 1), &properties, path);
+  }
 }
 
 }  // namespace
