@@ -86,12 +86,14 @@ Subcommand AddCoverage(CLI::App& app) {
   CoverageOptions& o = f->options;
   sub->add_option("--data", o.data_dir, "Real data root (nocs/obj_models, ycb)")->capture_default_str();
   sub->add_option("--out", f->out, "Output folder: report.json, contact_sheet.png")->capture_default_str();
-  sub->add_option("--library", o.library_dir, "Shape library of `gcasp synth shapes` (default: generate the shapes here)");
+  sub->add_option("--library", o.library_dir,
+                  "Shape library of `gcasp synth shapes` (default: generate the shapes here)");
   sub->add_option("--count", o.count_per_category, "Generated shapes per category")->capture_default_str();
   sub->add_option("--seed", o.first_seed, "Seed of the first generated shape")->capture_default_str();
   sub->add_option("--resolution", o.resolution, "Marching-cubes resolution of generated shapes")->capture_default_str();
   sub->add_option("--samples", o.num_samples, "Surface samples per shape")->capture_default_str();
-  sub->add_option("--coarse-samples", o.num_coarse_samples, "Samples of the coarse ranking pass")->capture_default_str();
+  sub->add_option("--coarse-samples", o.num_coarse_samples, "Samples of the coarse ranking pass")
+      ->capture_default_str();
   sub->add_option("--candidates", o.num_candidates, "Pairs of the coarse pass refined")->capture_default_str();
   sub->add_option("--yaw-step", o.yaw_step_deg, "Yaw sweep step (degrees) for categories not symmetric about y; 0: off")
       ->capture_default_str();

@@ -256,7 +256,6 @@ TEST(NocsDataset, NonIntegerIdsInTheGroundTruthNameTheFile) {
   fs::remove_all(root);
 }
 
-
 // Found by tests/fuzz/nocs_image_fuzzer (its own find, crash-17f8aac9...): an image whose header claims a width
 // beyond OpenCV's limit (here "BM", a BMP header, before PNG bytes) made cv::imread throw cv::Exception, which
 // escaped the readers without the file's name. Such a file is no longer given to OpenCV at all.

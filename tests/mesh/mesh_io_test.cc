@@ -366,9 +366,11 @@ TEST_F(MeshIo, PlyHeaderOutsideThePlyGrammarThrowsNamingTheLine) {
   }
   // Comments, obj_info, CR line ends and the spec's other type names are fine.
   const fs::path good = dir_ / "good_header.ply";
-  WriteBytes(good, "ply\r\nformat ascii 1.0\r\ncomment made by hand\nobj_info x\nelement vertex 3\n"
-                   "property float32 x\nproperty float32 y\nproperty double z\nelement face 1\n"
-                   "property list uint8 int32 vertex_indices\n" + tail);
+  WriteBytes(good,
+             "ply\r\nformat ascii 1.0\r\ncomment made by hand\nobj_info x\nelement vertex 3\n"
+             "property float32 x\nproperty float32 y\nproperty double z\nelement face 1\n"
+             "property list uint8 int32 vertex_indices\n" +
+                 tail);
   EXPECT_EQ(ReadMesh(good).NumFaces(), 1);
 }
 

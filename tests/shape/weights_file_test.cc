@@ -50,8 +50,8 @@ TEST(WeightsFile, ReadsTheTensorsAndNamesWhatIsWrong) {
   EXPECT_TRUE(torch::equal(tensors[1].second, torch::ones({4})));
   EXPECT_EQ(ErrorOf(corpus / "missing.pt"), (corpus / "missing.pt").string() + ": tensor 'b' missing");
   EXPECT_EQ(ErrorOf(corpus / "other_shape.pt"), (corpus / "other_shape.pt").string() +
-                                                   ": tensor 'w' has shape [3, 4] (Float), the manifest's "
-                                                   "architecture needs [4, 3] (Float)");
+                                                    ": tensor 'w' has shape [3, 4] (Float), the manifest's "
+                                                    "architecture needs [4, 3] (Float)");
   EXPECT_NE(ErrorOf(corpus / "other_type.pt").find("(Double), the manifest's architecture needs [4, 3] (Float)"),
             std::string::npos);
   const fs::path dir = testing::MakeTempDir("weights_file");

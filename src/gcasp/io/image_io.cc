@@ -55,7 +55,7 @@ std::optional<cv::Size> JpegSize(std::istream& in) {
     if (byte == std::char_traits<char>::eof()) return std::nullopt;
     const int marker = byte;
     if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) continue;  // no segment body
-    if (marker == 0xd9 || marker == 0xda) return std::nullopt;          // end of image or scan before a frame
+    if (marker == 0xd9 || marker == 0xda) return std::nullopt;           // end of image or scan before a frame
     uint32_t length = 0;
     if (!ReadBigEndian(in, 2, &length) || length < 2) return std::nullopt;
     const bool start_of_frame = marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
@@ -135,8 +135,7 @@ cv::Mat ReadColorRgb(const fs::path& path, cv::Size expected) {
     case 3: cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB); break;
     case 4: cv::cvtColor(image, rgb, cv::COLOR_BGRA2RGB); break;
     default:
-      throw std::runtime_error(path.string() + ": colour image has " + std::to_string(image.channels()) +
-                               " channels");
+      throw std::runtime_error(path.string() + ": colour image has " + std::to_string(image.channels()) + " channels");
   }
   return rgb;
 }

@@ -52,8 +52,8 @@ void CheckPlyHeaderLine(const std::string& line, int number, std::set<std::strin
       fail(std::string("byte ") + hex + " is not printable ASCII");
     }
   }
-  static const std::set<std::string> kTypes = {"char",  "uchar",  "short", "ushort",  "int",     "uint",
-                                               "float", "double", "int8",  "uint8",   "int16",   "uint16",
+  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                               "float", "double", "int8",    "uint8",  "int16", "uint16",
                                                "int32", "uint32", "float32", "float64"};
   std::istringstream in(line);
   std::vector<std::string> t;

@@ -220,7 +220,9 @@ std::vector<ObjectPose> GroundTruthFromCoordMap(const FrameData& data, const fs:
     pose.camera_from_object = fit->target_from_source;
     const ObjectModel& model = meshes.Load(*model_path);
     pose.nocs_size = model.normalization.nocs_size;
-    if (pose.category == Category::kMug) pose.handle_visible = MugHandleSeen(in_object.leftCols(n), model.mesh_in_object);
+    if (pose.category == Category::kMug) {
+      pose.handle_visible = MugHandleSeen(in_object.leftCols(n), model.mesh_in_object);
+    }
     poses.push_back(pose);
   }
   return poses;

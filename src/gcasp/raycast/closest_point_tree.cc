@@ -606,7 +606,9 @@ int SplitRange(const std::vector<std::pair<uint32_t, uint32_t>>& sorted, size_t 
   int num_ranges = 0;
   if (count <= kArity * static_cast<size_t>(kLeafSize)) {
     const size_t parts = (count + kLeafSize - 1) / kLeafSize;
-    for (size_t k = 0; k < parts; ++k) ranges[num_ranges++] = {begin + k * count / parts, begin + (k + 1) * count / parts};
+    for (size_t k = 0; k < parts; ++k) {
+      ranges[num_ranges++] = {begin + k * count / parts, begin + (k + 1) * count / parts};
+    }
     return num_ranges;
   }
   ranges[num_ranges++] = {begin, end};

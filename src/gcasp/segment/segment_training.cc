@@ -327,8 +327,8 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   // give the same network whatever was loaded before in the process.
   const ScopedTorchThreads threads(o.threads);
   LOG(INFO) << "segmentation training: " << data.examples.size() << " examples from " << o.examples_path.string()
-            << ", " << held_out.Get().examples.size() << " held out (so far); " << Name(o.architecture.kind) << " width "
-            << o.architecture.width << ", " << at::get_num_threads() << " threads";
+            << ", " << held_out.Get().examples.size() << " held out (so far); " << Name(o.architecture.kind)
+            << " width " << o.architecture.width << ", " << at::get_num_threads() << " threads";
 
   SegmentTrainingResult result{.model = SegmentationModel(o.architecture, o.seed),
                                .held_out = {},

@@ -11,8 +11,8 @@
 #include "gcasp/segment/segment_networks.h"
 #include "gcasp/segment/segmentation_manifest.h"
 #include "gcasp/shape/torch_threads.h"
-#include "gcasp/shape/weights_file.h"
 #include "gcasp/shape/training_checkpoint.h"
+#include "gcasp/shape/weights_file.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;

@@ -333,10 +333,9 @@ ShapeModel::SdfDerivatives ShapeModel::SdfWithDerivatives(const LatentCode& z, c
   // [L, K] row-major from Eigen's column-major L x K.
   const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> directions = latent_directions;
   const torch::Tensor directions_tensor =
-      latent_directions.size() > 0
-          ? torch::from_blob(const_cast<float*>(directions.data()), {directions.rows(), directions.cols()},
-                             torch::kFloat32)
-          : torch::Tensor();
+      latent_directions.size() > 0 ? torch::from_blob(const_cast<float*>(directions.data()),
+                                                      {directions.rows(), directions.cols()}, torch::kFloat32)
+                                   : torch::Tensor();
   // Blocks of points shared out among the threads as in Sdf, each through
   // g_f and back on one thread: one block per thread (the refinements' few
   // hundred points then take one round, not two of unequal length), at

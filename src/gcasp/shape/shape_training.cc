@@ -176,7 +176,7 @@ SampleCounts CountsOf(const ShapeTrainingOptions& o) {
 
 struct Batch {
   int size = 0;
-  torch::Tensor shape_index;               // [b]
+  torch::Tensor shape_index;                   // [b]
   torch::Tensor fine_samples, coarse_samples;  // [b, P, 4]
 };
 
