@@ -374,5 +374,18 @@ TEST_F(MeshIo, PlyHeaderOutsideThePlyGrammarThrowsNamingTheLine) {
   EXPECT_EQ(ReadMesh(good).NumFaces(), 1);
 }
 
+// Found by tests/fuzz/mesh_fuzzer in the same run, once the header was checked (oom-dc757a35..., kept in its
+// corpus): an ASCII PLY with a valid header and binary bytes in its body made assimp allocate 4.4 GB.
+TEST_F(MeshIo, AsciiPlyWithBinaryBytesInItsBodyThrowsNamingTheOffset) {
+  const fs::path corpus =
+      fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/mesh/regression-ply-ascii-body-4gb-allocation";
+  std::ifstream in(corpus, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path path = dir_ / "ascii_body.ply";
+  WriteBytes(path, bytes.substr(1));  // the fuzzer's first byte picks the extension
+  EXPECT_EQ(ThrownMessage([&] { ReadMesh(path); }),
+            path.string() + ": ASCII PLY holds byte 0xff at offset 36 of its body");
+}
+
 }  // namespace
 }  // namespace gcasp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -114,6 +115,19 @@ void CheckPlyHeader(const std::filesystem::path& path) {
   std::set<std::string> properties;
   for (size_t i = 2; i < header.size(); ++i) {
     CheckPlyHeaderLine(chomp(header[i]), static_cast<int>(i + 1), &properties, path);
+  }
+  // An ASCII body is text: assimp's ASCII reader allocated 4 GB from a body with binary bytes in it (tests/mesh).
+  if (format == "format ascii 1.0") {
+    const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto bad = std::find_if(body.begin(), body.end(), [](char c) {
+      return !((c >= 0x20 && c <= 0x7e) || c == '\n' || c == '\r' || c == '\t');
+    });
+    if (bad != body.end()) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(*bad)));
+      throw std::runtime_error(path.string() + ": ASCII PLY holds byte " + hex + " at offset " +
+                               std::to_string(bad - body.begin()) + " of its body");
+    }
   }
 }
 
