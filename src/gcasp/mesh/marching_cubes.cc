@@ -23,6 +23,46 @@ ScalarGrid::ScalarGrid(const Eigen::Vector3i& size, const Eigen::Vector3d& origi
     : size(size), origin(origin), spacing(spacing),
       values(static_cast<size_t>(size.x()) * size.y() * size.z(), fill) {}
 
+namespace {
+
+// The grid's trilinear interpolation at `p` (clamped to the grid).
+double TrilinearSample(const ScalarGrid& grid, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d g = (p - grid.origin) / grid.spacing;
+  Eigen::Vector3i i0;
+  for (int a = 0; a < 3; ++a) i0(a) = std::clamp(static_cast<int>(std::floor(g(a))), 0, grid.size(a) - 2);
+  const Eigen::Vector3d t = (g - i0.cast<double>()).cwiseMax(0.0).cwiseMin(1.0);
+  double value = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+    const double w = (dx ? t.x() : 1 - t.x()) * (dy ? t.y() : 1 - t.y()) * (dz ? t.z() : 1 - t.z());
+    value += w * grid.at(i0.x() + dx, i0.y() + dy, i0.z() + dz);
+  }
+  return value;
+}
+
+// Orients `mesh` so that its normals point towards increasing values: the
+// largest face's normal against the field half a grid step on either side.
+void OrientTowardsIncreasingValues(const ScalarGrid& grid, TriangleMesh* mesh) {
+  const Eigen::Index f = mesh->faces.cols();
+  if (f == 0) return;
+  Eigen::Index best = 0;
+  double best_area = -1.0;
+  const Eigen::Matrix3Xd normals = mesh->FaceNormals();
+  auto corner = [&](int v, Eigen::Index k) -> Eigen::Vector3d { return mesh->vertices.col(mesh->faces(v, k)); };
+  for (Eigen::Index k = 0; k < f; ++k) {
+    const double area = (corner(1, k) - corner(0, k)).cross(corner(2, k) - corner(0, k)).norm();
+    if (area > best_area) best_area = area, best = k;
+  }
+  const Eigen::Vector3d centroid = (corner(0, best) + corner(1, best) + corner(2, best)) / 3.0;
+  const double step = 0.5 * grid.spacing;
+  const Eigen::Vector3d n = normals.col(best);
+  if (TrilinearSample(grid, centroid + step * n) < TrilinearSample(grid, centroid - step * n)) {
+    mesh->FlipOrientation();
+  }
+}
+
+}  // namespace
+
 TriangleMesh ExtractIsosurface(const ScalarGrid& grid, double iso) {
   if ((grid.size.array() < 2).any()) throw std::invalid_argument("ExtractIsosurface: grid smaller than 2^3");
   CHECK_EQ(grid.values.size(), static_cast<size_t>(grid.size.x()) * grid.size.y() * grid.size.z());
@@ -67,37 +107,7 @@ TriangleMesh ExtractIsosurface(const ScalarGrid& grid, double iso) {
         static_cast<int>(ids->GetId(2));
   }
   mesh.faces.conservativeResize(3, f);
-  // Orient towards increasing values: check one face against the gradient.
-  if (f > 0) {
-    Eigen::Index best = 0;
-    double best_area = -1.0;
-    const Eigen::Matrix3Xd normals = mesh.FaceNormals();
-    for (Eigen::Index k = 0; k < f; ++k) {
-      const double area = (mesh.vertices.col(mesh.faces(1, k)) - mesh.vertices.col(mesh.faces(0, k)))
-                              .cross(mesh.vertices.col(mesh.faces(2, k)) - mesh.vertices.col(mesh.faces(0, k)))
-                              .norm();
-      if (area > best_area) best_area = area, best = k;
-    }
-    const Eigen::Vector3d centroid = (mesh.vertices.col(mesh.faces(0, best)) + mesh.vertices.col(mesh.faces(1, best)) +
-                                      mesh.vertices.col(mesh.faces(2, best))) / 3.0;
-    // Trilinear interpolation of the field along the normal.
-    auto sample = [&](const Eigen::Vector3d& p) {
-      const Eigen::Vector3d g = (p - grid.origin) / grid.spacing;
-      Eigen::Vector3i i0;
-      for (int a = 0; a < 3; ++a) i0(a) = std::clamp(static_cast<int>(std::floor(g(a))), 0, grid.size(a) - 2);
-      const Eigen::Vector3d t = (g - i0.cast<double>()).cwiseMax(0.0).cwiseMin(1.0);
-      double value = 0.0;
-      for (int c = 0; c < 8; ++c) {
-        const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
-        const double w = (dx ? t.x() : 1 - t.x()) * (dy ? t.y() : 1 - t.y()) * (dz ? t.z() : 1 - t.z());
-        value += w * grid.at(i0.x() + dx, i0.y() + dy, i0.z() + dz);
-      }
-      return value;
-    };
-    const double step = 0.5 * grid.spacing;
-    const Eigen::Vector3d n = normals.col(best);
-    if (sample(centroid + step * n) < sample(centroid - step * n)) mesh.FlipOrientation();
-  }
+  OrientTowardsIncreasingValues(grid, &mesh);
   return mesh;
 }
 

@@ -42,6 +42,64 @@ void EvaluateAt(const BatchSdf& sdf, const std::vector<size_t>& indices, std::ve
   }
 }
 
+// An edge of the finest grid from `from` one step along `axis`.
+struct HalfEdge {
+  Eigen::Vector3i from;
+  int axis;
+};
+
+bool Positive(const ScalarGrid& grid, const Eigen::Vector3i& p) { return grid.at(p.x(), p.y(), p.z()) > 0; }
+
+// The edges of the 2-cells `cells` (lowest corners) whose ends change sign;
+// their midpoints not evaluated yet go to `ask` (marked in `queued`).
+std::vector<HalfEdge> SignChangingEdges(const ScalarGrid& grid, const std::vector<Eigen::Vector3i>& cells,
+                                        const std::vector<char>& evaluated, std::vector<char>* queued,
+                                        std::vector<size_t>* ask) {
+  std::vector<HalfEdge> edges;
+  for (const Eigen::Vector3i& c : cells) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+      for (int e = 0; e < 4; ++e) {
+        Eigen::Vector3i from = c;
+        from(a1) += 2 * (e & 1);
+        from(a2) += 2 * (e >> 1);
+        Eigen::Vector3i to = from, mid = from;
+        to(axis) += 2;
+        mid(axis) += 1;
+        if (Positive(grid, from) == Positive(grid, to)) continue;
+        const size_t m = grid.Index(mid.x(), mid.y(), mid.z());
+        if (!evaluated[m] && !(*queued)[m]) (*queued)[m] = 1, ask->push_back(m);
+        edges.push_back({from, axis});
+      }
+    }
+  }
+  return edges;
+}
+
+// Calls push(next) for each fine cell beside `cell` across a face whose four
+// corners do not all have one sign.
+template <typename Push>
+void AcrossSignChanges(const ScalarGrid& grid, const Eigen::Vector3i& cell, Push push) {
+  bool sign[8];
+  for (int corner = 0; corner < 8; ++corner) {
+    sign[corner] = grid.at(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1)) > 0;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int side = 0; side < 2; ++side) {
+      // The face normal to `axis` at `side`: its four corners.
+      bool any_positive = false, any_negative = false;
+      for (int corner = 0; corner < 8; ++corner) {
+        if (((corner >> axis) & 1) != side) continue;
+        (sign[corner] ? any_positive : any_negative) = true;
+      }
+      if (!(any_positive && any_negative)) continue;
+      Eigen::Vector3i next = cell;
+      next(axis) += side ? 1 : -1;
+      push(next);
+    }
+  }
+}
+
 // The last level by surface continuation (SdfGridRefinement::kLevelsTrackingSurface):
 // `cells` are the lowest corners of the 2-cells with a sign change;
 // `evaluated` marks the points holding a true value (updated).
@@ -54,29 +112,8 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
   std::vector<char> queued(total, 0);  // points asked for this round
   // Seeds: the midpoints of the 2-cells' edges whose ends change sign, then
   // the fine cells around the half-edge that does.
-  struct HalfEdge {
-    Eigen::Vector3i from;
-    int axis;
-  };
-  std::vector<HalfEdge> edges;
   std::vector<size_t> ask;
-  for (const Eigen::Vector3i& c : cells) {
-    for (int axis = 0; axis < 3; ++axis) {
-      const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-      for (int e = 0; e < 4; ++e) {
-        Eigen::Vector3i from = c;
-        from(a1) += 2 * (e & 1);
-        from(a2) += 2 * (e >> 1);
-        Eigen::Vector3i to = from, mid = from;
-        to(axis) += 2;
-        mid(axis) += 1;
-        if ((grid.at(from.x(), from.y(), from.z()) > 0) == (grid.at(to.x(), to.y(), to.z()) > 0)) continue;
-        const size_t m = grid.Index(mid.x(), mid.y(), mid.z());
-        if (!(*evaluated)[m] && !queued[m]) queued[m] = 1, ask.push_back(m);
-        edges.push_back({from, axis});
-      }
-    }
-  }
+  const std::vector<HalfEdge> edges = SignChangingEdges(grid, cells, *evaluated, &queued, &ask);
   evaluate(ask);
   std::vector<char> visited(total, 0);  // fine cells by their lowest corner
   std::vector<Eigen::Vector3i> wave;
@@ -90,8 +127,7 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
   for (const HalfEdge& e : edges) {
     Eigen::Vector3i mid = e.from;
     mid(e.axis) += 1;
-    const bool from_positive = grid.at(e.from.x(), e.from.y(), e.from.z()) > 0;
-    Eigen::Vector3i start = (grid.at(mid.x(), mid.y(), mid.z()) > 0) != from_positive ? e.from : mid;
+    const Eigen::Vector3i start = Positive(grid, mid) != Positive(grid, e.from) ? e.from : mid;
     const int a1 = (e.axis + 1) % 3, a2 = (e.axis + 2) % 3;
     for (int d = 0; d < 4; ++d) {
       Eigen::Vector3i cell = start;
@@ -106,33 +142,15 @@ void TrackSurfaceAtFinestLevel(const BatchSdf& sdf, const std::vector<Eigen::Vec
     ask.clear();
     for (const Eigen::Vector3i& cell : wave) {
       for (int corner = 0; corner < 8; ++corner) {
-        const size_t idx = grid.Index(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1));
+        const size_t idx =
+            grid.Index(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1));
         if (!(*evaluated)[idx] && !queued[idx]) queued[idx] = 1, ask.push_back(idx);
       }
     }
     evaluate(ask);
     std::vector<Eigen::Vector3i> current;
     current.swap(wave);
-    for (const Eigen::Vector3i& cell : current) {
-      bool sign[8];
-      for (int corner = 0; corner < 8; ++corner) {
-        sign[corner] = grid.at(cell.x() + (corner & 1), cell.y() + ((corner >> 1) & 1), cell.z() + ((corner >> 2) & 1)) > 0;
-      }
-      for (int axis = 0; axis < 3; ++axis) {
-        for (int side = 0; side < 2; ++side) {
-          // The face normal to `axis` at `side`: its four corners.
-          bool any_positive = false, any_negative = false;
-          for (int corner = 0; corner < 8; ++corner) {
-            if (((corner >> axis) & 1) != side) continue;
-            (sign[corner] ? any_positive : any_negative) = true;
-          }
-          if (!(any_positive && any_negative)) continue;
-          Eigen::Vector3i next = cell;
-          next(axis) += side ? 1 : -1;
-          push_cell(next);
-        }
-      }
-    }
+    for (const Eigen::Vector3i& cell : current) AcrossSignChanges(grid, cell, push_cell);
   }
 }
 
