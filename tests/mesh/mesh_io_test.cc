@@ -4,6 +4,7 @@
 #include <array>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -83,6 +84,12 @@ void ExpectSameMesh(const TriangleMesh& read, const TriangleMesh& original, doub
   }
   EXPECT_EQ(CanonicalFaces(read.faces, &match), CanonicalFaces(original.faces, nullptr));
   EXPECT_NEAR(read.SignedVolume(), original.SignedVolume(), 1e-5 * std::abs(original.SignedVolume()));
+}
+
+// A file of the mesh fuzzer's corpus (tests/fuzz/corpus/mesh), as bytes.
+std::string CorpusInput(const std::string& name) {
+  std::ifstream in(fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/mesh" / name, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 template <typename F>
@@ -337,9 +344,7 @@ TEST_F(MeshIo, PlyThatTripsAnAssimpAssertionThrowsNamingIt) {
 // scene that its post-processing reads out of bounds (SIGBUS). The header is now checked line by line against
 // the PLY grammar before assimp sees the file.
 TEST_F(MeshIo, PlyHeaderOutsideThePlyGrammarThrowsNamingTheLine) {
-  const fs::path corpus = fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/mesh/regression-ply-bus-error-in-assimp";
-  std::ifstream in(corpus, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = CorpusInput("regression-ply-bus-error-in-assimp");
   const fs::path path = dir_ / "bus_error.ply";
   WriteBytes(path, bytes.substr(1));  // the fuzzer's first byte picks the extension
   EXPECT_EQ(ThrownMessage([&] { ReadMesh(path); }),
@@ -377,10 +382,7 @@ TEST_F(MeshIo, PlyHeaderOutsideThePlyGrammarThrowsNamingTheLine) {
 // Found by tests/fuzz/mesh_fuzzer in the same run, once the header was checked (oom-dc757a35..., kept in its
 // corpus): an ASCII PLY with a valid header and binary bytes in its body made assimp allocate 4.4 GB.
 TEST_F(MeshIo, AsciiPlyWithBinaryBytesInItsBodyThrowsNamingTheOffset) {
-  const fs::path corpus =
-      fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/mesh/regression-ply-ascii-body-4gb-allocation";
-  std::ifstream in(corpus, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = CorpusInput("regression-ply-ascii-body-4gb-allocation");
   const fs::path path = dir_ / "ascii_body.ply";
   WriteBytes(path, bytes.substr(1));  // the fuzzer's first byte picks the extension
   EXPECT_EQ(ThrownMessage([&] { ReadMesh(path); }),

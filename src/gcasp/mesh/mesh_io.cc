@@ -4,6 +4,7 @@
 #include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -38,6 +39,15 @@ static_assert(std::endian::native == std::endian::little, "PLY writer assumes li
 
 namespace {
 
+// Printable ASCII, as PLY's text is.
+bool IsPrintable(char c) { return c >= 0x20 && c <= 0x7e; }
+
+std::string HexByte(char c) {
+  char hex[8];
+  std::snprintf(hex, sizeof(hex), "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+  return hex;
+}
+
 // One header line (without its end) against the PLY 1.0 grammar: comment, obj_info, element <name> <count>,
 // property <type> <name>, property list <type> <type> <name>. Throws naming the line; `properties` holds the
 // current element's property names (reset by each element).
@@ -46,13 +56,8 @@ void CheckPlyHeaderLine(const std::string& line, int number, std::set<std::strin
   auto fail = [&](const std::string& what) {
     throw std::runtime_error(path.string() + ": PLY header line " + std::to_string(number) + ": " + what);
   };
-  for (const char c : line) {
-    if (c < 0x20 || c > 0x7e) {
-      char hex[8];
-      std::snprintf(hex, sizeof(hex), "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      fail(std::string("byte ") + hex + " is not printable ASCII");
-    }
-  }
+  const auto bad = std::find_if_not(line.begin(), line.end(), IsPrintable);
+  if (bad != line.end()) fail("byte " + HexByte(*bad) + " is not printable ASCII");
   static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
                                                "float", "double", "int8",    "uint8",  "int16", "uint16",
                                                "int32", "uint32", "float32", "float64"};
@@ -118,15 +123,14 @@ void CheckPlyHeader(const std::filesystem::path& path) {
   }
   // An ASCII body is text: assimp's ASCII reader allocated 4 GB from a body with binary bytes in it (tests/mesh).
   if (format == "format ascii 1.0") {
-    const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto bad = std::find_if(body.begin(), body.end(), [](char c) {
-      return !((c >= 0x20 && c <= 0x7e) || c == '\n' || c == '\r' || c == '\t');
-    });
-    if (bad != body.end()) {
-      char hex[8];
-      std::snprintf(hex, sizeof(hex), "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(*bad)));
-      throw std::runtime_error(path.string() + ": ASCII PLY holds byte " + hex + " at offset " +
-                               std::to_string(bad - body.begin()) + " of its body");
+    // Read as it streams, not copied: the body may be large.
+    int64_t offset = 0;
+    for (std::istreambuf_iterator<char> it(in), end; it != end; ++it, ++offset) {
+      const char c = *it;
+      if (!IsPrintable(c) && c != '\n' && c != '\r' && c != '\t') {
+        throw std::runtime_error(path.string() + ": ASCII PLY holds byte " + HexByte(c) + " at offset " +
+                                 std::to_string(offset) + " of its body");
+      }
     }
   }
 }
