@@ -14,9 +14,8 @@ build="${GCASP_FUZZ_BUILD:-build-fuzz}"
 work="${GCASP_FUZZ_WORK:-$build/fuzz-runs}"
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  # Not `weights` by default: libtorch's TorchScript importer crashes (SEGV) on some crafted archives within about
-  # a minute, which gcasp cannot fix; gcasp hands it only files whose sha256 is the manifest's (README, Hardening).
-  targets=(capture detections eval_input nocs_meta nocs_image nocs_frame mesh shape_manifest segmentation_manifest)
+  targets=(capture detections eval_input nocs_meta nocs_image nocs_frame mesh shape_manifest segmentation_manifest
+    weights)
 fi
 
 if [[ ! -f "$build/CMakeCache.txt" ]]; then

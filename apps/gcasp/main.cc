@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
       gcasp::RegisterAblateCommand);
   add("segment", "Segmentation network tools (examples: training data; eval: accuracy)", gcasp::RegisterSegmentCommand);
   add("shape", "Shape model tools (report: measure and picture a trained model)", gcasp::RegisterShapeCommand);
+  add("model", "Model folder tools (upgrade: older manifest versions to today's format)", gcasp::RegisterModelCommand);
 
   try {
     app.parse(argc, argv);

@@ -117,7 +117,7 @@ run_kill() {
   (cd "$work/ref/train" && "$gcasp" "${shape_train[@]}") > "$work/ref/train.log" 2>&1
   (cd "$work/int/train" && exec "$gcasp" "${shape_train[@]}") > "$work/int/train1.log" 2>&1 &
   kill_when "$work/int/train" ckpt 1 $!
-  [[ ! -e "$work/int/train/model/weights.pt" ]] || fail "train shape: finished before the kill"
+  [[ ! -e "$work/int/train/model/weights.safetensors" ]] || fail "train shape: finished before the kill"
   touch "$work/int/train/.ckpt.tmp99999-0"
   (cd "$work/int/train" && "$gcasp" "${shape_train[@]}") > "$work/int/train2.log" 2>&1
   local resumed; resumed="$(grep -o 'resumed .* at epoch [0-9]*' "$work/int/train2.log")" || fail "train: no resume"
@@ -140,7 +140,7 @@ run_kill() {
   sleep 1  # a second past the first checkpoint: some hundred of the 1500 steps
   kill -9 $pid
   wait $pid 2>/dev/null || true
-  [[ ! -e "$work/int/seg/model/weights.pt" ]] || fail "train segment: finished before the kill"
+  [[ ! -e "$work/int/seg/model/weights.safetensors" ]] || fail "train segment: finished before the kill"
   touch "$work/int/seg/.ckpt.tmp99999-0"
   (cd "$work/int/seg" && "$gcasp" "${segment_train[@]}") > "$work/int/seg_train2.log" 2>&1
   resumed="$(grep -o 'resumed .* at step [0-9]*' "$work/int/seg_train2.log")" || fail "train segment: no resume"

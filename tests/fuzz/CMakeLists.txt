@@ -31,12 +31,7 @@ target_link_libraries(gcasp_fuzz_manifests PUBLIC gcasp::core PRIVATE nlohmann_j
 gcasp_add_fuzzer(shape_manifest DEPS gcasp_fuzz_manifests)
 gcasp_add_fuzzer(segmentation_manifest DEPS gcasp_fuzz_manifests)
 
-# The weights reader without the networks: its own source file, with libtorch (not instrumented). libtorch 1.13's
-# headers do not compile as C++20 with clang 14 and libstdc++ 12 (a vector of an incomplete c10::IValue): C++17.
-add_library(gcasp_fuzz_weights STATIC ${PROJECT_SOURCE_DIR}/src/gcasp/shape/weights_file.cc)
-target_include_directories(gcasp_fuzz_weights PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(gcasp_fuzz_weights PUBLIC gcasp::core ${TORCH_LIBRARIES})
-gcasp_add_fuzzer(weights DEPS gcasp_fuzz_weights)
-set_target_properties(gcasp_fuzz_weights weights_fuzzer PROPERTIES CXX_STANDARD 17)
+# The weights files' parser (core, without libtorch).
+gcasp_add_fuzzer(weights DEPS gcasp::core)
 
 add_custom_target(gcasp_fuzzers DEPENDS ${GCASP_FUZZERS})

@@ -1,30 +1,28 @@
-// A network's weights file (shape/weights_file.h): the input is the file, read as an archive of two tensors ("w",
-// float [4, 3]; "b", float [4]), as both model loaders read theirs once its sha256 matched the manifest's. libtorch
-// parses it (a zip of pickled records); gcasp must turn every rejection into an error naming the file.
+// A network's weights file: the input is the file, read as a safetensors file (core/tensor_file.h) as both model
+// loaders read theirs once its sha256 matched the manifest's (shape/weights_file.cc then only maps names to
+// tensors). gcasp's own parser, without libtorch: every rejection must be an error naming the file.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
 #include "fuzz_util.h"
-#include "gcasp/shape/weights_file.h"
+#include "gcasp/core/tensor_file.h"
 
 namespace {
 
-// The seeds of corpus/weights (GCASP_FUZZ_WRITE_SEEDS=DIR weights_fuzzer writes them there and exits): the two
-// tensors, one of another shape, one of another type, one missing, none.
+// The seeds of corpus/weights (GCASP_FUZZ_WRITE_SEEDS=DIR weights_fuzzer writes them there and exits): two
+// tensors with metadata, a scalar and an empty tensor, none.
 void WriteSeeds(const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
-  auto write = [&](const char* name, const gcasp::NamedTensors& tensors) {
-    torch::serialize::OutputArchive archive;
-    for (const auto& [key, tensor] : tensors) archive.write(key, tensor);
-    archive.save_to((dir / name).string());
-  };
-  const torch::Tensor w = torch::arange(12, torch::kFloat32).view({4, 3}), b = torch::ones({4});
-  write("valid.pt", {{"w", w}, {"b", b}});
-  write("other_shape.pt", {{"w", w.view({3, 4})}, {"b", b}});
-  write("other_type.pt", {{"w", w.to(torch::kFloat64)}, {"b", b}});
-  write("missing.pt", {{"w", w}});
-  write("empty.pt", {});
+  gcasp::TensorFile two;
+  two.metadata = {{"format", "pt"}};
+  two.tensors.push_back({"w", {4, 3}, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}});
+  two.tensors.push_back({"b", {4}, {1, 1, 1, 1}});
+  gcasp::WriteTensorFileAtomically(dir / "valid.safetensors", two);
+  gcasp::TensorFile odd;
+  odd.tensors.push_back({"scalar", {}, {2.5f}});
+  odd.tensors.push_back({"empty", {0, 7}, {}});
+  gcasp::WriteTensorFileAtomically(dir / "scalar_and_empty.safetensors", odd);
+  gcasp::WriteTensorFileAtomically(dir / "empty.safetensors", {});
 }
 
 }  // namespace
@@ -38,11 +36,18 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::filesystem::path path = gcasp::fuzz::ScratchDir() / "weights.pt";
+  const std::filesystem::path path = gcasp::fuzz::ScratchDir() / "weights.safetensors";
   gcasp::fuzz::WriteFile(path, gcasp::fuzz::AsText(data, size));
-  static const gcasp::NamedTensors tensors = {{"w", torch::zeros({4, 3})}, {"b", torch::zeros({4})}};
   try {
-    gcasp::ReadWeightsArchive(path, tensors);
+    const gcasp::TensorFile file = gcasp::ReadTensorFile(path);
+    size_t values = 0;
+    for (const gcasp::StoredTensor& tensor : file.tensors) {
+      int64_t count = 1;
+      for (const int64_t n : tensor.shape) count *= n;
+      if (count != static_cast<int64_t>(tensor.values.size())) std::abort();  // a shape the values do not fill
+      values += tensor.values.size();
+    }
+    if (values * sizeof(float) > size) std::abort();  // more values than the file's bytes
   } catch (const std::runtime_error& e) {
     gcasp::fuzz::CheckNamesFile(e, path);
   }

@@ -127,7 +127,7 @@ TEST(SegmentationModel, SavesAndLoadsTheSameNetworkAndRefusesTamperedWeights) {
   EXPECT_EQ(loaded.Segment(Category::kBowl, points).confidences, model.Segment(Category::kBowl, points).confidences);
 
   {
-    std::fstream weights(dir / "weights.pt", std::ios::in | std::ios::out | std::ios::binary);
+    std::fstream weights(dir / "weights.safetensors", std::ios::in | std::ios::out | std::ios::binary);
     weights.seekp(200);
     weights.put('\x7f');
   }
@@ -135,15 +135,15 @@ TEST(SegmentationModel, SavesAndLoadsTheSameNetworkAndRefusesTamperedWeights) {
     SegmentationModel::Load(dir);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr((dir / "weights.pt").string()));
+    EXPECT_THAT(e.what(), HasSubstr((dir / "weights.safetensors").string()));
     EXPECT_THAT(e.what(), HasSubstr("sha256"));
   }
   EXPECT_THROW(SegmentationModel::Load(dir / "absent"), std::runtime_error);
   // A weights file out of the network's folder is refused unread (Load used to hash /dev/zero forever).
   const std::string manifest = ReadTextFile(dir / "manifest.json");
-  const std::string named = "\"file\": \"weights.pt\"";
+  const std::string named = "\"file\": \"weights.safetensors\"";
   ASSERT_NE(manifest.find(named), std::string::npos) << manifest;
-  for (const std::string file : {"/dev/zero", "../save/weights.pt", "sub/weights.pt"}) {
+  for (const std::string file : {"/dev/zero", "../save/weights.safetensors", "sub/weights.safetensors"}) {
     std::string changed = manifest;
     changed.replace(changed.find(named), named.size(), "\"file\": \"" + file + "\"");
     WriteTextAtomically(dir / "manifest.json", changed);

@@ -199,11 +199,12 @@ TEST_F(TrainedSphereModel, SaveLoadRoundTripAndManifestChecks) {
   EXPECT_THAT([&] { ShapeModel::Load(dir / "missing"); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("no model manifest")));
   // A manifest of another version.
-  fs::copy(dir / "m", dir / "v2");
-  auto manifest = nlohmann::json::parse(ReadTextFile(dir / "v2" / "manifest.json"));
-  manifest["version"] = 2;
-  WriteTextAtomically(dir / "v2" / "manifest.json", manifest.dump());
-  EXPECT_THAT([&] { ShapeModel::Load(dir / "v2"); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("version 2")));
+  fs::copy(dir / "m", dir / "v3");
+  auto manifest = nlohmann::json::parse(ReadTextFile(dir / "v3" / "manifest.json"));
+  manifest["version"] = 3;
+  WriteTextAtomically(dir / "v3" / "manifest.json", manifest.dump());
+  EXPECT_THAT([&] { ShapeModel::Load(dir / "v3"); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("version 3, this build reads version 2")));
   // An architecture that does not match the tensors.
   fs::copy(dir / "m", dir / "arch");
   manifest = nlohmann::json::parse(ReadTextFile(dir / "arch" / "manifest.json"));
@@ -213,13 +214,13 @@ TEST_F(TrainedSphereModel, SaveLoadRoundTripAndManifestChecks) {
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("has shape")));
   // Weights changed after the manifest was written.
   fs::copy(dir / "m", dir / "tampered");
-  { std::ofstream(dir / "tampered" / "weights.pt", std::ios::app | std::ios::binary) << 'x'; }
+  { std::ofstream(dir / "tampered" / "weights.safetensors", std::ios::app | std::ios::binary) << 'x'; }
   EXPECT_THAT([&] { ShapeModel::Load(dir / "tampered"); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("sha256")));
   // A weights file out of the model's folder is refused unread (Load used to hash /dev/zero forever).
   fs::copy(dir / "m", dir / "outside");
   manifest = nlohmann::json::parse(ReadTextFile(dir / "outside" / "manifest.json"));
-  for (const char* file : {"/dev/zero", "../m/weights.pt", "sub/weights.pt", "..", ""}) {
+  for (const char* file : {"/dev/zero", "../m/weights.safetensors", "sub/weights.safetensors", "..", ""}) {
     manifest["weights"]["file"] = file;
     WriteTextAtomically(dir / "outside" / "manifest.json", manifest.dump());
     EXPECT_THAT([&] { ShapeModel::Load(dir / "outside"); },

@@ -12,5 +12,6 @@ gcasp_add_library(
     logging.cc
     progress.cc
     resources.cc
+    tensor_file.cc
   PUBLIC_DEPS Eigen3::Eigen opencv_core glog::glog
-  PRIVATE_DEPS opencv_imgcodecs OpenSSL::Crypto)
+  PRIVATE_DEPS opencv_imgcodecs OpenSSL::Crypto nlohmann_json::nlohmann_json)

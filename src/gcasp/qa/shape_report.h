@@ -15,7 +15,7 @@
 namespace gcasp {
 
 struct ShapeReportOptions {
-  // The model folder (manifest.json, weights.pt).
+  // The model folder (manifest.json, weights.safetensors).
   std::filesystem::path model_dir;
   // The shape library it was trained on (ground-truth meshes).
   std::filesystem::path library_dir;

@@ -10,6 +10,7 @@ gcasp_add_library(
     segmentation_manifest.cc
     segmentation_model.cc
     segment_training.cc
+    model_upgrade.cc
   PUBLIC_DEPS gcasp::core Eigen3::Eigen
   # shape: libtorch's thread count (torch_threads.h).
   PRIVATE_DEPS gcasp::shape

@@ -10,6 +10,16 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The models root that holds the folder `dir`, for the upgrade's hint.
+std::string ParentOf(const fs::path& dir) {
+  const fs::path parent = (dir / "manifest.json").lexically_normal().parent_path().parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+}  // namespace
+
 const char* Name(SegmentationKind kind) { return kind == SegmentationKind::kPointNet ? "pointnet" : "edgeconv"; }
 
 SegmentationKind ParseSegmentationKind(const std::string& name) {
@@ -39,8 +49,13 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
     if (manifest.at("format").get<std::string>() != kSegmentationManifestFormat) {
       fail("format is not " + std::string(kSegmentationManifestFormat));
     }
-    if (JsonInteger<int>(manifest, "version", "") != kSegmentationManifestVersion) {
-      fail("version is not " + std::to_string(kSegmentationManifestVersion));
+    const int version = JsonInteger<int>(manifest, "version", "");
+    if (version == 1) {
+      fail("version 1 (libtorch weights): `gcasp model upgrade --models " + ParentOf(dir) +
+           "` converts it to version " + std::to_string(kSegmentationManifestVersion));
+    }
+    if (version != kSegmentationManifestVersion) {
+      fail("version " + std::to_string(version) + ", this build reads version " + std::to_string(kSegmentationManifestVersion));
     }
     const auto& a = manifest.at("architecture");
     architecture.kind = ParseSegmentationKind(a.at("kind").get<std::string>());

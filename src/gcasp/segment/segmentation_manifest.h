@@ -10,8 +10,9 @@
 namespace gcasp {
 
 inline constexpr const char* kSegmentationManifestFormat = "gcasp-segmentation-model";
-inline constexpr int kSegmentationManifestVersion = 1;
-inline constexpr const char* kSegmentationWeightsFile = "weights.pt";
+// Version 2: the weights in a safetensors file (version 1: a libtorch archive; `gcasp model upgrade` converts).
+inline constexpr int kSegmentationManifestVersion = 2;
+inline constexpr const char* kSegmentationWeightsFile = "weights.safetensors";
 
 struct SegmentationManifest {
   SegmentationArchitecture architecture;  // checked

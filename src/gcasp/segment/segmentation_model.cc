@@ -11,7 +11,6 @@
 #include "gcasp/segment/segment_networks.h"
 #include "gcasp/segment/segmentation_manifest.h"
 #include "gcasp/shape/torch_threads.h"
-#include "gcasp/shape/training_checkpoint.h"
 #include "gcasp/shape/weights_file.h"
 
 namespace gcasp {
@@ -150,6 +149,12 @@ std::vector<std::pair<std::string, torch::Tensor>> SegmenterTensors(const PartSe
   return tensors;
 }
 
+std::vector<std::pair<std::string, torch::Tensor>> SegmenterWeights(const PartSegmenter& network) {
+  std::vector<std::pair<std::string, torch::Tensor>> tensors = SegmenterTensors(network);
+  std::erase_if(tensors, [](const auto& named) { return named.second.scalar_type() != torch::kFloat32; });
+  return tensors;
+}
+
 namespace {
 
 nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
@@ -165,9 +170,7 @@ nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
 void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& provenance) const {
   fs::create_directories(dir);
   const fs::path weights = dir / kSegmentationWeightsFile;
-  torch::serialize::OutputArchive archive;
-  for (const auto& [name, tensor] : SegmenterTensors(impl_->network)) archive.write(name, tensor.detach());
-  SaveArchiveAtomically(weights, archive);
+  SaveWeights(weights, SegmenterWeights(impl_->network));
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : provenance.metrics) metrics[name] = value;
   nlohmann::json shape_models = nlohmann::json::object();
@@ -200,7 +203,7 @@ SegmentationModel SegmentationModel::Load(const fs::path& dir) {
   impl->provenance = std::move(manifest.provenance);
   impl->provenance.weights_sha256 = sha256;
   impl->network = PartSegmenter(impl->architecture);
-  LoadWeightsFile(weights, sha256, SegmenterTensors(impl->network));
+  LoadWeightsFile(weights, sha256, SegmenterWeights(impl->network));
   impl->network->eval();
   return SegmentationModel(std::move(impl));
 }

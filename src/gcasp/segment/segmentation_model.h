@@ -91,7 +91,8 @@ class SegmentationModel {
   // another format or version, the weights' sha256 differs from the
   // manifest's, or a tensor's shape does not match the architecture.
   static SegmentationModel Load(const std::filesystem::path& dir);
-  // Writes <dir>/weights.pt and <dir>/manifest.json, each atomically.
+  // Writes <dir>/weights.safetensors and <dir>/manifest.json, each
+  // atomically.
   void Save(const std::filesystem::path& dir, const SegmentationProvenance& provenance) const;
 
   const SegmentationArchitecture& architecture() const;

@@ -10,6 +10,16 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The models root that holds the folder `dir`, for the upgrade's hint.
+std::string ParentOf(const fs::path& dir) {
+  const fs::path parent = (dir / "manifest.json").lexically_normal().parent_path().parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+}  // namespace
+
 void ShapeModelArchitecture::Check() const {
   if (latent_dim < 1) throw std::invalid_argument("ShapeModelArchitecture.latent_dim must be >= 1");
   if (num_spheres != 64 && num_spheres != 128 && num_spheres != 256 && num_spheres != 512) {
@@ -34,9 +44,12 @@ ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
       fail("format is not " + std::string(kShapeModelManifestFormat));
     }
     const int version = JsonInteger<int>(manifest, "version", "");
+    if (version == 1) {
+      fail("version 1 (libtorch weights): `gcasp model upgrade --models " + ParentOf(dir) +
+           "` converts it to version " + std::to_string(kShapeModelManifestVersion));
+    }
     if (version != kShapeModelManifestVersion) {
-      fail("version " + std::to_string(version) + ", this build reads version " +
-           std::to_string(kShapeModelManifestVersion));
+      fail("version " + std::to_string(version) + ", this build reads version " + std::to_string(kShapeModelManifestVersion));
     }
     const auto name = manifest.at("category").get<std::string>();
     const auto parsed = CategoryFromName(name);

@@ -12,8 +12,9 @@
 namespace gcasp {
 
 inline constexpr const char* kShapeModelManifestFormat = "gcasp-shape-model";
-inline constexpr int kShapeModelManifestVersion = 1;
-inline constexpr const char* kShapeModelWeightsFile = "weights.pt";
+// Version 2: the weights in a safetensors file (version 1: a libtorch archive; `gcasp model upgrade` converts).
+inline constexpr int kShapeModelManifestVersion = 2;
+inline constexpr const char* kShapeModelWeightsFile = "weights.safetensors";
 
 struct ShapeModelManifest {
   Category category = Category::kBottle;

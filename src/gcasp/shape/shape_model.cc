@@ -16,7 +16,6 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/shape/networks.h"
 #include "gcasp/shape/shape_manifest.h"
-#include "gcasp/shape/training_checkpoint.h"
 #include "gcasp/shape/weights_file.h"
 
 namespace gcasp {
@@ -433,9 +432,7 @@ nlohmann::json ArchitectureJson(const ShapeModelArchitecture& a) {
 
 void ShapeModel::Save(const fs::path& dir, const ShapeModelProvenance& provenance) const {
   const fs::path weights = dir / kShapeModelWeightsFile;
-  torch::serialize::OutputArchive archive;
-  for (const auto& [name, tensor] : impl_->NamedTensors()) archive.write(name, tensor.detach());
-  SaveArchiveAtomically(weights, archive);
+  SaveWeights(weights, impl_->NamedTensors());
   nlohmann::json losses = nlohmann::json::object();
   for (const auto& [name, value] : provenance.final_losses) losses[name] = value;
   const nlohmann::json manifest = {

@@ -78,8 +78,8 @@ class ShapeModel {
   // another format version, the weights' sha256 differs from the manifest's,
   // or a tensor's shape does not match the manifest's architecture.
   static ShapeModel Load(const std::filesystem::path& dir);
-  // Writes <dir>/weights.pt and <dir>/manifest.json (with the weights'
-  // sha256), each atomically.
+  // Writes <dir>/weights.safetensors and <dir>/manifest.json (with the
+  // weights' sha256), each atomically.
   void Save(const std::filesystem::path& dir, const ShapeModelProvenance& provenance) const;
 
   Category category() const;
