@@ -218,11 +218,17 @@ int TorchDefaultThreads() {
   return threads;
 }
 
+// Through OpenMP, not at::set_num_threads: libtorch's OpenMP backend takes its intra-op count from the calling
+// thread's OpenMP setting (checked below), while at::set_num_threads also rebuilds libtorch's pthreadpool (whose
+// new threads spin for a while) and clears its oneDNN kernel cache. Measured: the two g_f derivative passes after
+// each segmentation took 3-7 ms instead of 2.2 ms.
 ScopedTorchThreads::ScopedTorchThreads(int threads) : before_(at::get_num_threads()) {
-  at::set_num_threads(threads > 0 ? threads : TorchDefaultThreads());
+  const int wanted = threads > 0 ? threads : TorchDefaultThreads();
+  omp_set_num_threads(wanted);
+  CHECK_EQ(at::get_num_threads(), wanted) << "libtorch does not take its thread count from OpenMP";
 }
 
-ScopedTorchThreads::~ScopedTorchThreads() { at::set_num_threads(before_); }
+ScopedTorchThreads::~ScopedTorchThreads() { omp_set_num_threads(before_); }
 
 void UseAllCoresForTorch() {
   static std::once_flag once;
@@ -280,14 +286,19 @@ Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& poi
   // The last block is padded to a multiple of kPad points, so that oneDNN
   // meets few distinct shapes (it caches its kernels per shape). Measured
   // on `gcasp bench mesh`-like runs (mug): g_f's share ~9 % faster than one
-  // multi-threaded batch; blocks of 128 and 512 no better than 256.
+  // multi-threaded batch; blocks of 128 and 512 no better than 256. Fewer
+  // points than a block per thread (the refinements' few hundred) are split
+  // evenly among the threads instead: one round of equal blocks.
   constexpr Eigen::Index kBlock = 256, kPad = 32;
   const Eigen::Index n = points.cols();
+  const Eigen::Index threads = std::max(1, omp_get_max_threads());
+  const Eigen::Index block_size =
+      n >= threads * kBlock ? kBlock : std::max<Eigen::Index>(kPad, ((n + threads - 1) / threads + kPad - 1) / kPad * kPad);
   Eigen::VectorXf result(n);
   const torch::Tensor z_tensor = ToTensor(z);
   auto run_block = [&](Eigen::Index block) {
     torch::InferenceMode inference;  // thread-local
-    const Eigen::Index begin = block * kBlock, count = std::min(kBlock, n - begin);
+    const Eigen::Index begin = block * block_size, count = std::min(block_size, n - begin);
     // The block in network units, padded with zeros; the tensor views it.
     Eigen::Matrix3Xf padded = Eigen::Matrix3Xf::Zero(3, (count + kPad - 1) / kPad * kPad);
     padded.leftCols(count) = points.middleCols(begin, count) * kNetworkFromNocs;
@@ -295,7 +306,7 @@ Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& poi
     const torch::Tensor distances = impl_->fine->Infer(z_tensor, x);
     std::copy_n(distances.contiguous().data_ptr<float>(), count, result.data() + begin);
   };
-  const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
+  const Eigen::Index blocks = (n + block_size - 1) / block_size;
   if (blocks == 1) {
     run_block(0);  // not through an OpenMP region: libtorch keeps its threads
   } else {
