@@ -93,20 +93,30 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     j.refine_pose = false;
     add_joint("_refine_shape", j);
     // The cost's two knobs: points through g_f's derivatives, and steps.
-    for (const int points : {200, 250}) {
+    for (const int points : {200, 250, 400, 500}) {
       j = joint;
       j.max_points = points;
       add_joint("_refine_joint_" + std::to_string(points) + "_points", j);
     }
+    for (const int steps : {4, 8}) {
+      j = joint;
+      j.max_iterations = steps;
+      add_joint("_refine_joint_" + std::to_string(steps) + "_steps", j);
+    }
+    // Free space: all 300 samples in the cube (none on the points' rays); four times the cube's samples; a margin
+    // of 5 mm in front of the depth instead of 10 (with the rays' samples from there on).
     j = joint;
-    j.max_iterations = 8;
-    add_joint("_refine_joint_8_steps", j);
-    // Free space on the observed points' rays as well (150 more, or half of the 300).
+    j.free_space_samples += j.free_space_ray_samples;
+    j.free_space_ray_samples = 0;
+    add_joint("_refine_joint_no_rays", j);
     j = joint;
-    j.free_space_ray_samples = 150;
-    add_joint("_refine_joint_rays_150", j);
-    j.free_space_samples = 150;
-    add_joint("_refine_joint_rays_half", j);
+    j.free_space_samples *= 4;
+    add_joint("_refine_joint_cube_x4", j);
+    j = joint;
+    j.free_space_margin_m = 0.005;
+    add_joint("_refine_joint_margin_5mm", j);
+    j.free_space_samples *= 4;
+    add_joint("_refine_joint_margin_5mm_cube_x4", j);
   }
   return v;
 }
