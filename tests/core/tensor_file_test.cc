@@ -78,8 +78,7 @@ TEST_F(TensorFileTest, WhatIsWrittenReadsBackBitForBit) {
   EXPECT_EQ(header_size % 8, 0u);
   EXPECT_EQ(bytes.size(), 8 + header_size + (6 + 3 + 1) * sizeof(float));
   EXPECT_EQ(bytes[8], '{');
-  EXPECT_THAT(bytes.substr(8, header_size),
-              HasSubstr(R"("w":{"data_offsets":[0,24],"dtype":"F32","shape":[2,3]})"));
+  EXPECT_THAT(bytes.substr(8, header_size), HasSubstr(R"("w":{"data_offsets":[0,24],"dtype":"F32","shape":[2,3]})"));
 }
 
 // A file as other writers lay it out (the format's README): the header's keys in another order than the tensors'
@@ -87,8 +86,8 @@ TEST_F(TensorFileTest, WhatIsWrittenReadsBackBitForBit) {
 TEST_F(TensorFileTest, ReadsTheFormatsLayoutInAnyKeyOrder) {
   const std::string header =
       R"({"b":{"dtype":"F32","shape":[1],"data_offsets":[16,20]},"w":{"dtype":"F32","shape":[2,2],"data_offsets":[0,16]}})";
-  const fs::path path = Write("other.safetensors", header + std::string((8 - header.size() % 8) % 8, ' '),
-                              Floats({1, 2, 3, 4, 0.5f}));
+  const fs::path path =
+      Write("other.safetensors", header + std::string((8 - header.size() % 8) % 8, ' '), Floats({1, 2, 3, 4, 0.5f}));
   const TensorFile read = ReadTensorFile(path);
   ASSERT_EQ(read.tensors.size(), 2u);
   EXPECT_EQ(read.tensors[0].name, "w");  // in the order of their bytes
@@ -126,9 +125,9 @@ TEST_F(TensorFileTest, EachRuleBrokenIsNamed) {
   EXPECT_EQ(ErrorOf(Write("past", R"({"w":{"dtype":"F32","shape":[4],"data_offsets":[0,16]}})", Floats({1, 2}))),
             "tensor 'w': data_offsets [0,16] outside the data's 8 bytes");
   EXPECT_EQ(ErrorOf(Write("gap", "{" + w + "}", Floats({1, 2, 3}))), "the tensors cover 8 of the data's 12 bytes");
-  EXPECT_EQ(ErrorOf(Write("overlap", "{" + w + R"(,"v":{"dtype":"F32","shape":[1],"data_offsets":[4,8]}})",
-                          Floats({1, 2}))),
-            "tensor 'v' starts at byte 4 of the data, not at 8 (a gap or an overlap)");
+  EXPECT_EQ(
+      ErrorOf(Write("overlap", "{" + w + R"(,"v":{"dtype":"F32","shape":[1],"data_offsets":[4,8]}})", Floats({1, 2}))),
+      "tensor 'v' starts at byte 4 of the data, not at 8 (a gap or an overlap)");
   EXPECT_EQ(ErrorOf(Write("meta", "{" + w + R"(,"__metadata__":{"epochs":3}})", Floats({1, 2}))),
             "__metadata__ 'epochs' is not a string");
   EXPECT_EQ(ErrorOf(Write("nan", "{" + w + "}", Floats({1, std::nanf("")}))), "tensor 'w' holds nan at index 1");

@@ -66,8 +66,8 @@ TEST(ModelUpgrade, Version1FoldersBecomeVersion2WithTheSameTensors) {
   const std::string old_shape_sha = MakeVersion1(root / "shape" / "bottle");
   const std::string old_seg_sha = MakeVersion1(root / "segment", {{"bottle", old_shape_sha}});
   EXPECT_THAT([&] { ShapeModel::Load(root / "shape" / "bottle"); },
-              ::testing::ThrowsMessage<std::runtime_error>(
-                  HasSubstr("version 1 (libtorch weights): `gcasp model upgrade --models " + (root / "shape").string())));
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr(
+                  "version 1 (libtorch weights): `gcasp model upgrade --models " + (root / "shape").string())));
 
   const ModelUpgradeSummary summary = UpgradeModelFolders(root);
   ASSERT_EQ(summary.upgraded.size(), 2u);
@@ -103,8 +103,8 @@ TEST(ModelUpgrade, AnArchiveThatIsNotTheManifestsIsRefusedAndLeftAsItWas) {
   { std::ofstream(root / "can" / "weights.pt", std::ios::app | std::ios::binary) << 'x'; }
   const std::string before = ReadTextFile(root / "can" / "manifest.json");
   EXPECT_THAT([&] { UpgradeModelFolders(root); },
-              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr((root / "can" / "weights.pt").string() +
-                                                                     ": sha256 differs from the manifest's")));
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  HasSubstr((root / "can" / "weights.pt").string() + ": sha256 differs from the manifest's")));
   EXPECT_EQ(ReadTextFile(root / "can" / "manifest.json"), before);
   EXPECT_FALSE(fs::exists(root / "can" / "weights.safetensors"));
   WriteTextAtomically(root / "other" / "manifest.json", R"({"format": "something-else"})");

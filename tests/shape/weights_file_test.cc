@@ -79,8 +79,9 @@ TEST_F(WeightsFileTest, ConvertsALibtorchArchive) {
   ReadWeights(dir_ / "weights.safetensors", read);
   for (size_t i = 0; i < 2; ++i) EXPECT_TRUE(torch::equal(read[i].second, tensors[i].second)) << tensors[i].first;
   // Not an archive (a file the old reader's fuzzing found libtorch to throw torch::jit::ErrorReport on, too).
-  for (const fs::path bad : {fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/weights/regression-torchscript-error-report",
-                             dir_ / "weights.safetensors"}) {
+  for (const fs::path bad :
+       {fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/weights/regression-torchscript-error-report",
+        dir_ / "weights.safetensors"}) {
     try {
       ConvertLibtorchWeights(bad, dir_ / "out.safetensors");
       ADD_FAILURE() << bad;

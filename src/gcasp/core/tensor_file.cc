@@ -89,8 +89,7 @@ TensorEntry ParseEntry(const fs::path& path, const std::string& name, const nloh
   result.begin = Unsigned(path, offsets[0], where + ": data_offsets[0]");
   result.end = Unsigned(path, offsets[1], where + ": data_offsets[1]");
   if (result.begin > result.end || result.end > buffer) {
-    Fail(path, where + ": data_offsets " + offsets.dump() + " outside the data's " + std::to_string(buffer) +
-                   " bytes");
+    Fail(path, where + ": data_offsets " + offsets.dump() + " outside the data's " + std::to_string(buffer) + " bytes");
   }
   if (result.end - result.begin != count * sizeof(float)) {
     Fail(path, where + ": data_offsets " + offsets.dump() + " do not hold the " + std::to_string(count) +
@@ -151,8 +150,8 @@ TensorFile ReadTensorFile(const fs::path& path) {
     Fail(path, "shorter than a safetensors file's 8-byte header size");
   }
   if (header_size > kMaxHeaderBytes || header_size > file_size - sizeof(header_size)) {
-    Fail(path, "safetensors header of " + std::to_string(header_size) + " bytes in a file of " +
-                   std::to_string(file_size));
+    Fail(path,
+         "safetensors header of " + std::to_string(header_size) + " bytes in a file of " + std::to_string(file_size));
   }
   std::string header_text(header_size, '\0');
   if (!in.read(header_text.data(), static_cast<std::streamsize>(header_size))) Fail(path, "cannot read its header");
@@ -169,7 +168,8 @@ TensorFile ReadTensorFile(const fs::path& path) {
     if (!in.read(reinterpret_cast<char*>(tensor.values.data()), static_cast<std::streamsize>(e.end - e.begin))) {
       Fail(path, "truncated in tensor '" + e.name + "'");
     }
-    const auto bad = std::find_if(tensor.values.begin(), tensor.values.end(), [](float v) { return !std::isfinite(v); });
+    const auto bad =
+        std::find_if(tensor.values.begin(), tensor.values.end(), [](float v) { return !std::isfinite(v); });
     if (bad != tensor.values.end()) {
       Fail(path, "tensor '" + e.name + "' holds " + std::to_string(*bad) + " at index " +
                      std::to_string(bad - tensor.values.begin()));

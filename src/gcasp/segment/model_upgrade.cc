@@ -23,9 +23,11 @@ struct Folder {
   fs::path dir;
   nlohmann::json manifest;
   bool segmentation = false;
+  fs::path archive;  // the version-1 weights, once Convert has read the manifest
 };
 
-// The model folders of `root` (itself, its subfolders and theirs), shape models first (the segmentation network's upgrade needs theirs).
+// The model folders of `root` (itself, its subfolders and theirs), shape models first (the segmentation network's
+// upgrade needs theirs).
 std::vector<Folder> FindFolders(const fs::path& root) {
   if (!fs::is_directory(root)) throw std::runtime_error(root.string() + ": not a folder of models");
   std::vector<fs::path> dirs;
@@ -38,9 +40,9 @@ std::vector<Folder> FindFolders(const fs::path& root) {
   std::vector<Folder> folders;
   for (const fs::path& dir : dirs) {
     const fs::path path = dir / "manifest.json";
-    Folder folder{dir, ReadJsonFile(path), false};
-    const nlohmann::json format = folder.manifest.is_object() ? folder.manifest.value("format", nlohmann::json())
-                                                              : nlohmann::json();
+    Folder folder{dir, ReadJsonFile(path), false, {}};
+    const nlohmann::json format =
+        folder.manifest.is_object() ? folder.manifest.value("format", nlohmann::json()) : nlohmann::json();
     if (format == kSegmentationManifestFormat) {
       folder.segmentation = true;
     } else if (format != kShapeModelManifestFormat) {
@@ -59,13 +61,13 @@ ModelUpgrade Convert(Folder& folder, const std::map<std::string, std::string>& s
   nlohmann::json& manifest = folder.manifest;
   try {
     const std::string file = manifest.at("weights").at("file").get<std::string>();
-    const fs::path archive = folder.dir / fs::path(file).filename();
+    folder.archive = folder.dir / fs::path(file).filename();
     ModelUpgrade upgrade{folder.dir, manifest.at("weights").at("sha256").get<std::string>(), ""};
-    if (Sha256OfFile(archive) != upgrade.old_sha256) {
-      throw std::runtime_error(archive.string() + ": sha256 differs from the manifest's " + upgrade.old_sha256);
+    if (Sha256OfFile(folder.archive) != upgrade.old_sha256) {
+      throw std::runtime_error(folder.archive.string() + ": sha256 differs from the manifest's " + upgrade.old_sha256);
     }
     const char* weights_file = folder.segmentation ? kSegmentationWeightsFile : kShapeModelWeightsFile;
-    ConvertLibtorchWeights(archive, folder.dir / weights_file);
+    ConvertLibtorchWeights(folder.archive, folder.dir / weights_file);
     upgrade.new_sha256 = Sha256OfFile(folder.dir / weights_file);
     manifest["version"] = folder.segmentation ? kSegmentationManifestVersion : kShapeModelManifestVersion;
     manifest["weights"] = {
@@ -88,7 +90,7 @@ ModelUpgrade Convert(Folder& folder, const std::map<std::string, std::string>& s
 
 // Loads the upgraded folder as the commands do; puts the old manifest back and removes the new weights when that
 // fails, removes the archive when it does not.
-void CheckOrRollBack(const Folder& folder, const std::string& old_manifest_text, const fs::path& archive) {
+void CheckOrRollBack(const Folder& folder, const std::string& old_manifest_text) {
   const fs::path manifest_path = folder.dir / "manifest.json";
   WriteTextAtomically(manifest_path, folder.manifest.dump(2) + "\n");
   try {
@@ -102,7 +104,7 @@ void CheckOrRollBack(const Folder& folder, const std::string& old_manifest_text,
     fs::remove(folder.dir / (folder.segmentation ? kSegmentationWeightsFile : kShapeModelWeightsFile));
     throw;
   }
-  fs::remove(archive);
+  fs::remove(folder.archive);
 }
 
 }  // namespace
@@ -112,20 +114,21 @@ ModelUpgradeSummary UpgradeModelFolders(const fs::path& models_root) {
   ModelUpgradeSummary summary;
   std::map<std::string, std::string> shape_sha_after;  // a converted shape model's sha256: before → after
   for (Folder& folder : folders) {
-    const nlohmann::json& weights = folder.manifest.value("weights", nlohmann::json::object());
-    if (!folder.segmentation && weights.is_object() && weights.contains("converted_from_sha256")) {
-      shape_sha_after[weights.value("converted_from_sha256", "")] = weights.value("sha256", "");
+    const nlohmann::json weights = folder.manifest.value("weights", nlohmann::json::object());
+    const nlohmann::json before =
+        weights.is_object() ? weights.value("converted_from_sha256", nlohmann::json()) : nlohmann::json();
+    if (!folder.segmentation && before.is_string() && weights.value("sha256", nlohmann::json()).is_string()) {
+      shape_sha_after[before.get<std::string>()] = weights.at("sha256").get<std::string>();
     }
     if (folder.manifest.value("version", nlohmann::json()) != 1) {
       summary.current.push_back(folder.dir);
       continue;
     }
     const std::string old_manifest_text = ReadTextFile(folder.dir / "manifest.json");
-    const fs::path archive = folder.dir / fs::path(weights.value("file", "")).filename();
     ModelUpgrade upgrade = Convert(folder, shape_sha_after);
-    CheckOrRollBack(folder, old_manifest_text, archive);
+    CheckOrRollBack(folder, old_manifest_text);
     if (!folder.segmentation) shape_sha_after[upgrade.old_sha256] = upgrade.new_sha256;
-    LOG(INFO) << "model upgrade: " << folder.dir.string() << ": " << archive.filename().string() << " (sha256 "
+    LOG(INFO) << "model upgrade: " << folder.dir.string() << ": " << folder.archive.filename().string() << " (sha256 "
               << upgrade.old_sha256 << ") -> " << upgrade.new_sha256;
     summary.upgraded.push_back(std::move(upgrade));
   }

@@ -21,8 +21,8 @@ struct ModelUpgradeSummary {
 };
 
 // Upgrades every model folder of `models_root` (the folders with a manifest.json: `models_root` itself, its
-// subfolders and theirs, as assets/models/shape/<category> and assets/models/segment) whose manifest is version 1. Per folder:
-// the archive's sha256 is checked against the manifest's, its tensors are written as weights.safetensors, the
+// subfolders and theirs, as assets/models/shape/<category> and assets/models/segment) whose manifest is version 1. Per
+// folder: the archive's sha256 is checked against the manifest's, its tensors are written as weights.safetensors, the
 // manifest gets version 2, the new file and sha256, `weights.converted_from_sha256` and a sentence in its notes;
 // the model is then loaded as every command loads it, and only then the archive removed (when loading fails, the
 // old manifest is put back and the error thrown). The segmentation network's `shape_models_sha256` follows the

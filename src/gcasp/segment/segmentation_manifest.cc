@@ -55,7 +55,8 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
            "` converts it to version " + std::to_string(kSegmentationManifestVersion));
     }
     if (version != kSegmentationManifestVersion) {
-      fail("version " + std::to_string(version) + ", this build reads version " + std::to_string(kSegmentationManifestVersion));
+      fail("version " + std::to_string(version) + ", this build reads version " +
+           std::to_string(kSegmentationManifestVersion));
     }
     const auto& a = manifest.at("architecture");
     architecture.kind = ParseSegmentationKind(a.at("kind").get<std::string>());

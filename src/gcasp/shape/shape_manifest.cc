@@ -49,7 +49,8 @@ ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
            "` converts it to version " + std::to_string(kShapeModelManifestVersion));
     }
     if (version != kShapeModelManifestVersion) {
-      fail("version " + std::to_string(version) + ", this build reads version " + std::to_string(kShapeModelManifestVersion));
+      fail("version " + std::to_string(version) + ", this build reads version " +
+           std::to_string(kShapeModelManifestVersion));
     }
     const auto name = manifest.at("category").get<std::string>();
     const auto parsed = CategoryFromName(name);

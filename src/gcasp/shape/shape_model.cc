@@ -293,7 +293,8 @@ Eigen::VectorXf ShapeModel::Sdf(const LatentCode& z, const Eigen::Matrix3Xf& poi
   const Eigen::Index n = points.cols();
   const Eigen::Index threads = std::max(1, omp_get_max_threads());
   const Eigen::Index block_size =
-      n >= threads * kBlock ? kBlock : std::max<Eigen::Index>(kPad, ((n + threads - 1) / threads + kPad - 1) / kPad * kPad);
+      n >= threads * kBlock ? kBlock
+                            : std::max<Eigen::Index>(kPad, ((n + threads - 1) / threads + kPad - 1) / kPad * kPad);
   Eigen::VectorXf result(n);
   const torch::Tensor z_tensor = ToTensor(z);
   auto run_block = [&](Eigen::Index block) {
