@@ -1,7 +1,7 @@
 // Named float32 tensors in a safetensors file (https://github.com/huggingface/safetensors), the format of
 // gcasp's network weights. The reader parses nothing but an 8-byte size and a JSON header and copies bytes, so
 // a weights file is read without libtorch's archive importer (which runs a TorchScript parser over the file).
-// The format is Hugging Face's safetensors: its Python package reads these files.
+// The layout follows the format's specification (below).
 //
 // The layout: an unsigned little-endian 64-bit size N; N bytes of a JSON object mapping each tensor's name to
 // {"dtype": "F32", "shape": [...], "data_offsets": [begin, end]} (offsets into the byte buffer that follows),
