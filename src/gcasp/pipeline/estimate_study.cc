@@ -117,6 +117,14 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     add_joint("_refine_joint_margin_5mm", j);
     j.free_space_samples *= 4;
     add_joint("_refine_joint_margin_5mm_cube_x4", j);
+    // The estimate's translation and scale as measurements: looser, or none.
+    j = joint;
+    j.translation_prior_m *= 3;
+    j.log_scale_prior *= 3;
+    add_joint("_refine_joint_priors_x3", j);
+    j.translation_prior_m = 0;
+    j.log_scale_prior = 0;
+    add_joint("_refine_joint_no_pose_priors", j);
   }
   return v;
 }
