@@ -117,6 +117,12 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     add_joint("_refine_joint_margin_5mm", j);
     j.free_space_samples *= 4;
     add_joint("_refine_joint_margin_5mm_cube_x4", j);
+    // The prior on z: weaker, stronger.
+    for (const auto& [weight, name] : {std::pair{0.3, "0p3"}, {1.0, "1"}, {10.0, "10"}, {30.0, "30"}}) {
+      j = joint;
+      j.latent_prior_weight = weight;
+      add_joint(std::string("_refine_joint_latent_prior_") + name, j);
+    }
     // The estimate's translation and scale as measurements: looser, or none.
     j = joint;
     j.translation_prior_m *= 3;

@@ -90,7 +90,7 @@ struct ShapeRefineOptions {
   // z moves along this many of the prior's leading directions (0: all).
   int latent_components = 16;
   // Weight of the prior on z's whitened coordinates; >= 0.
-  double latent_prior_weight = 10.0;
+  double latent_prior_weight = 3.0;
   // The estimate's translation and log scale as measurements with these
   // standard deviations (metres; 0: no prior); >= 0.
   double translation_prior_m = 0.01;
