@@ -220,8 +220,8 @@ int TorchDefaultThreads() {
 
 // Through OpenMP, not at::set_num_threads: libtorch's OpenMP backend takes its intra-op count from the calling
 // thread's OpenMP setting (checked below), while at::set_num_threads also rebuilds libtorch's pthreadpool (whose
-// new threads spin for a while) and clears its oneDNN kernel cache. Measured: the two g_f derivative passes after
-// each segmentation took 3-7 ms instead of 2.2 ms.
+// new threads spin for a while) and clears its oneDNN kernel cache, which made the g_f passes after every
+// segmentation (one thread and back, per object) several times slower.
 ScopedTorchThreads::ScopedTorchThreads(int threads) : before_(at::get_num_threads()) {
   const int wanted = threads > 0 ? threads : TorchDefaultThreads();
   omp_set_num_threads(wanted);

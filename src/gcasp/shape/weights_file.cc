@@ -46,7 +46,7 @@ void ReadWeights(const fs::path& weights, const NamedTensors& tensors) {
       throw std::runtime_error(weights.string() + ": tensor '" + name + "' has shape " + ShapeText(s.shape) +
                                ", the manifest's architecture needs " + ShapeText(tensor.sizes().vec()));
     }
-    tensor.copy_(torch::from_blob(s.values.data(), tensor.sizes(), torch::kFloat32));
+    if (!s.values.empty()) tensor.copy_(torch::from_blob(s.values.data(), tensor.sizes(), torch::kFloat32));
     stored.erase(it);
   }
   if (!stored.empty()) {
@@ -63,7 +63,7 @@ void SaveWeights(const fs::path& weights, const NamedTensors& tensors) {
     s.name = name;
     s.shape = values.sizes().vec();
     s.values.resize(values.numel());
-    std::memcpy(s.values.data(), values.data_ptr<float>(), s.values.size() * sizeof(float));
+    if (!s.values.empty()) std::memcpy(s.values.data(), values.data_ptr<float>(), s.values.size() * sizeof(float));
   }
   WriteTensorFileAtomically(weights, file);
 }
