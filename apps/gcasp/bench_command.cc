@@ -339,6 +339,7 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
   options.output_dir = dir / "out";
   options.models_root = models;
   options.segmentation_model = segmentation;
+  options.pipeline.refine = RefineMode::kJoint;  // `gcasp reconstruct`'s default
   PipelineModels networks(models, segmentation);
   for (const CategoryInfo& c : AllCategories()) networks.Shape(c.category);
   networks.Segmentation();
@@ -360,7 +361,7 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
     std::map<std::string, double> sum;
     for (const ObjectReconstruction& o : r.objects.objects) {
       sum["observe"] += o.observe_ms, sum["segment"] += o.segment_ms, sum["shape"] += o.shape_ms;
-      sum["pose"] += o.pose_ms, sum["mesh"] += o.mesh_ms;
+      sum["pose"] += o.pose_ms, sum["refine"] += o.refine_ms, sum["mesh"] += o.mesh_ms;
     }
     for (const auto& [stage, ms] : sum) stages[stage].push_back(ms);
     objects += static_cast<int>(r.objects.objects.size());
@@ -375,7 +376,8 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
           {"median_stage_ms", breakdown},
           {"goal_ms", 500},
           {"torch_threads", TorchDefaultThreads()},
-          {"note", "per frame, files written (scene.glb, scene.ply, objects/*.ply, overlay, residual, result.json)"}});
+          {"note", "per frame, --refine joint, files written (scene.glb, scene.ply, objects/*.ply, overlay, residual, "
+                   "result.json)"}});
   std::filesystem::remove_all(dir);
 }
 
