@@ -86,10 +86,12 @@ void ExpectSameMesh(const TriangleMesh& read, const TriangleMesh& original, doub
   EXPECT_NEAR(read.SignedVolume(), original.SignedVolume(), 1e-5 * std::abs(original.SignedVolume()));
 }
 
-// A file of the mesh fuzzer's corpus (tests/fuzz/corpus/mesh), as bytes.
-std::string CorpusInput(const std::string& name) {
+// Writes the file of the mesh fuzzer's corpus (tests/fuzz/corpus/mesh) `name` as `path`, without its first byte
+// (the fuzzer's choice of extension).
+void WriteCorpusInput(const std::string& name, const fs::path& path) {
   std::ifstream in(fs::path(GCASP_SOURCE_DIR) / "tests/fuzz/corpus/mesh" / name, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  WriteBytes(path, bytes.substr(1));
 }
 
 template <typename F>
@@ -344,9 +346,8 @@ TEST_F(MeshIo, PlyThatTripsAnAssimpAssertionThrowsNamingIt) {
 // scene that its post-processing reads out of bounds (SIGBUS). The header is now checked line by line against
 // the PLY grammar before assimp sees the file.
 TEST_F(MeshIo, PlyHeaderOutsideThePlyGrammarThrowsNamingTheLine) {
-  const std::string bytes = CorpusInput("regression-ply-bus-error-in-assimp");
   const fs::path path = dir_ / "bus_error.ply";
-  WriteBytes(path, bytes.substr(1));  // the fuzzer's first byte picks the extension
+  WriteCorpusInput("regression-ply-bus-error-in-assimp", path);
   EXPECT_EQ(ThrownMessage([&] { ReadMesh(path); }),
             path.string() + ": PLY header line 6: byte 0x01 is not printable ASCII");
   const std::string start = "ply\nformat ascii 1.0\n";
@@ -382,9 +383,8 @@ TEST_F(MeshIo, PlyHeaderOutsideThePlyGrammarThrowsNamingTheLine) {
 // Found by tests/fuzz/mesh_fuzzer in the same run, once the header was checked (oom-dc757a35..., kept in its
 // corpus): an ASCII PLY with a valid header and binary bytes in its body made assimp allocate 4.4 GB.
 TEST_F(MeshIo, AsciiPlyWithBinaryBytesInItsBodyThrowsNamingTheOffset) {
-  const std::string bytes = CorpusInput("regression-ply-ascii-body-4gb-allocation");
   const fs::path path = dir_ / "ascii_body.ply";
-  WriteBytes(path, bytes.substr(1));  // the fuzzer's first byte picks the extension
+  WriteCorpusInput("regression-ply-ascii-body-4gb-allocation", path);
   EXPECT_EQ(ThrownMessage([&] { ReadMesh(path); }),
             path.string() + ": ASCII PLY holds byte 0xff at offset 36 of its body");
 }

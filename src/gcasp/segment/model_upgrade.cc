@@ -21,6 +21,7 @@ namespace {
 
 struct Folder {
   fs::path dir;
+  std::string manifest_text;  // as read, put back if the upgrade fails
   nlohmann::json manifest;
   bool segmentation = false;
   fs::path archive;  // the version-1 weights, once Convert has read the manifest
@@ -40,7 +41,9 @@ std::vector<Folder> FindFolders(const fs::path& root) {
   std::vector<Folder> folders;
   for (const fs::path& dir : dirs) {
     const fs::path path = dir / "manifest.json";
-    Folder folder{dir, ReadJsonFile(path), false, {}};
+    std::string text = ReadTextFile(path);
+    nlohmann::json manifest = ParseJsonFile(path, text);
+    Folder folder{dir, std::move(text), std::move(manifest), false, {}};
     const nlohmann::json format =
         folder.manifest.is_object() ? folder.manifest.value("format", nlohmann::json()) : nlohmann::json();
     if (format == kSegmentationManifestFormat) {
@@ -90,7 +93,7 @@ ModelUpgrade Convert(Folder& folder, const std::map<std::string, std::string>& s
 
 // Loads the upgraded folder as the commands do; puts the old manifest back and removes the new weights when that
 // fails, removes the archive when it does not.
-void CheckOrRollBack(const Folder& folder, const std::string& old_manifest_text) {
+void CheckOrRollBack(const Folder& folder) {
   const fs::path manifest_path = folder.dir / "manifest.json";
   WriteTextAtomically(manifest_path, folder.manifest.dump(2) + "\n");
   try {
@@ -100,7 +103,7 @@ void CheckOrRollBack(const Folder& folder, const std::string& old_manifest_text)
       ShapeModel::Load(folder.dir);
     }
   } catch (const std::exception&) {
-    WriteTextAtomically(manifest_path, old_manifest_text);
+    WriteTextAtomically(manifest_path, folder.manifest_text);
     fs::remove(folder.dir / (folder.segmentation ? kSegmentationWeightsFile : kShapeModelWeightsFile));
     throw;
   }
@@ -124,9 +127,8 @@ ModelUpgradeSummary UpgradeModelFolders(const fs::path& models_root) {
       summary.current.push_back(folder.dir);
       continue;
     }
-    const std::string old_manifest_text = ReadTextFile(folder.dir / "manifest.json");
     ModelUpgrade upgrade = Convert(folder, shape_sha_after);
-    CheckOrRollBack(folder, old_manifest_text);
+    CheckOrRollBack(folder);
     if (!folder.segmentation) shape_sha_after[upgrade.old_sha256] = upgrade.new_sha256;
     LOG(INFO) << "model upgrade: " << folder.dir.string() << ": " << folder.archive.filename().string() << " (sha256 "
               << upgrade.old_sha256 << ") -> " << upgrade.new_sha256;

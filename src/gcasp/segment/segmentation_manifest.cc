@@ -6,19 +6,11 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/json_file.h"
 #include "gcasp/core/json_number.h"
+#include "gcasp/shape/shape_manifest.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
 
-namespace {
-
-// The models root that holds the folder `dir`, for the upgrade's hint.
-std::string ParentOf(const fs::path& dir) {
-  const fs::path parent = (dir / "manifest.json").lexically_normal().parent_path().parent_path();
-  return parent.empty() ? "." : parent.string();
-}
-
-}  // namespace
 
 const char* Name(SegmentationKind kind) { return kind == SegmentationKind::kPointNet ? "pointnet" : "edgeconv"; }
 
@@ -49,15 +41,7 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
     if (manifest.at("format").get<std::string>() != kSegmentationManifestFormat) {
       fail("format is not " + std::string(kSegmentationManifestFormat));
     }
-    const int version = JsonInteger<int>(manifest, "version", "");
-    if (version == 1) {
-      fail("version 1 (libtorch weights): `gcasp model upgrade --models " + ParentOf(dir) +
-           "` converts it to version " + std::to_string(kSegmentationManifestVersion));
-    }
-    if (version != kSegmentationManifestVersion) {
-      fail("version " + std::to_string(version) + ", this build reads version " +
-           std::to_string(kSegmentationManifestVersion));
-    }
+    CheckModelManifestVersion(dir, JsonInteger<int>(manifest, "version", ""), kSegmentationManifestVersion);
     const auto& a = manifest.at("architecture");
     architecture.kind = ParseSegmentationKind(a.at("kind").get<std::string>());
     architecture.num_points = JsonInteger<int>(a, "num_points", "architecture");

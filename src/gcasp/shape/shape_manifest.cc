@@ -10,15 +10,20 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
-namespace {
-
-// The models root that holds the folder `dir`, for the upgrade's hint.
-std::string ParentOf(const fs::path& dir) {
-  const fs::path parent = (dir / "manifest.json").lexically_normal().parent_path().parent_path();
-  return parent.empty() ? "." : parent.string();
+void CheckModelManifestVersion(const fs::path& dir, int version, int current) {
+  const fs::path manifest_path = dir / "manifest.json";
+  if (version == 1) {
+    // The models root that holds the folder: the command's argument.
+    const fs::path parent = manifest_path.lexically_normal().parent_path().parent_path();
+    throw std::runtime_error(manifest_path.string() + ": version 1 (libtorch weights): `gcasp model upgrade --models " +
+                             (parent.empty() ? "." : parent.string()) + "` converts it to version " +
+                             std::to_string(current));
+  }
+  if (version != current) {
+    throw std::runtime_error(manifest_path.string() + ": version " + std::to_string(version) +
+                             ", this build reads version " + std::to_string(current));
+  }
 }
-
-}  // namespace
 
 void ShapeModelArchitecture::Check() const {
   if (latent_dim < 1) throw std::invalid_argument("ShapeModelArchitecture.latent_dim must be >= 1");
@@ -43,15 +48,7 @@ ShapeModelManifest ReadShapeModelManifest(const fs::path& dir) {
     if (manifest.at("format").get<std::string>() != kShapeModelManifestFormat) {
       fail("format is not " + std::string(kShapeModelManifestFormat));
     }
-    const int version = JsonInteger<int>(manifest, "version", "");
-    if (version == 1) {
-      fail("version 1 (libtorch weights): `gcasp model upgrade --models " + ParentOf(dir) +
-           "` converts it to version " + std::to_string(kShapeModelManifestVersion));
-    }
-    if (version != kShapeModelManifestVersion) {
-      fail("version " + std::to_string(version) + ", this build reads version " +
-           std::to_string(kShapeModelManifestVersion));
-    }
+    CheckModelManifestVersion(dir, JsonInteger<int>(manifest, "version", ""), kShapeModelManifestVersion);
     const auto name = manifest.at("category").get<std::string>();
     const auto parsed = CategoryFromName(name);
     if (!parsed) fail("unknown category '" + name + "'");

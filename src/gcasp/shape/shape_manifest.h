@@ -31,4 +31,9 @@ struct ShapeModelManifest {
 // missing, not JSON, of another format or version, or has a missing, mistyped or out-of-range field.
 ShapeModelManifest ReadShapeModelManifest(const std::filesystem::path& dir);
 
+// The part of both manifest readers (this one and segment/segmentation_manifest.cc) that checks the format version
+// of the manifest in `dir`: throws std::runtime_error "<dir>/manifest.json: version ..." unless `version` is
+// `current`, for version 1 (libtorch weights) with the `gcasp model upgrade` command that converts it.
+void CheckModelManifestVersion(const std::filesystem::path& dir, int version, int current);
+
 }  // namespace gcasp
