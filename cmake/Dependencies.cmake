@@ -8,9 +8,9 @@ find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # Networks (src/gcasp/shape only; torch headers stay in its .cc files).
 find_package(Torch REQUIRED)
-# PCL: only the kd-tree (and what it needs); its headers stay in .cc files.
-# Not pcl_io: it drags in VTK, Qt and GL.
-find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree)
+# PCL: the kd-tree and sample consensus (and what they need); its headers
+# stay in .cc files. Not pcl_io: it drags in VTK, Qt and GL.
+find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree sample_consensus)
 if(NOT TARGET gcasp_pcl)
   add_library(gcasp_pcl INTERFACE)
   target_include_directories(gcasp_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})

@@ -324,8 +324,8 @@ void BenchRefine(int runs, const std::filesystem::path& models, const std::files
             {"goal_ms", 30},
             {"note", pose ? "RefinePoseToDepth per object: 500 points, free space, 4 turns for camera/laptop/mug"
                           : "RefineShapeToDepth per object: 300 points, 150 free-space samples in the object's cube "
-                            "and 150 on the points' rays, z along 16 directions with the pose; its mesh decoded "
-                            "after (not timed here)"}});
+                            "and 150 on the points' rays, z along 16 directions with the pose, the contact with the "
+                            "support plane (its RANSAC timed too); its mesh decoded after (not timed here)"}});
   }
   std::filesystem::remove_all(dir);
 }

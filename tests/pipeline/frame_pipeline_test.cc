@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -112,6 +113,7 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
   options.refine = RefineMode::kJoint;
   const FrameReconstruction joint = ReconstructFrameObjects(data, models, options);
   ASSERT_EQ(joint.objects.size(), plain.objects.size());
+  size_t resting = 0;
   for (size_t i = 0; i < joint.objects.size(); ++i) {
     const ObjectReconstruction& o = joint.objects[i];
     ASSERT_TRUE(o.estimate) << o.reason;
@@ -119,6 +121,15 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
     EXPECT_LT(o.refine->final_cost, o.refine->initial_cost);
     EXPECT_GT(o.refine->latent_change, 0.0);
     EXPECT_GT(o.refine_ms, 0.0);
+    // Every object stands on the synthetic table: its plane is found (to
+    // within the sensor's noise) and the refined shape rests on it, unless
+    // the estimate is tilted on it (then there is no contact term).
+    ASSERT_TRUE(o.support_plane) << o.support_plane_reason;
+    EXPECT_LT(o.support_plane->inlier_rmse_m, 0.003);
+    if (!std::isnan(o.refine->final_support_gap_m)) {
+      ++resting;
+      EXPECT_LT(std::abs(o.refine->final_support_gap_m), 0.005);
+    }
     // The same estimate before the refinement (same draw, same labels),
     // and the mesh and box are those of the refined z.
     const ObjectEstimate& before = *plain.objects[i].estimate;
@@ -128,6 +139,7 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
     EXPECT_TRUE(o.estimate->mesh.vertices.cols() != before.mesh.vertices.cols() ||
                 o.estimate->mesh.vertices != before.mesh.vertices);
   }
+  EXPECT_GE(resting + 1, joint.objects.size()) << "more than one object without its contact";
   EXPECT_EQ(ParseRefineMode("joint"), RefineMode::kJoint);
   EXPECT_STREQ(Name(ParseRefineMode("joint")), "joint");
   EXPECT_THROW(ParseRefineMode("shape"), std::invalid_argument);

@@ -136,7 +136,7 @@ TEST(RefineShapeToDepth, APerturbedShapeAndPoseComeBack) {
   // Clean points: the priors only bias the answer.
   options.translation_prior_m = options.log_scale_prior = 0;
   options.latent_prior_weight = 0.1;
-  const ShapeRefineResult r = RefineShapeToDepth(Mug(), MugPrior(), z_start, start, points, nullptr, options);
+  const ShapeRefineResult r = RefineShapeToDepth(Mug(), MugPrior(), z_start, start, points, nullptr, nullptr, options);
 
   EXPECT_LT(AngleDeg(r.camera_from_object, truth), 1.0);
   EXPECT_LT((r.camera_from_object.translation - truth.translation).norm(), 2e-3);
@@ -162,7 +162,7 @@ TEST(RefineShapeToDepth, HeldPoseMovesOnlyTheShape) {
   ShapeRefineOptions options;
   options.refine_pose = false;
   const LatentCode z_start = LatentAt({});
-  const ShapeRefineResult r = RefineShapeToDepth(Mug(), MugPrior(), z_start, truth, points, nullptr, options);
+  const ShapeRefineResult r = RefineShapeToDepth(Mug(), MugPrior(), z_start, truth, points, nullptr, nullptr, options);
   EXPECT_EQ(r.camera_from_object.ToMatrix(), truth.ToMatrix());
   EXPECT_LT(RmsDistance(r.z, truth, points), 0.5 * RmsDistance(z_start, truth, points));
   // Along the directions left out, z does not move.
@@ -189,7 +189,7 @@ TEST(RefineShapeToDepth, FreeSpacePushesTheShapeBehindTheObservedDepth) {
   options.translation_prior_m = options.log_scale_prior = 0;
   options.free_space_samples = 3000;
   options.max_iterations = 30;
-  const ShapeRefineResult with = RefineShapeToDepth(Can(), prior, z, start, far_point, &frame, options);
+  const ShapeRefineResult with = RefineShapeToDepth(Can(), prior, z, start, far_point, &frame, nullptr, options);
   EXPECT_GT(with.summary.initial_free_space_violations, 50);
   EXPECT_LT(with.summary.final_free_space_violations, with.summary.initial_free_space_violations / 10);
   // What of the shape was in front of the wall, less the margin, is gone
@@ -208,7 +208,7 @@ TEST(RefineShapeToDepth, FreeSpacePushesTheShapeBehindTheObservedDepth) {
   EXPECT_GT(nearest(with.camera_from_object), wall - options.free_space_margin_m - 0.011);
   EXPECT_LT(nearest(with.camera_from_object), wall);
   // Without the depth nothing pulls: the estimate stays.
-  const ShapeRefineResult without = RefineShapeToDepth(Can(), prior, z, start, far_point, nullptr, options);
+  const ShapeRefineResult without = RefineShapeToDepth(Can(), prior, z, start, far_point, nullptr, nullptr, options);
   EXPECT_EQ(without.summary.initial_free_space_violations, 0);
   EXPECT_EQ(without.summary.stop_reason, "no_improvement");
   EXPECT_EQ(without.camera_from_object.ToMatrix(), start.ToMatrix());
@@ -235,19 +235,83 @@ TEST(RefineShapeToDepth, FreeSpaceOnTheRaysOfThePointsAlone) {
   options.free_space_samples = 0;
   options.free_space_ray_samples = 2000;
   options.max_iterations = 30;
-  const ShapeRefineResult r = RefineShapeToDepth(Can(), prior, z, start, on_wall, &frame, options);
+  const ShapeRefineResult r = RefineShapeToDepth(Can(), prior, z, start, on_wall, &frame, nullptr, options);
   EXPECT_GT(r.summary.initial_free_space_violations, 100);
   EXPECT_LT(r.summary.final_free_space_violations, r.summary.initial_free_space_violations / 10);
   EXPECT_GT(r.camera_from_object.translation.z(), start.translation.z() + 0.02);  // pushed back, behind the wall
   options.free_space_ray_samples = 0;
-  EXPECT_EQ(RefineShapeToDepth(Can(), prior, z, start, on_wall, &frame, options).summary.initial_free_space_violations,
+  EXPECT_EQ(RefineShapeToDepth(Can(), prior, z, start, on_wall, &frame, nullptr, options)
+                .summary.initial_free_space_violations,
             0);
+}
+
+TEST(RefineShapeToDepth, TheContactPutsAFloatingObjectOnItsPlane) {
+  // A can standing on a tilted table, seen only on a band of its side (the
+  // band says nothing of its height), its estimate 2 cm above the table:
+  // the contact term brings it down onto the table against the estimate's
+  // translation prior (1 cm); without the plane the prior holds it where it
+  // was, a plane 5 cm below it (beyond max_distance_m) does not pull, and a
+  // tilted estimate has no contact.
+  const LatentCode z = Can().LatentMean();
+  const LatentPrior prior = MakeLatentPrior(Can());
+  const TriangleMesh mesh = ExtractLatentMesh(Can(), z).mesh;
+  const double y_min = mesh.vertices.row(1).minCoeff(), y_max = mesh.vertices.row(1).maxCoeff();
+  SupportPlane plane;
+  plane.normal_in_camera = Eigen::Vector3d(0.1, -0.8, -0.6).normalized();
+  Eigen::Matrix3d r;
+  r.col(1) = plane.normal_in_camera;  // upright: the can's y along the table's normal
+  r.col(0) = (Eigen::Vector3d::UnitX() - r.col(1).dot(Eigen::Vector3d::UnitX()) * r.col(1)).normalized();
+  r.col(2) = r.col(0).cross(r.col(1));
+  const Sim3d truth(0.15, Eigen::Quaterniond(r), Eigen::Vector3d(0.0, 0.05, 0.7));
+  plane.offset_m = -(plane.normal_in_camera.dot(truth.translation) + truth.scale * y_min);  // its bottom on the table
+  ASSERT_GT(plane.offset_m, 0);
+  const Eigen::Matrix3Xd seen = testing::PosedSurfacePoints(mesh, truth, 4000, 9);
+  Eigen::Matrix3Xd band(3, seen.cols());
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < seen.cols(); ++i) {
+    const double y = (truth.Inverse() * Eigen::Vector3d(seen.col(i))).y();
+    if (y > y_min + 0.35 * (y_max - y_min) && y < y_max - 0.25 * (y_max - y_min)) band.col(k++) = seen.col(i);
+  }
+  band.conservativeResize(3, k);
+  ASSERT_GT(k, 300);
+  ShapeRefineOptions options;
+  options.refine_latent = false;
+  options.max_iterations = 20;
+  const auto lifted = [&](double up) {
+    return Sim3d(truth.scale, truth.rotation, truth.translation + up * plane.normal_in_camera);
+  };
+  const auto height_error = [&](const Sim3d& pose) {
+    return plane.normal_in_camera.dot(pose.translation - truth.translation);
+  };
+  const ShapeRefineResult on = RefineShapeToDepth(Can(), prior, z, lifted(0.02), band, nullptr, &plane, options);
+  EXPECT_NEAR(on.summary.initial_support_gap_m, 0.02, 0.003);
+  EXPECT_LT(std::abs(on.summary.final_support_gap_m), 0.002);
+  EXPECT_LT(std::abs(height_error(on.camera_from_object)), 0.003);
+  EXPECT_LT(AngleDeg(on.camera_from_object, truth), 1.0);
+  EXPECT_NEAR(on.camera_from_object.scale, truth.scale, 0.003);
+  const ShapeRefineResult off = RefineShapeToDepth(Can(), prior, z, lifted(0.02), band, nullptr, nullptr, options);
+  EXPECT_TRUE(std::isnan(off.summary.final_support_gap_m));
+  EXPECT_GT(height_error(off.camera_from_object), 0.015);
+  SupportPlane below = plane;  // 5 cm below the can (it stands on something else)
+  below.offset_m += 0.05;
+  const ShapeRefineResult far = RefineShapeToDepth(Can(), prior, z, truth, band, nullptr, &below, options);
+  EXPECT_GT(far.summary.initial_support_gap_m, 0.045);
+  EXPECT_LT(std::abs(height_error(far.camera_from_object)), 0.002);
+  // Tilted 25° on the plane, the estimate rests on no face of its box: no
+  // contact (it would touch on an edge, not below its origin).
+  const Sim3d tilted(truth.scale, Eigen::AngleAxisd(25 * kPi / 180, r.col(0)) * truth.rotation,
+                     lifted(0.02).translation);
+  const ShapeRefineResult edge = RefineShapeToDepth(Can(), prior, z, tilted, band, nullptr, &plane, options);
+  EXPECT_TRUE(std::isnan(edge.summary.initial_support_gap_m));
+  options.support_max_tilt_deg = 30;
+  EXPECT_FALSE(std::isnan(
+      RefineShapeToDepth(Can(), prior, z, tilted, band, nullptr, &plane, options).summary.initial_support_gap_m));
 }
 
 TEST(RefineShapeToDepth, NoPointsLeavesTheEstimate) {
   const LatentCode z = LatentAt({0.3f});
-  const ShapeRefineResult r =
-      RefineShapeToDepth(Mug(), MugPrior(), z, TruePose(), Eigen::Matrix3Xd(3, 0), nullptr, ShapeRefineOptions{});
+  const ShapeRefineResult r = RefineShapeToDepth(Mug(), MugPrior(), z, TruePose(), Eigen::Matrix3Xd(3, 0), nullptr,
+                                                 nullptr, ShapeRefineOptions{});
   EXPECT_EQ(r.summary.stop_reason, "no_points");
   EXPECT_EQ(r.z, z);
   EXPECT_EQ(r.camera_from_object.ToMatrix(), TruePose().ToMatrix());
@@ -269,10 +333,17 @@ TEST(ShapeRefineOptions, CheckNamesTheField) {
   o = {};
   o.max_distance_m = o.huber_m;
   EXPECT_THROW(o.Check(), std::invalid_argument);
+  o = {};
+  o.support_weight = -1;
+  EXPECT_THROW(o.Check(), std::invalid_argument);
+  o = {};
+  o.support_max_tilt_deg = 91;
+  EXPECT_THROW(o.Check(), std::invalid_argument);
   LatentPrior wrong = MugPrior();
   wrong.mean.resize(3);
-  EXPECT_THROW(RefineShapeToDepth(Mug(), wrong, MugPrior().mean, TruePose(), Eigen::Matrix3Xd::Zero(3, 5), nullptr),
-               std::invalid_argument);
+  EXPECT_THROW(
+      RefineShapeToDepth(Mug(), wrong, MugPrior().mean, TruePose(), Eigen::Matrix3Xd::Zero(3, 5), nullptr, nullptr),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ void DatasetEstimateOptions::Check() const {
   observe.Check();
   depth_refine.Check();
   shape_refine.Check();
+  support_plane.Check();
   if (min_points < 1) throw std::invalid_argument("DatasetEstimateOptions.min_points must be >= 1");
   if (oracle_surface_points < 100) throw std::invalid_argument("DatasetEstimateOptions.oracle_surface_points must be >= 100");
   if (max_frames < 0) throw std::invalid_argument("DatasetEstimateOptions.max_frames must be >= 0");
@@ -345,6 +346,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       depth.name = name;
       depth.intrinsics = data.frame.intrinsics;
       depth.depth_m = data.frame.depth_m;
+      depth.instance_ids = ObservedInstanceIds(data, options.observe);  // the support plane's window
       out.depth_frames.push_back(std::move(depth));
     }
     progress.Advance(1, name);
@@ -372,6 +374,7 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
   pipeline.refine = options.refine;
   pipeline.depth_refine = options.depth_refine;
   pipeline.shape_refine = options.shape_refine;
+  pipeline.support_plane = options.support_plane;
   if (options.refine != RefineMode::kNone && observations.depth_frames.size() != observations.frames.size()) {
     throw std::invalid_argument("EstimateObservations: a refinement needs observations read with one (their depth)");
   }
@@ -414,6 +417,8 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
     const ObjectEstimate& e = *reconstruction.estimate;
     record.summary = e.summary;
     record.refine = reconstruction.refine;
+    record.support_plane = reconstruction.support_plane;
+    record.support_plane_reason = reconstruction.support_plane_reason;
     record.score = e.score;
     EvalFrame& eval = result.frames[object.frame_index];
     eval.pred_categories.push_back(gt.category);
@@ -479,6 +484,7 @@ std::string ObjectRecordsJson(const DatasetEstimateResult& result) {
                       {"pose_seconds", r.summary.pose_seconds},
                       {"mesh_seconds", r.summary.mesh_seconds}};
       if (r.refine) j["refine"] = RefineSummaryJson(*r.refine);
+      AddSupportPlaneJson(r.support_plane, r.support_plane_reason, j);
     }
     if (r.rotation_error_deg >= 0) {
       j["rotation_error_deg"] = r.rotation_error_deg;

@@ -56,6 +56,7 @@ struct DatasetEstimateOptions {
   RefineMode refine = RefineMode::kNone;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;
+  SupportPlaneOptions support_plane;
   // z* of the oracle: fit to this many surface points of the mesh (150
   // steps of 2048 points: z* is only used to place the labels' spheres).
   LatentFitOptions oracle_fit = {.iterations = 150, .points_per_iteration = 2048};
@@ -97,6 +98,9 @@ struct ObjectRecord {
   ObjectEstimateSummary summary;
   // The refinement against the depth, when it ran.
   std::optional<DepthRefineSummary> refine;
+  // Its support plane, or why it had none (both empty: not looked for).
+  std::optional<SupportPlane> support_plane;
+  std::string support_plane_reason;
   double score = 0.0;
   // Chamfer (SPD convention, NOCS units squared) of the estimated shape and
   // of z*'s decoded shape to the ground-truth mesh; negative when unmeasured.

@@ -131,6 +131,14 @@ std::vector<EstimateVariant> RefineAblations(const ObjectEstimateOptions& base, 
     j.translation_prior_m = 0;
     j.log_scale_prior = 0;
     add_joint("_refine_joint_no_pose_priors", j);
+    // The contact with the support plane: off, lighter, heavier.
+    for (const double weight : {0.0, 3.0, 30.0, 100.0}) {
+      j = joint;
+      j.support_weight = weight;
+      add_joint(weight == 0 ? "_refine_joint_no_support"
+                            : "_refine_joint_support_" + std::to_string(static_cast<int>(weight)),
+                j);
+    }
   }
   return v;
 }

@@ -31,12 +31,16 @@ void ObserveOptions::Check() const {
   if (max_points_per_object < 0) throw std::invalid_argument("ObserveOptions.max_points_per_object must be >= 0");
 }
 
+const cv::Mat& ObservedInstanceIds(const FrameData& data, const ObserveOptions& options) {
+  return options.use_imperfect_masks && !data.imperfect_instance_ids.empty() ? data.imperfect_instance_ids
+                                                                             : data.frame.instance_ids;
+}
+
 ObservedPoints ObserveInstance(const FrameData& data, int32_t instance_id, const ObserveOptions& options,
                                uint64_t seed) {
   options.Check();
   const cv::Mat& exact = data.frame.instance_ids;
-  const cv::Mat& mask =
-      options.use_imperfect_masks && !data.imperfect_instance_ids.empty() ? data.imperfect_instance_ids : exact;
+  const cv::Mat& mask = ObservedInstanceIds(data, options);
   const cv::Mat selected = (mask == instance_id);
   BackprojectedPoints points = BackprojectDepth(data.frame.depth_m, data.frame.intrinsics, selected);
   ObservedPoints out;
@@ -153,6 +157,7 @@ void FramePipelineOptions::Check() const {
   estimate.Check();
   depth_refine.Check();
   shape_refine.Check();
+  support_plane.Check();
   if (min_points < 1) throw std::invalid_argument("FramePipelineOptions.min_points must be >= 1");
   if (refine == RefineMode::kPose && !estimate.decode_mesh) {
     throw std::invalid_argument("FramePipelineOptions.refine needs estimate.decode_mesh (it refines the mesh's pose)");
@@ -188,11 +193,19 @@ void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, c
   } else if (options.refine == RefineMode::kJoint) {
     ShapeRefineOptions refine = options.shape_refine;
     refine.seed ^= object_seed;
+    const auto start = std::chrono::steady_clock::now();
+    if (frame != nullptr && refine.support_weight > 0) {
+      SupportPlaneOrReason support = FindSupportPlane(*frame, out.instance.instance_id, options.support_plane);
+      out.support_plane = support.plane;
+      out.support_plane_reason = std::move(support.reason);
+    }
     const ShapeRefineResult refined =
-        RefineShapeToDepth(cm.model, cm.prior, e.z, e.camera_from_object, OnObjectPoints(labels), frame, refine);
+        RefineShapeToDepth(cm.model, cm.prior, e.z, e.camera_from_object, OnObjectPoints(labels), frame,
+                           out.support_plane ? &*out.support_plane : nullptr, refine);
     e.z = refined.z;
     e.camera_from_object = refined.camera_from_object;
     out.refine = refined.summary;
+    out.refine->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     DecodeEstimateShape(cm.decoder, options.estimate.decode_mesh ? &cm.model : nullptr, options.estimate.mesh, e);
     out.mesh_ms = 1e3 * e.summary.mesh_seconds;
   }
@@ -249,6 +262,9 @@ FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModel
   FrameReconstruction out;
   out.name = data.frame.name;
   out.problems = data.problems;
+  // The frame as the refinement sees it: with the masks the points came from.
+  RgbdFrame observed = data.frame;
+  observed.instance_ids = ObservedInstanceIds(data, options.observe);
   for (const InstanceAnnotation& instance : data.frame.instances) {
     const auto start = std::chrono::steady_clock::now();
     const ObservedPoints points = ObserveInstance(data, instance.instance_id, options.observe,
@@ -263,7 +279,7 @@ FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModel
       object.num_points = static_cast<int>(points.points_in_camera.cols());
       object.reason = reason;
     } else {
-      object = EstimateObservedObject(instance, points, models, options, labels ? &*labels : nullptr, &data.frame);
+      object = EstimateObservedObject(instance, points, models, options, labels ? &*labels : nullptr, &observed);
     }
     object.observe_ms = observe_ms;
     if (!object.estimate) {

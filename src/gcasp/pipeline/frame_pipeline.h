@@ -24,6 +24,7 @@
 #include "gcasp/io/dataset.h"
 #include "gcasp/refine/depth_refine.h"
 #include "gcasp/refine/shape_refine.h"
+#include "gcasp/refine/support_plane.h"
 #include "gcasp/segment/segmentation_model.h"
 #include "gcasp/shape/shape_model.h"
 #include "gcasp/shape/sphere_decoder.h"
@@ -58,6 +59,10 @@ struct ObservedPoints {
   Eigen::Matrix3Xd points_in_camera;
   std::vector<char> on_object;
 };
+
+// The instance ids of the masks the objects are observed through: the
+// imperfect ones when options ask for them and the data has them.
+const cv::Mat& ObservedInstanceIds(const FrameData& data, const ObserveOptions& options);
 
 // Back-projects the valid depth of instance `instance_id`'s mask and draws
 // at most max_points_per_object of its points with `seed`.
@@ -121,6 +126,10 @@ struct ObjectReconstruction {
   std::string reason;
   // The refinement against the depth, when it ran (options.refine).
   std::optional<DepthRefineSummary> refine;
+  // The plane the joint refinement held the object on, or why there was
+  // none (not looked for: both empty).
+  std::optional<SupportPlane> support_plane;
+  std::string support_plane_reason;
   // Wall time of each stage, milliseconds (mesh: within the estimate).
   double observe_ms = 0.0, segment_ms = 0.0, shape_ms = 0.0, pose_ms = 0.0, mesh_ms = 0.0, refine_ms = 0.0;
 };
@@ -146,6 +155,8 @@ struct FramePipelineOptions {
   RefineMode refine = RefineMode::kNone;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;
+  // kJoint's support plane, looked for when shape_refine.support_weight > 0.
+  SupportPlaneOptions support_plane;
   // Seeds the points' draw (with the frame's name and the instance id).
   uint64_t seed = 0;
 

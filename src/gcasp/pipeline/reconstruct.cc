@@ -93,6 +93,7 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
                          {"refine", o.refine_ms},
                          {"mesh", o.mesh_ms}};
     if (o.refine) out["refine"] = RefineSummaryJson(*o.refine);
+    AddSupportPlaneJson(o.support_plane, o.support_plane_reason, out);
     out["summary"] = {{"shape_iterations", e.summary.shape.iterations},
                       {"shape_stop_reason", e.summary.shape.stop_reason},
                       {"ransac_iterations", e.summary.ransac_iterations},
@@ -203,6 +204,11 @@ nlohmann::json RefineSettings(const FramePipelineOptions& o) {
                         r.refine_latent, r.refine_pose, r.latent_components, r.latent_prior_weight,
                         r.translation_prior_m, r.log_scale_prior, r.seed});
     if (r.free_space_ray_samples > 0) settings.push_back({r.free_space_ray_samples, r.free_space_ray_depth_m});
+    if (r.support_weight > 0) {
+      const SupportPlaneOptions& p = o.support_plane;
+      settings.push_back({r.support_weight, p.window_scale, p.mask_clearance_px, p.stride_px, p.min_points,
+                          p.inlier_distance_m, p.max_iterations, p.min_inlier_share, p.max_share_behind});
+    }
   }
   return settings;
 }

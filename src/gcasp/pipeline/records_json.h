@@ -3,8 +3,11 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
 #include "gcasp/refine/depth_refine.h"
+#include "gcasp/refine/support_plane.h"
 
 namespace gcasp {
 
@@ -20,7 +23,24 @@ inline nlohmann::json RefineSummaryJson(const DepthRefineSummary& s) {
           {"initial_free_space_violations", s.initial_free_space_violations},
           {"final_free_space_violations", s.final_free_space_violations},
           {"latent_change", s.latent_change},
+          {"initial_support_gap_m", s.initial_support_gap_m},
+          {"final_support_gap_m", s.final_support_gap_m},
           {"seconds", s.seconds}};
+}
+
+// The support plane the joint refinement used, or why it had none; nothing
+// when it looked for none.
+inline void AddSupportPlaneJson(const std::optional<SupportPlane>& plane, const std::string& reason,
+                                nlohmann::json& out) {
+  if (plane) {
+    const Eigen::Vector3d& n = plane->normal_in_camera;
+    out["support_plane"] = {{"normal_in_camera", {n.x(), n.y(), n.z()}},
+                            {"offset_m", plane->offset_m},
+                            {"num_inliers", plane->num_inliers},
+                            {"inlier_rmse_m", plane->inlier_rmse_m}};
+  } else if (!reason.empty()) {
+    out["support_plane"] = {{"none", reason}};
+  }
 }
 
 }  // namespace gcasp

@@ -4,5 +4,6 @@ gcasp_add_library(
   SRCS
     depth_refine.cc
     shape_refine.cc
+    support_plane.cc
   PUBLIC_DEPS gcasp::core gcasp::mesh gcasp::shape
-  PRIVATE_DEPS gcasp::raycast)
+  PRIVATE_DEPS gcasp::raycast gcasp_pcl opencv_imgproc)

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "gcasp/core/category.h"
@@ -79,6 +80,12 @@ struct DepthRefineSummary {
   // Joint refinement only (refine/shape_refine.h): how far z moved, in the
   // training latents' standard deviations.
   double latent_change = 0.0;
+  // Joint refinement with a support plane: the signed distance of the
+  // surface at the plane's point below the object's origin, metres, before
+  // and after (> 0: the shape floats above it); NaN without a plane.
+  double initial_support_gap_m = std::numeric_limits<double>::quiet_NaN();
+  double final_support_gap_m = std::numeric_limits<double>::quiet_NaN();
+  // Wall time (in the pipeline, the support plane's search included).
   double seconds = 0.0;
 };
 

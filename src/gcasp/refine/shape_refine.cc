@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,8 @@ using refine_internal::RobustCost;
 using refine_internal::RobustWeight;
 
 constexpr int kPoseParameters = 7;  // rotation, translation, log scale
+// NOCS shapes lie within +-kShapeExtent on each axis.
+constexpr double kShapeExtent = 0.5;
 
 // [Y]x, the cross-product matrix: [Y]x w = Y x w.
 Eigen::Matrix3d Skew(const Eigen::Vector3d& y) {
@@ -68,6 +71,13 @@ Eigen::Matrix3Xd FreeSpaceSamples(const Sim3d& camera_from_object, const Eigen::
   return samples.leftCols(n);
 }
 
+// Whether one of the object's axes lies within `max_tilt_deg` of the
+// plane's normal: the object stands or lies on a face of its box.
+bool RestsOnAFace(const Sim3d& camera_from_object, const SupportPlane& plane, double max_tilt_deg) {
+  const Eigen::Vector3d normal_in_object = camera_from_object.rotation.conjugate() * plane.normal_in_camera;
+  return normal_in_object.cwiseAbs().maxCoeff() >= std::cos(max_tilt_deg * 3.14159265358979323846 / 180.0);
+}
+
 // Where the optimiser stands: the pose, and z as z0 plus a step along the
 // prior's directions, b - b0 in whitened units.
 struct State {
@@ -81,16 +91,20 @@ struct Evaluation {
   Eigen::VectorXd gradient;
   int inliers = 0, violations = 0;
   double inlier_sq = 0.0;
+  // scale * g_f at the support plane's contact point (NaN without one).
+  double support_gap = std::numeric_limits<double>::quiet_NaN();
 };
 
 class ShapeProblem {
  public:
   ShapeProblem(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z0, const Sim3d& start,
-               Eigen::Matrix3Xd points, Eigen::Matrix3Xd free_space, const ShapeRefineOptions& options)
+               Eigen::Matrix3Xd points, Eigen::Matrix3Xd free_space, const SupportPlane* support_plane,
+               const ShapeRefineOptions& options)
       : model_(model),
         z0_(z0),
         points_(std::move(points)),
         free_(std::move(free_space)),
+        support_(options.support_weight > 0 ? support_plane : nullptr),
         options_(options),
         start_(start) {
     const Eigen::Index all = prior.basis.cols();
@@ -132,15 +146,19 @@ class ShapeProblem {
       }
     }
     const auto camera_point = [&](Eigen::Index k) { return k < n ? points_.col(k) : free_.col(k - n); };
-    Eigen::Matrix3Xf x(3, static_cast<Eigen::Index>(pulled.size()));
-    for (Eigen::Index i = 0; i < x.cols(); ++i) x.col(i) = (object_from_camera * camera_point(pulled[i])).cast<float>();
+    const Eigen::Index pulled_count = static_cast<Eigen::Index>(pulled.size());
+    Eigen::Matrix3Xf x(3, pulled_count + (support_ ? 1 : 0));
+    for (Eigen::Index i = 0; i < pulled_count; ++i) {
+      x.col(i) = (object_from_camera * camera_point(pulled[i])).cast<float>();
+    }
+    if (support_) x.col(pulled_count) = ContactQuery(s.pose).cast<float>();
     // d sdf / d b along the directions straight from g_f (K x N).
     const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(z, x, directions_float_);
     const Eigen::Matrix3d rotation = s.pose.RotationMatrix();
     const Eigen::MatrixXd d_b = g.d_latent.cast<double>().transpose();
     const double huber = options_.huber_m, cap = options_.max_distance_m;
     Eigen::RowVectorXd j(m);
-    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    for (Eigen::Index i = 0; i < pulled_count; ++i) {
       const bool surface = pulled[i] < n;
       const double r = s.pose.scale * g.sdf(i);
       if (!AddResidualCost(surface, r, e)) continue;
@@ -157,6 +175,7 @@ class ShapeProblem {
       e.hessian.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), w);
       e.gradient.noalias() += w * r * j.transpose();
     }
+    if (support_) AddContact(s.pose, g, pulled_count, d_b, e);
     const Eigen::MatrixXd full = e.hessian.selfadjointView<Eigen::Lower>();
     e.hessian = full;
     AddPriors(s, e);
@@ -168,11 +187,14 @@ class ShapeProblem {
     Evaluation e;
     const Sim3d object_from_camera = s.pose.Inverse();
     const Eigen::Index n = points_.cols();
-    Eigen::Matrix3Xf x(3, n + free_.cols());
+    const Eigen::Index m = n + free_.cols();
+    Eigen::Matrix3Xf x(3, m + (support_ ? 1 : 0));
     x.leftCols(n) = (object_from_camera * points_).cast<float>();
-    x.rightCols(free_.cols()) = (object_from_camera * free_).cast<float>();
+    x.middleCols(n, free_.cols()) = (object_from_camera * free_).cast<float>();
+    if (support_) x.col(m) = ContactQuery(s.pose).cast<float>();
     const Eigen::VectorXf sdf = model_.Sdf(Latent(s), x);
-    for (Eigen::Index i = 0; i < x.cols(); ++i) AddResidualCost(i < n, s.pose.scale * sdf(i), e);
+    for (Eigen::Index i = 0; i < m; ++i) AddResidualCost(i < n, s.pose.scale * sdf(i), e);
+    if (support_) AddContactCost(s.pose.scale * ContactDistance(s.pose, sdf(m), Eigen::Vector3d::Zero()).distance, e);
     AddPriors(s, e);
     return e;
   }
@@ -181,7 +203,69 @@ class ShapeProblem {
   const ShapeModel& model_;
   const LatentCode& z0_;
   Eigen::Matrix3Xd points_, free_;
+  const SupportPlane* support_;  // nullptr: no contact term
   const ShapeRefineOptions& options_;
+
+  // The support plane's point below the object's origin t, in the object's
+  // frame: x_c = R^T (foot - t) / s = -(h / s) R^T n, h = the height of t.
+  Eigen::Vector3d ContactPoint(const Sim3d& pose) const {
+    return -(support_->Height(pose.translation) / pose.scale) *
+           (pose.rotation.conjugate() * support_->normal_in_camera);
+  }
+
+  // Where g_f is asked about the contact point: the point itself, or the
+  // nearest point q of the cube the shapes lie in (g_f knows nothing of
+  // space beyond it; an object well above the plane puts its contact point
+  // there).
+  Eigen::Vector3d ContactQuery(const Sim3d& pose) const {
+    return ContactPoint(pose).cwiseMax(-kShapeExtent).cwiseMin(kShapeExtent);
+  }
+
+  // The contact's signed distance in NOCS units, F = g_f(q) + |x_c - q|,
+  // and its gradient in x_c: g_f's along the axes where q = x_c, the unit
+  // direction from q to x_c along the others.
+  struct Contact {
+    double distance;
+    Eigen::Vector3d gradient;
+  };
+  Contact ContactDistance(const Sim3d& pose, double sdf_at_query, const Eigen::Vector3d& grad_at_query) const {
+    const Eigen::Vector3d beyond = ContactPoint(pose) - ContactQuery(pose);
+    const double gap = beyond.norm();
+    Contact c{sdf_at_query + gap, grad_at_query};
+    for (int k = 0; k < 3; ++k) {
+      if (beyond(k) != 0) c.gradient(k) = beyond(k) / gap;
+    }
+    return c;
+  }
+
+  void AddContactCost(double r, Evaluation& e) const {
+    e.support_gap = r;
+    e.cost += options_.support_weight * RobustCost(r, options_.huber_m, options_.max_distance_m);
+  }
+
+  // The contact residual r = s * F(x_c), g_f's column `column` of `g` at the
+  // query point, into the cost and the Gauss-Newton system. The contact
+  // point slides with t along the plane and turns with nothing:
+  // d r / d omega = -h g^T [n]x, d r / d t = -(g . n) n^T (g = R grad F),
+  // the scale's as a point's.
+  void AddContact(const Sim3d& pose, const ShapeModel::SdfDerivatives& g, Eigen::Index column,
+                  const Eigen::MatrixXd& d_b, Evaluation& e) const {
+    const Contact c = ContactDistance(pose, g.sdf(column), g.d_point.col(column).cast<double>());
+    const double r = pose.scale * c.distance;
+    AddContactCost(r, e);
+    if (std::abs(r) >= options_.max_distance_m) return;  // truncated: no pull
+    const Eigen::Vector3d& n = support_->normal_in_camera;
+    const double h = support_->Height(pose.translation);
+    const Eigen::Vector3d normal = pose.RotationMatrix() * c.gradient;
+    Eigen::RowVectorXd j(NumParameters());
+    j.head<3>() = -h * normal.transpose() * Skew(n);
+    j.segment<3>(3) = -normal.dot(n) * n.transpose();
+    j(6) = pose.scale * (c.distance - c.gradient.dot(ContactPoint(pose)));
+    j.tail(j.size() - kPoseParameters) = pose.scale * d_b.row(column);
+    const double w = options_.support_weight * RobustWeight(r, options_.huber_m);
+    e.hessian.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), w);
+    e.gradient.noalias() += w * r * j.transpose();
+  }
   // Adds the cost of a residual r (metres): a surface point's, counted as
   // an inlier within the Huber distance, or a free-space sample's inside
   // the shape (r < 0, a violation). False for a sample outside the shape:
@@ -298,11 +382,16 @@ void ShapeRefineOptions::Check() const {
   if (!(latent_prior_weight >= 0)) throw std::invalid_argument("ShapeRefineOptions.latent_prior_weight must be >= 0");
   if (!(translation_prior_m >= 0)) throw std::invalid_argument("ShapeRefineOptions.translation_prior_m must be >= 0");
   if (!(log_scale_prior >= 0)) throw std::invalid_argument("ShapeRefineOptions.log_scale_prior must be >= 0");
+  if (!(support_weight >= 0)) throw std::invalid_argument("ShapeRefineOptions.support_weight must be >= 0");
+  if (!(support_max_tilt_deg >= 0 && support_max_tilt_deg <= 90)) {
+    throw std::invalid_argument("ShapeRefineOptions.support_max_tilt_deg must be in [0, 90]");
+  }
 }
 
 ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
                                      const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
-                                     const RgbdFrame* frame, const ShapeRefineOptions& options) {
+                                     const RgbdFrame* frame, const SupportPlane* support_plane,
+                                     const ShapeRefineOptions& options) {
   options.Check();
   const int dim = model.architecture().latent_dim;
   if (z.size() != dim || prior.mean.size() != dim || prior.basis.rows() != dim ||
@@ -320,15 +409,21 @@ ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior&
     return result;
   }
   Eigen::Matrix3Xd free_space = FreeSpaceSamples(camera_from_object, points_in_camera, frame, options);
-  const ShapeProblem problem(model, prior, z, camera_from_object, std::move(points), std::move(free_space), options);
+  if (support_plane && !RestsOnAFace(camera_from_object, *support_plane, options.support_max_tilt_deg)) {
+    support_plane = nullptr;
+  }
+  const ShapeProblem problem(model, prior, z, camera_from_object, std::move(points), std::move(free_space),
+                             support_plane, options);
   const State initial{camera_from_object, problem.b0()};
   const Evaluation first = problem.Evaluate(initial);
   s.initial_cost = first.cost;
   s.initial_free_space_violations = first.violations;
+  s.initial_support_gap_m = first.support_gap;
   const Solution best = Solve(problem, initial, first, options);
   result.z = problem.Latent(best.state);
   result.camera_from_object = best.state.pose;
   s.latent_change = (best.state.b - problem.b0()).norm();
+  s.final_support_gap_m = best.evaluation.support_gap;
   refine_internal::SummarizeSolution(best, s);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

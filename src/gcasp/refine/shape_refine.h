@@ -18,6 +18,14 @@
 //    depth must be outside the shape; one inside costs its depth below
 //    the surface, scale * -g_f, Huber-weighted like a point. This keeps the
 //    shape inside the silhouette and behind the visible surface;
+//  - contact, with a support plane (refine/support_plane.h): the surface
+//    passes through the plane's point below the object's origin (where an
+//    object standing or lying on the plane touches it): scale * g_f there
+//    (g_f at the nearest point of the shapes' cube, plus the distance to
+//    it, where that point lies outside), weighted support_weight times a
+//    point and truncated like one. An object resting on the plane neither
+//    floats above its hidden contact nor sinks into the table; one far
+//    above it feels no pull;
 //  - priors: 0.5 * latent_prior_weight * huber_m^2 * |b|^2, b = z's
 //    coordinates in the training latents' Gaussian (mean 0, unit
 //    variance); the estimate's pose as a measurement,
@@ -40,6 +48,7 @@
 #include "gcasp/core/frame.h"
 #include "gcasp/core/sim3.h"
 #include "gcasp/refine/depth_refine.h"
+#include "gcasp/refine/support_plane.h"
 #include "gcasp/shape/shape_model.h"
 
 namespace gcasp {
@@ -95,6 +104,13 @@ struct ShapeRefineOptions {
   // standard deviations (metres; 0: no prior); >= 0.
   double translation_prior_m = 0.01;
   double log_scale_prior = 0.05;
+  // Weight of the contact with the support plane, relative to an observed
+  // point's (0: off; also off without a plane); >= 0.
+  double support_weight = 10.0;
+  // The contact is used only when the estimate rests on a face of its box:
+  // one of its axes within this angle of the plane's normal (a tilted
+  // object touches the plane on an edge, not below its origin); in [0, 90].
+  double support_max_tilt_deg = 15.0;
   // Seeds the draws of points and free-space samples.
   uint64_t seed = 0;
 
@@ -112,11 +128,13 @@ struct ShapeRefineResult {
 
 // Refines `z` and `camera_from_object` (the NOCS frame of `model`'s shape to
 // the camera) against `points_in_camera` (the object's observed points, not
-// dust) and, when `frame` is given, its depth (free space). Throws
+// dust), when `frame` is given its depth (free space), and when
+// `support_plane` is given the contact with it. Throws
 // std::invalid_argument for bad options or a prior of another latent size;
 // with no points the estimate comes back unchanged ("no_points").
 ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
                                      const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
-                                     const RgbdFrame* frame, const ShapeRefineOptions& options = {});
+                                     const RgbdFrame* frame, const SupportPlane* support_plane,
+                                     const ShapeRefineOptions& options = {});
 
 }  // namespace gcasp
