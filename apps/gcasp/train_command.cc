@@ -44,8 +44,9 @@ int RunTrainShape(const TrainShapeFlags& flags) {
   }
   std::ostringstream notes;
   notes << flags.notes;
-  if (!result.finished) notes << (flags.notes.empty() ? "" : "; ") << "unfinished: " << result.epochs_done << " of "
-                              << options.epochs << " epochs (resume with the same command)";
+  if (!result.finished)
+    notes << (notes.tellp() > 0 ? "; " : "") << "unfinished: " << result.epochs_done << " of " << options.epochs
+          << " epochs (resume with the same command)";
   provenance.notes = notes.str();
   result.model.Save(out, provenance);
   LOG(INFO) << "shape model " << (result.finished ? "" : "(unfinished) ") << "written to " << out.string() << ": "
@@ -91,8 +92,20 @@ int RunTrainSegment(const TrainSegmentFlags& flags) {
   }
   std::ostringstream notes;
   notes << flags.notes;
+  if (result.initial_model) {
+    // A warm restart: the manifest counts the whole chain.
+    const SegmentationProvenance& i = *result.initial_model;
+    provenance.training_command = i.training_command + " && " + provenance.training_command;
+    provenance.epochs += i.epochs;
+    provenance.steps += i.steps;
+    provenance.training_seconds += i.training_seconds;
+    notes << (notes.tellp() > 0 ? "; " : "") << "warm restart from the network of weights sha256 " << i.weights_sha256
+          << " (" << i.epochs << " epochs, " << i.steps << " steps, " << i.training_seconds
+          << " s, on the examples of: " << i.data_command << "); this run " << result.epochs_done << " epochs, "
+          << result.steps_done << " steps, " << result.seconds << " s";
+  }
   if (!result.finished) {
-    notes << (flags.notes.empty() ? "" : "; ") << "unfinished: step " << result.steps_done
+    notes << (notes.tellp() > 0 ? "; " : "") << "unfinished: step " << result.steps_done
           << " (resume with the same command)";
   }
   provenance.notes = notes.str();
@@ -107,6 +120,7 @@ void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
   SegmentTrainingOptions& o = flags.options;
   segment.add_option("--examples", o.examples_path, "Training examples (gcasp segment examples)")->required();
   segment.add_option("--held-out", o.held_out_path, "Held-out examples, measured after every epoch");
+  segment.add_option("--init", o.initial_model, "Start from this network folder's weights (a warm restart)");
   segment.add_option("--held-out-max", o.held_out_max, "Held-out examples measured")->capture_default_str();
   segment.add_option("--out", flags.out, "Model folder")->capture_default_str();
   segment.add_option("--checkpoint", o.checkpoint_path,

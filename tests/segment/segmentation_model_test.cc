@@ -190,5 +190,37 @@ TEST(SegmentTraining, AnInterruptedRunResumedEqualsAnUninterruptedOne) {
   fs::remove_all(dir);
 }
 
+TEST(SegmentTraining, AWarmRestartStartsFromTheInitialNetwork) {
+  const fs::path dir = TempDir("warm");
+  SegmentTrainingOptions o = OctantTraining(dir);
+  o.epochs = 2;
+  const SegmentTrainingResult trained = TrainSegmentationModel(o);
+  ASSERT_GT(trained.held_out.accuracy, 0.8);
+  SegmentationProvenance provenance;
+  provenance.shape_models_sha256 = trained.shape_models_sha256;
+  trained.model.Save(dir / "initial", provenance);
+  // One small step from it keeps what it learnt (BatchNorm's statistics
+  // move a little); one from the seed's initialisation knows nothing yet.
+  o.max_steps_this_run = 1;
+  o.learning_rate = 1e-5;
+  const SegmentTrainingResult cold = TrainSegmentationModel(o);
+  EXPECT_LT(cold.held_out.accuracy, 0.4);
+  o.initial_model = dir / "initial";
+  const SegmentTrainingResult warm = TrainSegmentationModel(o);
+  EXPECT_NEAR(warm.held_out.accuracy, trained.held_out.accuracy, 0.02);
+  ASSERT_TRUE(warm.initial_model);
+  EXPECT_EQ(warm.initial_model->weights_sha256, SegmentationModel::Load(dir / "initial").provenance().weights_sha256);
+  // Another architecture or other shape models are refused, naming the folder.
+  o.architecture.width = 16;
+  EXPECT_THAT([&] { TrainSegmentationModel(o); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("architecture")));
+  o.architecture = SmallArchitecture();
+  provenance.shape_models_sha256 = {{Category::kCan, "other"}};
+  trained.model.Save(dir / "initial", provenance);
+  EXPECT_THAT([&] { TrainSegmentationModel(o); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("other shape models")));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gcasp

@@ -179,15 +179,16 @@ torch::Tensor BatchLoss(const torch::Tensor& logits, const Batch& batch) {
   return torch::where(batch.symmetric, best, per_set.select(1, 0)).mean();
 }
 
-int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples) {
+int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples, const std::string& initial_sha256) {
   const auto& a = o.architecture;
-  const nlohmann::json j = {{"arch", {Name(a.kind), a.num_points, a.num_primitives, a.width, a.neighbours}},
-                            {"examples", num_examples},
-                            {"epochs", o.epochs},
-                            {"batch", o.batch},
-                            {"lr", {o.learning_rate, o.final_learning_rate_factor}},
-                            {"augment", {o.center_shift, o.scale_jitter, o.point_jitter}},
-                            {"seed", o.seed}};
+  nlohmann::json j = {{"arch", {Name(a.kind), a.num_points, a.num_primitives, a.width, a.neighbours}},
+                      {"examples", num_examples},
+                      {"epochs", o.epochs},
+                      {"batch", o.batch},
+                      {"lr", {o.learning_rate, o.final_learning_rate_factor}},
+                      {"augment", {o.center_shift, o.scale_jitter, o.point_jitter}},
+                      {"seed", o.seed}};
+  if (!initial_sha256.empty()) j["initial"] = initial_sha256;
   uint64_t hash = 1469598103934665603ull;  // FNV-1a
   for (unsigned char c : j.dump()) hash = (hash ^ c) * 1099511628211ull;
   return static_cast<int64_t>(hash >> 1);
@@ -302,6 +303,37 @@ std::pair<int64_t, double> Resume(const fs::path& path, PartSegmenter& network, 
   return {step, seconds};
 }
 
+// The network of options.initial_model, checked against this run's
+// architecture and the examples' shape models.
+SegmentationModel LoadInitialModel(const SegmentTrainingOptions& o, const SegmentExamples& data) {
+  SegmentationModel model = SegmentationModel::Load(o.initial_model);
+  const SegmentationArchitecture &a = model.architecture(), &b = o.architecture;
+  if (a.kind != b.kind || a.num_points != b.num_points || a.num_primitives != b.num_primitives || a.width != b.width ||
+      (a.kind == SegmentationKind::kEdgeConv && a.neighbours != b.neighbours)) {
+    throw std::runtime_error(o.initial_model.string() + ": the initial network's architecture (" +
+                             std::string(Name(a.kind)) + ", width " + std::to_string(a.width) + ", " +
+                             std::to_string(a.num_points) + " points, " + std::to_string(a.num_primitives) +
+                             " primitives) is not this run's");
+  }
+  if (model.provenance().shape_models_sha256 != data.shape_models_sha256) {
+    throw std::runtime_error(o.initial_model.string() +
+                             ": the initial network was trained for other shape models than the examples'");
+  }
+  return model;
+}
+
+// Copies `from`'s parameters and buffers into `to` (the same architecture).
+void CopyWeights(const PartSegmenter& from, PartSegmenter& to) {
+  torch::NoGradGuard no_grad;
+  const auto source = SegmenterTensors(from);
+  auto target = SegmenterTensors(to);
+  CHECK_EQ(source.size(), target.size());
+  for (size_t i = 0; i < source.size(); ++i) {
+    CHECK_EQ(source[i].first, target[i].first);
+    target[i].second.copy_(source[i].second);
+  }
+}
+
 SegmentExamples ReadTrainingExamples(const fs::path& path, int batch) {
   SegmentExamples data = ReadSegmentExamples(path);
   if (static_cast<int>(data.examples.size()) < batch) {
@@ -335,8 +367,16 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
                                .shape_models_sha256 = data.shape_models_sha256,
                                .data_command = data.data_command};
   PartSegmenter& network = result.model.impl().network;
+  if (!o.initial_model.empty()) {
+    const SegmentationModel initial = LoadInitialModel(o, data);
+    CopyWeights(initial.impl().network, network);
+    result.initial_model = initial.provenance();
+    LOG(INFO) << "segmentation training: from the weights of " << o.initial_model.string() << " (sha256 "
+              << initial.provenance().weights_sha256 << ")";
+  }
   torch::optim::Adam optimizer(network->parameters(), torch::optim::AdamOptions(o.learning_rate));
-  const int64_t key = OptionsKey(o, data.examples.size());
+  const int64_t key =
+      OptionsKey(o, data.examples.size(), result.initial_model ? result.initial_model->weights_sha256 : "");
   auto [step, seconds_before] = Resume(o.checkpoint_path, network, optimizer, key);
   const int num = static_cast<int>(data.examples.size());
   const int64_t steps_per_epoch = num / o.batch;  // the last partial batch of an epoch is dropped

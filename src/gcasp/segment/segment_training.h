@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,11 @@ struct SegmentTrainingOptions {
   // The same seed and options give the same network (with the same thread
   // count), also when a run is interrupted and resumed.
   uint64_t seed = 0;
+  // Start from the weights of this network folder (SegmentationModel::Load
+  // checks it; its architecture and shape models must be this run's) with a
+  // fresh optimizer and learning-rate schedule, instead of the seed's
+  // initialisation: a warm restart; empty: none.
+  std::filesystem::path initial_model;
   // Checkpoint file, resumed when present (one of other options is
   // refused); empty: none. Written every checkpoint_minutes (> 0), at the
   // end of every epoch and when the run stops.
@@ -119,6 +125,9 @@ struct SegmentTrainingResult {
   SegmentationMetrics held_out;                         // of the final network (if held-out examples)
   std::map<Category, std::string> shape_models_sha256;  // of the examples
   std::string data_command;                             // of the examples
+  // The initial model's provenance (its weights' sha256 included), when
+  // options.initial_model was given.
+  std::optional<SegmentationProvenance> initial_model;
 };
 
 using SegmentProgressCallback = std::function<void(const SegmentTrainingProgress&)>;
