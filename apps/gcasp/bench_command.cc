@@ -339,7 +339,6 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
   options.output_dir = dir / "out";
   options.models_root = models;
   options.segmentation_model = segmentation;
-  options.pipeline.refine = RefineMode::kJoint;  // `gcasp reconstruct`'s default
   PipelineModels networks(models, segmentation);
   for (const CategoryInfo& c : AllCategories()) networks.Shape(c.category);
   networks.Segmentation();

@@ -108,8 +108,9 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
   testing::WriteSmallSceneDataset(dir, {.frames = 1, .seed = 11});
   const FrameData data = OpenDataset(dir)->ReadFrame(0);
   PipelineModels models(kShapeModels, kSegmentation);
-  const FrameReconstruction plain = ReconstructFrameObjects(data, models, {});
   FramePipelineOptions options;
+  options.refine = RefineMode::kNone;
+  const FrameReconstruction plain = ReconstructFrameObjects(data, models, options);
   options.refine = RefineMode::kJoint;
   const FrameReconstruction joint = ReconstructFrameObjects(data, models, options);
   ASSERT_EQ(joint.objects.size(), plain.objects.size());

@@ -157,7 +157,10 @@ TEST(Reconstruct, SkipsCompleteFramesAndRedoesThemWithOtherSettings) {
   for (json* j : {&a, &b}) {
     j->erase("total_ms");
     j->erase("render_ms");
-    for (json& o : j->at("objects")) o.erase("timings_ms");
+    for (json& o : j->at("objects")) {
+      o.erase("timings_ms");
+      if (o.contains("refine")) o["refine"].erase("seconds");
+    }
   }
   EXPECT_EQ(a, b);
 
@@ -228,6 +231,7 @@ TEST(Reconstruct, OracleLabelsGiveTheCeilingAndNameWhatIsMissing) {
   const fs::path out = testing::MakeTempDir("reconstruct_oracle");
   ReconstructOptions options = Options(out);
   options.labels = LabelSource::kOracle;
+  options.pipeline.refine = RefineMode::kNone;  // the labels' ceiling (the refinement moves oracle estimates)
   options.data_dir = data;
   options.render.write_images = false;
   const ReconstructRunSummary run = Reconstruct(*OpenDataset(data, {.read_coord = false}), options);

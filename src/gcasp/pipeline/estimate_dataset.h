@@ -52,8 +52,9 @@ struct DatasetEstimateOptions {
   ObserveOptions observe;
   int min_points = 30;
   // Refinement of each estimate against the depth (frame_pipeline.h); with
-  // it the frames' depth is kept with the observations (free space).
-  RefineMode refine = RefineMode::kNone;
+  // it the frames' depth is kept with the observations (free space). As
+  // the pipeline's default: kJoint.
+  RefineMode refine = RefineMode::kJoint;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;
   SupportPlaneOptions support_plane;

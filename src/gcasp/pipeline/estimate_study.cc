@@ -303,6 +303,7 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
   fs::create_directories(options.output_dir);
   // Keep the frames' depth when a variant refines against it.
   DatasetEstimateOptions read = options.dataset;
+  read.refine = RefineMode::kNone;
   for (const EstimateVariant& v : options.variants) {
     if (v.refine != RefineMode::kNone) read.refine = v.refine;
   }

@@ -152,7 +152,8 @@ struct FramePipelineOptions {
   // Refinement against the depth: kPose refines the decoded mesh's pose
   // (needs estimate.decode_mesh) with depth_refine; kJoint refines z and
   // the pose with shape_refine, then decodes the mesh of the refined z.
-  RefineMode refine = RefineMode::kNone;
+  // kJoint by default: what the measurements say (README, "Refinement").
+  RefineMode refine = RefineMode::kJoint;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;
   // kJoint's support plane, looked for when shape_refine.support_weight > 0.

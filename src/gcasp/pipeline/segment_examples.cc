@@ -18,6 +18,7 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
   options.Check();
   DatasetEstimateOptions dataset = options.dataset;
   dataset.measure_shape = false;  // no chamfer distances: only z* is needed
+  dataset.refine = RefineMode::kNone;  // nothing is estimated: no depth frames kept
   const DatasetObservations observations = ReadDatasetObservations(dataset);
   SegmentExampleResult result;
   result.problems = observations.problems;
