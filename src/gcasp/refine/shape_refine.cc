@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -75,7 +76,7 @@ Eigen::Matrix3Xd FreeSpaceSamples(const Sim3d& camera_from_object, const Eigen::
 // plane's normal: the object stands or lies on a face of its box.
 bool RestsOnAFace(const Sim3d& camera_from_object, const SupportPlane& plane, double max_tilt_deg) {
   const Eigen::Vector3d normal_in_object = camera_from_object.rotation.conjugate() * plane.normal_in_camera;
-  return normal_in_object.cwiseAbs().maxCoeff() >= std::cos(max_tilt_deg * 3.14159265358979323846 / 180.0);
+  return normal_in_object.cwiseAbs().maxCoeff() >= std::cos(max_tilt_deg * std::numbers::pi / 180.0);
 }
 
 // Where the optimiser stands: the pose, and z as z0 plus a step along the
@@ -151,7 +152,8 @@ class ShapeProblem {
     for (Eigen::Index i = 0; i < pulled_count; ++i) {
       x.col(i) = (object_from_camera * camera_point(pulled[i])).cast<float>();
     }
-    if (support_) x.col(pulled_count) = ContactQuery(s.pose).cast<float>();
+    const Eigen::Vector3d contact = support_ ? ContactPoint(s.pose) : Eigen::Vector3d::Zero();
+    if (support_) x.col(pulled_count) = ContactQuery(contact).cast<float>();
     // d sdf / d b along the directions straight from g_f (K x N).
     const ShapeModel::SdfDerivatives g = model_.SdfWithDerivatives(z, x, directions_float_);
     const Eigen::Matrix3d rotation = s.pose.RotationMatrix();
@@ -175,7 +177,7 @@ class ShapeProblem {
       e.hessian.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), w);
       e.gradient.noalias() += w * r * j.transpose();
     }
-    if (support_) AddContact(s.pose, g, pulled_count, d_b, e);
+    if (support_) AddContact(s.pose, contact, g, pulled_count, d_b, e);
     const Eigen::MatrixXd full = e.hessian.selfadjointView<Eigen::Lower>();
     e.hessian = full;
     AddPriors(s, e);
@@ -191,10 +193,11 @@ class ShapeProblem {
     Eigen::Matrix3Xf x(3, m + (support_ ? 1 : 0));
     x.leftCols(n) = (object_from_camera * points_).cast<float>();
     x.middleCols(n, free_.cols()) = (object_from_camera * free_).cast<float>();
-    if (support_) x.col(m) = ContactQuery(s.pose).cast<float>();
+    const Eigen::Vector3d contact = support_ ? ContactPoint(s.pose) : Eigen::Vector3d::Zero();
+    if (support_) x.col(m) = ContactQuery(contact).cast<float>();
     const Eigen::VectorXf sdf = model_.Sdf(Latent(s), x);
     for (Eigen::Index i = 0; i < m; ++i) AddResidualCost(i < n, s.pose.scale * sdf(i), e);
-    if (support_) AddContactCost(s.pose.scale * ContactDistance(s.pose, sdf(m), Eigen::Vector3d::Zero()).distance, e);
+    if (support_) AddContactCost(s.pose.scale * ContactDistance(contact, sdf(m), Eigen::Vector3d::Zero()).distance, e);
     AddPriors(s, e);
     return e;
   }
@@ -213,12 +216,12 @@ class ShapeProblem {
            (pose.rotation.conjugate() * support_->normal_in_camera);
   }
 
-  // Where g_f is asked about the contact point: the point itself, or the
-  // nearest point q of the cube the shapes lie in (g_f knows nothing of
+  // Where g_f is asked about the contact point x_c: the point itself, or
+  // the nearest point q of the cube the shapes lie in (g_f knows nothing of
   // space beyond it; an object well above the plane puts its contact point
   // there).
-  Eigen::Vector3d ContactQuery(const Sim3d& pose) const {
-    return ContactPoint(pose).cwiseMax(-kShapeExtent).cwiseMin(kShapeExtent);
+  static Eigen::Vector3d ContactQuery(const Eigen::Vector3d& contact) {
+    return contact.cwiseMax(-kShapeExtent).cwiseMin(kShapeExtent);
   }
 
   // The contact's signed distance in NOCS units, F = g_f(q) + |x_c - q|,
@@ -228,8 +231,9 @@ class ShapeProblem {
     double distance;
     Eigen::Vector3d gradient;
   };
-  Contact ContactDistance(const Sim3d& pose, double sdf_at_query, const Eigen::Vector3d& grad_at_query) const {
-    const Eigen::Vector3d beyond = ContactPoint(pose) - ContactQuery(pose);
+  static Contact ContactDistance(const Eigen::Vector3d& contact, double sdf_at_query,
+                                 const Eigen::Vector3d& grad_at_query) {
+    const Eigen::Vector3d beyond = contact - ContactQuery(contact);
     const double gap = beyond.norm();
     Contact c{sdf_at_query + gap, grad_at_query};
     for (int k = 0; k < 3; ++k) {
@@ -248,9 +252,9 @@ class ShapeProblem {
   // point slides with t along the plane and turns with nothing:
   // d r / d omega = -h g^T [n]x, d r / d t = -(g . n) n^T (g = R grad F),
   // the scale's as a point's.
-  void AddContact(const Sim3d& pose, const ShapeModel::SdfDerivatives& g, Eigen::Index column,
-                  const Eigen::MatrixXd& d_b, Evaluation& e) const {
-    const Contact c = ContactDistance(pose, g.sdf(column), g.d_point.col(column).cast<double>());
+  void AddContact(const Sim3d& pose, const Eigen::Vector3d& contact, const ShapeModel::SdfDerivatives& g,
+                  Eigen::Index column, const Eigen::MatrixXd& d_b, Evaluation& e) const {
+    const Contact c = ContactDistance(contact, g.sdf(column), g.d_point.col(column).cast<double>());
     const double r = pose.scale * c.distance;
     AddContactCost(r, e);
     if (std::abs(r) >= options_.max_distance_m) return;  // truncated: no pull
@@ -260,7 +264,7 @@ class ShapeProblem {
     Eigen::RowVectorXd j(NumParameters());
     j.head<3>() = -h * normal.transpose() * Skew(n);
     j.segment<3>(3) = -normal.dot(n) * n.transpose();
-    j(6) = pose.scale * (c.distance - c.gradient.dot(ContactPoint(pose)));
+    j(6) = pose.scale * (c.distance - c.gradient.dot(contact));
     j.tail(j.size() - kPoseParameters) = pose.scale * d_b.row(column);
     const double w = options_.support_weight * RobustWeight(r, options_.huber_m);
     e.hessian.selfadjointView<Eigen::Lower>().rankUpdate(j.transpose(), w);
