@@ -59,12 +59,14 @@ struct TrainSegmentFlags {
   SegmentTrainingOptions options;
   std::string kind = "pointnet";
   std::filesystem::path out = DefaultSegmentationModelDir();
+  std::vector<std::string> categories;
   std::string notes;
 };
 
 int RunTrainSegment(const TrainSegmentFlags& flags) {
   SegmentTrainingOptions options = flags.options;
   options.architecture.kind = ParseSegmentationKind(flags.kind);
+  for (const std::string& name : flags.categories) options.categories.push_back(ParseCategory(name));
   if (options.checkpoint_path.empty()) {
     options.checkpoint_path = std::filesystem::path("outputs/train") / ("segment_" + flags.kind + ".ckpt");
   }
@@ -81,6 +83,7 @@ int RunTrainSegment(const TrainSegmentFlags& flags) {
   provenance.steps = result.steps_done;
   provenance.training_seconds = result.seconds;
   provenance.shape_models_sha256 = result.shape_models_sha256;
+  provenance.categories = result.categories;
   if (result.held_out.num_objects > 0) {
     provenance.metrics = {{"objects", result.held_out.num_objects},
                           {"accuracy", result.held_out.accuracy},
@@ -145,6 +148,7 @@ void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
   segment.add_option("--max-minutes-this-run", o.max_minutes_this_run, "Stop after this long (0: none); resume later")
       ->capture_default_str();
   segment.add_option("--log", o.log_path, "Training curve (JSON lines, appended)");
+  segment.add_option("--categories", flags.categories, "Train on these categories only (default: all six)");
   segment.add_option("--notes", flags.notes, "Free text for the manifest");
 }
 

@@ -222,5 +222,47 @@ TEST(SegmentTraining, AWarmRestartStartsFromTheInitialNetwork) {
   fs::remove_all(dir);
 }
 
+TEST(SegmentTraining, ANetworkOfSomeCategoriesTrainsOnThemAndLabelsNoOther) {
+  const fs::path dir = TempDir("categories");
+  SegmentTrainingOptions o = OctantTraining(dir);
+  o.epochs = 1;
+  o.categories = {Category::kMug, Category::kCan};  // sorted by the trainer
+  const auto count = [](const SegmentExamples& data) {
+    return std::count_if(data.examples.begin(), data.examples.end(), [](const SegmentExample& e) {
+      return e.category == Category::kCan || e.category == Category::kMug;
+    });
+  };
+  const int64_t train = count(OctantExamples(320, 1)), held_out = count(OctantExamples(40, 2));
+  ASSERT_GT(train, 16);
+  const SegmentTrainingResult result = TrainSegmentationModel(o);
+  EXPECT_EQ(result.steps_done, train / 8);
+  EXPECT_EQ(result.held_out.num_objects, held_out);
+  EXPECT_EQ(result.held_out.accuracy_per_category.count(Category::kBottle), 0u);
+  EXPECT_EQ(result.categories, (std::vector<Category>{Category::kCan, Category::kMug}));
+  SegmentationProvenance provenance;
+  provenance.categories = result.categories;
+  result.model.Save(dir / "net", provenance);
+  const SegmentationModel loaded = SegmentationModel::Load(dir / "net");
+  EXPECT_EQ(loaded.provenance().categories, result.categories);
+  EXPECT_EQ(EvaluateSegmentation(loaded, OctantExamples(40, 2), 0).num_objects, held_out);  // the others skipped
+  std::mt19937_64 rng(7);
+  const Eigen::Matrix3Xd points = OctantExample(rng).points_in_camera.cast<double>();
+  EXPECT_EQ(loaded.Segment(Category::kMug, points).labels.size(), 64u);
+  EXPECT_THAT([&] { loaded.Segment(Category::kBottle, points); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("the network was trained on can and mug only, not on bottle")));
+  // An all-category network's manifest has no list; a list out of order is refused.
+  SegmentationModel(SmallArchitecture(), 0).Save(dir / "all", {});
+  EXPECT_TRUE(SegmentationModel::Load(dir / "all").provenance().categories.empty());
+  provenance.categories = {Category::kMug, Category::kCan};
+  result.model.Save(dir / "net", provenance);
+  EXPECT_THAT([&] { SegmentationModel::Load(dir / "net"); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("training.categories is not in category order")));
+  o.categories = {Category::kCan, Category::kCan};
+  EXPECT_THAT([&] { TrainSegmentationModel(o); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("categories names a category twice")));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gcasp

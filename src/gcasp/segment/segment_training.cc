@@ -38,6 +38,11 @@ void SegmentTrainingOptions::Check() const {
     throw std::invalid_argument("SegmentTrainingOptions.scale_jitter must be in [0, 1)");
   if (!(point_jitter >= 0)) throw std::invalid_argument("SegmentTrainingOptions.point_jitter must be >= 0");
   if (!(checkpoint_minutes > 0)) throw std::invalid_argument("SegmentTrainingOptions.checkpoint_minutes must be > 0");
+  std::vector<Category> sorted = categories;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+    throw std::invalid_argument("SegmentTrainingOptions.categories names a category twice");
+  }
 }
 
 namespace {
@@ -82,13 +87,16 @@ SegmentCounts CountExample(const SegmentExample& e, const PointLabels& labels) {
 SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const SegmentExamples& examples,
                                          int max_examples) {
   SegmentationMetrics m;
-  const size_t n =
-      max_examples > 0 ? std::min<size_t>(max_examples, examples.examples.size()) : examples.examples.size();
+  const std::vector<Category>& trained = model.provenance().categories;
+  const size_t limit = max_examples > 0 ? static_cast<size_t>(max_examples) : examples.examples.size();
+  size_t n = 0;
   std::map<Category, SegmentCounts> per_category;
   SegmentCounts all;
   const auto start = std::chrono::steady_clock::now();
-  for (size_t i = 0; i < n; ++i) {
-    const SegmentExample& e = examples.examples[i];
+  for (const SegmentExample& e : examples.examples) {
+    if (n == limit) break;
+    if (!trained.empty() && std::find(trained.begin(), trained.end(), e.category) == trained.end()) continue;
+    ++n;
     const SegmentCounts c = CountExample(e, model.Segment(e.category, e.points_in_camera.cast<double>()));
     per_category[e.category].Add(c);
     all.Add(c);
@@ -189,6 +197,9 @@ int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples, const s
                       {"augment", {o.center_shift, o.scale_jitter, o.point_jitter}},
                       {"seed", o.seed}};
   if (!initial_sha256.empty()) j["initial"] = initial_sha256;
+  if (!o.categories.empty()) {
+    for (Category c : o.categories) j["categories"].push_back(Id(c));
+  }
   uint64_t hash = 1469598103934665603ull;  // FNV-1a
   for (unsigned char c : j.dump()) hash = (hash ^ c) * 1099511628211ull;
   return static_cast<int64_t>(hash >> 1);
@@ -236,14 +247,26 @@ class EpochOrders {
   std::vector<int> order_;
 };
 
+// Keeps the examples of `categories` (all when empty).
+void KeepCategories(const std::vector<Category>& categories, SegmentExamples& data) {
+  if (categories.empty()) return;
+  std::erase_if(data.examples, [&](const SegmentExample& e) {
+    return std::find(categories.begin(), categories.end(), e.category) == categories.end();
+  });
+}
+
 // The held-out examples, read once their file exists (a data job may still
 // be writing it when training starts).
 class HeldOutExamples {
  public:
-  explicit HeldOutExamples(fs::path path) : path_(std::move(path)) { Get(); }
+  HeldOutExamples(fs::path path, std::vector<Category> categories)
+      : path_(std::move(path)), categories_(std::move(categories)) {
+    Get();
+  }
   const SegmentExamples& Get() {
     if (examples_.examples.empty() && !path_.empty() && fs::exists(path_)) {
       examples_ = ReadSegmentExamples(path_);
+      KeepCategories(categories_, examples_);
       LOG(INFO) << "segmentation training: " << examples_.examples.size() << " held-out examples from "
                 << path_.string();
     }
@@ -252,6 +275,7 @@ class HeldOutExamples {
 
  private:
   fs::path path_;
+  std::vector<Category> categories_;
   SegmentExamples examples_;
 };
 
@@ -334,11 +358,12 @@ void CopyWeights(const PartSegmenter& from, PartSegmenter& to) {
   }
 }
 
-SegmentExamples ReadTrainingExamples(const fs::path& path, int batch) {
+SegmentExamples ReadTrainingExamples(const fs::path& path, const std::vector<Category>& categories, int batch) {
   SegmentExamples data = ReadSegmentExamples(path);
+  KeepCategories(categories, data);
   if (static_cast<int>(data.examples.size()) < batch) {
-    throw std::runtime_error(path.string() + ": " + std::to_string(data.examples.size()) +
-                             " examples, fewer than one batch");
+    throw std::runtime_error(path.string() + ": " + std::to_string(data.examples.size()) + " examples" +
+                             (categories.empty() ? "" : " of the categories trained") + ", fewer than one batch");
   }
   return data;
 }
@@ -351,9 +376,10 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   // One trainer per checkpoint: a second one refuses, naming the lock file.
   std::optional<FileLock> checkpoint_lock;
   if (!options.checkpoint_path.empty()) checkpoint_lock = LockTrainingCheckpoint(options.checkpoint_path);
-  const SegmentExamples data = ReadTrainingExamples(options.examples_path, options.batch);
-  HeldOutExamples held_out(options.held_out_path);
   SegmentTrainingOptions o = options;
+  std::sort(o.categories.begin(), o.categories.end());
+  const SegmentExamples data = ReadTrainingExamples(o.examples_path, o.categories, o.batch);
+  HeldOutExamples held_out(o.held_out_path, o.categories);
   o.architecture.num_primitives = data.num_primitives;
   // The thread count for the whole run (restored after): the same options
   // give the same network whatever was loaded before in the process.
@@ -365,7 +391,9 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   SegmentTrainingResult result{.model = SegmentationModel(o.architecture, o.seed),
                                .held_out = {},
                                .shape_models_sha256 = data.shape_models_sha256,
-                               .data_command = data.data_command};
+                               .data_command = data.data_command,
+                               .categories = o.categories,
+                               .initial_model = {}};
   PartSegmenter& network = result.model.impl().network;
   if (!o.initial_model.empty()) {
     const SegmentationModel initial = LoadInitialModel(o, data);

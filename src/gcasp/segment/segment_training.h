@@ -71,6 +71,10 @@ struct SegmentTrainingOptions {
   // libtorch threads while training (<= 0: libtorch's own default, see
   // shape/torch_threads.h).
   int threads = 0;
+  // Train (and measure the held-out examples) on these categories only, a
+  // network of its own for them (its manifest says so, and it labels no
+  // other category); empty: all six.
+  std::vector<Category> categories;
   // Training curve: one JSON object per line (steps' losses and the
   // held-out metrics with wall seconds); appended to; empty: none.
   std::filesystem::path log_path;
@@ -95,8 +99,9 @@ struct SegmentationMetrics {
   double seconds_per_object = 0.0;
 };
 
-// Labels the first `max_examples` examples (<= 0: all) with the model's
-// inference path (Segment) and scores them.
+// Labels the first `max_examples` examples (<= 0: all) of the categories
+// the model was trained on (provenance().categories) with its inference
+// path (Segment) and scores them.
 SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const SegmentExamples& examples,
                                          int max_examples = 0);
 
@@ -125,6 +130,7 @@ struct SegmentTrainingResult {
   SegmentationMetrics held_out;                         // of the final network (if held-out examples)
   std::map<Category, std::string> shape_models_sha256;  // of the examples
   std::string data_command;                             // of the examples
+  std::vector<Category> categories;                     // trained on (empty: all)
   // The initial model's provenance (its weights' sha256 included), when
   // options.initial_model was given.
   std::optional<SegmentationProvenance> initial_model;

@@ -1,5 +1,6 @@
 #include "gcasp/segment/segmentation_manifest.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -69,6 +70,16 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
     for (const auto& [name, value] : t.at("held_out").items())
       provenance.metrics.emplace_back(name, value.get<double>());
     provenance.notes = t.at("notes").get<std::string>();
+    if (t.contains("categories")) {
+      for (const auto& name : t.at("categories"))
+        provenance.categories.push_back(ParseCategory(name.get<std::string>()));
+      if (provenance.categories.empty()) fail("training.categories is empty (leave it out for all six)");
+      if (!std::is_sorted(provenance.categories.begin(), provenance.categories.end()) ||
+          std::adjacent_find(provenance.categories.begin(), provenance.categories.end()) !=
+              provenance.categories.end()) {
+        fail("training.categories is not in category order without repeats");
+      }
+    }
   } catch (const nlohmann::json::exception& e) {
     fail(std::string("bad manifest: ") + e.what());
   } catch (const std::invalid_argument& e) {

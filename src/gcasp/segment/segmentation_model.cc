@@ -1,5 +1,6 @@
 #include "gcasp/segment/segmentation_model.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -109,8 +110,27 @@ SegmentationModel::SegmentationModel(const SegmentationArchitecture& architectur
 const SegmentationArchitecture& SegmentationModel::architecture() const { return impl_->architecture; }
 const SegmentationProvenance& SegmentationModel::provenance() const { return impl_->provenance; }
 
+namespace {
+
+// "camera and laptop", for messages.
+std::string CategoryList(const std::vector<Category>& categories) {
+  std::string out;
+  for (size_t i = 0; i < categories.size(); ++i) {
+    if (i > 0) out += i + 1 == categories.size() ? " and " : ", ";
+    out += Name(categories[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
 PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd& points_in_camera) const {
   if (points_in_camera.cols() == 0) throw std::invalid_argument("SegmentationModel::Segment: no points");
+  const std::vector<Category>& trained = impl_->provenance.categories;
+  if (!trained.empty() && std::find(trained.begin(), trained.end(), category) == trained.end()) {
+    throw std::invalid_argument("SegmentationModel::Segment: the network was trained on " + CategoryList(trained) +
+                                " only, not on " + std::string(Name(category)));
+  }
   const int n = impl_->architecture.num_points;
   std::mt19937_64 rng(kInferenceSeed);
   PointLabels result;
@@ -176,20 +196,27 @@ void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& 
   nlohmann::json shape_models = nlohmann::json::object();
   for (const auto& [category, sha] : provenance.shape_models_sha256)
     shape_models[std::string(gcasp::Name(category))] = sha;
-  const nlohmann::json manifest = {{"format", kSegmentationManifestFormat},
-                                   {"version", kSegmentationManifestVersion},
-                                   {"architecture", ArchitectureJson(impl_->architecture)},
-                                   {"weights", {{"file", kSegmentationWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
-                                   {"shape_models_sha256", shape_models},
-                                   {"training",
-                                    {{"command", provenance.training_command},
-                                     {"data_command", provenance.data_command},
-                                     {"seed", provenance.seed},
-                                     {"epochs", provenance.epochs},
-                                     {"steps", provenance.steps},
-                                     {"seconds", provenance.training_seconds},
-                                     {"held_out", metrics},
-                                     {"notes", provenance.notes}}}};
+  nlohmann::json manifest = {{"format", kSegmentationManifestFormat},
+                             {"version", kSegmentationManifestVersion},
+                             {"architecture", ArchitectureJson(impl_->architecture)},
+                             {"weights", {{"file", kSegmentationWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
+                             {"shape_models_sha256", shape_models},
+                             {"training",
+                              {{"command", provenance.training_command},
+                               {"data_command", provenance.data_command},
+                               {"seed", provenance.seed},
+                               {"epochs", provenance.epochs},
+                               {"steps", provenance.steps},
+                               {"seconds", provenance.training_seconds},
+                               {"held_out", metrics},
+                               {"notes", provenance.notes}}}};
+  // Written only for a network of some categories, so that an all-category
+  // network's manifest reads as before.
+  if (!provenance.categories.empty()) {
+    std::vector<std::string> names;
+    for (Category c : provenance.categories) names.emplace_back(gcasp::Name(c));
+    manifest["training"]["categories"] = names;
+  }
   WriteTextAtomically(dir / "manifest.json", manifest.dump(2) + "\n");
 }
 

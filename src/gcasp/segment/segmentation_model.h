@@ -63,6 +63,9 @@ struct SegmentationProvenance {
   // The sha256 of each category's shape model weights whose spheres the
   // labels were made from: labels mean nothing for other shape models.
   std::map<Category, std::string> shape_models_sha256;
+  // The categories the network was trained on, each once, in Category
+  // order; empty: all six. Segment refuses the others.
+  std::vector<Category> categories;
   std::string notes;
   // As checked by Load (Save writes the sha256 of what it saves).
   std::string weights_sha256;
@@ -99,7 +102,8 @@ class SegmentationModel {
   const SegmentationProvenance& provenance() const;
 
   // Labels `num_points` points drawn from the object's cloud (3xN camera
-  // frame, metres, N >= 1). Throws std::invalid_argument for an empty cloud.
+  // frame, metres, N >= 1). Throws std::invalid_argument for an empty cloud
+  // or a category the network was not trained on (provenance().categories).
   // Runs the network on one libtorch thread, so that the labels do not
   // depend on the process's thread count: it sets libtorch's (process-wide)
   // thread count for the call, so calls must not overlap in time.
