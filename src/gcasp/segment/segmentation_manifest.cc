@@ -71,6 +71,7 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
       provenance.metrics.emplace_back(name, value.get<double>());
     provenance.notes = t.at("notes").get<std::string>();
     if (t.contains("categories")) {
+      if (!t.at("categories").is_array()) fail("training.categories is not a list of category names");
       for (const auto& name : t.at("categories"))
         provenance.categories.push_back(ParseCategory(name.get<std::string>()));
       if (provenance.categories.empty()) fail("training.categories is empty (leave it out for all six)");
