@@ -91,9 +91,8 @@ TEST(ReconstructFrameObjects, EstimatesEveryInstanceOfASyntheticFrame) {
     // Network labels: the box centre within the object's own size of the
     // ground truth, so the frames compose (a wrong frame or unit is off by
     // far more). How often the network gets an object right is measured on
-    // the held-out set (README); two objects cannot say it: the network of
-    // session 16 put this frame's laptop 12 cm and its mug 3.6 cm off, the
-    // one after it, better on the held-out set, 24 cm and 6.1 cm.
+    // the held-out set (README); two objects cannot say it (this frame's
+    // laptop is turned front to back by networks that do well there).
     for (const ObjectPose& gt : data.ground_truth) {
       if (gt.instance_id != o.instance.instance_id) continue;
       const double error = (o.estimate->camera_from_object.translation - gt.camera_from_object.translation).norm();
