@@ -87,7 +87,6 @@ SegmentCounts CountExample(const SegmentExample& e, const PointLabels& labels) {
 SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const SegmentExamples& examples,
                                          int max_examples) {
   SegmentationMetrics m;
-  const std::vector<Category>& trained = model.provenance().categories;
   const size_t limit = max_examples > 0 ? static_cast<size_t>(max_examples) : examples.examples.size();
   size_t n = 0;
   std::map<Category, SegmentCounts> per_category;
@@ -95,7 +94,7 @@ SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const S
   const auto start = std::chrono::steady_clock::now();
   for (const SegmentExample& e : examples.examples) {
     if (n == limit) break;
-    if (!trained.empty() && std::find(trained.begin(), trained.end(), e.category) == trained.end()) continue;
+    if (!model.Serves(e.category)) continue;
     ++n;
     const SegmentCounts c = CountExample(e, model.Segment(e.category, e.points_in_camera.cast<double>()));
     per_category[e.category].Add(c);

@@ -124,12 +124,17 @@ std::string CategoryList(const std::vector<Category>& categories) {
 
 }  // namespace
 
+bool SegmentationModel::Serves(Category category) const {
+  const std::vector<Category>& trained = impl_->provenance.categories;
+  return trained.empty() || std::find(trained.begin(), trained.end(), category) != trained.end();
+}
+
 PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd& points_in_camera) const {
   if (points_in_camera.cols() == 0) throw std::invalid_argument("SegmentationModel::Segment: no points");
-  const std::vector<Category>& trained = impl_->provenance.categories;
-  if (!trained.empty() && std::find(trained.begin(), trained.end(), category) == trained.end()) {
-    throw std::invalid_argument("SegmentationModel::Segment: the network was trained on " + CategoryList(trained) +
-                                " only, not on " + std::string(Name(category)));
+  if (!Serves(category)) {
+    throw std::invalid_argument("SegmentationModel::Segment: the network was trained on " +
+                                CategoryList(impl_->provenance.categories) + " only, not on " +
+                                std::string(Name(category)));
   }
   const int n = impl_->architecture.num_points;
   std::mt19937_64 rng(kInferenceSeed);

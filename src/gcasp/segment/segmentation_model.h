@@ -108,6 +108,8 @@ class SegmentationModel {
   // depend on the process's thread count: it sets libtorch's (process-wide)
   // thread count for the call, so calls must not overlap in time.
   PointLabels Segment(Category category, const Eigen::Matrix3Xd& points_in_camera) const;
+  // Whether Segment labels this category (provenance().categories).
+  bool Serves(Category category) const;
 
   // For the training code of this folder only.
   struct Impl;
