@@ -332,16 +332,19 @@ void BenchRefine(int runs, const std::filesystem::path& models, const std::files
 
 // `gcasp reconstruct`'s per-frame job on BenchFrames: read, segment,
 // estimate, mesh, render, export and write everything, as one frame of a run.
-void BenchReconstruct(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation) {
+void BenchReconstruct(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation,
+                      const std::filesystem::path& classifier, InstanceSource instances) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_reconstruct";
   const auto dataset = BenchFrames(dir, runs + 1);
   ReconstructOptions options;
   options.output_dir = dir / "out";
   options.models_root = models;
   options.segmentation_model = segmentation;
-  PipelineModels networks(models, segmentation);
+  options.instances = instances;
+  PipelineModels networks(models, segmentation, classifier);
   for (const CategoryInfo& c : AllCategories()) networks.Shape(c.category);
   networks.Segmentation();
+  if (instances != InstanceSource::kGiven) networks.Classifier();
   Renderer renderer;
   std::vector<double> total, read, estimate, scene;
   std::map<std::string, std::vector<double>> stages;
@@ -362,6 +365,7 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
       sum["observe"] += o.observe_ms, sum["segment"] += o.segment_ms, sum["shape"] += o.shape_ms;
       sum["pose"] += o.pose_ms, sum["refine"] += o.refine_ms, sum["mesh"] += o.mesh_ms;
     }
+    if (r.found) sum["find_instances"] = r.found->candidates_ms + r.found->classify_ms;
     for (const auto& [stage, ms] : sum) stages[stage].push_back(ms);
     objects += static_cast<int>(r.objects.objects.size());
   }
@@ -375,6 +379,7 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
           {"median_stage_ms", breakdown},
           {"goal_ms", 500},
           {"torch_threads", TorchDefaultThreads()},
+          {"instances", Name(instances)},
           {"note", "per frame, --refine joint, files written (scene.glb, scene.ply, objects/*.ply, overlay, residual, "
                    "result.json)"}});
   std::filesystem::remove_all(dir);
@@ -387,11 +392,44 @@ struct BenchFlags {
   int runs = 0;
   std::filesystem::path models = DefaultShapeModelsRoot();
   std::filesystem::path segmentation = DefaultSegmentationModelDir();
+  std::filesystem::path classifier = DefaultClassifierModelDir();
+  std::string instances = "given";
   LatentMeshOptions mesh;
 };
 
+
+
 // --runs, or the stage's default where it is 0.
 int Runs(const BenchFlags& flags, int fallback) { return flags.runs > 0 ? flags.runs : fallback; }
+
+// Finding the instances of BenchFrames' frames (5 objects each, depth only):
+// candidates and the classifier per 640x480 frame.
+void BenchInstances(const BenchFlags& flags) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_instances";
+  const int runs = Runs(flags, 20);
+  const auto dataset = BenchFrames(dir, runs + 1);
+  const ObjectClassifier classifier = ObjectClassifier::Load(flags.classifier);
+  std::vector<double> total, candidates, classify;
+  int found = 0;
+  for (size_t i = 0; i < dataset->NumFrames() && static_cast<int>(total.size()) < runs; ++i) {
+    const FrameData data = dataset->ReadFrame(i);
+    if (i == 0) FindInstances(data.frame, classifier, {});  // warm-up
+    const auto start = std::chrono::steady_clock::now();
+    const FoundInstances f = FindInstances(data.frame, classifier, {});
+    total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    candidates.push_back(f.candidates_ms);
+    classify.push_back(f.classify_ms);
+    found += static_cast<int>(f.instances.size());
+  }
+  Report("instances_frame", total,
+         {{"width", 640},
+          {"height", 480},
+          {"objects_per_frame", 5},
+          {"found_per_frame", static_cast<double>(found) / std::max<size_t>(total.size(), 1)},
+          {"median_stage_ms", {{"candidates", Median(candidates)}, {"classify", Median(classify)}}},
+          {"note", "FindInstances per frame: plane, candidates, the classifier on each"}});
+  std::filesystem::remove_all(dir);
+}
 
 // NocsBoxIoU, legacy and exact, on one pair of boxes.
 void BenchIou(const BenchFlags& flags, std::mt19937& rng) {
@@ -528,7 +566,10 @@ const std::vector<std::pair<std::string, BenchStage>>& BenchStages() {
       {"estimate", [](const BenchFlags& f, std::mt19937&) { BenchEstimate(Runs(f, 31), f.models); }},
       {"segment", [](const BenchFlags& f, std::mt19937&) { BenchSegment(Runs(f, 21), f.segmentation); }},
       {"reconstruct",
-       [](const BenchFlags& f, std::mt19937&) { BenchReconstruct(Runs(f, 10), f.models, f.segmentation); }},
+       [](const BenchFlags& f, std::mt19937&) {
+         BenchReconstruct(Runs(f, 10), f.models, f.segmentation, f.classifier, ParseInstanceSource(f.instances));
+       }},
+      {"instances", [](const BenchFlags& f, std::mt19937&) { BenchInstances(f); }},
       {"refine", [](const BenchFlags& f, std::mt19937&) { BenchRefine(Runs(f, 40), f.models, f.segmentation); }},
   };
   return stages;
@@ -545,6 +586,10 @@ std::function<int()> RegisterBenchCommand(CLI::App& app) {
   app.add_option("--runs", flags->runs, "Timed runs (0 = the stage's default)");
   app.add_option("--models", flags->models, "Shape models root (mesh stage)")->capture_default_str();
   app.add_option("--segmentation", flags->segmentation, "Trained segmentation network (segment stage), if present")
+      ->capture_default_str();
+  app.add_option("--classifier", flags->classifier, "Object classifier (instances stage)")->capture_default_str();
+  app.add_option("--instances", flags->instances, "reconstruct stage: given masks or found ones")
+      ->check(CLI::IsMember({"given", "found"}))
       ->capture_default_str();
   app.add_option("--mesh-coarse", flags->mesh.coarse_factor, "Mesh stage: coarse grid step")->capture_default_str();
   app.add_option("--mesh-band", flags->mesh.band_scale, "Mesh stage: band scale")->capture_default_str();

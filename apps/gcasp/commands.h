@@ -29,6 +29,7 @@ std::function<int()> RegisterSegmentCommand(CLI::App& app);
 std::function<int()> RegisterReconstructCommand(CLI::App& app);
 std::function<int()> RegisterReportCommand(CLI::App& app);
 std::function<int()> RegisterModelCommand(CLI::App& app);
+std::function<int()> RegisterInstancesCommand(CLI::App& app);
 
 // A subcommand and its action; for a command with several, the action of
 // the one chosen (exit code 1 when none was: require_subcommand prevents it).

@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
   add("segment", "Segmentation network tools (examples: training data; eval: accuracy)", gcasp::RegisterSegmentCommand);
   add("shape", "Shape model tools (report: measure and picture a trained model)", gcasp::RegisterShapeCommand);
   add("model", "Model folder tools (upgrade: older manifest versions to today's format)", gcasp::RegisterModelCommand);
+  add("instances", "Objects of frames without masks (examples, train: the object classifier; eval: recall, accuracy)",
+      gcasp::RegisterInstancesCommand);
 
   try {
     app.parse(argc, argv);

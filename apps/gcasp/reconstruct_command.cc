@@ -55,7 +55,7 @@ void PrintReport(const ReconstructionReport& report, const std::filesystem::path
 
 // The flags of `gcasp reconstruct` before they become ReconstructOptions.
 struct ReconstructFlags {
-  std::string data, shard, refine = "joint", labels = "network";
+  std::string data, shard, refine = "joint", labels = "network", instances = "auto";
   DetectionOptions detections;
   std::vector<std::string> category_map;
   ReconstructOptions options;
@@ -80,6 +80,16 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
                  "Detector category -> NOCS class, e.g. 44=bottle cup=mug "
                  "(default: the detector's names)");
   app.add_option("--min-score", flags.detections.min_score, "Detections scoring lower are left out")
+      ->capture_default_str();
+  app.add_option("--instances", flags.instances,
+                 "Where the objects come from: given (masks or --detections), found (in the depth, named by "
+                 "the object classifier), or auto (found where a frame has no masks)")
+      ->check(CLI::IsMember({"given", "found", "auto"}))
+      ->capture_default_str();
+  app.add_option("--classifier", o.classifier_model, "Object classifier folder (--instances found)")
+      ->capture_default_str();
+  app.add_option("--min-class-score", o.find.min_score,
+                 "Found candidates need this category probability to become objects")
       ->capture_default_str();
   app.add_option("--shard", flags.shard,
                  "Only frames K, K+N, ... (K/N); default: "
@@ -126,6 +136,7 @@ int RunReconstruct(const ReconstructFlags& flags) {
   ReconstructOptions options = flags.options;
   options.pipeline.refine = ParseRefineMode(flags.refine);
   options.labels = flags.labels == "oracle" ? LabelSource::kOracle : LabelSource::kNetwork;
+  options.instances = ParseInstanceSource(flags.instances);
   options.data_dir = flags.data;
   if (!flags.shard.empty()) {
     options.shard = ParseShard(flags.shard);

@@ -28,6 +28,17 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
       ->capture_default_str();
   scenes->add_option("--max-objects", f->options.scene.max_objects, "Category objects per frame (at most)")
       ->capture_default_str();
+  scenes->add_option("--max-distractors", f->options.scene.max_distractors, "Distractors per frame (at most)")
+      ->capture_default_str();
+  scenes->add_flag("--household-distractors", f->options.scene.household_distractors,
+                   "Distractors also from everyday things: books, phones, pens, boxes, plates, two-part shapes");
+  scenes->add_option("--touching", f->options.scene.touching_probability,
+                     "Share of objects placed touching another")
+      ->capture_default_str();
+  scenes->add_option("--lying", f->options.scene.lying_probability, "Share of objects lying on their side")
+      ->capture_default_str();
+  scenes->add_option("--tilted", f->options.scene.tilted_probability, "Share of objects tilted 10-35 degrees")
+      ->capture_default_str();
   scenes->add_flag("--no-sensor-noise", f->no_noise, "Noise-free, unquantised depth");
   scenes->add_flag("--clean-depth", f->options.write_clean_depth, "Also write <frame>_depth_clean.png (noise-free)");
   return [scenes, f]() {

@@ -78,6 +78,8 @@
       cell(row, data.frames[o.frame_index].name, data.frames[o.frame_index].name);
       cell(row, o.name, o.name);
       cell(row, o.category, o.category);
+      const found = o.mask_source === 'found';
+      cell(row, found ? 'found ' + fixed(o.mask_score, 2, 1) : o.mask_source, found ? o.mask_score : 2);
       cell(row, fixed(o.score, 2, 1), o.score);
       cell(row, o.size_m ? o.size_m.map((v) => (100 * v).toFixed(1)).join(' × ') : '',
            o.size_m ? o.size_m[0] * o.size_m[1] * o.size_m[2] : '');

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
@@ -45,6 +46,7 @@ ReconstructOptions Options(const fs::path& out) {
   o.output_dir = out;
   o.models_root = fs::path(GCASP_SOURCE_DIR) / "assets/models/shape";
   o.segmentation_model = fs::path(GCASP_SOURCE_DIR) / "assets/models/segment";
+  o.classifier_model = fs::path(GCASP_SOURCE_DIR) / "assets/models/classify";
   o.pipeline.observe.max_points_per_object = 1500;
   return o;
 }
@@ -262,6 +264,51 @@ TEST(Reconstruct, OracleLabelsGiveTheCeilingAndNameWhatIsMissing) {
   const json r = ReadJson(capture_out / capture->FrameName(0) / "result.json");
   ASSERT_FALSE(r.at("no_answer").empty());
   EXPECT_THAT(r.at("no_answer")[0].at("reason").get<std::string>(), HasSubstr("no ground truth"));
+}
+
+// The bundled example without its masks (assets/examples/tabletop_raw): by
+// default the objects are found in the depth and named by the bundled
+// classifier, and they land where the given masks put them; told to use
+// given masks, the raw capture fails saying how to find them instead.
+TEST(Reconstruct, ARawCaptureHasItsObjectsFoundWhereTheGivenMasksPutThem) {
+  const fs::path given_out = testing::MakeTempDir("reconstruct_given"), found_out = testing::MakeTempDir("reconstruct_found");
+  ReconstructOptions options = Options(given_out);
+  options.render.write_glb = options.render.write_ply = false;
+  EXPECT_EQ(Reconstruct(*OpenDataset(fs::path(GCASP_SOURCE_DIR) / "assets/examples/tabletop"), options).num_failed, 0);
+  options.output_dir = found_out;
+  const auto raw = OpenDataset(fs::path(GCASP_SOURCE_DIR) / "assets/examples/tabletop_raw");
+  const ReconstructRunSummary run = Reconstruct(*raw, options);
+  EXPECT_EQ(run.num_failed, 0);
+  EXPECT_EQ(run.num_objects, 12);
+  EXPECT_EQ(run.num_estimated, 12);
+  for (size_t i = 0; i < raw->NumFrames(); ++i) {
+    const json found = ReadJson(found_out / raw->FrameName(i) / "result.json");
+    const json given = ReadJson(given_out / raw->FrameName(i) / "result.json");
+    EXPECT_EQ(found.at("mask_source"), "found");
+    EXPECT_TRUE(found.at("found").at("plane").is_object());
+    std::multiset<std::string> categories;
+    for (const json& o : found.at("objects")) {
+      categories.insert(o.at("category").get<std::string>());
+      EXPECT_GT(o.at("mask_score").get<double>(), 0.5);
+      EXPECT_GT(o.at("class_scores").at(o.at("category").get<std::string>()).get<double>(), 0.5);
+      // The box centre of the given mask's object of the same category.
+      const auto centre = [](const json& object) {
+        const json& m = object.at("camera_from_object");
+        return Eigen::Vector3d(m[0][3].get<double>(), m[1][3].get<double>(), m[2][3].get<double>());
+      };
+      double nearest = 1e9;
+      for (const json& g : given.at("objects")) {
+        if (g.at("category") == o.at("category")) nearest = std::min(nearest, (centre(g) - centre(o)).norm());
+      }
+      EXPECT_LT(nearest, 0.02) << raw->FrameName(i) << " " << o.at("category");
+    }
+    EXPECT_EQ(categories, (std::multiset<std::string>{"bottle", "bowl", "can", "mug"})) << raw->FrameName(i);
+  }
+  options.instances = InstanceSource::kGiven;
+  options.output_dir = testing::MakeTempDir("reconstruct_given_raw");
+  EXPECT_EQ(Reconstruct(*raw, options).num_failed, 3);
+  const json failed = ReadJson(options.output_dir / raw->FrameName(0) / "result.json");
+  EXPECT_THAT(failed.at("error").get<std::string>(), HasSubstr("--instances found"));
 }
 
 TEST(ShardFromSlurmEnvironment, ReadsTheArrayTaskAndRejectsBadValues) {

@@ -21,5 +21,6 @@ fs::path AssetsDir() {
 
 fs::path DefaultShapeModelsRoot() { return AssetsDir() / "models" / "shape"; }
 fs::path DefaultSegmentationModelDir() { return AssetsDir() / "models" / "segment"; }
+fs::path DefaultClassifierModelDir() { return AssetsDir() / "models" / "classify"; }
 
 }  // namespace gcasp

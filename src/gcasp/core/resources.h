@@ -15,5 +15,7 @@ std::filesystem::path AssetsDir();
 // <AssetsDir()>/models/shape and <AssetsDir()>/models/segment.
 std::filesystem::path DefaultShapeModelsRoot();
 std::filesystem::path DefaultSegmentationModelDir();
+// The object classifier of raw captures (detect/object_classifier.h).
+std::filesystem::path DefaultClassifierModelDir();
 
 }  // namespace gcasp

@@ -27,6 +27,9 @@ struct FrameData {
   // Problems with single instances that were dropped while the rest of the
   // frame was kept; each names the file and the problem.
   std::vector<std::string> problems;
+  // Where the instance masks came from: "given" (the dataset's own),
+  // "detections" (a detector's results) or "found" (detect/find_instances.h).
+  std::string mask_source = "given";
 };
 
 // What a NOCS-layout dataset reads besides colour, depth, masks and meta.

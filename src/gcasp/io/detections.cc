@@ -249,6 +249,7 @@ FrameData DetectionDataset::ReadFrame(size_t index) const {
   FrameData data = base_->ReadFrame(index);
   // The dataset's own mask problems do not apply to the detections' masks.
   data.problems.clear();
+  data.mask_source = "detections";
   detections_.ApplyTo(data);
   return data;
 }

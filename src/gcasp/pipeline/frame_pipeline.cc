@@ -66,8 +66,15 @@ ObservedPoints ObserveInstance(const FrameData& data, int32_t instance_id, const
   return out;
 }
 
-PipelineModels::PipelineModels(fs::path models_root, fs::path segmentation_dir)
-    : models_root_(std::move(models_root)), segmentation_dir_(std::move(segmentation_dir)) {}
+PipelineModels::PipelineModels(fs::path models_root, fs::path segmentation_dir, fs::path classifier_dir)
+    : models_root_(std::move(models_root)),
+      segmentation_dir_(std::move(segmentation_dir)),
+      classifier_dir_(std::move(classifier_dir)) {}
+
+const ObjectClassifier& PipelineModels::Classifier() {
+  if (!classifier_) classifier_ = std::make_unique<ObjectClassifier>(ObjectClassifier::Load(classifier_dir_));
+  return *classifier_;
+}
 
 const CategoryModel& PipelineModels::Shape(Category category) {
   const auto found = shapes_.find(category);
@@ -117,6 +124,7 @@ std::string PipelineModels::WeightsKey() const {
     key += std::string(Name(category)) + ":" + cm->model.provenance().weights_sha256 + ";";
   }
   if (segmentation_) key += "segment:" + segmentation_->provenance().weights_sha256;
+  if (classifier_) key += ";classify:" + classifier_->provenance().weights_sha256;
   return key;
 }
 

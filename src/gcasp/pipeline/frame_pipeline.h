@@ -20,6 +20,7 @@
 
 #include "gcasp/core/frame.h"
 #include "gcasp/core/resources.h"
+#include "gcasp/detect/object_classifier.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/refine/depth_refine.h"
@@ -82,7 +83,8 @@ struct CategoryModel {
 // Not thread-safe.
 class PipelineModels {
  public:
-  PipelineModels(std::filesystem::path models_root, std::filesystem::path segmentation_dir);
+  PipelineModels(std::filesystem::path models_root, std::filesystem::path segmentation_dir,
+                 std::filesystem::path classifier_dir = DefaultClassifierModelDir());
 
   // Throws std::runtime_error when the model cannot be loaded.
   const CategoryModel& Shape(Category category);
@@ -90,6 +92,9 @@ class PipelineModels {
   // trained for other shape models than those under models_root (checked
   // for every category loaded so far and every one loaded later).
   const SegmentationModel& Segmentation();
+  // The object classifier of frames without masks (loaded when first asked
+  // for). Throws std::runtime_error when it cannot be loaded.
+  const ObjectClassifier& Classifier();
   // The categories loaded so far.
   const std::map<Category, std::shared_ptr<const CategoryModel>>& shapes() const { return shapes_; }
   // The sha256 of every shape model loaded so far and of the network (when
@@ -99,9 +104,10 @@ class PipelineModels {
  private:
   void CheckSegmentationFor(Category category) const;
 
-  std::filesystem::path models_root_, segmentation_dir_;
+  std::filesystem::path models_root_, segmentation_dir_, classifier_dir_;
   std::map<Category, std::shared_ptr<const CategoryModel>> shapes_;
   std::unique_ptr<SegmentationModel> segmentation_;
+  std::unique_ptr<ObjectClassifier> classifier_;
 };
 
 // Points with a primitive label each (kDustLabel for dust) and, from the

@@ -61,13 +61,53 @@ Scene EstimatedScene(const FrameData& data, const FrameReconstruction& objects) 
   return scene;
 }
 
+nlohmann::json ClassScoresJson(const ClassScores& scores) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int c = 0; c < kNumClasses; ++c) j[ClassName(c)] = scores.probability[static_cast<size_t>(c)];
+  return j;
+}
+
+nlohmann::json BoxJson(const cv::Rect& box) { return {box.x, box.y, box.width, box.height}; }
+
+// What result.json says of found instances: the plane, the candidates
+// rejected and why, the time taken.
+nlohmann::json FoundInstancesJson(const FoundInstances& found) {
+  nlohmann::json rejected = nlohmann::json::array();
+  for (const ClassifiedCandidate& r : found.rejected) {
+    nlohmann::json c = {{"box_px", BoxJson(r.candidate.box)},
+                        {"num_pixels", r.candidate.num_pixels},
+                        {"extent_m", r.candidate.extent_m},
+                        {"reason", r.candidate.reason}};
+    if (r.scores) c["class_scores"] = ClassScoresJson(*r.scores);
+    rejected.push_back(c);
+  }
+  nlohmann::json j = {{"rejected_candidates", rejected},
+                      {"timings_ms", {{"candidates", found.candidates_ms}, {"classify", found.classify_ms}}}};
+  if (found.plane) {
+    j["plane"] = {{"normal_in_camera", VectorJson(found.plane->normal_in_camera)},
+                  {"offset_m", found.plane->offset_m}};
+  } else {
+    j["plane"] = nullptr;
+    j["plane_reason"] = found.plane_reason;
+  }
+  return j;
+}
+
 // result.json: the render's per-object agreement (FrameResultJson) with
 // each object's estimate, the instances without one, the ground truth and
-// the settings key.
+// the settings key; where the instances were found, their class scores and
+// the candidates rejected.
 std::string ReconstructionResultJson(const FrameData& data, const FrameReconstruction& objects,
                                      const FrameRenderResult& render, const std::string& settings_key,
-                                     double total_ms) {
+                                     double total_ms, const std::optional<FoundInstances>& found) {
   nlohmann::json j = nlohmann::json::parse(FrameResultJson(render));
+  // The class scores of a found instance, by instance id.
+  const auto scores_of = [&](int32_t id) -> const FoundInstance* {
+    if (!found) return nullptr;
+    for (const FoundInstance& f : found->instances)
+      if (f.candidate.id == id) return &f;
+    return nullptr;
+  };
   size_t k = 0;
   nlohmann::json no_answer = nlohmann::json::array();
   for (const ObjectReconstruction& o : objects.objects) {
@@ -76,6 +116,9 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
                            {"category", std::string(Name(o.instance.category))},
                            {"num_points", o.num_points},
                            {"reason", o.reason}});
+      if (const FoundInstance* f = scores_of(o.instance.instance_id)) {
+        no_answer.back()["class_scores"] = ClassScoresJson(f->scores);
+      }
       continue;
     }
     const ObjectEstimate& e = *o.estimate;
@@ -86,6 +129,11 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
     out["latent"] = std::vector<float>(e.z.data(), e.z.data() + e.z.size());
     out["num_points"] = o.num_points;
     out["mask_score"] = o.instance.score;
+    out["mask_source"] = data.mask_source;
+    if (const FoundInstance* f = scores_of(o.instance.instance_id)) {
+      out["class_scores"] = ClassScoresJson(f->scores);
+      out["box_px"] = BoxJson(f->candidate.box);
+    }
     out["timings_ms"] = {{"observe", o.observe_ms},
                          {"segment", o.segment_ms},
                          {"shape", o.shape_ms},
@@ -101,6 +149,8 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
                       {"inlier_rmse_m", e.summary.inlier_rmse_m}};
   }
   j["no_answer"] = no_answer;
+  j["mask_source"] = data.mask_source;
+  if (found) j["found"] = FoundInstancesJson(*found);
   nlohmann::json truth = nlohmann::json::array();
   for (const ObjectPose& gt : data.ground_truth) {
     truth.push_back({{"instance_id", gt.instance_id},
@@ -182,6 +232,10 @@ void ReconstructOptions::Check() const {
   }
   if (max_frames < 0) throw std::invalid_argument("ReconstructOptions.max_frames must be >= 0");
   oracle.Check();
+  find.Check();
+  if (labels == LabelSource::kOracle && instances == InstanceSource::kFound) {
+    throw std::invalid_argument("ReconstructOptions: oracle labels need the given instances (--instances given)");
+  }
   if (labels == LabelSource::kOracle && data_dir.empty()) {
     throw std::invalid_argument("ReconstructOptions.data_dir is empty (oracle labels need the ground-truth meshes)");
   }
@@ -213,7 +267,35 @@ nlohmann::json RefineSettings(const FramePipelineOptions& o) {
   return settings;
 }
 
+// Where the instances come from and, when they may be found, how.
+nlohmann::json InstanceSettings(const ReconstructOptions& o) {
+  nlohmann::json settings = {Name(o.instances)};
+  if (o.instances == InstanceSource::kGiven) return settings;
+  const CandidateOptions& c = o.find.candidates;
+  settings.push_back({o.find.min_score, c.plane_stride_px, c.plane_inlier_distance_m, c.plane_max_iterations,
+                      c.max_planes, c.min_plane_share, c.min_plane_up, c.fill_holes, c.min_height_m, c.height_quadratic,
+                      c.max_height_m, c.min_depth_jump_m, c.depth_jump_relative, c.seam_offset_px, c.seam_angle_deg,
+                      c.merge_below_px, c.seam_zone_px, c.min_joined_border, c.min_joined_share, c.min_pixels, c.min_extent_m, c.max_extent_m, c.max_border_share, c.max_off_plane_m, c.max_base_height_m});
+  return settings;
+}
+
 }  // namespace
+
+const char* Name(InstanceSource source) {
+  switch (source) {
+    case InstanceSource::kGiven: return "given";
+    case InstanceSource::kFound: return "found";
+    case InstanceSource::kAuto: return "auto";
+  }
+  return "?";
+}
+
+InstanceSource ParseInstanceSource(const std::string& name) {
+  if (name == "given") return InstanceSource::kGiven;
+  if (name == "found") return InstanceSource::kFound;
+  if (name == "auto") return InstanceSource::kAuto;
+  throw std::invalid_argument("unknown instance source '" + name + "' (given, found or auto)");
+}
 
 std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
   const ObjectEstimateOptions& e = o.pipeline.estimate;
@@ -234,25 +316,21 @@ std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineMo
       {"mesh", {e.decode_mesh, e.mesh.resolution, e.mesh.thin_offset_cells}},
       {"refine", RefineSettings(o.pipeline)},
       {"render", {o.render.write_glb, o.render.write_ply, o.render.write_images, o.render.residual.range_m}},
+      {"instances", InstanceSettings(o)},
       {"weights", models.WeightsKey()}};
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(StableHash(settings.dump())));
   return hex;
 }
 
-ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
-                                    const ReconstructOptions& options, const std::string& settings_key,
-                                    const InstanceLabeller& labeller) {
-  if (data.frame.instances.empty()) {
-    throw std::runtime_error(data.frame.name + ": no instance masks with a category" +
-                             (data.problems.empty() ? std::string() : " (" + data.problems.front() + ")") +
-                             "; reconstruct needs them: a mask and instances per frame "
-                             "(capture.json, NOCS _mask.png "
-                             "+ _meta.txt) or a detector's results (--detections FILE, COCO "
-                             "format)");
-  }
-  const auto start = std::chrono::steady_clock::now();
-  ReconstructedFrame out;
+namespace {
+
+// ReconstructFrame after its instances are known: estimates, renders and
+// writes the frame's files, result.json last.
+void EstimateAndRender(const FrameData& data, PipelineModels& models, Renderer& renderer,
+                           const ReconstructOptions& options, const std::string& settings_key,
+                           const InstanceLabeller& labeller, std::chrono::steady_clock::time_point start,
+                           ReconstructedFrame& out) {
   out.objects = ReconstructFrameObjects(data, models, options.pipeline, labeller);
   out.estimate_ms = MillisecondsSince(start);
   const auto scene_start = std::chrono::steady_clock::now();
@@ -260,20 +338,66 @@ ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& model
   RenderQaOptions render = options.render;
   render.output_dir = options.output_dir;
   render.write_result_json = false;
+  render.outline_masks = data.mask_source == "found";
   FrameData with_problems = data;
   with_problems.problems = out.objects.problems;
   out.render = RenderFrame(with_problems, scene, renderer, render);
-  WriteTextAtomically(options.output_dir / data.frame.name / "result.json",
-                      ReconstructionResultJson(data, out.objects, out.render, settings_key, MillisecondsSince(start)));
+  WriteTextAtomically(
+      options.output_dir / data.frame.name / "result.json",
+      ReconstructionResultJson(data, out.objects, out.render, settings_key, MillisecondsSince(start), out.found));
   out.scene_ms = MillisecondsSince(scene_start);
+}
+
+}  // namespace
+
+ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
+                                    const ReconstructOptions& options, const std::string& settings_key,
+                                    const InstanceLabeller& labeller) {
+  const auto start = std::chrono::steady_clock::now();
+  ReconstructedFrame out;
+  const bool find = options.instances == InstanceSource::kFound ||
+                    (options.instances == InstanceSource::kAuto && data.frame.instances.empty());
+  if (find) {
+    FrameData found_data = data;
+    found_data.problems.clear();  // the dataset's mask problems do not apply to found masks
+    out.found = FindInstances(data.frame, models.Classifier(), options.find);
+    UseFoundInstances(*out.found, found_data);
+    found_data.mask_source = "found";
+    if (!out.found->plane) {
+      found_data.problems.push_back(data.frame.name + ": no support plane (" + out.found->plane_reason +
+                                    "); candidates from depth jumps alone");
+    }
+    EstimateAndRender(found_data, models, renderer, options, settings_key, labeller, start, out);
+    return out;
+  }
+  if (data.frame.instances.empty()) {
+    throw std::runtime_error(data.frame.name + ": no instance masks with a category" +
+                             (data.problems.empty() ? std::string() : " (" + data.problems.front() + ")") +
+                             "; reconstruct needs them: a mask and instances per frame "
+                             "(capture.json, NOCS _mask.png "
+                             "+ _meta.txt) or a detector's results (--detections FILE, COCO "
+                             "format), or --instances found (or auto) to find them in the depth");
+  }
+  EstimateAndRender(data, models, renderer, options, settings_key, labeller, start, out);
   return out;
 }
 
+
+
 ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptions& options) {
   options.Check();
-  PipelineModels models(options.models_root, options.segmentation_model);
+  PipelineModels models(options.models_root, options.segmentation_model, options.classifier_model);
   for (const CategoryInfo& c : AllCategories()) models.Shape(c.category);
   if (options.labels == LabelSource::kNetwork) models.Segmentation();
+  if (options.instances == InstanceSource::kFound) {
+    models.Classifier();
+  } else if (options.instances == InstanceSource::kAuto) {
+    try {
+      models.Classifier();
+    } catch (const std::runtime_error& e) {
+      LOG(WARNING) << "no object classifier (" << e.what() << "): frames without masks will fail";
+    }
+  }
   const std::string key = ReconstructSettingsKey(options, models);
   std::unique_ptr<OracleShapes> oracle;
   InstanceLabeller labeller;
@@ -334,7 +458,7 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
       const FrameData data = dataset.ReadFrame(i);
       const ReconstructedFrame result = ReconstructFrame(data, models, renderer, options, key, labeller);
       ++summary.num_done;
-      summary.num_objects += static_cast<int>(data.frame.instances.size());
+      summary.num_objects += static_cast<int>(result.objects.objects.size());
       summary.num_estimated += static_cast<int>(result.render.objects.size());
     } catch (const FileWriteError&) {
       throw;  // a full disk fails every frame after it: the run stops, naming the file

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "gcasp/detect/find_instances.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/pipeline/estimate_dataset.h"
 #include "gcasp/pipeline/frame_pipeline.h"
@@ -39,6 +40,16 @@ struct Shard {
 // malformed or the id is outside the count.
 std::optional<Shard> ShardFromSlurmEnvironment();
 
+// Where a frame's instances come from.
+enum class InstanceSource {
+  kGiven,  // the frame's masks (or --detections); a frame without them fails
+  kFound,  // found in the depth and named by the classifier (find_instances.h), masks or not
+  kAuto,   // given where the frame has any, found otherwise
+};
+const char* Name(InstanceSource source);
+// "given", "found" or "auto"; throws std::invalid_argument naming the valid ones.
+InstanceSource ParseInstanceSource(const std::string& name);
+
 struct ReconstructOptions {
   // Results go to <output_dir>/<frame name>/.
   std::filesystem::path output_dir;
@@ -54,6 +65,11 @@ struct ReconstructOptions {
   // Models: shape models root and segmentation network folder.
   std::filesystem::path models_root = DefaultShapeModelsRoot();
   std::filesystem::path segmentation_model = DefaultSegmentationModelDir();
+  // Instances: given, found, or auto (found where a frame has none given);
+  // found ones with `find` and the classifier of `classifier_model`.
+  InstanceSource instances = InstanceSource::kAuto;
+  FindInstancesOptions find;
+  std::filesystem::path classifier_model = DefaultClassifierModelDir();
   // Observation, estimation and meshing (the mesh resolution is
   // pipeline.estimate.mesh.resolution, 48 by default).
   FramePipelineOptions pipeline;
@@ -100,6 +116,8 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
 // wall time of its halves (estimate: observe, segment, shape, pose, mesh
 // of every object; scene: render, agreement, exports, pictures, result).
 struct ReconstructedFrame {
+  // The instances found in the depth, when they were (options.instances).
+  std::optional<FoundInstances> found;
   FrameReconstruction objects;
   FrameRenderResult render;
   double estimate_ms = 0.0, scene_ms = 0.0;
@@ -107,8 +125,10 @@ struct ReconstructedFrame {
 
 // The per-frame step of Reconstruct (for tests and the bench): observes,
 // estimates, meshes, renders and writes the frame's files, result.json
-// last. Throws std::runtime_error for a frame without instance masks (saying
-// what is needed), and what the stages throw for a frame that cannot be done.
+// last; finds the instances first where options.instances says so. Throws
+// std::runtime_error for a frame without instance masks under kGiven
+// (saying what is needed), and what the stages throw for a frame that
+// cannot be done.
 ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
                                     const ReconstructOptions& options, const std::string& settings_key,
                                     const InstanceLabeller& labeller = {});

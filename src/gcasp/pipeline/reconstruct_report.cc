@@ -211,9 +211,9 @@ std::string PageHtml(const std::string& title, const json& data) {
          "<th>&le;1 cm %</th><th>&le;2 cm %</th><th>&le;5 cm "
          "%</th><th>silhouette IoU</th><th>ms</th>"
          "<th>problems</th></tr></thead><tbody></tbody></table>\n"
-         "<h2>Objects</h2>\n<table "
+         "<h2>Objects (found ones least sure first)</h2>\n<table "
          "id=\"objects\"><thead><tr><th>frame</th><th>object</th><th>category</"
-         "th>"
+         "th><th>mask (found: class probability)</th>"
          "<th>score</th><th>size cm</th><th>depth MAE mm</th><th>&le;1 cm "
          "%</th><th>&le;2 cm %</th>"
          "<th>&le;5 cm %</th><th>silhouette IoU</th><th>ms segment / shape / "
@@ -265,6 +265,8 @@ json PageData(const std::vector<FrameFile>& frames, const fs::path& output_dir, 
                      {"name", o.value("name", "")},
                      {"category", o.value("category", "")},
                      {"score", o.value("score", 0.0)},
+                     {"mask_source", o.value("mask_source", "given")},
+                     {"mask_score", o.value("mask_score", 1.0)},
                      {"size_m", o.value("size_m", json(nullptr))},
                      {"timings_ms", o.value("timings_ms", json::object())}};
       CopyAgreement(o, object);
@@ -272,6 +274,12 @@ json PageData(const std::vector<FrameFile>& frames, const fs::path& output_dir, 
     }
     page_frames.push_back(frame);
   }
+  // Objects whose masks were found: the least sure first, for QA.
+  std::stable_sort(page_objects.begin(), page_objects.end(), [](const json& a, const json& b) {
+    const bool fa = a.at("mask_source") == "found", fb = b.at("mask_source") == "found";
+    if (fa != fb) return fa;
+    return fa && a.at("mask_score").get<double>() < b.at("mask_score").get<double>();
+  });
   return {{"frames", page_frames}, {"objects", page_objects}};
 }
 

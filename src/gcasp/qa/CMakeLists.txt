@@ -9,5 +9,6 @@ gcasp_add_library(
     render_qa.cc
     shape_report.cc
     segmentation_pictures.cc
-  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render gcasp::shape gcasp::segment
+    instance_pictures.cc
+  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::io gcasp::mesh gcasp::raycast gcasp::synth gcasp::scene gcasp::render gcasp::shape gcasp::segment gcasp::detect
   PRIVATE_DEPS opencv_imgproc nlohmann_json::nlohmann_json )

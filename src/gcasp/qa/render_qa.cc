@@ -189,8 +189,15 @@ FrameRenderResult RenderFrame(const FrameData& data, const Scene& scene, Rendere
   if (options.write_images) {
     std::vector<ObjectPose> poses;
     for (const SceneObject& o : scene.objects) poses.push_back(o.pose);
-    WriteImageAtomically(dir / "overlay.png",
-                         ToBgr(RenderOverlay(frame.color, rendered, poses, frame.intrinsics, options.overlay)));
+    cv::Mat overlay = RenderOverlay(frame.color, rendered, poses, frame.intrinsics, options.overlay);
+    if (options.outline_masks && !frame.instance_ids.empty()) {
+      for (const InstanceAnnotation& instance : frame.instances) {
+        cv::Mat edge;
+        cv::morphologyEx(frame.InstanceMask(instance.instance_id), edge, cv::MORPH_GRADIENT, cv::Mat());
+        overlay.setTo(cv::Scalar(255, 230, 0), edge);
+      }
+    }
+    WriteImageAtomically(dir / "overlay.png", ToBgr(overlay));
     WriteImageAtomically(dir / "depth_residual.png",
                          ToBgr(DepthResidualImage(rendered.depth_m, observed, options.residual, outlines)));
   }

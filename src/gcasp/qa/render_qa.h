@@ -47,6 +47,9 @@ struct RenderQaOptions {
   // An object whose mesh is not found is drawn as its box (else left out);
   // either way the frame's problems say so.
   bool box_when_mesh_missing = true;
+  // Outline every instance's mask on the overlay (masks found in the depth,
+  // so that a look shows what was found).
+  bool outline_masks = false;
   // Rendering, pictures and export settings.
   RenderOptions render;
   OverlayOptions overlay;

@@ -154,6 +154,9 @@ void SceneOptions::Check() const {
   if (min_objects < 1) throw std::invalid_argument("SceneOptions.min_objects must be >= 1");
   if (max_objects < min_objects) throw std::invalid_argument("SceneOptions.max_objects must be >= min_objects");
   if (max_distractors < 0) throw std::invalid_argument("SceneOptions.max_distractors must be >= 0");
+  if (!(touching_probability >= 0 && touching_probability <= 1)) {
+    throw std::invalid_argument("SceneOptions.touching_probability must be in [0, 1]");
+  }
   if (!(min_camera_distance_m > 0 && max_camera_distance_m >= min_camera_distance_m)) {
     throw std::invalid_argument("SceneOptions camera distances must satisfy 0 < min <= max");
   }
@@ -177,6 +180,23 @@ void ShapePool::MakeDistractors() {
   distractors_.push_back(std::make_shared<RayCastShape>(SphereMesh(0.5)));
   distractors_.push_back(std::make_shared<RayCastShape>(CylinderMesh(0.5, 1.0)));
   distractors_.push_back(std::make_shared<RayCastShape>(TorusMesh(0.35, 0.15)));
+  // Household things: meshes of diagonal ~1 and the metric sizes they come in.
+  const auto add = [&](TriangleMesh mesh, double low, double high) {
+    household_.push_back({std::make_shared<RayCastShape>(std::move(mesh)), low, high});
+  };
+  add(BoxMesh(Eigen::Vector3d(0.6, 0.12, 0.79).normalized()), 0.2, 0.38);    // book, lying
+  add(BoxMesh(Eigen::Vector3d(0.6, 0.79, 0.12).normalized()), 0.2, 0.34);    // book, standing
+  add(BoxMesh(Eigen::Vector3d(0.45, 0.05, 0.89).normalized()), 0.14, 0.19);  // phone
+  add(CylinderMesh(0.03, 1.0), 0.12, 0.18);                                 // pen, lying below
+  add(BoxMesh(Eigen::Vector3d(0.45, 0.85, 0.28).normalized()), 0.2, 0.4);   // tall box
+  add(CylinderMesh(0.49, 0.08), 0.12, 0.3);                                 // plate, coaster
+  add(BoxMesh(Eigen::Vector3d(0.7, 0.4, 0.6).normalized()), 0.08, 0.25);    // small box
+  TriangleMesh lamp = CylinderMesh(0.25, 0.5);                              // two primitives
+  lamp.Append(SphereMesh(0.3).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, 0.45, 0})));
+  add(std::move(lamp), 0.08, 0.25);
+  TriangleMesh block = BoxMesh({0.6, 0.3, 0.6});
+  block.Append(CylinderMesh(0.15, 0.5).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0.1, 0.3, 0})));
+  add(std::move(block), 0.08, 0.25);
 }
 
 ShapePool ShapePool::Generate(int per_category, uint64_t first_seed, const ShapeMeshOptions& mesh) {
@@ -311,6 +331,13 @@ bool DrawObject(const ShapePool& pool, const SceneOptions& options, bool distrac
     const double centre = Uniform(rng, -0.2, 0.1), half = Uniform(rng, 0.05, 0.2);
     p.label_low = centre - half;
     p.label_high = p.category == Category::kBottle || p.category == Category::kCan ? centre + half : centre - half;
+  } else if (options.household_distractors && Uniform(rng, 0, 1) < 0.7) {
+    const auto& household = pool.household();
+    const ShapePool::Household& h = household[UniformInt(rng, 0, static_cast<int>(household.size()) - 1)];
+    p.shape = h.shape;
+    scale = Uniform(rng, h.min_scale_m, h.max_scale_m);
+    p.color = UniformVector(rng, Eigen::Vector3d::Constant(0.05), Eigen::Vector3d::Constant(1.0));
+    p.label_low = p.label_high = 0;
   } else {
     const auto& distractors = pool.distractors();
     p.shape = distractors[UniformInt(rng, 0, static_cast<int>(distractors.size()) - 1)];
@@ -340,8 +367,8 @@ Eigen::Matrix3d DrawOrientation(const SceneOptions& options, std::mt19937_64& rn
 // Rests `p` (its mesh scaled by `scale`, turned by `rotation`) on the table
 // where its footprint overlaps none of `footprints`, trying 60 spots; adds
 // its footprint. False when no spot was free.
-bool RestOnTable(const Table& table, double scale, const Eigen::Matrix3d& rotation, std::mt19937_64& rng,
-                 std::vector<std::pair<Eigen::Vector2d, double>>& footprints, Placed& p) {
+bool RestOnTable(const Table& table, double scale, const Eigen::Matrix3d& rotation, bool touching,
+                 std::mt19937_64& rng, std::vector<std::pair<Eigen::Vector2d, double>>& footprints, Placed& p) {
   const TriangleMesh* mesh = &p.shape->mesh();
   // Resting height and footprint without rotating every vertex: with
   // d = R^T y, a vertex's height is v.d and its squared horizontal
@@ -354,6 +381,16 @@ bool RestOnTable(const Table& table, double scale, const Eigen::Matrix3d& rotati
   bool ok = false;
   Eigen::Vector2d xz;
   for (int attempt = 0; attempt < 60 && !ok; ++attempt) {
+    if (touching && !footprints.empty()) {
+      // Beside a placed object, its footprint 0-5 mm from that one's.
+      const auto& [c, r] = footprints[UniformInt(rng, 0, static_cast<int>(footprints.size()) - 1)];
+      const double angle = Uniform(rng, 0, 2 * M_PI), gap = Uniform(rng, 0.0, 0.005);
+      xz = c + (r + radius + gap) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      ok = radius < std::min(table.half_x, table.half_z) && std::abs(xz.x()) < table.half_x - radius &&
+           std::abs(xz.y()) < table.half_z - radius;
+      for (const auto& [c2, r2] : footprints) ok = ok && (c2 - xz).norm() > r2 + radius - 1e-9;
+      continue;
+    }
     const double z = Uniform(rng, -0.75, 0.75) * (table.half_z - radius);  // z first (see Uniform)
     xz = Eigen::Vector2d(Uniform(rng, -0.75, 0.75) * (table.half_x - radius), z);
     ok = radius < std::min(table.half_x, table.half_z);
@@ -381,7 +418,9 @@ std::vector<Placed> PlaceObjects(const ShapePool& pool, const SceneOptions& opti
     double scale;
     if (!DrawObject(pool, options, distractor, rng, p, scale)) continue;
     const Eigen::Matrix3d rotation = DrawOrientation(options, rng);
-    if (RestOnTable(table, scale, rotation, rng, footprints, p)) placed.push_back(p);
+    // Drawn only when asked for, so that a seed's frames without it stay the same.
+    const bool touching = options.touching_probability > 0 && Uniform(rng, 0, 1) < options.touching_probability;
+    if (RestOnTable(table, scale, rotation, touching, rng, footprints, p)) placed.push_back(p);
   }
   return placed;
 }
@@ -880,7 +919,14 @@ void WriteSceneManifest(const SceneDatasetOptions& options, const SceneDatasetSu
   const nlohmann::json manifest = {{"generator", "gcasp synth scenes"}, {"split", options.split},
                                    {"count", options.count}, {"seed", options.seed},
                                    {"frames_per_scene", options.frames_per_scene},
-                                   {"num_frames", complete}, {"num_failed", summary.num_failed}};
+                                   {"num_frames", complete}, {"num_failed", summary.num_failed},
+                                   {"scene",
+                                    {{"max_objects", options.scene.max_objects},
+                                     {"max_distractors", options.scene.max_distractors},
+                                     {"household_distractors", options.scene.household_distractors},
+                                     {"touching_probability", options.scene.touching_probability},
+                                     {"lying_probability", options.scene.lying_probability},
+                                     {"tilted_probability", options.scene.tilted_probability}}}};
   WriteTextAtomically(options.output_dir / "synth_manifest.json", manifest.dump(2) + "\n");
 }
 

@@ -78,6 +78,13 @@ struct SceneOptions {
   int max_objects = 6;
   // Distractors (boxes, balls, cylinders, tori): 0..max_distractors.
   int max_distractors = 3;
+  // Distractors also drawn from everyday things that are none of the six
+  // categories, at their sizes: books, phones, pens, tall boxes, plates,
+  // cups without a handle's shape (cones), and unions of two primitives.
+  bool household_distractors = false;
+  // Share of objects placed touching one already on the table (footprints
+  // 0-5 mm apart) instead of anywhere free; in [0, 1].
+  double touching_probability = 0.0;
   // Share of objects tilted (10-35 degrees) and lying on their side.
   double tilted_probability = 0.1;
   double lying_probability = 0.08;
@@ -114,11 +121,19 @@ class ShapePool {
 
   const std::vector<PooledShape>& Of(Category category) const { return shapes_[Id(category) - 1]; }
   const std::vector<std::shared_ptr<const RayCastShape>>& distractors() const { return distractors_; }
+  // The household distractors, each with its range of metric sizes (the
+  // scale of its mesh, metres).
+  struct Household {
+    std::shared_ptr<const RayCastShape> shape;
+    double min_scale_m, max_scale_m;
+  };
+  const std::vector<Household>& household() const { return household_; }
 
  private:
   void MakeDistractors();
   std::array<std::vector<PooledShape>, kNumCategories> shapes_;
   std::vector<std::shared_ptr<const RayCastShape>> distractors_;
+  std::vector<Household> household_;
 };
 
 // One generated frame, before writing.

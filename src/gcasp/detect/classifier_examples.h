@@ -1,0 +1,78 @@
+// Training and held-out examples of the object classifier: the candidates
+// that FindCandidates finds in frames with ground-truth masks, each named
+// by the instance it covers (a category, or none: a distractor, background,
+// two objects in one candidate, a piece of one), as the classifier will
+// meet them. Stored in a safetensors file (core/tensor_file.h): "points"
+// [M, P, 3] camera-frame points (P drawn from each candidate's), "up" [M, 4]
+// (the plane's normal and 1, or zeros), "labels" [M] (class indices of
+// object_classifier.h), with the frames' names and the command in its
+// metadata.
+//
+// Matching, also what the instance evaluation (find_instances.h) counts: a
+// candidate covers the instance whose exact mask it overlaps most, when
+// their intersection over union is at least min_iou.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gcasp/detect/instance_candidates.h"
+#include "gcasp/io/dataset.h"
+
+namespace gcasp {
+
+struct ClassifierExample {
+  std::string frame;
+  int label = 0;                       // class index
+  Eigen::Matrix3Xf points_in_camera;  // 3 x P
+  Eigen::Vector3f up = Eigen::Vector3f::Zero();
+  bool has_up = false;
+};
+
+struct ClassifierExamples {
+  std::string data_command;
+  std::vector<ClassifierExample> examples;
+};
+
+// Writes atomically (every example must have the same P). Throws
+// FileWriteError or std::invalid_argument for unequal point counts.
+void WriteClassifierExamples(const std::filesystem::path& path, const ClassifierExamples& examples);
+// Throws std::runtime_error naming the file and the problem.
+ClassifierExamples ReadClassifierExamples(const std::filesystem::path& path);
+
+// What a candidate covers: an instance id of the frame's exact mask (or
+// kNoInstance) and the intersection over union with it.
+struct CandidateMatch {
+  int32_t instance_id = kNoInstance;
+  double iou = 0.0;
+};
+// One per candidate of `found` (by index), against `frame`'s instance ids.
+std::vector<CandidateMatch> MatchCandidates(const CandidateSegmentation& found, const RgbdFrame& frame,
+                                            double min_iou);
+
+struct ClassifierExampleOptions {
+  CandidateOptions candidates;
+  // Points kept per candidate (drawn); >= 16.
+  int points_per_example = 1024;
+  // Matching's threshold; in (0, 1].
+  double min_iou = 0.5;
+  // At most this many frames (0: all); >= 0.
+  int max_frames = 0;
+  // Seeds the points' draw (with the frame's name).
+  uint64_t seed = 0;
+  // Recorded in the file.
+  std::string data_command;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+// The examples of a dataset with instance masks and categories (synthetic
+// frames), frames in parallel; a frame that cannot be read is logged and
+// left out.
+ClassifierExamples MakeClassifierExamples(const Dataset& dataset, const ClassifierExampleOptions& options);
+
+}  // namespace gcasp

@@ -1,0 +1,98 @@
+// The instances of a frame without masks (`--instances found`): the object
+// candidates of instance_candidates.h, each named by the object classifier;
+// the candidates it names one of the six categories with enough probability
+// become the frame's instances, in place of masks, for the same per-frame
+// pipeline as given masks. The others are kept with the reason.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gcasp/detect/instance_candidates.h"
+#include "gcasp/detect/object_classifier.h"
+#include "gcasp/io/dataset.h"
+
+namespace gcasp {
+
+struct FindInstancesOptions {
+  CandidateOptions candidates;
+  // A candidate becomes an instance when its most probable class is a
+  // category with at least this probability; in [0, 1].
+  double min_score = 0.5;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+struct FoundInstance {
+  // The instance's id in FoundInstances::ids and its candidate.
+  Candidate candidate;
+  Category category = Category::kBottle;
+  // The category's calibrated probability.
+  double score = 0.0;
+  ClassScores scores;
+};
+
+struct ClassifiedCandidate {
+  RejectedCandidate candidate;
+  // Empty for a candidate rejected before the classifier.
+  std::optional<ClassScores> scores;
+};
+
+struct FoundInstances {
+  std::optional<SupportPlane> plane;
+  std::string plane_reason;
+  // CV_32SC1: the instance id of each pixel of an accepted candidate, else kNoInstance.
+  cv::Mat ids;
+  std::vector<FoundInstance> instances;
+  // Rejected by size, extent or border, or by the classifier, with the reason.
+  std::vector<ClassifiedCandidate> rejected;
+  double candidates_ms = 0.0, classify_ms = 0.0;
+};
+
+// Throws std::invalid_argument for bad options or a frame that fails Check().
+FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
+                             const FindInstancesOptions& options);
+
+// The frame's instance masks and instances replaced by the found ones (the
+// ground truth, where the data has it, is kept; imperfect masks dropped).
+void UseFoundInstances(const FoundInstances& found, FrameData& data);
+
+// Every candidate as an instance named by the object of `frame`'s masks it
+// covers at min_iou (a bottle where it covers none): the candidates alone,
+// for measuring them.
+FoundInstances NameCandidatesByTruth(const RgbdFrame& frame, const CandidateOptions& options, double min_iou);
+
+// How well instances are found in frames with ground-truth masks.
+struct InstanceFindingOptions {
+  FindInstancesOptions find;
+  // Objects with at least this many visible pixels count for recall; >= 1.
+  int min_visible_pixels = 400;
+  // A found instance covers a true one at this mask IoU (as classifier_examples.h); in (0, 1].
+  double min_iou = 0.5;
+  int max_frames = 0;
+  void Check() const;
+};
+
+struct InstanceFindingSummary {
+  int num_frames = 0;
+  // Category objects with min_visible_pixels, and those a found instance covers.
+  int num_objects = 0, num_recalled = 0;
+  // Found instances, those covering a category object, and of those the ones with its category.
+  int num_found = 0, num_matched = 0, num_right_category = 0;
+  // Found instances covering no category object.
+  int num_false = 0;
+  // Frames without a plane.
+  int num_without_plane = 0;
+  double candidates_ms = 0.0, classify_ms = 0.0;  // mean per frame
+  double recall() const { return num_objects ? static_cast<double>(num_recalled) / num_objects : 0.0; }
+  double category_accuracy() const { return num_matched ? static_cast<double>(num_right_category) / num_matched : 0.0; }
+  double false_per_frame() const { return num_frames ? static_cast<double>(num_false) / num_frames : 0.0; }
+};
+
+// With a null classifier every candidate is taken, with the category of the
+// object it covers: the candidates' own recall and false objects.
+InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const ObjectClassifier* classifier,
+                                               const InstanceFindingOptions& options);
+
+}  // namespace gcasp

@@ -1,0 +1,617 @@
+#include "gcasp/detect/instance_candidates.h"
+
+#include <pcl/console/print.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace gcasp {
+namespace {
+
+// Components below this many pixels are sensor specks, counted but not
+// listed as rejected candidates.
+constexpr int kSpeckPixels = 50;
+
+void Require(bool ok, const char* field, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("CandidateOptions.") + field + " must be " + what);
+}
+
+// Union-find over pixel indices, union by size.
+class PixelSets {
+ public:
+  explicit PixelSets(int n) : parent_(static_cast<size_t>(n)), size_(static_cast<size_t>(n), 1) {
+    std::iota(parent_.begin(), parent_.end(), 0);
+  }
+  int Find(int i) {
+    while (parent_[static_cast<size_t>(i)] != i) {
+      parent_[static_cast<size_t>(i)] = parent_[static_cast<size_t>(parent_[static_cast<size_t>(i)])];
+      i = parent_[static_cast<size_t>(i)];
+    }
+    return i;
+  }
+  void Union(int a, int b) {
+    a = Find(a);
+    b = Find(b);
+    if (a == b) return;
+    if (size_[static_cast<size_t>(a)] < size_[static_cast<size_t>(b)]) std::swap(a, b);
+    parent_[static_cast<size_t>(b)] = a;
+    size_[static_cast<size_t>(a)] += size_[static_cast<size_t>(b)];
+  }
+  int Size(int i) { return size_[static_cast<size_t>(Find(i))]; }
+
+ private:
+  std::vector<int> parent_, size_;
+};
+
+// The points of `depth_m` (CV_32FC3, camera frame; NaN where the depth is invalid).
+cv::Mat PointImage(const RgbdFrame& frame, const cv::Mat& depth_m) {
+  cv::Mat points(depth_m.size(), CV_32FC3, cv::Scalar::all(std::nanf("")));
+  for (int v = 0; v < points.rows; ++v) {
+    const float* z = depth_m.ptr<float>(v);
+    cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < points.cols; ++u) {
+      if (!(z[u] > 0.0f) || !std::isfinite(z[u])) continue;
+      const Eigen::Vector3d x = frame.intrinsics.Unproject(u, v, z[u]);
+      p[u] = cv::Vec3f(static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z()));
+    }
+  }
+  return points;
+}
+
+bool Valid(const cv::Vec3f& p) { return std::isfinite(p[2]); }
+
+// The depth with its small holes filled: an invalid pixel with at least
+// min_valid valid pixels among the (2r+1)^2 around it takes their median
+// (the sensor drops pixels at grazing angles one by one, which would part a
+// surface into specks).
+cv::Mat FillSmallHoles(const cv::Mat& depth_m, int r, int min_valid) {
+  cv::Mat filled = depth_m.clone();
+  std::vector<float> values;
+  for (int v = 0; v < depth_m.rows; ++v) {
+    for (int u = 0; u < depth_m.cols; ++u) {
+      const float z = depth_m.at<float>(v, u);
+      if (z > 0.0f && std::isfinite(z)) continue;
+      values.clear();
+      for (int dv = -r; dv <= r; ++dv) {
+        for (int du = -r; du <= r; ++du) {
+          const int y = v + dv, x = u + du;
+          if (y < 0 || x < 0 || y >= depth_m.rows || x >= depth_m.cols) continue;
+          const float d = depth_m.at<float>(y, x);
+          if (d > 0.0f && std::isfinite(d)) values.push_back(d);
+        }
+      }
+      if (static_cast<int>(values.size()) < min_valid) continue;
+      std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+      filled.at<float>(v, u) = values[values.size() / 2];
+    }
+  }
+  return filled;
+}
+
+// Unit normals towards the camera from the points smoothed over 5x5
+// (valid points only) and differenced two pixels either side; NaN where
+// any of those is missing.
+cv::Mat NormalImage(const cv::Mat& points) {
+  cv::Mat valid(points.size(), CV_32F), filled = points.clone();
+  for (int v = 0; v < points.rows; ++v) {
+    for (int u = 0; u < points.cols; ++u) {
+      const bool ok = Valid(points.at<cv::Vec3f>(v, u));
+      valid.at<float>(v, u) = ok ? 1.0f : 0.0f;
+      if (!ok) filled.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, 0);
+    }
+  }
+  cv::Mat sum, weight;
+  cv::boxFilter(filled, sum, -1, cv::Size(5, 5), cv::Point(-1, -1), false);
+  cv::boxFilter(valid, weight, -1, cv::Size(5, 5), cv::Point(-1, -1), false);
+  cv::Mat normals(points.size(), CV_32FC3, cv::Scalar::all(std::nanf("")));
+  constexpr int k = 2;
+  auto smoothed = [&](int v, int u) -> Eigen::Vector3f {
+    const float w = weight.at<float>(v, u);
+    if (w < 12.0f || !Valid(points.at<cv::Vec3f>(v, u))) return Eigen::Vector3f::Constant(std::nanf(""));
+    const cv::Vec3f s = sum.at<cv::Vec3f>(v, u) / w;
+    return {s[0], s[1], s[2]};
+  };
+  for (int v = k; v < points.rows - k; ++v) {
+    for (int u = k; u < points.cols - k; ++u) {
+      const Eigen::Vector3f du = smoothed(v, u + k) - smoothed(v, u - k);
+      const Eigen::Vector3f dv = smoothed(v + k, u) - smoothed(v - k, u);
+      Eigen::Vector3f n = du.cross(dv);
+      const float norm = n.norm();
+      if (!(norm > 0.0f)) continue;
+      n /= norm;
+      const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
+      if (n.dot(Eigen::Vector3f(p[0], p[1], p[2])) > 0) n = -n;
+      normals.at<cv::Vec3f>(v, u) = cv::Vec3f(n.x(), n.y(), n.z());
+    }
+  }
+  return normals;
+}
+
+// The pixels that may belong to an object: above the plane (lower than
+// max_height_m), or every valid pixel without one.
+cv::Mat ObjectPixels(const cv::Mat& points, const std::optional<SupportPlane>& plane, const CandidateOptions& o) {
+  cv::Mat object(points.size(), CV_8U, cv::Scalar(0));
+  for (int v = 0; v < points.rows; ++v) {
+    for (int u = 0; u < points.cols; ++u) {
+      const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
+      if (!Valid(p)) continue;
+      if (!plane) {
+        object.at<uchar>(v, u) = 1;
+        continue;
+      }
+      const double height = plane->Height(Eigen::Vector3d(p[0], p[1], p[2]));
+      const double low = o.min_height_m + o.height_quadratic * p[2] * p[2];
+      object.at<uchar>(v, u) = height > low && height < o.max_height_m;
+    }
+  }
+  return object;
+}
+
+}  // namespace
+
+void CandidateOptions::Check() const {
+  Require(plane_stride_px >= 1, "plane_stride_px", ">= 1");
+  Require(plane_inlier_distance_m > 0, "plane_inlier_distance_m", "> 0");
+  Require(plane_max_iterations >= 1, "plane_max_iterations", ">= 1");
+  Require(max_planes >= 1, "max_planes", ">= 1");
+  Require(min_plane_share > 0 && min_plane_share <= 1, "min_plane_share", "in (0, 1]");
+  Require(min_plane_up >= 0 && min_plane_up <= 1, "min_plane_up", "in [0, 1]");
+  Require(min_height_m >= 0, "min_height_m", ">= 0");
+  Require(height_quadratic >= 0, "height_quadratic", ">= 0");
+  Require(max_height_m > min_height_m, "max_height_m", "> min_height_m");
+  Require(min_depth_jump_m > 0, "min_depth_jump_m", "> 0");
+  Require(depth_jump_relative > 0, "depth_jump_relative", "> 0");
+  Require(seam_offset_px >= 1, "seam_offset_px", ">= 1");
+  Require(seam_angle_deg >= 0 && seam_angle_deg < 180, "seam_angle_deg", "in [0, 180)");
+  Require(merge_below_px >= 0, "merge_below_px", ">= 0");
+  Require(seam_zone_px >= 0, "seam_zone_px", ">= 0");
+  Require(min_joined_border >= 0, "min_joined_border", ">= 0");
+  Require(min_joined_share >= 0 && min_joined_share <= 1, "min_joined_share", "in [0, 1]");
+  Require(min_pixels >= 1, "min_pixels", ">= 1");
+  Require(min_extent_m > 0, "min_extent_m", "> 0");
+  Require(max_extent_m > min_extent_m, "max_extent_m", "> min_extent_m");
+  Require(max_border_share >= 0 && max_border_share <= 1, "max_border_share", "in [0, 1]");
+  Require(max_off_plane_m >= 0, "max_off_plane_m", ">= 0");
+  Require(max_base_height_m > 0, "max_base_height_m", "> 0");
+}
+
+SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptions& options) {
+  options.Check();
+  // RANSAC's degenerate samples are expected on a whole frame's depth; PCL would print each.
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (int v = 0; v < frame.depth_m.rows; v += options.plane_stride_px) {
+    for (int u = 0; u < frame.depth_m.cols; u += options.plane_stride_px) {
+      const float z = frame.depth_m.at<float>(v, u);
+      if (!(z > 0.0f) || !std::isfinite(z)) continue;
+      const Eigen::Vector3f p = frame.intrinsics.Unproject(u, v, z).cast<float>();
+      cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    }
+  }
+  const size_t total = cloud->size();
+  if (total < 100) return {std::nullopt, std::to_string(total) + " depth points in the frame"};
+  std::optional<SupportPlane> best;
+  std::string seen;
+  for (int k = 0; k < options.max_planes && cloud->size() >= 100; ++k) {
+    // PCL seeds its generators with a constant; one thread: the same plane on every machine.
+    auto model = pcl::make_shared<pcl::SampleConsensusModelPlane<pcl::PointXYZ>>(cloud);
+    pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, options.plane_inlier_distance_m);
+    ransac.setMaxIterations(options.plane_max_iterations);
+    ransac.setNumberOfThreads(1);
+    if (!ransac.computeModel()) break;
+    pcl::Indices inliers;
+    Eigen::VectorXf coefficients, refined;
+    ransac.getInliers(inliers);
+    ransac.getModelCoefficients(coefficients);
+    model->optimizeModelCoefficients(inliers, coefficients, refined);
+    model->selectWithinDistance(refined, options.plane_inlier_distance_m, inliers);
+    const double share = static_cast<double>(inliers.size()) / static_cast<double>(total);
+    if (share < options.min_plane_share) break;
+    const double norm = refined.head<3>().norm();
+    const double sign = refined(3) >= 0 ? 1.0 : -1.0;  // the camera's side is the positive one
+    SupportPlane plane;
+    plane.normal_in_camera = sign * refined.head<3>().cast<double>() / norm;
+    plane.offset_m = sign * refined(3) / norm;
+    plane.num_inliers = static_cast<int>(inliers.size());
+    const double up = -plane.normal_in_camera.y();
+    seen += (seen.empty() ? "" : ", ") + std::to_string(static_cast<int>(std::lround(100 * share))) + " % with up " +
+            std::to_string(up).substr(0, 4);
+    if (up >= options.min_plane_up && (!best || plane.num_inliers > best->num_inliers)) best = plane;
+    // The next plane among the points this one left.
+    std::vector<char> inlier(cloud->size(), 0);
+    for (const pcl::index_t i : inliers) inlier[static_cast<size_t>(i)] = 1;
+    auto rest = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (size_t i = 0; i < cloud->size(); ++i)
+      if (!inlier[i]) rest->push_back((*cloud)[i]);
+    cloud = rest;
+  }
+  if (!best) {
+    return {std::nullopt, seen.empty() ? "no plane holds " + std::to_string(std::lround(100 * options.min_plane_share)) +
+                                             " % of the frame's depth"
+                                       : "no plane seen from above (planes: " + seen + ")"};
+  }
+  return {best, ""};
+}
+
+namespace {
+
+// Whether a concave vertical seam runs between pixel a and its neighbour b
+// (one step along `step`): the normals `offset` pixels out on either side,
+// on object pixels reached without a depth jump, turn towards each other by
+// more than the angle, across a horizontal step.
+bool ConcaveSeam(const cv::Mat& points, const cv::Mat& object, const cv::Mat& normals, const Eigen::Vector3d& up,
+                 cv::Point a, cv::Point step, int offset, double min_cos_turn, double jump_m, double jump_relative) {
+  const cv::Point pa = a - offset * step, pb = a + (offset + 1) * step;
+  const cv::Rect image(0, 0, points.cols, points.rows);
+  if (!image.contains(pa) || !image.contains(pb) || !object.at<uchar>(pa) || !object.at<uchar>(pb)) return false;
+  const cv::Vec3f na = normals.at<cv::Vec3f>(pa), nb = normals.at<cv::Vec3f>(pb);
+  if (!std::isfinite(na[0]) || !std::isfinite(nb[0])) return false;
+  if (na.dot(nb) > min_cos_turn) return false;
+  const cv::Vec3f d = points.at<cv::Vec3f>(pb) - points.at<cv::Vec3f>(pa);
+  const double length = cv::norm(d);
+  if (!(length > 0)) return false;
+  if (std::abs(up.dot(Eigen::Vector3d(d[0], d[1], d[2])) / length) > 0.5) return false;  // a horizontal seam
+  if ((nb - na).dot(d) >= 0) return false;  // convex surfaces turn away from each other, concave ones towards
+  for (cv::Point p = pa; p != pb; p += step) {  // one surface from pa to pb: no depth jump on the way
+    const float z = points.at<cv::Vec3f>(p)[2], z_next = points.at<cv::Vec3f>(p + step)[2];
+    if (!object.at<uchar>(p + step) || std::abs(z_next - z) > std::max(jump_m, jump_relative * z)) return false;
+  }
+  return true;
+}
+
+// How two neighbouring object pixels relate.
+enum class Link { kJoined, kDepthJump, kSeam };
+
+// The links between neighbouring object pixels: joined where depth is
+// continuous and no concave vertical seam runs between them.
+class PixelLinks {
+ public:
+  PixelLinks(const cv::Mat& points, const cv::Mat& object, const cv::Mat& normals,
+             const std::optional<SupportPlane>& plane, const CandidateOptions& o)
+      : points_(points), object_(object), normals_(normals), o_(o),
+        use_seams_(plane && o.seam_angle_deg > 0 && !normals.empty()),
+        min_cos_(std::cos(o.seam_angle_deg * M_PI / 180.0)),
+        up_(plane ? plane->normal_in_camera : Eigen::Vector3d::Zero()) {}
+
+  // a and b = a + step are object pixels.
+  Link Between(cv::Point a, cv::Point step) const {
+    const cv::Point b = a + step;
+    const float z = points_.at<cv::Vec3f>(a)[2];
+    if (std::abs(points_.at<cv::Vec3f>(b)[2] - z) > std::max(o_.min_depth_jump_m, o_.depth_jump_relative * z)) {
+      return Link::kDepthJump;
+    }
+    if (use_seams_ && ConcaveSeam(points_, object_, normals_, up_, a, step, o_.seam_offset_px, min_cos_,
+                                  o_.min_depth_jump_m, o_.depth_jump_relative)) {
+      return Link::kSeam;
+    }
+    return Link::kJoined;
+  }
+
+ private:
+  const cv::Mat &points_, &object_, &normals_;
+  const CandidateOptions& o_;
+  bool use_seams_;
+  double min_cos_;
+  Eigen::Vector3d up_;
+};
+
+// The pixels either side of a concave vertical seam (CV_8U, 1 there).
+cv::Mat SeamPixels(const cv::Mat& object, const PixelLinks& links) {
+  cv::Mat seam(object.size(), CV_8U, cv::Scalar(0));
+  for (int v = 0; v < object.rows; ++v) {
+    for (int u = 0; u < object.cols; ++u) {
+      if (!object.at<uchar>(v, u)) continue;
+      for (const cv::Point step : {cv::Point(1, 0), cv::Point(0, 1)}) {
+        const cv::Point b(u + step.x, v + step.y);
+        if (b.x >= object.cols || b.y >= object.rows || !object.at<uchar>(b)) continue;
+        if (links.Between({u, v}, step) == Link::kSeam) seam.at<uchar>(v, u) = seam.at<uchar>(b) = 1;
+      }
+    }
+  }
+  return seam;
+}
+
+// The pixel sets of `core` (object pixels away from seams): joined where linked.
+void JoinCore(const cv::Mat& core, const PixelLinks& links, PixelSets& sets) {
+  const int w = core.cols;
+  for (int v = 0; v < core.rows; ++v) {
+    for (int u = 0; u < w; ++u) {
+      if (!core.at<uchar>(v, u)) continue;
+      for (const cv::Point step : {cv::Point(1, 0), cv::Point(0, 1)}) {
+        const cv::Point b(u + step.x, v + step.y);
+        if (b.x >= w || b.y >= core.rows || !core.at<uchar>(b)) continue;
+        if (links.Between({u, v}, step) == Link::kJoined) sets.Union(v * w + u, b.y * w + b.x);
+      }
+    }
+  }
+}
+
+// Grows the core's sets into the other object pixels along joined links,
+// breadth first (a pixel goes to the set that reaches it first); `label`
+// holds each pixel's set root or -1.
+void GrowIntoRim(const cv::Mat& object, const PixelLinks& links, std::vector<int>& label) {
+  const int w = object.cols, h = object.rows;
+  std::vector<int> queue;
+  for (int i = 0; i < w * h; ++i)
+    if (label[static_cast<size_t>(i)] >= 0) queue.push_back(i);
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int i = queue[head];
+    const cv::Point a(i % w, i / w);
+    for (const cv::Point step : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+      const cv::Point b = a + step;
+      if (b.x < 0 || b.y < 0 || b.x >= w || b.y >= h || !object.at<uchar>(b)) continue;
+      const int j = b.y * w + b.x;
+      if (label[static_cast<size_t>(j)] >= 0 || links.Between(a, step) != Link::kJoined) continue;
+      label[static_cast<size_t>(j)] = label[static_cast<size_t>(i)];
+      queue.push_back(j);
+    }
+  }
+}
+
+// Links between every two neighbouring sets: joined ones and seams.
+struct SharedBorder {
+  int joined = 0, seam = 0;
+};
+std::map<std::pair<int, int>, SharedBorder> SharedBorders(const cv::Mat& object, const PixelLinks& links,
+                                                          const std::vector<int>& label) {
+  const int w = object.cols, h = object.rows;
+  std::map<std::pair<int, int>, SharedBorder> shared;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const int a = label[static_cast<size_t>(v * w + u)];
+      if (a < 0) continue;
+      for (const cv::Point step : {cv::Point(1, 0), cv::Point(0, 1)}) {
+        const cv::Point p(u + step.x, v + step.y);
+        if (p.x >= w || p.y >= h) continue;
+        const int b = label[static_cast<size_t>(p.y * w + p.x)];
+        if (b < 0 || b == a) continue;
+        const Link link = links.Between({u, v}, step);
+        if (link == Link::kDepthJump) continue;
+        SharedBorder& border = shared[{std::min(a, b), std::max(a, b)}];
+        (link == Link::kJoined ? border.joined : border.seam) += 1;
+      }
+    }
+  }
+  return shared;
+}
+
+// Merges each set smaller than merge_below_px into the neighbour it shares
+// most border with (pieces between seams), smallest first; `label` holds
+// each pixel's set or -1.
+void MergeSmallPieces(const cv::Mat& object, const PixelLinks& links, const CandidateOptions& o,
+                      std::vector<int>& label) {
+  std::map<int, int> size;
+  for (const int l : label)
+    if (l >= 0) ++size[l];
+  const auto shared = SharedBorders(object, links, label);
+  PixelSets sets(object.cols * object.rows);  // over the sets' ids (pixel indices of their roots)
+  std::vector<int> roots;
+  for (const auto& [root, count] : size) roots.push_back(root);
+  std::sort(roots.begin(), roots.end(), [&](int a, int b) { return size[a] < size[b] || (size[a] == size[b] && a < b); });
+  for (const int root : roots) {
+    if (size[root] >= o.merge_below_px) break;
+    if (sets.Find(root) != root) continue;  // already merged into by a smaller one: it is part of that now
+    std::map<int, int> contact;
+    for (const auto& [pair, border] : shared) {
+      const int a = sets.Find(pair.first), b = sets.Find(pair.second);
+      if (a == b || (a != root && b != root)) continue;
+      contact[a == root ? b : a] += border.joined + border.seam;
+    }
+    if (contact.empty()) continue;
+    const auto best = std::max_element(contact.begin(), contact.end(), [](const auto& x, const auto& y) {
+      return x.second < y.second || (x.second == y.second && x.first > y.first);
+    });
+    sets.Union(root, best->first);
+  }
+  for (int& l : label)
+    if (l >= 0) l = sets.Find(l);
+}
+
+// Joins sets that a seam does not truly part: those whose shared border is
+// mostly joined links (a bottle's neck, whose sides meet the shoulder in a
+// seam and whose front runs smoothly onto it).
+void JoinUnpartedPieces(const cv::Mat& object, const PixelLinks& links, const CandidateOptions& o,
+                        std::vector<int>& label) {
+  PixelSets sets(object.cols * object.rows);
+  for (const auto& [pair, border] : SharedBorders(object, links, label)) {
+    if (border.joined >= o.min_joined_border && border.joined >= o.min_joined_share * (border.joined + border.seam)) {
+      sets.Union(pair.first, pair.second);
+    }
+  }
+  for (int& l : label)
+    if (l >= 0) l = sets.Find(l);
+}
+
+// The diagonal of the 2nd-98th percentile box of points (3xN) along the axes.
+double PercentileExtent(const Eigen::Matrix3Xd& points, const Eigen::Matrix3d& axes) {
+  const Eigen::Matrix3Xd local = axes * points;
+  const Eigen::Index n = local.cols();
+  double squared = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> values(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) values[static_cast<size_t>(i)] = local(k, i);
+    const auto at = [&](double q) {
+      const auto it = values.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(n - 1));
+      std::nth_element(values.begin(), it, values.end());
+      return *it;
+    };
+    const double low = at(0.02), high = at(0.98);
+    squared += (high - low) * (high - low);
+  }
+  return std::sqrt(squared);
+}
+
+// Rows: two horizontal axes and the plane's normal (the camera's axes without a plane).
+Eigen::Matrix3d ExtentAxes(const std::optional<SupportPlane>& plane) {
+  if (!plane) return Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d n = plane->normal_in_camera;
+  const Eigen::Vector3d a = n.unitOrthogonal(), b = n.cross(a);
+  Eigen::Matrix3d axes;
+  axes.row(0) = a.transpose();
+  axes.row(1) = b.transpose();
+  axes.row(2) = n.transpose();
+  return axes;
+}
+
+// The outline of the plane's visible extent in its own 2D frame (the rows
+// 0 and 1 of `axes`): the convex hull of the pixels on it.
+std::vector<cv::Point2f> PlaneHull(const cv::Mat& points, const SupportPlane& plane, const Eigen::Matrix3d& axes,
+                                   const CandidateOptions& o) {
+  std::vector<cv::Point2f> on_plane, hull;
+  for (int v = 0; v < points.rows; v += o.plane_stride_px) {
+    for (int u = 0; u < points.cols; u += o.plane_stride_px) {
+      const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
+      if (!Valid(p)) continue;
+      const Eigen::Vector3d x(p[0], p[1], p[2]);
+      if (std::abs(plane.Height(x)) > o.plane_inlier_distance_m) continue;
+      const Eigen::Vector3d local = axes * x;
+      on_plane.emplace_back(static_cast<float>(local.x()), static_cast<float>(local.y()));
+    }
+  }
+  if (on_plane.size() >= 3) cv::convexHull(on_plane, hull);
+  return hull;
+}
+
+// How far outside the hull the candidate's median point stands, metres
+// (negative inside).
+double OutsideHull(const std::vector<cv::Point2f>& hull, const Eigen::Matrix3Xd& points, const Eigen::Matrix3d& axes) {
+  if (hull.size() < 3) return 0.0;
+  const Eigen::Matrix3Xd local = axes * points;
+  std::vector<double> a, b;
+  for (Eigen::Index i = 0; i < local.cols(); ++i) {
+    a.push_back(local(0, i));
+    b.push_back(local(1, i));
+  }
+  const auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const cv::Point2f centre(static_cast<float>(median(a)), static_cast<float>(median(b)));
+  return -cv::pointPolygonTest(hull, centre, true);
+}
+
+// The height above the plane of the candidate's lowest points (their 2nd
+// percentile), metres; 0 without a plane.
+double BaseHeight(const std::optional<SupportPlane>& plane, const Eigen::Matrix3Xd& points) {
+  if (!plane || points.cols() == 0) return 0.0;
+  std::vector<double> heights(static_cast<size_t>(points.cols()));
+  for (Eigen::Index i = 0; i < points.cols(); ++i) heights[static_cast<size_t>(i)] = plane->Height(points.col(i));
+  const auto at = heights.begin() + static_cast<std::ptrdiff_t>(0.02 * static_cast<double>(heights.size() - 1));
+  std::nth_element(heights.begin(), at, heights.end());
+  return *at;
+}
+
+}  // namespace
+
+CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options) {
+  options.Check();
+  frame.Check();
+  CandidateSegmentation out;
+  SupportPlaneOrReason plane = FindFramePlane(frame, options);
+  out.plane = plane.plane;
+  out.plane_reason = plane.reason;
+  // Holes filled for the segmentation only: the masks keep the filled
+  // pixels, which have no depth for the estimator (it skips them).
+  const cv::Mat points = PointImage(frame, options.fill_holes ? FillSmallHoles(frame.depth_m, 2, 16) : frame.depth_m);
+  const cv::Mat object = ObjectPixels(points, out.plane, options);
+  const cv::Mat normals = out.plane && options.seam_angle_deg > 0 ? NormalImage(points) : cv::Mat();
+  const int w = points.cols, h = points.rows;
+  const PixelLinks links(points, object, normals, out.plane, options);
+  // The core: object pixels away from seams, so that objects that touch
+  // where the seam ends (two cans' lids) come apart too.
+  cv::Mat core = object.clone();
+  if (options.seam_zone_px > 0 && !normals.empty()) {
+    cv::Mat zone;
+    const int k = 2 * options.seam_zone_px + 1;
+    cv::dilate(SeamPixels(object, links), zone, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+    core.setTo(0, zone);
+  }
+  PixelSets sets(w * h);
+  JoinCore(core, links, sets);
+  std::vector<int> label(static_cast<size_t>(w * h), -1);
+  for (int i = 0; i < w * h; ++i)
+    if (core.at<uchar>(i / w, i % w)) label[static_cast<size_t>(i)] = sets.Find(i);
+  GrowIntoRim(object, links, label);
+  MergeSmallPieces(object, links, options, label);
+  JoinUnpartedPieces(object, links, options, label);
+  std::map<int, int> set_size;
+  for (const int l : label)
+    if (l >= 0) ++set_size[l];
+
+  // Each set's pixels, in raster order of their first pixel.
+  std::map<int, int> order;  // root -> index
+  std::vector<std::vector<int>> pixels;
+  for (int i = 0; i < w * h; ++i) {
+    const int root = label[static_cast<size_t>(i)];
+    if (root < 0 || set_size[root] < kSpeckPixels) continue;
+    const auto [it, added] = order.emplace(root, static_cast<int>(pixels.size()));
+    if (added) pixels.emplace_back();
+    pixels[static_cast<size_t>(it->second)].push_back(i);
+  }
+  out.ids = cv::Mat(points.size(), CV_32SC1, cv::Scalar(kNoInstance));
+  const Eigen::Matrix3d axes = ExtentAxes(out.plane);
+  const std::vector<cv::Point2f> hull = out.plane ? PlaneHull(points, *out.plane, axes, options) : std::vector<cv::Point2f>{};
+  for (const std::vector<int>& set : pixels) {
+    Eigen::Matrix3Xd xyz(3, static_cast<Eigen::Index>(set.size()));
+    cv::Mat mask(points.size(), CV_8U, cv::Scalar(0));
+    for (size_t k = 0; k < set.size(); ++k) {
+      const cv::Vec3f& p = points.at<cv::Vec3f>(set[k] / w, set[k] % w);
+      xyz.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(p[0], p[1], p[2]);
+      mask.at<uchar>(set[k] / w, set[k] % w) = 1;
+    }
+    int outline = 0, on_border = 0;
+    for (const int i : set) {
+      const int u = i % w, v = i / w;
+      const bool border = u == 0 || v == 0 || u == w - 1 || v == h - 1;
+      const bool edge = border || !mask.at<uchar>(v, u - 1) || !mask.at<uchar>(v, u + 1) || !mask.at<uchar>(v - 1, u) ||
+                        !mask.at<uchar>(v + 1, u);
+      outline += edge;
+      on_border += border;
+    }
+    const int n = static_cast<int>(set.size());
+    const double extent = PercentileExtent(xyz, axes);
+    const double border_share = outline > 0 ? static_cast<double>(on_border) / outline : 0.0;
+    const cv::Rect box = cv::boundingRect(mask);
+    std::string reason;
+    if (n < options.min_pixels) {
+      reason = std::to_string(n) + " pixels (fewer than " + std::to_string(options.min_pixels) + ")";
+    } else if (extent < options.min_extent_m) {
+      reason = "extent " + std::to_string(extent).substr(0, 5) + " m (smaller than " +
+               std::to_string(options.min_extent_m).substr(0, 5) + " m)";
+    } else if (extent > options.max_extent_m) {
+      reason = "extent " + std::to_string(extent).substr(0, 5) + " m (larger than " +
+               std::to_string(options.max_extent_m).substr(0, 5) + " m)";
+    } else if (border_share > options.max_border_share) {
+      reason = std::to_string(std::lround(100 * border_share)) + " % of the outline on the image border";
+    } else if (const double outside = OutsideHull(hull, xyz, axes); outside > options.max_off_plane_m) {
+      reason = "not on the plane: " + std::to_string(outside).substr(0, 4) + " m beyond its visible extent";
+    } else if (const double base = BaseHeight(out.plane, xyz); base > options.max_base_height_m) {
+      reason = "its lowest points " + std::to_string(base).substr(0, 4) + " m above the plane (higher than " +
+               std::to_string(options.max_base_height_m).substr(0, 4) + " m)";
+    }
+    if (!reason.empty()) {
+      out.rejected.push_back({n, box, extent, reason});
+      continue;
+    }
+    Candidate c;
+    c.id = static_cast<int32_t>(out.candidates.size()) + 1;
+    c.num_pixels = n;
+    c.box = box;
+    c.extent_m = extent;
+    c.border_share = border_share;
+    for (const int i : set) out.ids.at<int32_t>(i / w, i % w) = c.id;
+    out.candidates.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace gcasp

@@ -1,0 +1,139 @@
+// Object candidates of a frame without instance masks: the pixels above the
+// frame's support plane, split where the depth jumps and where two surfaces
+// meet in a concave vertical seam (objects standing side by side).
+//
+// The plane is the largest of a few RANSAC planes (PCL) of the frame's
+// depth that the camera sees from above (its normal has an image-up
+// component): a table, not the wall behind it. Pixels higher above it than
+// the sensor's noise, and lower than max_height_m, are object pixels;
+// neighbouring object pixels belong together unless the depth jumps
+// between them or a concave seam runs between them, first away from the
+// seams (so that objects touching where a seam ends come apart), then grown
+// into the pixels next to them. Pieces too small to be
+// an object that were cut off at a seam (a mug's handle) are merged back.
+// Where no plane is found (a hand-held object, a shelf seen head-on), every
+// valid pixel takes part and only depth jumps split: the table and the
+// wall then come out as candidates too large to be objects.
+//
+// Candidates too small, too large, on the image border for most of their
+// outline, off the plane's visible extent or floating above it are rejected
+// with the reason; what is left goes on to the
+// classifier (object_classifier.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "gcasp/core/frame.h"
+#include "gcasp/refine/support_plane.h"
+
+namespace gcasp {
+
+struct CandidateOptions {
+  // The frame's plane: every plane_stride_px-th pixel in each direction; >= 1.
+  int plane_stride_px = 4;
+  // RANSAC's inlier distance, metres; > 0.
+  double plane_inlier_distance_m = 0.01;
+  // RANSAC's hypotheses per plane; >= 1.
+  int plane_max_iterations = 300;
+  // Planes looked for, each among the points the ones before left; >= 1.
+  int max_planes = 3;
+  // A plane must hold this share of the sampled points; in (0, 1].
+  double min_plane_share = 0.1;
+  // ... and be seen from above: its normal's image-up component (-y in the
+  // camera frame) at least this; in [0, 1].
+  double min_plane_up = 0.2;
+  // Object pixels lie higher above the plane than min_height_m +
+  // height_quadratic * depth^2 (the sensor's noise grows with depth^2),
+  // metres, and lower than max_height_m; >= 0, >= 0, > min_height_m.
+  double min_height_m = 0.005;
+  double height_quadratic = 0.004;
+  double max_height_m = 0.7;
+  // Fill the depth's small holes (an invalid pixel with 8 valid ones among
+  // the 5x5 around it takes their median) before segmenting.
+  bool fill_holes = false;
+  // Neighbours are apart where their depths differ by more than
+  // max(min_depth_jump_m, depth_jump_relative * depth); > 0.
+  double min_depth_jump_m = 0.008;
+  double depth_jump_relative = 0.025;
+  // A concave seam splits where the normals on either side, seam_offset_px
+  // pixels from it, turn by more than seam_angle_deg (with a plane only;
+  // 0 turns seams off); seam_offset_px >= 1, seam_angle_deg in [0, 180).
+  int seam_offset_px = 4;
+  double seam_angle_deg = 40.0;
+  // Sets are first made of the object pixels farther than seam_zone_px
+  // from a seam, then grown into the rest: objects that also touch where
+  // their seam ends (two cans' lids) come apart; >= 0.
+  int seam_zone_px = 3;
+  // Two sets whose shared border has at least min_joined_border joined
+  // links, and at least min_joined_share of its links joined (not seams),
+  // are one: a seam that does not run all along a border does not part it;
+  // >= 0, in [0, 1].
+  int min_joined_border = 6;
+  double min_joined_share = 0.2;
+  // A piece with fewer pixels than this is merged into the neighbouring
+  // piece it shares most border without a depth jump with; >= 0.
+  int merge_below_px = 600;
+  // Candidates with fewer pixels, a smaller or larger extent (the diagonal
+  // of their points' 2nd-98th percentile box, metres) or more of their
+  // outline on the image border are rejected; >= 1, > 0, > min, in [0, 1].
+  int min_pixels = 150;
+  double min_extent_m = 0.03;
+  double max_extent_m = 0.75;
+  double max_border_share = 0.5;
+  // ... or whose median point, seen from above, lies farther than this
+  // beyond the plane's visible extent (the convex hull of its pixels): the
+  // room behind a table; >= 0.
+  double max_off_plane_m = 0.2;
+  // ... or whose lowest points (2nd percentile) stand higher above the
+  // plane than this: things behind the table seen over its edge (objects
+  // stacked on others too); > 0.
+  double max_base_height_m = 0.3;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+struct Candidate {
+  // The candidate's value in CandidateSegmentation::ids; >= 1.
+  int32_t id = 0;
+  int num_pixels = 0;
+  cv::Rect box;
+  // Diagonal of the points' percentile box (in the plane's frame where
+  // there is a plane), metres.
+  double extent_m = 0.0;
+  // Share of the outline's pixels on the image border.
+  double border_share = 0.0;
+};
+
+struct RejectedCandidate {
+  int num_pixels = 0;
+  cv::Rect box;
+  double extent_m = 0.0;
+  std::string reason;
+};
+
+struct CandidateSegmentation {
+  // The frame's support plane, or why there is none.
+  std::optional<SupportPlane> plane;
+  std::string plane_reason;
+  // CV_32SC1: the candidate id of each pixel, kNoInstance elsewhere (also on
+  // the rejected candidates' pixels).
+  cv::Mat ids;
+  std::vector<Candidate> candidates;
+  std::vector<RejectedCandidate> rejected;
+};
+
+// The frame's dominant plane seen from above, or why there is none.
+SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptions& options = {});
+
+// Candidates of the frame (its masks, if any, are not looked at). Throws
+// std::invalid_argument for bad options or a frame that fails Check().
+CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options = {});
+
+}  // namespace gcasp
