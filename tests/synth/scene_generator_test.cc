@@ -86,6 +86,58 @@ TEST(SceneGenerator, DeterministicForTheSeed) {
   EXPECT_GT(cv::norm(a.frame.depth_m, c.frame.depth_m, cv::NORM_INF), 0.0);
 }
 
+// The smallest distance on the table between two category objects' centres, metres.
+double NearestPair(const SyntheticFrame& f) {
+  const Sim3d world_from_camera = f.camera_from_world.Inverse();
+  double nearest = 1e9;
+  for (size_t i = 0; i < f.ground_truth.size(); ++i) {
+    for (size_t j = i + 1; j < f.ground_truth.size(); ++j) {
+      Eigen::Vector3d d = world_from_camera * f.ground_truth[i].camera_from_object.translation -
+                          world_from_camera * f.ground_truth[j].camera_from_object.translation;
+      d.y() = 0;
+      nearest = std::min(nearest, d.norm());
+    }
+  }
+  return nearest;
+}
+
+// Household distractors are drawn, and objects placed touching others
+// stand much nearer their nearest neighbour than objects placed anywhere free.
+TEST(SceneGenerator, HouseholdDistractorsAndTouchingObjects) {
+  SceneOptions apart = NoiseFree();
+  apart.max_distractors = 4;
+  SceneOptions touching = apart;
+  touching.household_distractors = true;
+  touching.touching_probability = 1.0;
+  std::vector<double> nearest_apart, nearest_touching;
+  int distractors = 0;
+  for (int i = 0; i < 12; ++i) {
+    const SyntheticFrame a = GenerateSceneFrame(TestPool(), apart, 11, i, NocsRealIntrinsics());
+    const SyntheticFrame f = GenerateSceneFrame(TestPool(), touching, 11, i, NocsRealIntrinsics());
+    if (a.ground_truth.size() > 1) nearest_apart.push_back(NearestPair(a));
+    if (f.ground_truth.size() > 1) nearest_touching.push_back(NearestPair(f));
+    distractors += static_cast<int>(f.distractor_ids.size());
+  }
+  EXPECT_GT(distractors, 12);
+  ASSERT_GE(nearest_apart.size(), 6u);
+  ASSERT_GE(nearest_touching.size(), 6u);
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(median(nearest_touching), 0.6 * median(nearest_apart));
+  EXPECT_LT(median(nearest_touching), 0.15);
+  for (const ShapePool::Household& h : TestPool().household()) {
+    EXPECT_GT(h.max_scale_m, h.min_scale_m);
+    const double diagonal =
+        (h.shape->mesh().vertices.rowwise().maxCoeff() - h.shape->mesh().vertices.rowwise().minCoeff()).norm();
+    EXPECT_GT(diagonal, 0.9);
+    EXPECT_LT(diagonal, 1.5);
+  }
+  touching.touching_probability = 1.5;
+  EXPECT_THROW(touching.Check(), std::invalid_argument);
+}
+
 // The sensor model: noise grows with depth as configured, depth is in
 // millimetre steps, and pixels drop out (edges, grazing angles, holes).
 TEST(SceneGenerator, SensorModel) {

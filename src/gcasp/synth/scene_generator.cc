@@ -180,7 +180,7 @@ void ShapePool::MakeDistractors() {
   distractors_.push_back(std::make_shared<RayCastShape>(SphereMesh(0.5)));
   distractors_.push_back(std::make_shared<RayCastShape>(CylinderMesh(0.5, 1.0)));
   distractors_.push_back(std::make_shared<RayCastShape>(TorusMesh(0.35, 0.15)));
-  // Household things: meshes of diagonal ~1 and the metric sizes they come in.
+  // Household things: meshes of diagonal 1 to 1.4 and the range of their scale (metres per mesh unit).
   const auto add = [&](TriangleMesh mesh, double low, double high) {
     household_.push_back({std::make_shared<RayCastShape>(std::move(mesh)), low, high});
   };

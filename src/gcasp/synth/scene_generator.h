@@ -121,8 +121,8 @@ class ShapePool {
 
   const std::vector<PooledShape>& Of(Category category) const { return shapes_[Id(category) - 1]; }
   const std::vector<std::shared_ptr<const RayCastShape>>& distractors() const { return distractors_; }
-  // The household distractors, each with its range of metric sizes (the
-  // scale of its mesh, metres).
+  // The household distractors, each with the range of its mesh's scale
+  // (metres per mesh unit; the meshes' diagonals are 1 to 1.4).
   struct Household {
     std::shared_ptr<const RayCastShape> shape;
     double min_scale_m, max_scale_m;
