@@ -47,9 +47,5 @@ ClassifierTensorInput PrepareClassifierInput(const Eigen::Matrix3Xd& points_in_c
                                              const std::optional<Eigen::Vector3d>& up_in_camera, int num_points,
                                              std::mt19937_64& rng, double scale_factor = 1.0);
 
-// Every tensor of the network by name (parameters, then buffers).
-std::vector<std::pair<std::string, torch::Tensor>> ClassifierTensors(const ClassifierNet& network);
-// The float32 ones: the weights file's.
-std::vector<std::pair<std::string, torch::Tensor>> ClassifierWeights(const ClassifierNet& network);
 
 }  // namespace gcasp

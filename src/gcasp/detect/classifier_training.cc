@@ -16,6 +16,7 @@
 #include "gcasp/detect/classifier_network.h"
 #include "gcasp/shape/torch_threads.h"
 #include "gcasp/shape/training_checkpoint.h"
+#include "gcasp/shape/weights_file.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -153,18 +154,7 @@ int64_t OptionsKey(const ClassifierTrainingOptions& o, size_t num_examples) {
                             {"lr", {o.learning_rate, o.final_learning_rate_factor}},
                             {"augment", {o.scale_jitter, o.point_jitter, o.drop_share}},
                             {"seed", o.seed}};
-  uint64_t hash = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : j.dump()) hash = (hash ^ c) * 1099511628211ull;
-  return static_cast<int64_t>(hash >> 1);
-}
-
-void AppendLog(const fs::path& path, const nlohmann::json& line) {
-  if (path.empty()) return;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::app);
-  out << line.dump() << "\n";
-  out.close();
-  if (!out) ThrowWriteError(path, errno);
+  return TrainingOptionsKey(j.dump());
 }
 
 // The order of epoch `epoch`'s examples.
@@ -234,7 +224,7 @@ ClassifierTrainingResult TrainObjectClassifier(const ClassifierTrainingOptions& 
   double seconds_before = 0.0;
   if (!o.checkpoint_path.empty() && fs::exists(o.checkpoint_path)) {
     std::tie(step, seconds_before) =
-        LoadTrainingCheckpoint(o.checkpoint_path, ClassifierTensors(network), optimizer, key, "steps");
+        LoadTrainingCheckpoint(o.checkpoint_path, ModuleTensors(*network), optimizer, key, "steps");
     LOG(INFO) << "classifier training: resumed at step " << step << " from " << o.checkpoint_path.string();
   }
   const int num = static_cast<int>(data.examples.size());
@@ -271,14 +261,14 @@ ClassifierTrainingResult TrainObjectClassifier(const ClassifierTrainingOptions& 
       const double loss = loss_sum / std::max(loss_count, 1);
       nlohmann::json line = {{"step", step}, {"epoch", epoch + 1}, {"loss", loss}, {"seconds", result.seconds}};
       if (metrics) line["held_out"] = nlohmann::json::parse(ClassifierMetricsJson(*metrics));
-      AppendLog(o.log_path, line);
+      if (!o.log_path.empty()) AppendTrainingLog(o.log_path, line.dump());
       if (on_progress) on_progress(epoch + 1, step, total_steps, loss, metrics ? &*metrics : nullptr);
       loss_sum = 0.0;
       loss_count = 0;
     }
     if (!o.checkpoint_path.empty() &&
         (epoch_end || stop || step == total_steps || SecondsSince(last_checkpoint) >= 60 * o.checkpoint_minutes)) {
-      SaveTrainingCheckpoint(o.checkpoint_path, ClassifierTensors(network), optimizer, key, "steps", step,
+      SaveTrainingCheckpoint(o.checkpoint_path, ModuleTensors(*network), optimizer, key, "steps", step,
                              result.seconds);
       last_checkpoint = Clock::now();
     }

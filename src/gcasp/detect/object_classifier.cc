@@ -85,19 +85,6 @@ ClassifierTensorInput PrepareClassifierInput(const Eigen::Matrix3Xd& points_in_c
   return input;
 }
 
-std::vector<std::pair<std::string, torch::Tensor>> ClassifierTensors(const ClassifierNet& network) {
-  std::vector<std::pair<std::string, torch::Tensor>> tensors;
-  for (const auto& item : network->named_parameters()) tensors.emplace_back(item.key(), item.value());
-  for (const auto& item : network->named_buffers()) tensors.emplace_back(item.key(), item.value());
-  return tensors;
-}
-
-std::vector<std::pair<std::string, torch::Tensor>> ClassifierWeights(const ClassifierNet& network) {
-  std::vector<std::pair<std::string, torch::Tensor>> tensors = ClassifierTensors(network);
-  std::erase_if(tensors, [](const auto& named) { return named.second.scalar_type() != torch::kFloat32; });
-  return tensors;
-}
-
 ObjectClassifier::ObjectClassifier(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ObjectClassifier::~ObjectClassifier() = default;
 ObjectClassifier::ObjectClassifier(ObjectClassifier&&) noexcept = default;
@@ -156,7 +143,7 @@ ClassScores ObjectClassifier::Classify(const ClassifierInput& input) const {
 void ObjectClassifier::Save(const fs::path& dir, const ClassifierProvenance& provenance) const {
   fs::create_directories(dir);
   const fs::path weights = dir / kWeightsFile;
-  SaveWeights(weights, ClassifierWeights(impl_->network));
+  SaveWeights(weights, ModuleWeights(*impl_->network));
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : provenance.metrics) metrics[name] = value;
   const nlohmann::json manifest = {
@@ -220,7 +207,7 @@ ObjectClassifier ObjectClassifier::Load(const fs::path& dir) {
   }
   impl->provenance.weights_sha256 = sha256;
   impl->network = ClassifierNet(impl->architecture);
-  LoadWeightsFile(weights, sha256, ClassifierWeights(impl->network));
+  LoadWeightsFile(weights, sha256, ModuleWeights(*impl->network));
   impl->network->eval();
   return ObjectClassifier(std::move(impl));
 }

@@ -38,12 +38,6 @@ struct SegmentationModel::Impl {
   PartSegmenter network{nullptr};
 };
 
-// Every tensor of the network, by name, as a training checkpoint saves it:
-// parameters and batch-norm statistics and step counters.
-std::vector<std::pair<std::string, torch::Tensor>> SegmenterTensors(const PartSegmenter& network);
-// The tensors of the weights file: the parameters and BatchNorm's running statistics, not its step counters
-// (num_batches_tracked, int64), which BatchNorm reads only without a momentum and these networks have one.
-std::vector<std::pair<std::string, torch::Tensor>> SegmenterWeights(const PartSegmenter& network);
 
 // The one-hot rows of categories, [B, kNumCategories].
 torch::Tensor CategoryOneHot(const std::vector<Category>& categories);

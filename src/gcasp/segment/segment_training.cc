@@ -19,6 +19,7 @@
 #include "gcasp/segment/segment_networks.h"
 #include "gcasp/shape/torch_threads.h"
 #include "gcasp/shape/training_checkpoint.h"
+#include "gcasp/shape/weights_file.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -199,18 +200,11 @@ int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples, const s
   if (!o.categories.empty()) {
     for (Category c : o.categories) j["categories"].push_back(Id(c));
   }
-  uint64_t hash = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : j.dump()) hash = (hash ^ c) * 1099511628211ull;
-  return static_cast<int64_t>(hash >> 1);
+  return TrainingOptionsKey(j.dump());
 }
 
 void AppendLog(const fs::path& path, const nlohmann::json& line) {
-  if (path.empty()) return;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::app);
-  out << line.dump() << "\n";
-  out.close();
-  if (!out) ThrowWriteError(path, errno);
+  if (!path.empty()) AppendTrainingLog(path, line.dump());
 }
 
 }  // namespace
@@ -321,7 +315,7 @@ void ReportProgress(SegmentTrainingProgress progress, bool epoch_end, Segmentati
 std::pair<int64_t, double> Resume(const fs::path& path, PartSegmenter& network, torch::optim::Adam& optimizer,
                                   int64_t key) {
   if (path.empty() || !fs::exists(path)) return {0, 0.0};
-  const auto [step, seconds] = LoadTrainingCheckpoint(path, SegmenterTensors(network), optimizer, key, "steps");
+  const auto [step, seconds] = LoadTrainingCheckpoint(path, ModuleTensors(*network), optimizer, key, "steps");
   LOG(INFO) << "segmentation training: resumed " << path.string() << " at step " << step;
   return {step, seconds};
 }
@@ -348,8 +342,8 @@ SegmentationModel LoadInitialModel(const SegmentTrainingOptions& o, const Segmen
 // Copies `from`'s parameters and buffers into `to` (the same architecture).
 void CopyWeights(const PartSegmenter& from, PartSegmenter& to) {
   torch::NoGradGuard no_grad;
-  const auto source = SegmenterTensors(from);
-  auto target = SegmenterTensors(to);
+  const auto source = ModuleTensors(*from);
+  auto target = ModuleTensors(*to);
   CHECK_EQ(source.size(), target.size());
   for (size_t i = 0; i < source.size(); ++i) {
     CHECK_EQ(source[i].first, target[i].first);
@@ -440,7 +434,7 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
     }
     if (!o.checkpoint_path.empty() &&
         (epoch_end || stop || step == total_steps || minutes_since(last_checkpoint) >= o.checkpoint_minutes)) {
-      SaveTrainingCheckpoint(o.checkpoint_path, SegmenterTensors(network), optimizer, key, "steps", step,
+      SaveTrainingCheckpoint(o.checkpoint_path, ModuleTensors(*network), optimizer, key, "steps", step,
                              result.seconds);
       last_checkpoint = Clock::now();
     }

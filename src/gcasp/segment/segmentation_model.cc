@@ -167,19 +167,6 @@ PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd
   return result;
 }
 
-std::vector<std::pair<std::string, torch::Tensor>> SegmenterTensors(const PartSegmenter& network) {
-  std::vector<std::pair<std::string, torch::Tensor>> tensors;
-  for (const auto& item : network->named_parameters()) tensors.emplace_back(item.key(), item.value());
-  for (const auto& item : network->named_buffers()) tensors.emplace_back(item.key(), item.value());
-  return tensors;
-}
-
-std::vector<std::pair<std::string, torch::Tensor>> SegmenterWeights(const PartSegmenter& network) {
-  std::vector<std::pair<std::string, torch::Tensor>> tensors = SegmenterTensors(network);
-  std::erase_if(tensors, [](const auto& named) { return named.second.scalar_type() != torch::kFloat32; });
-  return tensors;
-}
-
 namespace {
 
 nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
@@ -195,7 +182,7 @@ nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
 void SegmentationModel::Save(const fs::path& dir, const SegmentationProvenance& provenance) const {
   fs::create_directories(dir);
   const fs::path weights = dir / kSegmentationWeightsFile;
-  SaveWeights(weights, SegmenterWeights(impl_->network));
+  SaveWeights(weights, ModuleWeights(*impl_->network));
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : provenance.metrics) metrics[name] = value;
   nlohmann::json shape_models = nlohmann::json::object();
@@ -235,7 +222,7 @@ SegmentationModel SegmentationModel::Load(const fs::path& dir) {
   impl->provenance = std::move(manifest.provenance);
   impl->provenance.weights_sha256 = sha256;
   impl->network = PartSegmenter(impl->architecture);
-  LoadWeightsFile(weights, sha256, SegmenterWeights(impl->network));
+  LoadWeightsFile(weights, sha256, ModuleWeights(*impl->network));
   impl->network->eval();
   return SegmentationModel(std::move(impl));
 }

@@ -107,10 +107,7 @@ int64_t OptionsKey(const ShapeTrainingOptions& o, const std::vector<std::string>
                             {"lr", {o.network_learning_rate, o.latent_learning_rate, o.lr_decay}},
                             {"loss", {o.truncation, o.shell, o.coarse_weight, o.center_weight, o.kl_weight}},
                             {"seed", o.seed}};
-  const std::string text = j.dump();
-  uint64_t hash = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
-  return static_cast<int64_t>(hash >> 1);
+  return TrainingOptionsKey(j.dump());
 }
 
 double LearningRateFactor(const ShapeTrainingOptions& o, int epoch /*0-based*/) {

@@ -1,5 +1,7 @@
 #include "gcasp/shape/training_checkpoint.h"
 
+#include <cerrno>
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 
@@ -75,6 +77,20 @@ std::pair<int64_t, double> LoadTrainingCheckpoint(const fs::path& path, const Ch
   archive.read("optimizer", optimizer_archive);
   optimizer.load(optimizer_archive);
   return {counter.item<int64_t>(), seconds.item<double>()};
+}
+
+int64_t TrainingOptionsKey(std::string_view options_json) {
+  uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  for (const unsigned char c : options_json) hash = (hash ^ c) * 1099511628211ull;
+  return static_cast<int64_t>(hash >> 1);
+}
+
+void AppendTrainingLog(const std::filesystem::path& path, std::string_view line) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::app);
+  out << line << "\n";
+  out.close();
+  if (!out) ThrowWriteError(path, errno);
 }
 
 }  // namespace gcasp

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -41,6 +42,14 @@ void SaveArchiveAtomically(const std::filesystem::path& path, torch::serialize::
 // another process holds it (two trainers on one checkpoint would overwrite
 // each other's progress).
 FileLock LockTrainingCheckpoint(const std::filesystem::path& checkpoint);
+
+// The key a checkpoint keeps of the options that determine the trained
+// model: FNV-1a of their JSON text, as every trainer writes it.
+int64_t TrainingOptionsKey(std::string_view options_json);
+
+// Appends `line` and a newline to the training log `path` (its folder
+// made when missing). Throws FileWriteError naming the file.
+void AppendTrainingLog(const std::filesystem::path& path, std::string_view line);
 
 std::pair<int64_t, double> LoadTrainingCheckpoint(const std::filesystem::path& path, const CheckpointTensors& tensors,
                                                   torch::optim::Optimizer& optimizer, int64_t options_key,

@@ -88,7 +88,7 @@ void ConvertLibtorchWeights(const fs::path& archive_path, const fs::path& weight
       torch::Tensor tensor;
       if (!archive.try_read(key, tensor)) throw std::runtime_error("'" + key + "' is not a tensor");
       const bool step_counter = key.ends_with(".num_batches_tracked") && tensor.scalar_type() == torch::kInt64;
-      if (step_counter) continue;  // BatchNorm's, not a weight (segment_networks.h, SegmenterWeights)
+      if (step_counter) continue;  // BatchNorm's, not a weight (ModuleWeights)
       if (tensor.scalar_type() != torch::kFloat32) throw std::runtime_error("tensor '" + key + "' is not float32");
       tensors.emplace_back(key, tensor);
     }
@@ -96,6 +96,19 @@ void ConvertLibtorchWeights(const fs::path& archive_path, const fs::path& weight
     throw std::runtime_error(archive_path.string() + ": not a libtorch archive of float32 tensors: " + Message(e));
   }
   SaveWeights(weights, tensors);
+}
+
+NamedTensors ModuleTensors(const torch::nn::Module& module) {
+  NamedTensors tensors;
+  for (const auto& item : module.named_parameters()) tensors.emplace_back(item.key(), item.value());
+  for (const auto& item : module.named_buffers()) tensors.emplace_back(item.key(), item.value());
+  return tensors;
+}
+
+NamedTensors ModuleWeights(const torch::nn::Module& module) {
+  NamedTensors tensors = ModuleTensors(module);
+  std::erase_if(tensors, [](const auto& named) { return named.second.scalar_type() != torch::kFloat32; });
+  return tensors;
 }
 
 }  // namespace gcasp

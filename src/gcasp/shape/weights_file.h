@@ -15,6 +15,14 @@ namespace gcasp {
 // A network's tensors by name; read into in place.
 using NamedTensors = std::vector<std::pair<std::string, torch::Tensor>>;
 
+// Every tensor of `module` by name: its parameters, then its buffers (batch
+// norms' statistics and step counters), as a training checkpoint holds them.
+NamedTensors ModuleTensors(const torch::nn::Module& module);
+// Its float32 ones, as a weights file holds them: BatchNorm's int64 step
+// counters (num_batches_tracked) are read only without a momentum, and
+// gcasp's networks have one.
+NamedTensors ModuleWeights(const torch::nn::Module& module);
+
 // Checks that `weights` exists and has the manifest's `sha256`, then reads it (ReadWeights). Throws
 // std::runtime_error naming the file.
 void LoadWeightsFile(const std::filesystem::path& weights, const std::string& sha256, const NamedTensors& tensors);
