@@ -68,6 +68,8 @@ Subcommand AddTrain(CLI::App& app) {
   sub->add_option("--width", o.architecture.width, "Base width of the network")->capture_default_str();
   sub->add_option("--points", o.architecture.num_points, "Points per candidate")->capture_default_str();
   sub->add_option("--seed", o.seed, "Seed")->capture_default_str();
+  sub->add_option("--drop-up", o.drop_up_share, "Share of examples trained without the plane's normal")
+      ->capture_default_str();
   sub->add_option("--threads", o.threads, "libtorch threads (0: its default)")->capture_default_str();
   sub->add_option("--checkpoint", o.checkpoint_path, "Checkpoint file (resumed when present)")->capture_default_str();
   sub->add_option("--max-minutes-this-run", o.max_minutes_this_run, "Stop after this long (0: no limit)")

@@ -76,6 +76,9 @@ void ClassifierTrainingOptions::Check() const {
     throw std::invalid_argument("ClassifierTrainingOptions.scale_jitter and point_jitter must be >= 0");
   }
   if (!(drop_share >= 0 && drop_share < 1)) throw std::invalid_argument("ClassifierTrainingOptions.drop_share must be in [0, 1)");
+  if (!(drop_up_share >= 0 && drop_up_share <= 1)) {
+    throw std::invalid_argument("ClassifierTrainingOptions.drop_up_share must be in [0, 1]");
+  }
   if (!(checkpoint_minutes > 0)) throw std::invalid_argument("ClassifierTrainingOptions.checkpoint_minutes must be > 0");
 }
 
@@ -152,7 +155,7 @@ int64_t OptionsKey(const ClassifierTrainingOptions& o, size_t num_examples) {
                             {"epochs", o.epochs},
                             {"batch", o.batch},
                             {"lr", {o.learning_rate, o.final_learning_rate_factor}},
-                            {"augment", {o.scale_jitter, o.point_jitter, o.drop_share}},
+                            {"augment", {o.scale_jitter, o.point_jitter, o.drop_share, o.drop_up_share}},
                             {"seed", o.seed}};
   return TrainingOptionsKey(j.dump());
 }
@@ -185,7 +188,8 @@ double TrainStep(ClassifierNet& network, torch::optim::Adam& optimizer, const Cl
     Eigen::Matrix3Xd kept(3, keep);
     for (int i = 0; i < keep; ++i) kept.col(i) = cloud.col((start + i) % cloud.cols());
     const double scale = 1.0 + o.scale_jitter * (2.0 * unit(rng) - 1.0);
-    ClassifierTensorInput input = PrepareClassifierInput(kept, Up(e), n, rng, scale);
+    const bool drop_up = unit(rng) < o.drop_up_share;
+    ClassifierTensorInput input = PrepareClassifierInput(kept, drop_up ? std::nullopt : Up(e), n, rng, scale);
     for (int i = 0; i < n; ++i)
       for (int c = 0; c < 3; ++c) input.cloud(c, i) += jitter(rng);
     std::memcpy(points[k].data_ptr<float>(), input.cloud.data(), sizeof(float) * 3 * n);

@@ -5,7 +5,9 @@
 // seed and the epoch), num_points of each one's points (a fresh draw every
 // time), perturbs them (the extent jittered by +-scale_jitter, every point
 // by Gaussian point_jitter cloud units, a random share up to drop_share of
-// the points replaced by others of the same candidate: a mask's holes) and
+// the points replaced by others of the same candidate: a mask's holes; the
+// plane's normal left out of a drop_up_share of the examples, as in frames
+// without a plane) and
 // takes a step of Adam on the mean cross-entropy, the learning rate decayed
 // on a cosine from learning_rate to learning_rate * final_learning_rate_factor.
 // After the last epoch the temperature is fitted on the held-out examples
@@ -35,10 +37,11 @@ struct ClassifierTrainingOptions {
   // Adam's learning rate and the share of it left at the end; > 0, (0, 1].
   double learning_rate = 2e-3;
   double final_learning_rate_factor = 0.05;
-  // Augmentations (see above); >= 0, >= 0, in [0, 1).
+  // Augmentations (see above); >= 0, >= 0, in [0, 1), in [0, 1].
   double scale_jitter = 0.05;
   double point_jitter = 0.01;
   double drop_share = 0.3;
+  double drop_up_share = 0.2;
   uint64_t seed = 0;
   // Checkpoint, resumed when present (refused when made with other
   // options); written every checkpoint_minutes, at every epoch's end and
