@@ -380,8 +380,9 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
           {"goal_ms", 500},
           {"torch_threads", TorchDefaultThreads()},
           {"instances", Name(instances)},
-          {"note", "per frame, --refine joint, files written (scene.glb, scene.ply, objects/*.ply, overlay, residual, "
-                   "result.json)"}});
+          {"note",
+           "per frame, --refine joint, files written (scene.glb, scene.ply, objects/*.ply, overlay, residual, "
+           "result.json)"}});
   std::filesystem::remove_all(dir);
 }
 
@@ -396,8 +397,6 @@ struct BenchFlags {
   std::string instances = "given";
   LatentMeshOptions mesh;
 };
-
-
 
 // --runs, or the stage's default where it is 0.
 int Runs(const BenchFlags& flags, int fallback) { return flags.runs > 0 ? flags.runs : fallback; }

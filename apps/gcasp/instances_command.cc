@@ -4,15 +4,15 @@
 //   eval:     recall, category accuracy and false objects on frames with ground truth
 #include <algorithm>
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 
 #include "commands.h"
+#include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/resources.h"
 #include "gcasp/detect/classifier_training.h"
 #include "gcasp/detect/find_instances.h"
-#include "gcasp/core/file_util.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/qa/instance_pictures.h"
 
@@ -43,7 +43,8 @@ Subcommand AddExamples(CLI::App& app) {
             std::array<int, kNumClasses> count{};
             for (const ClassifierExample& e : examples.examples) ++count[static_cast<size_t>(e.label)];
             std::cout << examples.examples.size() << " examples written to " << f->out.string() << ":";
-            for (int c = 0; c < kNumClasses; ++c) std::cout << " " << ClassName(c) << " " << count[static_cast<size_t>(c)];
+            for (int c = 0; c < kNumClasses; ++c)
+              std::cout << " " << ClassName(c) << " " << count[static_cast<size_t>(c)];
             std::cout << "\n";
             return 0;
           }};
@@ -77,9 +78,8 @@ Subcommand AddTrain(CLI::App& app) {
   sub->add_option("--log", o.log_path, "Training curve (JSON lines, appended)");
   sub->add_option("--notes", f->notes, "Notes for the manifest");
   return {sub, [f] {
-            const ClassifierTrainingResult r =
-                TrainObjectClassifier(f->options, [](int epoch, int64_t step, int64_t total, double loss,
-                                                     const ClassifierMetrics* held_out) {
+            const ClassifierTrainingResult r = TrainObjectClassifier(
+                f->options, [](int epoch, int64_t step, int64_t total, double loss, const ClassifierMetrics* held_out) {
                   LOG(INFO) << "epoch " << epoch << " step " << step << "/" << total << " loss " << loss
                             << (held_out ? " held-out accuracy " + std::to_string(held_out->accuracy) : "");
                 });
@@ -100,7 +100,8 @@ Subcommand AddTrain(CLI::App& app) {
                          {"nll", r.held_out.nll},
                          {"calibration_error", r.held_out.calibration_error},
                          {"examples", r.held_out.num_examples}};
-            for (int c = 0; c < kNumClasses; ++c) p.metrics.emplace_back("recall_" + ClassName(c), r.held_out.recall[static_cast<size_t>(c)]);
+            for (int c = 0; c < kNumClasses; ++c)
+              p.metrics.emplace_back("recall_" + ClassName(c), r.held_out.recall[static_cast<size_t>(c)]);
             r.model.Save(f->out, p);
             std::cout << ClassifierMetricsJson(r.held_out, 2) << "\nwrote " << f->out.string() << "\n";
             return 0;
@@ -116,7 +117,8 @@ Subcommand AddEval(CLI::App& app) {
     bool candidates_only = false;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub = app.add_subcommand("eval", "Instance finding on frames with ground truth, or the classifier on examples");
+  CLI::App* sub =
+      app.add_subcommand("eval", "Instance finding on frames with ground truth, or the classifier on examples");
   sub->add_option("--model", f->model, "Object classifier folder")->capture_default_str();
   sub->add_option("--data", f->data, "Dataset with ground-truth masks: recall, category accuracy, false objects");
   sub->add_option("--examples", f->examples, "Or: examples file: the classifier's accuracy and calibration");
@@ -140,25 +142,29 @@ Subcommand AddEval(CLI::App& app) {
   sub->add_option("--min-iou", f->options.min_iou, "Matching: mask IoU")->capture_default_str();
   sub->add_option("--min-score", f->options.find.min_score, "Category probability an instance needs")
       ->capture_default_str();
-  return {sub, [f] {
-            std::optional<ObjectClassifier> classifier;
-            if (!f->candidates_only) classifier = ObjectClassifier::Load(f->model);
-            if (!f->examples.empty()) {
-              if (!classifier) throw CLI::ValidationError("--examples", "needs a classifier, not --candidates-only");
-              std::printf("%s\n", ClassifierMetricsJson(EvaluateClassifier(*classifier, ReadClassifierExamples(f->examples)), 2).c_str());
-              return 0;
-            }
-            if (f->data.empty()) throw CLI::ValidationError("--data", "give --data DIR or --examples FILE");
-            const auto dataset = OpenDataset(f->data, {.read_coord = false, .read_imperfect_mask = false});
-            const InstanceFindingSummary s = EvaluateInstanceFinding(*dataset, classifier ? &*classifier : nullptr, f->options);
-            std::printf(
-                "{\"frames\": %d, \"objects\": %d, \"recall\": %.4f, \"found\": %d, \"matched\": %d, "
-                "\"category_accuracy\": %.4f, \"false_objects\": %d, \"false_per_frame\": %.3f, "
-                "\"frames_without_plane\": %d, \"candidates_ms\": %.1f, \"classify_ms\": %.1f}\n",
-                s.num_frames, s.num_objects, s.recall(), s.num_found, s.num_matched, s.category_accuracy(), s.num_false,
-                s.false_per_frame(), s.num_without_plane, s.candidates_ms, s.classify_ms);
-            return 0;
-          }};
+  return {
+      sub, [f] {
+        std::optional<ObjectClassifier> classifier;
+        if (!f->candidates_only) classifier = ObjectClassifier::Load(f->model);
+        if (!f->examples.empty()) {
+          if (!classifier) throw CLI::ValidationError("--examples", "needs a classifier, not --candidates-only");
+          std::printf(
+              "%s\n",
+              ClassifierMetricsJson(EvaluateClassifier(*classifier, ReadClassifierExamples(f->examples)), 2).c_str());
+          return 0;
+        }
+        if (f->data.empty()) throw CLI::ValidationError("--data", "give --data DIR or --examples FILE");
+        const auto dataset = OpenDataset(f->data, {.read_coord = false, .read_imperfect_mask = false});
+        const InstanceFindingSummary s =
+            EvaluateInstanceFinding(*dataset, classifier ? &*classifier : nullptr, f->options);
+        std::printf(
+            "{\"frames\": %d, \"objects\": %d, \"recall\": %.4f, \"found\": %d, \"matched\": %d, "
+            "\"category_accuracy\": %.4f, \"false_objects\": %d, \"false_per_frame\": %.3f, "
+            "\"frames_without_plane\": %d, \"candidates_ms\": %.1f, \"classify_ms\": %.1f}\n",
+            s.num_frames, s.num_objects, s.recall(), s.num_found, s.num_matched, s.category_accuracy(), s.num_false,
+            s.false_per_frame(), s.num_without_plane, s.candidates_ms, s.classify_ms);
+        return 0;
+      }};
 }
 
 Subcommand AddShow(CLI::App& app) {

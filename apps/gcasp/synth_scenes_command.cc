@@ -32,8 +32,7 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
       ->capture_default_str();
   scenes->add_flag("--household-distractors", f->options.scene.household_distractors,
                    "Distractors also from everyday things: books, phones, pens, boxes, plates, two-part shapes");
-  scenes->add_option("--touching", f->options.scene.touching_probability,
-                     "Share of objects placed touching another")
+  scenes->add_option("--touching", f->options.scene.touching_probability, "Share of objects placed touching another")
       ->capture_default_str();
   scenes->add_option("--lying", f->options.scene.lying_probability, "Share of objects lying on their side")
       ->capture_default_str();

@@ -26,7 +26,8 @@ RgbdFrame Frame(const SdfScene& scene, double distance, double elevation_deg, do
   RgbdFrame f;
   f.name = "test";
   f.intrinsics = NocsRealIntrinsics();
-  const RenderedFrame r = scene.Render(f.intrinsics, LookAtTable(distance, elevation_deg, azimuth_deg), table_half_extent);
+  const RenderedFrame r =
+      scene.Render(f.intrinsics, LookAtTable(distance, elevation_deg, azimuth_deg), table_half_extent);
   f.depth_m = r.depth_m;
   f.instance_ids = r.instance_ids;
   f.color = r.color;
@@ -87,15 +88,16 @@ TEST(InstanceCandidates, TwoCansStandingInContactAreSplitAtTheSeam) {
   }
   // Seen at 20 degrees the groove is half hidden and the pair stays one (a known gap).
   for (const double azimuth : {0.0}) {
-  const RgbdFrame frame = Frame(scene, 0.6, 35.0, azimuth);  // side by side as the camera sees them
-  CandidateOptions seams_off;
-  seams_off.seam_angle_deg = 0;
-  EXPECT_EQ(FindCandidates(frame, seams_off).candidates.size(), 1u) << "without seams the pair is one, azimuth " << azimuth;
-  const CandidateSegmentation found = FindCandidates(frame);
-  ASSERT_EQ(found.candidates.size(), 2u) << Describe(found);
-  const std::map<int32_t, double> covered = CoveredInstances(found, frame);
-  EXPECT_GT(covered.at(1), 0.85) << "azimuth " << azimuth;
-  EXPECT_GT(covered.at(2), 0.85) << "azimuth " << azimuth;
+    const RgbdFrame frame = Frame(scene, 0.6, 35.0, azimuth);  // side by side as the camera sees them
+    CandidateOptions seams_off;
+    seams_off.seam_angle_deg = 0;
+    EXPECT_EQ(FindCandidates(frame, seams_off).candidates.size(), 1u)
+        << "without seams the pair is one, azimuth " << azimuth;
+    const CandidateSegmentation found = FindCandidates(frame);
+    ASSERT_EQ(found.candidates.size(), 2u) << Describe(found);
+    const std::map<int32_t, double> covered = CoveredInstances(found, frame);
+    EXPECT_GT(covered.at(1), 0.85) << "azimuth " << azimuth;
+    EXPECT_GT(covered.at(2), 0.85) << "azimuth " << azimuth;
   }
 }
 

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/eval/eval_input.h"
@@ -271,7 +271,8 @@ TEST(Reconstruct, OracleLabelsGiveTheCeilingAndNameWhatIsMissing) {
 // classifier, and they land where the given masks put them; told to use
 // given masks, the raw capture fails saying how to find them instead.
 TEST(Reconstruct, ARawCaptureHasItsObjectsFoundWhereTheGivenMasksPutThem) {
-  const fs::path given_out = testing::MakeTempDir("reconstruct_given"), found_out = testing::MakeTempDir("reconstruct_found");
+  const fs::path given_out = testing::MakeTempDir("reconstruct_given"),
+                 found_out = testing::MakeTempDir("reconstruct_found");
   ReconstructOptions options = Options(given_out);
   options.render.write_glb = options.render.write_ply = false;
   EXPECT_EQ(Reconstruct(*OpenDataset(fs::path(GCASP_SOURCE_DIR) / "assets/examples/tabletop"), options).num_failed, 0);

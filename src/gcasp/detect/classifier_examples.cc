@@ -34,8 +34,8 @@ void WriteClassifierExamples(const fs::path& path, const ClassifierExamples& exa
     frames.push_back(e.frame);
   }
   file.tensors = {std::move(points), std::move(up), std::move(labels)};
-  file.metadata = {{"format", "gcasp-classifier-examples"}, {"data_command", examples.data_command},
-                   {"frames", frames.dump()}};
+  file.metadata = {
+      {"format", "gcasp-classifier-examples"}, {"data_command", examples.data_command}, {"frames", frames.dump()}};
   WriteTensorFileAtomically(path, file);
 }
 
@@ -138,10 +138,10 @@ std::vector<ClassifierExample> FrameExamples(const FrameData& data, const Classi
         points.push_back(data.frame.intrinsics.Unproject(u, v, z).cast<float>());
       }
     }
-    const std::vector<int> draw =
-        SampleCloudIndices(static_cast<int>(points.size()), options.points_per_example, rng);
+    const std::vector<int> draw = SampleCloudIndices(static_cast<int>(points.size()), options.points_per_example, rng);
     e.points_in_camera.resize(3, options.points_per_example);
-    for (int i = 0; i < options.points_per_example; ++i) e.points_in_camera.col(i) = points[static_cast<size_t>(draw[static_cast<size_t>(i)])];
+    for (int i = 0; i < options.points_per_example; ++i)
+      e.points_in_camera.col(i) = points[static_cast<size_t>(draw[static_cast<size_t>(i)])];
     if (found.plane) {
       e.up = found.plane->normal_in_camera.cast<float>();
       e.has_up = true;

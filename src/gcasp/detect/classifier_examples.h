@@ -26,7 +26,7 @@ namespace gcasp {
 
 struct ClassifierExample {
   std::string frame;
-  int label = 0;                       // class index
+  int label = 0;                      // class index
   Eigen::Matrix3Xf points_in_camera;  // 3 x P
   Eigen::Vector3f up = Eigen::Vector3f::Zero();
   bool has_up = false;
@@ -50,8 +50,7 @@ struct CandidateMatch {
   double iou = 0.0;
 };
 // One per candidate of `found` (by index), against `frame`'s instance ids.
-std::vector<CandidateMatch> MatchCandidates(const CandidateSegmentation& found, const RgbdFrame& frame,
-                                            double min_iou);
+std::vector<CandidateMatch> MatchCandidates(const CandidateSegmentation& found, const RgbdFrame& frame, double min_iou);
 
 struct ClassifierExampleOptions {
   CandidateOptions candidates;

@@ -47,5 +47,4 @@ ClassifierTensorInput PrepareClassifierInput(const Eigen::Matrix3Xd& points_in_c
                                              const std::optional<Eigen::Vector3d>& up_in_camera, int num_points,
                                              std::mt19937_64& rng, double scale_factor = 1.0);
 
-
 }  // namespace gcasp

@@ -49,7 +49,8 @@ std::vector<std::array<float, kNumClasses>> InferenceLogits(const ObjectClassifi
   return logits;
 }
 
-double MeanNll(const std::vector<std::array<float, kNumClasses>>& logits, const ClassifierExamples& examples, double t) {
+double MeanNll(const std::vector<std::array<float, kNumClasses>>& logits, const ClassifierExamples& examples,
+               double t) {
   double sum = 0.0;
   for (size_t i = 0; i < logits.size(); ++i) {
     const auto& l = logits[i];
@@ -75,11 +76,13 @@ void ClassifierTrainingOptions::Check() const {
   if (!(scale_jitter >= 0) || !(point_jitter >= 0)) {
     throw std::invalid_argument("ClassifierTrainingOptions.scale_jitter and point_jitter must be >= 0");
   }
-  if (!(drop_share >= 0 && drop_share < 1)) throw std::invalid_argument("ClassifierTrainingOptions.drop_share must be in [0, 1)");
+  if (!(drop_share >= 0 && drop_share < 1))
+    throw std::invalid_argument("ClassifierTrainingOptions.drop_share must be in [0, 1)");
   if (!(drop_up_share >= 0 && drop_up_share <= 1)) {
     throw std::invalid_argument("ClassifierTrainingOptions.drop_up_share must be in [0, 1]");
   }
-  if (!(checkpoint_minutes > 0)) throw std::invalid_argument("ClassifierTrainingOptions.checkpoint_minutes must be > 0");
+  if (!(checkpoint_minutes > 0))
+    throw std::invalid_argument("ClassifierTrainingOptions.checkpoint_minutes must be > 0");
 }
 
 ClassifierMetrics EvaluateClassifier(const ObjectClassifier& classifier, const ClassifierExamples& examples) {
@@ -105,10 +108,12 @@ ClassifierMetrics EvaluateClassifier(const ObjectClassifier& classifier, const C
   m.accuracy = static_cast<double>(right) / m.num_examples;
   for (int c = 0; c < kNumClasses; ++c) {
     const int n = m.count[static_cast<size_t>(c)];
-    m.recall[static_cast<size_t>(c)] = n > 0 ? static_cast<double>(m.confusion[static_cast<size_t>(c)][static_cast<size_t>(c)]) / n : 0.0;
+    m.recall[static_cast<size_t>(c)] =
+        n > 0 ? static_cast<double>(m.confusion[static_cast<size_t>(c)][static_cast<size_t>(c)]) / n : 0.0;
   }
   for (int b = 0; b < 10; ++b) {
-    m.calibration_error += std::abs(bin_confidence[static_cast<size_t>(b)] - bin_correct[static_cast<size_t>(b)]) / m.num_examples;
+    m.calibration_error +=
+        std::abs(bin_confidence[static_cast<size_t>(b)] - bin_correct[static_cast<size_t>(b)]) / m.num_examples;
   }
   m.nll = MeanNll(logits, examples, classifier.provenance().temperature);
   m.ms_per_example = 1000.0 * seconds / m.num_examples;
@@ -120,12 +125,18 @@ std::string ClassifierMetricsJson(const ClassifierMetrics& m, int indent) {
   for (int c = 0; c < kNumClasses; ++c) {
     nlohmann::json predicted = nlohmann::json::object();
     for (int p = 0; p < kNumClasses; ++p) {
-      if (m.confusion[static_cast<size_t>(c)][static_cast<size_t>(p)] > 0) predicted[ClassName(p)] = m.confusion[static_cast<size_t>(c)][static_cast<size_t>(p)];
+      if (m.confusion[static_cast<size_t>(c)][static_cast<size_t>(p)] > 0)
+        predicted[ClassName(p)] = m.confusion[static_cast<size_t>(c)][static_cast<size_t>(p)];
     }
-    per_class[ClassName(c)] = {{"examples", m.count[static_cast<size_t>(c)]}, {"recall", m.recall[static_cast<size_t>(c)]}, {"predicted", predicted}};
+    per_class[ClassName(c)] = {{"examples", m.count[static_cast<size_t>(c)]},
+                               {"recall", m.recall[static_cast<size_t>(c)]},
+                               {"predicted", predicted}};
   }
-  const nlohmann::json j = {{"examples", m.num_examples}, {"accuracy", m.accuracy}, {"nll", m.nll},
-                            {"calibration_error", m.calibration_error}, {"ms_per_example", m.ms_per_example},
+  const nlohmann::json j = {{"examples", m.num_examples},
+                            {"accuracy", m.accuracy},
+                            {"nll", m.nll},
+                            {"calibration_error", m.calibration_error},
+                            {"ms_per_example", m.ms_per_example},
                             {"per_class", per_class}};
   return j.dump(indent);
 }
@@ -171,8 +182,8 @@ std::vector<int> EpochOrder(uint64_t seed, int epoch, int n) {
 
 // One step on examples order[first, first + batch); returns the loss.
 double TrainStep(ClassifierNet& network, torch::optim::Adam& optimizer, const ClassifierExamples& data,
-                 const std::vector<int>& order, int64_t first, double learning_rate,
-                 const ClassifierTrainingOptions& o, std::mt19937_64& rng) {
+                 const std::vector<int>& order, int64_t first, double learning_rate, const ClassifierTrainingOptions& o,
+                 std::mt19937_64& rng) {
   const int b = o.batch, n = o.architecture.num_points;
   torch::Tensor points = torch::empty({b, n, 3}, torch::kFloat32);
   torch::Tensor globals = torch::empty({b, kClassifierGlobals}, torch::kFloat32);
@@ -196,7 +207,8 @@ double TrainStep(ClassifierNet& network, torch::optim::Adam& optimizer, const Cl
     std::memcpy(globals[k].data_ptr<float>(), input.globals.data(), sizeof(float) * kClassifierGlobals);
     labels[k] = static_cast<int64_t>(e.label);
   }
-  for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate);
+  for (auto& group : optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate);
   optimizer.zero_grad();
   const torch::Tensor loss = torch::nn::functional::cross_entropy(network->forward(points, globals), labels);
   loss.backward();
@@ -216,7 +228,8 @@ ClassifierTrainingResult TrainObjectClassifier(const ClassifierTrainingOptions& 
     throw std::runtime_error(o.examples_path.string() + ": " + std::to_string(data.examples.size()) +
                              " examples, fewer than one batch");
   }
-  const ClassifierExamples held_out = o.held_out_path.empty() ? ClassifierExamples{} : ReadClassifierExamples(o.held_out_path);
+  const ClassifierExamples held_out =
+      o.held_out_path.empty() ? ClassifierExamples{} : ReadClassifierExamples(o.held_out_path);
   const ScopedTorchThreads threads(o.threads);
   LOG(INFO) << "classifier training: " << data.examples.size() << " examples, " << held_out.examples.size()
             << " held out; width " << o.architecture.width << ", " << at::get_num_threads() << " threads";
@@ -272,8 +285,7 @@ ClassifierTrainingResult TrainObjectClassifier(const ClassifierTrainingOptions& 
     }
     if (!o.checkpoint_path.empty() &&
         (epoch_end || stop || step == total_steps || SecondsSince(last_checkpoint) >= 60 * o.checkpoint_minutes)) {
-      SaveTrainingCheckpoint(o.checkpoint_path, ModuleTensors(*network), optimizer, key, "steps", step,
-                             result.seconds);
+      SaveTrainingCheckpoint(o.checkpoint_path, ModuleTensors(*network), optimizer, key, "steps", step, result.seconds);
       last_checkpoint = Clock::now();
     }
     if (stop) break;

@@ -46,7 +46,8 @@ std::vector<Eigen::Matrix3Xd> CandidatePoints(const CandidateSegmentation& c, co
 
 void FindInstancesOptions::Check() const {
   candidates.Check();
-  if (!(min_score >= 0 && min_score <= 1)) throw std::invalid_argument("FindInstancesOptions.min_score must be in [0, 1]");
+  if (!(min_score >= 0 && min_score <= 1))
+    throw std::invalid_argument("FindInstancesOptions.min_score must be in [0, 1]");
 }
 
 FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
@@ -79,8 +80,8 @@ FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& cla
       out.rejected.push_back({{candidate.num_pixels, candidate.box, candidate.extent_m, reason}, scores});
       continue;
     }
-    FoundInstance found{.candidate = candidate, .category = scores.best_category, .score = scores.best_probability,
-                        .scores = scores};
+    FoundInstance found{
+        .candidate = candidate, .category = scores.best_category, .score = scores.best_probability, .scores = scores};
     found.candidate.id = static_cast<int32_t>(out.instances.size()) + 1;
     new_id[static_cast<size_t>(candidate.id)] = found.candidate.id;
     out.instances.push_back(found);
@@ -127,8 +128,10 @@ FoundInstances NameCandidatesByTruth(const RgbdFrame& frame, const CandidateOpti
   const std::vector<CandidateMatch> matches = MatchCandidates(c, frame, min_iou);
   for (size_t k = 0; k < c.candidates.size(); ++k) {
     const InstanceAnnotation* truth = frame.FindInstance(matches[k].instance_id);
-    out.instances.push_back({.candidate = c.candidates[k], .category = truth ? truth->category : Category::kBottle,
-                             .score = 1.0, .scores = {}});
+    out.instances.push_back({.candidate = c.candidates[k],
+                             .category = truth ? truth->category : Category::kBottle,
+                             .score = 1.0,
+                             .scores = {}});
   }
   return out;
 }
@@ -148,8 +151,9 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
       LOG(ERROR) << dataset.FrameName(i) << ": " << e.what();
       continue;
     }
-    const FoundInstances found = classifier ? FindInstances(data.frame, *classifier, options.find)
-                                            : NameCandidatesByTruth(data.frame, options.find.candidates, options.min_iou);
+    const FoundInstances found = classifier
+                                     ? FindInstances(data.frame, *classifier, options.find)
+                                     : NameCandidatesByTruth(data.frame, options.find.candidates, options.min_iou);
     ++s.num_frames;
     s.num_without_plane += !found.plane;
     s.candidates_ms += found.candidates_ms;

@@ -235,9 +235,10 @@ SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptio
     cloud = rest;
   }
   if (!best) {
-    return {std::nullopt, seen.empty() ? "no plane holds " + std::to_string(std::lround(100 * options.min_plane_share)) +
-                                             " % of the frame's depth"
-                                       : "no plane seen from above (planes: " + seen + ")"};
+    return {std::nullopt, seen.empty()
+                              ? "no plane holds " + std::to_string(std::lround(100 * options.min_plane_share)) +
+                                    " % of the frame's depth"
+                              : "no plane seen from above (planes: " + seen + ")"};
   }
   return {best, ""};
 }
@@ -260,7 +261,7 @@ bool ConcaveSeam(const cv::Mat& points, const cv::Mat& object, const cv::Mat& no
   const double length = cv::norm(d);
   if (!(length > 0)) return false;
   if (std::abs(up.dot(Eigen::Vector3d(d[0], d[1], d[2])) / length) > 0.5) return false;  // a horizontal seam
-  if ((nb - na).dot(d) >= 0) return false;  // convex surfaces turn away from each other, concave ones towards
+  if ((nb - na).dot(d) >= 0) return false;      // convex surfaces turn away from each other, concave ones towards
   for (cv::Point p = pa; p != pb; p += step) {  // one surface from pa to pb: no depth jump on the way
     const float z = points.at<cv::Vec3f>(p)[2], z_next = points.at<cv::Vec3f>(p + step)[2];
     if (!object.at<uchar>(p + step) || std::abs(z_next - z) > std::max(jump_m, jump_relative * z)) return false;
@@ -277,7 +278,10 @@ class PixelLinks {
  public:
   PixelLinks(const cv::Mat& points, const cv::Mat& object, const cv::Mat& normals,
              const std::optional<SupportPlane>& plane, const CandidateOptions& o)
-      : points_(points), object_(object), normals_(normals), o_(o),
+      : points_(points),
+        object_(object),
+        normals_(normals),
+        o_(o),
         use_seams_(plane && o.seam_angle_deg > 0 && !normals.empty()),
         min_cos_(std::cos(o.seam_angle_deg * M_PI / 180.0)),
         up_(plane ? plane->normal_in_camera : Eigen::Vector3d::Zero()) {}
@@ -396,7 +400,8 @@ void MergeSmallPieces(const cv::Mat& object, const PixelLinks& links, const Cand
   PixelSets sets(object.cols * object.rows);  // over the sets' ids (pixel indices of their roots)
   std::vector<int> roots;
   for (const auto& [root, count] : size) roots.push_back(root);
-  std::sort(roots.begin(), roots.end(), [&](int a, int b) { return size[a] < size[b] || (size[a] == size[b] && a < b); });
+  std::sort(roots.begin(), roots.end(),
+            [&](int a, int b) { return size[a] < size[b] || (size[a] == size[b] && a < b); });
   for (const int root : roots) {
     if (size[root] >= o.merge_below_px) break;
     if (sets.Find(root) != root) continue;  // already merged into by a smaller one: it is part of that now
@@ -510,22 +515,12 @@ double BaseHeight(const std::optional<SupportPlane>& plane, const Eigen::Matrix3
   return *at;
 }
 
-}  // namespace
-
-CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options) {
-  options.Check();
-  frame.Check();
-  CandidateSegmentation out;
-  SupportPlaneOrReason plane = FindFramePlane(frame, options);
-  out.plane = plane.plane;
-  out.plane_reason = plane.reason;
-  // Holes filled for the segmentation only: the masks keep the filled
-  // pixels, which have no depth for the estimator (it skips them).
-  const cv::Mat points = PointImage(frame, options.fill_holes ? FillSmallHoles(frame.depth_m, 2, 16) : frame.depth_m);
-  const cv::Mat object = ObjectPixels(points, out.plane, options);
-  const cv::Mat normals = out.plane && options.seam_angle_deg > 0 ? NormalImage(points) : cv::Mat();
-  const int w = points.cols, h = points.rows;
-  const PixelLinks links(points, object, normals, out.plane, options);
+// Every object pixel's set (the index of its root pixel, -1 for other
+// pixels): joined away from seams, grown into the pixels next to them,
+// small pieces merged and pieces a seam does not part joined.
+std::vector<int> LabelObjectPixels(const cv::Mat& object, const cv::Mat& normals, const PixelLinks& links,
+                                   const CandidateOptions& options) {
+  const int w = object.cols, h = object.rows;
   // The core: object pixels away from seams, so that objects that touch
   // where the seam ends (two cans' lids) come apart too.
   cv::Mat core = object.clone();
@@ -543,72 +538,117 @@ CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOpti
   GrowIntoRim(object, links, label);
   MergeSmallPieces(object, links, options, label);
   JoinUnpartedPieces(object, links, options, label);
-  std::map<int, int> set_size;
-  for (const int l : label)
-    if (l >= 0) ++set_size[l];
+  return label;
+}
 
-  // Each set's pixels, in raster order of their first pixel.
+// The pixels of each set of at least kSpeckPixels, in raster order of their first pixel.
+std::vector<std::vector<int>> SetPixels(const std::vector<int>& label) {
+  std::map<int, int> size;
+  for (const int l : label)
+    if (l >= 0) ++size[l];
   std::map<int, int> order;  // root -> index
   std::vector<std::vector<int>> pixels;
-  for (int i = 0; i < w * h; ++i) {
-    const int root = label[static_cast<size_t>(i)];
-    if (root < 0 || set_size[root] < kSpeckPixels) continue;
+  for (size_t i = 0; i < label.size(); ++i) {
+    const int root = label[i];
+    if (root < 0 || size[root] < kSpeckPixels) continue;
     const auto [it, added] = order.emplace(root, static_cast<int>(pixels.size()));
     if (added) pixels.emplace_back();
-    pixels[static_cast<size_t>(it->second)].push_back(i);
+    pixels[static_cast<size_t>(it->second)].push_back(static_cast<int>(i));
   }
+  return pixels;
+}
+
+// What is known of one set before it is kept or rejected.
+struct MeasuredSet {
+  Eigen::Matrix3Xd points_in_camera;
+  cv::Rect box;
+  double extent_m = 0.0, border_share = 0.0;
+};
+
+MeasuredSet MeasureSet(const std::vector<int>& set, const cv::Mat& points, const Eigen::Matrix3d& axes) {
+  const int w = points.cols, h = points.rows;
+  MeasuredSet m;
+  m.points_in_camera.resize(3, static_cast<Eigen::Index>(set.size()));
+  cv::Mat mask(points.size(), CV_8U, cv::Scalar(0));
+  for (size_t k = 0; k < set.size(); ++k) {
+    const cv::Vec3f& p = points.at<cv::Vec3f>(set[k] / w, set[k] % w);
+    m.points_in_camera.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(p[0], p[1], p[2]);
+    mask.at<uchar>(set[k] / w, set[k] % w) = 1;
+  }
+  int outline = 0, on_border = 0;
+  for (const int i : set) {
+    const int u = i % w, v = i / w;
+    const bool border = u == 0 || v == 0 || u == w - 1 || v == h - 1;
+    outline += border || !mask.at<uchar>(v, u - 1) || !mask.at<uchar>(v, u + 1) || !mask.at<uchar>(v - 1, u) ||
+               !mask.at<uchar>(v + 1, u);
+    on_border += border;
+  }
+  m.extent_m = PercentileExtent(m.points_in_camera, axes);
+  m.border_share = outline > 0 ? static_cast<double>(on_border) / outline : 0.0;
+  m.box = cv::boundingRect(mask);
+  return m;
+}
+
+std::string Metres(double value) { return std::to_string(value).substr(0, 5) + " m"; }
+
+// Why a set is no candidate ("" when it is one).
+std::string RejectionReason(const MeasuredSet& m, int num_pixels, const std::optional<SupportPlane>& plane,
+                            const std::vector<cv::Point2f>& hull, const Eigen::Matrix3d& axes,
+                            const CandidateOptions& o) {
+  if (num_pixels < o.min_pixels) {
+    return std::to_string(num_pixels) + " pixels (fewer than " + std::to_string(o.min_pixels) + ")";
+  }
+  if (m.extent_m < o.min_extent_m)
+    return "extent " + Metres(m.extent_m) + " (smaller than " + Metres(o.min_extent_m) + ")";
+  if (m.extent_m > o.max_extent_m)
+    return "extent " + Metres(m.extent_m) + " (larger than " + Metres(o.max_extent_m) + ")";
+  if (m.border_share > o.max_border_share) {
+    return std::to_string(std::lround(100 * m.border_share)) + " % of the outline on the image border";
+  }
+  if (const double outside = OutsideHull(hull, m.points_in_camera, axes); outside > o.max_off_plane_m) {
+    return "not on the plane: " + Metres(outside) + " beyond its visible extent";
+  }
+  if (const double base = BaseHeight(plane, m.points_in_camera); base > o.max_base_height_m) {
+    return "its lowest points " + Metres(base) + " above the plane (higher than " + Metres(o.max_base_height_m) + ")";
+  }
+  return "";
+}
+
+}  // namespace
+
+CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options) {
+  options.Check();
+  frame.Check();
+  CandidateSegmentation out;
+  SupportPlaneOrReason plane = FindFramePlane(frame, options);
+  out.plane = plane.plane;
+  out.plane_reason = plane.reason;
+  // Holes filled for the segmentation only: the masks keep the filled
+  // pixels, which have no depth for the estimator (it skips them).
+  const cv::Mat points = PointImage(frame, options.fill_holes ? FillSmallHoles(frame.depth_m, 2, 16) : frame.depth_m);
+  const cv::Mat object = ObjectPixels(points, out.plane, options);
+  const cv::Mat normals = out.plane && options.seam_angle_deg > 0 ? NormalImage(points) : cv::Mat();
+  const PixelLinks links(points, object, normals, out.plane, options);
+  const std::vector<std::vector<int>> pixels = SetPixels(LabelObjectPixels(object, normals, links, options));
   out.ids = cv::Mat(points.size(), CV_32SC1, cv::Scalar(kNoInstance));
   const Eigen::Matrix3d axes = ExtentAxes(out.plane);
-  const std::vector<cv::Point2f> hull = out.plane ? PlaneHull(points, *out.plane, axes, options) : std::vector<cv::Point2f>{};
+  const std::vector<cv::Point2f> hull =
+      out.plane ? PlaneHull(points, *out.plane, axes, options) : std::vector<cv::Point2f>{};
   for (const std::vector<int>& set : pixels) {
-    Eigen::Matrix3Xd xyz(3, static_cast<Eigen::Index>(set.size()));
-    cv::Mat mask(points.size(), CV_8U, cv::Scalar(0));
-    for (size_t k = 0; k < set.size(); ++k) {
-      const cv::Vec3f& p = points.at<cv::Vec3f>(set[k] / w, set[k] % w);
-      xyz.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(p[0], p[1], p[2]);
-      mask.at<uchar>(set[k] / w, set[k] % w) = 1;
-    }
-    int outline = 0, on_border = 0;
-    for (const int i : set) {
-      const int u = i % w, v = i / w;
-      const bool border = u == 0 || v == 0 || u == w - 1 || v == h - 1;
-      const bool edge = border || !mask.at<uchar>(v, u - 1) || !mask.at<uchar>(v, u + 1) || !mask.at<uchar>(v - 1, u) ||
-                        !mask.at<uchar>(v + 1, u);
-      outline += edge;
-      on_border += border;
-    }
+    const MeasuredSet m = MeasureSet(set, points, axes);
     const int n = static_cast<int>(set.size());
-    const double extent = PercentileExtent(xyz, axes);
-    const double border_share = outline > 0 ? static_cast<double>(on_border) / outline : 0.0;
-    const cv::Rect box = cv::boundingRect(mask);
-    std::string reason;
-    if (n < options.min_pixels) {
-      reason = std::to_string(n) + " pixels (fewer than " + std::to_string(options.min_pixels) + ")";
-    } else if (extent < options.min_extent_m) {
-      reason = "extent " + std::to_string(extent).substr(0, 5) + " m (smaller than " +
-               std::to_string(options.min_extent_m).substr(0, 5) + " m)";
-    } else if (extent > options.max_extent_m) {
-      reason = "extent " + std::to_string(extent).substr(0, 5) + " m (larger than " +
-               std::to_string(options.max_extent_m).substr(0, 5) + " m)";
-    } else if (border_share > options.max_border_share) {
-      reason = std::to_string(std::lround(100 * border_share)) + " % of the outline on the image border";
-    } else if (const double outside = OutsideHull(hull, xyz, axes); outside > options.max_off_plane_m) {
-      reason = "not on the plane: " + std::to_string(outside).substr(0, 4) + " m beyond its visible extent";
-    } else if (const double base = BaseHeight(out.plane, xyz); base > options.max_base_height_m) {
-      reason = "its lowest points " + std::to_string(base).substr(0, 4) + " m above the plane (higher than " +
-               std::to_string(options.max_base_height_m).substr(0, 4) + " m)";
-    }
+    const std::string reason = RejectionReason(m, n, out.plane, hull, axes, options);
     if (!reason.empty()) {
-      out.rejected.push_back({n, box, extent, reason});
+      out.rejected.push_back({n, m.box, m.extent_m, reason});
       continue;
     }
     Candidate c;
     c.id = static_cast<int32_t>(out.candidates.size()) + 1;
     c.num_pixels = n;
-    c.box = box;
-    c.extent_m = extent;
-    c.border_share = border_share;
-    for (const int i : set) out.ids.at<int32_t>(i / w, i % w) = c.id;
+    c.box = m.box;
+    c.extent_m = m.extent_m;
+    c.border_share = m.border_share;
+    for (const int i : set) out.ids.at<int32_t>(i / points.cols, i % points.cols) = c.id;
     out.candidates.push_back(c);
   }
   return out;

@@ -32,7 +32,8 @@ torch::Tensor Normed(torch::nn::BatchNorm1d& norm, const torch::Tensor& x) {
 
 std::string ClassName(int class_index) {
   if (class_index == kNoneClass) return "none";
-  if (class_index < 0 || class_index > kNoneClass) throw std::invalid_argument("no class " + std::to_string(class_index));
+  if (class_index < 0 || class_index > kNoneClass)
+    throw std::invalid_argument("no class " + std::to_string(class_index));
   return std::string(Name(static_cast<Category>(class_index + 1)));
 }
 
@@ -111,7 +112,8 @@ ClassScores ObjectClassifier::ScoresFromLogits(const float* logits) const {
   const double t = impl_->provenance.temperature;
   const double top = *std::max_element(logits, logits + kNumClasses);
   double sum = 0.0;
-  for (int c = 0; c < kNumClasses; ++c) sum += scores.probability[static_cast<size_t>(c)] = std::exp((logits[c] - top) / t);
+  for (int c = 0; c < kNumClasses; ++c)
+    sum += scores.probability[static_cast<size_t>(c)] = std::exp((logits[c] - top) / t);
   for (double& p : scores.probability) p /= sum;
   for (int c = 0; c < kNumClasses; ++c) {
     const double p = scores.probability[static_cast<size_t>(c)];
@@ -174,7 +176,8 @@ ObjectClassifier ObjectClassifier::Load(const fs::path& dir) {
   fs::path weights;
   std::string sha256;
   try {
-    if (manifest.at("format").get<std::string>() != kManifestFormat) fail("format is not " + std::string(kManifestFormat));
+    if (manifest.at("format").get<std::string>() != kManifestFormat)
+      fail("format is not " + std::string(kManifestFormat));
     const int version = JsonInteger<int>(manifest, "version", "");
     if (version != kManifestVersion) {
       fail("version " + std::to_string(version) + "; this gcasp reads version " + std::to_string(kManifestVersion));

@@ -86,8 +86,7 @@ nlohmann::json FoundInstancesJson(const FoundInstances& found) {
   nlohmann::json j = {{"rejected_candidates", rejected},
                       {"timings_ms", {{"candidates", found.candidates_ms}, {"classify", found.classify_ms}}}};
   if (found.plane) {
-    j["plane"] = {{"normal_in_camera", VectorJson(found.plane->normal_in_camera)},
-                  {"offset_m", found.plane->offset_m}};
+    j["plane"] = {{"normal_in_camera", VectorJson(found.plane->normal_in_camera)}, {"offset_m", found.plane->offset_m}};
   } else {
     j["plane"] = nullptr;
     j["plane_reason"] = found.plane_reason;
@@ -100,8 +99,8 @@ nlohmann::json FoundInstancesJson(const FoundInstances& found) {
 // the settings key; where the instances were found, their class scores and
 // the candidates rejected.
 std::string ReconstructionResultJson(const FrameData& data, const FrameReconstruction& objects,
-                                     const FrameRenderResult& render, const std::string& settings_key,
-                                     double total_ms, const std::optional<FoundInstances>& found) {
+                                     const FrameRenderResult& render, const std::string& settings_key, double total_ms,
+                                     const std::optional<FoundInstances>& found) {
   nlohmann::json j = nlohmann::json::parse(FrameResultJson(render));
   // The class scores of a found instance, by instance id.
   const auto scores_of = [&](int32_t id) -> const FoundInstance* {
@@ -274,10 +273,15 @@ nlohmann::json InstanceSettings(const ReconstructOptions& o) {
   nlohmann::json settings = {Name(o.instances)};
   if (o.instances == InstanceSource::kGiven) return settings;
   const CandidateOptions& c = o.find.candidates;
-  settings.push_back({o.find.min_score, c.plane_stride_px, c.plane_inlier_distance_m, c.plane_max_iterations,
-                      c.max_planes, c.min_plane_share, c.min_plane_up, c.fill_holes, c.min_height_m, c.height_quadratic,
-                      c.max_height_m, c.min_depth_jump_m, c.depth_jump_relative, c.seam_offset_px, c.seam_angle_deg,
-                      c.merge_below_px, c.seam_zone_px, c.min_joined_border, c.min_joined_share, c.min_pixels, c.min_extent_m, c.max_extent_m, c.max_border_share, c.max_off_plane_m, c.max_base_height_m});
+  settings.push_back({o.find.min_score,       c.plane_stride_px,  c.plane_inlier_distance_m,
+                      c.plane_max_iterations, c.max_planes,       c.min_plane_share,
+                      c.min_plane_up,         c.fill_holes,       c.min_height_m,
+                      c.height_quadratic,     c.max_height_m,     c.min_depth_jump_m,
+                      c.depth_jump_relative,  c.seam_offset_px,   c.seam_angle_deg,
+                      c.merge_below_px,       c.seam_zone_px,     c.min_joined_border,
+                      c.min_joined_share,     c.min_pixels,       c.min_extent_m,
+                      c.max_extent_m,         c.max_border_share, c.max_off_plane_m,
+                      c.max_base_height_m});
   return settings;
 }
 
@@ -285,9 +289,12 @@ nlohmann::json InstanceSettings(const ReconstructOptions& o) {
 
 const char* Name(InstanceSource source) {
   switch (source) {
-    case InstanceSource::kGiven: return "given";
-    case InstanceSource::kFound: return "found";
-    case InstanceSource::kAuto: return "auto";
+    case InstanceSource::kGiven:
+      return "given";
+    case InstanceSource::kFound:
+      return "found";
+    case InstanceSource::kAuto:
+      return "auto";
   }
   return "?";
 }
@@ -330,9 +337,9 @@ namespace {
 // ReconstructFrame after its instances are known: estimates, renders and
 // writes the frame's files, result.json last.
 void EstimateAndRender(const FrameData& data, PipelineModels& models, Renderer& renderer,
-                           const ReconstructOptions& options, const std::string& settings_key,
-                           const InstanceLabeller& labeller, std::chrono::steady_clock::time_point start,
-                           ReconstructedFrame& out) {
+                       const ReconstructOptions& options, const std::string& settings_key,
+                       const InstanceLabeller& labeller, std::chrono::steady_clock::time_point start,
+                       ReconstructedFrame& out) {
   out.objects = ReconstructFrameObjects(data, models, options.pipeline, labeller);
   out.estimate_ms = MillisecondsSince(start);
   const auto scene_start = std::chrono::steady_clock::now();
@@ -383,8 +390,6 @@ ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& model
   EstimateAndRender(data, models, renderer, options, settings_key, labeller, start, out);
   return out;
 }
-
-
 
 ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptions& options) {
   options.Check();

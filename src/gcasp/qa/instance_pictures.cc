@@ -33,7 +33,8 @@ cv::Mat FoundInstancesPicture(const RgbdFrame& frame, const FoundInstances& foun
   picture = picture * 0.6;
   for (const ClassifiedCandidate& r : found.rejected) {
     cv::rectangle(picture, r.candidate.box, cv::Scalar(150, 150, 150), 1);
-    Label(picture, r.candidate.reason.substr(0, 40), r.candidate.box.tl() + cv::Point(2, 12), cv::Scalar(190, 190, 190));
+    Label(picture, r.candidate.reason.substr(0, 40), r.candidate.box.tl() + cv::Point(2, 12),
+          cv::Scalar(190, 190, 190));
   }
   for (const FoundInstance& f : found.instances) {
     const cv::Mat mask = found.ids == f.candidate.id;
@@ -49,7 +50,8 @@ cv::Mat FoundInstancesPicture(const RgbdFrame& frame, const FoundInstances& foun
     Label(picture, text, f.candidate.box.tl() + cv::Point(2, 12), cv::Scalar(255, 255, 255));
   }
   if (truth && !truth->instance_ids.empty()) {
-    for (const InstanceAnnotation& a : truth->instances) picture.setTo(cv::Scalar(255, 255, 255), Outline(truth->InstanceMask(a.instance_id)));
+    for (const InstanceAnnotation& a : truth->instances)
+      picture.setTo(cv::Scalar(255, 255, 255), Outline(truth->InstanceMask(a.instance_id)));
   }
   return picture;
 }

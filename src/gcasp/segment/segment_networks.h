@@ -38,7 +38,6 @@ struct SegmentationModel::Impl {
   PartSegmenter network{nullptr};
 };
 
-
 // The one-hot rows of categories, [B, kNumCategories].
 torch::Tensor CategoryOneHot(const std::vector<Category>& categories);
 

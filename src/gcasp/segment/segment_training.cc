@@ -434,8 +434,7 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
     }
     if (!o.checkpoint_path.empty() &&
         (epoch_end || stop || step == total_steps || minutes_since(last_checkpoint) >= o.checkpoint_minutes)) {
-      SaveTrainingCheckpoint(o.checkpoint_path, ModuleTensors(*network), optimizer, key, "steps", step,
-                             result.seconds);
+      SaveTrainingCheckpoint(o.checkpoint_path, ModuleTensors(*network), optimizer, key, "steps", step, result.seconds);
       last_checkpoint = Clock::now();
     }
     if (stop) break;

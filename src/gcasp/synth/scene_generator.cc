@@ -187,11 +187,11 @@ void ShapePool::MakeDistractors() {
   add(BoxMesh(Eigen::Vector3d(0.6, 0.12, 0.79).normalized()), 0.2, 0.38);    // book, lying
   add(BoxMesh(Eigen::Vector3d(0.6, 0.79, 0.12).normalized()), 0.2, 0.34);    // book, standing
   add(BoxMesh(Eigen::Vector3d(0.45, 0.05, 0.89).normalized()), 0.14, 0.19);  // phone
-  add(CylinderMesh(0.03, 1.0), 0.12, 0.18);                                 // pen, lying below
-  add(BoxMesh(Eigen::Vector3d(0.45, 0.85, 0.28).normalized()), 0.2, 0.4);   // tall box
-  add(CylinderMesh(0.49, 0.08), 0.12, 0.3);                                 // plate, coaster
-  add(BoxMesh(Eigen::Vector3d(0.7, 0.4, 0.6).normalized()), 0.08, 0.25);    // small box
-  TriangleMesh lamp = CylinderMesh(0.25, 0.5);                              // two primitives
+  add(CylinderMesh(0.03, 1.0), 0.12, 0.18);                                  // pen, lying below
+  add(BoxMesh(Eigen::Vector3d(0.45, 0.85, 0.28).normalized()), 0.2, 0.4);    // tall box
+  add(CylinderMesh(0.49, 0.08), 0.12, 0.3);                                  // plate, coaster
+  add(BoxMesh(Eigen::Vector3d(0.7, 0.4, 0.6).normalized()), 0.08, 0.25);     // small box
+  TriangleMesh lamp = CylinderMesh(0.25, 0.5);                               // two primitives
   lamp.Append(SphereMesh(0.3).Transformed(Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, 0.45, 0})));
   add(std::move(lamp), 0.08, 0.25);
   TriangleMesh block = BoxMesh({0.6, 0.3, 0.6});
@@ -367,8 +367,8 @@ Eigen::Matrix3d DrawOrientation(const SceneOptions& options, std::mt19937_64& rn
 // Rests `p` (its mesh scaled by `scale`, turned by `rotation`) on the table
 // where its footprint overlaps none of `footprints`, trying 60 spots; adds
 // its footprint. False when no spot was free.
-bool RestOnTable(const Table& table, double scale, const Eigen::Matrix3d& rotation, bool touching,
-                 std::mt19937_64& rng, std::vector<std::pair<Eigen::Vector2d, double>>& footprints, Placed& p) {
+bool RestOnTable(const Table& table, double scale, const Eigen::Matrix3d& rotation, bool touching, std::mt19937_64& rng,
+                 std::vector<std::pair<Eigen::Vector2d, double>>& footprints, Placed& p) {
   const TriangleMesh* mesh = &p.shape->mesh();
   // Resting height and footprint without rotating every vertex: with
   // d = R^T y, a vertex's height is v.d and its squared horizontal
@@ -916,10 +916,13 @@ void WriteSceneManifest(const SceneDatasetOptions& options, const SceneDatasetSu
     const Intrinsics intrinsics = SceneIntrinsics(options.scene, options.seed, scene);
     complete += SceneFrameComplete(options.output_dir, SceneFrameName(intrinsics, options.split, scene, frame));
   }
-  const nlohmann::json manifest = {{"generator", "gcasp synth scenes"}, {"split", options.split},
-                                   {"count", options.count}, {"seed", options.seed},
+  const nlohmann::json manifest = {{"generator", "gcasp synth scenes"},
+                                   {"split", options.split},
+                                   {"count", options.count},
+                                   {"seed", options.seed},
                                    {"frames_per_scene", options.frames_per_scene},
-                                   {"num_frames", complete}, {"num_failed", summary.num_failed},
+                                   {"num_frames", complete},
+                                   {"num_failed", summary.num_failed},
                                    {"scene",
                                     {{"max_objects", options.scene.max_objects},
                                      {"max_distractors", options.scene.max_distractors},
