@@ -8,7 +8,11 @@
 //                 the box diagonal), size_m (metric box extents along the
 //                 object's x, y, z), nocs_size, latent, timings_ms; the
 //                 instances without an answer and why; the ground truth
-//                 when the data has it; the settings it was made with.
+//                 when the data has it; the settings it was made with;
+//                 mask_source (given, detections, found) and, for found
+//                 instances, each object's class_scores and box_px and
+//                 under "found" the frame's plane and the rejected
+//                 candidates with their reasons.
 // result.json is written last, so a frame is complete exactly when its
 // result.json exists; every file is written under a temporary name and
 // renamed. The run's summary, predictions and index.html are made from the
