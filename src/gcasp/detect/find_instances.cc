@@ -67,6 +67,12 @@ FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& cla
   std::vector<int32_t> new_id(c.candidates.size() + 1, kNoInstance);
   for (size_t k = 0; k < c.candidates.size(); ++k) {
     const Candidate& candidate = c.candidates[k];
+    if (points[k].cols() < 16) {  // only pixels whose holes were filled: nothing to classify
+      out.rejected.push_back({{candidate.num_pixels, candidate.box, candidate.extent_m,
+                               std::to_string(points[k].cols()) + " pixels with depth (fewer than 16)"},
+                              std::nullopt});
+      continue;
+    }
     const ClassScores scores = classifier.Classify({points[k], up});
     std::string reason;
     if (scores.best == kNoneClass) {
