@@ -284,10 +284,33 @@ class PixelLinks {
         o_(o),
         use_seams_(plane && o.seam_angle_deg > 0 && !normals.empty()),
         min_cos_(std::cos(o.seam_angle_deg * M_PI / 180.0)),
-        up_(plane ? plane->normal_in_camera : Eigen::Vector3d::Zero()) {}
+        up_(plane ? plane->normal_in_camera : Eigen::Vector3d::Zero()) {
+    // Every stage asks for the links to the right and below, some several
+    // times: they are computed once.
+    right_ = cv::Mat(object.size(), CV_8U, cv::Scalar(0));
+    down_ = cv::Mat(object.size(), CV_8U, cv::Scalar(0));
+    for (int v = 0; v < object.rows; ++v) {
+      for (int u = 0; u < object.cols; ++u) {
+        if (!object.at<uchar>(v, u)) continue;
+        if (u + 1 < object.cols && object.at<uchar>(v, u + 1)) {
+          right_.at<uchar>(v, u) = static_cast<uchar>(Compute({u, v}, {1, 0}));
+        }
+        if (v + 1 < object.rows && object.at<uchar>(v + 1, u)) {
+          down_.at<uchar>(v, u) = static_cast<uchar>(Compute({u, v}, {0, 1}));
+        }
+      }
+    }
+  }
 
   // a and b = a + step are object pixels.
   Link Between(cv::Point a, cv::Point step) const {
+    if (step == cv::Point(1, 0)) return static_cast<Link>(right_.at<uchar>(a));
+    if (step == cv::Point(0, 1)) return static_cast<Link>(down_.at<uchar>(a));
+    return Compute(a, step);
+  }
+
+ private:
+  Link Compute(cv::Point a, cv::Point step) const {
     const cv::Point b = a + step;
     const float z = points_.at<cv::Vec3f>(a)[2];
     if (std::abs(points_.at<cv::Vec3f>(b)[2] - z) > std::max(o_.min_depth_jump_m, o_.depth_jump_relative * z)) {
@@ -300,12 +323,12 @@ class PixelLinks {
     return Link::kJoined;
   }
 
- private:
   const cv::Mat &points_, &object_, &normals_;
   const CandidateOptions& o_;
   bool use_seams_;
   double min_cos_;
   Eigen::Vector3d up_;
+  cv::Mat right_, down_;  // the Link to (u + 1, v) and to (u, v + 1), 0 where either is no object pixel
 };
 
 // The pixels either side of a concave vertical seam (CV_8U, 1 there).
