@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/format.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/resources.h"
 #include "gcasp/detect/classifier_training.h"
@@ -142,6 +143,12 @@ Subcommand AddEval(CLI::App& app) {
   sub->add_option("--min-iou", f->options.min_iou, "Matching: mask IoU")->capture_default_str();
   sub->add_option("--min-score", f->options.find.min_score, "Category probability an instance needs")
       ->capture_default_str();
+  sub->add_option("--join-by-class", f->options.find.join_by_class,
+                  "Join neighbouring candidates the classifier takes together")
+      ->capture_default_str();
+  sub->add_option("--min-join-border", f->options.find.min_join_border_px,
+                  "Pixels along which two candidates must neighbour to be joined")
+      ->capture_default_str();
   return {
       sub, [f] {
         std::optional<ObjectClassifier> classifier;
@@ -157,12 +164,25 @@ Subcommand AddEval(CLI::App& app) {
         const auto dataset = OpenDataset(f->data, {.read_coord = false, .read_imperfect_mask = false});
         const InstanceFindingSummary s =
             EvaluateInstanceFinding(*dataset, classifier ? &*classifier : nullptr, f->options);
+        std::string by_category;
+        for (const CategoryInfo& info : AllCategories()) {
+          const size_t c = static_cast<size_t>(Id(info.category) - 1);
+          if (s.objects_by_category[c] == 0) continue;
+          char entry[64];
+          std::snprintf(entry, sizeof(entry), "%s\"%s\": %.4f", by_category.empty() ? "" : ", ",
+                        std::string(info.name).c_str(),
+                        static_cast<double>(s.recalled_by_category[c]) / s.objects_by_category[c]);
+          by_category += entry;
+        }
         std::printf(
             "{\"frames\": %d, \"objects\": %d, \"recall\": %.4f, \"found\": %d, \"matched\": %d, "
             "\"category_accuracy\": %.4f, \"false_objects\": %d, \"false_per_frame\": %.3f, "
-            "\"frames_without_plane\": %d, \"candidates_ms\": %.1f, \"classify_ms\": %.1f}\n",
+            "\"frames_without_plane\": %d, \"candidates_ms\": %.1f, \"classify_ms\": %.1f,\n"
+            " \"recall_by_category\": {%s},\n"
+            " \"missed\": {\"uncovered\": %d, \"merged\": %d, \"split\": %d, \"by_classifier\": %d}}\n",
             s.num_frames, s.num_objects, s.recall(), s.num_found, s.num_matched, s.category_accuracy(), s.num_false,
-            s.false_per_frame(), s.num_without_plane, s.candidates_ms, s.classify_ms);
+            s.false_per_frame(), s.num_without_plane, s.candidates_ms, s.classify_ms, by_category.c_str(),
+            s.missed_uncovered, s.missed_merged, s.missed_split, s.missed_by_classifier);
         return 0;
       }};
 }
@@ -183,6 +203,11 @@ Subcommand AddShow(CLI::App& app) {
   sub->add_option("--out", f->out, "Folder for the pictures")->required();
   sub->add_option("--max-frames", f->max_frames, "Frames (0: all)")->capture_default_str();
   sub->add_flag("--candidates-only", f->candidates_only, "No classifier: candidates named by the true masks");
+  sub->add_option("--min-score", f->options.min_score, "Category probability an instance needs")
+      ->capture_default_str();
+  sub->add_option("--join-by-class", f->options.join_by_class,
+                  "Join neighbouring candidates the classifier takes together")
+      ->capture_default_str();
   return {sub, [f] {
             std::optional<ObjectClassifier> classifier;
             if (!f->candidates_only) classifier = ObjectClassifier::Load(f->model);
@@ -200,7 +225,13 @@ Subcommand AddShow(CLI::App& app) {
               cv::cvtColor(picture, bgr, cv::COLOR_RGB2BGR);
               WriteImageAtomically(f->out / (name + "_instances.png"), bgr);
               std::cout << data.frame.name << ": " << found.instances.size() << " found, " << found.rejected.size()
-                        << " rejected" << (found.plane ? "" : " (no plane: " + found.plane_reason + ")") << "\n";
+                        << " rejected";
+              if (found.plane) {
+                std::cout << " (plane: normal " << FormatVector(found.plane->normal_in_camera, 3) << ", camera "
+                          << found.plane->offset_m << " m above it)\n";
+              } else {
+                std::cout << " (no plane: " << found.plane_reason << ")\n";
+              }
             }
             return 0;
           }};

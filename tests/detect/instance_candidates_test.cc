@@ -22,12 +22,12 @@ using testing::RenderedFrame;
 using testing::SdfScene;
 
 RgbdFrame Frame(const SdfScene& scene, double distance, double elevation_deg, double azimuth_deg,
-                double table_half_extent = 0.6) {
+                double table_half_extent = 0.6, double floor_below_m = 0.0) {
   RgbdFrame f;
   f.name = "test";
   f.intrinsics = NocsRealIntrinsics();
-  const RenderedFrame r =
-      scene.Render(f.intrinsics, LookAtTable(distance, elevation_deg, azimuth_deg), table_half_extent);
+  const RenderedFrame r = scene.Render(f.intrinsics, LookAtTable(distance, elevation_deg, azimuth_deg),
+                                       table_half_extent, floor_below_m);
   f.depth_m = r.depth_m;
   f.instance_ids = r.instance_ids;
   f.color = r.color;
@@ -110,6 +110,32 @@ TEST(InstanceCandidates, AFrameWithoutATableSaysSoAndSplitsByDepthJumps) {
   EXPECT_FALSE(found.plane_reason.empty());
   ASSERT_EQ(found.candidates.size(), 1u);
   EXPECT_GT(CoveredInstances(found, frame).at(1), 0.95);
+}
+
+// A far camera sees more of the floor than of the small table the can
+// stands on: the table is the support all the same, and the can its one
+// candidate (on the floor's plane everything would be too high above it).
+TEST(InstanceCandidates, TheTableIsTheSupportThoughTheFloorAroundItIsLarger) {
+  SdfScene scene;
+  scene.Add({.instance_id = 1, .category = Category::kCan, .sdf = testing::CappedCylinderSdf(0.035, 0.12)});
+  const double distance = 1.6, elevation = 50.0;
+  const RgbdFrame frame = Frame(scene, distance, elevation, 0.0, /*table_half_extent=*/0.35, /*floor_below_m=*/0.76);
+  int table_pixels = 0, floor_pixels = 0;
+  const Sim3d world_from_camera = LookAtTable(distance, elevation, 0.0).Inverse();
+  for (int v = 0; v < frame.depth_m.rows; ++v) {
+    for (int u = 0; u < frame.depth_m.cols; ++u) {
+      const float z = frame.depth_m.at<float>(v, u);
+      if (z <= 0 || frame.instance_ids.at<int32_t>(v, u) != kNoInstance) continue;
+      const double y = (world_from_camera * frame.intrinsics.Unproject(u, v, z)).y();
+      (y > -0.01 ? table_pixels : floor_pixels)++;
+    }
+  }
+  ASSERT_GT(floor_pixels, table_pixels);
+  const CandidateSegmentation found = FindCandidates(frame);
+  ASSERT_TRUE(found.plane) << found.plane_reason;
+  EXPECT_NEAR(found.plane->offset_m, distance * std::sin(elevation * M_PI / 180), 0.005);
+  ASSERT_EQ(found.candidates.size(), 1u) << Describe(found);
+  EXPECT_GT(CoveredInstances(found, frame).at(1), 0.85);
 }
 
 TEST(InstanceCandidates, TooSmallAndTooLargeAreRejectedWithTheReason) {

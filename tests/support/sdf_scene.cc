@@ -59,7 +59,7 @@ double SdfScene::ObjectDistance(size_t k, const Eigen::Vector3d& point_in_world)
 }
 
 RenderedFrame SdfScene::Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world,
-                               double table_half_extent) const {
+                               double table_half_extent, double floor_below_m) const {
   const Sim3d world_from_camera = camera_from_world.Inverse();
   const Eigen::Matrix3d world_from_camera_rotation = world_from_camera.RotationMatrix();
   const Eigen::Vector3d origin = world_from_camera.translation;
@@ -88,6 +88,9 @@ RenderedFrame SdfScene::Render(const Intrinsics& intrinsics, const Sim3d& camera
         const Eigen::Vector3d hit = origin + t * dir;
         if (std::abs(hit.x()) < table_half_extent && std::abs(hit.z()) < table_half_extent) {
           best_t = t;
+          best = -1;
+        } else if (floor_below_m > 0.0) {
+          best_t = -(origin.y() + floor_below_m) / dir.y();
           best = -1;
         }
       }

@@ -50,9 +50,10 @@ class SdfScene {
   const std::vector<SceneObject>& objects() const { return objects_; }
 
   // Renders from camera_from_world (metres). The table is drawn within
-  // |x|, |z| < table_half_extent.
-  RenderedFrame Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world,
-                       double table_half_extent = 0.6) const;
+  // |x|, |z| < table_half_extent; a floor floor_below_m under it where that
+  // is > 0.
+  RenderedFrame Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world, double table_half_extent = 0.6,
+                       double floor_below_m = 0.0) const;
 
   // Signed distance of a world point to object k's surface.
   double ObjectDistance(size_t k, const Eigen::Vector3d& point_in_world) const;

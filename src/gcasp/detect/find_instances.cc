@@ -42,29 +42,183 @@ std::vector<Eigen::Matrix3Xd> CandidatePoints(const CandidateSegmentation& c, co
   return points;
 }
 
+// Counts one missed object under its reason (InstanceFindingSummary).
+void CountMiss(int32_t instance_id, const CandidateSegmentation& c, const std::vector<CandidateMatch>& matches,
+               const cv::Mat& truth_ids, InstanceFindingSummary& s) {
+  for (const CandidateMatch& m : matches) {
+    if (m.instance_id == instance_id) {
+      ++s.missed_by_classifier;
+      return;
+    }
+  }
+  std::map<int32_t, int> in_candidate;
+  int pixels = 0;
+  for (int v = 0; v < truth_ids.rows; ++v) {
+    for (int u = 0; u < truth_ids.cols; ++u) {
+      if (truth_ids.at<int32_t>(v, u) != instance_id) continue;
+      ++pixels;
+      if (const int32_t k = c.ids.at<int32_t>(v, u); k != kNoInstance) ++in_candidate[k];
+    }
+  }
+  int most = 0, all = 0;
+  for (const auto& [k, n] : in_candidate) {
+    most = std::max(most, n);
+    all += n;
+  }
+  if (2 * most >= pixels) {
+    ++s.missed_merged;
+  } else if (2 * all >= pixels) {
+    ++s.missed_split;
+  } else {
+    ++s.missed_uncovered;
+  }
+}
+
 }  // namespace
 
 void FindInstancesOptions::Check() const {
   candidates.Check();
   if (!(min_score >= 0 && min_score <= 1))
     throw std::invalid_argument("FindInstancesOptions.min_score must be in [0, 1]");
+  if (min_join_border_px < 1) throw std::invalid_argument("FindInstancesOptions.min_join_border_px must be >= 1");
+  if (!(max_join_gap_m > 0)) throw std::invalid_argument("FindInstancesOptions.max_join_gap_m must be > 0");
 }
 
-FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
-                             const FindInstancesOptions& options) {
+namespace {
+
+// One candidate, or several joined, with what the classifier says of it.
+struct Piece {
+  std::vector<size_t> parts;  // indices into CandidateSegmentation::candidates
+  Eigen::Matrix3Xd points_in_camera;
+  ClassScores scores;
+  // Its probability of being the category it would be taken as (0 when it is not taken).
+  double taken_probability = 0.0;
+};
+
+Piece ClassifiedPiece(std::vector<size_t> parts, Eigen::Matrix3Xd points, const std::optional<Eigen::Vector3d>& up,
+                      const ObjectClassifier& classifier, double min_score) {
+  Piece p;
+  p.parts = std::move(parts);
+  p.points_in_camera = std::move(points);
+  p.scores = classifier.Classify({p.points_in_camera, up});
+  if (p.scores.best != kNoneClass && p.scores.best_probability >= min_score)
+    p.taken_probability = p.scores.best_probability;
+  return p;
+}
+
+// Pairs of candidate indices whose pixels lie within two pixels of each
+// other along a row or a column, with the number of such pixel pairs whose
+// depths differ by at most max_gap_m (the parts of one object touch in 3D;
+// an object and what stands behind it do not).
+std::map<std::pair<size_t, size_t>, int> Neighbours(const cv::Mat& ids, const cv::Mat& depth_m, double max_gap_m) {
+  std::map<std::pair<size_t, size_t>, int> shared;
+  const auto add = [&](int32_t a, int32_t b, float za, float zb) {
+    if (a == kNoInstance || b == kNoInstance || a == b || !(std::abs(za - zb) <= max_gap_m)) return;
+    const size_t i = static_cast<size_t>(std::min(a, b) - 1), j = static_cast<size_t>(std::max(a, b) - 1);
+    ++shared[{i, j}];
+  };
+  for (int v = 0; v < ids.rows; ++v) {
+    for (int u = 0; u < ids.cols; ++u) {
+      const int32_t a = ids.at<int32_t>(v, u);
+      if (a == kNoInstance) continue;
+      const float z = depth_m.at<float>(v, u);
+      for (int d = 1; d <= 2; ++d) {
+        if (u + d < ids.cols) add(a, ids.at<int32_t>(v, u + d), z, depth_m.at<float>(v, u + d));
+        if (v + d < ids.rows) add(a, ids.at<int32_t>(v + d, u), z, depth_m.at<float>(v + d, u));
+      }
+    }
+  }
+  return shared;
+}
+
+// Joins neighbouring pieces whose union the classifier takes with more
+// probability than either part, where at most one part is taken or both
+// are taken as the union's category: an object the candidates parted (a
+// laptop's lid and base at the hinge, a mug's handle, a bowl's inside and
+// outside). Two objects side by side stay apart: the classifier learnt
+// such unions as "none" or as the larger one's category. Best union
+// first, until none gains.
+void JoinPiecesByClass(const CandidateSegmentation& c, const cv::Mat& depth_m, const std::optional<Eigen::Vector3d>& up,
+                       const ObjectClassifier& classifier, const FindInstancesOptions& options,
+                       std::vector<Piece>& pieces) {
+  std::vector<int> piece_of(c.candidates.size(), -1);
+  const auto index_parts = [&] {
+    std::fill(piece_of.begin(), piece_of.end(), -1);
+    for (size_t p = 0; p < pieces.size(); ++p)
+      for (const size_t k : pieces[p].parts) piece_of[k] = static_cast<int>(p);
+  };
+  index_parts();
+  const std::map<std::pair<size_t, size_t>, int> borders = Neighbours(c.ids, depth_m, options.max_join_gap_m);
+  std::map<std::pair<int, int>, std::optional<Piece>> tried;  // by the pieces' first parts
+  for (;;) {
+    std::map<std::pair<int, int>, int> shared;
+    for (const auto& [key, n] : borders) {
+      const int a = piece_of[key.first], b = piece_of[key.second];
+      if (a >= 0 && b >= 0 && a != b) shared[{std::min(a, b), std::max(a, b)}] += n;
+    }
+    std::optional<Piece> best;
+    std::pair<int, int> best_pair;
+    for (const auto& [pair, n] : shared) {
+      const Piece &a = pieces[static_cast<size_t>(pair.first)], &b = pieces[static_cast<size_t>(pair.second)];
+      if (n < options.min_join_border_px) continue;
+      const bool both_taken = a.taken_probability > 0 && b.taken_probability > 0;
+      if (both_taken && a.scores.best != b.scores.best) continue;
+      std::vector<size_t> parts = a.parts;
+      parts.insert(parts.end(), b.parts.begin(), b.parts.end());
+      Eigen::Matrix3Xd points(3, a.points_in_camera.cols() + b.points_in_camera.cols());
+      points << a.points_in_camera, b.points_in_camera;
+      Piece joined = ClassifiedPiece(std::move(parts), std::move(points), up, classifier, options.min_score);
+      if (joined.taken_probability <= std::max(a.taken_probability, b.taken_probability)) continue;
+      if (both_taken && joined.scores.best != a.scores.best) continue;
+      if (!best || joined.taken_probability > best->taken_probability) {
+        best = std::move(joined);
+        best_pair = pair;
+      }
+    }
+    if (!best) return;
+    pieces[static_cast<size_t>(best_pair.first)] = std::move(*best);
+    pieces.erase(pieces.begin() + best_pair.second);
+    index_parts();
+  }
+}
+
+// The piece as one candidate: its parts' pixels, box and border share (the
+// largest of its parts'), the extent of all its points.
+Candidate PieceCandidate(const Piece& piece, const CandidateSegmentation& c) {
+  Candidate out = c.candidates[piece.parts.front()];
+  for (size_t i = 1; i < piece.parts.size(); ++i) {
+    const Candidate& part = c.candidates[piece.parts[i]];
+    out.num_pixels += part.num_pixels;
+    out.box |= part.box;
+    out.border_share = std::max(out.border_share, part.border_share);
+  }
+  if (piece.parts.size() > 1) out.extent_m = CandidateExtent(piece.points_in_camera, c.plane);
+  return out;
+}
+
+std::string RejectionByClass(const ClassScores& scores, double min_score) {
+  if (scores.best == kNoneClass) {
+    return "none of the six categories (" + Percent(scores.best_probability) + "; most likely a " +
+           std::string(Name(scores.best_category)) + " at " + Percent(scores.best_category_probability) + ")";
+  }
+  return std::string(Name(scores.best_category)) + " at " + Percent(scores.best_probability) + ", below " +
+         Percent(min_score);
+}
+
+}  // namespace
+
+FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegmentation& c,
+                                  const ObjectClassifier& classifier, const FindInstancesOptions& options) {
   options.Check();
   FoundInstances out;
-  const auto start = Clock::now();
-  CandidateSegmentation c = FindCandidates(frame, options.candidates);
-  out.candidates_ms = MsSince(start);
   const auto classify_start = Clock::now();
   out.plane = c.plane;
   out.plane_reason = c.plane_reason;
   for (const RejectedCandidate& r : c.rejected) out.rejected.push_back({r, std::nullopt});
-  const std::vector<Eigen::Matrix3Xd> points = CandidatePoints(c, frame);
+  std::vector<Eigen::Matrix3Xd> points = CandidatePoints(c, frame);
   std::optional<Eigen::Vector3d> up;
   if (c.plane) up = c.plane->normal_in_camera;
-  std::vector<int32_t> new_id(c.candidates.size() + 1, kNoInstance);
+  std::vector<Piece> pieces;
   for (size_t k = 0; k < c.candidates.size(); ++k) {
     const Candidate& candidate = c.candidates[k];
     if (points[k].cols() < 16) {  // only pixels whose holes were filled: nothing to classify
@@ -73,23 +227,24 @@ FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& cla
                               std::nullopt});
       continue;
     }
-    const ClassScores scores = classifier.Classify({points[k], up});
-    std::string reason;
-    if (scores.best == kNoneClass) {
-      reason = "none of the six categories (" + Percent(scores.best_probability) + "; most likely a " +
-               std::string(Name(scores.best_category)) + " at " + Percent(scores.best_category_probability) + ")";
-    } else if (scores.best_probability < options.min_score) {
-      reason = std::string(Name(scores.best_category)) + " at " + Percent(scores.best_probability) + ", below " +
-               Percent(options.min_score);
-    }
-    if (!reason.empty()) {
-      out.rejected.push_back({{candidate.num_pixels, candidate.box, candidate.extent_m, reason}, scores});
+    pieces.push_back(ClassifiedPiece({k}, std::move(points[k]), up, classifier, options.min_score));
+  }
+  if (options.join_by_class) JoinPiecesByClass(c, frame.depth_m, up, classifier, options, pieces);
+  std::vector<int32_t> new_id(c.candidates.size() + 1, kNoInstance);
+  for (const Piece& piece : pieces) {
+    const Candidate candidate = PieceCandidate(piece, c);
+    if (piece.taken_probability == 0) {
+      out.rejected.push_back({{candidate.num_pixels, candidate.box, candidate.extent_m,
+                               RejectionByClass(piece.scores, options.min_score)},
+                              piece.scores});
       continue;
     }
-    FoundInstance found{
-        .candidate = candidate, .category = scores.best_category, .score = scores.best_probability, .scores = scores};
+    FoundInstance found{.candidate = candidate,
+                        .category = piece.scores.best_category,
+                        .score = piece.scores.best_probability,
+                        .scores = piece.scores};
     found.candidate.id = static_cast<int32_t>(out.instances.size()) + 1;
-    new_id[static_cast<size_t>(candidate.id)] = found.candidate.id;
+    for (const size_t k : piece.parts) new_id[static_cast<size_t>(c.candidates[k].id)] = found.candidate.id;
     out.instances.push_back(found);
   }
   out.ids = cv::Mat(c.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
@@ -100,6 +255,17 @@ FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& cla
     }
   }
   out.classify_ms = MsSince(classify_start);
+  return out;
+}
+
+FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
+                             const FindInstancesOptions& options) {
+  options.Check();
+  const auto start = Clock::now();
+  const CandidateSegmentation c = FindCandidates(frame, options.candidates);
+  const double candidates_ms = MsSince(start);
+  FoundInstances out = ClassifyCandidates(frame, c, classifier, options);
+  out.candidates_ms = candidates_ms;
   return out;
 }
 
@@ -185,10 +351,20 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
       s.num_right_category += truth->category == found.instances[k].category;
       recalled[truth->instance_id] = true;
     }
+    // The candidates before the classifier, to say why an object was missed.
+    const CandidateSegmentation candidates = FindCandidates(data.frame, options.find.candidates);
+    const std::vector<CandidateMatch> candidate_matches = MatchCandidates(candidates, data.frame, options.min_iou);
     for (const InstanceAnnotation& a : data.frame.instances) {
       if (visible[a.instance_id] < options.min_visible_pixels) continue;
+      const size_t category = static_cast<size_t>(Id(a.category) - 1);
       ++s.num_objects;
-      s.num_recalled += recalled.count(a.instance_id) > 0;
+      ++s.objects_by_category[category];
+      if (recalled.count(a.instance_id)) {
+        ++s.num_recalled;
+        ++s.recalled_by_category[category];
+      } else {
+        CountMiss(a.instance_id, candidates, candidate_matches, data.frame.instance_ids, s);
+      }
     }
     progress.Advance(1);
   }

@@ -2,9 +2,14 @@
 // candidates of instance_candidates.h, each named by the object classifier;
 // the candidates it names one of the six categories with enough probability
 // become the frame's instances, in place of masks, for the same per-frame
-// pipeline as given masks. The others are kept with the reason.
+// pipeline as given masks. The others are kept with the reason. Two
+// neighbouring candidates, at most one of them taken or both taken as the
+// same category, are joined where the classifier takes their union with
+// more probability than either part (an object the candidates parted: a
+// laptop's lid and base at the hinge).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -18,7 +23,13 @@ struct FindInstancesOptions {
   CandidateOptions candidates;
   // A candidate becomes an instance when its most probable class is a
   // category with at least this probability; in [0, 1].
-  double min_score = 0.5;
+  double min_score = 0.45;
+  // Join neighbouring candidates by the classifier (above), where they lie
+  // within two pixels of each other, at depths at most max_join_gap_m
+  // apart, along at least min_join_border_px pixels; >= 1, > 0.
+  bool join_by_class = true;
+  int min_join_border_px = 20;
+  double max_join_gap_m = 0.1;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
@@ -49,6 +60,11 @@ struct FoundInstances {
   std::vector<ClassifiedCandidate> rejected;
   double candidates_ms = 0.0, classify_ms = 0.0;
 };
+
+// The instances of the frame's candidates (FindCandidates' result): the
+// second half of FindInstances. Throws std::invalid_argument for bad options.
+FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegmentation& candidates,
+                                  const ObjectClassifier& classifier, const FindInstancesOptions& options);
 
 // Throws std::invalid_argument for bad options or a frame that fails Check().
 FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
@@ -84,6 +100,15 @@ struct InstanceFindingSummary {
   int num_false = 0;
   // Frames without a plane.
   int num_without_plane = 0;
+  // Why the missed objects were missed, judged by the frame's candidates
+  // before the classifier: none holds most of the object's pixels (too low
+  // above the plane, or rejected for size, extent or border); one holds
+  // most of it but with as much else (merged with a neighbour); several
+  // share it (split); or one covers it at min_iou and the classifier did
+  // not take it.
+  int missed_uncovered = 0, missed_merged = 0, missed_split = 0, missed_by_classifier = 0;
+  // Objects and recalled objects by category (index Id(category) - 1).
+  std::array<int, kNumCategories> objects_by_category{}, recalled_by_category{};
   double candidates_ms = 0.0, classify_ms = 0.0;  // mean per frame
   double recall() const { return num_objects ? static_cast<double>(num_recalled) / num_objects : 0.0; }
   double category_accuracy() const { return num_matched ? static_cast<double>(num_right_category) / num_matched : 0.0; }

@@ -165,6 +165,7 @@ void CandidateOptions::Check() const {
   Require(max_planes >= 1, "max_planes", ">= 1");
   Require(min_plane_share > 0 && min_plane_share <= 1, "min_plane_share", "in (0, 1]");
   Require(min_plane_up >= 0 && min_plane_up <= 1, "min_plane_up", "in [0, 1]");
+  Require(min_table_rise_m > 0, "min_table_rise_m", "> 0");
   Require(min_height_m >= 0, "min_height_m", ">= 0");
   Require(height_quadratic >= 0, "height_quadratic", ">= 0");
   Require(max_height_m > min_height_m, "max_height_m", "> min_height_m");
@@ -183,6 +184,18 @@ void CandidateOptions::Check() const {
   Require(max_off_plane_m >= 0, "max_off_plane_m", ">= 0");
   Require(max_base_height_m > 0, "max_base_height_m", "> 0");
 }
+
+namespace {
+
+// Whether `higher` stands over `larger` as a table over the floor around
+// it: parallel (within 10 degrees) and at least min_rise_m nearer the
+// camera. A laptop's base over the table rises less.
+bool TableOver(const SupportPlane& higher, const SupportPlane& larger, double min_rise_m) {
+  return higher.normal_in_camera.dot(larger.normal_in_camera) > std::cos(10.0 * M_PI / 180.0) &&
+         higher.offset_m + min_rise_m <= larger.offset_m;
+}
+
+}  // namespace
 
 SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptions& options) {
   options.Check();
@@ -225,7 +238,7 @@ SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptio
     const double up = -plane.normal_in_camera.y();
     seen += (seen.empty() ? "" : ", ") + std::to_string(static_cast<int>(std::lround(100 * share))) + " % with up " +
             std::to_string(up).substr(0, 4);
-    if (up >= options.min_plane_up && (!best || plane.num_inliers > best->num_inliers)) best = plane;
+    if (up >= options.min_plane_up && (!best || TableOver(plane, *best, options.min_table_rise_m))) best = plane;
     // The next plane among the points this one left.
     std::vector<char> inlier(cloud->size(), 0);
     for (const pcl::index_t i : inliers) inlier[static_cast<size_t>(i)] = 1;
@@ -638,6 +651,10 @@ std::string RejectionReason(const MeasuredSet& m, int num_pixels, const std::opt
 }
 
 }  // namespace
+
+double CandidateExtent(const Eigen::Matrix3Xd& points_in_camera, const std::optional<SupportPlane>& plane) {
+  return PercentileExtent(points_in_camera, ExtentAxes(plane));
+}
 
 CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options) {
   options.Check();

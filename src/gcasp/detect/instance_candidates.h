@@ -4,7 +4,8 @@
 //
 // The plane is the largest of a few RANSAC planes (PCL) of the frame's
 // depth that the camera sees from above (its normal has an image-up
-// component): a table, not the wall behind it. Pixels higher above it than
+// component), or a smaller one well above it: a table, not the wall behind
+// it or the floor around it. Pixels higher above it than
 // the sensor's noise, and lower than max_height_m, are object pixels;
 // neighbouring object pixels belong together unless the depth jumps
 // between them or a concave seam runs between them, first away from the
@@ -48,6 +49,10 @@ struct CandidateOptions {
   // ... and be seen from above: its normal's image-up component (-y in the
   // camera frame) at least this; in [0, 1].
   double min_plane_up = 0.2;
+  // A smaller plane parallel to the largest and at least this much higher
+  // is the support instead (a table over the floor that a far camera sees
+  // more of; a laptop's base over the table rises less); > 0.
+  double min_table_rise_m = 0.2;
   // Object pixels lie higher above the plane than min_height_m +
   // height_quadratic * depth^2 (the sensor's noise grows with depth^2),
   // metres, and lower than max_height_m; >= 0, >= 0, > min_height_m.
@@ -129,8 +134,11 @@ struct CandidateSegmentation {
   std::vector<RejectedCandidate> rejected;
 };
 
-// The frame's dominant plane seen from above, or why there is none.
+// The frame's support plane seen from above, or why there is none.
 SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptions& options = {});
+
+// The extent of a candidate's points (Candidate::extent_m).
+double CandidateExtent(const Eigen::Matrix3Xd& points_in_camera, const std::optional<SupportPlane>& plane);
 
 // Candidates of the frame (its masks, if any, are not looked at). Throws
 // std::invalid_argument for bad options or a frame that fails Check().

@@ -1,0 +1,109 @@
+// The instances of frames without masks, with the bundled classifier, on the
+// analytic tabletop of tests/support/sdf_scene.h: the example's four objects
+// are found with their categories, and an object the candidates parted in
+// two is joined back by the classifier.
+#include "gcasp/detect/find_instances.h"
+
+#include <gtest/gtest.h>
+
+#include "gcasp/core/resources.h"
+#include "gcasp/detect/classifier_examples.h"
+#include "support/sdf_scene.h"
+
+namespace gcasp {
+namespace {
+
+RgbdFrame ExampleFrame() {
+  RgbdFrame f;
+  f.name = "test";
+  f.intrinsics = NocsRealIntrinsics();
+  const testing::SdfScene scene = testing::ExampleTabletop();
+  const testing::RenderedFrame r = scene.Render(f.intrinsics, testing::LookAtTable(0.75, 40.0, 20.0));
+  f.depth_m = r.depth_m;
+  f.instance_ids = r.instance_ids;
+  f.color = r.color;
+  for (const auto& o : scene.objects()) f.instances.push_back({.instance_id = o.instance_id, .category = o.category});
+  return f;
+}
+
+const ObjectClassifier& Classifier() {
+  static const ObjectClassifier classifier = ObjectClassifier::Load(DefaultClassifierModelDir());
+  return classifier;
+}
+
+// The found instances as candidates, matched against the frame's masks.
+std::vector<CandidateMatch> Matches(const FoundInstances& found, const RgbdFrame& frame) {
+  CandidateSegmentation as_candidates;
+  as_candidates.ids = found.ids;
+  for (const FoundInstance& f : found.instances) as_candidates.candidates.push_back(f.candidate);
+  return MatchCandidates(as_candidates, frame, 0.5);
+}
+
+TEST(FindInstances, TheExampleTabletopsObjectsAreFoundWithTheirCategories) {
+  const RgbdFrame frame = ExampleFrame();
+  const FoundInstances found = FindInstances(frame, Classifier(), {});
+  ASSERT_TRUE(found.plane) << found.plane_reason;
+  ASSERT_EQ(found.instances.size(), 4u);
+  const std::vector<CandidateMatch> matches = Matches(found, frame);
+  for (size_t k = 0; k < found.instances.size(); ++k) {
+    const InstanceAnnotation* truth = frame.FindInstance(matches[k].instance_id);
+    ASSERT_NE(truth, nullptr) << "instance " << k;
+    EXPECT_EQ(found.instances[k].category, truth->category);
+    EXPECT_GT(matches[k].iou, 0.85) << Name(truth->category);
+    EXPECT_GT(found.instances[k].score, 0.8) << Name(truth->category);
+  }
+}
+
+// The mug's candidate cut in two along a row through its middle (as a
+// depth jump parts a laptop's lid from its base): neither half covers the
+// mug, their union does and is more surely a mug, and it is joined back.
+TEST(FindInstances, AnObjectThatTheCandidatesPartedIsJoinedByItsClass) {
+  const RgbdFrame frame = ExampleFrame();
+  CandidateSegmentation c = FindCandidates(frame);
+  int32_t mug_id = kNoInstance;
+  for (const auto& a : frame.instances)
+    if (a.category == Category::kMug) mug_id = a.instance_id;
+  const std::vector<CandidateMatch> matches = MatchCandidates(c, frame, 0.5);
+  size_t mug = c.candidates.size();
+  for (size_t k = 0; k < matches.size(); ++k)
+    if (matches[k].instance_id == mug_id) mug = k;
+  ASSERT_LT(mug, c.candidates.size());
+  Candidate upper = c.candidates[mug], lower = upper;
+  lower.id = static_cast<int32_t>(c.candidates.size()) + 1;
+  const int cut = upper.box.y + upper.box.height / 2;
+  upper.num_pixels = lower.num_pixels = 0;
+  for (int v = upper.box.y; v < upper.box.y + upper.box.height; ++v) {
+    for (int u = upper.box.x; u < upper.box.x + upper.box.width; ++u) {
+      int32_t& id = c.ids.at<int32_t>(v, u);
+      if (id != upper.id) continue;
+      if (v >= cut) id = lower.id;
+      ++(v >= cut ? lower : upper).num_pixels;
+    }
+  }
+  upper.box.height = cut - upper.box.y;
+  lower.box.height -= upper.box.height;
+  lower.box.y = cut;
+  c.candidates[mug] = upper;
+  c.candidates.push_back(lower);
+
+  FindInstancesOptions apart;
+  apart.join_by_class = false;
+  for (const CandidateMatch& m : Matches(ClassifyCandidates(frame, c, Classifier(), apart), frame))
+    EXPECT_NE(m.instance_id, mug_id) << "a half of the mug taken as the mug, IoU " << m.iou;
+
+  const FoundInstances joined = ClassifyCandidates(frame, c, Classifier(), {});
+  ASSERT_EQ(joined.instances.size(), 4u);
+  const std::vector<CandidateMatch> joined_matches = Matches(joined, frame);
+  bool found_mug = false;
+  for (size_t k = 0; k < joined.instances.size(); ++k) {
+    if (joined_matches[k].instance_id != mug_id) continue;
+    found_mug = true;
+    EXPECT_EQ(joined.instances[k].category, Category::kMug);
+    EXPECT_GT(joined_matches[k].iou, 0.85);
+    EXPECT_EQ(joined.instances[k].candidate.num_pixels, upper.num_pixels + lower.num_pixels);
+  }
+  EXPECT_TRUE(found_mug);
+}
+
+}  // namespace
+}  // namespace gcasp
