@@ -1,23 +1,24 @@
 // The instances of frames without masks, with the bundled classifier, on the
 // analytic tabletop of tests/support/sdf_scene.h: the example's four objects
-// are found with their categories, and an object the candidates parted in
-// two is joined back by the classifier.
+// are found with their categories, a book beside a can is rejected as none
+// of them, and an object the candidates parted in two is joined back by the
+// classifier.
 #include "gcasp/detect/find_instances.h"
 
 #include <gtest/gtest.h>
 
 #include "gcasp/core/resources.h"
 #include "gcasp/detect/classifier_examples.h"
+#include "gcasp/synth/sdf_primitives.h"
 #include "support/sdf_scene.h"
 
 namespace gcasp {
 namespace {
 
-RgbdFrame ExampleFrame() {
+RgbdFrame Frame(const testing::SdfScene& scene) {
   RgbdFrame f;
   f.name = "test";
   f.intrinsics = NocsRealIntrinsics();
-  const testing::SdfScene scene = testing::ExampleTabletop();
   const testing::RenderedFrame r = scene.Render(f.intrinsics, testing::LookAtTable(0.75, 40.0, 20.0));
   f.depth_m = r.depth_m;
   f.instance_ids = r.instance_ids;
@@ -25,6 +26,8 @@ RgbdFrame ExampleFrame() {
   for (const auto& o : scene.objects()) f.instances.push_back({.instance_id = o.instance_id, .category = o.category});
   return f;
 }
+
+RgbdFrame ExampleFrame() { return Frame(testing::ExampleTabletop()); }
 
 const ObjectClassifier& Classifier() {
   static const ObjectClassifier classifier = ObjectClassifier::Load(DefaultClassifierModelDir());
@@ -52,6 +55,32 @@ TEST(FindInstances, TheExampleTabletopsObjectsAreFoundWithTheirCategories) {
     EXPECT_GT(matches[k].iou, 0.85) << Name(truth->category);
     EXPECT_GT(found.instances[k].score, 0.8) << Name(truth->category);
   }
+}
+
+// A book lying on the table beside a can: both are candidates, the book is
+// rejected as none of the six categories, the can is found.
+TEST(FindInstances, ADistractorIsRejectedAsNoneOfTheCategories) {
+  testing::SdfScene scene;
+  scene.Add({.instance_id = 1,
+             .category = Category::kCan,
+             .sdf = testing::CappedCylinderSdf(0.035, 0.12),
+             .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {-0.12, 0, 0})});
+  // Not a category object: its instance id is left out of the frame's instances below.
+  scene.Add({.instance_id = 2,
+             .category = Category::kLaptop,
+             .sdf = RoundedBox({0, 0.015, 0}, {0.08, 0.015, 0.11}, 0.002),
+             .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {0.1, 0, 0.02}),
+             .color = {0.2, 0.3, 0.7}});
+  RgbdFrame frame = Frame(scene);
+  frame.instances.pop_back();
+  const FoundInstances found = FindInstances(frame, Classifier(), {});
+  ASSERT_EQ(found.instances.size(), 1u);
+  EXPECT_EQ(found.instances[0].category, Category::kCan);
+  EXPECT_EQ(Matches(found, frame)[0].instance_id, 1);
+  ASSERT_EQ(found.rejected.size(), 1u);
+  ASSERT_TRUE(found.rejected[0].scores);
+  EXPECT_EQ(found.rejected[0].scores->best, kNoneClass);
+  EXPECT_NE(found.rejected[0].candidate.reason.find("none of the six"), std::string::npos);
 }
 
 // The mug's candidate cut in two along a row through its middle (as a
