@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "gcasp/detect/classifier_examples.h"
+#include "gcasp/synth/sdf_primitives.h"
 #include "support/sdf_scene.h"
 
 namespace gcasp {
@@ -136,6 +137,33 @@ TEST(InstanceCandidates, TheTableIsTheSupportThoughTheFloorAroundItIsLarger) {
   EXPECT_NEAR(found.plane->offset_m, distance * std::sin(elevation * M_PI / 180), 0.005);
   ASSERT_EQ(found.candidates.size(), 1u) << Describe(found);
   EXPECT_GT(CoveredInstances(found, frame).at(1), 0.85);
+}
+
+// Pixels just above the table join an object they touch (its foot, a
+// closed laptop lying flat) but not the table's own pixels: with the
+// sensor's noise a 1 cm box's candidate covers nearly all of it, where
+// without them the noise eats into its top and sides.
+TEST(InstanceCandidates, AThinObjectIsWholeWithThePixelsJustAboveTheTable) {
+  SdfScene scene;
+  scene.Add({.instance_id = 1,
+             .category = Category::kLaptop,
+             .sdf = RoundedBox({0, 0.005, 0}, {0.12, 0.005, 0.09}, 0.001),
+             .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {0, 0, 0})});
+  RgbdFrame frame = Frame(scene, 0.8, 35.0, 10.0);
+  cv::Mat noise(frame.depth_m.size(), CV_32F);
+  cv::theRNG().state = 7;
+  cv::randn(noise, 0.0, 0.0015);
+  frame.depth_m.setTo(0, frame.depth_m <= 0);
+  cv::Mat valid = frame.depth_m > 0;
+  cv::add(frame.depth_m, noise, frame.depth_m, valid);
+  CandidateOptions strong_only;
+  strong_only.weak_height_share = 1.0;
+  const double iou_strong = CoveredInstances(FindCandidates(frame, strong_only), frame)[1];
+  const CandidateSegmentation found = FindCandidates(frame);
+  ASSERT_EQ(found.candidates.size(), 1u) << Describe(found);
+  const double iou = CoveredInstances(found, frame).at(1);
+  EXPECT_GT(iou, 0.97);  // 0.984 when written
+  EXPECT_LT(iou_strong, iou - 0.03);  // 0.937
 }
 
 TEST(InstanceCandidates, TooSmallAndTooLargeAreRejectedWithTheReason) {

@@ -363,7 +363,10 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
         ++s.num_recalled;
         ++s.recalled_by_category[category];
       } else {
+        const InstanceFindingSummary before = s;
         CountMiss(a.instance_id, candidates, candidate_matches, data.frame.instance_ids, s);
+        LOG(INFO) << "DEBUG " << data.frame.name << " " << Name(a.category) << " " << visible[a.instance_id] << " "
+                  << (s.missed_uncovered > before.missed_uncovered ? "uncovered" : s.missed_merged > before.missed_merged ? "merged" : s.missed_split > before.missed_split ? "split" : "classifier");
       }
     }
     progress.Advance(1);

@@ -145,15 +145,20 @@ cv::Mat ObjectPixels(const cv::Mat& points, const std::optional<SupportPlane>& p
       const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
       if (!Valid(p)) continue;
       if (!plane) {
-        object.at<uchar>(v, u) = 1;
+        object.at<uchar>(v, u) = 2;
         continue;
       }
+      // 2: above the noise (strong), 1: above weak_height_share of it (weak).
       const double height = plane->Height(Eigen::Vector3d(p[0], p[1], p[2]));
       const double low = o.min_height_m + o.height_quadratic * p[2] * p[2];
-      object.at<uchar>(v, u) = height > low && height < o.max_height_m;
+      if (height < o.max_height_m) object.at<uchar>(v, u) = height > low ? 2 : height > o.weak_height_share * low;
     }
   }
-  return object;
+  // The weak pixels near a strong one join it (an object's foot, a closed laptop's lid).
+  const int k = 2 * o.weak_reach_px + 1;
+  cv::Mat near_strong;
+  cv::dilate(object == 2, near_strong, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+  return ((object == 2) | ((object == 1) & near_strong)) / 255;
 }
 
 }  // namespace
@@ -169,6 +174,8 @@ void CandidateOptions::Check() const {
   Require(min_height_m >= 0, "min_height_m", ">= 0");
   Require(height_quadratic >= 0, "height_quadratic", ">= 0");
   Require(max_height_m > min_height_m, "max_height_m", "> min_height_m");
+  Require(weak_height_share >= 0 && weak_height_share <= 1, "weak_height_share", "in [0, 1]");
+  Require(weak_reach_px >= 0, "weak_reach_px", ">= 0");
   Require(min_depth_jump_m > 0, "min_depth_jump_m", "> 0");
   Require(depth_jump_relative > 0, "depth_jump_relative", "> 0");
   Require(seam_offset_px >= 1, "seam_offset_px", ">= 1");
@@ -504,21 +511,35 @@ Eigen::Matrix3d ExtentAxes(const std::optional<SupportPlane>& plane) {
 }
 
 // The outline of the plane's visible extent in its own 2D frame (the rows
-// 0 and 1 of `axes`): the convex hull of the pixels on it.
+// 0 and 1 of `axes`): the convex hull of the largest connected region of
+// its pixels (every plane_stride_px-th), not of the lines where walls and
+// cupboards far behind cross the plane's height.
 std::vector<cv::Point2f> PlaneHull(const cv::Mat& points, const SupportPlane& plane, const Eigen::Matrix3d& axes,
                                    const CandidateOptions& o) {
-  std::vector<cv::Point2f> on_plane, hull;
-  for (int v = 0; v < points.rows; v += o.plane_stride_px) {
-    for (int u = 0; u < points.cols; u += o.plane_stride_px) {
+  const int stride = o.plane_stride_px;
+  cv::Mat on_plane((points.rows + stride - 1) / stride, (points.cols + stride - 1) / stride, CV_8U, cv::Scalar(0));
+  for (int v = 0; v < points.rows; v += stride) {
+    for (int u = 0; u < points.cols; u += stride) {
       const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
-      if (!Valid(p)) continue;
-      const Eigen::Vector3d x(p[0], p[1], p[2]);
-      if (std::abs(plane.Height(x)) > o.plane_inlier_distance_m) continue;
-      const Eigen::Vector3d local = axes * x;
-      on_plane.emplace_back(static_cast<float>(local.x()), static_cast<float>(local.y()));
+      if (Valid(p) && std::abs(plane.Height(Eigen::Vector3d(p[0], p[1], p[2]))) <= o.plane_inlier_distance_m)
+        on_plane.at<uchar>(v / stride, u / stride) = 1;
     }
   }
-  if (on_plane.size() >= 3) cv::convexHull(on_plane, hull);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(on_plane, labels, stats, centroids, 8, CV_32S);
+  int largest = 0;
+  for (int k = 1; k < n; ++k)
+    if (largest == 0 || stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = k;
+  std::vector<cv::Point2f> region, hull;
+  for (int v = 0; v < labels.rows && largest > 0; ++v) {
+    for (int u = 0; u < labels.cols; ++u) {
+      if (labels.at<int32_t>(v, u) != largest) continue;
+      const cv::Vec3f& p = points.at<cv::Vec3f>(v * stride, u * stride);
+      const Eigen::Vector3d local = axes * Eigen::Vector3d(p[0], p[1], p[2]);
+      region.emplace_back(static_cast<float>(local.x()), static_cast<float>(local.y()));
+    }
+  }
+  if (region.size() >= 3) cv::convexHull(region, hull);
   return hull;
 }
 

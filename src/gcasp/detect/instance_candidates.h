@@ -5,8 +5,9 @@
 // The plane is the largest of a few RANSAC planes (PCL) of the frame's
 // depth that the camera sees from above (its normal has an image-up
 // component), or a smaller one well above it: a table, not the wall behind
-// it or the floor around it. Pixels higher above it than
-// the sensor's noise, and lower than max_height_m, are object pixels;
+// it or the floor around it. Pixels higher above it than the sensor's
+// noise, and lower than max_height_m, are object pixels (and the pixels
+// next to them a little lower: an object's foot);
 // neighbouring object pixels belong together unless the depth jumps
 // between them or a concave seam runs between them, first away from the
 // seams (so that objects touching where a seam ends come apart), then grown
@@ -59,6 +60,12 @@ struct CandidateOptions {
   double min_height_m = 0.005;
   double height_quadratic = 0.004;
   double max_height_m = 0.7;
+  // Pixels lower than that but higher than weak_height_share of it, within
+  // weak_reach_px of a pixel above it, are object pixels too: an object's
+  // foot and thin objects (a closed laptop) are kept whole without the
+  // table's noise making objects of its own (1: off); in [0, 1], >= 0.
+  double weak_height_share = 0.3;
+  int weak_reach_px = 3;
   // Fill the depth's small holes (an invalid pixel with 8 valid ones among
   // the 5x5 around it takes their median) before segmenting.
   bool fill_holes = false;
@@ -92,8 +99,8 @@ struct CandidateOptions {
   double max_extent_m = 0.75;
   double max_border_share = 0.5;
   // ... or whose median point, seen from above, lies farther than this
-  // beyond the plane's visible extent (the convex hull of its pixels): the
-  // room behind a table; >= 0.
+  // beyond the plane's visible extent (the convex hull of the largest
+  // connected region of its pixels): the room behind a table; >= 0.
   double max_off_plane_m = 0.2;
   // ... or whose lowest points (2nd percentile) stand higher above the
   // plane than this: things behind the table seen over its edge (objects
