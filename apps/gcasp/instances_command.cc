@@ -116,6 +116,7 @@ Subcommand AddEval(CLI::App& app) {
     std::filesystem::path examples;
     InstanceFindingOptions options;
     bool candidates_only = false;
+    bool list_missed = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub =
@@ -126,6 +127,7 @@ Subcommand AddEval(CLI::App& app) {
   sub->add_option("--max-frames", f->options.max_frames, "Frames (0: all)")->capture_default_str();
   sub->add_flag("--candidates-only", f->candidates_only,
                 "No classifier: every candidate taken, named by the object it covers (the candidates' own recall)");
+  sub->add_flag("--list-missed", f->list_missed, "Print every missed object: frame, instance, category, why");
   sub->add_option("--seam-angle", f->options.find.candidates.seam_angle_deg, "Candidates: seam angle (0: no seams)")
       ->capture_default_str();
   sub->add_option("--min-joined-border", f->options.find.candidates.min_joined_border,
@@ -174,15 +176,26 @@ Subcommand AddEval(CLI::App& app) {
                         static_cast<double>(s.recalled_by_category[c]) / s.objects_by_category[c]);
           by_category += entry;
         }
+        std::string missed;
+        for (int r = 0; r < kNumMissReasons; ++r) {
+          missed += std::string(r ? ", " : "") + "\"" + Name(static_cast<MissReason>(r)) +
+                    "\": " + std::to_string(s.missed_by_reason[static_cast<size_t>(r)]);
+        }
         std::printf(
             "{\"frames\": %d, \"objects\": %d, \"recall\": %.4f, \"found\": %d, \"matched\": %d, "
             "\"category_accuracy\": %.4f, \"false_objects\": %d, \"false_per_frame\": %.3f, "
             "\"frames_without_plane\": %d, \"candidates_ms\": %.1f, \"classify_ms\": %.1f,\n"
             " \"recall_by_category\": {%s},\n"
-            " \"missed\": {\"uncovered\": %d, \"merged\": %d, \"split\": %d, \"by_classifier\": %d}}\n",
+            " \"missed\": {%s}}\n",
             s.num_frames, s.num_objects, s.recall(), s.num_found, s.num_matched, s.category_accuracy(), s.num_false,
             s.false_per_frame(), s.num_without_plane, s.candidates_ms, s.classify_ms, by_category.c_str(),
-            s.missed_uncovered, s.missed_merged, s.missed_split, s.missed_by_classifier);
+            missed.c_str());
+        if (f->list_missed) {
+          for (const MissedObject& m : s.missed) {
+            std::printf("missed: %s instance %d (%s, %d px): %s\n", m.frame.c_str(), m.instance_id,
+                        std::string(Name(m.category)).c_str(), m.visible_pixels, Name(m.reason));
+          }
+        }
         return 0;
       }};
 }

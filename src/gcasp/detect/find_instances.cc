@@ -42,15 +42,11 @@ std::vector<Eigen::Matrix3Xd> CandidatePoints(const CandidateSegmentation& c, co
   return points;
 }
 
-// Counts one missed object under its reason (InstanceFindingSummary).
-void CountMiss(int32_t instance_id, const CandidateSegmentation& c, const std::vector<CandidateMatch>& matches,
-               const cv::Mat& truth_ids, InstanceFindingSummary& s) {
-  for (const CandidateMatch& m : matches) {
-    if (m.instance_id == instance_id) {
-      ++s.missed_by_classifier;
-      return;
-    }
-  }
+// Why an object no found instance covers was missed (InstanceFindingSummary).
+MissReason WhyMissed(int32_t instance_id, const CandidateSegmentation& c, const std::vector<CandidateMatch>& matches,
+                     const cv::Mat& truth_ids) {
+  for (const CandidateMatch& m : matches)
+    if (m.instance_id == instance_id) return MissReason::kByClassifier;
   std::map<int32_t, int> in_candidate;
   int pixels = 0;
   for (int v = 0; v < truth_ids.rows; ++v) {
@@ -65,16 +61,21 @@ void CountMiss(int32_t instance_id, const CandidateSegmentation& c, const std::v
     most = std::max(most, n);
     all += n;
   }
-  if (2 * most >= pixels) {
-    ++s.missed_merged;
-  } else if (2 * all >= pixels) {
-    ++s.missed_split;
-  } else {
-    ++s.missed_uncovered;
-  }
+  if (2 * most >= pixels) return MissReason::kMerged;
+  return 2 * all >= pixels ? MissReason::kSplit : MissReason::kUncovered;
 }
 
 }  // namespace
+
+const char* Name(MissReason reason) {
+  switch (reason) {
+    case MissReason::kUncovered: return "uncovered";
+    case MissReason::kMerged: return "merged";
+    case MissReason::kSplit: return "split";
+    case MissReason::kByClassifier: return "by_classifier";
+  }
+  return "?";
+}
 
 void FindInstancesOptions::Check() const {
   candidates.Check();
@@ -363,10 +364,9 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
         ++s.num_recalled;
         ++s.recalled_by_category[category];
       } else {
-        const InstanceFindingSummary before = s;
-        CountMiss(a.instance_id, candidates, candidate_matches, data.frame.instance_ids, s);
-        LOG(INFO) << "DEBUG " << data.frame.name << " " << Name(a.category) << " " << visible[a.instance_id] << " "
-                  << (s.missed_uncovered > before.missed_uncovered ? "uncovered" : s.missed_merged > before.missed_merged ? "merged" : s.missed_split > before.missed_split ? "split" : "classifier");
+        const MissReason why = WhyMissed(a.instance_id, candidates, candidate_matches, data.frame.instance_ids);
+        s.missed.push_back({data.frame.name, a.instance_id, a.category, visible[a.instance_id], why});
+        ++s.missed_by_reason[static_cast<size_t>(why)];
       }
     }
     progress.Advance(1);

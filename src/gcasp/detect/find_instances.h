@@ -90,6 +90,24 @@ struct InstanceFindingOptions {
   void Check() const;
 };
 
+// Why an object was missed, judged by the frame's candidates before the
+// classifier: none holds most of the object's pixels (too low above the
+// plane, or rejected for size, extent or border); one holds most of it but
+// with as much else (merged with a neighbour); several share it (split);
+// or one covers it at min_iou and the classifier did not take it.
+enum class MissReason { kUncovered, kMerged, kSplit, kByClassifier };
+inline constexpr int kNumMissReasons = 4;
+// "uncovered", "merged", "split", "by_classifier".
+const char* Name(MissReason reason);
+
+struct MissedObject {
+  std::string frame;
+  int32_t instance_id = 0;
+  Category category = Category::kBottle;
+  int visible_pixels = 0;
+  MissReason reason = MissReason::kUncovered;
+};
+
 struct InstanceFindingSummary {
   int num_frames = 0;
   // Category objects with min_visible_pixels, and those a found instance covers.
@@ -100,13 +118,9 @@ struct InstanceFindingSummary {
   int num_false = 0;
   // Frames without a plane.
   int num_without_plane = 0;
-  // Why the missed objects were missed, judged by the frame's candidates
-  // before the classifier: none holds most of the object's pixels (too low
-  // above the plane, or rejected for size, extent or border); one holds
-  // most of it but with as much else (merged with a neighbour); several
-  // share it (split); or one covers it at min_iou and the classifier did
-  // not take it.
-  int missed_uncovered = 0, missed_merged = 0, missed_split = 0, missed_by_classifier = 0;
+  // Every missed object, and their number by reason.
+  std::vector<MissedObject> missed;
+  std::array<int, kNumMissReasons> missed_by_reason{};
   // Objects and recalled objects by category (index Id(category) - 1).
   std::array<int, kNumCategories> objects_by_category{}, recalled_by_category{};
   double candidates_ms = 0.0, classify_ms = 0.0;  // mean per frame
