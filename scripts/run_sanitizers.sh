@@ -2,7 +2,7 @@
 # Builds a subset of the unit tests with AddressSanitizer + UndefinedBehaviorSanitizer (GCC, build folder
 # build-asan, GCASP_SANITIZE=ON) and runs them; any sanitizer report fails the test that made it.
 # The subset: the modules below libtorch whose code reads, checks and computes on untrusted input (core,
-# geometry, io, eval, mesh); the rest links libtorch and would double the build (README, "Hardening").
+# geometry, io, eval, mesh); the rest links libtorch and would double the build (docs/testing.md, "Hardening").
 # Usage: scripts/run_sanitizers.sh [test ...]   (default: core_test geometry_test io_test eval_test mesh_test)
 # Environment: GCASP_ASAN_BUILD (build folder, build-asan), GCASP_ASAN_JOBS (build jobs, 2).
 set -euo pipefail

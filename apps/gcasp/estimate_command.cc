@@ -11,7 +11,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   struct Flags {
     DatasetEstimateOptions options;
     std::string labels = "network";
-    std::string refine = "joint";  // what the measurements say (README, "Refinement")
+    std::string refine = "joint";  // what the measurements say (docs/method.md, "Refinement")
     std::filesystem::path out;
     bool no_imperfect = false;
     bool no_mesh = false;

@@ -1,7 +1,7 @@
 # The gcasp executable: --help of every subcommand, exit codes and messages on bad flags and input.
 add_test(NAME cli_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke_test.sh $<TARGET_FILE:gcasp>)
 
-# Faults and determinism of the real commands on a tiny synthetic dataset (README, "Hardening: faults and
+# Faults and determinism of the real commands on a tiny synthetic dataset (docs/testing.md, "Hardening: faults and
 # determinism"): kill -9 and resume, a full disk (a tmpfs; skipped without root), locks and two processes on one
 # folder, and byte-identical results across runs, shards and thread counts.
 set(GCASP_FAULTS_REFERENCE ${CMAKE_BINARY_DIR}/tests/faults_reference)

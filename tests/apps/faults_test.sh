@@ -1,5 +1,5 @@
 #!/bin/bash
-# Faults and determinism of the real commands on tiny inputs (README, "Hardening: faults and determinism").
+# Faults and determinism of the real commands on tiny inputs (docs/testing.md, "Hardening: faults and determinism").
 # Usage: faults_test.sh MODE GCASP SOURCE_DIR WORK_DIR [REFERENCE_DIR], MODE one of
 #   reference    the uninterrupted runs the others compare with (the tiny dataset and its reconstruction) in WORK_DIR,
 #                for REFERENCE_DIR

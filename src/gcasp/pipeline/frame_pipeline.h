@@ -158,7 +158,7 @@ struct FramePipelineOptions {
   // Refinement against the depth: kPose refines the decoded mesh's pose
   // (needs estimate.decode_mesh) with depth_refine; kJoint refines z and
   // the pose with shape_refine, then decodes the mesh of the refined z.
-  // kJoint by default: what the measurements say (README, "Refinement").
+  // kJoint by default: what the measurements say (docs/method.md, "Refinement").
   RefineMode refine = RefineMode::kJoint;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;

@@ -13,7 +13,7 @@
 // are then evaluated exactly in double (Ericson's test), so that the answer
 // is the exact closest point (ties: the larger triangle) whatever the
 // rounding. Why a tree of our own and not Embree's point queries or CGAL's
-// AABB tree: measured, README "Synthetic data".
+// AABB tree: measured, docs/method.md "Synthetic data".
 #pragma once
 
 #include <limits>

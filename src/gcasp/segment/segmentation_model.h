@@ -9,7 +9,7 @@
 // deterministic: the same points give the same labels (a fixed-seed draw,
 // batch norms frozen).
 //
-// Two architectures, chosen by measurement (README, "Segmentation"):
+// Two architectures, chosen by measurement (docs/method.md, "Segmentation network"):
 //   kPointNet: shared per-point MLPs, a max-pooled global feature, a
 //              per-point head on [local features, global feature, category];
 //   kEdgeConv: the same with its first layer an EdgeConv (DGCNN) over each

@@ -22,7 +22,7 @@ namespace gcasp {
 
 using LatentCode = Eigen::VectorXf;
 
-// Network sizes. The defaults fit the 2-core CPU (see README, "Shape model").
+// Network sizes. The defaults fit the 2-core CPU (docs/method.md, "Shape model").
 struct ShapeModelArchitecture {
   // Dimension of z; >= 1.
   int latent_dim = 128;
