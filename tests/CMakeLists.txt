@@ -12,6 +12,9 @@ add_executable(make_example_capture support/make_example_capture.cc)
 target_link_libraries(make_example_capture PRIVATE gcasp_test_support)
 set_target_properties(make_example_capture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
+# Every include of src/gcasp runs downward to a dependency the module declares.
+add_test(NAME include_direction COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_includes.sh ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(mesh)

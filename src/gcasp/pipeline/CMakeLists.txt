@@ -10,4 +10,4 @@ gcasp_add_library(
     estimate_study.cc
     segment_examples.cc
   PUBLIC_DEPS gcasp::core gcasp::eval gcasp::estimate gcasp::io gcasp::qa gcasp::refine gcasp::render gcasp::scene gcasp::shape gcasp::segment gcasp::detect
-  PRIVATE_DEPS gcasp::mesh opencv_core nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS gcasp::geometry gcasp::mesh opencv_core nlohmann_json::nlohmann_json)
