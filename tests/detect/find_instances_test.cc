@@ -9,7 +9,10 @@
 
 #include "gcasp/core/resources.h"
 #include "gcasp/detect/classifier_examples.h"
+#include "gcasp/io/dataset.h"
 #include "gcasp/synth/sdf_primitives.h"
+#include "support/scene_dataset.h"
+#include "support/test_data.h"
 #include "support/sdf_scene.h"
 
 namespace gcasp {
@@ -132,6 +135,37 @@ TEST(FindInstances, AnObjectThatTheCandidatesPartedIsJoinedByItsClass) {
     EXPECT_EQ(joined.instances[k].candidate.num_pixels, upper.num_pixels + lower.num_pixels);
   }
   EXPECT_TRUE(found_mug);
+}
+
+// The evaluation on frames of the data engine (4 objects and up to 2
+// distractors each): its counts agree with each other, every missed object
+// is listed once with a reason, and the candidates alone recall at least
+// what the classifier keeps of them.
+TEST(EvaluateInstanceFinding, CountsAgreeAndEveryMissHasAReason) {
+  const std::filesystem::path dir = testing::MakeTempDir("evaluate_instance_finding");
+  testing::WriteSmallSceneDataset(dir, {.frames = 3, .seed = 21, .objects = 4, .max_distractors = 2});
+  const auto dataset = OpenDataset(dir, {.read_coord = false, .read_imperfect_mask = false});
+  const InstanceFindingSummary s = EvaluateInstanceFinding(*dataset, &Classifier(), {});
+  EXPECT_EQ(s.num_frames, 3);
+  ASSERT_GE(s.num_objects, 6);
+  EXPECT_EQ(static_cast<int>(s.missed.size()), s.num_objects - s.num_recalled);
+  int by_reason = 0, by_category = 0, recalled_by_category = 0;
+  for (const int n : s.missed_by_reason) by_reason += n;
+  for (size_t c = 0; c < s.objects_by_category.size(); ++c) {
+    by_category += s.objects_by_category[c];
+    recalled_by_category += s.recalled_by_category[c];
+  }
+  EXPECT_EQ(by_reason, static_cast<int>(s.missed.size()));
+  EXPECT_EQ(by_category, s.num_objects);
+  EXPECT_EQ(recalled_by_category, s.num_recalled);
+  EXPECT_EQ(s.num_found, s.num_matched + s.num_false);
+  EXPECT_GE(s.recall(), 0.5);
+  EXPECT_GE(s.category_accuracy(), 0.8);
+  for (const MissedObject& m : s.missed) EXPECT_GE(m.visible_pixels, 400) << m.frame << " " << m.instance_id;
+  const InstanceFindingSummary alone = EvaluateInstanceFinding(*dataset, nullptr, {});
+  EXPECT_EQ(alone.num_objects, s.num_objects);
+  EXPECT_GE(alone.num_recalled, s.num_recalled);
+  EXPECT_EQ(alone.missed_by_reason[static_cast<size_t>(MissReason::kByClassifier)], 0);
 }
 
 }  // namespace
