@@ -103,7 +103,8 @@ TEST_F(CaptureTest, BadImagesNameTheFile) {
   const CaptureDataset dataset(dir_);
   cv::imwrite((dir_ / "depth/0000.png").string(), cv::Mat(240, 320, CV_8U, cv::Scalar(1)));
   std::string error = ErrorOf([&] { dataset.ReadFrame(0); });
-  EXPECT_NE(error.find("depth/0000.png: depth must be 16-bit single channel"), std::string::npos) << error;
+  EXPECT_NE(error.find("depth/0000.png: depth must be 16-bit 1-channel"), std::string::npos) << error;
+  EXPECT_NE(error.find("got 8-bit 1-channel"), std::string::npos) << error;
   cv::imwrite((dir_ / "depth/0000.png").string(), cv::Mat(100, 100, CV_16U, cv::Scalar(1)));
   error = ErrorOf([&] { dataset.ReadFrame(0); });
   EXPECT_NE(error.find("depth/0000.png: depth image is 100x100, expected 320x240"), std::string::npos) << error;
@@ -169,6 +170,98 @@ TEST_F(CaptureTest, NonIntegerIntegersNameTheField) {
   // Integral floats are integers.
   EXPECT_EQ(error_with("intrinsics", "width", 320.0), "");
   EXPECT_EQ(CaptureDataset(dir_).NumFrames(), 1u);
+}
+
+// A typo'd key is warned about with the key it was meant to be, instead of silently taking the default.
+TEST_F(CaptureTest, UnknownKeysAreWarnedWithTheNearestKnownOne) {
+  nlohmann::json j = Index();
+  j["depth_scale"] = 0.001;
+  j["frames"][0]["colour"] = "color/0000.png";
+  j["frames"][0]["instances"][0]["categroy"] = "can";
+  WriteIndex(j);
+  const CaptureDataset dataset(dir_);
+  ASSERT_EQ(dataset.warnings().size(), 3u);
+  EXPECT_NE(dataset.warnings()[0].find("unknown key 'depth_scale' (did you mean 'depth_scale_m'?)"), std::string::npos)
+      << dataset.warnings()[0];
+  EXPECT_NE(dataset.warnings()[1].find("frames[0]: unknown key 'colour' (did you mean 'color'?)"), std::string::npos)
+      << dataset.warnings()[1];
+  EXPECT_NE(dataset.warnings()[2].find("instances[0]: unknown key 'categroy' (did you mean 'category'?)"),
+            std::string::npos)
+      << dataset.warnings()[2];
+}
+
+// One mask id listed twice would make two objects of one mask: that frame is refused naming both entries.
+TEST_F(CaptureTest, AnInstanceIdListedTwiceRefusesTheFrame) {
+  nlohmann::json j = Index();
+  const int id = j["frames"][0]["instances"][0]["id"];
+  j["frames"][0]["instances"].push_back({{"id", id}, {"category", "mug"}});
+  WriteIndex(j);
+  const CaptureDataset dataset(dir_);
+  const std::string error = ErrorOf([&] { dataset.ReadFrame(0); });
+  EXPECT_NE(error.find("capture.json: frames[0].instances[4].id " + std::to_string(id) +
+                       " is listed twice (also frames[0].instances[0])"),
+            std::string::npos)
+      << error;
+}
+
+// Depth in the wrong units (metres stored with the millimetre scale, or the scale of another sensor) gives a
+// median depth no sensor sees: the frame fails naming the key to fix and the scale that would fit.
+TEST_F(CaptureTest, DepthInTheWrongUnitsNamesTheKeyToFix) {
+  nlohmann::json j = Index();
+  j["depth_scale_m"] = 1.0;  // the example's depth is in millimetres
+  WriteIndex(j);
+  std::string error = ErrorOf([&] { CaptureDataset(dir_).ReadFrame(0); });
+  EXPECT_NE(error.find("depth/0000.png: the median depth is"), std::string::npos) << error;
+  EXPECT_NE(error.find("fix depth_scale_m in"), std::string::npos) << error;
+  EXPECT_NE(error.find("0.001 would put it at"), std::string::npos) << error;
+  j["depth_scale_m"] = 1e-6;
+  WriteIndex(j);
+  error = ErrorOf([&] { CaptureDataset(dir_).ReadFrame(0); });
+  EXPECT_NE(error.find("fix depth_scale_m"), std::string::npos) << error;
+  cv::imwrite((dir_ / "depth/0000.png").string(), cv::Mat(240, 320, CV_16U, cv::Scalar(0)));
+  j["depth_scale_m"] = 0.001;
+  WriteIndex(j);
+  error = ErrorOf([&] { CaptureDataset(dir_).ReadFrame(0); });
+  EXPECT_NE(error.find("every depth pixel is 0"), std::string::npos) << error;
+}
+
+// Intrinsics of another resolution or with swapped fields are refused naming the field and the image size.
+TEST_F(CaptureTest, IntrinsicsMustFitTheImage) {
+  const nlohmann::json original = Index();
+  auto error_with = [&](const char* key, double value) {
+    nlohmann::json j = original;
+    j["intrinsics"][key] = value;
+    WriteIndex(j);
+    return ErrorOf([&] { CaptureDataset{dir_}; });
+  };
+  std::string error = error_with("cx", 1600);
+  EXPECT_NE(error.find("intrinsics.cx = 1600 is outside the image (the image is 320x240)"), std::string::npos) << error;
+  error = error_with("fx", 3);
+  EXPECT_NE(error.find("intrinsics.fx = 3 px is not a focal length of this image"), std::string::npos) << error;
+  error = error_with("fy", 700);
+  EXPECT_NE(error.find("differ by more than a factor of 2"), std::string::npos) << error;
+  // An empty frame name would put the frame's files beside the run's own.
+  nlohmann::json j = original;
+  j["frames"][0]["name"] = "";
+  WriteIndex(j);
+  error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("frames[0].name is empty"), std::string::npos) << error;
+}
+
+// The fingerprint follows the frame's input: the same bytes give the same text, a changed depth pixel or
+// depth_scale_m another.
+TEST_F(CaptureTest, TheFingerprintChangesExactlyWhenTheInputDoes) {
+  const std::string before = CaptureDataset(dir_).FrameFingerprint(0);
+  EXPECT_EQ(CaptureDataset(dir_).FrameFingerprint(0), before);
+  cv::Mat depth = cv::imread((dir_ / "depth/0000.png").string(), cv::IMREAD_UNCHANGED);
+  depth.at<uint16_t>(120, 160) += 1;
+  cv::imwrite((dir_ / "depth/0000.png").string(), depth);
+  const std::string changed = CaptureDataset(dir_).FrameFingerprint(0);
+  EXPECT_NE(changed, before);
+  nlohmann::json j = Index();
+  j["depth_scale_m"] = 0.00101;
+  WriteIndex(j);
+  EXPECT_NE(CaptureDataset(dir_).FrameFingerprint(0), changed);
 }
 
 }  // namespace

@@ -155,15 +155,16 @@ TEST_F(DetectionsTest, ResultsListMatchedByImageIdAndFileName) {
   EXPECT_EQ(cv::countNonZero(data.frame.instance_ids == 1), 12);
 }
 
+// The reason a file's only detection was left out, "" when it was kept.
+std::string DroppedReason(const DetectionOptions& options) {
+  const Detections detections = Detections::Load(options);
+  return detections.dropped().empty() ? "" : detections.dropped()[0].reason;
+}
+
 TEST_F(DetectionsTest, ErrorsNameTheFileAndTheDetection) {
   DetectionOptions options;
   options.path = Write(json::array({{{"image_id", 1}, {"category_name", "can"}, {"segmentation", {{"size", {4}}}}}}));
-  try {
-    Detections::Load(options);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("detections.json: detection 0"));
-  }
+  EXPECT_THAT(DroppedReason(options), HasSubstr("detections.json: detection 0"));
   options.category_map = {{"cup", "teapot"}};
   EXPECT_THROW(options.Check(), std::invalid_argument);
   std::ofstream(options.path) << "[{";
@@ -185,24 +186,52 @@ TEST_F(DetectionsTest, NonIntegerSizesAndCountsNameTheDetection) {
   DetectionOptions options;
   options.path = Write(json::array(
       {{{"image_id", 1}, {"category_name", "can"}, {"segmentation", {{"size", {1e300, 8}}, {"counts", "0"}}}}}));
-  std::string message;
-  try {
-    Detections::Load(options);
-  } catch (const std::runtime_error& e) {
-    message = e.what();
-  }
-  EXPECT_THAT(message, HasSubstr("detections.json: detection 0: segmentation.size[0] = 1e+300 is not an integer"));
+  EXPECT_THAT(DroppedReason(options),
+              HasSubstr("detections.json: detection 0: segmentation.size[0] = 1e+300 is not an integer"));
   options.path = Write(json::array({{{"image_id", 1},
                                      {"category_name", "can"},
                                      {"segmentation", {{"size", {6, 8}}, {"counts", {1, 5000000000}}}}}}));
-  message.clear();
-  try {
-    Detections::Load(options);
-  } catch (const std::runtime_error& e) {
-    message = e.what();
-  }
-  EXPECT_THAT(message, HasSubstr("detection 0: segmentation.counts[1] = 5000000000 is not an integer in [0, "
-                                 "4294967295]"));
+  EXPECT_THAT(DroppedReason(options), HasSubstr("detection 0: segmentation.counts[1] = 5000000000 is not an integer "
+                                                "in [0, 4294967295]"));
+}
+
+// One malformed detection (a polygon of two points, a score outside [0, 1]) is left out with its reason, which its
+// frame's problems repeat; the good detections of the frame are kept.
+TEST_F(DetectionsTest, ABadDetectionIsDroppedWithItsReasonAndTheOthersStay) {
+  const json square = {{0, 0, 3, 0, 3, 5, 0, 5}};
+  DetectionOptions options;
+  options.path = Write(json::array(
+      {{{"image_id", 1}, {"category_name", "can"}, {"score", 0.9}, {"segmentation", {{0, 0, 3, 3}}}},
+       {{"image_id", 1}, {"category_name", "can"}, {"score", 1.5}, {"segmentation", square}},
+       {{"image_id", 1}, {"category_name", "bowl"}, {"score", 0.8}, {"segmentation", square}, {"scroe", 1}}}));
+  const Detections detections = Detections::Load(options);
+  EXPECT_EQ(detections.size(), 1u);
+  ASSERT_EQ(detections.dropped().size(), 2u);
+  EXPECT_THAT(detections.dropped()[0].reason, HasSubstr("detection 0: a polygon needs >= 3 x, y pairs"));
+  EXPECT_THAT(detections.dropped()[1].reason, HasSubstr("detection 1: score 1.5 is outside [0, 1]"));
+  ASSERT_EQ(detections.warnings().size(), 1u);
+  EXPECT_THAT(detections.warnings()[0], HasSubstr("unknown key 'scroe' (did you mean 'score'?)"));
+  FrameData data = Frame("0001");
+  detections.ApplyTo(data);
+  ASSERT_EQ(data.frame.instances.size(), 1u);
+  EXPECT_EQ(data.frame.instances[0].category, Category::kBowl);
+  ASSERT_EQ(data.problems.size(), 2u);
+  EXPECT_THAT(data.problems[0], HasSubstr("detection 0"));
+  EXPECT_THAT(data.problems[1], HasSubstr("detection 1"));
+}
+
+// A frame whose detections are all of classes that are not NOCS classes says which and how to map them.
+TEST_F(DetectionsTest, UnmappedClassesAreNamedWithTheCategoryMapHint) {
+  DetectionOptions options;
+  options.path =
+      Write(json::array({{{"image_id", 1}, {"category_name", "cup"}, {"segmentation", {{0, 0, 3, 0, 3, 5}}}}}));
+  const Detections detections = Detections::Load(options);
+  FrameData data = Frame("0001");
+  detections.ApplyTo(data);
+  ASSERT_EQ(data.problems.size(), 1u);
+  EXPECT_THAT(data.problems[0], HasSubstr("no detections"));
+  EXPECT_THAT(data.problems[0], HasSubstr("'cup' x1"));
+  EXPECT_THAT(data.problems[0], HasSubstr("--category-map"));
 }
 
 }  // namespace

@@ -117,7 +117,7 @@ TEST(NocsDataset, MissingAndMalformedFilesNameTheFile) {
     dataset.ReadFrame(0);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("0000_depth.png: depth image has OpenCV type"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("0000_depth.png: depth image is 8-bit 1-channel"), std::string::npos)
         << e.what();
   }
   { std::ofstream(dir / "0000_depth.png") << "not a png"; }

@@ -54,7 +54,16 @@ class Dataset {
   // problem when the frame as a whole cannot be read; the caller can go on
   // with the next frame.
   virtual FrameData ReadFrame(size_t index) const = 0;
+  // What the frame is made from, as text that changes when its input does:
+  // the SHA-256 of each file it reads (with the file's name) and the
+  // settings of the frame in the dataset's index. A file that cannot be
+  // read shows as such (ReadFrame then says why). Reads every file once.
+  virtual std::string FrameFingerprint(size_t index) const = 0;
 };
+
+// "<file name> <SHA-256 of its bytes>" for each file, one per line, or
+// "<file name> missing" where it cannot be read.
+std::string FilesFingerprint(const std::vector<std::filesystem::path>& files);
 
 // Opens a folder: a capture folder (has capture.json) or a NOCS-layout root
 // (has CAMERA/ or Real/ with *_meta.txt frames). Throws std::runtime_error

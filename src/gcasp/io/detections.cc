@@ -144,6 +144,37 @@ cv::Mat DetectionMask(const Detection& d, int width, int height) {
   return mask;
 }
 
+namespace {
+
+const std::vector<std::string> kDetectionKeys = {"image_id",  "category_id", "category_name", "score",   "segmentation",
+                                                 "file_name", "bbox",        "area",          "iscrowd", "id"};
+
+// The frame key of detection `r` (detections.h), or throws.
+void ReadImageKey(const json& r, const std::map<std::string, std::string>& image_files, Detection& d) {
+  if (r.contains("file_name")) {
+    d.image_key = ImageStem(r["file_name"].get<std::string>());
+  } else if (const auto it = image_files.find(IdText(r.at("image_id"))); it != image_files.end()) {
+    d.image_key = ImageStem(it->second);
+  } else {
+    d.image_key = IdText(r.at("image_id"));
+    d.key_is_id = true;
+  }
+}
+
+// The detection's score: 1 when absent; throws unless a number in [0, 1].
+double ReadScore(const json& r) {
+  if (!r.contains("score")) return 1.0;
+  if (!r["score"].is_number())
+    throw std::invalid_argument("score is " + std::string(r["score"].type_name()) + ", not a number");
+  const double score = r["score"].get<double>();
+  if (!(score >= 0.0 && score <= 1.0)) {
+    throw std::invalid_argument("score " + r["score"].dump() + " is outside [0, 1] (a detector's probability)");
+  }
+  return score;
+}
+
+}  // namespace
+
 Detections Detections::Load(const DetectionOptions& options) {
   options.Check();
   Detections out;
@@ -164,11 +195,20 @@ Detections Detections::Load(const DetectionOptions& options) {
   } catch (const std::exception& e) {
     throw std::runtime_error(options.path.string() + ": " + e.what());
   }
+  std::map<std::string, int> unknown_keys;
+  std::map<std::string, std::string> unknown_key_problem;
   for (size_t i = 0; i < list->size(); ++i) {
     const json& r = (*list)[i];
+    Detection d;
     try {
-      Detection d;
-      d.score = r.value("score", 1.0);
+      if (!r.is_object()) throw std::invalid_argument("not an object");
+      for (const std::string& problem : UnknownKeyProblems(r, kDetectionKeys, options.path.string())) {
+        const std::string key = problem.substr(problem.find('\'') + 1);
+        ++unknown_keys[key.substr(0, key.find('\''))];
+        unknown_key_problem.emplace(key.substr(0, key.find('\'')), problem);
+      }
+      ReadImageKey(r, image_files, d);
+      d.score = ReadScore(r);
       std::string name =
           r.contains("category_name") ? r["category_name"].get<std::string>() : IdText(r.at("category_id"));
       if (const auto it = category_names.find(name); !r.contains("category_name") && it != category_names.end())
@@ -184,21 +224,37 @@ Detections Detections::Load(const DetectionOptions& options) {
         continue;
       }
       d.category = *category;
-      if (r.contains("file_name")) {
-        d.image_key = ImageStem(r["file_name"].get<std::string>());
-      } else if (const auto it = image_files.find(IdText(r.at("image_id"))); it != image_files.end()) {
-        d.image_key = ImageStem(it->second);
-      } else {
-        d.image_key = IdText(r.at("image_id"));
-        d.key_is_id = true;
-      }
       ReadSegmentation(r.at("segmentation"), d);
       out.detections_.push_back(std::move(d));
     } catch (const std::exception& e) {
-      throw std::runtime_error(options.path.string() + ": detection " + std::to_string(i) + ": " + e.what());
+      out.dropped_.push_back(
+          {d.image_key, d.key_is_id,
+           options.path.string() + ": detection " + std::to_string(i) + ": " + e.what() + "; it is left out"});
+      LOG(WARNING) << out.dropped_.back().reason;
     }
   }
+  for (const auto& [key, n] : unknown_keys) {
+    out.warnings_.push_back(unknown_key_problem[key] + " (in " + std::to_string(n) + " detections)");
+    LOG(WARNING) << out.warnings_.back();
+  }
   return out;
+}
+
+std::string Detections::SkippedCategoriesHint() const {
+  if (skipped_categories_.empty()) return "";
+  std::string text;
+  for (const auto& [name, n] : skipped_categories_) {
+    text += (text.empty() ? "" : ", ") + ("'" + name + "' x" + std::to_string(n));
+  }
+  return text + " (not NOCS classes; map them with --category-map FROM=CLASS, e.g. cup=mug)";
+}
+
+std::string Detections::FrameFingerprint(const std::string& frame_name) const {
+  json j = json::array();
+  for (const Detection* d : ForFrame(frame_name)) {
+    j.push_back({std::string(Name(d->category)), d->score, d->width, d->height, d->rle_counts, d->polygons});
+  }
+  return "detections " + j.dump() + "\n";
 }
 
 std::vector<const Detection*> Detections::ForFrame(const std::string& frame_name) const {
@@ -231,18 +287,33 @@ void Detections::ApplyTo(FrameData& data) const {
     if (cv::countNonZero(frame.instance_ids == id) == 0) continue;
     frame.instances.push_back({id, found[k]->category, "", found[k]->score});
   }
-  if (found.empty()) data.problems.push_back(frame.name + ": no detections in " + path_.string());
+  for (const DroppedDetection& d : dropped_) {
+    Detection key;
+    key.image_key = d.image_key;
+    key.key_is_id = d.key_is_id;
+    if (!d.image_key.empty() && KeyMatches(key, frame.name)) data.problems.push_back(d.reason);
+  }
+  if (found.empty()) {
+    const std::string hint = SkippedCategoriesHint();
+    data.problems.push_back(frame.name + ": no detections in " + path_.string() +
+                            (hint.empty() ? "" : "; left out: " + hint));
+  }
 }
 
 DetectionDataset::DetectionDataset(std::unique_ptr<Dataset> base, Detections detections)
     : base_(std::move(base)), detections_(std::move(detections)) {}
 
 std::string DetectionDataset::Describe() const {
-  std::string skipped;
-  for (const auto& [name, n] : detections_.skipped_categories()) skipped += " " + name + " x" + std::to_string(n);
+  const std::string skipped = detections_.SkippedCategoriesHint();
+  const size_t dropped = detections_.dropped().size();
   return base_->Describe() + " with " + std::to_string(detections_.size()) + " detections (" +
          std::to_string(detections_.num_below_score()) + " below the score threshold" +
-         (skipped.empty() ? "" : "; left out, not NOCS classes:" + skipped) + ")";
+         (dropped ? "; " + std::to_string(dropped) + " malformed, left out" : "") +
+         (skipped.empty() ? "" : "; left out: " + skipped) + ")";
+}
+
+std::string DetectionDataset::FrameFingerprint(size_t index) const {
+  return base_->FrameFingerprint(index) + detections_.FrameFingerprint(base_->FrameName(index));
 }
 
 FrameData DetectionDataset::ReadFrame(size_t index) const {

@@ -68,10 +68,22 @@ std::vector<uint32_t> DecodeCocoRleString(const std::string& counts);
 // cover it exactly.
 cv::Mat DetectionMask(const Detection& detection, int width, int height);
 
+// A detection left out of the file because it is malformed (a polygon of
+// two points, a score outside [0, 1], a bad RLE string, ...).
+struct DroppedDetection {
+  std::string image_key;  // as Detection's, empty when it could not be read
+  bool key_is_id = false;
+  std::string reason;  // "<file>: detection <i>: <problem>"
+};
+
 class Detections {
  public:
-  // Reads and checks the file; throws std::runtime_error naming the file and
-  // the entry for malformed input.
+  // Reads and checks the file. Throws std::runtime_error naming the file when
+  // it is not a detections file at all (not JSON, neither a list nor an
+  // object with "annotations"); a malformed detection is dropped with its
+  // reason (dropped(); its frame's problems say it too), so that one bad
+  // entry does not take the others down. Unknown keys are warned about with
+  // the nearest known one.
   static Detections Load(const DetectionOptions& options);
 
   // The detections of frame `frame_name` (above: how they are matched).
@@ -87,10 +99,22 @@ class Detections {
   // NOCS class (by detector category).
   int num_below_score() const { return below_score_; }
   const std::map<std::string, int>& skipped_categories() const { return skipped_categories_; }
+  const std::vector<DroppedDetection>& dropped() const { return dropped_; }
+  // Unknown keys, each once with how often it occurs and the nearest known key.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // The detector's categories left out as not NOCS classes, with how to map
+  // them ("cup x3, 41 x1 (not NOCS classes; map them with --category-map
+  // FROM=CLASS)"); empty when none were.
+  std::string SkippedCategoriesHint() const;
+  // The frame's detections (categories, scores and masks) as text for its
+  // fingerprint (dataset.h).
+  std::string FrameFingerprint(const std::string& frame_name) const;
 
  private:
   std::filesystem::path path_;
   std::vector<Detection> detections_;
+  std::vector<DroppedDetection> dropped_;
+  std::vector<std::string> warnings_;
   int below_score_ = 0;
   std::map<std::string, int> skipped_categories_;
 };
@@ -103,6 +127,8 @@ class DetectionDataset : public Dataset {
   size_t NumFrames() const override { return base_->NumFrames(); }
   const std::string& FrameName(size_t index) const override { return base_->FrameName(index); }
   FrameData ReadFrame(size_t index) const override;
+  std::string FrameFingerprint(size_t index) const override;
+  const Detections& detections() const { return detections_; }
 
  private:
   std::unique_ptr<Dataset> base_;

@@ -124,10 +124,42 @@ cv::Mat ReadImageUnchanged(const fs::path& path, cv::Size expected, const char* 
   return image;
 }
 
+std::string ImageTypeName(int type) {
+  const int depth = CV_MAT_DEPTH(type);
+  const char* bits = "?-bit";
+  switch (depth) {
+    case CV_8U:
+      bits = "8-bit";
+      break;
+    case CV_8S:
+      bits = "8-bit signed";
+      break;
+    case CV_16U:
+      bits = "16-bit";
+      break;
+    case CV_16S:
+      bits = "16-bit signed";
+      break;
+    case CV_32S:
+      bits = "32-bit integer";
+      break;
+    case CV_32F:
+      bits = "32-bit float";
+      break;
+    case CV_64F:
+      bits = "64-bit float";
+      break;
+    default:
+      break;
+  }
+  return std::string(bits) + " " + std::to_string(CV_MAT_CN(type)) + "-channel";
+}
+
 cv::Mat ReadColorRgb(const fs::path& path, cv::Size expected) {
   const cv::Mat image = ReadImageUnchanged(path, expected, "colour image");
   if (image.depth() != CV_8U) {
-    throw std::runtime_error(path.string() + ": colour image must have 8-bit channels");
+    throw std::runtime_error(path.string() + ": colour image must have 8-bit channels, got " +
+                             ImageTypeName(image.type()));
   }
   cv::Mat rgb;
   switch (image.channels()) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include <opencv2/core/mat.hpp>
 
@@ -20,6 +21,10 @@ cv::Size ReadImageSize(const std::filesystem::path& path);
 // size it must have (the camera's); `what` names the image in messages ("depth image"). Throws std::runtime_error
 // naming the file when the header declares another size or more than kMaxImagePixels, or decoding fails.
 cv::Mat ReadImageUnchanged(const std::filesystem::path& path, cv::Size expected, const char* what);
+
+// An OpenCV image type in words: "8-bit 1-channel", "16-bit 3-channel",
+// "32-bit float 1-channel".
+std::string ImageTypeName(int type);
 
 // A colour image of size `expected` as CV_8UC3 RGB (grey and BGRA inputs converted); errors as above.
 cv::Mat ReadColorRgb(const std::filesystem::path& path, cv::Size expected);

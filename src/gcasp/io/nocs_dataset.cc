@@ -127,8 +127,7 @@ cv::Mat ReadNocsDepth(const fs::path& path, int width, int height) {
     millimetres.setTo(0, millimetres >= kCameraNoDepthMillimetres);
     return ToMetres(millimetres);
   }
-  throw std::runtime_error(path.string() + ": depth image has OpenCV type " +
-                           std::to_string(raw.type()) +
+  throw std::runtime_error(path.string() + ": depth image is " + ImageTypeName(raw.type()) +
                            " (expected 16-bit single channel or 8-bit 3/4-channel CAMERA encoding)");
 }
 
@@ -299,6 +298,21 @@ cv::Mat EncodeNocsCoord(const cv::Mat& nocs_coord) {
 }
 
 FrameData NocsDataset::ReadFrame(size_t index) const { return ReadFrame(FrameName(index)); }
+
+std::string NocsDataset::FrameFingerprint(size_t index) const {
+  const std::string& name = FrameName(index);
+  const FrameNameParts parts = SplitFrameName(name);
+  std::vector<fs::path> files;
+  for (const char* suffix : {"_color.png", "_mask.png", "_mask_imperfect.png", "_coord.png", "_meta.txt"}) {
+    files.push_back(root_ / (name + suffix));
+  }
+  files.push_back(options_.use_composed_depth
+                      ? root_ / "camera_full_depths" / parts.split / parts.scene / (parts.frame + "_composed.png")
+                      : root_ / (name + "_depth.png"));
+  files.push_back(GroundTruthPath(name));
+  return FilesFingerprint(files) + "options " + std::to_string(options_.read_coord) +
+         std::to_string(options_.read_imperfect_mask) + "\n";
+}
 
 FrameData NocsDataset::ReadFrame(const std::string& name) const {
   const FrameNameParts parts = SplitFrameName(name);

@@ -86,6 +86,8 @@ class NocsDataset : public Dataset {
   FrameData ReadFrame(size_t index) const override;
   // Reads a frame by name (need not be listed).
   FrameData ReadFrame(const std::string& name) const;
+  // Its colour, depth, mask, meta, coord and ground-truth files.
+  std::string FrameFingerprint(size_t index) const override;
 
   // The intrinsics of a frame: CAMERA or REAL by the first path component.
   static Intrinsics IntrinsicsFor(const std::string& frame_name);
