@@ -9,6 +9,8 @@ gcasp_add_library(
     backproject.cc
     file_util.cc
     file_lock.cc
+    interrupt.cc
+    output_path.cc
     logging.cc
     progress.cc
     resources.cc

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -170,6 +172,31 @@ void FramePipelineOptions::Check() const {
   if (refine == RefineMode::kPose && !estimate.decode_mesh) {
     throw std::invalid_argument("FramePipelineOptions.refine needs estimate.decode_mesh (it refines the mesh's pose)");
   }
+  for (const auto& [category, range] : plausible_size_m) {
+    if (!(range[0] > 0.0 && range[0] < range[1] && std::isfinite(range[1]))) {
+      throw std::invalid_argument("FramePipelineOptions.plausible_size_m of " + std::string(Name(category)) +
+                                  " must have 0 < min < max");
+    }
+  }
+}
+
+std::map<Category, std::array<double, 2>> FramePipelineOptions::DefaultPlausibleSizes() {
+  return {{Category::kBottle, {0.04, 0.6}}, {Category::kBowl, {0.04, 0.6}},  {Category::kCamera, {0.03, 0.4}},
+          {Category::kCan, {0.03, 0.4}},    {Category::kLaptop, {0.1, 0.8}}, {Category::kMug, {0.04, 0.4}}};
+}
+
+std::optional<std::string> ImplausibleSizeReason(Category category, const ObjectEstimate& estimate,
+                                                 const FramePipelineOptions& options) {
+  const auto range = options.plausible_size_m.find(category);
+  if (range == options.plausible_size_m.end()) return std::nullopt;
+  const double size_m = estimate.camera_from_object.scale * estimate.size.maxCoeff();
+  if (size_m >= range->second[0] && size_m <= range->second[1]) return std::nullopt;
+  char text[256];
+  std::snprintf(text, sizeof(text),
+                "implausible size: %.3g m across, a %s is %.3g to %.3g m (wrong depth units, depth_scale_m, or a "
+                "mask over more than one object?)",
+                size_m, std::string(Name(category)).c_str(), range->second[0], range->second[1]);
+  return std::string(text);
 }
 
 namespace {
@@ -290,6 +317,12 @@ FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModel
       object = EstimateObservedObject(instance, points, models, options, labels ? &*labels : nullptr, &observed);
     }
     object.observe_ms = observe_ms;
+    if (object.estimate) {
+      if (std::optional<std::string> why = ImplausibleSizeReason(instance.category, *object.estimate, options)) {
+        object.estimate.reset();
+        object.reason = *why;
+      }
+    }
     if (!object.estimate) {
       out.problems.push_back(data.frame.name + " instance " + std::to_string(instance.instance_id) + " (" +
                              std::string(Name(instance.category)) + "): " + object.reason);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -166,10 +167,23 @@ struct FramePipelineOptions {
   SupportPlaneOptions support_plane;
   // Seeds the points' draw (with the frame's name and the instance id).
   uint64_t seed = 0;
+  // The largest metric extent of its box an object of each category can
+  // have, [min, max] in metres; an estimate outside it gets no answer, with
+  // the reason (wrong depth units or a mask over two objects make such
+  // sizes). A category without an entry is not checked. Each 0 < min < max.
+  std::map<Category, std::array<double, 2>> plausible_size_m = DefaultPlausibleSizes();
 
+  // Generous bounds around the NOCS objects' sizes (a mug 8 to 15 cm, a
+  // laptop 25 to 50 cm).
+  static std::map<Category, std::array<double, 2>> DefaultPlausibleSizes();
   // Throws std::invalid_argument naming the field.
   void Check() const;
 };
+
+// Why an estimate's size is implausible (plausible_size_m), or nullopt when
+// it is plausible or its category has no range.
+std::optional<std::string> ImplausibleSizeReason(Category category, const ObjectEstimate& estimate,
+                                                 const FramePipelineOptions& options);
 
 // Labels (`labels` when given, else the network's), estimates, meshes and
 // refines one observed object; `frame` (may be null) gives the refinement

@@ -8,8 +8,10 @@
 
 #include "gcasp/core/file_lock.h"
 #include "gcasp/core/file_util.h"
+#include "gcasp/core/interrupt.h"
 #include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/output_path.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/pipeline/records_json.h"
 #include "gcasp/scene/scene.h"
@@ -99,7 +101,8 @@ nlohmann::json FoundInstancesJson(const FoundInstances& found) {
 // the settings key; where the instances were found, their class scores and
 // the candidates rejected.
 std::string ReconstructionResultJson(const FrameData& data, const FrameReconstruction& objects,
-                                     const FrameRenderResult& render, const std::string& settings_key, double total_ms,
+                                     const FrameRenderResult& render, const std::string& settings_key,
+                                     const std::string& input_fingerprint, double total_ms,
                                      const std::optional<FoundInstances>& found) {
   nlohmann::json j = nlohmann::json::parse(FrameResultJson(render));
   // The class scores of a found instance, by instance id.
@@ -163,6 +166,7 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
   if (!data.ground_truth.empty()) j["ground_truth"] = truth;
   j["problems"] = objects.problems;
   j["settings_key"] = settings_key;
+  if (!input_fingerprint.empty()) j["input_fingerprint"] = input_fingerprint;
   j["total_ms"] = total_ms;
   return j.dump(1) + "\n";
 }
@@ -188,26 +192,71 @@ InstanceLabeller OracleLabeller(OracleShapes& shapes, const OracleLabelOptions& 
   };
 }
 
-// Whether <dir>/result.json holds a complete result made with `key`.
-bool HasCompleteResult(const fs::path& dir, const std::string& key) {
+// Whether <dir>/result.json holds a complete result of frame `name` made
+// with `key` from the input of `fingerprint`; with `say_why`, logs why a
+// result that exists is not taken.
+bool HasCompleteResult(const fs::path& dir, const std::string& name, const std::string& key,
+                       const std::string& fingerprint, bool say_why) {
   const fs::path path = dir / "result.json";
   if (!fs::exists(path)) return false;
+  nlohmann::json j;
   try {
-    const nlohmann::json j = ReadJsonFile(path);
-    return j.value("ok", false) && j.value("settings_key", "") == key;
+    j = ReadJsonFile(path);
   } catch (const std::exception& e) {
-    LOG(WARNING) << path.string() << ": unreadable (" << e.what() << "); the frame is redone";
+    LOG_IF(WARNING, say_why) << e.what() << "; the frame is redone";
     return false;
   }
+  if (const std::optional<std::string> problem = ResultJsonProblem(j)) {
+    LOG_IF(WARNING, say_why) << path.string() << ": damaged result (" << *problem << "); the frame is redone";
+    return false;
+  }
+  const auto text = [&](const char* field) {
+    return j.contains(field) && j[field].is_string() ? j[field].get<std::string>() : std::string();
+  };
+  if (!j["ok"].get<bool>() || text("settings_key") != key || text("name") != name) return false;
+  if (text("input_fingerprint") != fingerprint) {
+    LOG_IF(INFO, say_why) << name << ": its input changed since " << path.string() << " was made; the frame is redone";
+    return false;
+  }
+  return true;
 }
 
-void WriteFailedResult(const fs::path& dir, const std::string& name, const std::string& error, const std::string& key) {
-  const nlohmann::json j = {
-      {"name", name}, {"ok", false}, {"error", error}, {"objects", nlohmann::json::array()}, {"settings_key", key}};
+void WriteFailedResult(const fs::path& dir, const std::string& name, const std::string& error, const std::string& key,
+                       const std::string& fingerprint) {
+  const nlohmann::json j = {{"name", name},        {"ok", false},
+                            {"error", error},      {"objects", nlohmann::json::array()},
+                            {"settings_key", key}, {"input_fingerprint", fingerprint}};
   WriteTextAtomically(dir / "result.json", j.dump(1) + "\n");
 }
 
 }  // namespace
+
+std::string InputFingerprintKey(const std::string& fingerprint) {
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(StableHash(fingerprint)));
+  return hex;
+}
+
+std::optional<std::string> ResultJsonProblem(const nlohmann::json& j) {
+  if (!j.is_object()) return std::string("not a JSON object but ") + j.type_name();
+  if (!j.contains("name") || !j["name"].is_string()) return std::string("no \"name\" text");
+  if (!j.contains("ok") || !j["ok"].is_boolean()) return std::string("no \"ok\" true or false");
+  if (!j.contains("objects") || !j["objects"].is_array()) return std::string("no \"objects\" list");
+  for (size_t k = 0; k < j["objects"].size(); ++k) {
+    const nlohmann::json& o = j["objects"][k];
+    if (!o.is_object() || !o.contains("category") || !o["category"].is_string() ||
+        !CategoryFromName(o["category"].get<std::string>())) {
+      return "objects[" + std::to_string(k) + "] is not an object with a NOCS category";
+    }
+  }
+  for (const char* list : {"no_answer", "ground_truth", "problems"}) {
+    if (j.contains(list) && !j[list].is_array()) return "\"" + std::string(list) + "\" is not a list";
+  }
+  for (const char* field : {"frame", "found"}) {
+    if (j.contains(field) && !j[field].is_object()) return "\"" + std::string(field) + "\" is not an object";
+  }
+  return std::nullopt;
+}
 
 std::optional<Shard> ShardFromSlurmEnvironment() {
   const std::optional<int> id = EnvironmentInt("SLURM_ARRAY_TASK_ID");
@@ -308,7 +357,7 @@ InstanceSource ParseInstanceSource(const std::string& name) {
 
 std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
   const ObjectEstimateOptions& e = o.pipeline.estimate;
-  const nlohmann::json settings = {
+  nlohmann::json settings = {
       {"observe", {o.pipeline.observe.use_imperfect_masks, o.pipeline.observe.max_points_per_object}},
       {"min_points", o.pipeline.min_points},
       {"labels",
@@ -327,6 +376,9 @@ std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineMo
       {"render", {o.render.write_glb, o.render.write_ply, o.render.write_images, o.render.residual.range_m}},
       {"instances", InstanceSettings(o)},
       {"weights", models.WeightsKey()}};
+  nlohmann::json sizes = nlohmann::json::object();
+  for (const auto& [category, range] : o.pipeline.plausible_size_m) sizes[std::string(Name(category))] = range;
+  settings["plausible_size_m"] = sizes;
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(StableHash(settings.dump())));
   return hex;
@@ -338,8 +390,8 @@ namespace {
 // writes the frame's files, result.json last.
 void EstimateAndRender(const FrameData& data, PipelineModels& models, Renderer& renderer,
                        const ReconstructOptions& options, const std::string& settings_key,
-                       const InstanceLabeller& labeller, std::chrono::steady_clock::time_point start,
-                       ReconstructedFrame& out) {
+                       const std::string& input_fingerprint, const InstanceLabeller& labeller,
+                       std::chrono::steady_clock::time_point start, ReconstructedFrame& out) {
   out.objects = ReconstructFrameObjects(data, models, options.pipeline, labeller);
   out.estimate_ms = MillisecondsSince(start);
   const auto scene_start = std::chrono::steady_clock::now();
@@ -351,9 +403,9 @@ void EstimateAndRender(const FrameData& data, PipelineModels& models, Renderer& 
   FrameData with_problems = data;
   with_problems.problems = out.objects.problems;
   out.render = RenderFrame(with_problems, scene, renderer, render);
-  WriteTextAtomically(
-      options.output_dir / data.frame.name / "result.json",
-      ReconstructionResultJson(data, out.objects, out.render, settings_key, MillisecondsSince(start), out.found));
+  WriteTextAtomically(options.output_dir / FrameOutputPath(data.frame.name) / "result.json",
+                      ReconstructionResultJson(data, out.objects, out.render, settings_key, input_fingerprint,
+                                               MillisecondsSince(start), out.found));
   out.scene_ms = MillisecondsSince(scene_start);
 }
 
@@ -361,7 +413,7 @@ void EstimateAndRender(const FrameData& data, PipelineModels& models, Renderer& 
 
 ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
                                     const ReconstructOptions& options, const std::string& settings_key,
-                                    const InstanceLabeller& labeller) {
+                                    const InstanceLabeller& labeller, const std::string& input_fingerprint) {
   const auto start = std::chrono::steady_clock::now();
   ReconstructedFrame out;
   const bool find = options.instances == InstanceSource::kFound ||
@@ -376,7 +428,7 @@ ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& model
       found_data.problems.push_back(data.frame.name + ": no support plane (" + out.found->plane_reason +
                                     "); candidates from depth jumps alone");
     }
-    EstimateAndRender(found_data, models, renderer, options, settings_key, labeller, start, out);
+    EstimateAndRender(found_data, models, renderer, options, settings_key, input_fingerprint, labeller, start, out);
     return out;
   }
   if (data.frame.instances.empty()) {
@@ -387,13 +439,104 @@ ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& model
                              "+ _meta.txt) or a detector's results (--detections FILE, COCO "
                              "format), or --instances found (or auto) to find them in the depth");
   }
-  EstimateAndRender(data, models, renderer, options, settings_key, labeller, start, out);
+  EstimateAndRender(data, models, renderer, options, settings_key, input_fingerprint, labeller, start, out);
   return out;
 }
 
-ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptions& options) {
-  options.Check();
-  PipelineModels models(options.models_root, options.segmentation_model, options.classifier_model);
+namespace {
+
+// <output_dir>/run.json: every frame of the dataset (shard and max_frames
+// aside) and the settings key; says so when the folder holds a run of
+// other settings, whose frames this run redoes.
+void WriteRunManifest(const Dataset& dataset, const fs::path& output_dir, const std::string& key) {
+  const fs::path path = output_dir / kRunFile;
+  if (fs::exists(path)) {
+    try {
+      const nlohmann::json old = ReadJsonFile(path);
+      const std::string old_key = old.is_object() ? old.value("settings_key", "") : "";
+      if (!old_key.empty() && old_key != key) {
+        LOG(WARNING) << output_dir.string() << " holds a run with other settings (key " << old_key << ", now " << key
+                     << "): its frames are redone; those this run does not reach (other shards, --max-frames) keep "
+                        "the old settings, and the report says how many";
+      }
+    } catch (const std::exception& e) {
+      LOG(WARNING) << e.what() << "; it is rewritten";
+    }
+  }
+  nlohmann::json frames = nlohmann::json::array();
+  for (size_t i = 0; i < dataset.NumFrames(); ++i) frames.push_back(dataset.FrameName(i));
+  const nlohmann::json run = {{"format", "gcasp-reconstruct-run/1"},
+                              {"dataset", dataset.Describe()},
+                              {"settings_key", key},
+                              {"frames", frames}};
+  WriteTextAtomically(path, run.dump(1) + "\n");
+}
+
+// What Reconstruct loads once and uses for every frame.
+struct RunContext {
+  const Dataset& dataset;
+  const ReconstructOptions& options;
+  PipelineModels& models;
+  Renderer& renderer;
+  const InstanceLabeller& labeller;
+  const std::string& key;
+};
+
+// Frame i of Reconstruct: skipped when complete, left to a process that
+// holds its lock, else reconstructed or written as failed.
+void ReconstructDatasetFrame(const RunContext& run, size_t i, ReconstructRunSummary& summary, Progress& progress) {
+  const std::string& name = run.dataset.FrameName(i);
+  const fs::path dir = run.options.output_dir / FrameOutputPath(name);
+  const std::string fingerprint = InputFingerprintKey(run.dataset.FrameFingerprint(i));
+  if (!run.options.force && HasCompleteResult(dir, name, run.key, fingerprint, false)) {
+    ++summary.num_skipped;
+    progress.Advance(1, name + " (done before)");
+    return;
+  }
+  // One process per frame: shards and other runs on the same folder leave
+  // a frame another process holds to it. The result is checked again under
+  // the lock, since that process may have finished the frame meanwhile.
+  const std::optional<FileLock> lock = FileLock::TryLock(dir / kFrameLockFile);
+  if (!lock) {
+    LOG(WARNING) << name << ": skipped, another process is reconstructing it (" << (dir / kFrameLockFile).string()
+                 << " is held)";
+    ++summary.num_locked;
+    progress.Advance(1, name + " (another process)");
+    return;
+  }
+  if (!run.options.force && HasCompleteResult(dir, name, run.key, fingerprint, true)) {
+    ++summary.num_skipped;
+    progress.Advance(1, name + " (done before)");
+    return;
+  }
+  // What a killed run left: its temporaries (not those of scene.glb.js,
+  // which `gcasp report` writes under its own lock), and an old result
+  // that would mark the frame complete while its files are being replaced.
+  for (const char* stem : {"scene.tmp", "overlay.tmp", "depth_residual.tmp", "result.tmp"}) {
+    RemoveStaleTemporaries(dir, stem);
+  }
+  RemoveStaleTemporaries(dir / "objects");
+  std::error_code ignored;
+  fs::remove(dir / "result.json", ignored);
+  try {
+    const FrameData data = run.dataset.ReadFrame(i);
+    const ReconstructedFrame result =
+        ReconstructFrame(data, run.models, run.renderer, run.options, run.key, run.labeller, fingerprint);
+    ++summary.num_done;
+    summary.num_objects += static_cast<int>(result.objects.objects.size());
+    summary.num_estimated += static_cast<int>(result.render.objects.size());
+  } catch (const FileWriteError&) {
+    throw;  // a full disk fails every frame after it: the run stops, naming the file
+  } catch (const std::exception& e) {
+    LOG(ERROR) << name << ": " << e.what();
+    WriteFailedResult(dir, name, e.what(), run.key, fingerprint);
+    ++summary.num_failed;
+  }
+  progress.Advance(1, name);
+}
+
+// The models every frame needs, loaded first so that nothing runs with a missing one.
+void LoadModels(const ReconstructOptions& options, PipelineModels& models) {
   for (const CategoryInfo& c : AllCategories()) models.Shape(c.category);
   if (options.labels == LabelSource::kNetwork) models.Segmentation();
   if (options.instances == InstanceSource::kFound) {
@@ -405,6 +548,14 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
       LOG(WARNING) << "no object classifier (" << e.what() << "): frames without masks will fail";
     }
   }
+}
+
+}  // namespace
+
+ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptions& options) {
+  options.Check();
+  PipelineModels models(options.models_root, options.segmentation_model, options.classifier_model);
+  LoadModels(options, models);
   const std::string key = ReconstructSettingsKey(options, models);
   std::unique_ptr<OracleShapes> oracle;
   InstanceLabeller labeller;
@@ -424,57 +575,15 @@ ReconstructRunSummary Reconstruct(const Dataset& dataset, const ReconstructOptio
     if (options.max_frames > 0 && frames.size() >= static_cast<size_t>(options.max_frames)) break;
     frames.push_back(i);
   }
+  WriteRunManifest(dataset, options.output_dir, key);
   ReconstructRunSummary summary;
   summary.num_frames = static_cast<int>(frames.size());
   Renderer renderer;
   Progress progress("reconstruct", frames.size());
+  const RunContext run{dataset, options, models, renderer, labeller, key};
   for (const size_t i : frames) {
-    const std::string& name = dataset.FrameName(i);
-    const fs::path dir = options.output_dir / name;
-    if (!options.force && HasCompleteResult(dir, key)) {
-      ++summary.num_skipped;
-      progress.Advance(1, name + " (done before)");
-      continue;
-    }
-    // One process per frame: shards and other runs on the same folder leave
-    // a frame another process holds to it. The result is checked again under
-    // the lock, since that process may have finished the frame meanwhile.
-    const std::optional<FileLock> lock = FileLock::TryLock(dir / kFrameLockFile);
-    if (!lock) {
-      LOG(WARNING) << name << ": skipped, another process is reconstructing it (" << (dir / kFrameLockFile).string()
-                   << " is held)";
-      ++summary.num_locked;
-      progress.Advance(1, name + " (another process)");
-      continue;
-    }
-    if (!options.force && HasCompleteResult(dir, key)) {
-      ++summary.num_skipped;
-      progress.Advance(1, name + " (done before)");
-      continue;
-    }
-    // What a killed run left: its temporaries (not those of scene.glb.js,
-    // which `gcasp report` writes under its own lock), and an old result
-    // that would mark the frame complete while its files are being replaced.
-    for (const char* stem : {"scene.tmp", "overlay.tmp", "depth_residual.tmp", "result.tmp"}) {
-      RemoveStaleTemporaries(dir, stem);
-    }
-    RemoveStaleTemporaries(dir / "objects");
-    std::error_code ignored;
-    fs::remove(dir / "result.json", ignored);
-    try {
-      const FrameData data = dataset.ReadFrame(i);
-      const ReconstructedFrame result = ReconstructFrame(data, models, renderer, options, key, labeller);
-      ++summary.num_done;
-      summary.num_objects += static_cast<int>(result.objects.objects.size());
-      summary.num_estimated += static_cast<int>(result.render.objects.size());
-    } catch (const FileWriteError&) {
-      throw;  // a full disk fails every frame after it: the run stops, naming the file
-    } catch (const std::exception& e) {
-      LOG(ERROR) << name << ": " << e.what();
-      WriteFailedResult(dir, name, e.what(), key);
-      ++summary.num_failed;
-    }
-    progress.Advance(1, name);
+    if ((summary.stop_signal = StopSignal()) != 0) break;
+    ReconstructDatasetFrame(run, i, summary, progress);
   }
   if (oracle) oracle->Finish();
   return summary;

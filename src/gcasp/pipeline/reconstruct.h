@@ -1,25 +1,33 @@
 // `gcasp reconstruct`: the whole job per frame of a dataset (NOCS layout or
 // a capture folder): segment → estimate → 48³ mesh per object
 // (frame_pipeline.h) → posed scene → export and render against the observed
-// depth (qa/render_qa.h). Under <output_dir>/<frame name>/:
+// depth (qa/render_qa.h). Under <output_dir>/<frame folder>/ (the frame's
+// name made safe by FrameOutputPath, core/output_path.h: it never leaves
+// the output folder nor lands on the run's own files):
 //   scene.glb, scene.ply, objects/*.ply, overlay.png, depth_residual.png
 //   result.json   the frame's objects as `gcasp render` writes them, each
 //                 also with camera_from_object (4×4, metres; its scale is
 //                 the box diagonal), size_m (metric box extents along the
 //                 object's x, y, z), nocs_size, latent, timings_ms; the
 //                 instances without an answer and why; the ground truth
-//                 when the data has it; the settings it was made with;
+//                 when the data has it; the settings it was made with
+//                 (settings_key) and the input (input_fingerprint: a hash
+//                 of Dataset::FrameFingerprint);
 //                 mask_source (given, detections, found) and, for found
 //                 instances, each object's class_scores and box_px and
 //                 under "found" the frame's plane and the rejected
 //                 candidates with their reasons.
 // result.json is written last, so a frame is complete exactly when its
-// result.json exists; every file is written under a temporary name and
-// renamed. The run's summary, predictions and index.html are made from the
+// result.json exists (and has the shape ResultJsonProblem checks); every
+// file is written under a temporary name and renamed. <output_dir>/run.json
+// lists every frame of the dataset and the settings key of the last run, so
+// that the report leaves out frames that are gone from the dataset and says
+// when frames of other settings are mixed in. The run's summary, predictions and index.html are made from the
 // result files by WriteReconstructionReport (reconstruct_report.h).
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -101,15 +109,27 @@ struct ReconstructRunSummary {
   int num_failed = 0;     // could not be read or rendered (result.json says why)
   int num_objects = 0;    // annotated instances in the frames done
   int num_estimated = 0;  // of those, with an answer
+  // The signal (SIGINT, SIGTERM) that stopped the run before its last frame
+  // (core/interrupt.h), 0 when none did.
+  int stop_signal = 0;
+  // The frames the run got to (done, skipped, locked or failed) before it stopped.
+  int num_handled() const { return num_done + num_skipped + num_locked + num_failed; }
 };
+
+// The run manifest in the output folder (reconstruct.h's first comment).
+inline constexpr const char* kRunFile = "run.json";
 
 // The key result.json records of the settings and weights a frame was made
 // with; a frame is skipped when its result.json holds the same key.
 std::string ReconstructSettingsKey(const ReconstructOptions& options, const PipelineModels& models);
 
-// Reconstructs the shard's frames of `dataset`. A frame that fails is
-// written as failed (result.json with "ok": false and the error) and the
-// others go on. A frame whose lock another process holds is left to it.
+// Reconstructs the shard's frames of `dataset`. A frame whose complete
+// result was made with the same settings from the same input is skipped; a
+// damaged result.json (not JSON, or not the shape of a result) is named in
+// a warning and redone. A frame that fails is written as failed
+// (result.json with "ok": false and the error) and the others go on. A stop
+// request (core/interrupt.h) ends the run between frames, with stop_signal
+// set. A frame whose lock another process holds is left to it.
 // Throws std::runtime_error when a model cannot be loaded (they are all
 // loaded first, so that nothing runs with a missing one), and
 // FileWriteError when a file cannot be written (a full disk): the frame
@@ -135,6 +155,14 @@ struct ReconstructedFrame {
 // cannot be done.
 ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
                                     const ReconstructOptions& options, const std::string& settings_key,
-                                    const InstanceLabeller& labeller = {});
+                                    const InstanceLabeller& labeller = {}, const std::string& input_fingerprint = "");
+
+// The hash result.json keeps of Dataset::FrameFingerprint's text (16 hex digits).
+std::string InputFingerprintKey(const std::string& fingerprint);
+
+// What is wrong with the shape of a result.json's value (the name, ok and
+// objects it must have, each object an object with a category), or nullopt
+// when it is a result. The report and the resume check both use it.
+std::optional<std::string> ResultJsonProblem(const nlohmann::json& result);
 
 }  // namespace gcasp

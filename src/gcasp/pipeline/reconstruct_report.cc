@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "gcasp/core/category.h"
@@ -9,8 +11,10 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/json_file.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/output_path.h"
 #include "gcasp/core/statistics.h"
 #include "gcasp/eval/eval_input.h"
+#include "gcasp/pipeline/reconstruct.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -24,6 +28,32 @@ struct FrameFile {
   json result;   // {"ok": false, "error": ...} when unreadable
 };
 
+// Defined below: what the report reads of a result, to test that it can.
+EvalFrame EvalFrameOf(const json& result);
+json ObjectPageJson(const json& object, size_t frame_index);
+
+// The result of `path` as the report reads it, or throws naming the file
+// and what is wrong with it.
+json ReadFrameResult(const fs::path& path) {
+  json result = ReadJsonFile(path);
+  try {
+    if (const std::optional<std::string> problem = ResultJsonProblem(result)) throw std::runtime_error(*problem);
+    if (result["ok"].get<bool>()) EvalFrameOf(result);
+    for (const json& o : result["objects"]) {
+      ObjectPageJson(o, 0);
+      const json timings = o.value("timings_ms", json::object());
+      for (const auto& [stage, ms] : timings.items()) ms.get<double>();
+    }
+    for (const json& n : result.value("no_answer", json::array())) {
+      n.value("instance_id", -1), n.value("category", ""), n.value("reason", "");
+    }
+    result.value("render_ms", 0.0), result.value("total_ms", 0.0), result.value("error", "");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": damaged result (" + e.what() + ")");
+  }
+  return result;
+}
+
 std::vector<FrameFile> ReadFrameResults(const fs::path& output_dir) {
   if (!fs::is_directory(output_dir)) throw std::runtime_error(output_dir.string() + ": not a folder");
   std::vector<FrameFile> frames;
@@ -36,11 +66,9 @@ std::vector<FrameFile> ReadFrameResults(const fs::path& output_dir) {
     FrameFile f;
     f.dir = fs::relative(it->path().parent_path(), output_dir);
     try {
-      f.result = ReadJsonFile(it->path());
-      if (!f.result.contains("name") || !f.result.contains("objects")) {
-        throw std::runtime_error(it->path().string() + ": no name or objects");
-      }
+      f.result = ReadFrameResult(it->path());
     } catch (const std::exception& e) {
+      LOG(WARNING) << e.what() << "; the frame counts as failed (gcasp reconstruct redoes it)";
       f.result = {{"name", f.dir.generic_string()},
                   {"ok", false},
                   {"objects", json::array()},
@@ -52,6 +80,57 @@ std::vector<FrameFile> ReadFrameResults(const fs::path& output_dir) {
     return a.result.at("name").get<std::string>() < b.result.at("name").get<std::string>();
   });
   return frames;
+}
+
+// The frames of the last run's dataset (reconstruct.h, run.json), or
+// nullopt when the folder has no readable run.json (an older run: every
+// result counts).
+std::optional<std::set<std::string>> RunFrames(const fs::path& output_dir, std::string* settings_key) {
+  const fs::path path = output_dir / kRunFile;
+  if (!fs::exists(path)) return std::nullopt;
+  try {
+    const json run = ReadJsonFile(path);
+    std::set<std::string> names;
+    for (const json& name : run.at("frames")) names.insert(name.get<std::string>());
+    *settings_key = run.value("settings_key", "");
+    return names;
+  } catch (const std::exception& e) {
+    LOG(WARNING) << path.string() << ": unreadable (" << e.what() << "); every result.json counts";
+    return std::nullopt;
+  }
+}
+
+// Leaves out the results of frames that are gone from the dataset, and
+// says so and how many frames were made with other settings than the last
+// run's, in `warnings`.
+void KeepFramesOfTheRun(const fs::path& output_dir, std::vector<FrameFile>& frames,
+                        std::vector<std::string>& warnings) {
+  std::string key;
+  const std::optional<std::set<std::string>> names = RunFrames(output_dir, &key);
+  if (!names) return;
+  std::vector<std::string> gone;
+  int other_settings = 0;
+  std::vector<FrameFile> kept;
+  for (FrameFile& f : frames) {
+    const std::string name = f.result.at("name").get<std::string>();
+    if (!names->count(name)) {
+      gone.push_back(name);
+      continue;
+    }
+    const json& k = f.result.value("settings_key", json());
+    if (!key.empty() && k.is_string() && k.get<std::string>() != key) ++other_settings;
+    kept.push_back(std::move(f));
+  }
+  frames = std::move(kept);
+  if (!gone.empty()) {
+    warnings.push_back(std::to_string(gone.size()) + " result(s) of frames that are not in the dataset any more (" +
+                       gone.front() + (gone.size() > 1 ? ", ..." : "") + ") are left out");
+  }
+  if (other_settings > 0) {
+    warnings.push_back(std::to_string(other_settings) + " of " + std::to_string(frames.size()) +
+                       " frames were made with other settings than the last run's; rerun that gcasp reconstruct "
+                       "command (all shards) to redo them");
+  }
 }
 
 Eigen::Matrix4d MatrixFromJson(const json& rows) {
@@ -237,6 +316,20 @@ void CopyAgreement(const json& from, json& to) {
   }
 }
 
+// An object's row of the page, in the frame of index `frame_index`.
+json ObjectPageJson(const json& o, size_t frame_index) {
+  json object = {{"frame_index", frame_index},
+                 {"name", o.value("name", "")},
+                 {"category", o.value("category", "")},
+                 {"score", o.value("score", 0.0)},
+                 {"mask_source", o.value("mask_source", "given")},
+                 {"mask_score", o.value("mask_score", 1.0)},
+                 {"size_m", o.value("size_m", json(nullptr))},
+                 {"timings_ms", o.value("timings_ms", json::object())}};
+  CopyAgreement(o, object);
+  return object;
+}
+
 // The page's data: frames worst QA first (with their directory and QA
 // rank), every estimated object with its frame's index in that order.
 json PageData(const std::vector<FrameFile>& frames, const fs::path& output_dir, bool write_scenes) {
@@ -250,7 +343,7 @@ json PageData(const std::vector<FrameFile>& frames, const fs::path& output_dir, 
     const json& r = f.result;
     const bool ok = r.value("ok", false);
     json frame = {{"name", r.at("name")},
-                  {"dir", f.dir.generic_string()},
+                  {"dir", UrlEncodePath(f.dir.generic_string())},  // for links: a name may hold # or ?
                   {"ok", ok},
                   {"qa_rank", rank + 1},
                   {"num_objects", r.at("objects").size()},
@@ -260,18 +353,7 @@ json PageData(const std::vector<FrameFile>& frames, const fs::path& output_dir, 
                   {"problems", r.value("problems", json::array())}};
     CopyAgreement(r.value("frame", json::object()), frame);
     frame["has_glb"] = ok && write_scenes && WriteSceneScript(output_dir / f.dir, r.at("name").get<std::string>());
-    for (const json& o : r.at("objects")) {
-      json object = {{"frame_index", rank},
-                     {"name", o.value("name", "")},
-                     {"category", o.value("category", "")},
-                     {"score", o.value("score", 0.0)},
-                     {"mask_source", o.value("mask_source", "given")},
-                     {"mask_score", o.value("mask_score", 1.0)},
-                     {"size_m", o.value("size_m", json(nullptr))},
-                     {"timings_ms", o.value("timings_ms", json::object())}};
-      CopyAgreement(o, object);
-      page_objects.push_back(object);
-    }
+    for (const json& o : r.at("objects")) page_objects.push_back(ObjectPageJson(o, rank));
     page_frames.push_back(frame);
   }
   // Objects whose masks were found: the least sure first, for QA.
@@ -298,8 +380,10 @@ ReconstructionReport WriteReconstructionReport(const fs::path& output_dir, const
   // One report writer at a time, which may then remove what a killed one left.
   const FileLock lock = FileLock::Lock(output_dir / ".report.lock");
   RemoveStaleTemporaries(output_dir);
-  const std::vector<FrameFile> frames = ReadFrameResults(output_dir);
+  std::vector<FrameFile> frames = ReadFrameResults(output_dir);
   ReconstructionReport report;
+  KeepFramesOfTheRun(output_dir, frames, report.warnings);
+  for (const std::string& w : report.warnings) LOG(WARNING) << output_dir.string() << ": " << w;
   report.num_frames = static_cast<int>(frames.size());
   std::map<std::string, std::vector<double>> stage_ms;
   std::vector<EvalFrame> predictions;
@@ -345,6 +429,7 @@ ReconstructionReport WriteReconstructionReport(const fs::path& output_dir, const
                         {"num_objects", report.num_objects},
                         {"num_no_answer", report.num_no_answer},
                         {"failures", report.failures},
+                        {"warnings", report.warnings},
                         {"median_ms", report.median_ms},
                         {"frames", summary_frames}};
   WriteTextAtomically(output_dir / "summary.json", summary.dump(1) + "\n");
@@ -360,6 +445,8 @@ ReconstructionReport WriteReconstructionReport(const fs::path& output_dir, const
                 report.num_frames, report.num_failed_frames, report.num_objects, report.num_no_answer,
                 report.median_ms.count("total") ? report.median_ms.at("total") : 0.0);
   data["summary_line"] = line;
+  for (const std::string& w : report.warnings)
+    data["summary_line"] = data["summary_line"].get<std::string>() + " " + w + ".";
   const std::string title =
       options.title.empty() ? "gcasp reconstruct: " + fs::absolute(output_dir).lexically_normal().filename().string()
                             : options.title;

@@ -40,6 +40,10 @@ struct ReconstructionReport {
   // Failed frames and instances without an answer, each "<frame>[ instance
   // <id>]: <reason>".
   std::vector<std::string> failures;
+  // What the reader should know of the folder as a whole: results of frames
+  // that are gone from the dataset (left out), frames made with other
+  // settings than the last run's.
+  std::vector<std::string> warnings;
   // Median milliseconds of each stage: per object observe, segment, shape,
   // pose, mesh; per frame render (GL draw and read-back) and total.
   std::map<std::string, double> median_ms;
@@ -47,9 +51,10 @@ struct ReconstructionReport {
 
 // Reads every <output_dir>/**/result.json and writes summary.json,
 // predictions.json and (with write_html) index.html, atomically. A
-// result.json that cannot be parsed counts as a failed frame (naming the
-// file). Throws std::runtime_error when the output folder does not exist
-// or the report's scripts are not found.
+// result.json that cannot be parsed or does not have the shape of a result
+// counts as a failed frame (naming the file). With a run.json
+// (reconstruct.h), results of frames not listed there are left out. Throws std::runtime_error when the output folder
+// does not exist or the report's scripts are not found.
 ReconstructionReport WriteReconstructionReport(const std::filesystem::path& output_dir,
                                                const ReconstructionReportOptions& options = {});
 

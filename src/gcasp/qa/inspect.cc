@@ -9,6 +9,7 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/core/nocs.h"
+#include "gcasp/core/output_path.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/core/statistics.h"
 #include "gcasp/io/ply.h"
@@ -104,7 +105,7 @@ FrameReport InspectFrame(const FrameData& data, const InspectOptions& options) {
   report.num_ground_truth = static_cast<int>(data.ground_truth.size());
   report.valid_depth_fraction =
       static_cast<double>(cv::countNonZero(frame.depth_m > 0.0f)) / frame.depth_m.total();
-  const fs::path frame_dir = options.output_dir / frame.name;
+  const fs::path frame_dir = options.output_dir / FrameOutputPath(frame.name);
   for (const InstanceAnnotation& instance : frame.instances) {
     InstanceReport r;
     r.instance_id = instance.instance_id;

@@ -11,6 +11,7 @@
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/format.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/output_path.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/eval/eval_input.h"
 
@@ -183,7 +184,7 @@ FrameRenderResult RenderFrame(const FrameData& data, const Scene& scene, Rendere
   pooled.union_ = cv::countNonZero(any_render | all_masks);
   result.frame = pooled.Finish(kNoInstance, Category::kBottle);
 
-  const fs::path dir = options.output_dir / frame.name;
+  const fs::path dir = options.output_dir / FrameOutputPath(frame.name);
   if (options.write_glb) WriteSceneGlb(dir / "scene.glb", scene, options.glb);
   if (options.write_ply) WriteScenePly(dir / "scene.ply", dir / "objects", scene);
   if (options.write_images) {

@@ -1,6 +1,7 @@
 // `gcasp render`: every frame of a dataset rendered with its objects (for
 // now its ground truth; later the estimator's output) and compared with the
-// observation. Per frame, under <output_dir>/<frame name>/:
+// observation. Per frame, under <output_dir>/<frame folder>/ (its name made
+// safe, core/output_path.h):
 //   scene.glb           the posed meshes, named nodes, camera (scene_export.h)
 //   scene.ply           all meshes merged, coloured, camera frame (metres)
 //   objects/<id>_<category>.ply   each mesh alone
@@ -28,7 +29,8 @@
 namespace gcasp {
 
 struct RenderQaOptions {
-  // Results go to <output_dir>/<frame name>/ and <output_dir>/summary.json.
+  // Results go to <output_dir>/<frame folder>/ (FrameOutputPath) and
+  // <output_dir>/summary.json.
   std::filesystem::path output_dir = "outputs";
   // Which objects to render: "gt" (the dataset's ground truth, with its
   // meshes), or the path of a predictions file (gcasp eval's format with

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <string>
 
 #include "gcasp/mesh/marching_cubes.h"
 #include "gcasp/mesh/sdf_grid.h"
@@ -10,7 +11,10 @@
 namespace gcasp {
 
 void LatentMeshOptions::Check() const {
-  if (resolution < 8) throw std::invalid_argument("LatentMeshOptions.resolution must be >= 8");
+  if (resolution < kMinResolution || resolution > kMaxResolution) {
+    throw std::invalid_argument("LatentMeshOptions.resolution must be in [" + std::to_string(kMinResolution) + ", " +
+                                std::to_string(kMaxResolution) + "], got " + std::to_string(resolution));
+  }
   if (coarse_factor < 1 || (coarse_factor & (coarse_factor - 1)) != 0) {
     throw std::invalid_argument("LatentMeshOptions.coarse_factor must be a power of two >= 1");
   }

@@ -10,8 +10,10 @@
 namespace gcasp {
 
 struct LatentMeshOptions {
-  // Grid points along each side of the canonical cube; >= 8.
+  // Grid points along each side of the canonical cube; in [kMinResolution,
+  // kMaxResolution] (beyond it the grid does not fit in memory).
   int resolution = 48;
+  static constexpr int kMinResolution = 8, kMaxResolution = 512;
   // Coarse grid step in fine cells (a power of two); refinement goes level
   // by level (mesh/sdf_grid.h, kLevels). 1: evaluate everywhere. On
   // `gcasp bench mesh`, 8 evaluates ~12 % fewer points than 4 and is faster
