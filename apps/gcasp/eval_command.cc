@@ -2,6 +2,7 @@
 #include <string>
 
 #include "commands.h"
+#include "flag_names.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/eval/eval_input.h"
@@ -27,6 +28,14 @@ std::function<int()> RegisterEvalCommand(CLI::App& app) {
     MapOptions options;
     options.iou_mode = flags->iou == "exact" ? IouMode::kExact : IouMode::kLegacy;
     const std::vector<EvalFrame> frames = ReadEvalFrames(flags->input);
+    size_t num_gt = 0, num_pred = 0;
+    for (const EvalFrame& f : frames) num_gt += f.gt_categories.size(), num_pred += f.pred_categories.size();
+    if (num_gt == 0) {
+      LOG(ERROR) << flags->input << ": no ground truth in its " << frames.size() << " frames (" << num_pred
+                 << " predictions): nothing to score. gcasp eval needs data with ground truth (NOCS gts/, or "
+                    "gcasp's synthetic scenes); gcasp reconstruct's predictions.json has it only where the data has";
+      return kExitNothingRan;
+    }
     const MapResult result = ComputeMap(frames, options);
     std::cout << "NOCS benchmark, " << frames.size() << " frames, " << flags->iou
               << " 3D IoU (AP in %)\n"

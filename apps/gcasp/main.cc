@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "flag_names.h"
 #include "gcasp/core/logging.h"
 
 namespace gcasp {
@@ -48,6 +49,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int verbosity = 0;
   app.add_flag("-v,--verbose", verbosity, "More log output (repeat for more)");
+  app.set_version_flag("--version", std::string("gcasp ") + GCASP_VERSION +
+                                        (std::string(GCASP_GIT_DESCRIBE).empty()
+                                             ? std::string()
+                                             : std::string(" (configured from git ") + GCASP_GIT_DESCRIBE + ")"));
 
   std::vector<gcasp::Subcommand> commands;
   auto add = [&](const char* name, const char* description, auto register_fn) {
@@ -82,13 +87,19 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a flag error exits kExitBadFlags, whatever CLI11's own code for it.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : gcasp::kExitBadFlags;
   }
   gcasp::InitLogging(argv[0], verbosity);
+  gcasp::SayWhenInterrupted();
   try {
     return gcasp::RunChosen(commands);
+  } catch (const CLI::ParseError& e) {  // a flag's value found wrong when the command ran
+    LOG(ERROR) << e.what();
+    return gcasp::kExitBadFlags;
   } catch (const std::exception& e) {
     LOG(ERROR) << e.what();
-    return 1;
+    return gcasp::kExitNothingRan;
   }
 }

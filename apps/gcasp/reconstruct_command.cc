@@ -2,15 +2,18 @@
 // `gcasp report` (summary, predictions and index.html from the per-frame
 // results, pipeline/reconstruct_report.h).
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 
 #include "commands.h"
+#include "flag_names.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/io/detections.h"
 #include "gcasp/pipeline/reconstruct.h"
 #include "gcasp/pipeline/reconstruct_report.h"
+#include "gcasp/shape/shape_mesh.h"
 
 namespace gcasp {
 namespace {
@@ -49,6 +52,7 @@ void PrintReport(const ReconstructionReport& report, const std::filesystem::path
   if (report.median_ms.count("total")) std::cout << "; median " << report.median_ms.at("total") << " ms per frame";
   std::cout << "\n";
   for (const std::string& f : report.failures) std::cout << "  " << f << "\n";
+  for (const std::string& w : report.warnings) std::cout << "note: " << w << "\n";
   std::cout << "wrote " << (out / "summary.json").string() << ", " << (out / "predictions.json").string() << ", "
             << (out / "index.html").string() << "\n";
 }
@@ -80,6 +84,7 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
                  "Detector category -> NOCS class, e.g. 44=bottle cup=mug "
                  "(default: the detector's names)");
   app.add_option("--min-score", flags.detections.min_score, "Detections scoring lower are left out")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--instances", flags.instances,
                  "Where the objects come from: given (masks or --detections), found (in the depth, named by "
@@ -97,7 +102,9 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
   app.add_flag("--force", o.force, "Redo frames whose result exists for the same settings");
   app.add_option("--models", o.models_root, "Shape models root")->capture_default_str();
   app.add_option("--segmentation", o.segmentation_model, "Segmentation network folder")->capture_default_str();
-  app.add_option("--max-frames", o.max_frames, "Frames of the shard (0: all)")->capture_default_str();
+  app.add_option("--max-frames", o.max_frames, "Frames of the shard (0: all)")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()))
+      ->capture_default_str();
   app.add_option("--max-points", o.pipeline.observe.max_points_per_object, "Points per object (0: all)")
       ->capture_default_str();
   app.add_option("--min-confidence", o.pipeline.estimate.primitives.min_confidence, "Drop labels of lower confidence")
@@ -112,6 +119,7 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
       ->check(CLI::IsMember({"none", "pose", "joint"}))
       ->capture_default_str();
   app.add_option("--mesh-resolution", o.pipeline.estimate.mesh.resolution, "Grid points per side of g_f's mesh")
+      ->check(CLI::Range(LatentMeshOptions::kMinResolution, LatentMeshOptions::kMaxResolution))
       ->capture_default_str();
   app.add_option("--seed", o.pipeline.seed, "Seed of the points' draw")->capture_default_str();
   app.add_option("--residual-range-cm", flags.residual_range_cm, "Depth residual colour scale (+- cm)")
@@ -124,6 +132,26 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
                "(gcasp report does)");
 }
 
+// The flags of the options the library's checks name (flag_names.h).
+const FlagNames kReconstructFlagNames = {
+    {"ReconstructOptions.output_dir", "--out"},
+    {"ReconstructOptions.max_frames", "--max-frames"},
+    {"ReconstructOptions.shard.count", "--shard N"},
+    {"ReconstructOptions.shard.index", "--shard K"},
+    {"ReconstructOptions.shard", "--shard"},
+    {"ReconstructOptions.data_dir", "--data"},
+    {"ReconstructOptions: oracle labels", "--labels oracle"},
+    {"LatentMeshOptions.resolution", "--mesh-resolution"},
+    {"ObserveOptions.max_points_per_object", "--max-points"},
+    {"PrimitiveOptions.min_confidence", "--min-confidence"},
+    {"DetectionOptions.min_score", "--min-score"},
+    {"DetectionOptions.category_map", "--category-map"},
+    {"DetectionOptions.path", "--detections"},
+    {"FindInstancesOptions.min_score", "--min-class-score"},
+    {"ResidualMapOptions::range_m", "--residual-range-cm"},
+    {"FramePipelineOptions.refine", "--refine"},
+};
+
 void PrintRunSummary(const ReconstructRunSummary& run, const Shard& shard) {
   std::cout << "shard " << shard.index << "/" << shard.count << ": " << run.num_frames << " frames: " << run.num_done
             << " reconstructed, " << run.num_skipped << " done before, " << run.num_failed << " failed; "
@@ -132,7 +160,19 @@ void PrintRunSummary(const ReconstructRunSummary& run, const Shard& shard) {
   std::cout << "\n";
 }
 
-int RunReconstruct(const ReconstructFlags& flags) {
+// The exit status of a run (flag_names.h): 128 + the signal that stopped
+// it; else all done, some failed, or nothing could be done.
+int RunExitStatus(const ReconstructRunSummary& run) {
+  if (run.stop_signal != 0) {
+    std::cerr << "gcasp reconstruct: interrupted after " << run.num_handled() << " of " << run.num_frames
+              << " frames; rerun the same command to resume\n";
+    return 128 + run.stop_signal;
+  }
+  if (run.num_failed == 0) return run.num_frames > 0 ? kExitAllDone : kExitNothingRan;
+  return run.num_failed < run.num_frames ? kExitSomeFailed : kExitNothingRan;
+}
+
+int RunReconstructWithOptions(const ReconstructFlags& flags) {
   ReconstructOptions options = flags.options;
   options.pipeline.refine = ParseRefineMode(flags.refine);
   options.labels = flags.labels == "oracle" ? LabelSource::kOracle : LabelSource::kNetwork;
@@ -150,15 +190,30 @@ int RunReconstruct(const ReconstructFlags& flags) {
   options.Check();
   const std::unique_ptr<Dataset> dataset = OpenWithDetections(flags.data, flags.detections, flags.category_map);
   LOG(INFO) << dataset->Describe() << "; shard " << options.shard.index << "/" << options.shard.count;
+  StopBetweenFramesOnSignals();
   const ReconstructRunSummary run = Reconstruct(*dataset, options);
   PrintRunSummary(run, options.shard);
-  if (flags.no_report || options.shard.count > 1 || run.num_locked > 0) {
+  if (const auto* with_detections = dynamic_cast<const DetectionDataset*>(dataset.get())) {
+    const std::string hint = with_detections->detections().SkippedCategoriesHint();
+    if (!hint.empty()) std::cout << "detections left out: " << hint << "\n";
+  }
+  if (flags.no_report || options.shard.count > 1 || run.num_locked > 0 || run.stop_signal != 0) {
     std::cout << "run `gcasp report " << options.output_dir.string()
               << "` for summary.json, predictions.json and index.html\n";
   } else {
     PrintReport(WriteReconstructionReport(options.output_dir), options.output_dir);
   }
-  return run.num_failed == run.num_frames && run.num_frames > 0 ? 1 : 0;
+  return RunExitStatus(run);
+}
+
+// Options that fail their checks are flag errors, said with the flags' names.
+int RunReconstruct(const ReconstructFlags& flags) {
+  try {
+    return RunReconstructWithOptions(flags);
+  } catch (const std::invalid_argument& e) {
+    LOG(ERROR) << WithFlagNames(e.what(), kReconstructFlagNames);
+    return kExitBadFlags;
+  }
 }
 
 }  // namespace
@@ -186,7 +241,8 @@ std::function<int()> RegisterReportCommand(CLI::App& app) {
     options.write_html = !flags->no_html;
     const ReconstructionReport report = WriteReconstructionReport(flags->out, options);
     PrintReport(report, flags->out);
-    return report.num_frames > 0 ? 0 : 1;
+    if (report.num_frames == 0 || report.num_failed_frames == report.num_frames) return kExitNothingRan;
+    return report.num_failed_frames > 0 ? kExitSomeFailed : kExitAllDone;
   };
 }
 

@@ -15,3 +15,8 @@ foreach(mode kill disk lock determinism)
                    ${CMAKE_BINARY_DIR}/tests/faults_${mode} ${GCASP_FAULTS_REFERENCE})
   set_tests_properties(faults_${mode} PROPERTIES FIXTURES_REQUIRED faults_reference SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+
+# Exit statuses, signals, flag names in flag errors, damaged results, eval without ground truth and log colours, on
+# copies of the bundled example capture (docs/failures.md).
+add_test(NAME cli_trust COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trust_test.sh $<TARGET_FILE:gcasp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_trust PROPERTIES TIMEOUT 600)

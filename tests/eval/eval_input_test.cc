@@ -323,5 +323,18 @@ TEST_F(EvalInputTest, NumberOverflowNamesTheFile) {
   EXPECT_NE(message.find(in_frame.string() + ": invalid JSON"), std::string::npos) << message;
 }
 
+// A category without ground truth has no AP: the table says "n/a" where printf would print "-nan".
+TEST(MapResultToTable, CategoriesWithoutGroundTruthSayNotApplicable) {
+  EvalFrame frame;
+  frame.name = "0000";
+  frame.pred_categories = {Category::kMug};
+  frame.pred_camera_from_object = {Eigen::Matrix4d::Identity()};
+  frame.pred_sizes = {Eigen::Vector3d(0.1, 0.1, 0.1)};
+  frame.pred_scores = {0.9};
+  const std::string table = MapResultToTable(ComputeMap({frame}));
+  EXPECT_EQ(table.find("nan"), std::string::npos) << table;
+  EXPECT_NE(table.find("n/a"), std::string::npos) << table;
+}
+
 }  // namespace
 }  // namespace gcasp

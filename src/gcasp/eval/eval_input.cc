@@ -207,12 +207,21 @@ std::string MapResultToTable(const MapResult& result) {
   std::snprintf(line, sizeof(line), "%-8s %5s %5s %7s %7s %7s %7s %7s %8s %8s\n", "class",
                 "#gt", "#pred", "IoU25", "IoU50", "IoU75", "5°2cm", "5°5cm", "10°2cm", "10°5cm");
   table << line;
+  // A category without ground truth has no AP (NaN): "n/a", not "-nan".
+  auto cell = [](double ap, int width) {
+    char text[32];
+    if (std::isnan(ap)) {
+      std::snprintf(text, sizeof(text), " %*s", width, "n/a");
+    } else {
+      std::snprintf(text, sizeof(text), " %*.1f", width, 100 * ap);
+    }
+    return std::string(text);
+  };
   auto row = [&](const std::string& name, std::optional<Category> category, int gt, int pred) {
     const StandardMetrics m = GetStandardMetrics(result, category);
-    std::snprintf(line, sizeof(line), "%-8s %5d %5d %7.1f %7.1f %7.1f %6.1f %6.1f %7.1f %7.1f\n",
-                  name.c_str(), gt, pred, 100 * m.iou25, 100 * m.iou50, 100 * m.iou75,
-                  100 * m.deg5_cm2, 100 * m.deg5_cm5, 100 * m.deg10_cm2, 100 * m.deg10_cm5);
-    table << line;
+    std::snprintf(line, sizeof(line), "%-8s %5d %5d", name.c_str(), gt, pred);
+    table << line << cell(m.iou25, 7) << cell(m.iou50, 7) << cell(m.iou75, 7) << cell(m.deg5_cm2, 6)
+          << cell(m.deg5_cm5, 6) << cell(m.deg10_cm2, 7) << cell(m.deg10_cm5, 7) << "\n";
   };
   int total_gt = 0, total_pred = 0;
   for (const CategoryInfo& info : AllCategories()) {
