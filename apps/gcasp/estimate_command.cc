@@ -1,5 +1,6 @@
 // gcasp estimate: shape, pose and size of every object of a dataset.
 #include "commands.h"
+#include "flag_names.h"
 #include "gcasp/core/file_util.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/eval/eval_input.h"
@@ -51,7 +52,18 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   app.add_flag("--exact-masks", flags->no_imperfect, "Use the exact masks instead of the imperfect ones");
   app.add_flag("--no-shape-metrics", flags->no_mesh, "Skip the per-object chamfer distances");
   app.add_option("--seed", o.seed, "Seed")->capture_default_str();
-  return [flags]() -> int {
+  const FlagNames names = {{"DatasetEstimateOptions.max_frames", "--max-frames"},
+                           {"DatasetEstimateOptions.data_dir", "--data"},
+                           {"ObserveOptions.max_points_per_object", "--max-points"},
+                           {"PrimitiveOptions.min_confidence", "--min-confidence"},
+                           {"PrimitiveOptions.outlier_radius_relative", "--outlier-radius"},
+                           {"DescriptorShapeOptions.num_descriptors", "--descriptors"},
+                           {"DescriptorShapeOptions.iterations", "--iterations"},
+                           {"DescriptorShapeOptions.learning_rate", "--lr"},
+                           {"DescriptorShapeOptions.ransac_hypotheses", "--descriptor-ransac"},
+                           {"OracleLabelOptions.flip_fraction", "--flip"},
+                           {"OracleLabelOptions.dust_fraction", "--dust"}};
+  return SayingFlagErrors(names, [flags]() -> int {
     DatasetEstimateOptions options = flags->options;
     options.observe.use_imperfect_masks = !flags->no_imperfect;
     options.measure_shape = !flags->no_mesh;
@@ -68,7 +80,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
               << " ms shape + pose per object); " << result.problems.size() << " problems; wrote "
               << flags->out.string() << " and " << records.string();
     return 0;
-  };
+  });
 }
 
 }  // namespace gcasp

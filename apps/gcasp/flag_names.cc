@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <csignal>
 #include <cstring>
+#include <stdexcept>
 
 #include "gcasp/core/interrupt.h"
+#include "gcasp/core/logging.h"
 
 namespace gcasp {
 
@@ -19,6 +21,17 @@ std::string WithFlagNames(std::string message, FlagNames names) {
     }
   }
   return message;
+}
+
+std::function<int()> SayingFlagErrors(FlagNames names, std::function<int()> action) {
+  return [names = std::move(names), action = std::move(action)]() -> int {
+    try {
+      return action();
+    } catch (const std::invalid_argument& e) {
+      LOG(ERROR) << WithFlagNames(e.what(), names);
+      return kExitBadFlags;
+    }
+  };
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // Each command that reports such a message maps its fields to its flags.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,10 @@ using FlagNames = std::vector<std::pair<std::string, std::string>>;
 // field first, so that "ReconstructOptions.shard.count" is not taken for
 // "ReconstructOptions.shard".
 std::string WithFlagNames(std::string message, FlagNames names);
+
+// `action`, with an option that fails its check (std::invalid_argument)
+// logged in the flags' words and exit status kExitBadFlags.
+std::function<int()> SayingFlagErrors(FlagNames names, std::function<int()> action);
 
 // Exit statuses of the commands (README, "Exit statuses").
 inline constexpr int kExitAllDone = 0;     // every frame (or item) done

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "commands.h"
+#include "flag_names.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/qa/inspect.h"
@@ -27,7 +28,10 @@ std::function<int()> RegisterInspectCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--no-point-clouds", flags->no_point_clouds, "Do not write per-object PLY files");
   app.add_flag("--no-overlay", flags->no_overlay, "Do not write overlay.png");
-  return [flags]() {
+  const FlagNames names = {{"InspectOptions.output_dir", "--out"},
+                           {"InspectOptions.min_valid_points", "--min-points"},
+                           {"InspectOptions.max_frames", "--max-frames"}};
+  return SayingFlagErrors(names, [flags]() {
     flags->options.write_point_clouds = !flags->no_point_clouds;
     flags->options.write_overlay = !flags->no_overlay;
     const auto dataset = OpenDataset(flags->data);
@@ -57,11 +61,11 @@ std::function<int()> RegisterInspectCommand(CLI::App& app) {
     std::cout << summary.frames.size() << " frames (" << summary.num_failed_frames << " failed), "
               << summary.num_instances << " instances; report in "
               << (flags->options.output_dir / "report.json").string() << "\n";
-    return summary.num_failed_frames == static_cast<int>(summary.frames.size()) &&
-                   !summary.frames.empty()
-               ? 1
-               : 0;
-  };
+    if (summary.frames.empty() || summary.num_failed_frames == static_cast<int>(summary.frames.size())) {
+      return kExitNothingRan;
+    }
+    return summary.num_failed_frames > 0 ? kExitSomeFailed : kExitAllDone;
+  });
 }
 
 }  // namespace gcasp

@@ -172,7 +172,7 @@ int RunExitStatus(const ReconstructRunSummary& run) {
   return run.num_failed < run.num_frames ? kExitSomeFailed : kExitNothingRan;
 }
 
-int RunReconstructWithOptions(const ReconstructFlags& flags) {
+int RunReconstruct(const ReconstructFlags& flags) {
   ReconstructOptions options = flags.options;
   options.pipeline.refine = ParseRefineMode(flags.refine);
   options.labels = flags.labels == "oracle" ? LabelSource::kOracle : LabelSource::kNetwork;
@@ -206,22 +206,12 @@ int RunReconstructWithOptions(const ReconstructFlags& flags) {
   return RunExitStatus(run);
 }
 
-// Options that fail their checks are flag errors, said with the flags' names.
-int RunReconstruct(const ReconstructFlags& flags) {
-  try {
-    return RunReconstructWithOptions(flags);
-  } catch (const std::invalid_argument& e) {
-    LOG(ERROR) << WithFlagNames(e.what(), kReconstructFlagNames);
-    return kExitBadFlags;
-  }
-}
-
 }  // namespace
 
 std::function<int()> RegisterReconstructCommand(CLI::App& app) {
   auto flags = std::make_shared<ReconstructFlags>();
   AddReconstructFlags(app, *flags);
-  return [flags] { return RunReconstruct(*flags); };
+  return SayingFlagErrors(kReconstructFlagNames, [flags] { return RunReconstruct(*flags); });
 }
 
 std::function<int()> RegisterReportCommand(CLI::App& app) {

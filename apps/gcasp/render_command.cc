@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "flag_names.h"
 #include "gcasp/core/logging.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/qa/render_qa.h"
@@ -37,7 +38,11 @@ std::function<int()> RegisterRenderCommand(CLI::App& app) {
   app.add_flag("--no-ply", flags->no_ply, "Do not write scene.ply and objects/*.ply");
   app.add_flag("--no-images", flags->no_images, "Do not write overlay.png and depth_residual.png");
   app.add_flag("--no-boxes", flags->no_boxes, "Leave out objects whose mesh is not found (default: draw their box)");
-  return [flags]() {
+  const FlagNames names = {{"RenderQaOptions::output_dir", "--out"},
+                           {"RenderQaOptions.objects", "--objects"},
+                           {"RenderQaOptions::max_frames", "--max-frames"},
+                           {"ResidualMapOptions::range_m", "--residual-range-cm"}};
+  return SayingFlagErrors(names, [flags]() {
     RenderQaOptions& options = flags->options;
     options.write_glb = !flags->no_glb;
     options.write_ply = !flags->no_ply;
@@ -73,8 +78,11 @@ std::function<int()> RegisterRenderCommand(CLI::App& app) {
     }
     std::cout << summary.frames.size() << " frames (" << summary.num_failed_frames << " failed), "
               << summary.num_objects << " objects; results under " << options.output_dir.string() << "\n";
-    return summary.num_failed_frames == static_cast<int>(summary.frames.size()) && !summary.frames.empty() ? 1 : 0;
-  };
+    if (summary.frames.empty() || summary.num_failed_frames == static_cast<int>(summary.frames.size())) {
+      return kExitNothingRan;
+    }
+    return summary.num_failed_frames > 0 ? kExitSomeFailed : kExitAllDone;
+  });
 }
 
 }  // namespace gcasp

@@ -36,6 +36,10 @@ expect 2 "--max-frames" -- "$gcasp" reconstruct --data "$work/ok" --out "$work/o
 expect 2 "--min-score" -- "$gcasp" reconstruct --data "$work/ok" --out "$work/o" --min-score 2
 expect 2 "--shard.*not K/N" -- "$gcasp" reconstruct --data "$work/ok" --out "$work/o" --shard 3/2
 expect 2 "no-such-flag" -- "$gcasp" reconstruct --data "$work/ok" --out "$work/o" --no-such-flag
+# The other dataset commands word their options' checks with their flags too.
+expect 2 "E.*\] --max-frames must be >= 0" -- "$gcasp" render --data "$work/ok" --out "$work/o" --max-frames -1
+expect 2 "E.*\] --max-frames must be >= 0" -- "$gcasp" inspect --data "$work/ok" --out "$work/o" --max-frames -1
+expect 2 "E.*\] --max-points must be >= 0" -- "$gcasp" estimate --data "$work/ok" --out "$work/o.json" --max-points -4
 
 # All frames done: 0. Its log (stderr to a file) has no colour codes.
 expect 0 "3 frames \(0 failed\)" -- "$gcasp" reconstruct --data "$work/ok" --out "$work/ok_out" "${fast[@]}"

@@ -32,8 +32,9 @@ struct FrameFile {
 EvalFrame EvalFrameOf(const json& result);
 json ObjectPageJson(const json& object, size_t frame_index);
 
-// The result of `path` as the report reads it, or throws naming the file
-// and what is wrong with it.
+// The result of `path`, or throws naming the file and what is wrong with
+// it. Everything the report takes from a result is read once here, so that
+// a field of the wrong type fails this file instead of the whole report.
 json ReadFrameResult(const fs::path& path) {
   json result = ReadJsonFile(path);
   try {
@@ -45,9 +46,13 @@ json ReadFrameResult(const fs::path& path) {
       for (const auto& [stage, ms] : timings.items()) ms.get<double>();
     }
     for (const json& n : result.value("no_answer", json::array())) {
-      n.value("instance_id", -1), n.value("category", ""), n.value("reason", "");
+      (void)n.value("instance_id", -1);
+      (void)n.value("category", "");
+      (void)n.value("reason", "");
     }
-    result.value("render_ms", 0.0), result.value("total_ms", 0.0), result.value("error", "");
+    (void)result.value("render_ms", 0.0);
+    (void)result.value("total_ms", 0.0);
+    (void)result.value("error", "");
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": damaged result (" + e.what() + ")");
   }
