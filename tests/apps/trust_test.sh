@@ -46,6 +46,12 @@ expect 0 "3 frames \(0 failed\)" -- "$gcasp" reconstruct --data "$work/ok" --out
 "$gcasp" reconstruct --data "$work/ok" --out "$work/ok_out" "${fast[@]}" > /dev/null 2> "$work/log.txt"
 checks=$((checks + 1))
 if grep -q $'\033\[' "$work/log.txt"; then fail "ANSI colour codes in a log file: $(head -c 300 "$work/log.txt")"; fi
+# On a terminal (script(1) gives the command one) the warnings and errors are coloured.
+if command -v script > /dev/null; then
+  checks=$((checks + 1))
+  script -qec "$gcasp eval --input $work/ok_out/predictions.json" /dev/null > "$work/tty.txt" 2>&1
+  grep -q $'\033\[' "$work/tty.txt" || fail "no colour on a terminal: $(head -c 300 "$work/tty.txt")"
+fi
 
 # Predictions without ground truth: nothing to score, said so (not a table of -nan).
 expect 1 "no ground truth" -- "$gcasp" eval --input "$work/ok_out/predictions.json"

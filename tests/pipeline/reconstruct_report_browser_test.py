@@ -4,7 +4,8 @@
 Runs `gcasp reconstruct` on the bundled example capture, loads OUT/index.html from file:// and checks
 that the page raised no error, that the objects table has one row per estimated object (summary.json),
 that the frames table has one row per frame, worst QA first, and that the 3D view drew the scene
-(foreground pixels counted by the page). Leaves a screenshot in OUT/report.png to look at.
+(foreground pixels counted by the page); then frames named "a#b?c d", "%41" and "index.html": the page's links are
+encoded, so their scene still loads. Leaves a screenshot in OUT/report.png to look at.
 Usage: reconstruct_report_browser_test.py GCASP SOURCE_DIR OUT   (exit 77: skipped, no chromium)
 """
 import html.parser
@@ -90,9 +91,38 @@ def main():
     print("%d frame rows, %d object rows, 3D view of %s with %d foreground pixels; screenshot %s" %
           (len(page.rows["frames"]), len(page.rows["objects"]), page.view.get("data-loaded"), pixels,
            os.path.join(out, "report.png")))
+    failures += check_odd_frame_names(gcasp, source, out + "_names")
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0
+
+
+def check_odd_frame_names(gcasp, source, out):
+    """Frames named like URL syntax and like the run's own files: the page still loads their scenes (its links are
+    encoded) and raises no error."""
+    names = ["a#b?c d", "%41", "index.html"]
+    data = out + "_capture"
+    shutil.rmtree(out, ignore_errors=True)
+    shutil.rmtree(data, ignore_errors=True)
+    shutil.copytree(os.path.join(source, "assets/examples/tabletop"), data)
+    capture = json.load(open(os.path.join(data, "capture.json")))
+    for frame, name in zip(capture["frames"], names):
+        frame["name"] = name
+    json.dump(capture, open(os.path.join(data, "capture.json"), "w"))
+    subprocess.run([gcasp, "reconstruct", "--data", data, "--out", out, "--refine", "none", "--max-points", "500"],
+                   check=True, env=dict(os.environ, GCASP_ASSETS=os.path.join(source, "assets")))
+    page = Page()
+    page.feed(chromium("--dump-dom", "file://" + os.path.abspath(os.path.join(out, "index.html"))).stdout)
+    failures = []
+    if page.body.get("data-errors"):
+        failures.append("odd frame names: page errors: " + page.body["data-errors"])
+    if len(page.rows["frames"]) != len(names):
+        failures.append("odd frame names: %d frame rows for %d frames" % (len(page.rows["frames"]), len(names)))
+    if page.view.get("data-loaded") not in names:
+        failures.append("odd frame names: the 3D view did not load a frame's scene: %s" % page.view)
+    print("odd frame names %s: %d frame rows, 3D view of %r" % (names, len(page.rows["frames"]),
+                                                                page.view.get("data-loaded")))
+    return failures
 
 
 if __name__ == "__main__":
