@@ -134,7 +134,7 @@ void WriteImageAtomically(const fs::path& path, const cv::Mat& image, const std:
 std::string ReadTextFile(const fs::path& path) {
   if (fs::is_directory(path)) throw std::runtime_error(path.string() + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file (" + std::strerror(errno) + ")");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw std::runtime_error(path.string() + ": read error");

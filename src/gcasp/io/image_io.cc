@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -77,7 +79,10 @@ std::optional<cv::Size> JpegSize(std::istream& in) {
 cv::Size ReadImageSize(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw std::runtime_error(path.string() + (fs::exists(path) ? ": cannot open image" : ": file not found"));
+    const int error = errno;  // of the failed open(2): "Permission denied"
+    throw std::runtime_error(path.string() + (fs::exists(path)
+                                                  ? ": cannot open image (" + std::string(std::strerror(error)) + ")"
+                                                  : ": file not found"));
   }
   std::array<char, 8> head{};
   in.read(head.data(), head.size());
