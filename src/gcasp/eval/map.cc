@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -51,6 +52,9 @@ struct ApAccumulator {
 double ComputeAp(const ApAccumulator& acc) {
   const std::vector<int> order = ArgsortDescendingLikeNumpy(acc.scores);
   const size_t n = order.size();
+  // Predictions of a class without ground truth: the reference divides by
+  // zero and gets NaN (the table says n/a); said here without the division.
+  if (acc.num_gt == 0 && n > 0) return std::numeric_limits<double>::quiet_NaN();
   std::vector<double> precisions(n + 2, 0.0), recalls(n + 2, 0.0);
   recalls[n + 1] = 1.0;
   int cumulative = 0;
