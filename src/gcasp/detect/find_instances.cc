@@ -150,7 +150,6 @@ void JoinPiecesByClass(const CandidateSegmentation& c, const cv::Mat& depth_m, c
   };
   index_parts();
   const std::map<std::pair<size_t, size_t>, int> borders = Neighbours(c.ids, depth_m, options.max_join_gap_m);
-  std::map<std::pair<int, int>, std::optional<Piece>> tried;  // by the pieces' first parts
   for (;;) {
     std::map<std::pair<int, int>, int> shared;
     for (const auto& [key, n] : borders) {
