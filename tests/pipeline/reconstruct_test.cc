@@ -18,6 +18,7 @@
 #include "gcasp/eval/eval_input.h"
 #include "gcasp/pipeline/estimate_dataset.h"
 #include "gcasp/pipeline/reconstruct_report.h"
+#include "reconstruct_test_support.h"
 #include "support/scene_dataset.h"
 #include "support/test_data.h"
 
@@ -42,22 +43,13 @@ const fs::path& Dataset3() {
 }
 
 ReconstructOptions Options(const fs::path& out) {
-  ReconstructOptions o;
-  o.output_dir = out;
-  o.models_root = fs::path(GCASP_SOURCE_DIR) / "assets/models/shape";
-  o.segmentation_model = fs::path(GCASP_SOURCE_DIR) / "assets/models/segment";
-  o.classifier_model = fs::path(GCASP_SOURCE_DIR) / "assets/models/classify";
+  ReconstructOptions o = testing::BundledModelsOptions(out);
   o.pipeline.observe.max_points_per_object = 1500;
   return o;
 }
 
-ReconstructionReportOptions ReportOptions() {
-  ReconstructionReportOptions o;
-  o.assets_dir = fs::path(GCASP_SOURCE_DIR) / "assets/report";
-  return o;
-}
-
-json ReadJson(const fs::path& path) { return json::parse(ReadTextFile(path)); }
+using testing::ReadJson;
+using testing::ReportOptions;
 
 std::vector<fs::path> ResultFiles(const fs::path& out) {
   std::vector<fs::path> files;

@@ -17,6 +17,7 @@
 #include "gcasp/core/output_path.h"
 #include "gcasp/pipeline/reconstruct.h"
 #include "gcasp/pipeline/reconstruct_report.h"
+#include "reconstruct_test_support.h"
 #include "support/test_data.h"
 
 #ifndef GCASP_SOURCE_DIR
@@ -29,7 +30,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
-json ReadJson(const fs::path& path) { return json::parse(ReadTextFile(path)); }
+using testing::ReadJson;
+using testing::ReportOptions;
 
 // A copy of the bundled example capture in a folder of its own, its
 // capture.json rewritten by `edit`.
@@ -46,21 +48,11 @@ fs::path ExampleCopy(const std::string& name, const std::function<void(json&)>& 
 
 // Options for a fast run: few points, no joint refinement, result.json only.
 ReconstructOptions FastOptions(const fs::path& out) {
-  ReconstructOptions o;
-  o.output_dir = out;
-  o.models_root = fs::path(GCASP_SOURCE_DIR) / "assets/models/shape";
-  o.segmentation_model = fs::path(GCASP_SOURCE_DIR) / "assets/models/segment";
-  o.classifier_model = fs::path(GCASP_SOURCE_DIR) / "assets/models/classify";
+  ReconstructOptions o = testing::BundledModelsOptions(out);
   o.instances = InstanceSource::kGiven;
   o.pipeline.observe.max_points_per_object = 500;
   o.pipeline.refine = RefineMode::kNone;
   o.render.write_glb = o.render.write_ply = o.render.write_images = false;
-  return o;
-}
-
-ReconstructionReportOptions ReportOptions() {
-  ReconstructionReportOptions o;
-  o.assets_dir = fs::path(GCASP_SOURCE_DIR) / "assets/report";
   return o;
 }
 

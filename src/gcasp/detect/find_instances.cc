@@ -289,11 +289,11 @@ void InstanceFindingOptions::Check() const {
   if (max_frames < 0) throw std::invalid_argument("InstanceFindingOptions.max_frames must be >= 0");
 }
 
-FoundInstances NameCandidatesByTruth(const RgbdFrame& frame, const CandidateOptions& options, double min_iou) {
+namespace {
+
+// The candidates as instances, each named by the object it covers.
+FoundInstances NamedByTruth(const CandidateSegmentation& c, const RgbdFrame& frame, double min_iou) {
   FoundInstances out;
-  const auto start = Clock::now();
-  const CandidateSegmentation c = FindCandidates(frame, options);
-  out.candidates_ms = MsSince(start);
   out.plane = c.plane;
   out.plane_reason = c.plane_reason;
   out.ids = c.ids;
@@ -305,6 +305,17 @@ FoundInstances NameCandidatesByTruth(const RgbdFrame& frame, const CandidateOpti
                              .score = 1.0,
                              .scores = {}});
   }
+  return out;
+}
+
+}  // namespace
+
+FoundInstances NameCandidatesByTruth(const RgbdFrame& frame, const CandidateOptions& options, double min_iou) {
+  const auto start = Clock::now();
+  const CandidateSegmentation c = FindCandidates(frame, options);
+  const double candidates_ms = MsSince(start);
+  FoundInstances out = NamedByTruth(c, frame, min_iou);
+  out.candidates_ms = candidates_ms;
   return out;
 }
 
@@ -323,9 +334,13 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
       LOG(ERROR) << dataset.FrameName(i) << ": " << e.what();
       continue;
     }
-    const FoundInstances found = classifier
-                                     ? FindInstances(data.frame, *classifier, options.find)
-                                     : NameCandidatesByTruth(data.frame, options.find.candidates, options.min_iou);
+    // One segmentation for the instances and for saying why an object was missed.
+    const auto start = Clock::now();
+    const CandidateSegmentation candidates = FindCandidates(data.frame, options.find.candidates);
+    const double candidates_ms = MsSince(start);
+    FoundInstances found = classifier ? ClassifyCandidates(data.frame, candidates, *classifier, options.find)
+                                      : NamedByTruth(candidates, data.frame, options.min_iou);
+    found.candidates_ms = candidates_ms;
     ++s.num_frames;
     s.num_without_plane += !found.plane;
     s.candidates_ms += found.candidates_ms;
@@ -351,8 +366,6 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
       s.num_right_category += truth->category == found.instances[k].category;
       recalled[truth->instance_id] = true;
     }
-    // The candidates before the classifier, to say why an object was missed.
-    const CandidateSegmentation candidates = FindCandidates(data.frame, options.find.candidates);
     const std::vector<CandidateMatch> candidate_matches = MatchCandidates(candidates, data.frame, options.min_iou);
     for (const InstanceAnnotation& a : data.frame.instances) {
       if (visible[a.instance_id] < options.min_visible_pixels) continue;
