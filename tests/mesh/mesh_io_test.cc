@@ -137,6 +137,30 @@ TEST_F(MeshIo, ObjTextFormat) {
                              "v 0.000000 1.000000 0.000000\nf 1 2 3\n");
 }
 
+TEST_F(MeshIo, APointCloudPlyHoldsItsPointsAndColoursAndNoFaces) {
+  Eigen::Matrix3Xd points(3, 2);
+  points << 0.5, -1.0, 0.25, 2.0, 0.0, 1e-3;
+  Eigen::Matrix<uint8_t, 3, Eigen::Dynamic> colors(3, 2);
+  colors << 255, 0, 10, 20, 30, 40;
+  const fs::path path = dir_ / "cloud.ply";
+  WritePointCloudPly(path, points, colors);
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\ncomment written by gcasp\nelement vertex 2\n"
+      "property float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  const std::string bytes = ReadBytes(path);
+  ASSERT_EQ(bytes.size(), header.size() + 2 * 15);
+  EXPECT_EQ(bytes.substr(0, header.size()), header);
+  float xyz[3];
+  std::memcpy(xyz, bytes.data() + header.size() + 15, sizeof(xyz));
+  EXPECT_EQ(Eigen::Vector3f(xyz[0], xyz[1], xyz[2]), points.col(1).cast<float>());
+  EXPECT_EQ(static_cast<uint8_t>(bytes[header.size() + 15 + 12]), 0);
+  EXPECT_EQ(static_cast<uint8_t>(bytes[header.size() + 15 + 14]), 40);
+  WritePointCloudPly(path, points);
+  EXPECT_EQ(fs::file_size(path), ReadBytes(path).find("end_header\n") + 11 + 2 * 12);
+  EXPECT_THROW(WritePointCloudPly(path, points, colors.leftCols(1)), std::invalid_argument);
+}
+
 TEST_F(MeshIo, PlyRoundTripKeepsColoursAndPositions) {
   const TriangleMesh original = ColouredBox();
   const fs::path path = dir_ / "box.ply";

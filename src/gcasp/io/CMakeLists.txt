@@ -6,6 +6,5 @@ gcasp_add_library(
     capture.cc
     dataset.cc
     detections.cc
-    ply.cc
   PUBLIC_DEPS gcasp::core opencv_core
   PRIVATE_DEPS opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)

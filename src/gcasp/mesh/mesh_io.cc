@@ -194,32 +194,56 @@ TriangleMesh ReadMesh(const std::filesystem::path& path) {
   return merged;
 }
 
-void WriteMeshPly(const std::filesystem::path& path, const TriangleMesh& mesh) {
-  mesh.Check();
-  const bool colors = mesh.vertex_colors.cols() == mesh.vertices.cols() && mesh.vertices.cols() > 0;
+namespace {
+
+// The one PLY writer: vertices with optional uchar colours (colors empty or
+// as many as vertices) and, when faces has columns, triangles.
+void WritePly(const std::filesystem::path& path, const Eigen::Matrix3Xd& vertices,
+              const Eigen::Matrix<uint8_t, 3, Eigen::Dynamic>& colors, const Eigen::Matrix3Xi& faces) {
+  const bool has_colors = colors.cols() > 0;
   std::string header = "ply\nformat binary_little_endian 1.0\ncomment written by gcasp\n";
-  header += "element vertex " + std::to_string(mesh.NumVertices()) + "\n";
+  header += "element vertex " + std::to_string(vertices.cols()) + "\n";
   header += "property float x\nproperty float y\nproperty float z\n";
-  if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  header += "element face " + std::to_string(mesh.NumFaces()) + "\n";
-  header += "property list uchar int vertex_indices\nend_header\n";
+  if (has_colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (faces.cols() > 0) {
+    header += "element face " + std::to_string(faces.cols()) + "\n";
+    header += "property list uchar int vertex_indices\n";
+  }
+  header += "end_header\n";
   WriteAtomically(path, [&](const std::filesystem::path& temporary) {
     FileSink out(temporary, path);
     out.Write(header);
-    for (int v = 0; v < mesh.NumVertices(); ++v) {
-      const float xyz[3] = {static_cast<float>(mesh.vertices(0, v)), static_cast<float>(mesh.vertices(1, v)),
-                            static_cast<float>(mesh.vertices(2, v))};
+    for (Eigen::Index v = 0; v < vertices.cols(); ++v) {
+      const float xyz[3] = {static_cast<float>(vertices(0, v)), static_cast<float>(vertices(1, v)),
+                            static_cast<float>(vertices(2, v))};
       out.Write(xyz, sizeof(xyz));
-      if (colors) out.Write(mesh.vertex_colors.col(v).data(), 3);
+      if (has_colors) out.Write(colors.col(v).data(), 3);
     }
-    for (int f = 0; f < mesh.NumFaces(); ++f) {
+    for (Eigen::Index f = 0; f < faces.cols(); ++f) {
       const uint8_t three = 3;
       out.Write(&three, 1);
-      const int32_t idx[3] = {mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f)};
+      const int32_t idx[3] = {faces(0, f), faces(1, f), faces(2, f)};
       out.Write(idx, sizeof(idx));
     }
     out.Close();
   });
+}
+
+}  // namespace
+
+void WriteMeshPly(const std::filesystem::path& path, const TriangleMesh& mesh) {
+  mesh.Check();
+  const bool colors = mesh.vertex_colors.cols() == mesh.vertices.cols() && mesh.vertices.cols() > 0;
+  WritePly(path, mesh.vertices, colors ? mesh.vertex_colors : Eigen::Matrix<uint8_t, 3, Eigen::Dynamic>(), mesh.faces);
+}
+
+void WritePointCloudPly(const std::filesystem::path& path, const Eigen::Matrix3Xd& points,
+                        const Eigen::Matrix<uint8_t, 3, Eigen::Dynamic>& colors) {
+  if (colors.cols() > 0 && colors.cols() != points.cols()) {
+    throw std::invalid_argument("WritePointCloudPly: " + std::to_string(colors.cols()) + " colours for " +
+                                std::to_string(points.cols()) + " points");
+  }
+  WritePly(path, points, colors, Eigen::Matrix3Xi());
 }
 
 void WriteMeshObj(const std::filesystem::path& path, const TriangleMesh& mesh) {

@@ -12,7 +12,7 @@
 #include "gcasp/core/output_path.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/core/statistics.h"
-#include "gcasp/io/ply.h"
+#include "gcasp/mesh/mesh_io.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
