@@ -4,8 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <stdexcept>
+
+#include "gcasp/geometry/ransac.h"
 
 namespace gcasp {
 
@@ -80,6 +83,13 @@ AdamResult OptimiseDescriptor(const SphereDecoder& decoder, const std::vector<in
   return result;
 }
 
+// A descriptor hypothesis' score: the atomic descriptors of all labels
+// that agree with it.
+struct DescriptorAgreement {
+  int num_inliers = -1;
+  bool BetterThan(const DescriptorAgreement& other) const { return num_inliers > other.num_inliers; }
+};
+
 }  // namespace
 
 DescriptorShapeResult FitLatentToPrimitives(const SphereDecoder& decoder, const ObservedPrimitives& observed,
@@ -112,23 +122,28 @@ DescriptorShapeResult FitLatentToPrimitives(const SphereDecoder& decoder, const 
     std::vector<int> positions(static_cast<size_t>(k));
     std::iota(positions.begin(), positions.end(), 0);
     SphereDecoder::State state;
-    int best_inliers = -1;
-    LatentCode best_z = z0;
     int total_iterations = 0;
-    for (int h = 0; h < options.ransac_hypotheses; ++h) {
+    const auto fit_sample = [&]() -> std::optional<LatentCode> {
       std::shuffle(positions.begin(), positions.end(), rng);
       DescriptorIndex sub = SampleDescriptorIndex(subset_size, options.num_descriptors, rng());
       for (auto& q : sub) {
         for (int& i : q) i = positions[static_cast<size_t>(i)];
       }
       const Eigen::VectorXd sub_target = ComputeDescriptor(observed.centers, sub);
-      const AdamResult fit = OptimiseDescriptor(decoder, observed.labels, sub, sub_target, options, z0);
+      AdamResult fit = OptimiseDescriptor(decoder, observed.labels, sub, sub_target, options, z0);
       total_iterations += fit.summary.iterations;
-      const Eigen::Matrix3Xd centers = decoder.Centers(fit.z, observed.labels, &state).cast<double>();
+      return std::move(fit.z);
+    };
+    const auto score = [&](const LatentCode& z) {
+      const Eigen::Matrix3Xd centers = decoder.Centers(z, observed.labels, &state).cast<double>();
       const Eigen::VectorXd residual = ComputeDescriptor(centers, index) - target;
-      const int inliers = static_cast<int>((residual.array().abs() < options.ransac_inlier_threshold).count());
-      if (inliers > best_inliers) best_inliers = inliers, best_z = fit.z;
-    }
+      return DescriptorAgreement{static_cast<int>((residual.array().abs() < options.ransac_inlier_threshold).count())};
+    };
+    // A subset is half the labels: the adaptive stop would never come.
+    const RansacLoopResult<LatentCode, DescriptorAgreement> found = RunRansacLoop<LatentCode, DescriptorAgreement>(
+        {.max_iterations = options.ransac_hypotheses, .confidence = 0.0}, fit_sample, score);
+    const LatentCode best_z = found.model.value_or(z0);
+    const int best_inliers = found.model ? found.score.num_inliers : -1;
     // Refine on the winner's inliers (all descriptors if too few agree).
     const Eigen::Matrix3Xd centers = decoder.Centers(best_z, observed.labels, &state).cast<double>();
     const Eigen::VectorXd residual = ComputeDescriptor(centers, index) - target;

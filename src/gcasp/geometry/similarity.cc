@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "gcasp/core/logging.h"
+#include "gcasp/geometry/ransac.h"
 
 namespace gcasp {
 namespace {
@@ -103,14 +104,8 @@ std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& sourc
   }
   std::mt19937_64 rng(options.seed);
   std::uniform_int_distribution<int> pick(0, n - 1);
-
-  RansacSim3Result result;
-  Score best;
-  std::optional<Sim3d> best_model;
-  int required_iterations = options.max_iterations;
   Eigen::Matrix3Xd sample_source(3, 3), sample_target(3, 3);
-  int iteration = 0;
-  for (; iteration < required_iterations; ++iteration) {
+  const auto fit_sample = [&]() {
     int idx[3];
     idx[0] = pick(rng);
     do idx[1] = pick(rng); while (idx[1] == idx[0]);
@@ -119,32 +114,26 @@ std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& sourc
       sample_source.col(k) = source.col(idx[k]);
       sample_target.col(k) = target.col(idx[k]);
     }
-    const std::optional<Sim3d> model = EstimateSim3(sample_source, sample_target);
-    if (!model) continue;
-    const Score score = Evaluate(*model, source, target, options.inlier_threshold, nullptr);
-    if (score.BetterThan(best)) {
-      best = score;
-      best_model = model;
-      // Adaptive number of iterations for the current inlier ratio.
-      const double inlier_ratio = static_cast<double>(best.num_inliers) / n;
-      const double p_all_inliers = std::pow(inlier_ratio, 3);
-      if (p_all_inliers >= 1.0 - 1e-12) {
-        required_iterations = iteration + 1;
-      } else if (p_all_inliers > 0.0) {
-        const double needed =
-            std::log(1.0 - options.confidence) / std::log(1.0 - p_all_inliers);
-        required_iterations = std::min<double>(options.max_iterations, std::ceil(needed));
-      }
-    }
-  }
-  result.num_iterations = iteration;
-  result.termination = iteration < options.max_iterations
-                           ? RansacSim3Result::Termination::kConverged
-                           : RansacSim3Result::Termination::kMaxIterations;
-  if (!best_model || best.num_inliers < options.min_num_inliers) {
+    return EstimateSim3(sample_source, sample_target);
+  };
+  const auto score = [&](const Sim3d& model) {
+    return Evaluate(model, source, target, options.inlier_threshold, nullptr);
+  };
+  const RansacLoopOptions loop = {.max_iterations = options.max_iterations,
+                                  .confidence = options.confidence,
+                                  .sample_size = 3,
+                                  .num_data = n};
+  const RansacLoopResult<Sim3d, Score> found = RunRansacLoop<Sim3d, Score>(loop, fit_sample, score);
+  RansacSim3Result result;
+  result.num_iterations = found.iterations;
+  result.termination =
+      found.converged ? RansacSim3Result::Termination::kConverged : RansacSim3Result::Termination::kMaxIterations;
+  Score best = found.score;
+  if (!found.model || best.num_inliers < options.min_num_inliers) {
     VLOG(1) << "RANSAC Sim3: best model has " << best.num_inliers << " inliers of " << n;
     return std::nullopt;
   }
+  const std::optional<Sim3d>& best_model = found.model;
   // Refit on the inliers by least squares until the inlier set is stable.
   std::vector<char> mask;
   Evaluate(*best_model, source, target, options.inlier_threshold, &mask);
