@@ -1,5 +1,6 @@
 // `gcasp synth scenes`: synthetic tabletop RGB-D frames in the NOCS layout.
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -14,6 +15,7 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
     SceneDatasetOptions options;
     std::string shapes;
     int pool = 16;
+    std::optional<uint64_t> pool_seed;
     int pool_resolution = 128;
     bool no_noise = false;
   };
@@ -24,6 +26,9 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
   scenes->add_option("--split", f->options.split, "Split name: train, val or test")->capture_default_str();
   scenes->add_option("--shapes", f->shapes, "Shape library from `gcasp synth shapes` (default: generate a pool)");
   scenes->add_option("--pool", f->pool, "Without --shapes: shapes generated per category")->capture_default_str();
+  scenes->add_option("--pool-seed", f->pool_seed,
+                     "Without --shapes: the pool's first shape seed (default 1000 x --seed; 0 with --pool <= 200: "
+                     "the bundled shape models' training shapes)");
   scenes->add_option("--pool-resolution", f->pool_resolution, "Without --shapes: their marching-cubes resolution")
       ->capture_default_str();
   scenes->add_option("--max-objects", f->options.scene.max_objects, "Category objects per frame (at most)")
@@ -46,7 +51,7 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
     f->options.Check();
     ShapeMeshOptions mesh;
     mesh.resolution = f->pool_resolution;
-    const ShapePool pool = f->shapes.empty() ? ShapePool::Generate(f->pool, f->options.seed * 1000, mesh)
+    const ShapePool pool = f->shapes.empty() ? ShapePool::Generate(f->pool, f->pool_seed.value_or(f->options.seed * 1000), mesh)
                                              : ShapePool::Load(f->shapes);
     const SceneDatasetSummary summary = GenerateSceneDataset(pool, f->options);
     std::cout << summary.num_frames << " frames (" << summary.num_failed << " failed";

@@ -58,6 +58,7 @@ int RunTrainShape(const TrainShapeFlags& flags) {
 struct TrainSegmentFlags {
   SegmentTrainingOptions options;
   std::string kind = "pointnet";
+  std::string axes = "view";
   std::filesystem::path out = DefaultSegmentationModelDir();
   std::vector<std::string> categories;
   std::string notes;
@@ -66,6 +67,7 @@ struct TrainSegmentFlags {
 int RunTrainSegment(const TrainSegmentFlags& flags) {
   SegmentTrainingOptions options = flags.options;
   options.architecture.kind = ParseSegmentationKind(flags.kind);
+  options.architecture.axes = ParseCloudAxes(flags.axes);
   for (const std::string& name : flags.categories) options.categories.push_back(ParseCategory(name));
   if (options.checkpoint_path.empty()) {
     options.checkpoint_path = std::filesystem::path("outputs/train") / ("segment_" + flags.kind + ".ckpt");
@@ -130,6 +132,9 @@ void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
                      "Checkpoint, resumed if present (default outputs/train/segment_<arch>.ckpt)");
   segment.add_option("--arch", flags.kind, "pointnet or edgeconv")->capture_default_str();
   segment.add_option("--width", o.architecture.width, "Base width")->capture_default_str();
+  segment.add_option("--axes", flags.axes,
+                     "Cloud axes: view (along the camera ray) or gravity (up from each object's support plane)")
+      ->capture_default_str();
   segment.add_option("--points", o.architecture.num_points, "Points per object")->capture_default_str();
   segment.add_option("--neighbours", o.architecture.neighbours, "edgeconv: neighbours per point")
       ->capture_default_str();

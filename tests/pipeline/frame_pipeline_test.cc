@@ -149,6 +149,34 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
   EXPECT_THROW(ParseRefineMode("shape"), std::invalid_argument);
 }
 
+TEST(ReconstructFrameObjects, AGravityNetworkTakesEachObjectsSupportPlaneAsUp) {
+  const fs::path dir = testing::MakeTempDir("frame_pipeline_gravity");
+  testing::WriteSmallSceneDataset(dir / "data", {.frames = 1, .seed = 11});
+  const FrameData data = OpenDataset(dir / "data")->ReadFrame(0);
+  // The bundled network's weights read as a gravity network's (the same
+  // tensors): its input is the cloud turned by the plane's normal.
+  fs::copy(kSegmentation, dir / "gravity", fs::copy_options::recursive);
+  nlohmann::json manifest = nlohmann::json::parse(ReadTextFile(dir / "gravity/manifest.json"));
+  manifest["architecture"]["axes"] = "gravity";
+  WriteTextAtomically(dir / "gravity/manifest.json", manifest.dump(1));
+  FramePipelineOptions options;
+  options.refine = RefineMode::kNone;
+  PipelineModels view_models(kShapeModels, kSegmentation), gravity_models(kShapeModels, dir / "gravity");
+  const FrameReconstruction view = ReconstructFrameObjects(data, view_models, options);
+  const FrameReconstruction gravity = ReconstructFrameObjects(data, gravity_models, options);
+  ASSERT_EQ(gravity.objects.size(), view.objects.size());
+  ASSERT_FALSE(view.objects.empty());
+  for (size_t i = 0; i < view.objects.size(); ++i) {
+    ASSERT_TRUE(view.objects[i].estimate) << view.objects[i].reason;
+    EXPECT_FALSE(view.objects[i].support_plane) << "a view network without refinement looks for no plane";
+    ASSERT_TRUE(gravity.objects[i].support_plane) << gravity.objects[i].support_plane_reason;
+    EXPECT_LT(gravity.objects[i].support_plane->inlier_rmse_m, 0.003);
+    // Other input, other labels: another shape, or (weights trained for
+    // the view axes) none.
+    EXPECT_TRUE(!gravity.objects[i].estimate || gravity.objects[i].estimate->z != view.objects[i].estimate->z);
+  }
+}
+
 TEST(PipelineModels, RefusesANetworkMadeForOtherShapeModels) {
   const fs::path dir = testing::MakeTempDir("frame_pipeline_network");
   fs::copy(kSegmentation, dir, fs::copy_options::recursive);

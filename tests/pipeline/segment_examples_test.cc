@@ -5,10 +5,14 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <numbers>
 
 #include "gcasp/segment/primitive_labels.h"
 #include "gcasp/segment/segment_training.h"
@@ -74,6 +78,14 @@ TEST(SegmentExamples, LabelTrainingShapesByTheirOwnLatentsInTurnedSets) {
     points += static_cast<int>(e.labels.cols());
   }
   EXPECT_GT(symmetric, 0);
+  // Every object stands on the frame's table: each has the plane's normal
+  // as its up, the same for all of a frame's objects.
+  std::map<std::string, Eigen::Vector3f> up_of_frame;
+  for (const SegmentExample& e : data.examples) {
+    ASSERT_TRUE(e.up_in_camera) << e.frame << " " << e.instance_id;
+    const auto it = up_of_frame.emplace(e.frame, *e.up_in_camera).first;
+    EXPECT_GT(it->second.dot(*e.up_in_camera), std::cos(2.0 * std::numbers::pi / 180)) << e.frame;
+  }
   // The imperfect masks let background in: some dust, far from all of it.
   EXPECT_GT(dust, 0);
   EXPECT_LT(dust, points / 3);

@@ -26,6 +26,7 @@ SegmentExamples TwoExamples() {
     e.category = i == 0 ? Category::kMug : Category::kCan;
     e.symmetric = i == 1;
     e.points_in_camera = Eigen::Matrix3Xf::Random(3, 5 + i);
+    if (i == 0) e.up_in_camera = Eigen::Vector3f(0.0f, -0.6f, -0.8f);
     e.labels.resize(3, 5 + i);
     for (int k = 0; k < 3; ++k) {
       for (int p = 0; p < 5 + i; ++p) e.labels(k, p) = static_cast<int16_t>(p == 0 ? kDustLabel : (p + k) % 10);
@@ -54,6 +55,7 @@ TEST(SegmentExamples, RoundTripExactly) {
     EXPECT_EQ(back.examples[i].symmetric, data.examples[i].symmetric);
     EXPECT_EQ(back.examples[i].points_in_camera, data.examples[i].points_in_camera);
     EXPECT_EQ(back.examples[i].labels, data.examples[i].labels);
+    EXPECT_EQ(back.examples[i].up_in_camera, data.examples[i].up_in_camera);
   }
   fs::remove(path);
 }
@@ -81,6 +83,24 @@ TEST(SegmentExamples, LabelsOutOfRangeAreRefused) {
   const fs::path path = TempPath("range.bin");
   WriteSegmentExamples(path, data);
   EXPECT_THROW(ReadSegmentExamples(path), std::runtime_error);
+  fs::remove(path);
+}
+
+TEST(SegmentExamples, AnOlderFileOrAnUpThatIsNotAUnitVectorIsRefused) {
+  const fs::path path = TempPath("older.bin");
+  WriteSegmentExamples(path, TwoExamples());
+  {
+    std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(7);
+    file.put('1');  // GCSEG001
+  }
+  EXPECT_THAT([&] { ReadSegmentExamples(path); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("make it again with `gcasp segment examples`")));
+  SegmentExamples data = TwoExamples();
+  data.examples[0].up_in_camera = Eigen::Vector3f(0.0f, -1.0f, -1.0f);
+  WriteSegmentExamples(path, data);
+  EXPECT_THAT([&] { ReadSegmentExamples(path); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("example 0 has an up direction")));
   fs::remove(path);
 }
 

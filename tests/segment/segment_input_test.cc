@@ -67,8 +67,56 @@ TEST(CloudFrame, TheSameObjectAnywhereInTheImageGivesTheSameCloud) {
   }
 }
 
+TEST(CloudFrame, GravityAxesPutUpAlongMinusYAndLookHorizontally) {
+  const Eigen::Vector3d center(0.2, 0.1, 0.8);
+  // A camera pitched down by 40 degrees and rolled a little.
+  const Eigen::Vector3d up = (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(-0.7, Eigen::Vector3d::UnitX()) * -Eigen::Vector3d::UnitY());
+  const CloudFrame frame = ComputeCloudFrame(Ball(center, 2000, 5), CloudAxes::kGravity, 3.0 * up);
+  const Eigen::Matrix3d& axes = frame.cloud_from_camera;
+  EXPECT_NEAR((axes * axes.transpose() - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR(axes.determinant(), 1.0, 1e-12);
+  EXPECT_LT((axes.row(1).transpose() + up).norm(), 1e-12);
+  EXPECT_NEAR(axes.row(2).dot(up), 0.0, 1e-12);
+  // z is the ray's horizontal part.
+  const Eigen::Vector3d ray = frame.center_in_camera.normalized();
+  EXPECT_LT((axes.row(2).transpose() - (ray - ray.dot(up) * up).normalized()).norm(), 1e-12);
+  // Straight down the ray: still a frame, y down, z the image's up.
+  const Eigen::Vector3d below(0.0, 0.0, 1.0);
+  const CloudFrame top = ComputeCloudFrame(Ball(below, 500, 6), CloudAxes::kGravity, -Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(top.cloud_from_camera.determinant(), 1.0, 1e-12);
+  EXPECT_LT((top.cloud_from_camera.row(1).transpose() - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_LT((top.cloud_from_camera.row(2).transpose() + Eigen::Vector3d::UnitY()).norm(), 0.05);
+  EXPECT_THROW(ComputeCloudFrame(Ball(below, 10, 7), CloudAxes::kGravity, Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+}
+
+TEST(CloudFrame, GravityAxesGiveTheSameCloudHoweverTheCameraIsRolled) {
+  // An elongated object seen by a camera, then by the same camera rolled by
+  // 30 degrees about its axis (up turns with it): the gravity cloud stays,
+  // the view cloud turns.
+  Eigen::Matrix3Xd points = Ball(Eigen::Vector3d(0, 0, 0.9), 800, 8);
+  points.row(1) *= 2.0;  // twice as tall as wide
+  const Eigen::Vector3d up = -Eigen::Vector3d::UnitY();
+  const Eigen::Matrix3d roll = Eigen::AngleAxisd(0.5236, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3Xd rolled = roll * points;
+  const Eigen::Matrix3Xf a = ToCloudFrame(ComputeCloudFrame(points, CloudAxes::kGravity, up), points);
+  const Eigen::Matrix3Xf b = ToCloudFrame(ComputeCloudFrame(rolled, CloudAxes::kGravity, roll * up), rolled);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 0.03f);
+  const Eigen::Matrix3Xf c = ToCloudFrame(ComputeCloudFrame(points), points);
+  const Eigen::Matrix3Xf d = ToCloudFrame(ComputeCloudFrame(rolled), rolled);
+  EXPECT_GT((c - d).cwiseAbs().maxCoeff(), 0.3f);
+  // With the view axes nothing depends on up.
+  EXPECT_EQ(ToCloudFrame(ComputeCloudFrame(points, CloudAxes::kView, roll * up), points), c);
+}
+
 TEST(CloudFrame, RefusesAnEmptyCloud) {
   EXPECT_THROW(ComputeCloudFrame(Eigen::Matrix3Xd(3, 0)), std::invalid_argument);
+}
+
+TEST(CloudAxes, NamesRoundTripAndAnUnknownNameIsRefused) {
+  for (const CloudAxes axes : {CloudAxes::kView, CloudAxes::kGravity}) EXPECT_EQ(ParseCloudAxes(Name(axes)), axes);
+  EXPECT_THROW(ParseCloudAxes("camera"), std::invalid_argument);
 }
 
 TEST(SampleCloudIndices, DrawsDistinctPointsThenEachAgainAtMostOnceMore) {

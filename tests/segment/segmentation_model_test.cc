@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <Eigen/Geometry>
 #include <random>
 
 #include "gcasp/core/file_util.h"
@@ -164,6 +165,57 @@ TEST(SegmentTraining, LearnsOctantsAndDustInAFewHundredSteps) {
   EXPECT_GT(result.held_out.dust_precision, 0.9);
   EXPECT_GT(result.held_out.dust_recall, 0.9);
   EXPECT_EQ(result.shape_models_sha256.at(Category::kCan), "0123");
+  fs::remove_all(dir);
+}
+
+// Octant labels in the world (y down along gravity) seen by cameras rolled
+// by up to 90 degrees about their axis, each example with its up direction.
+SegmentExamples RolledOctantExamples(int count, uint64_t seed) {
+  SegmentExamples data = OctantExamples(count, seed);
+  std::mt19937_64 rng(seed + 100);
+  std::uniform_real_distribution<double> angle(-1.5708, 1.5708);
+  for (SegmentExample& e : data.examples) {
+    const Eigen::Matrix3f roll = Eigen::AngleAxisf(static_cast<float>(angle(rng)), Eigen::Vector3f::UnitZ()).matrix();
+    const Eigen::Vector3f center(0.0f, 0.0f, e.points_in_camera.row(2).mean());
+    e.points_in_camera = (roll * (e.points_in_camera.colwise() - center)).colwise() + center;
+    e.up_in_camera = roll * -Eigen::Vector3f::UnitY();
+  }
+  return data;
+}
+
+TEST(SegmentTraining, AGravityNetworkLearnsLabelsThatFollowUpWhereAViewNetworkCannot) {
+  const fs::path dir = TempDir("gravity");
+  SegmentTrainingOptions o = OctantTraining(dir);
+  WriteSegmentExamples(dir / "train.bin", RolledOctantExamples(320, 1));
+  WriteSegmentExamples(dir / "held_out.bin", RolledOctantExamples(40, 2));
+  o.architecture.axes = CloudAxes::kGravity;
+  o.checkpoint_path = dir / "gravity.ckpt";
+  const SegmentTrainingResult gravity = TrainSegmentationModel(o);
+  o.architecture.axes = CloudAxes::kView;
+  o.checkpoint_path = dir / "view.ckpt";
+  const SegmentTrainingResult view = TrainSegmentationModel(o);
+  EXPECT_GT(gravity.held_out.accuracy, 0.9);
+  EXPECT_LT(view.held_out.accuracy, gravity.held_out.accuracy - 0.2);
+  // The gravity network's axes are saved and loaded with it.
+  gravity.model.Save(dir / "model", {});
+  EXPECT_EQ(SegmentationModel::Load(dir / "model").architecture().axes, CloudAxes::kGravity);
+  fs::remove_all(dir);
+}
+
+TEST(SegmentationModel, AManifestWithoutAxesIsAViewNetwork) {
+  const fs::path dir = TempDir("axes");
+  SegmentationModel(SmallArchitecture(), 3).Save(dir, {});
+  std::string manifest = ReadTextFile(dir / "manifest.json");
+  const std::string axes = "\"axes\": \"view\",";
+  ASSERT_NE(manifest.find(axes), std::string::npos) << manifest;
+  manifest.erase(manifest.find(axes), axes.size());
+  WriteTextAtomically(dir / "manifest.json", manifest);
+  EXPECT_EQ(SegmentationModel::Load(dir).architecture().axes, CloudAxes::kView);
+  manifest = ReadTextFile(dir / "manifest.json");
+  manifest.replace(manifest.find("\"kind\""), 6, "\"axes\": \"sideways\", \"kind\"");
+  WriteTextAtomically(dir / "manifest.json", manifest);
+  EXPECT_THAT([&] { SegmentationModel::Load(dir); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("unknown cloud axes 'sideways'")));
   fs::remove_all(dir);
 }
 

@@ -317,6 +317,13 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       continue;
     }
     const size_t frame_index = out.frames.size();
+    RgbdFrame depth;
+    if (options.refine != RefineMode::kNone || options.find_support_planes) {
+      depth.name = name;
+      depth.intrinsics = data.frame.intrinsics;
+      depth.depth_m = data.frame.depth_m;
+      depth.instance_ids = ObservedInstanceIds(data, options.observe);  // the support plane's window
+    }
     EvalFrame eval;
     eval.name = name;
     for (const ObjectPose& gt : data.ground_truth) {
@@ -333,6 +340,9 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
 
         object.points =
             ObserveInstance(data, gt.instance_id, options.observe, ObservationSeed(options.seed, name, gt.instance_id));
+        if (options.find_support_planes) {
+          object.support_plane = FindSupportPlane(depth, gt.instance_id, options.support_plane).plane;
+        }
       } catch (const std::exception& e) {
         object.reason = e.what();
         out.problems.push_back(name + " instance " + std::to_string(gt.instance_id) + ": " + e.what());
@@ -341,14 +351,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     }
     out.frames.push_back(std::move(eval));
     out.frame_names.push_back(name);
-    if (options.refine != RefineMode::kNone) {
-      RgbdFrame depth;
-      depth.name = name;
-      depth.intrinsics = data.frame.intrinsics;
-      depth.depth_m = data.frame.depth_m;
-      depth.instance_ids = ObservedInstanceIds(data, options.observe);  // the support plane's window
-      out.depth_frames.push_back(std::move(depth));
-    }
+    if (options.refine != RefineMode::kNone) out.depth_frames.push_back(std::move(depth));
     progress.Advance(1, name);
   }
   oracle.Finish();

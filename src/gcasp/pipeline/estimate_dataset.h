@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,9 @@ struct DatasetEstimateOptions {
   // entries (empty: none). z* costs seconds per mesh; the estimate
   // milliseconds.
   std::filesystem::path oracle_cache;
+  // Find each object's support plane while reading (ObservedObject's
+  // support_plane), as the pipeline does, without keeping the depth.
+  bool find_support_planes = false;
   // Frames to process (0: all); >= 0.
   int max_frames = 0;
   // Chamfer distance of the estimated to the ground-truth shape (NOCS
@@ -150,6 +154,9 @@ struct ObservedObject {
   ObservedPoints points;
   int oracle_shape = -1;  // into oracle_shapes; < 0 with `reason`
   std::string reason;     // why it cannot be estimated
+  // With options.find_support_planes: the plane found around the object
+  // (empty where none was).
+  std::optional<SupportPlane> support_plane;
 };
 
 struct DatasetObservations {

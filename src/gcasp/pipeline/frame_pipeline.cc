@@ -131,8 +131,8 @@ std::string PipelineModels::WeightsKey() const {
 }
 
 LabelledPoints SegmentPoints(const SegmentationModel& network, Category category,
-                             const Eigen::Matrix3Xd& points_in_camera) {
-  const PointLabels labels = network.Segment(category, points_in_camera);
+                             const Eigen::Matrix3Xd& points_in_camera, const Eigen::Vector3d* up_in_camera) {
+  const PointLabels labels = network.Segment(category, points_in_camera, up_in_camera);
   LabelledPoints out;
   out.points_in_camera.resize(3, static_cast<Eigen::Index>(labels.labels.size()));
   for (size_t i = 0; i < labels.labels.size(); ++i) {
@@ -212,6 +212,15 @@ Eigen::Matrix3Xd OnObjectPoints(const LabelledPoints& labels) {
   return on_object.leftCols(n);
 }
 
+// Looks for the support plane of `out`'s instance once (the network's up
+// and the refinement's plane are the same).
+void FindObjectSupportPlane(const RgbdFrame& frame, const FramePipelineOptions& options, ObjectReconstruction& out) {
+  if (out.support_plane || !out.support_plane_reason.empty()) return;
+  SupportPlaneOrReason support = FindSupportPlane(frame, out.instance.instance_id, options.support_plane);
+  out.support_plane = support.plane;
+  out.support_plane_reason = std::move(support.reason);
+}
+
 // options.refine's refinement of `out.estimate` (decoded, for kJoint, after
 // the refinement of z).
 void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, const RgbdFrame* frame,
@@ -229,11 +238,7 @@ void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, c
     ShapeRefineOptions refine = options.shape_refine;
     refine.seed ^= object_seed;
     const auto start = std::chrono::steady_clock::now();
-    if (frame != nullptr && refine.support_weight > 0) {
-      SupportPlaneOrReason support = FindSupportPlane(*frame, out.instance.instance_id, options.support_plane);
-      out.support_plane = support.plane;
-      out.support_plane_reason = std::move(support.reason);
-    }
+    if (frame != nullptr && refine.support_weight > 0) FindObjectSupportPlane(*frame, options, out);
     const ShapeRefineResult refined =
         RefineShapeToDepth(cm.model, cm.prior, e.z, e.camera_from_object, OnObjectPoints(labels), frame,
                            out.support_plane ? &*out.support_plane : nullptr, refine);
@@ -266,7 +271,13 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
     LabelledPoints network_labels;
     if (!labels) {
       const auto start = std::chrono::steady_clock::now();
-      network_labels = SegmentPoints(models.Segmentation(), instance.category, points.points_in_camera);
+      const SegmentationModel& network = models.Segmentation();
+      // A gravity-frame network takes the support plane's normal as up.
+      if (frame != nullptr && network.architecture().axes == CloudAxes::kGravity) {
+        FindObjectSupportPlane(*frame, options, out);
+      }
+      network_labels = SegmentPoints(network, instance.category, points.points_in_camera,
+                                     out.support_plane ? &out.support_plane->normal_in_camera : nullptr);
       out.segment_ms = MillisecondsSince(start);
       labels = &network_labels;
     }

@@ -119,9 +119,10 @@ struct LabelledPoints {
   std::vector<float> confidences;
 };
 
-// The network's labels of the observed points (on its own draw of them).
+// The network's labels of the observed points (on its own draw of them);
+// `up_in_camera` as SegmentationModel::Segment takes it.
 LabelledPoints SegmentPoints(const SegmentationModel& network, Category category,
-                             const Eigen::Matrix3Xd& points_in_camera);
+                             const Eigen::Matrix3Xd& points_in_camera, const Eigen::Vector3d* up_in_camera = nullptr);
 
 // What the pipeline made of one instance.
 struct ObjectReconstruction {
@@ -163,7 +164,8 @@ struct FramePipelineOptions {
   RefineMode refine = RefineMode::kJoint;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;
-  // kJoint's support plane, looked for when shape_refine.support_weight > 0.
+  // kJoint's support plane, looked for when shape_refine.support_weight > 0
+  // (and for the up of a gravity-frame network).
   SupportPlaneOptions support_plane;
   // Seeds the points' draw (with the frame's name and the instance id).
   uint64_t seed = 0;

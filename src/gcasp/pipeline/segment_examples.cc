@@ -19,6 +19,7 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
   DatasetEstimateOptions dataset = options.dataset;
   dataset.measure_shape = false;  // no chamfer distances: only z* is needed
   dataset.refine = RefineMode::kNone;  // nothing is estimated: no depth frames kept
+  dataset.find_support_planes = true;   // the up direction of gravity-frame networks
   const DatasetObservations observations = ReadDatasetObservations(dataset);
   SegmentExampleResult result;
   result.problems = observations.problems;
@@ -53,6 +54,7 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
     e.category = gt.category;
     e.symmetric = IsSymmetricAboutY(gt.category, gt.handle_visible);
     e.points_in_camera = object.points.points_in_camera.cast<float>();
+    if (object.support_plane) e.up_in_camera = object.support_plane->normal_in_camera.normalized().cast<float>();
     e.labels.resize(options.yaw_steps, object.points.points_in_camera.cols());
     for (int k = 0; k < options.yaw_steps; ++k) {
       const double yaw = 2.0 * std::numbers::pi * k / options.yaw_steps;

@@ -1,5 +1,6 @@
 #include "gcasp/segment/segment_examples.h"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,7 +13,9 @@ namespace gcasp {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr char kMagic[8] = {'G', 'C', 'S', 'E', 'G', '0', '0', '1'};
+constexpr char kMagic[8] = {'G', 'C', 'S', 'E', 'G', '0', '0', '2'};
+// The version before up directions, refused with its reason.
+constexpr char kMagicWithoutUp[8] = {'G', 'C', 'S', 'E', 'G', '0', '0', '1'};
 
 template <typename T>
 void Put(FileSink& out, const T& value) {
@@ -81,6 +84,8 @@ void WriteSegmentExamples(const fs::path& path, const SegmentExamples& examples)
       Put(out, static_cast<uint32_t>(e.points_in_camera.cols()));
       out.Write(e.points_in_camera.data(), sizeof(float) * e.points_in_camera.size());
       out.Write(e.labels.data(), sizeof(int16_t) * e.labels.size());
+      Put(out, static_cast<uint8_t>(e.up_in_camera.has_value()));
+      if (e.up_in_camera) out.Write(e.up_in_camera->data(), sizeof(float) * 3);
     }
     out.Close();
   });
@@ -90,7 +95,10 @@ SegmentExamples ReadSegmentExamples(const fs::path& path) {
   Reader in(path);
   char magic[sizeof(kMagic)];
   in.Bytes(magic, sizeof(magic));
-  if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) in.Fail("no GCSEG001 header");
+  if (std::memcmp(magic, kMagicWithoutUp, sizeof(kMagic)) == 0) {
+    in.Fail("GCSEG001, made before examples had up directions; make it again with `gcasp segment examples`");
+  }
+  if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) in.Fail("no GCSEG002 header");
   SegmentExamples out;
   size_t count = 0;
   try {
@@ -125,6 +133,14 @@ SegmentExamples ReadSegmentExamples(const fs::path& path) {
     in.Bytes(e.labels.data(), sizeof(int16_t) * e.labels.size());
     if (e.labels.minCoeff() < kDustLabel || e.labels.maxCoeff() >= out.num_primitives) {
       in.Fail("example " + std::to_string(i) + " has labels out of range");
+    }
+    if (in.Get<uint8_t>() != 0) {
+      Eigen::Vector3f up;
+      in.Bytes(up.data(), sizeof(float) * 3);
+      if (!up.allFinite() || std::abs(up.norm() - 1.0f) > 1e-3f) {
+        in.Fail("example " + std::to_string(i) + " has an up direction that is not a unit vector");
+      }
+      e.up_in_camera = up;
     }
     out.examples.push_back(std::move(e));
   }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct SegmentExample {
   Eigen::Matrix3Xf points_in_camera;
   // yaw_steps x N labels (row k = set k), primitive index or kDustLabel.
   Eigen::Matrix<int16_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> labels;
+  // The normal of the support plane found around the object (camera frame,
+  // unit), as the pipeline finds it at inference; empty where none was.
+  std::optional<Eigen::Vector3f> up_in_camera;
 };
 
 struct SegmentExamples {
@@ -41,11 +45,13 @@ struct SegmentExamples {
   std::vector<SegmentExample> examples;
 };
 
-// Writes the examples (format "GCSEG001") atomically. Throws
+// Writes the examples (format "GCSEG002": GCSEG001 with each example's up
+// direction) atomically. Throws
 // std::runtime_error naming the file.
 void WriteSegmentExamples(const std::filesystem::path& path, const SegmentExamples& examples);
 // Reads them back. Throws std::runtime_error naming the file and the
-// problem (not such a file, truncated, labels out of range).
+// problem (not such a file, an older version, truncated, labels out of
+// range, an up direction that is not a unit vector).
 SegmentExamples ReadSegmentExamples(const std::filesystem::path& path);
 
 }  // namespace gcasp

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "gcasp/core/logging.h"
+
 namespace gcasp {
 namespace {
 
@@ -14,9 +16,59 @@ double Percentile(std::vector<double> values, double fraction) {
   return values[k];
 }
 
+// Rows x, y, z of the view axes for a cloud centred on `ray` (unit).
+Eigen::Matrix3d ViewAxes(const Eigen::Vector3d& ray) {
+  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(ray) * ray;
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(ray) * ray;
+  x.normalize();
+  Eigen::Matrix3d axes;
+  axes.row(0) = x.transpose();
+  axes.row(1) = ray.cross(x).transpose();
+  axes.row(2) = ray.transpose();
+  return axes;
+}
+
+// Rows x, y, z of the gravity axes: y = -up, z the ray's horizontal part.
+Eigen::Matrix3d GravityAxes(const Eigen::Vector3d& ray, const Eigen::Vector3d& up_in_camera) {
+  const double length = up_in_camera.norm();
+  if (!(length > 1e-12) || !up_in_camera.allFinite()) {
+    throw std::invalid_argument("ComputeCloudFrame: the up direction must be finite and non-zero");
+  }
+  const Eigen::Vector3d up = up_in_camera / length;
+  Eigen::Vector3d forward = ray - ray.dot(up) * up;
+  // Looking (nearly) straight down or up the ray has no horizontal part:
+  // the image's up direction points away from the camera then.
+  if (forward.norm() < 0.05) forward = -Eigen::Vector3d::UnitY() - (-Eigen::Vector3d::UnitY()).dot(up) * up;
+  if (forward.norm() < 1e-6) forward = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(up) * up;
+  forward.normalize();
+  Eigen::Matrix3d axes;
+  axes.row(1) = -up.transpose();
+  axes.row(2) = forward.transpose();
+  axes.row(0) = (-up).cross(forward).transpose();
+  return axes;
+}
+
 }  // namespace
 
-CloudFrame ComputeCloudFrame(const Eigen::Matrix3Xd& points_in_camera) {
+const char* Name(CloudAxes axes) {
+  switch (axes) {
+    case CloudAxes::kView:
+      return "view";
+    case CloudAxes::kGravity:
+      return "gravity";
+  }
+  LOG(FATAL) << "unknown CloudAxes " << static_cast<int>(axes);
+}
+
+CloudAxes ParseCloudAxes(const std::string& name) {
+  for (const CloudAxes axes : {CloudAxes::kView, CloudAxes::kGravity}) {
+    if (name == Name(axes)) return axes;
+  }
+  throw std::invalid_argument("unknown cloud axes '" + name + "' (view or gravity)");
+}
+
+CloudFrame ComputeCloudFrame(const Eigen::Matrix3Xd& points_in_camera, CloudAxes axes,
+                             const Eigen::Vector3d& up_in_camera) {
   const Eigen::Index n = points_in_camera.cols();
   if (n == 0) throw std::invalid_argument("ComputeCloudFrame: no points");
   CloudFrame frame;
@@ -27,13 +79,8 @@ CloudFrame ComputeCloudFrame(const Eigen::Matrix3Xd& points_in_camera) {
   }
   const double range = frame.center_in_camera.norm();
   if (!(range > 1e-9)) throw std::invalid_argument("ComputeCloudFrame: the cloud's centre is at the camera");
-  const Eigen::Vector3d z = frame.center_in_camera / range;
-  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(z) * z;
-  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(z) * z;
-  x.normalize();
-  frame.cloud_from_camera.row(0) = x.transpose();
-  frame.cloud_from_camera.row(1) = z.cross(x).transpose();
-  frame.cloud_from_camera.row(2) = z.transpose();
+  const Eigen::Vector3d ray = frame.center_in_camera / range;
+  frame.cloud_from_camera = axes == CloudAxes::kView ? ViewAxes(ray) : GravityAxes(ray, up_in_camera);
   for (Eigen::Index i = 0; i < n; ++i) {
     values[static_cast<size_t>(i)] = (points_in_camera.col(i) - frame.center_in_camera).norm();
   }

@@ -97,7 +97,8 @@ SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const S
     if (n == limit) break;
     if (!model.Serves(e.category)) continue;
     ++n;
-    const SegmentCounts c = CountExample(e, model.Segment(e.category, e.points_in_camera.cast<double>()));
+    const Eigen::Vector3d up = e.up_in_camera ? e.up_in_camera->cast<double>() : AssumedUpInCamera();
+    const SegmentCounts c = CountExample(e, model.Segment(e.category, e.points_in_camera.cast<double>(), &up));
     per_category[e.category].Add(c);
     all.Add(c);
     ++m.objects_per_category[e.category];
@@ -157,7 +158,8 @@ Batch MakeBatch(const SegmentExamples& data, const std::vector<int>& chosen, con
     const std::vector<int> index = SampleCloudIndices(static_cast<int>(e.points_in_camera.cols()), n, rng);
     Eigen::Matrix3Xd sampled(3, n);
     for (int p = 0; p < n; ++p) sampled.col(p) = e.points_in_camera.col(index[static_cast<size_t>(p)]).cast<double>();
-    CloudFrame frame = ComputeCloudFrame(sampled);
+    CloudFrame frame = ComputeCloudFrame(sampled, o.architecture.axes,
+                                         e.up_in_camera ? e.up_in_camera->cast<double>() : AssumedUpInCamera());
     for (int a = 0; a < 3; ++a) frame.center_in_camera(a) += o.center_shift * frame.scale * gauss(rng);
     frame.scale *= 1.0 + o.scale_jitter * uniform(rng);
     Eigen::Matrix3Xf cloud = ToCloudFrame(frame, sampled);
@@ -197,6 +199,7 @@ int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples, const s
                       {"augment", {o.center_shift, o.scale_jitter, o.point_jitter}},
                       {"seed", o.seed}};
   if (!initial_sha256.empty()) j["initial"] = initial_sha256;
+  if (a.axes != CloudAxes::kView) j["axes"] = Name(a.axes);  // keeps the keys of earlier runs
   if (!o.categories.empty()) {
     for (Category c : o.categories) j["categories"].push_back(Id(c));
   }

@@ -49,6 +49,8 @@ SegmentationManifest ReadSegmentationManifest(const fs::path& dir) {
     architecture.num_primitives = JsonInteger<int>(a, "num_primitives", "architecture");
     architecture.width = JsonInteger<int>(a, "width", "architecture");
     architecture.neighbours = JsonInteger<int>(a, "neighbours", "architecture");
+    // Networks saved before the field existed have view axes.
+    if (a.contains("axes")) architecture.axes = ParseCloudAxes(a.at("axes").get<std::string>());
     architecture.Check();
     // A plain file name: a path out of the folder could name anything, /dev/zero too (whose sha256 never ends).
     const std::string file = manifest.at("weights").at("file").get<std::string>();

@@ -129,7 +129,8 @@ bool SegmentationModel::Serves(Category category) const {
   return trained.empty() || std::find(trained.begin(), trained.end(), category) != trained.end();
 }
 
-PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd& points_in_camera) const {
+PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd& points_in_camera,
+                                       const Eigen::Vector3d* up_in_camera) const {
   if (points_in_camera.cols() == 0) throw std::invalid_argument("SegmentationModel::Segment: no points");
   if (!Serves(category)) {
     throw std::invalid_argument("SegmentationModel::Segment: the network was trained on " +
@@ -142,7 +143,8 @@ PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd
   result.source_index = SampleCloudIndices(static_cast<int>(points_in_camera.cols()), n, rng);
   Eigen::Matrix3Xd sampled(3, n);
   for (int i = 0; i < n; ++i) sampled.col(i) = points_in_camera.col(result.source_index[static_cast<size_t>(i)]);
-  const Eigen::Matrix3Xf cloud = ToCloudFrame(ComputeCloudFrame(sampled), sampled);
+  const Eigen::Matrix3Xf cloud = ToCloudFrame(
+      ComputeCloudFrame(sampled, impl_->architecture.axes, up_in_camera ? *up_in_camera : AssumedUpInCamera()), sampled);
 
   torch::InferenceMode inference;
   // The network on one libtorch thread: its probabilities, which weight the
@@ -174,7 +176,8 @@ nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
           {"num_points", a.num_points},
           {"num_primitives", a.num_primitives},
           {"width", a.width},
-          {"neighbours", a.neighbours}};
+          {"neighbours", a.neighbours},
+          {"axes", Name(a.axes)}};
 }
 
 }  // namespace

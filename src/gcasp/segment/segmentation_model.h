@@ -4,7 +4,8 @@
 // enters as a one-hot code. libtorch stays in this folder's .cc files.
 //
 // Input: `num_points` points drawn from the object's cloud (all of them
-// when it has fewer, some twice) in the cloud frame of segment_input.h.
+// when it has fewer, some twice) in the cloud frame of segment_input.h,
+// with the architecture's axes.
 // Output: N_c + 1 logits per point, the last one dust. Inference is
 // deterministic: the same points give the same labels (a fixed-seed draw,
 // batch norms frozen).
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "gcasp/core/category.h"
+#include "gcasp/segment/segment_input.h"
 
 namespace gcasp {
 
@@ -44,6 +46,9 @@ struct SegmentationArchitecture {
   int width = 32;
   // kEdgeConv: neighbours per point; in [2, 64].
   int neighbours = 16;
+  // The cloud frame's axes (segment_input.h); kGravity networks take the
+  // object's up direction with its points.
+  CloudAxes axes = CloudAxes::kView;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
@@ -102,12 +107,15 @@ class SegmentationModel {
   const SegmentationProvenance& provenance() const;
 
   // Labels `num_points` points drawn from the object's cloud (3xN camera
-  // frame, metres, N >= 1). Throws std::invalid_argument for an empty cloud
+  // frame, metres, N >= 1). A kGravity network turns the cloud so that
+  // `up_in_camera` (the support plane's normal; null: AssumedUpInCamera())
+  // is its -y; a kView network ignores it. Throws std::invalid_argument for an empty cloud
   // or a category the network was not trained on (provenance().categories).
   // Runs the network on one libtorch thread, so that the labels do not
   // depend on the process's thread count: it sets libtorch's (process-wide)
   // thread count for the call, so calls must not overlap in time.
-  PointLabels Segment(Category category, const Eigen::Matrix3Xd& points_in_camera) const;
+  PointLabels Segment(Category category, const Eigen::Matrix3Xd& points_in_camera,
+                      const Eigen::Vector3d* up_in_camera = nullptr) const;
   // Whether Segment labels this category (provenance().categories).
   bool Serves(Category category) const;
 
