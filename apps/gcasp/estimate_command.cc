@@ -51,6 +51,11 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   app.add_option("--max-points", o.observe.max_points_per_object, "Points per object (0: all)")->capture_default_str();
   app.add_flag("--exact-masks", flags->no_imperfect, "Use the exact masks instead of the imperfect ones");
   app.add_flag("--no-shape-metrics", flags->no_mesh, "Skip the per-object chamfer distances");
+  app.add_flag("--try-upright", o.starts.upright,
+               "Joint refinement: also start from the estimate set upright on its support plane");
+  app.add_flag("--try-half-turn", o.starts.half_turn,
+               "Joint refinement: also start from the estimate turned by 180 degrees about its up axis "
+               "(camera, laptop, mug)");
   app.add_option("--seed", o.seed, "Seed")->capture_default_str();
   const FlagNames names = {{"DatasetEstimateOptions.max_frames", "--max-frames"},
                            {"DatasetEstimateOptions.data_dir", "--data"},

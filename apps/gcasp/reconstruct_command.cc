@@ -118,6 +118,11 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
                  "Refine each estimate against the depth: none, pose (the mesh's pose) or joint (shape z and pose)")
       ->check(CLI::IsMember({"none", "pose", "joint"}))
       ->capture_default_str();
+  app.add_flag("--try-upright", o.pipeline.starts.upright,
+               "Joint refinement: also start from the estimate set upright on its support plane");
+  app.add_flag("--try-half-turn", o.pipeline.starts.half_turn,
+               "Joint refinement: also start from the estimate turned by 180 degrees about its up axis "
+               "(camera, laptop, mug)");
   app.add_option("--mesh-resolution", o.pipeline.estimate.mesh.resolution, "Grid points per side of g_f's mesh")
       ->check(CLI::Range(LatentMeshOptions::kMinResolution, LatentMeshOptions::kMaxResolution))
       ->capture_default_str();

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <Eigen/Geometry>
 #include <filesystem>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
@@ -175,6 +177,40 @@ TEST(ReconstructFrameObjects, AGravityNetworkTakesEachObjectsSupportPlaneAsUp) {
     // the view axes) none.
     EXPECT_TRUE(!gravity.objects[i].estimate || gravity.objects[i].estimate->z != view.objects[i].estimate->z);
   }
+}
+
+TEST(PoseStarts, SetTheEstimateUprightAndTurnItAboutItsUp) {
+  // An estimate tilted by 20 degrees about the camera's x off a table whose
+  // normal is the camera's -y.
+  SupportPlane plane;
+  plane.normal_in_camera = -Eigen::Vector3d::UnitY();
+  plane.offset_m = 0.5;
+  const Eigen::Quaterniond upright_rotation(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
+  const Sim3d estimate(0.2, Eigen::Quaterniond(Eigen::AngleAxisd(0.349, Eigen::Vector3d::UnitX())) * upright_rotation,
+                       Eigen::Vector3d(0.1, 0.0, 0.8));
+  PoseStartOptions options;
+  EXPECT_EQ(PoseStarts(estimate, Category::kMug, &plane, options).size(), 1u) << "none asked for";
+  options.upright = options.half_turn = true;
+  const auto starts = PoseStarts(estimate, Category::kMug, &plane, options);
+  ASSERT_EQ(starts.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(starts[i].first, i);
+    EXPECT_EQ(starts[i].second.scale, estimate.scale);
+    EXPECT_EQ(starts[i].second.translation, estimate.translation);
+  }
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitY(), x = Eigen::Vector3d::UnitX();
+  EXPECT_LT((starts[2].second.rotation * y - plane.normal_in_camera).norm(), 1e-9);
+  EXPECT_LT((starts[3].second.rotation * y - plane.normal_in_camera).norm(), 1e-9);
+  EXPECT_LT((starts[1].second.rotation * y - estimate.rotation * y).norm(), 1e-9);
+  EXPECT_LT((starts[1].second.rotation * x + estimate.rotation * x).norm(), 1e-9);
+  // A bowl has no front to turn; without a plane or beyond max_tilt_deg
+  // there is no upright start.
+  EXPECT_EQ(PoseStarts(estimate, Category::kBowl, &plane, options).size(), 2u);
+  EXPECT_EQ(PoseStarts(estimate, Category::kBowl, nullptr, options).size(), 1u);
+  options.max_tilt_deg = 15.0;
+  EXPECT_EQ(PoseStarts(estimate, Category::kBowl, &plane, options).size(), 1u);
+  options.min_tilt_deg = 20.0;
+  EXPECT_THROW(options.Check(), std::invalid_argument);
 }
 
 TEST(PipelineModels, RefusesANetworkMadeForOtherShapeModels) {

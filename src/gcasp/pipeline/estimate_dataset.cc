@@ -30,6 +30,7 @@ void DatasetEstimateOptions::Check() const {
   if (data_dir.empty()) throw std::invalid_argument("DatasetEstimateOptions.data_dir is empty");
   oracle.Check();
   estimate.Check();
+  starts.Check();
   oracle_fit.Check();
   observe.Check();
   depth_refine.Check();
@@ -377,6 +378,7 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
   pipeline.refine = options.refine;
   pipeline.depth_refine = options.depth_refine;
   pipeline.shape_refine = options.shape_refine;
+  pipeline.starts = options.starts;
   pipeline.support_plane = options.support_plane;
   if (options.refine != RefineMode::kNone && observations.depth_frames.size() != observations.frames.size()) {
     throw std::invalid_argument("EstimateObservations: a refinement needs observations read with one (their depth)");

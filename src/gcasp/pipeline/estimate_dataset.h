@@ -58,6 +58,7 @@ struct DatasetEstimateOptions {
   RefineMode refine = RefineMode::kJoint;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;
+  PoseStartOptions starts;
   SupportPlaneOptions support_plane;
   // z* of the oracle: fit to this many surface points of the mesh (150
   // steps of 2048 points: z* is only used to place the labels' spheres).

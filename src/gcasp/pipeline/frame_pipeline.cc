@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -162,12 +163,48 @@ RefineMode ParseRefineMode(const std::string& name) {
   throw std::invalid_argument("unknown refinement '" + name + "' (none, pose or joint)");
 }
 
+void PoseStartOptions::Check() const {
+  if (!(min_tilt_deg >= 0.0 && min_tilt_deg <= max_tilt_deg && max_tilt_deg <= 180.0)) {
+    throw std::invalid_argument("PoseStartOptions.min_tilt_deg and max_tilt_deg must have 0 <= min <= max <= 180");
+  }
+  if (!(cost_ratio > 0.0 && cost_ratio <= 1.0)) {
+    throw std::invalid_argument("PoseStartOptions.cost_ratio must be in (0, 1]");
+  }
+}
+
+std::vector<std::pair<int, Sim3d>> PoseStarts(const Sim3d& camera_from_object, Category category,
+                                              const SupportPlane* plane, const PoseStartOptions& options) {
+  std::vector<std::pair<int, Sim3d>> starts = {{0, camera_from_object}};
+  if (options.upright && plane != nullptr) {
+    const Eigen::Vector3d up = camera_from_object.rotation * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d normal = plane->normal_in_camera.normalized();
+    const double tilt_deg = std::acos(std::clamp(up.dot(normal), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    if (tilt_deg >= options.min_tilt_deg && tilt_deg <= options.max_tilt_deg) {
+      Sim3d upright = camera_from_object;
+      upright.rotation = (Eigen::Quaterniond::FromTwoVectors(up, normal) * camera_from_object.rotation).normalized();
+      starts.emplace_back(2, upright);
+    }
+  }
+  if (options.half_turn && Info(category).symmetry != Symmetry::kContinuousY) {
+    const Eigen::Quaterniond half(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()));
+    const size_t n = starts.size();
+    for (size_t i = 0; i < n; ++i) {
+      Sim3d turned = starts[i].second;
+      turned.rotation = (turned.rotation * half).normalized();
+      starts.emplace_back(starts[i].first + 1, turned);
+    }
+  }
+  std::sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return starts;
+}
+
 void FramePipelineOptions::Check() const {
   observe.Check();
   estimate.Check();
   depth_refine.Check();
   shape_refine.Check();
   support_plane.Check();
+  starts.Check();
   if (min_points < 1) throw std::invalid_argument("FramePipelineOptions.min_points must be >= 1");
   if (refine == RefineMode::kPose && !estimate.decode_mesh) {
     throw std::invalid_argument("FramePipelineOptions.refine needs estimate.decode_mesh (it refines the mesh's pose)");
@@ -238,13 +275,24 @@ void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, c
     ShapeRefineOptions refine = options.shape_refine;
     refine.seed ^= object_seed;
     const auto start = std::chrono::steady_clock::now();
-    if (frame != nullptr && refine.support_weight > 0) FindObjectSupportPlane(*frame, options, out);
-    const ShapeRefineResult refined =
-        RefineShapeToDepth(cm.model, cm.prior, e.z, e.camera_from_object, OnObjectPoints(labels), frame,
-                           out.support_plane ? &*out.support_plane : nullptr, refine);
-    e.z = refined.z;
-    e.camera_from_object = refined.camera_from_object;
-    out.refine = refined.summary;
+    if (frame != nullptr && (refine.support_weight > 0 || options.starts.upright)) {
+      FindObjectSupportPlane(*frame, options, out);
+    }
+    const SupportPlane* plane = out.support_plane ? &*out.support_plane : nullptr;
+    const Eigen::Matrix3Xd on_object = OnObjectPoints(labels);
+    std::optional<ShapeRefineResult> best;
+    for (const auto& [index, camera_from_object] :
+         PoseStarts(e.camera_from_object, out.instance.category, plane, options.starts)) {
+      ShapeRefineResult refined =
+          RefineShapeToDepth(cm.model, cm.prior, e.z, camera_from_object, on_object, frame, plane, refine);
+      refined.summary.hypothesis = index;
+      const double bar = !best ? INFINITY
+                               : best->summary.final_cost * (best->summary.hypothesis == 0 ? options.starts.cost_ratio : 1.0);
+      if (refined.summary.final_cost < bar) best = std::move(refined);
+    }
+    e.z = best->z;
+    e.camera_from_object = best->camera_from_object;
+    out.refine = best->summary;
     out.refine->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     DecodeEstimateShape(cm.decoder, options.estimate.decode_mesh ? &cm.model : nullptr, options.estimate.mesh, e);
     out.mesh_ms = 1e3 * e.summary.mesh_seconds;

@@ -152,6 +152,33 @@ const char* Name(RefineMode mode);
 // "none", "pose" or "joint"; throws std::invalid_argument naming the valid ones.
 RefineMode ParseRefineMode(const std::string& name);
 
+// Starting poses of the joint refinement besides the estimate's. Each is
+// refined as the estimate is, and the one of lowest refined cost is kept: a
+// start replaces the estimate's only below cost_ratio of its cost. The
+// refinement summary's `hypothesis` names the kept start: 0 the estimate,
+// 1 its half turn, 2 the upright one, 3 the upright one's half turn.
+struct PoseStartOptions {
+  // The estimate set upright on its support plane (its y axis turned onto
+  // the plane's normal by the smallest rotation), when the two are between
+  // min_tilt_deg and max_tilt_deg apart; needs a plane.
+  bool upright = false;
+  double min_tilt_deg = 5.0;
+  double max_tilt_deg = 60.0;
+  // The estimate (and the upright start) turned by 180 degrees about its y
+  // axis, for the categories without a symmetry axis about y.
+  bool half_turn = false;
+  // In (0, 1].
+  double cost_ratio = 0.9;
+
+  // Throws std::invalid_argument naming the field.
+  void Check() const;
+};
+
+// The starts of `estimate` (the estimate's first) and the index each has
+// in PoseStartOptions' numbering.
+std::vector<std::pair<int, Sim3d>> PoseStarts(const Sim3d& camera_from_object, Category category,
+                                              const SupportPlane* plane, const PoseStartOptions& options);
+
 struct FramePipelineOptions {
   ObserveOptions observe;
   ObjectEstimateOptions estimate;
@@ -164,8 +191,10 @@ struct FramePipelineOptions {
   RefineMode refine = RefineMode::kJoint;
   DepthRefineOptions depth_refine;
   ShapeRefineOptions shape_refine;
+  // kJoint: the starting poses besides the estimate's.
+  PoseStartOptions starts;
   // kJoint's support plane, looked for when shape_refine.support_weight > 0
-  // (and for the up of a gravity-frame network).
+  // or the starts need it (and for the up of a gravity-frame network).
   SupportPlaneOptions support_plane;
   // Seeds the points' draw (with the frame's name and the instance id).
   uint64_t seed = 0;

@@ -313,6 +313,10 @@ nlohmann::json RefineSettings(const FramePipelineOptions& o) {
       settings.push_back({r.support_weight, p.window_scale, p.mask_clearance_px, p.stride_px, p.min_points,
                           p.inlier_distance_m, p.max_iterations, p.min_inlier_share, p.max_share_behind});
     }
+    const PoseStartOptions& s = o.starts;
+    if (s.upright || s.half_turn) {
+      settings.push_back({"starts", s.upright, s.min_tilt_deg, s.max_tilt_deg, s.half_turn, s.cost_ratio});
+    }
   }
   return settings;
 }
