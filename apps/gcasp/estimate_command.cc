@@ -53,6 +53,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   app.add_flag("--no-shape-metrics", flags->no_mesh, "Skip the per-object chamfer distances");
   app.add_flag("--try-upright", o.starts.upright,
                "Joint refinement: also start from the estimate set upright on its support plane");
+  app.add_flag("--try-lying", o.starts.lying, "Joint refinement: also start from the estimate laid on its side");
   app.add_flag("--try-half-turn", o.starts.half_turn,
                "Joint refinement: also start from the estimate turned by 180 degrees about its up axis "
                "(camera, laptop, mug)");

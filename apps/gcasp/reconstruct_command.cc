@@ -120,6 +120,8 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
       ->capture_default_str();
   app.add_flag("--try-upright", o.pipeline.starts.upright,
                "Joint refinement: also start from the estimate set upright on its support plane");
+  app.add_flag("--try-lying", o.pipeline.starts.lying,
+               "Joint refinement: also start from the estimate laid on its side");
   app.add_flag("--try-half-turn", o.pipeline.starts.half_turn,
                "Joint refinement: also start from the estimate turned by 180 degrees about its up axis "
                "(camera, laptop, mug)");

@@ -155,15 +155,18 @@ TEST(ReconstructFrameObjects, AGravityNetworkTakesEachObjectsSupportPlaneAsUp) {
   const fs::path dir = testing::MakeTempDir("frame_pipeline_gravity");
   testing::WriteSmallSceneDataset(dir / "data", {.frames = 1, .seed = 11});
   const FrameData data = OpenDataset(dir / "data")->ReadFrame(0);
-  // The bundled network's weights read as a gravity network's (the same
-  // tensors): its input is the cloud turned by the plane's normal.
-  fs::copy(kSegmentation, dir / "gravity", fs::copy_options::recursive);
-  nlohmann::json manifest = nlohmann::json::parse(ReadTextFile(dir / "gravity/manifest.json"));
-  manifest["architecture"]["axes"] = "gravity";
-  WriteTextAtomically(dir / "gravity/manifest.json", manifest.dump(1));
+  // The bundled network's weights read as a view and as a gravity
+  // network's (the same tensors): the second's input is the cloud turned by
+  // the plane's normal.
+  for (const std::string axes : {"view", "gravity"}) {
+    fs::copy(kSegmentation, dir / axes, fs::copy_options::recursive);
+    nlohmann::json manifest = nlohmann::json::parse(ReadTextFile(dir / axes / "manifest.json"));
+    manifest["architecture"]["axes"] = axes;
+    WriteTextAtomically(dir / axes / "manifest.json", manifest.dump(1));
+  }
   FramePipelineOptions options;
   options.refine = RefineMode::kNone;
-  PipelineModels view_models(kShapeModels, kSegmentation), gravity_models(kShapeModels, dir / "gravity");
+  PipelineModels view_models(kShapeModels, dir / "view"), gravity_models(kShapeModels, dir / "gravity");
   const FrameReconstruction view = ReconstructFrameObjects(data, view_models, options);
   const FrameReconstruction gravity = ReconstructFrameObjects(data, gravity_models, options);
   ASSERT_EQ(gravity.objects.size(), view.objects.size());
@@ -207,6 +210,20 @@ TEST(PoseStarts, SetTheEstimateUprightAndTurnItAboutItsUp) {
   // there is no upright start.
   EXPECT_EQ(PoseStarts(estimate, Category::kBowl, &plane, options).size(), 2u);
   EXPECT_EQ(PoseStarts(estimate, Category::kBowl, nullptr, options).size(), 1u);
+  // Laid on its side: the estimate turned by 90 degrees about its x and z,
+  // its y then normal to the estimate's; with the half turns, eight more
+  // starts for a mug.
+  options.upright = false;
+  options.lying = true;
+  const auto lying = PoseStarts(estimate, Category::kBowl, &plane, options);
+  ASSERT_EQ(lying.size(), 5u);
+  for (size_t i = 1; i < lying.size(); ++i) {
+    EXPECT_EQ(lying[i].first, static_cast<int>(2 + 2 * i));
+    EXPECT_NEAR((lying[i].second.rotation * y).dot(estimate.rotation * y), 0.0, 1e-9);
+  }
+  EXPECT_EQ(PoseStarts(estimate, Category::kMug, &plane, options).size(), 10u);
+  options.lying = false;
+  options.upright = true;
   options.max_tilt_deg = 15.0;
   EXPECT_EQ(PoseStarts(estimate, Category::kBowl, &plane, options).size(), 1u);
   options.min_tilt_deg = 20.0;

@@ -185,6 +185,21 @@ std::vector<std::pair<int, Sim3d>> PoseStarts(const Sim3d& camera_from_object, C
       starts.emplace_back(2, upright);
     }
   }
+  if (options.lying && plane != nullptr) {
+    const Eigen::Vector3d up = camera_from_object.rotation * Eigen::Vector3d::UnitY();
+    const double tilt_deg =
+        std::acos(std::clamp(up.dot(plane->normal_in_camera.normalized()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    if (tilt_deg <= options.max_tilt_deg) {
+      const Eigen::Vector3d axes[4] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
+                                       -Eigen::Vector3d::UnitZ()};
+      for (int k = 0; k < 4; ++k) {
+        Sim3d lying = camera_from_object;
+        lying.rotation = (camera_from_object.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, axes[k])))
+                             .normalized();
+        starts.emplace_back(4 + 2 * k, lying);
+      }
+    }
+  }
   if (options.half_turn && Info(category).symmetry != Symmetry::kContinuousY) {
     const Eigen::Quaterniond half(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()));
     const size_t n = starts.size();
@@ -275,7 +290,7 @@ void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, c
     ShapeRefineOptions refine = options.shape_refine;
     refine.seed ^= object_seed;
     const auto start = std::chrono::steady_clock::now();
-    if (frame != nullptr && (refine.support_weight > 0 || options.starts.upright)) {
+    if (frame != nullptr && (refine.support_weight > 0 || options.starts.upright || options.starts.lying)) {
       FindObjectSupportPlane(*frame, options, out);
     }
     const SupportPlane* plane = out.support_plane ? &*out.support_plane : nullptr;

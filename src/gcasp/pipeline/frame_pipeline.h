@@ -156,7 +156,8 @@ RefineMode ParseRefineMode(const std::string& name);
 // refined as the estimate is, and the one of lowest refined cost is kept: a
 // start replaces the estimate's only below cost_ratio of its cost. The
 // refinement summary's `hypothesis` names the kept start: 0 the estimate,
-// 1 its half turn, 2 the upright one, 3 the upright one's half turn.
+// 2 the upright one, 4, 6, 8, 10 the lying ones (+x, -x, +z, -z), each odd
+// number the half turn of the even one before it.
 struct PoseStartOptions {
   // The estimate set upright on its support plane (its y axis turned onto
   // the plane's normal by the smallest rotation), when the two are between
@@ -164,8 +165,12 @@ struct PoseStartOptions {
   bool upright = false;
   double min_tilt_deg = 5.0;
   double max_tilt_deg = 60.0;
-  // The estimate (and the upright start) turned by 180 degrees about its y
-  // axis, for the categories without a symmetry axis about y.
+  // The estimate laid on its side: turned by +-90 degrees about its x and
+  // its z axes, when its y is within max_tilt_deg of the plane's normal;
+  // needs a plane.
+  bool lying = false;
+  // The estimate (and the upright and lying starts) turned by 180 degrees
+  // about its y axis, for the categories without a symmetry axis about y.
   bool half_turn = false;
   // In (0, 1].
   double cost_ratio = 0.9;

@@ -314,8 +314,8 @@ nlohmann::json RefineSettings(const FramePipelineOptions& o) {
                           p.inlier_distance_m, p.max_iterations, p.min_inlier_share, p.max_share_behind});
     }
     const PoseStartOptions& s = o.starts;
-    if (s.upright || s.half_turn) {
-      settings.push_back({"starts", s.upright, s.min_tilt_deg, s.max_tilt_deg, s.half_turn, s.cost_ratio});
+    if (s.upright || s.lying || s.half_turn) {
+      settings.push_back({"starts", s.upright, s.min_tilt_deg, s.max_tilt_deg, s.lying, s.half_turn, s.cost_ratio});
     }
   }
   return settings;
