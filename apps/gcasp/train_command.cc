@@ -135,6 +135,9 @@ void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
   segment.add_option("--axes", flags.axes,
                      "Cloud axes: view (along the camera ray) or gravity (up from each object's support plane)")
       ->capture_default_str();
+  segment.add_option("--assumed-up-share", o.assumed_up_share,
+                     "Gravity axes: share of examples trained with the camera's up instead of their plane's")
+      ->capture_default_str();
   segment.add_option("--points", o.architecture.num_points, "Points per object")->capture_default_str();
   segment.add_option("--neighbours", o.architecture.neighbours, "edgeconv: neighbours per point")
       ->capture_default_str();

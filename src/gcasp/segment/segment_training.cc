@@ -38,6 +38,9 @@ void SegmentTrainingOptions::Check() const {
   if (!(scale_jitter >= 0 && scale_jitter < 1))
     throw std::invalid_argument("SegmentTrainingOptions.scale_jitter must be in [0, 1)");
   if (!(point_jitter >= 0)) throw std::invalid_argument("SegmentTrainingOptions.point_jitter must be >= 0");
+  if (!(assumed_up_share >= 0 && assumed_up_share <= 1)) {
+    throw std::invalid_argument("SegmentTrainingOptions.assumed_up_share must be in [0, 1]");
+  }
   if (!(checkpoint_minutes > 0)) throw std::invalid_argument("SegmentTrainingOptions.checkpoint_minutes must be > 0");
   std::vector<Category> sorted = categories;
   std::sort(sorted.begin(), sorted.end());
@@ -158,8 +161,11 @@ Batch MakeBatch(const SegmentExamples& data, const std::vector<int>& chosen, con
     const std::vector<int> index = SampleCloudIndices(static_cast<int>(e.points_in_camera.cols()), n, rng);
     Eigen::Matrix3Xd sampled(3, n);
     for (int p = 0; p < n; ++p) sampled.col(p) = e.points_in_camera.col(index[static_cast<size_t>(p)]).cast<double>();
-    CloudFrame frame = ComputeCloudFrame(sampled, o.architecture.axes,
-                                         e.up_in_camera ? e.up_in_camera->cast<double>() : AssumedUpInCamera());
+    // View runs draw nothing here, so their draws stay as they were.
+    const bool assume_up = o.architecture.axes == CloudAxes::kGravity && o.assumed_up_share > 0 &&
+                           std::uniform_real_distribution<double>(0.0, 1.0)(rng) < o.assumed_up_share;
+    const Eigen::Vector3d up = e.up_in_camera && !assume_up ? e.up_in_camera->cast<double>() : AssumedUpInCamera();
+    CloudFrame frame = ComputeCloudFrame(sampled, o.architecture.axes, up);
     for (int a = 0; a < 3; ++a) frame.center_in_camera(a) += o.center_shift * frame.scale * gauss(rng);
     frame.scale *= 1.0 + o.scale_jitter * uniform(rng);
     Eigen::Matrix3Xf cloud = ToCloudFrame(frame, sampled);
@@ -199,7 +205,7 @@ int64_t OptionsKey(const SegmentTrainingOptions& o, size_t num_examples, const s
                       {"augment", {o.center_shift, o.scale_jitter, o.point_jitter}},
                       {"seed", o.seed}};
   if (!initial_sha256.empty()) j["initial"] = initial_sha256;
-  if (a.axes != CloudAxes::kView) j["axes"] = Name(a.axes);  // keeps the keys of earlier runs
+  if (a.axes != CloudAxes::kView) j["axes"] = {Name(a.axes), o.assumed_up_share};  // keeps the keys of view runs
   if (!o.categories.empty()) {
     for (Category c : o.categories) j["categories"].push_back(Id(c));
   }

@@ -49,6 +49,10 @@ struct SegmentTrainingOptions {
   double center_shift = 0.05;
   double scale_jitter = 0.1;
   double point_jitter = 0.01;
+  // Gravity axes: the share of examples given AssumedUpInCamera() instead
+  // of their plane's normal, as at inference where no plane is found (a
+  // network never trained so labels such objects at random); in [0, 1].
+  double assumed_up_share = 0.1;
   // The same seed and options give the same network (with the same thread
   // count), also when a run is interrupted and resumed.
   uint64_t seed = 0;
