@@ -124,6 +124,7 @@ int RunTrainSegment(const TrainSegmentFlags& flags) {
 void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
   SegmentTrainingOptions& o = flags.options;
   segment.add_option("--examples", o.examples_path, "Training examples (gcasp segment examples)")->required();
+  segment.add_option("--more-examples", o.more_examples_paths, "More examples files, appended to --examples'");
   segment.add_option("--held-out", o.held_out_path, "Held-out examples, measured after every epoch");
   segment.add_option("--init", o.initial_model, "Start from this network folder's weights (a warm restart)");
   segment.add_option("--held-out-max", o.held_out_max, "Held-out examples measured")->capture_default_str();

@@ -202,6 +202,24 @@ TEST(SegmentTraining, AGravityNetworkLearnsLabelsThatFollowUpWhereAViewNetworkCa
   fs::remove_all(dir);
 }
 
+TEST(SegmentTraining, MoreExamplesFilesAreAppendedWhenTheyMatch) {
+  const fs::path dir = TempDir("more");
+  SegmentTrainingOptions o = OctantTraining(dir);
+  WriteSegmentExamples(dir / "train.bin", OctantExamples(160, 1));
+  WriteSegmentExamples(dir / "more.bin", OctantExamples(160, 3));
+  o.more_examples_paths = {dir / "more.bin"};
+  o.epochs = 1;
+  EXPECT_EQ(TrainSegmentationModel(o).steps_done, 320 / 8);
+  SegmentExamples other = OctantExamples(16, 4);
+  other.shape_models_sha256 = {{Category::kCan, "4567"}};
+  WriteSegmentExamples(dir / "other.bin", other);
+  o.more_examples_paths = {dir / "other.bin"};
+  o.checkpoint_path = dir / "other.ckpt";
+  EXPECT_THAT([&] { TrainSegmentationModel(o); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr((dir / "other.bin").string() + ": its yaw steps")));
+  fs::remove_all(dir);
+}
+
 TEST(SegmentationModel, AManifestWithoutAxesIsAViewNetwork) {
   const fs::path dir = TempDir("axes");
   SegmentationModel(SmallArchitecture(), 3).Save(dir, {});

@@ -360,8 +360,20 @@ void CopyWeights(const PartSegmenter& from, PartSegmenter& to) {
   }
 }
 
-SegmentExamples ReadTrainingExamples(const fs::path& path, const std::vector<Category>& categories, int batch) {
+SegmentExamples ReadTrainingExamples(const fs::path& path, const std::vector<fs::path>& more,
+                                     const std::vector<Category>& categories, int batch) {
   SegmentExamples data = ReadSegmentExamples(path);
+  for (const fs::path& other : more) {
+    SegmentExamples next = ReadSegmentExamples(other);
+    if (next.yaw_steps != data.yaw_steps || next.num_primitives != data.num_primitives ||
+        next.shape_models_sha256 != data.shape_models_sha256) {
+      throw std::runtime_error(other.string() + ": its yaw steps, primitives or shape models are not those of " +
+                               path.string());
+    }
+    data.data_command += " && " + next.data_command;
+    data.examples.insert(data.examples.end(), std::make_move_iterator(next.examples.begin()),
+                         std::make_move_iterator(next.examples.end()));
+  }
   KeepCategories(categories, data);
   if (static_cast<int>(data.examples.size()) < batch) {
     throw std::runtime_error(path.string() + ": " + std::to_string(data.examples.size()) + " examples" +
@@ -380,7 +392,7 @@ SegmentTrainingResult TrainSegmentationModel(const SegmentTrainingOptions& optio
   if (!options.checkpoint_path.empty()) checkpoint_lock = LockTrainingCheckpoint(options.checkpoint_path);
   SegmentTrainingOptions o = options;
   std::sort(o.categories.begin(), o.categories.end());
-  const SegmentExamples data = ReadTrainingExamples(o.examples_path, o.categories, o.batch);
+  const SegmentExamples data = ReadTrainingExamples(o.examples_path, o.more_examples_paths, o.categories, o.batch);
   HeldOutExamples held_out(o.held_out_path, o.categories);
   o.architecture.num_primitives = data.num_primitives;
   // The thread count for the whole run (restored after): the same options

@@ -29,6 +29,9 @@ namespace gcasp {
 struct SegmentTrainingOptions {
   // Training examples (pipeline/segment_examples.h writes them).
   std::filesystem::path examples_path;
+  // More examples files, appended to examples_path's; each must have its
+  // yaw steps, primitives and shape models.
+  std::vector<std::filesystem::path> more_examples_paths;
   // Held-out examples, measured after every epoch; empty: none. Read at the
   // first epoch end at which the file exists, so that they may still be in
   // the making when training starts.
