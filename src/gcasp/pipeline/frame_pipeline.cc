@@ -175,10 +175,10 @@ void PoseStartOptions::Check() const {
 std::vector<std::pair<int, Sim3d>> PoseStarts(const Sim3d& camera_from_object, Category category,
                                               const SupportPlane* plane, const PoseStartOptions& options) {
   std::vector<std::pair<int, Sim3d>> starts = {{0, camera_from_object}};
+  const Eigen::Vector3d up = camera_from_object.rotation * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d normal = plane ? plane->normal_in_camera.normalized() : Eigen::Vector3d::Zero();
+  const double tilt_deg = std::acos(std::clamp(up.dot(normal), -1.0, 1.0)) * 180.0 / std::numbers::pi;
   if (options.upright && plane != nullptr) {
-    const Eigen::Vector3d up = camera_from_object.rotation * Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d normal = plane->normal_in_camera.normalized();
-    const double tilt_deg = std::acos(std::clamp(up.dot(normal), -1.0, 1.0)) * 180.0 / std::numbers::pi;
     if (tilt_deg >= options.min_tilt_deg && tilt_deg <= options.max_tilt_deg) {
       Sim3d upright = camera_from_object;
       upright.rotation = (Eigen::Quaterniond::FromTwoVectors(up, normal) * camera_from_object.rotation).normalized();
@@ -186,9 +186,6 @@ std::vector<std::pair<int, Sim3d>> PoseStarts(const Sim3d& camera_from_object, C
     }
   }
   if (options.lying && plane != nullptr) {
-    const Eigen::Vector3d up = camera_from_object.rotation * Eigen::Vector3d::UnitY();
-    const double tilt_deg =
-        std::acos(std::clamp(up.dot(plane->normal_in_camera.normalized()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
     if (tilt_deg <= options.max_tilt_deg) {
       const Eigen::Vector3d axes[4] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
                                        -Eigen::Vector3d::UnitZ()};
