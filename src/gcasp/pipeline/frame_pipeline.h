@@ -172,15 +172,16 @@ struct PoseStartOptions {
   // The estimate (and the upright and lying starts) turned by 180 degrees
   // about its y axis, for the categories without a symmetry axis about y.
   bool half_turn = false;
-  // In (0, 1].
+  // Another start replaces the estimate's only when its refined cost is
+  // below this share of the estimate's; in (0, 1].
   double cost_ratio = 0.9;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
 };
 
-// The starts of `estimate` (the estimate's first) and the index each has
-// in PoseStartOptions' numbering.
+// The starting poses made from the estimate `camera_from_object` (itself
+// first), each with its number in PoseStartOptions' numbering.
 std::vector<std::pair<int, Sim3d>> PoseStarts(const Sim3d& camera_from_object, Category category,
                                               const SupportPlane* plane, const PoseStartOptions& options);
 

@@ -62,7 +62,8 @@ struct DepthRefineOptions {
 };
 
 struct DepthRefineSummary {
-  // Of the kept hypothesis: 0 the estimate, k its turn by k * 90° about y.
+  // Of the kept hypothesis: 0 the estimate, k its turn by k * 90° about y
+  // (a caller that refines from starts of its own numbers them its way).
   int hypothesis = 0;
   int iterations = 0;
   // The estimate's cost as given, and the kept hypothesis' final cost

@@ -121,8 +121,9 @@ struct ShapeRefineOptions {
 struct ShapeRefineResult {
   LatentCode z;
   Sim3d camera_from_object;
-  // As the pose refinement's (hypothesis always 0; the costs include the
-  // prior; free-space violations are samples inside the shape).
+  // As the pose refinement's (hypothesis 0 here: a caller refining from
+  // several starts numbers them; the costs include the prior; free-space
+  // violations are samples inside the shape).
   DepthRefineSummary summary;
 };
 
