@@ -25,7 +25,8 @@ gcasp_add_fuzzer(eval_input DEPS gcasp::eval)
 gcasp_add_fuzzer(mesh DEPS gcasp::mesh)
 # The manifest readers without the rest of shape/ and segment/ (libtorch): their own source files.
 add_library(gcasp_fuzz_manifests STATIC ${PROJECT_SOURCE_DIR}/src/gcasp/shape/shape_manifest.cc
-                                        ${PROJECT_SOURCE_DIR}/src/gcasp/segment/segmentation_manifest.cc)
+                                        ${PROJECT_SOURCE_DIR}/src/gcasp/segment/segmentation_manifest.cc
+                                        ${PROJECT_SOURCE_DIR}/src/gcasp/segment/segment_input.cc)
 target_include_directories(gcasp_fuzz_manifests PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gcasp_fuzz_manifests PUBLIC gcasp::core PRIVATE nlohmann_json::nlohmann_json)
 gcasp_add_fuzzer(shape_manifest DEPS gcasp_fuzz_manifests)
