@@ -16,10 +16,13 @@ double Percentile(std::vector<double> values, double fraction) {
   return values[k];
 }
 
+// `v` less its part along the unit `normal`.
+Eigen::Vector3d NormalTo(const Eigen::Vector3d& v, const Eigen::Vector3d& normal) { return v - v.dot(normal) * normal; }
+
 // Rows x, y, z of the view axes for a cloud centred on `ray` (unit).
 Eigen::Matrix3d ViewAxes(const Eigen::Vector3d& ray) {
-  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(ray) * ray;
-  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(ray) * ray;
+  Eigen::Vector3d x = NormalTo(Eigen::Vector3d::UnitX(), ray);
+  if (x.norm() < 1e-6) x = NormalTo(Eigen::Vector3d::UnitY(), ray);
   x.normalize();
   Eigen::Matrix3d axes;
   axes.row(0) = x.transpose();
@@ -35,11 +38,11 @@ Eigen::Matrix3d GravityAxes(const Eigen::Vector3d& ray, const Eigen::Vector3d& u
     throw std::invalid_argument("ComputeCloudFrame: the up direction must be finite and non-zero");
   }
   const Eigen::Vector3d up = up_in_camera / length;
-  Eigen::Vector3d forward = ray - ray.dot(up) * up;
+  Eigen::Vector3d forward = NormalTo(ray, up);
   // Looking (nearly) straight down or up the ray has no horizontal part:
   // the image's up direction points away from the camera then.
-  if (forward.norm() < 0.05) forward = -Eigen::Vector3d::UnitY() - (-Eigen::Vector3d::UnitY()).dot(up) * up;
-  if (forward.norm() < 1e-6) forward = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(up) * up;
+  if (forward.norm() < 0.05) forward = NormalTo(-Eigen::Vector3d::UnitY(), up);
+  if (forward.norm() < 1e-6) forward = NormalTo(Eigen::Vector3d::UnitX(), up);
   forward.normalize();
   Eigen::Matrix3d axes;
   axes.row(1) = -up.transpose();

@@ -51,6 +51,11 @@ void SegmentTrainingOptions::Check() const {
 
 namespace {
 
+// The up an example was found with, or the camera's where it had no plane.
+Eigen::Vector3d ExampleUp(const SegmentExample& e) {
+  return e.up_in_camera ? e.up_in_camera->cast<double>() : AssumedUpInCamera();
+}
+
 // Counts of one category (or all): points right, points, dust true,
 // predicted and both.
 struct SegmentCounts {
@@ -100,7 +105,7 @@ SegmentationMetrics EvaluateSegmentation(const SegmentationModel& model, const S
     if (n == limit) break;
     if (!model.Serves(e.category)) continue;
     ++n;
-    const Eigen::Vector3d up = e.up_in_camera ? e.up_in_camera->cast<double>() : AssumedUpInCamera();
+    const Eigen::Vector3d up = ExampleUp(e);
     const SegmentCounts c = CountExample(e, model.Segment(e.category, e.points_in_camera.cast<double>(), &up));
     per_category[e.category].Add(c);
     all.Add(c);
@@ -164,7 +169,7 @@ Batch MakeBatch(const SegmentExamples& data, const std::vector<int>& chosen, con
     // View runs draw nothing here, so their draws stay as they were.
     const bool assume_up = o.architecture.axes == CloudAxes::kGravity && o.assumed_up_share > 0 &&
                            std::uniform_real_distribution<double>(0.0, 1.0)(rng) < o.assumed_up_share;
-    const Eigen::Vector3d up = e.up_in_camera && !assume_up ? e.up_in_camera->cast<double>() : AssumedUpInCamera();
+    const Eigen::Vector3d up = assume_up ? AssumedUpInCamera() : ExampleUp(e);
     CloudFrame frame = ComputeCloudFrame(sampled, o.architecture.axes, up);
     for (int a = 0; a < 3; ++a) frame.center_in_camera(a) += o.center_shift * frame.scale * gauss(rng);
     frame.scale *= 1.0 + o.scale_jitter * uniform(rng);
