@@ -2,7 +2,8 @@
 // bundled example, edited): frame names never write outside the output
 // folder, changed input is redone and vanished frames leave the report,
 // damaged results are named and redone, implausible objects are no answer
-// with the reason, and a stop request ends the run between frames.
+// with the reason, the settings key holds what a result depends on, and a
+// stop request ends the run between frames.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -168,6 +169,23 @@ TEST(ReconstructTrust, ImplausibleSizesAreNoAnswerWithTheReason) {
   // With the default ranges every object of the example is plausible.
   options.pipeline.plausible_size_m = FramePipelineOptions::DefaultPlausibleSizes();
   EXPECT_EQ(Reconstruct(*OpenDataset(data), options).num_estimated, 4);
+}
+
+// The support plane is looked for by a gravity-frame network and the pose
+// starts as well as by the refinement's contact: its options change the key
+// whatever the contact's weight, and a run that changes them redoes its frames.
+TEST(ReconstructTrust, TheSupportPlaneOptionsAreInTheSettingsKeyWithoutTheContact) {
+  PipelineModels models(DefaultShapeModelsRoot(), DefaultSegmentationModelDir());
+  for (RefineMode mode : {RefineMode::kNone, RefineMode::kJoint}) {
+    ReconstructOptions options = FastOptions("unused");
+    options.pipeline.refine = mode;
+    options.pipeline.shape_refine.support_weight = 0.0;
+    const std::string key = ReconstructSettingsKey(options, models);
+    options.pipeline.support_plane.inlier_distance_m *= 2.0;
+    EXPECT_NE(ReconstructSettingsKey(options, models), key) << Name(mode);
+    options.pipeline.support_plane.inlier_distance_m /= 2.0;
+    EXPECT_EQ(ReconstructSettingsKey(options, models), key) << Name(mode);
+  }
 }
 
 TEST(ReconstructTrust, AStopRequestEndsTheRunBetweenFrames) {

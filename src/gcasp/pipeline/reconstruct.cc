@@ -308,11 +308,7 @@ nlohmann::json RefineSettings(const FramePipelineOptions& o) {
                         r.refine_latent, r.refine_pose, r.latent_components, r.latent_prior_weight,
                         r.translation_prior_m, r.log_scale_prior, r.seed});
     if (r.free_space_ray_samples > 0) settings.push_back({r.free_space_ray_samples, r.free_space_ray_depth_m});
-    if (r.support_weight > 0) {
-      const SupportPlaneOptions& p = o.support_plane;
-      settings.push_back({r.support_weight, p.window_scale, p.mask_clearance_px, p.stride_px, p.min_points,
-                          p.inlier_distance_m, p.max_iterations, p.min_inlier_share, p.max_share_behind});
-    }
+    if (r.support_weight > 0) settings.push_back({r.support_weight});
     const PoseStartOptions& s = o.starts;
     if (s.upright || s.lying || s.half_turn) {
       settings.push_back({"starts", s.upright, s.min_tilt_deg, s.max_tilt_deg, s.lying, s.half_turn, s.cost_ratio});
@@ -361,6 +357,7 @@ InstanceSource ParseInstanceSource(const std::string& name) {
 
 std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
   const ObjectEstimateOptions& e = o.pipeline.estimate;
+  const SupportPlaneOptions& sp = o.pipeline.support_plane;
   nlohmann::json settings = {
       {"observe", {o.pipeline.observe.use_imperfect_masks, o.pipeline.observe.max_points_per_object}},
       {"min_points", o.pipeline.min_points},
@@ -377,6 +374,11 @@ std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineMo
       {"ransac", {e.ransac.max_iterations, e.inlier_threshold_relative, e.ransac.seed}},
       {"mesh", {e.decode_mesh, e.mesh.resolution, e.mesh.thin_offset_cells}},
       {"refine", RefineSettings(o.pipeline)},
+      // Always: the plane is looked for by the refinement's contact and
+      // starts and by a gravity-frame network, whatever the refinement.
+      {"support_plane",
+       {sp.window_scale, sp.mask_clearance_px, sp.stride_px, sp.min_points, sp.inlier_distance_m, sp.max_iterations,
+        sp.min_inlier_share, sp.max_share_behind}},
       {"render", {o.render.write_glb, o.render.write_ply, o.render.write_images, o.render.residual.range_m}},
       {"instances", InstanceSettings(o)},
       {"weights", models.WeightsKey()}};
