@@ -43,6 +43,14 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
       ->capture_default_str();
   scenes->add_option("--tilted", f->options.scene.tilted_probability, "Share of objects tilted 10-35 degrees")
       ->capture_default_str();
+  scenes->add_option("--frames-per-scene", f->options.frames_per_scene, "Frames per scene folder")
+      ->capture_default_str();
+  scenes->add_flag("--sequences", f->options.sequences,
+                   "Each scene folder one static scene seen from a camera moving along an arc (with "
+                   "camera_from_world per frame)");
+  scenes->add_option("--arc-step", f->options.scene.arc.step_deg,
+                     "With --sequences: the azimuth step between frames, degrees (each scene 0.5-1 times it)")
+      ->capture_default_str();
   scenes->add_flag("--no-sensor-noise", f->no_noise, "Noise-free, unquantised depth");
   scenes->add_flag("--clean-depth", f->options.write_clean_depth, "Also write <frame>_depth_clean.png (noise-free)");
   return [scenes, f]() {

@@ -1,6 +1,8 @@
 #include "gcasp/synth/scene_generator.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -84,6 +86,58 @@ TEST(SceneGenerator, DeterministicForTheSeed) {
   EXPECT_EQ(cv::countNonZero(a.frame.instance_ids != b.frame.instance_ids), 0);
   const SyntheticFrame c = GenerateSceneFrame(TestPool(), SceneOptions(), 5, 3, NocsCameraIntrinsics());
   EXPECT_GT(cv::norm(a.frame.depth_m, c.frame.depth_m, cv::NORM_INF), 0.0);
+}
+
+// A sequence's frames see one static scene: the same objects at the same
+// world poses, from cameras that move by about the arc's step per frame,
+// and the depth of every frame lies on the objects where the world says.
+TEST(SceneGenerator, SequenceFramesShareTheWorldAndMoveTheCamera) {
+  SceneOptions options = NoiseFree();
+  options.arc.step_deg = 10.0;
+  std::vector<SyntheticFrame> frames;
+  for (int k = 0; k < 4; ++k) frames.push_back(GenerateSequenceFrame(TestPool(), options, 9, 2, k, NocsRealIntrinsics()));
+  // The world poses of the objects a frame sees, by instance id.
+  auto world_poses = [](const SyntheticFrame& f) {
+    std::map<int, Sim3d> poses;
+    for (const ObjectPose& gt : f.ground_truth) {
+      poses[gt.instance_id] = f.camera_from_world.Inverse() * gt.camera_from_object;
+    }
+    return poses;
+  };
+  const std::map<int, Sim3d> first = world_poses(frames[0]);
+  ASSERT_FALSE(first.empty());
+  int compared = 0;
+  for (size_t k = 1; k < frames.size(); ++k) {
+    for (const auto& [id, pose] : world_poses(frames[k])) {
+      if (!first.count(id)) continue;
+      EXPECT_LT((pose.translation - first.at(id).translation).norm(), 1e-9) << id;
+      EXPECT_LT(pose.rotation.angularDistance(first.at(id).rotation), 1e-9) << id;
+      EXPECT_NEAR(pose.scale, first.at(id).scale, 1e-12) << id;
+      ++compared;
+    }
+    // Between consecutive cameras: a turn of 5-10 degrees of azimuth, the
+    // elevation's drift and the shake make 3-15 degrees.
+    const Sim3d step = frames[k].camera_from_world * frames[k - 1].camera_from_world.Inverse();
+    const double turn_deg = step.rotation.angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI;
+    EXPECT_GT(turn_deg, 3.0) << k;
+    EXPECT_LT(turn_deg, 15.0) << k;
+    // The same room: the table's top (y = 0 in the world) is where the
+    // frame's depth says, through its own camera.
+    const SyntheticFrame& f = frames[k];
+    const BackprojectedPoints points = BackprojectDepth(f.depth_clean_m, f.frame.intrinsics, f.frame.instance_ids == kNoInstance);
+    const Sim3d world_from_camera = f.camera_from_world.Inverse();
+    int on_table = 0;
+    for (Eigen::Index i = 0; i < points.points_in_camera.cols(); ++i) {
+      on_table += std::abs((world_from_camera * Eigen::Vector3d(points.points_in_camera.col(i))).y()) < 1e-3;
+    }
+    EXPECT_GT(on_table, 2000) << k;
+  }
+  EXPECT_GE(compared, 3);
+  // Deterministic per (seed, scene, frame); another scene is another room.
+  const SyntheticFrame again = GenerateSequenceFrame(TestPool(), options, 9, 2, 1, NocsRealIntrinsics());
+  EXPECT_EQ(cv::norm(again.frame.depth_m, frames[1].frame.depth_m, cv::NORM_INF), 0.0);
+  const SyntheticFrame other = GenerateSequenceFrame(TestPool(), options, 9, 3, 1, NocsRealIntrinsics());
+  EXPECT_GT(cv::norm(other.frame.depth_m, frames[1].frame.depth_m, cv::NORM_INF), 0.0);
 }
 
 // The smallest distance on the table between two category objects' centres, metres.

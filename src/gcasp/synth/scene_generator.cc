@@ -150,6 +150,14 @@ void MaskNoiseOptions::Check() const {
   if (box_probability < 0 || box_probability > 1) throw std::invalid_argument("MaskNoiseOptions.box_probability must be in [0, 1]");
 }
 
+void CameraArcOptions::Check() const {
+  if (!(step_deg > 0)) throw std::invalid_argument("CameraArcOptions.step_deg must be > 0");
+  if (!(elevation_step_deg >= 0)) throw std::invalid_argument("CameraArcOptions.elevation_step_deg must be >= 0");
+  if (!(distance_step_m >= 0)) throw std::invalid_argument("CameraArcOptions.distance_step_m must be >= 0");
+  if (!(roll_jitter_deg >= 0)) throw std::invalid_argument("CameraArcOptions.roll_jitter_deg must be >= 0");
+  if (!(target_jitter_m >= 0)) throw std::invalid_argument("CameraArcOptions.target_jitter_m must be >= 0");
+}
+
 void SceneOptions::Check() const {
   if (min_objects < 1) throw std::invalid_argument("SceneOptions.min_objects must be >= 1");
   if (max_objects < min_objects) throw std::invalid_argument("SceneOptions.max_objects must be >= min_objects");
@@ -165,6 +173,7 @@ void SceneOptions::Check() const {
   }
   sensor.Check();
   mask.Check();
+  arc.Check();
 }
 
 void SceneDatasetOptions::Check() const {
@@ -444,30 +453,77 @@ int CountVisibleObjects(const cv::Mat& ids, const std::vector<Placed>& placed) {
   return visible;
 }
 
-// Camera: look at the objects from a random direction, with a small roll;
-// retry (8 times at most) until some category object is visible. Sets
-// `camera_from_world`; returns its render.
-DepthImages PlaceCamera(const RayCaster& caster, const std::vector<Placed>& placed, const SceneOptions& options,
-                        const Intrinsics& intrinsics, const Eigen::Matrix3Xd& unit_rays, std::mt19937_64& rng,
-                        Sim3d& camera_from_world) {
+// Where a camera stands: at `distance` from `target`, `elevation` above
+// the table's plane and `azimuth` about its normal (radians), rolled about
+// its view axis by `roll`.
+struct CameraPose {
+  double distance, elevation, azimuth, roll;
+  Eigen::Vector3d target;
+
+  Sim3d CameraFromWorld() const {
+    const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::cos(elevation) * std::sin(azimuth),
+                                                                    std::sin(elevation),
+                                                                    std::cos(elevation) * std::cos(azimuth));
+    const Sim3d rolled(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())),
+                       Eigen::Vector3d::Zero());
+    return rolled * CameraLookAt(eye, target);
+  }
+};
+
+// The centre of the placed objects' origins.
+Eigen::Vector3d Centroid(const std::vector<Placed>& placed) {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const Placed& p : placed) centroid += p.world_from_object.translation;
-  centroid /= static_cast<double>(placed.size());
+  return centroid / static_cast<double>(placed.size());
+}
+
+// Camera: look at the objects from a random direction, with a small roll;
+// retry (8 times at most) until some category object is visible. Sets
+// `pose`; returns its render.
+DepthImages PlaceCamera(const RayCaster& caster, const std::vector<Placed>& placed, const SceneOptions& options,
+                        const Intrinsics& intrinsics, const Eigen::Matrix3Xd& unit_rays, std::mt19937_64& rng,
+                        CameraPose& pose) {
+  const Eigen::Vector3d centroid = Centroid(placed);
   DepthImages images;
   for (int attempt = 0; attempt < 8; ++attempt) {
-    const double distance = Uniform(rng, options.min_camera_distance_m, options.max_camera_distance_m);
-    const double elevation = Uniform(rng, options.min_elevation_deg, options.max_elevation_deg) * kDegrees;
-    const double azimuth = Uniform(rng, 0, 2 * M_PI);
-    const Eigen::Vector3d target = centroid + UniformVector(rng, {-0.05, 0.0, -0.05}, {0.05, 0.06, 0.05});
-    const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
-                                                                    std::cos(elevation) * std::cos(azimuth));
-    const Sim3d roll(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(Uniform(rng, -5, 5) * kDegrees, Eigen::Vector3d::UnitZ())),
-                     Eigen::Vector3d::Zero());
-    camera_from_world = roll * CameraLookAt(eye, target);
-    images = caster.Render(intrinsics, camera_from_world, unit_rays);
+    pose.distance = Uniform(rng, options.min_camera_distance_m, options.max_camera_distance_m);
+    pose.elevation = Uniform(rng, options.min_elevation_deg, options.max_elevation_deg) * kDegrees;
+    pose.azimuth = Uniform(rng, 0, 2 * M_PI);
+    pose.target = centroid + UniformVector(rng, {-0.05, 0.0, -0.05}, {0.05, 0.06, 0.05});
+    pose.roll = Uniform(rng, -5, 5) * kDegrees;
+    images = caster.Render(intrinsics, pose.CameraFromWorld(), unit_rays);
     if (CountVisibleObjects(images.ids, placed) > 0) break;
   }
   return images;
+}
+
+// A sequence's camera path: its first pose and the steps per frame.
+struct CameraArc {
+  CameraPose first;
+  double azimuth_step, elevation_step, distance_step;
+};
+
+CameraArc DrawArc(const CameraPose& first, const CameraArcOptions& arc, std::mt19937_64& rng) {
+  const double turn = Uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
+  const double azimuth_step = turn * Uniform(rng, 0.5, 1.0) * arc.step_deg * kDegrees;
+  const double elevation_step = Uniform(rng, -1, 1) * arc.elevation_step_deg * kDegrees;
+  const double distance_step = Uniform(rng, -1, 1) * arc.distance_step_m;
+  return {first, azimuth_step, elevation_step, distance_step};
+}
+
+// Frame `frame`'s pose on the arc, with the hand's shake drawn from `rng`.
+CameraPose ArcPose(const CameraArc& arc, const SceneOptions& options, int frame, std::mt19937_64& rng) {
+  CameraPose pose = arc.first;
+  pose.azimuth += frame * arc.azimuth_step;
+  pose.elevation = std::clamp(pose.elevation + frame * arc.elevation_step, options.min_elevation_deg * kDegrees,
+                              options.max_elevation_deg * kDegrees);
+  pose.distance = std::clamp(pose.distance + frame * arc.distance_step, options.min_camera_distance_m,
+                             options.max_camera_distance_m);
+  const CameraArcOptions& a = options.arc;
+  pose.roll += Uniform(rng, -a.roll_jitter_deg, a.roll_jitter_deg) * kDegrees;
+  pose.target += UniformVector(rng, Eigen::Vector3d::Constant(-a.target_jitter_m),
+                               Eigen::Vector3d::Constant(a.target_jitter_m));
+  return pose;
 }
 
 // The placed objects by instance id (null in the gaps), with their
@@ -490,7 +546,7 @@ ObjectsById IndexById(const std::vector<Placed>& placed) {
 
 // The light and the background's colours.
 struct Lighting {
-  Eigen::Vector3d light_in_camera;
+  Eigen::Vector3d light_in_world, light_in_camera;
   double ambient, exposure;
   Eigen::Vector3d table_color, floor_color, wall_color;
   double grain;  // the table texture's frequency
@@ -499,8 +555,8 @@ struct Lighting {
 Lighting DrawLighting(const Sim3d& camera_from_world, std::mt19937_64& rng) {
   Lighting l;
   const double light_z = Uniform(rng, -0.6, 0.6);  // z first (see Uniform)
-  const Eigen::Vector3d light_in_world = Eigen::Vector3d(Uniform(rng, -0.6, 0.6), 1.0, light_z).normalized();
-  l.light_in_camera = camera_from_world.RotationMatrix() * light_in_world;
+  l.light_in_world = Eigen::Vector3d(Uniform(rng, -0.6, 0.6), 1.0, light_z).normalized();
+  l.light_in_camera = camera_from_world.RotationMatrix() * l.light_in_world;
   l.ambient = Uniform(rng, 0.25, 0.45), l.exposure = Uniform(rng, 0.85, 1.15);
   l.table_color = UniformVector(rng, {0.35, 0.3, 0.25}, {0.85, 0.7, 0.6});
   l.floor_color = UniformVector(rng, {0.2, 0.2, 0.2}, {0.5, 0.45, 0.4});
@@ -756,25 +812,26 @@ void AddGroundTruth(const std::vector<Placed>& placed, const InstanceBoxes& boxe
 
 }  // namespace
 
-SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int index,
-                                  const Intrinsics& intrinsics) {
-  options.Check();
-  intrinsics.Check();
-  std::mt19937_64 rng = FrameRng(seed, index);
-  SyntheticFrame out;
+namespace {
 
-  RayCaster caster;
+// A scene's room and objects, placed (drawn from `rng`) and on the caster.
+std::vector<Placed> BuildScene(const ShapePool& pool, const SceneOptions& options, std::mt19937_64& rng,
+                               RayCaster& caster, const std::string& what) {
   const Table table = AddRoom(rng, caster);
-  const std::vector<Placed> placed = PlaceObjects(pool, options, table, rng);
+  std::vector<Placed> placed = PlaceObjects(pool, options, table, rng);
   for (const Placed& p : placed) caster.AddInstance(p.shape, p.world_from_object, p.instance_id);
   caster.Commit();
-  if (placed.empty()) throw std::runtime_error("scene " + std::to_string(index) + ": nothing could be placed");
+  if (placed.empty()) throw std::runtime_error(what + ": nothing could be placed");
+  return placed;
+}
 
-  // Each pixel's unit ray (camera frame), for the renders, the shading and
-  // the sensor.
-  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
-  const DepthImages images = PlaceCamera(caster, placed, options, intrinsics, unit_rays, rng, out.camera_from_world);
-
+// The frame from its camera's render: shading with `lighting`, the sensor,
+// the masks and the ground truth, each drawing from `rng` in this order.
+SyntheticFrame FinishFrame(const std::vector<Placed>& placed, const DepthImages& images, const Lighting& lighting,
+                           const Sim3d& camera_from_world, const SceneOptions& options, const Intrinsics& intrinsics,
+                           const Eigen::Matrix3Xd& unit_rays, std::mt19937_64& rng) {
+  SyntheticFrame out;
+  out.camera_from_world = camera_from_world;
   RgbdFrame& frame = out.frame;
   frame.intrinsics = intrinsics;
   const int w = intrinsics.width, h = intrinsics.height;
@@ -782,17 +839,56 @@ SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& opt
   frame.instance_ids = cv::Mat(h, w, CV_32S, cv::Scalar(kNoInstance));
   out.nocs_coord = cv::Mat(h, w, CV_32FC3, cv::Scalar::all(0));
   const ObjectsById objects = IndexById(placed);
-  const Lighting lighting = DrawLighting(out.camera_from_world, rng);
   frame.color = ApplyCameraNoise(ShadeImage(images, objects, lighting, unit_rays, out), rng);
-
   frame.depth_m = options.sensor.enabled
                       ? ApplySensorModel(out.depth_clean_m, images.normals_in_camera, unit_rays, options.sensor, rng)
                       : out.depth_clean_m.clone();
-
   const InstanceBoxes boxes = MeasureInstances(frame.instance_ids, objects.max_id);
   out.imperfect_ids = MakeImperfectMasks(frame.instance_ids, placed, boxes, options.mask, rng);
   AddGroundTruth(placed, boxes, out);
   return out;
+}
+
+}  // namespace
+
+SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int index,
+                                  const Intrinsics& intrinsics) {
+  options.Check();
+  intrinsics.Check();
+  std::mt19937_64 rng = FrameRng(seed, index);
+  RayCaster caster;
+  const std::vector<Placed> placed = BuildScene(pool, options, rng, caster, "scene " + std::to_string(index));
+  // Each pixel's unit ray (camera frame), for the renders, the shading and
+  // the sensor.
+  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
+  CameraPose pose;
+  const DepthImages images = PlaceCamera(caster, placed, options, intrinsics, unit_rays, rng, pose);
+  const Sim3d camera_from_world = pose.CameraFromWorld();
+  const Lighting lighting = DrawLighting(camera_from_world, rng);
+  return FinishFrame(placed, images, lighting, camera_from_world, options, intrinsics, unit_rays, rng);
+}
+
+SyntheticFrame GenerateSequenceFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int scene,
+                                     int frame, const Intrinsics& intrinsics) {
+  options.Check();
+  intrinsics.Check();
+  if (scene < 0 || frame < 0) throw std::invalid_argument("GenerateSequenceFrame: scene and frame must be >= 0");
+  // The scene's own stream (a stream of its own, not a frame's of
+  // GenerateSceneFrame): layout, first pose, arc and light.
+  std::mt19937_64 scene_rng = FrameRng(~seed, scene);
+  RayCaster caster;
+  const std::vector<Placed> placed = BuildScene(pool, options, scene_rng, caster, "sequence " + std::to_string(scene));
+  const Eigen::Matrix3Xd unit_rays = intrinsics.UnitRays();
+  CameraPose first;
+  PlaceCamera(caster, placed, options, intrinsics, unit_rays, scene_rng, first);
+  const CameraArc arc = DrawArc(first, options.arc, scene_rng);
+  Lighting lighting = DrawLighting(first.CameraFromWorld(), scene_rng);
+  // The frame's stream: the shake, the sensor and the masks.
+  std::mt19937_64 rng = FrameRng(~seed + 1 + static_cast<uint64_t>(scene), frame);
+  const Sim3d camera_from_world = ArcPose(arc, options, frame, rng).CameraFromWorld();
+  lighting.light_in_camera = camera_from_world.RotationMatrix() * lighting.light_in_world;
+  const DepthImages images = caster.Render(intrinsics, camera_from_world, unit_rays);
+  return FinishFrame(placed, images, lighting, camera_from_world, options, intrinsics, unit_rays, rng);
 }
 
 void WriteSceneFrame(const fs::path& root, const std::string& split, int scene, int frame_index,
@@ -916,11 +1012,12 @@ void WriteSceneManifest(const SceneDatasetOptions& options, const SceneDatasetSu
     const Intrinsics intrinsics = SceneIntrinsics(options.scene, options.seed, scene);
     complete += SceneFrameComplete(options.output_dir, SceneFrameName(intrinsics, options.split, scene, frame));
   }
-  const nlohmann::json manifest = {{"generator", "gcasp synth scenes"},
+  nlohmann::json manifest = {{"generator", "gcasp synth scenes"},
                                    {"split", options.split},
                                    {"count", options.count},
                                    {"seed", options.seed},
                                    {"frames_per_scene", options.frames_per_scene},
+                                   {"sequences", options.sequences},
                                    {"num_frames", complete},
                                    {"num_failed", summary.num_failed},
                                    {"scene",
@@ -930,6 +1027,14 @@ void WriteSceneManifest(const SceneDatasetOptions& options, const SceneDatasetSu
                                      {"touching_probability", options.scene.touching_probability},
                                      {"lying_probability", options.scene.lying_probability},
                                      {"tilted_probability", options.scene.tilted_probability}}}};
+  if (options.sequences) {
+    const CameraArcOptions& a = options.scene.arc;
+    manifest["arc"] = {{"step_deg", a.step_deg},
+                       {"elevation_step_deg", a.elevation_step_deg},
+                       {"distance_step_m", a.distance_step_m},
+                       {"roll_jitter_deg", a.roll_jitter_deg},
+                       {"target_jitter_m", a.target_jitter_m}};
+  }
   WriteTextAtomically(options.output_dir / "synth_manifest.json", manifest.dump(2) + "\n");
 }
 
@@ -960,7 +1065,9 @@ SceneFrameOutcome GenerateOneSceneFrame(const ShapePool& pool, const SceneDatase
   }
   if (SceneFrameComplete(root, out.name)) return {SceneFrameOutcome::kKept, out.name, 0};
   RemoveFrameTemporaries(root, out.name);
-  const SyntheticFrame data = GenerateSceneFrame(pool, options.scene, options.seed, i, intrinsics);
+  const SyntheticFrame data =
+      options.sequences ? GenerateSequenceFrame(pool, options.scene, options.seed, scene, frame, intrinsics)
+                        : GenerateSceneFrame(pool, options.scene, options.seed, i, intrinsics);
   // The shapes first, so that a complete frame always has its shapes.
   WriteFrameShapes(pool, root, out.name, data, written_models, mutex);
   WriteSceneFrame(root, options.split, scene, frame, data, options.write_clean_depth);

@@ -17,7 +17,9 @@
 // coord maps follow NOCS (RGB = x, y, 1 - z, each (coordinate + 0.5) * 255,
 // stored BGR). Ground truth has gt_class_ids, gt_RTs (camera_from_object,
 // [sR | t], s = metric box diagonal), gt_scales (NOCS box extents),
-// handle_visibility, instance_ids, model_ids, variants.
+// handle_visibility, instance_ids, model_ids, variants, and the camera's
+// pose camera_from_world (4x4; the table's top is y = 0, y up): with
+// sequences, one world frame for all frames of a scene folder.
 #pragma once
 
 #include <cstdint>
@@ -73,6 +75,25 @@ struct MaskNoiseOptions {
   void Check() const;
 };
 
+// How a sequence's camera moves (GenerateSequenceFrame): along an arc
+// around the objects' centre, as a hand-held capture walking around a
+// table. The first pose is drawn as a single frame's is.
+struct CameraArcOptions {
+  // Azimuth step between consecutive frames, degrees; each scene draws its
+  // step in [0.5, 1] times this, turning either way; > 0.
+  double step_deg = 10.0;
+  // Per frame, the elevation and the distance drift by at most these (a
+  // scene draws one rate each), kept within the scene's ranges; >= 0.
+  double elevation_step_deg = 2.0;
+  double distance_step_m = 0.03;
+  // Per frame, the camera's roll and the point it looks at jitter by at
+  // most these (the hand's shake); >= 0.
+  double roll_jitter_deg = 2.0;
+  double target_jitter_m = 0.01;
+
+  void Check() const;
+};
+
 struct SceneOptions {
   int min_objects = 1;
   int max_objects = 6;
@@ -97,6 +118,7 @@ struct SceneOptions {
   // Probability that a scene folder has the REAL275 intrinsics (else CAMERA's).
   double real_intrinsics_probability = 0.5;
   SensorModelOptions sensor;
+  CameraArcOptions arc;
   MaskNoiseOptions mask;
 
   void Check() const;
@@ -148,11 +170,21 @@ struct SyntheticFrame {
   Sim3d camera_from_world;
 };
 
-// Generates frame `index` of the sequence determined by `seed`, seen with
+// Generates frame `index` of the frames determined by `seed`, each its own
+// scene (a layout, a camera, a light), seen with
 // `intrinsics` (GenerateSceneDataset draws them per scene folder:
 // real_intrinsics_probability picks REAL275's, else CAMERA's).
 SyntheticFrame GenerateSceneFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int index,
                                   const Intrinsics& intrinsics);
+
+// Generates frame `frame` of sequence `scene` of `seed`: one static scene
+// (its layout, light and colours drawn once, from the scene's own stream)
+// seen from the frame's pose on the scene's camera arc (options.arc); the
+// sensor noise, the camera's shake and the imperfect masks are the frame's
+// own. The frames of a scene share the world frame: their
+// camera_from_world differ, their objects' world poses do not.
+SyntheticFrame GenerateSequenceFrame(const ShapePool& pool, const SceneOptions& options, uint64_t seed, int scene,
+                                     int frame, const Intrinsics& intrinsics);
 
 struct SceneDatasetOptions {
   std::filesystem::path output_dir = "outputs/synth";
@@ -162,6 +194,9 @@ struct SceneDatasetOptions {
   uint64_t seed = 0;
   // Frames per scene folder, as NOCS (10 for CAMERA).
   int frames_per_scene = 10;
+  // Each scene folder one static scene seen along a camera arc
+  // (GenerateSequenceFrame); false: every frame a scene of its own.
+  bool sequences = false;
   // Also write <frame>_depth_clean.png, the noise-free depth.
   bool write_clean_depth = false;
   SceneOptions scene;
