@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "gcasp/core/camera.h"
 #include "gcasp/mesh/triangle_mesh.h"
 #include "gcasp/shape/shape_mesh.h"
 #include "gcasp/shape/shape_model.h"
@@ -306,6 +307,79 @@ TEST(RefineShapeToDepth, TheContactPutsAFloatingObjectOnItsPlane) {
   options.support_max_tilt_deg = 30;
   EXPECT_FALSE(std::isnan(
       RefineShapeToDepth(Can(), prior, z, tilted, band, nullptr, &plane, options).summary.initial_support_gap_m));
+}
+
+// One view at the world's origin: the single-frame refinement, bit for bit
+// (with the depth's free space and the points' draw).
+TEST(RefineShapeToViews, OneViewAtTheOriginIsRefineShapeToDepth) {
+  const LatentCode z = Can().LatentMean();
+  const LatentPrior prior = MakeLatentPrior(Can());
+  const Sim3d start = TruePose();
+  RgbdFrame frame;
+  frame.intrinsics = {.width = 160, .height = 120, .fx = 150, .fy = 150, .cx = 80, .cy = 60};
+  frame.depth_m = cv::Mat(120, 160, CV_32F, cv::Scalar(static_cast<float>(start.translation.z())));
+  const Eigen::Matrix3Xd points =
+      testing::PosedSurfacePoints(ExtractLatentMesh(Can(), z).mesh, start, 800, 5, /*visible_only=*/true);
+  const ShapeRefineResult one = RefineShapeToDepth(Can(), prior, z, start, points, &frame, nullptr);
+  const ShapeViewsRefineResult views =
+      RefineShapeToViews(Can(), prior, z, start, {{points, &frame, Sim3d()}}, nullptr);
+  EXPECT_EQ(views.world_from_object.ToMatrix(), one.camera_from_object.ToMatrix());
+  EXPECT_EQ(views.z, one.z);
+  EXPECT_EQ(views.summary.final_cost, one.summary.final_cost);
+  EXPECT_GT(one.summary.initial_free_space_violations, 0);
+  EXPECT_EQ(views.summary.initial_free_space_violations, one.summary.initial_free_space_violations);
+  EXPECT_THROW(RefineShapeToViews(Can(), prior, z, start, {}, nullptr), std::invalid_argument);
+}
+
+// Two cameras on opposite sides of a mug, each seeing its own half: one z
+// and one pose against both halves (each in its own camera's frame) fit
+// the whole shape, better than either half alone fits it.
+TEST(RefineShapeToViews, TwoSidesFitTheWholeShape) {
+  const LatentCode z_true = LatentAt({1.0f, -0.8f, 0.6f});
+  const Sim3d world_from_object = TruePose();  // the world: camera a's frame
+  // Camera b looks at the object's origin from the other side, 0.7 m away.
+  const Eigen::Vector3d centre = world_from_object.translation;
+  const Sim3d b_from_world =
+      CameraLookAt(centre + Eigen::Vector3d(0.3, -0.2, 0.6), centre, Eigen::Vector3d(0, -1, 0));
+  const Sim3d world_from_b = b_from_world.Inverse();
+  const Eigen::Matrix3Xd points_a = SurfacePoints(z_true, world_from_object, 1500);
+  const Eigen::Matrix3Xd points_b = SurfacePoints(z_true, b_from_world * world_from_object, 1500);
+  const Eigen::Matrix3Xd all_in_world = SurfacePoints(z_true, world_from_object, 3000, /*visible_only=*/false);
+  const LatentCode z_start = LatentAt({0.0f, 0.0f, 0.0f});
+  const Sim3d start(world_from_object.scale * 1.03,
+                    Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY())) * world_from_object.rotation,
+                    world_from_object.translation + Eigen::Vector3d(0.005, -0.004, 0.006));
+  ShapeRefineOptions options;
+  options.max_iterations = 20;
+  options.latent_prior_weight = 0.1;
+  options.translation_prior_m = options.log_scale_prior = 0;
+  const ShapeViewsRefineResult both = RefineShapeToViews(
+      Mug(), MugPrior(), z_start, start, {{points_a, nullptr, Sim3d()}, {points_b, nullptr, world_from_b}}, nullptr,
+      options);
+  const ShapeViewsRefineResult a_alone =
+      RefineShapeToViews(Mug(), MugPrior(), z_start, start, {{points_a, nullptr, Sim3d()}}, nullptr, options);
+  EXPECT_EQ(both.summary.num_points, 2 * options.max_points);
+  EXPECT_LT(AngleDeg(both.world_from_object, world_from_object), 1.0);
+  EXPECT_LT((both.world_from_object.translation - world_from_object.translation).norm(), 2e-3);
+  EXPECT_NEAR(both.world_from_object.scale / world_from_object.scale, 1.0, 0.01);
+  const double rms_both = RmsDistance(both.z, both.world_from_object, all_in_world);
+  const double rms_a = RmsDistance(a_alone.z, a_alone.world_from_object, all_in_world);
+  EXPECT_LT(rms_both, 1e-3);
+  EXPECT_LT(rms_both, 0.8 * rms_a);
+  EXPECT_LT((Whitened(both.z, 16) - Whitened(z_true, 16)).norm(), (Whitened(a_alone.z, 16) - Whitened(z_true, 16)).norm());
+}
+
+// A plane moved to another frame keeps every point's height.
+TEST(TransformSupportPlane, KeepsHeights) {
+  SupportPlane plane;
+  plane.normal_in_camera = Eigen::Vector3d(0.1, -0.9, -0.3).normalized();
+  plane.offset_m = 0.4;
+  const Sim3d b_from_a(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())),
+                       Eigen::Vector3d(0.2, -0.1, 0.5));
+  const SupportPlane in_b = TransformSupportPlane(plane, b_from_a);
+  for (const Eigen::Vector3d& x : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.3, 0.2, 0.6)}) {
+    EXPECT_NEAR(in_b.Height(b_from_a * x), plane.Height(x), 1e-12);
+  }
 }
 
 TEST(RefineShapeToDepth, NoPointsLeavesTheEstimate) {

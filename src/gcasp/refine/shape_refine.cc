@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gcasp/refine/refine_internal.h"
@@ -392,17 +393,50 @@ void ShapeRefineOptions::Check() const {
   }
 }
 
+namespace {
+
+void CheckLatentSizes(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z, const char* caller) {
+  const int dim = model.architecture().latent_dim;
+  if (z.size() != dim || prior.mean.size() != dim || prior.basis.rows() != dim ||
+      prior.basis.cols() != prior.stddev.size()) {
+    throw std::invalid_argument(std::string(caller) + ": latent or prior not of the model's latent size " +
+                                std::to_string(dim));
+  }
+}
+
+// The refinement of z and `start` (the object in the frame the points, the
+// free-space samples and the plane are in), filling `s`; returns the
+// refined z and pose.
+std::pair<LatentCode, Sim3d> RefineInOneFrame(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
+                                              const Sim3d& start, Eigen::Matrix3Xd points, Eigen::Matrix3Xd free_space,
+                                              const SupportPlane* support_plane, const ShapeRefineOptions& options,
+                                              DepthRefineSummary& s) {
+  if (support_plane && !RestsOnAFace(start, *support_plane, options.support_max_tilt_deg)) support_plane = nullptr;
+  const ShapeProblem problem(model, prior, z, start, std::move(points), std::move(free_space), support_plane, options);
+  const State initial{start, problem.b0()};
+  const Evaluation first = problem.Evaluate(initial);
+  s.initial_cost = first.cost;
+  s.initial_free_space_violations = first.violations;
+  s.initial_support_gap_m = first.support_gap;
+  const Solution best = Solve(problem, initial, first, options);
+  s.latent_change = (best.state.b - problem.b0()).norm();
+  s.final_support_gap_m = best.evaluation.support_gap;
+  refine_internal::SummarizeSolution(best, s);
+  return {problem.Latent(best.state), best.state.pose};
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
 ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
                                      const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
                                      const RgbdFrame* frame, const SupportPlane* support_plane,
                                      const ShapeRefineOptions& options) {
   options.Check();
-  const int dim = model.architecture().latent_dim;
-  if (z.size() != dim || prior.mean.size() != dim || prior.basis.rows() != dim ||
-      prior.basis.cols() != prior.stddev.size()) {
-    throw std::invalid_argument("RefineShapeToDepth: latent or prior not of the model's latent size " +
-                                std::to_string(dim));
-  }
+  CheckLatentSizes(model, prior, z, "RefineShapeToDepth");
   const auto start = std::chrono::steady_clock::now();
   ShapeRefineResult result{z, camera_from_object, {}};
   DepthRefineSummary& s = result.summary;
@@ -413,24 +447,62 @@ ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior&
     return result;
   }
   Eigen::Matrix3Xd free_space = FreeSpaceSamples(camera_from_object, points_in_camera, frame, options);
-  if (support_plane && !RestsOnAFace(camera_from_object, *support_plane, options.support_max_tilt_deg)) {
-    support_plane = nullptr;
-  }
-  const ShapeProblem problem(model, prior, z, camera_from_object, std::move(points), std::move(free_space),
-                             support_plane, options);
-  const State initial{camera_from_object, problem.b0()};
-  const Evaluation first = problem.Evaluate(initial);
-  s.initial_cost = first.cost;
-  s.initial_free_space_violations = first.violations;
-  s.initial_support_gap_m = first.support_gap;
-  const Solution best = Solve(problem, initial, first, options);
-  result.z = problem.Latent(best.state);
-  result.camera_from_object = best.state.pose;
-  s.latent_change = (best.state.b - problem.b0()).norm();
-  s.final_support_gap_m = best.evaluation.support_gap;
-  refine_internal::SummarizeSolution(best, s);
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::tie(result.z, result.camera_from_object) = RefineInOneFrame(
+      model, prior, z, camera_from_object, std::move(points), std::move(free_space), support_plane, options, s);
+  s.seconds = SecondsSince(start);
   return result;
+}
+
+ShapeViewsRefineResult RefineShapeToViews(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
+                                          const Sim3d& world_from_object, const std::vector<ShapeRefineView>& views,
+                                          const SupportPlane* support_plane_in_world,
+                                          const ShapeRefineOptions& options) {
+  options.Check();
+  CheckLatentSizes(model, prior, z, "RefineShapeToViews");
+  if (views.empty()) throw std::invalid_argument("RefineShapeToViews: no views");
+  const auto start = std::chrono::steady_clock::now();
+  ShapeViewsRefineResult result{z, world_from_object, {}};
+  DepthRefineSummary& s = result.summary;
+  // Every view's points and free-space samples in the world's frame, each
+  // view with draws of its own (view 0's are RefineShapeToDepth's).
+  std::vector<Eigen::Matrix3Xd> points(views.size()), free_space(views.size());
+  Eigen::Index num_points = 0, num_free = 0;
+  for (size_t v = 0; v < views.size(); ++v) {
+    const ShapeRefineView& view = views[v];
+    ShapeRefineOptions view_options = options;
+    view_options.seed = options.seed + 7919 * static_cast<uint64_t>(v);
+    const Sim3d camera_from_object = view.world_from_camera.Inverse() * world_from_object;
+    points[v] = view.world_from_camera *
+                refine_internal::DrawColumns(view.points_in_camera, options.max_points, view_options.seed);
+    free_space[v] =
+        view.world_from_camera * FreeSpaceSamples(camera_from_object, view.points_in_camera, view.frame, view_options);
+    num_points += points[v].cols();
+    num_free += free_space[v].cols();
+  }
+  s.num_points = static_cast<int>(num_points);
+  if (num_points == 0) {
+    s.stop_reason = "no_points";
+    return result;
+  }
+  Eigen::Matrix3Xd all_points(3, num_points), all_free(3, num_free);
+  for (size_t v = 0, p = 0, f = 0; v < views.size(); p += points[v].cols(), f += free_space[v].cols(), ++v) {
+    all_points.middleCols(p, points[v].cols()) = points[v];
+    all_free.middleCols(f, free_space[v].cols()) = free_space[v];
+  }
+  std::tie(result.z, result.world_from_object) =
+      RefineInOneFrame(model, prior, z, world_from_object, std::move(all_points), std::move(all_free),
+                       support_plane_in_world, options, s);
+  s.seconds = SecondsSince(start);
+  return result;
+}
+
+SupportPlane TransformSupportPlane(const SupportPlane& plane, const Sim3d& b_from_a) {
+  SupportPlane out = plane;
+  out.normal_in_camera = b_from_a.rotation * plane.normal_in_camera;
+  // A point x_a on the plane: n_a . x_a + d_a = 0; x_b = R x_a + t gives
+  // n_b . x_b + d_a - n_b . t = 0.
+  out.offset_m = plane.offset_m - out.normal_in_camera.dot(b_from_a.translation);
+  return out;
 }
 
 }  // namespace gcasp

@@ -44,6 +44,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
 #include "gcasp/core/frame.h"
 #include "gcasp/core/sim3.h"
@@ -137,5 +138,39 @@ ShapeRefineResult RefineShapeToDepth(const ShapeModel& model, const LatentPrior&
                                      const Sim3d& camera_from_object, const Eigen::Matrix3Xd& points_in_camera,
                                      const RgbdFrame* frame, const SupportPlane* support_plane,
                                      const ShapeRefineOptions& options = {});
+
+// One view of an object for RefineShapeToViews: its observed points (not
+// dust) in its camera's frame, the frame whose depth gives the view's free
+// space (may be null: points alone), and where that camera is.
+struct ShapeRefineView {
+  Eigen::Matrix3Xd points_in_camera;
+  const RgbdFrame* frame = nullptr;
+  Sim3d world_from_camera;
+};
+
+struct ShapeViewsRefineResult {
+  LatentCode z;
+  Sim3d world_from_object;
+  // As RefineShapeToDepth's; num_points and the free-space violations
+  // count all views together.
+  DepthRefineSummary summary;
+};
+
+// RefineShapeToDepth over several views of one static object: one z and
+// one world_from_object against every view's points (max_points each) and
+// free space (each view's samples judged against its own depth), and the
+// contact with `support_plane_in_world` (a plane in the world's frame: its
+// normal_in_camera and offset_m say the world's). The priors hold the pose
+// near `world_from_object`. With one view at the world's origin it is
+// RefineShapeToDepth, bit for bit. Throws as RefineShapeToDepth does, and
+// std::invalid_argument for no views; with no points at all the start
+// comes back unchanged ("no_points").
+ShapeViewsRefineResult RefineShapeToViews(const ShapeModel& model, const LatentPrior& prior, const LatentCode& z,
+                                          const Sim3d& world_from_object, const std::vector<ShapeRefineView>& views,
+                                          const SupportPlane* support_plane_in_world,
+                                          const ShapeRefineOptions& options = {});
+
+// `plane` (in frame a) in frame b, given b_from_a (rigid).
+SupportPlane TransformSupportPlane(const SupportPlane& plane, const Sim3d& b_from_a);
 
 }  // namespace gcasp
