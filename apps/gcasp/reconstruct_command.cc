@@ -11,6 +11,7 @@
 #include "gcasp/core/logging.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/io/detections.h"
+#include "gcasp/pipeline/fuse.h"
 #include "gcasp/pipeline/reconstruct.h"
 #include "gcasp/pipeline/reconstruct_report.h"
 #include "gcasp/shape/shape_mesh.h"
@@ -65,6 +66,8 @@ struct ReconstructFlags {
   ReconstructOptions options;
   double residual_range_cm = 5.0;
   bool no_glb = false, no_ply = false, no_images = false, no_report = false;
+  bool fuse = false;
+  FuseOptions fusion;
 };
 
 void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
@@ -134,6 +137,11 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
   app.add_flag("--no-glb", flags.no_glb, "Do not write scene.glb");
   app.add_flag("--no-ply", flags.no_ply, "Do not write scene.ply and objects/*.ply");
   app.add_flag("--no-images", flags.no_images, "Do not write overlay.png and depth_residual.png");
+  app.add_flag("--fuse", flags.fuse,
+               "Also fuse each capture's (each NOCS scene folder's) frames into one scene under OUT/fused/ "
+               "(needs each frame's world_from_camera)");
+  app.add_option("--fuse-min-views", flags.fusion.min_views, "--fuse: objects seen in fewer frames are left out")
+      ->capture_default_str();
   app.add_flag("--no-report", flags.no_report,
                "Do not rebuild summary.json, predictions.json and index.html "
                "(gcasp report does)");
@@ -157,6 +165,7 @@ const FlagNames kReconstructFlagNames = {
     {"FindInstancesOptions.min_score", "--min-class-score"},
     {"ResidualMapOptions::range_m", "--residual-range-cm"},
     {"FramePipelineOptions.refine", "--refine"},
+    {"FuseOptions.min_views", "--fuse-min-views"},
 };
 
 void PrintRunSummary(const ReconstructRunSummary& run, const Shard& shard) {
@@ -209,6 +218,17 @@ int RunReconstruct(const ReconstructFlags& flags) {
               << "` for summary.json, predictions.json and index.html\n";
   } else {
     PrintReport(WriteReconstructionReport(options.output_dir), options.output_dir);
+  }
+  if (flags.fuse && run.stop_signal == 0) {
+    if (options.shard.count > 1) {
+      std::cout << "--fuse: skipped in a shard (fusion needs all of a capture's frames; run it without --shard)\n";
+    } else {
+      const FuseRunSummary fused = FuseCaptures(*dataset, options, flags.fusion);
+      std::cout << "fused " << fused.num_scenes << " scene(s) (" << fused.num_failed << " failed): " << fused.num_objects
+                << " objects from " << fused.num_frames << " frames -> " << (options.output_dir / "fused").string()
+                << "\n";
+      if (fused.num_failed > 0 && run.num_failed == 0) return kExitSomeFailed;
+    }
   }
   return RunExitStatus(run);
 }

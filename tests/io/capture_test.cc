@@ -72,6 +72,28 @@ TEST_F(CaptureTest, ReadsBackWhatTheSceneRendered) {
   }
 }
 
+// world_from_camera is read as written (the example writes the camera it
+// rendered from); a pose that scales or is not 4 rows of 4 names the field.
+TEST_F(CaptureTest, TheCameraPoseIsReadAndCheckedWhereGiven) {
+  const FrameData data = CaptureDataset(dir_).ReadFrame(0);
+  ASSERT_TRUE(data.world_from_camera.has_value());
+  const Sim3d world_from_camera = testing::LookAtTable(0.75, 40.0, -25.0).Inverse();
+  EXPECT_LT((data.world_from_camera->ToMatrix() - world_from_camera.ToMatrix()).cwiseAbs().maxCoeff(), 1e-12);
+  nlohmann::json j = Index();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) j["frames"][0]["world_from_camera"][r][c] = 2.0 * j["frames"][0]["world_from_camera"][r][c].get<double>();
+  WriteIndex(j);
+  std::string error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("capture.json: frames[0].world_from_camera scales by 2"), std::string::npos) << error;
+  j["frames"][0]["world_from_camera"] = {1, 2, 3};
+  WriteIndex(j);
+  error = ErrorOf([&] { CaptureDataset{dir_}; });
+  EXPECT_NE(error.find("frames[0].world_from_camera is not 4 rows of 4 numbers"), std::string::npos) << error;
+  j["frames"][0].erase("world_from_camera");
+  WriteIndex(j);
+  EXPECT_FALSE(CaptureDataset(dir_).ReadFrame(0).world_from_camera.has_value());
+}
+
 TEST_F(CaptureTest, UnknownCategoryAndUnlistedMaskIdAreProblemsNotFailures) {
   nlohmann::json j = Index();
   j["frames"][0]["instances"][1]["category"] = "teapot";

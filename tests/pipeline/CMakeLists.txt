@@ -1,6 +1,6 @@
 gcasp_add_test(NAME pipeline_test
   SRCS estimate_dataset_test.cc estimate_study_test.cc segment_examples_test.cc reconstruct_test.cc frame_pipeline_test.cc
-       reconstruct_trust_test.cc
+       reconstruct_trust_test.cc fuse_test.cc
   DEPS gcasp::pipeline gcasp::synth gcasp::eval nlohmann_json::nlohmann_json)
 target_compile_definitions(pipeline_test PRIVATE GCASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -235,6 +235,38 @@ TEST(GlbExportTest, NodesExtrasMaterialsAndCamera) {
   EXPECT_EQ(FindNode(gltf, "camera_frame")->at("extras")["frame"], "tabletop");
 }
 
+// A scene's other cameras (a fused capture's frames) are camera nodes placed
+// by their poses, each with a glTF camera of its own intrinsics.
+TEST(GlbExportTest, MoreCamerasAreCameraNodes) {
+  Scene scene = Tabletop();
+  Intrinsics other = scene.intrinsics;
+  other.fx = other.fy = 120.0;
+  const Sim3d scene_from_camera(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY())),
+                                Eigen::Vector3d(0.3, -0.1, 0.05));
+  scene.more_cameras = {{"frame/0001", other, scene_from_camera}, {"frame/0002", scene.intrinsics, Sim3d()}};
+  const fs::path path = MakeTempDir("glb_cameras") / "scene.glb";
+  WriteSceneGlb(path, scene);
+  const nlohmann::json gltf = ReadGlbJson(path);
+  ASSERT_EQ(gltf["cameras"].size(), 3u);
+  const nlohmann::json* node = FindNode(gltf, "camera_1");
+  ASSERT_NE(node, nullptr);
+  EXPECT_EQ((*node)["camera"], 1);
+  EXPECT_EQ((*node)["extras"]["frame"], "frame/0001");
+  EXPECT_NEAR(gltf["cameras"][1]["perspective"]["yfov"].get<double>(), 2 * std::atan(60.0 / 120.0), 1e-12);
+  // The node's transform: the pose, then the flip to glTF's camera axes.
+  Eigen::Matrix4d flip = Eigen::Matrix4d::Identity();
+  flip(1, 1) = flip(2, 2) = -1.0;
+  const Eigen::Matrix4d expected = scene_from_camera.ToMatrix() * flip;
+  const auto& m = (*node)["matrix"];
+  ASSERT_EQ(m.size(), 16u);
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(m[4 * c + r].get<double>(), expected(r, c), 1e-6);
+  }
+  EXPECT_EQ(FindNode(gltf, "camera_2")->at("camera"), 2);
+  scene.more_cameras[0].scene_from_camera.scale = 2.0;
+  EXPECT_THROW(scene.Check(), std::invalid_argument);
+}
+
 // assimp reads back what was written: nodes, meshes, transforms, the camera.
 TEST(GlbExportTest, AssimpReadsItBack) {
   const Scene scene = Tabletop();

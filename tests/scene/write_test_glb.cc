@@ -1,6 +1,7 @@
 // Writes the .glb files the glTF validator test checks: the SDF tabletop,
-// a scene with a fallback box and no colour, an empty scene, and (with
-// ../shared) NOCS frame CAMERA/val/00000/0000 with its ShapeNet meshes.
+// a scene with a fallback box and no colour, a scene with more cameras, an
+// empty scene, and (with ../shared) NOCS frame CAMERA/val/00000/0000 with
+// its ShapeNet meshes.
 #include <filesystem>
 #include <iostream>
 
@@ -35,6 +36,13 @@ int main(int argc, char** argv) {
   box.mesh_source = "box";
   boxes.objects = {box, box};
   WriteSceneGlb(out / "boxes.glb", boxes);
+  // A fused capture's scene: the tabletop seen by two more cameras.
+  Scene cameras = gcasp::testing::TabletopScene(in, gcasp::testing::TabletopView());
+  cameras.frame_name = "cameras";
+  cameras.more_cameras = {
+      {"0001", in, Sim3d(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY())), {0.3, 0.0, 0.1})},
+      {"0002", NocsRealIntrinsics(), Sim3d(1.0, Eigen::Quaterniond::Identity(), {-0.2, 0.05, 0.0})}};
+  WriteSceneGlb(out / "cameras.glb", cameras);
   Scene empty;
   empty.frame_name = "empty";
   empty.intrinsics = in;

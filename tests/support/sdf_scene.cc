@@ -178,8 +178,8 @@ void WriteExampleCapture(const std::filesystem::path& dir, const SdfScene& scene
   for (int i = 0; i < num_frames; ++i) {
     char name[16];
     std::snprintf(name, sizeof(name), "%04d", i);
-    const RenderedFrame frame =
-        scene.Render(intrinsics, LookAtTable(0.75, 40.0 + 8.0 * i, -25.0 + 25.0 * i));
+    const Sim3d camera_from_world = LookAtTable(0.75, 40.0 + 8.0 * i, -25.0 + 25.0 * i);
+    const RenderedFrame frame = scene.Render(intrinsics, camera_from_world);
     cv::Mat depth_mm;
     frame.depth_m.convertTo(depth_mm, CV_16U, kMillimetresPerMetre);
     cv::Mat mask;
@@ -197,6 +197,13 @@ void WriteExampleCapture(const std::filesystem::path& dir, const SdfScene& scene
                         {"depth", "depth/" + stem},
                         {"mask", "mask/" + stem},
                         {"instances", nlohmann::json::array()}};
+    // Where the camera stood: the table's frame is the capture's world.
+    const Eigen::Matrix4d world_from_camera = camera_from_world.Inverse().ToMatrix();
+    f["world_from_camera"] = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) {
+      f["world_from_camera"].push_back(
+          {world_from_camera(r, 0), world_from_camera(r, 1), world_from_camera(r, 2), world_from_camera(r, 3)});
+    }
     for (const SceneObject& o : scene.objects()) {
       f["instances"].push_back({{"id", o.instance_id}, {"category", std::string(Name(o.category))}});
     }

@@ -140,6 +140,39 @@ TEST(SceneGenerator, SequenceFramesShareTheWorldAndMoveTheCamera) {
   EXPECT_GT(cv::norm(other.frame.depth_m, frames[1].frame.depth_m, cv::NORM_INF), 0.0);
 }
 
+// A written sequence reads back in one world: every frame's objects, placed
+// by the frame's world_from_camera, stand where the scene's first frame has
+// them (to the millimetre the PNG-written poses keep).
+TEST(SceneGenerator, WrittenSequencesReadBackInOneWorld) {
+  const fs::path dir = testing::MakeTempDir("synth_sequences");
+  SceneDatasetOptions options;
+  options.output_dir = dir;
+  options.count = 6;
+  options.frames_per_scene = 3;
+  options.sequences = true;
+  options.seed = 4;
+  options.scene = NoiseFree();
+  ASSERT_EQ(GenerateSceneDataset(TestPool(), options).num_frames, 6);
+  NocsDataset dataset(dir);
+  std::map<std::string, std::map<int, Eigen::Vector3d>> first;  // scene folder -> id -> world centre
+  int compared = 0;
+  for (size_t i = 0; i < dataset.NumFrames(); ++i) {
+    const FrameData data = dataset.ReadFrame(i);
+    ASSERT_TRUE(data.world_from_camera.has_value());
+    const std::string folder = fs::path(data.frame.name).parent_path().string();
+    for (const ObjectPose& gt : data.ground_truth) {
+      const Eigen::Vector3d centre = *data.world_from_camera * gt.camera_from_object.translation;
+      auto [it, inserted] = first[folder].emplace(gt.instance_id, centre);
+      if (!inserted) {
+        EXPECT_LT((it->second - centre).norm(), 1e-6) << data.frame.name << " " << gt.instance_id;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(first.size(), 2u);
+  EXPECT_GE(compared, 4);
+}
+
 // The smallest distance on the table between two category objects' centres, metres.
 double NearestPair(const SyntheticFrame& f) {
   const Sim3d world_from_camera = f.camera_from_world.Inverse();
@@ -293,6 +326,7 @@ TEST(SceneGenerator, WrittenDatasetReadsBack) {
     EXPECT_TRUE(data.problems.empty()) << data.problems.front();
     ASSERT_FALSE(data.nocs_coord.empty());
     EXPECT_EQ(data.ground_truth.size(), data.frame.instances.size());
+    ASSERT_TRUE(data.world_from_camera.has_value());
     for (const ObjectPose& gt : data.ground_truth) {
       ++objects;
       EXPECT_NE(data.frame.FindInstance(gt.instance_id), nullptr);

@@ -32,9 +32,36 @@ std::string FormatNumber(double v) {
 void CheckIntrinsicsFitImage(const Intrinsics& k, const std::string& where);
 
 const std::vector<std::string> kTopKeys = {"intrinsics", "depth_scale_m", "mask_background", "frames"};
-const std::vector<std::string> kFrameKeys = {"name", "color", "depth", "mask", "instances", "intrinsics"};
+const std::vector<std::string> kFrameKeys = {"name", "color", "depth", "mask", "instances", "intrinsics",
+                                             "world_from_camera"};
 const std::vector<std::string> kInstanceKeys = {"id", "category"};
 const std::vector<std::string> kIntrinsicsKeys = {"width", "height", "fx", "fy", "cx", "cy"};
+
+// A 4x4 rigid transform written as 4 rows of 4 numbers, metres: a rotation
+// (to 1e-3), no scale, bottom row 0 0 0 1.
+Sim3d ParseRigidPose(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 4) throw std::runtime_error(where + " is not 4 rows of 4 numbers");
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r) {
+    if (!j[r].is_array() || j[r].size() != 4) throw std::runtime_error(where + " is not 4 rows of 4 numbers");
+    for (int c = 0; c < 4; ++c) {
+      if (!j[r][c].is_number()) throw std::runtime_error(where + "[" + std::to_string(r) + "][" + std::to_string(c) + "] is not a number");
+      m(r, c) = j[r][c].get<double>();
+    }
+  }
+  Sim3d pose;
+  try {
+    pose = Sim3d::FromMatrix(m, 1e-3);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(where + " is not a rigid transform: " + e.what());
+  }
+  if (std::abs(pose.scale - 1.0) > 1e-3) {
+    throw std::runtime_error(where + " scales by " + FormatNumber(pose.scale) +
+                             " (a camera pose is rigid: rotation and translation in metres)");
+  }
+  pose.scale = 1.0;
+  return pose;
+}
 
 Intrinsics ParseIntrinsics(const json& j, const std::string& where, std::vector<std::string>& warnings) {
   if (!j.is_object()) throw std::runtime_error(where + " is not an object");
@@ -149,6 +176,9 @@ CaptureDataset::FrameEntry CaptureDataset::ParseFrame(const json& f, size_t i,
   entry.depth = root_ / f["depth"].get<std::string>();
   if (f.contains("mask")) entry.mask = root_ / f["mask"].get<std::string>();
   if (f.contains("color")) entry.color = root_ / f["color"].get<std::string>();
+  if (f.contains("world_from_camera")) {
+    entry.world_from_camera = ParseRigidPose(f["world_from_camera"], where + ".world_from_camera");
+  }
   if (!f.contains("instances")) return entry;
   if (!f["instances"].is_array()) throw std::runtime_error(where + ".instances is not a list");
   std::map<int, size_t> listed;  // id -> index of its first entry
@@ -225,6 +255,7 @@ FrameData CaptureDataset::ReadFrame(size_t index) const {
   RgbdFrame& frame = data.frame;
   frame.name = entry.name;
   frame.intrinsics = entry.intrinsics;
+  data.world_from_camera = entry.world_from_camera;
   const int w = entry.intrinsics.width, h = entry.intrinsics.height;
 
   if (!entry.color.empty()) {

@@ -16,7 +16,11 @@
 //                                    // detections.h)
 //        "instances": [{"id": 1, "category": "mug"},
 //                      {"id": 2, "category": "bowl"}],
-//        "intrinsics": {...}         // optional per-frame override
+//        "intrinsics": {...},        // optional per-frame override
+//        "world_from_camera": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]
+//                                    // optional: the camera's pose in the
+//                                    // capture's world (4x4 rows, rigid,
+//                                    // metres), for gcasp reconstruct --fuse
 //       }]
 //   }
 // Unknown keys are warned about with the nearest known one (a typo such as
@@ -73,6 +77,7 @@ class CaptureDataset : public Dataset {
     std::string name;
     Intrinsics intrinsics;
     std::filesystem::path color, depth, mask;
+    std::optional<Sim3d> world_from_camera;
     // (id, category name) as written; names are checked when the frame is read
     // so that one bad instance does not take the frame down.
     std::vector<std::pair<int, std::string>> instances;

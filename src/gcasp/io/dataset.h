@@ -4,12 +4,14 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 
 #include "gcasp/core/frame.h"
+#include "gcasp/core/sim3.h"
 
 namespace gcasp {
 
@@ -30,6 +32,11 @@ struct FrameData {
   // Where the instance masks came from: "given" (the dataset's own),
   // "detections" (a detector's results) or "found" (detect/find_instances.h).
   std::string mask_source = "given";
+  // Where the camera stood (rigid, metres) in the capture's world frame,
+  // when the dataset says: capture.json's world_from_camera, or gcasp's
+  // synthetic ground truth (camera_from_world). Frames of one capture or
+  // scene folder share the world; nullopt when not known.
+  std::optional<Sim3d> world_from_camera;
 };
 
 // What a NOCS-layout dataset reads besides colour, depth, masks and meta.

@@ -217,6 +217,23 @@ std::vector<ObjectPose> ReadNocsGroundTruth(const fs::path& gt_path, const std::
   return ground_truth;
 }
 
+std::optional<Sim3d> ReadNocsWorldFromCamera(const fs::path& gt_path) {
+  const nlohmann::json gt = ReadJsonFile(gt_path);
+  if (!gt.contains("camera_from_world")) return std::nullopt;
+  const nlohmann::json& rows = gt["camera_from_world"];
+  Eigen::Matrix4d m;
+  try {
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) m(r, c) = rows.at(r).at(c).get<double>();
+    }
+    const Sim3d camera_from_world = Sim3d::FromMatrix(m, 1e-3);
+    if (std::abs(camera_from_world.scale - 1.0) > 1e-3) throw std::invalid_argument("it scales");
+    return camera_from_world.Inverse();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(gt_path.string() + ": camera_from_world is not a rigid 4x4 transform: " + e.what());
+  }
+}
+
 NocsDataset::NocsDataset(fs::path root, NocsReadOptions options)
     : root_(std::move(root)), options_(options) {
   bool any_part = false;
@@ -364,7 +381,10 @@ FrameData NocsDataset::ReadFrame(const std::string& name) const {
 
   // Ground truth, when the dataset has it for this frame.
   const fs::path gt_path = GroundTruthPath(name);
-  if (fs::exists(gt_path)) data.ground_truth = ReadNocsGroundTruth(gt_path, meta, ids_in_mask, frame, &data.problems);
+  if (fs::exists(gt_path)) {
+    data.ground_truth = ReadNocsGroundTruth(gt_path, meta, ids_in_mask, frame, &data.problems);
+    data.world_from_camera = ReadNocsWorldFromCamera(gt_path);
+  }
   for (const std::string& problem : data.problems) LOG(WARNING) << problem;
   return data;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -72,6 +73,12 @@ std::filesystem::path NocsGroundTruthPath(const std::filesystem::path& root, con
 std::vector<ObjectPose> ReadNocsGroundTruth(const std::filesystem::path& gt_path,
                                             const std::vector<NocsMetaEntry>& meta, const std::set<int>& ids_in_mask,
                                             const RgbdFrame& frame, std::vector<std::string>* problems);
+
+// The camera's pose in its scene folder's world (the inverse of the ground
+// truth's camera_from_world, which gcasp's synthetic frames write), or
+// nullopt when the file has none. Throws std::runtime_error naming the file
+// when it is not a rigid 4x4.
+std::optional<Sim3d> ReadNocsWorldFromCamera(const std::filesystem::path& gt_path);
 
 // NocsReadOptions: dataset.h.
 class NocsDataset : public Dataset {

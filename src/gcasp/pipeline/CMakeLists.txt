@@ -5,6 +5,7 @@ gcasp_add_library(
   SRCS
     estimate_dataset.cc
     frame_pipeline.cc
+    fuse.cc
     reconstruct.cc
     reconstruct_report.cc
     estimate_study.cc

@@ -270,17 +270,18 @@ void FindObjectSupportPlane(const RgbdFrame& frame, const FramePipelineOptions& 
   out.support_plane_reason = std::move(support.reason);
 }
 
-// options.refine's refinement of `out.estimate` (decoded, for kJoint, after
-// the refinement of z).
-void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, const RgbdFrame* frame,
-                        const FramePipelineOptions& options, ObjectReconstruction& out) {
+// options.refine's refinement of `out.estimate` to its on-object points
+// (decoded, for kJoint, after the refinement of z).
+void RefineAgainstDepth(const CategoryModel& cm, const RgbdFrame* frame, const FramePipelineOptions& options,
+                        ObjectReconstruction& out) {
   ObjectEstimate& e = *out.estimate;
   const uint64_t object_seed = static_cast<uint64_t>(out.instance.instance_id);
   if (options.refine == RefineMode::kPose && !e.mesh.Empty()) {
     DepthRefineOptions refine = options.depth_refine;
     refine.seed ^= object_seed;
     const DepthRefineResult refined =
-        RefinePoseToDepth(e.mesh, e.camera_from_object, out.instance.category, OnObjectPoints(labels), frame, refine);
+        RefinePoseToDepth(e.mesh, e.camera_from_object, out.instance.category, out.on_object_points_in_camera, frame,
+                          refine);
     e.camera_from_object = refined.camera_from_object;
     out.refine = refined.summary;
   } else if (options.refine == RefineMode::kJoint) {
@@ -291,7 +292,7 @@ void RefineAgainstDepth(const CategoryModel& cm, const LabelledPoints& labels, c
       FindObjectSupportPlane(*frame, options, out);
     }
     const SupportPlane* plane = out.support_plane ? &*out.support_plane : nullptr;
-    const Eigen::Matrix3Xd on_object = OnObjectPoints(labels);
+    const Eigen::Matrix3Xd& on_object = out.on_object_points_in_camera;
     std::optional<ShapeRefineResult> best;
     for (const auto& [index, camera_from_object] :
          PoseStarts(e.camera_from_object, out.instance.category, plane, options.starts)) {
@@ -355,7 +356,8 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
     out.shape_ms = 1e3 * s.shape_seconds;
     out.pose_ms = 1e3 * s.pose_seconds;
     out.mesh_ms = 1e3 * s.mesh_seconds;
-    RefineAgainstDepth(cm, *labels, frame, options, out);
+    out.on_object_points_in_camera = OnObjectPoints(*labels);
+    RefineAgainstDepth(cm, frame, options, out);
   } catch (const std::exception& e) {
     out.reason = e.what();
   }

@@ -132,6 +132,10 @@ struct ObjectReconstruction {
   // primitives, a failed RANSAC, a model that cannot be loaded).
   std::optional<ObjectEstimate> estimate;
   std::string reason;
+  // The observed points the labels put on the object (not dust), in the
+  // camera's frame: what the refinement fits, and what a fusion of several
+  // frames fits again (pipeline/fuse.h). Empty without an estimate.
+  Eigen::Matrix3Xd on_object_points_in_camera;
   // The refinement against the depth, when it ran (options.refine).
   std::optional<DepthRefineSummary> refine;
   // The plane the joint refinement held the object on, or why there was

@@ -33,14 +33,6 @@ std::optional<int> EnvironmentInt(const char* name) {
   return static_cast<int>(v);
 }
 
-nlohmann::json MatrixJson(const Eigen::Matrix4d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
-
-nlohmann::json VectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 // The frame's scene: every estimated object with its decoded mesh (its box
 // when the mesh is empty), posed by its estimate.
 Scene EstimatedScene(const FrameData& data, const FrameReconstruction& objects) {
@@ -417,25 +409,22 @@ void EstimateAndRender(const FrameData& data, PipelineModels& models, Renderer& 
 
 }  // namespace
 
-ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
-                                    const ReconstructOptions& options, const std::string& settings_key,
-                                    const InstanceLabeller& labeller, const std::string& input_fingerprint) {
-  const auto start = std::chrono::steady_clock::now();
-  ReconstructedFrame out;
+FrameData FrameWithInstances(const FrameData& data, PipelineModels& models, const ReconstructOptions& options,
+                             std::optional<FoundInstances>* found) {
   const bool find = options.instances == InstanceSource::kFound ||
                     (options.instances == InstanceSource::kAuto && data.frame.instances.empty());
   if (find) {
     FrameData found_data = data;
     found_data.problems.clear();  // the dataset's mask problems do not apply to found masks
-    out.found = FindInstances(data.frame, models.Classifier(), options.find);
-    UseFoundInstances(*out.found, found_data);
+    FoundInstances instances = FindInstances(data.frame, models.Classifier(), options.find);
+    UseFoundInstances(instances, found_data);
     found_data.mask_source = "found";
-    if (!out.found->plane) {
-      found_data.problems.push_back(data.frame.name + ": no support plane (" + out.found->plane_reason +
+    if (!instances.plane) {
+      found_data.problems.push_back(data.frame.name + ": no support plane (" + instances.plane_reason +
                                     "); candidates from depth jumps alone");
     }
-    EstimateAndRender(found_data, models, renderer, options, settings_key, input_fingerprint, labeller, start, out);
-    return out;
+    if (found != nullptr) *found = std::move(instances);
+    return found_data;
   }
   if (data.frame.instances.empty()) {
     throw std::runtime_error(data.frame.name + ": no instance masks with a category" +
@@ -445,7 +434,16 @@ ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& model
                              "+ _meta.txt) or a detector's results (--detections FILE, COCO "
                              "format), or --instances found (or auto) to find them in the depth");
   }
-  EstimateAndRender(data, models, renderer, options, settings_key, input_fingerprint, labeller, start, out);
+  return data;
+}
+
+ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& models, Renderer& renderer,
+                                    const ReconstructOptions& options, const std::string& settings_key,
+                                    const InstanceLabeller& labeller, const std::string& input_fingerprint) {
+  const auto start = std::chrono::steady_clock::now();
+  ReconstructedFrame out;
+  const FrameData observed = FrameWithInstances(data, models, options, &out.found);
+  EstimateAndRender(observed, models, renderer, options, settings_key, input_fingerprint, labeller, start, out);
   return out;
 }
 

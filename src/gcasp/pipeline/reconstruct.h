@@ -157,6 +157,14 @@ ReconstructedFrame ReconstructFrame(const FrameData& data, PipelineModels& model
                                     const ReconstructOptions& options, const std::string& settings_key,
                                     const InstanceLabeller& labeller = {}, const std::string& input_fingerprint = "");
 
+// The frame with the instances the per-frame job observes: its own
+// (given), or those found in the depth where options.instances says so
+// (mask_source "found", `found` set when not null). Throws
+// std::runtime_error for a frame without instance masks where they must be
+// given, saying what is needed.
+FrameData FrameWithInstances(const FrameData& data, PipelineModels& models, const ReconstructOptions& options,
+                             std::optional<FoundInstances>* found = nullptr);
+
 // The hash result.json keeps of Dataset::FrameFingerprint's text (16 hex digits).
 std::string InputFingerprintKey(const std::string& fingerprint);
 

@@ -11,6 +11,15 @@
 
 namespace gcasp {
 
+// A 4x4 matrix as 4 rows of 4 numbers.
+inline nlohmann::json MatrixJson(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+inline nlohmann::json VectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 inline nlohmann::json RefineSummaryJson(const DepthRefineSummary& s) {
   return {{"hypothesis", s.hypothesis},
           {"iterations", s.iterations},

@@ -1,5 +1,7 @@
 #include "gcasp/scene/scene.h"
 
+#include <cmath>
+
 #include <set>
 #include <stdexcept>
 
@@ -18,6 +20,12 @@ void Scene::Check() const {
     }
     if (!(o.pose.camera_from_object.scale > 0.0) || !o.pose.camera_from_object.translation.allFinite()) {
       throw std::invalid_argument(where + "pose must have a positive scale and a finite translation");
+    }
+  }
+  for (const SceneCamera& c : more_cameras) {
+    c.intrinsics.Check();
+    if (std::abs(c.scene_from_camera.scale - 1.0) > 1e-9 || !c.scene_from_camera.translation.allFinite()) {
+      throw std::invalid_argument("scene " + frame_name + ": camera " + c.name + ": pose must be rigid and finite");
     }
   }
 }

@@ -13,6 +13,7 @@
 #include "gcasp/core/camera.h"
 #include "gcasp/core/category.h"
 #include "gcasp/core/frame.h"
+#include "gcasp/core/sim3.h"
 #include "gcasp/mesh/triangle_mesh.h"
 
 namespace gcasp {
@@ -28,12 +29,25 @@ struct SceneObject {
   std::string mesh_source;
 };
 
+// A further camera of a scene (a fused capture's other frames), placed in
+// the scene's frame.
+struct SceneCamera {
+  // The frame it took, e.g. "CAMERA/val/00000/0003".
+  std::string name;
+  Intrinsics intrinsics;
+  // Rigid: the camera's frame (OpenCV axes) in the scene's.
+  Sim3d scene_from_camera;
+};
+
 struct Scene {
   // The frame's name, e.g. "CAMERA/val/00000/0000".
   std::string frame_name;
   // The camera; objects are in its frame (OpenCV: x right, y down, z forward).
   Intrinsics intrinsics;
   std::vector<SceneObject> objects;
+  // Other cameras in the same frame (exported as camera nodes; the scene's
+  // own camera is at the origin).
+  std::vector<SceneCamera> more_cameras;
 
   // Throws std::invalid_argument naming the object for an empty or invalid
   // mesh or a non-positive pose scale, and for invalid intrinsics.

@@ -35,6 +35,9 @@ aiMatrix4x4 ToAi(const Eigen::Matrix4d& m) {
 }
 
 // 180 degrees about x: OpenCV camera axes <-> glTF camera axes.
+// The node of Scene::more_cameras[k] ("camera_1", ...).
+std::string MoreCameraNodeName(size_t k) { return std::string(kCameraNode) + "_" + std::to_string(k + 1); }
+
 Eigen::Matrix4d FlipYZ() {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   m(1, 1) = m(2, 2) = -1.0;
@@ -123,6 +126,11 @@ std::unique_ptr<aiScene> BuildAssimpScene(const Scene& scene) {
   auto* camera = new aiNode(kCameraNode);
   camera->mTransformation = ToAi(FlipYZ());
   children.push_back(camera);
+  for (size_t k = 0; k < scene.more_cameras.size(); ++k) {
+    auto* more = new aiNode(MoreCameraNodeName(k));
+    more->mTransformation = ToAi(scene.more_cameras[k].scene_from_camera.ToMatrix() * FlipYZ());
+    children.push_back(more);
+  }
   ai->mRootNode->addChildren(static_cast<unsigned>(children.size()), children.data());
   return ai;
 }
@@ -199,12 +207,25 @@ void CollectExtensions(const nlohmann::json& j, std::set<std::string>& used) {
   }
 }
 
+// A perspective glTF camera of `in` (the principal point, which glTF cannot
+// express, in its extras).
+nlohmann::json GltfCamera(const std::string& name, const Intrinsics& in, const GlbExportOptions& options) {
+  const double yfov = 2.0 * std::atan(0.5 * in.height / in.fy);
+  const double aspect = (in.width / in.fx) / (in.height / in.fy);  // tan(xfov/2) / tan(yfov/2)
+  return {{"name", name},
+          {"type", "perspective"},
+          {"perspective", {{"yfov", yfov}, {"aspectRatio", aspect}, {"znear", options.znear_m}, {"zfar", options.zfar_m}}},
+          {"extras", {{"fx", in.fx}, {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy}, {"width", in.width}, {"height", in.height}}}};
+}
+
 // Adds what assimp 5.2's glTF 2 exporter leaves out: node extras, the
 // camera; and declares only the extensions actually used.
 void Augment(nlohmann::json& gltf, const Scene& scene, const GlbExportOptions& options) {
   const Intrinsics& in = scene.intrinsics;
   std::map<std::string, size_t> object_by_name;
   for (size_t k = 0; k < scene.objects.size(); ++k) object_by_name[scene.ObjectName(k)] = k;
+  std::map<std::string, size_t> more_camera_by_name;
+  for (size_t k = 0; k < scene.more_cameras.size(); ++k) more_camera_by_name[MoreCameraNodeName(k)] = k;
   nlohmann::json& nodes = gltf.at("nodes");
   bool camera_found = false;
   for (nlohmann::json& node : nodes) {
@@ -219,6 +240,10 @@ void Augment(nlohmann::json& gltf, const Scene& scene, const GlbExportOptions& o
       node["camera"] = 0;
       node["extras"] = {{"width", in.width}, {"height", in.height}, {"fx", in.fx},
                         {"fy", in.fy},       {"cx", in.cx},         {"cy", in.cy}};
+    } else if (auto c = more_camera_by_name.find(name); c != more_camera_by_name.end()) {
+      const SceneCamera& camera = scene.more_cameras[c->second];
+      node["camera"] = c->second + 1;
+      node["extras"] = {{"frame", camera.name}, {"scene_from_camera", RowMajor(camera.scene_from_camera.ToMatrix())}};
     } else if (auto it = object_by_name.find(name); it != object_by_name.end()) {
       const SceneObject& o = scene.objects[it->second];
       const ObjectPose& p = o.pose;
@@ -237,14 +262,12 @@ void Augment(nlohmann::json& gltf, const Scene& scene, const GlbExportOptions& o
     }
   }
   CHECK(camera_found) << "assimp dropped the camera node";
-  const double yfov = 2.0 * std::atan(0.5 * in.height / in.fy);
-  const double aspect = (in.width / in.fx) / (in.height / in.fy);  // tan(xfov/2) / tan(yfov/2)
-  gltf["cameras"] = nlohmann::json::array(
-      {{{"name", kCameraNode},
-        {"type", "perspective"},
-        {"perspective", {{"yfov", yfov}, {"aspectRatio", aspect}, {"znear", options.znear_m}, {"zfar", options.zfar_m}}},
-        {"extras", {{"fx", in.fx}, {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy},
-                    {"width", in.width}, {"height", in.height}}}}});
+  gltf["cameras"] = nlohmann::json::array({GltfCamera(kCameraNode, in, options)});
+  for (size_t k = 0; k < scene.more_cameras.size(); ++k) {
+    const SceneCamera& c = scene.more_cameras[k];
+    gltf["cameras"].push_back(GltfCamera(MoreCameraNodeName(k), c.intrinsics, options));
+    gltf["cameras"].back()["extras"]["frame"] = c.name;
+  }
   gltf["asset"]["extras"] = {{"written_by", "gcasp"}};
   if (scene.objects.empty()) {  // no geometry: no (empty) buffer, no material
     for (const char* key : {"buffers", "bufferViews", "accessors", "meshes", "materials"}) gltf.erase(key);

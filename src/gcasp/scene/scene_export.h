@@ -32,6 +32,9 @@ struct GlbExportOptions {
 //   node "camera": a perspective glTF camera at the origin looking along
 //     the optical axis (yfov, aspectRatio from fx, fy); extras: width,
 //     height, fx, fy, cx, cy (the principal point glTF cannot express).
+//   nodes "camera_1", "camera_2", ...: Scene::more_cameras, each a glTF
+//     camera placed by its scene_from_camera; extras: frame,
+//     scene_from_camera (4x4 row-major).
 // Throws std::runtime_error naming the file when writing fails, and
 // std::invalid_argument for an invalid scene (Scene::Check).
 void WriteSceneGlb(const std::filesystem::path& path, const Scene& scene,
