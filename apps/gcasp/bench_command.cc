@@ -23,6 +23,7 @@
 #include "gcasp/eval/map.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/mesh/marching_cubes.h"
+#include "gcasp/pipeline/fuse.h"
 #include "gcasp/pipeline/reconstruct.h"
 #include "gcasp/render/renderer.h"
 #include "gcasp/segment/segment_training.h"
@@ -386,6 +387,68 @@ void BenchReconstruct(int runs, const std::filesystem::path& models, const std::
   std::filesystem::remove_all(dir);
 }
 
+// Fusion of a capture's frames (pipeline/fuse.h): synthetic sequences of
+// 10 frames of one scene of 5 objects (held-out shapes), the per-frame
+// pipeline untimed, then FuseFrames timed per fused object.
+void BenchFuse(int runs, const std::filesystem::path& models, const std::filesystem::path& segmentation) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gcasp_bench_fuse";
+  std::filesystem::remove_all(dir);
+  ShapeMeshOptions mesh;
+  mesh.resolution = 96;
+  SceneDatasetOptions data;
+  data.output_dir = dir / "data";
+  data.split = "val";
+  data.frames_per_scene = 10;
+  data.count = 10 * (runs + 1);
+  data.sequences = true;
+  data.seed = 321;
+  data.scene.min_objects = data.scene.max_objects = 5;
+  data.scene.max_distractors = 0;
+  GenerateSceneDataset(ShapePool::Generate(2, 200000, mesh), data);
+  const auto dataset = OpenDataset(data.output_dir, {.read_coord = false});
+  PipelineModels networks(models, segmentation);
+  for (const CategoryInfo& c : AllCategories()) networks.Shape(c.category);
+  const FramePipelineOptions pipeline;
+  std::map<std::string, std::vector<size_t>> scenes;
+  for (size_t i = 0; i < dataset->NumFrames(); ++i) {
+    scenes[std::filesystem::path(dataset->FrameName(i)).parent_path().string()].push_back(i);
+  }
+  std::vector<double> per_object;
+  double views = 0.0;
+  int objects = 0;
+  bool warm = false;
+  for (const auto& [scene, indices] : scenes) {
+    std::vector<FrameData> frames;
+    std::vector<FrameReconstruction> estimates;
+    frames.reserve(indices.size());
+    estimates.reserve(indices.size());
+    for (size_t i : indices) {
+      frames.push_back(dataset->ReadFrame(i));
+      estimates.push_back(ReconstructFrameObjects(frames.back(), networks, pipeline));
+    }
+    std::vector<FuseFrame> inputs;
+    for (size_t f = 0; f < frames.size(); ++f) inputs.push_back({&frames[f], &estimates[f]});
+    const FusedScene fused = FuseFrames(inputs, networks, FuseOptions(), pipeline.estimate.mesh);
+    if (!warm || fused.objects.empty()) {  // the first scene warms up
+      warm = true;
+      continue;
+    }
+    per_object.push_back(1e3 * fused.seconds / static_cast<double>(fused.objects.size()));
+    for (const FusedObject& o : fused.objects) views += o.NumUsedViews();
+    objects += static_cast<int>(fused.objects.size());
+  }
+  if (per_object.empty()) throw std::runtime_error("bench fuse: no sequence gave a fused object");
+  Report("fuse_object", per_object,
+         {{"views_per_object", objects > 0 ? views / objects : 0.0},
+          {"frames_per_scene", 10},
+          {"goal_ms", 1000},
+          {"torch_threads", TorchDefaultThreads()},
+          {"note", "FuseFrames per fused object of a 10-frame sequence: association, RefineShapeToViews from 2 "
+                   "starts over every view (300 points and 300 free-space samples each), the views' check, "
+                   "the 48^3 mesh; the per-frame pipeline before it is not timed"}});
+  std::filesystem::remove_all(dir);
+}
+
 namespace {
 
 struct BenchFlags {
@@ -570,6 +633,7 @@ const std::vector<std::pair<std::string, BenchStage>>& BenchStages() {
        }},
       {"instances", [](const BenchFlags& f, std::mt19937&) { BenchInstances(f); }},
       {"refine", [](const BenchFlags& f, std::mt19937&) { BenchRefine(Runs(f, 40), f.models, f.segmentation); }},
+      {"fuse", [](const BenchFlags& f, std::mt19937&) { BenchFuse(Runs(f, 3), f.models, f.segmentation); }},
   };
   return stages;
 }
