@@ -1,6 +1,6 @@
 # All third-party packages, found once. Each module folder declares which it links.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glog REQUIRED)
 find_package(Threads REQUIRED)

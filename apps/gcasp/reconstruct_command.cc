@@ -67,6 +67,7 @@ struct ReconstructFlags {
   double residual_range_cm = 5.0;
   bool no_glb = false, no_ply = false, no_images = false, no_report = false;
   bool fuse = false;
+  std::string camera_poses = "auto";
   FuseOptions fusion;
 };
 
@@ -141,6 +142,10 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
                "Also fuse each capture's (each NOCS scene folder's) frames into one scene under OUT/fused/ "
                "(needs each frame's world_from_camera)");
   app.add_option("--fuse-min-views", flags.fusion.min_views, "--fuse: objects seen in fewer frames are left out")
+      ->capture_default_str();
+  app.add_option("--camera-poses", flags.camera_poses,
+                 "--fuse: the frames' camera poses: given (capture.json's world_from_camera), estimated (RGB-D "
+                 "odometry), or auto (given where every frame has one)")
       ->capture_default_str();
   app.add_flag("--no-report", flags.no_report,
                "Do not rebuild summary.json, predictions.json and index.html "
@@ -223,7 +228,9 @@ int RunReconstruct(const ReconstructFlags& flags) {
     if (options.shard.count > 1) {
       std::cout << "--fuse: skipped in a shard (fusion needs all of a capture's frames; run it without --shard)\n";
     } else {
-      const FuseRunSummary fused = FuseCaptures(*dataset, options, flags.fusion);
+      FuseOptions fusion = flags.fusion;
+      fusion.camera_poses = ParseCameraPoseSource(flags.camera_poses);
+      const FuseRunSummary fused = FuseCaptures(*dataset, options, fusion);
       std::cout << "fused " << fused.num_scenes << " scene(s) (" << fused.num_failed << " failed): " << fused.num_objects
                 << " objects from " << fused.num_frames << " frames -> " << (options.output_dir / "fused").string()
                 << "\n";

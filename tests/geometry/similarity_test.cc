@@ -204,6 +204,28 @@ TEST(EstimateSim3RansacTest, RecoversTheSim3Despite40PercentOutliers) {
   EXPECT_LT(result->num_iterations, options.max_iterations);
 }
 
+// Without the scale, a rigid motion: s = 1 exactly, and the motion of
+// points that moved rigidly comes back, outliers and all.
+TEST(EstimateSim3RansacTest, WithoutScaleARigidMotion) {
+  std::mt19937_64 rng(5);
+  Sim3d rigid = KnownSim3();
+  rigid.scale = 1.0;
+  Eigen::Matrix3Xd source = RandomPoints(50, &rng);
+  Eigen::Matrix3Xd target = rigid * source;
+  for (int i = 0; i < 50; i += 5) target.col(i) += Eigen::Vector3d(0.3, -0.2, 0.5);
+  RansacSim3Options options;
+  options.with_scale = false;
+  const std::optional<RansacSim3Result> result = EstimateSim3Ransac(source, target, options);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->target_from_source.scale, 1.0);
+  EXPECT_EQ(result->num_inliers, 40);
+  ExpectSim3Near(result->target_from_source, rigid, 1e-9);
+  // The same points scaled are no rigid motion: the scale is not taken up.
+  const std::optional<Sim3d> scaled = EstimateSim3(source, 2.0 * target, /*with_scale=*/false);
+  ASSERT_TRUE(scaled.has_value());
+  EXPECT_EQ(scaled->scale, 1.0);
+}
+
 TEST(EstimateSim3RansacTest, NoiseFreeInliersAreFitExactly) {
   const OutlierProblem p = MakeOutlierProblem(0.0);
   const std::optional<RansacSim3Result> result =

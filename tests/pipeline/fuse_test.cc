@@ -117,23 +117,64 @@ TEST(FuseCaptures, AFrameThatDisagreesIsNotAveragedIn) {
   EXPECT_THAT(scene.at("problems").dump(), HasSubstr("fewer than 2: left out"));
 }
 
-// A capture without camera poses: nothing to fuse, said, and no files.
-TEST(FuseCaptures, WithoutCameraPosesNothingIsFused) {
+// A capture without camera poses: with the poses asked to be given,
+// nothing to fuse, said, and no files; by default the camera path is
+// estimated from the frames, and the objects land where the table has them.
+TEST(FuseCaptures, WithoutCameraPosesThePathIsEstimated) {
   const fs::path dir = testing::MakeTempDir("fuse_no_poses") / "capture";
   fs::copy(Example(), dir, fs::copy_options::recursive);
   json capture = ReadJson(dir / "capture.json");
   for (json& f : capture["frames"]) f.erase("world_from_camera");
   std::ofstream(dir / "capture.json") << capture.dump(1);
   const fs::path out = dir.parent_path() / "out";
-  ReconstructOptions options = FastOptions(out);
-  options.max_frames = 2;
-  const FuseRunSummary run = FuseCaptures(*OpenDataset(dir), options, FuseOptions());
-  EXPECT_EQ(run.num_scenes, 0);
-  EXPECT_EQ(run.num_failed, 1);
+  FuseOptions given;
+  given.camera_poses = CameraPoseSource::kGiven;
+  const FuseRunSummary none = FuseCaptures(*OpenDataset(dir), FastOptions(out), given);
+  EXPECT_EQ(none.num_scenes, 0);
+  EXPECT_EQ(none.num_failed, 1);
   EXPECT_FALSE(fs::exists(out / "fused/scene.json"));
+  const FuseRunSummary run = FuseCaptures(*OpenDataset(dir), FastOptions(out), FuseOptions());
+  EXPECT_EQ(run.num_frames, 3);
+  EXPECT_EQ(run.num_objects, 4);
+  const json scene = ReadJson(out / "fused/scene.json");
+  EXPECT_EQ(scene.at("camera_poses"), "estimated");
+  // The world is the first camera: the table's places through its true pose.
+  const Sim3d first_from_table = testing::LookAtTable(0.75, 40.0, -25.0);
+  const std::map<Category, Eigen::Vector2d> truth = TruePlaces();
+  for (const json& o : scene.at("objects")) {
+    Eigen::Matrix4d m;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m(r, c) = o.at("world_from_object")[r][c].get<double>();
+    const Eigen::Matrix4d in_table = first_from_table.Inverse().ToMatrix() * m;
+    const Category category = ParseCategory(o.at("category").get<std::string>());
+    EXPECT_EQ(o.at("views").size(), 3u) << o.at("category");
+    EXPECT_LT((Horizontal(in_table) - truth.at(category)).norm(), category == Category::kMug ? 0.02 : 0.01)
+        << o.at("category");
+  }
 }
 
-TEST(FuseOptions, CheckNamesTheField) {
+// With the poses given and the path estimated anyway, scene.json says how
+// far the estimate is from them: the example's views (25 degrees apart)
+// within 1 cm and 1 degree.
+TEST(FuseCaptures, AnEstimatedPathIsComparedWithTheGivenOne) {
+  const fs::path out = testing::MakeTempDir("fuse_estimated");
+  FuseOptions fuse;
+  fuse.camera_poses = CameraPoseSource::kEstimated;
+  ReconstructOptions options = FastOptions(out);
+  options.render.write_images = options.render.write_glb = false;
+  ASSERT_EQ(FuseCaptures(*OpenDataset(Example()), options, fuse).num_frames, 3);
+  const json scene = ReadJson(out / "fused/scene.json");
+  ASSERT_EQ(scene.at("frames").size(), 3u);
+  for (const json& f : scene["frames"]) {
+    EXPECT_LT(f.at("camera_error").at("translation_m").get<double>(), 0.01) << f.at("name");
+    EXPECT_LT(f.at("camera_error").at("rotation_deg").get<double>(), 1.0) << f.at("name");
+  }
+}
+
+TEST(FuseOptions, CheckNamesTheFieldAndPoseSourcesParse) {
+  EXPECT_EQ(ParseCameraPoseSource("estimated"), CameraPoseSource::kEstimated);
+  EXPECT_STREQ(Name(ParseCameraPoseSource("given")), "given");
+  EXPECT_THROW(ParseCameraPoseSource("odometry"), std::invalid_argument);
   FuseOptions o;
   o.min_views = 0;
   EXPECT_THROW(

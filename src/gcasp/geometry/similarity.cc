@@ -65,11 +65,11 @@ Eigen::Matrix3Xd SelectColumns(const Eigen::Matrix3Xd& points, const std::vector
 }  // namespace
 
 std::optional<Sim3d> EstimateSim3(const Eigen::Matrix3Xd& source,
-                                  const Eigen::Matrix3Xd& target) {
+                                  const Eigen::Matrix3Xd& target, bool with_scale) {
   CHECK_EQ(source.cols(), target.cols()) << "EstimateSim3 needs paired points";
   if (source.cols() < 3 || !source.allFinite() || !target.allFinite()) return std::nullopt;
   if (IsDegenerate(source) || IsDegenerate(target)) return std::nullopt;
-  const Eigen::Matrix4d m = Eigen::umeyama(source, target, /*with_scaling=*/true);
+  const Eigen::Matrix4d m = Eigen::umeyama(source, target, with_scale);
   if (!m.allFinite()) return std::nullopt;
   const Eigen::Matrix3d sr = m.topLeftCorner<3, 3>();
   const double scale = std::cbrt(sr.determinant());
@@ -114,7 +114,7 @@ std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& sourc
       sample_source.col(k) = source.col(idx[k]);
       sample_target.col(k) = target.col(idx[k]);
     }
-    return EstimateSim3(sample_source, sample_target);
+    return EstimateSim3(sample_source, sample_target, options.with_scale);
   };
   const auto score = [&](const Sim3d& model) {
     return Evaluate(model, source, target, options.inlier_threshold, nullptr);
@@ -140,7 +140,7 @@ std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& sourc
   Sim3d model = *best_model;
   for (int refit = 0; refit < 5; ++refit) {
     const std::optional<Sim3d> refined =
-        EstimateSim3(SelectColumns(source, mask), SelectColumns(target, mask));
+        EstimateSim3(SelectColumns(source, mask), SelectColumns(target, mask), options.with_scale);
     if (!refined) break;
     std::vector<char> refined_mask;
     const Score refined_score =

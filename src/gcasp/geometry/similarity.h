@@ -14,10 +14,11 @@
 namespace gcasp {
 
 // Least-squares similarity target_from_source with
-// target ≈ s R source + t (Umeyama 1991). Needs >= 3 non-collinear pairs;
-// returns nothing for degenerate input (too few, collinear, non-finite).
+// target ≈ s R source + t (Umeyama 1991; s = 1 without `with_scale`: a
+// rigid motion). Needs >= 3 non-collinear pairs; returns nothing for
+// degenerate input (too few, collinear, non-finite).
 std::optional<Sim3d> EstimateSim3(const Eigen::Matrix3Xd& source,
-                                  const Eigen::Matrix3Xd& target);
+                                  const Eigen::Matrix3Xd& target, bool with_scale = true);
 
 struct RansacSim3Options {
   // A pair is an inlier when |target - T * source| < inlier_threshold
@@ -32,6 +33,9 @@ struct RansacSim3Options {
   int min_num_inliers = 3;
   // Seed of the sampling; runs with the same seed give the same result.
   uint64_t seed = 0;
+  // Estimate the scale (a similarity); false: s = 1 (a rigid motion, as a
+  // camera's between two frames).
+  bool with_scale = true;
 
   // Throws std::invalid_argument naming the offending field.
   void Check() const;

@@ -10,5 +10,5 @@ gcasp_add_library(
     reconstruct_report.cc
     estimate_study.cc
     segment_examples.cc
-  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::estimate gcasp::io gcasp::qa gcasp::refine gcasp::render gcasp::scene gcasp::shape gcasp::segment gcasp::detect
+  PUBLIC_DEPS gcasp::core gcasp::eval gcasp::estimate gcasp::io gcasp::qa gcasp::refine gcasp::motion gcasp::render gcasp::scene gcasp::shape gcasp::segment gcasp::detect
   PRIVATE_DEPS gcasp::geometry gcasp::mesh opencv_core nlohmann_json::nlohmann_json)

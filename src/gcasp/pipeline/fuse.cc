@@ -16,6 +16,7 @@
 #include "gcasp/core/output_path.h"
 #include "gcasp/eval/eval_input.h"
 #include "gcasp/mesh/triangle_mesh.h"
+#include "gcasp/motion/camera_motion.h"
 #include "gcasp/pipeline/records_json.h"
 #include "gcasp/qa/render_qa.h"
 #include "gcasp/render/renderer.h"
@@ -24,7 +25,27 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
+const char* Name(CameraPoseSource source) {
+  switch (source) {
+    case CameraPoseSource::kGiven:
+      return "given";
+    case CameraPoseSource::kEstimated:
+      return "estimated";
+    case CameraPoseSource::kAuto:
+      return "auto";
+  }
+  return "?";
+}
+
+CameraPoseSource ParseCameraPoseSource(const std::string& name) {
+  if (name == "given") return CameraPoseSource::kGiven;
+  if (name == "estimated") return CameraPoseSource::kEstimated;
+  if (name == "auto") return CameraPoseSource::kAuto;
+  throw std::invalid_argument("unknown camera pose source '" + name + "' (given, estimated or auto)");
+}
+
 void FuseOptions::Check() const {
+  motion.Check();
   if (!(max_centre_distance_share > 0)) throw std::invalid_argument("FuseOptions.max_centre_distance_share must be > 0");
   if (min_views < 1) throw std::invalid_argument("FuseOptions.min_views must be >= 1");
   if (max_starts < 1) throw std::invalid_argument("FuseOptions.max_starts must be >= 1");
@@ -324,7 +345,22 @@ EvalFrame FusedPredictions(const FrameData& data, const FrameReconstruction& obj
   return frame;
 }
 
-nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRenderResult>& renders) {
+// How far an estimated camera path is from the poses the dataset gave, each
+// frame relative to the first (the estimated world is the first camera).
+nlohmann::json CameraErrorJson(const Sim3d& world_from_camera, const Sim3d& first_world_from_camera,
+                               const Sim3d& given, const Sim3d& first_given) {
+  const Sim3d truth = first_given.Inverse() * given;
+  const Sim3d estimate = first_world_from_camera.Inverse() * world_from_camera;
+  const Sim3d error = truth.Inverse() * estimate;
+  return {{"translation_m", error.translation.norm()},
+          {"rotation_deg", error.rotation.angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI}};
+}
+
+// scene.json; `given`: per placed frame the dataset's pose, `estimated`:
+// whether the placement is the estimated camera path (the first frame's
+// camera its world).
+nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRenderResult>& renders,
+                              const std::vector<std::optional<Sim3d>>& given, bool estimated) {
   nlohmann::json objects = nlohmann::json::array();
   for (const FusedObject& o : fused.objects) {
     nlohmann::json views = nlohmann::json::array();
@@ -351,12 +387,17 @@ nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRe
   nlohmann::json frames = nlohmann::json::array();
   for (size_t f = 0; f < fused.frames.size(); ++f) {
     nlohmann::json j = {{"name", fused.frames[f]}, {"world_from_camera", MatrixJson(fused.world_from_camera[f].ToMatrix())}};
+    if (estimated && given[f] && given[0]) {
+      j["given_world_from_camera"] = MatrixJson(given[f]->ToMatrix());
+      j["camera_error"] = CameraErrorJson(fused.world_from_camera[f], fused.world_from_camera[0], *given[f], *given[0]);
+    }
     for (const FrameRenderResult& r : renders) {
       if (r.name == fused.frames[f]) j["agreement"] = nlohmann::json::parse(FrameResultJson(r)).value("frame", nlohmann::json());
     }
     frames.push_back(j);
   }
-  return {{"format", "gcasp-fused-scene/1"}, {"objects", objects}, {"frames", frames},
+  return {{"format", "gcasp-fused-scene/1"}, {"camera_poses", estimated ? "estimated" : "given"},
+          {"objects", objects}, {"frames", frames},
           {"problems", fused.problems}, {"seconds", fused.seconds}};
 }
 
@@ -372,35 +413,80 @@ std::map<std::string, std::vector<size_t>> SceneFolders(const Dataset& dataset, 
   return folders;
 }
 
-// One scene folder: its frames through the per-frame pipeline, fused, and
-// written. Adds the frames' predictions to `predictions`.
-void FuseSceneFolder(const Dataset& dataset, const std::string& folder, const std::vector<size_t>& indices,
-                     PipelineModels& models, Renderer& renderer, const ReconstructOptions& options,
-                     const FuseOptions& fuse, std::vector<EvalFrame>& predictions, FuseRunSummary& summary) {
+// The folder's frames as read (a frame that cannot be read is a problem).
+std::vector<FrameData> ReadFolderFrames(const Dataset& dataset, const std::vector<size_t>& indices,
+                                        std::vector<std::string>& problems) {
   std::vector<FrameData> frames;
-  std::vector<FrameReconstruction> objects;
   frames.reserve(indices.size());
-  objects.reserve(indices.size());
-  std::vector<std::string> problems;
   for (size_t i : indices) {
     try {
-      FrameData read = dataset.ReadFrame(i);
-      if (!read.world_from_camera) {
-        problems.push_back(read.frame.name + ": not placed in the capture's world (no world_from_camera), left out");
-        continue;
-      }
-      FrameData data = FrameWithInstances(read, models, options);
-      objects.push_back(ReconstructFrameObjects(data, models, options.pipeline));
-      frames.push_back(std::move(data));
+      frames.push_back(dataset.ReadFrame(i));
     } catch (const std::exception& e) {
       problems.push_back(dataset.FrameName(i) + ": left out of the fusion: " + e.what());
       LOG(WARNING) << problems.back();
     }
   }
+  return frames;
+}
+
+// The poses the dataset gave each frame, and whether they were replaced
+// by the estimated camera path.
+struct Placement {
+  std::vector<std::optional<Sim3d>> given;
+  bool estimated = false;
+};
+
+// Sets each frame's world_from_camera as options.camera_poses says.
+Placement PlaceFrames(std::vector<FrameData>& frames, const FuseOptions& options, std::vector<std::string>& problems) {
+  Placement placement;
+  std::vector<std::optional<Sim3d>>& given = placement.given;
+  for (const FrameData& f : frames) given.push_back(f.world_from_camera);
+  const bool all_given = std::all_of(given.begin(), given.end(), [](const auto& p) { return p.has_value(); });
+  placement.estimated = options.camera_poses == CameraPoseSource::kEstimated ||
+                        (options.camera_poses == CameraPoseSource::kAuto && !all_given);
+  if (!placement.estimated) return placement;
+  std::vector<const RgbdFrame*> path_frames;
+  for (const FrameData& f : frames) path_frames.push_back(&f.frame);
+  const CameraPath path = EstimateCameraPath(path_frames, options.motion);
+  for (size_t f = 0; f < frames.size(); ++f) frames[f].world_from_camera = path.world_from_camera[f];
+  problems.insert(problems.end(), path.problems.begin(), path.problems.end());
+  LOG(INFO) << "camera path of " << frames.size() << " frames estimated in " << path.seconds << " s";
+  return placement;
+}
+
+// One scene folder: its frames placed and through the per-frame pipeline,
+// fused, and written. Adds the frames' predictions to `predictions`.
+void FuseSceneFolder(const Dataset& dataset, const std::string& folder, const std::vector<size_t>& indices,
+                     PipelineModels& models, Renderer& renderer, const ReconstructOptions& options,
+                     const FuseOptions& fuse, std::vector<EvalFrame>& predictions, FuseRunSummary& summary) {
+  std::vector<std::string> problems;
+  std::vector<FrameData> read = ReadFolderFrames(dataset, indices, problems);
+  const Placement placement = PlaceFrames(read, fuse, problems);
+  std::vector<FrameData> frames;
+  std::vector<FrameReconstruction> objects;
+  std::vector<std::optional<Sim3d>> given_of_placed;
+  frames.reserve(read.size());
+  objects.reserve(read.size());
+  for (size_t f = 0; f < read.size(); ++f) {
+    if (!read[f].world_from_camera) {
+      problems.push_back(read[f].frame.name + ": not placed in the capture's world, left out");
+      continue;
+    }
+    try {
+      FrameData data = FrameWithInstances(read[f], models, options);
+      objects.push_back(ReconstructFrameObjects(data, models, options.pipeline));
+      frames.push_back(std::move(data));
+      given_of_placed.push_back(placement.given[f]);
+    } catch (const std::exception& e) {
+      problems.push_back(read[f].frame.name + ": left out of the fusion: " + e.what());
+      LOG(WARNING) << problems.back();
+    }
+  }
+  read.clear();
   if (frames.empty()) {
     throw std::runtime_error("no frame of " + (folder.empty() ? std::string("the capture") : folder) +
-                             " can be placed (world_from_camera in capture.json, or camera_from_world in the ground "
-                             "truth) and estimated: nothing to fuse");
+                             " can be placed and estimated: nothing to fuse (" +
+                             (problems.empty() ? std::string("no frames") : problems.front()) + ")");
   }
   std::vector<FuseFrame> inputs;
   for (size_t f = 0; f < frames.size(); ++f) inputs.push_back({&frames[f], &objects[f]});
@@ -413,13 +499,12 @@ void FuseSceneFolder(const Dataset& dataset, const std::string& folder, const st
   render.write_glb = render.write_ply = false;
   std::vector<FrameRenderResult> renders;
   for (size_t f = 0; f < frames.size(); ++f) {
-    if (!frames[f].world_from_camera) continue;
     renders.push_back(RenderFrame(frames[f], FrameScene(fused, frames[f]), renderer, render));
     predictions.push_back(FusedPredictions(frames[f], objects[f], fused));
   }
   fs::create_directories(dir);
   if (options.render.write_glb) WriteSceneGlb(dir / "scene.glb", ExportScene(fused, frames), options.render.glb);
-  WriteTextAtomically(dir / "scene.json", FusedSceneJson(fused, renders).dump(1) + "\n");
+  WriteTextAtomically(dir / "scene.json", FusedSceneJson(fused, renders, given_of_placed, placement.estimated).dump(1) + "\n");
   ++summary.num_scenes;
   summary.num_frames += static_cast<int>(fused.frames.size());
   summary.num_objects += static_cast<int>(fused.objects.size());

@@ -1,7 +1,8 @@
 // Fusion of a static capture's frames into one scene (`gcasp reconstruct
 // --fuse`). Every frame's objects, as the per-frame pipeline made them
 // (frame_pipeline.h), are placed in the capture's world by the frame's
-// world_from_camera (FrameData), associated across frames by category and
+// world_from_camera (FrameData; estimated from the frames where the capture
+// has none: motion/camera_motion.h), associated across frames by category and
 // place, and refined once more against every frame that sees them: one z
 // and one world pose per object (RefineShapeToViews, refine/shape_refine.h),
 // then one 48³ mesh. A frame whose points the fused object does not explain
@@ -15,8 +16,10 @@
 //                frames that see it (instance, the frame's own answer, how
 //                much of its points the fused shape explains, used or why
 //                not) and the refinement's summary; frames[]: each frame's
-//                world_from_camera and how well the fused scene agrees with
-//                its depth; problems[].
+//                world_from_camera (estimated: also the given one, where
+//                the data has it, and camera_error, the estimate's error
+//                relative to the first frame) and how well the fused scene
+//                agrees with its depth; problems[].
 //   scene.glb    the fused objects and every frame's camera as nodes, in
 //                the frame of the folder's first placed camera
 //                (scene_export.h: viewers open it as that camera saw it;
@@ -36,13 +39,27 @@
 #include "gcasp/core/sim3.h"
 #include "gcasp/io/dataset.h"
 #include "gcasp/mesh/triangle_mesh.h"
+#include "gcasp/motion/camera_motion.h"
 #include "gcasp/pipeline/frame_pipeline.h"
 #include "gcasp/pipeline/reconstruct.h"
 #include "gcasp/refine/shape_refine.h"
 
 namespace gcasp {
 
+// Where the frames' camera poses come from.
+enum class CameraPoseSource {
+  kGiven,      // the dataset's (world_from_camera); a frame without one is left out
+  kEstimated,  // the camera path from the frames' colour and depth (motion/camera_motion.h)
+  kAuto,       // given where every frame of the folder has one, estimated otherwise
+};
+const char* Name(CameraPoseSource source);
+// "given", "estimated" or "auto"; throws std::invalid_argument naming the valid ones.
+CameraPoseSource ParseCameraPoseSource(const std::string& name);
+
 struct FuseOptions {
+  // The frames' camera poses, and how they are estimated where they are.
+  CameraPoseSource camera_poses = CameraPoseSource::kAuto;
+  CameraMotionOptions motion;
   // Two frames' objects are one when their categories agree and their box
   // centres lie within this share of the smaller box diagonal in the
   // world; > 0.
