@@ -20,7 +20,9 @@
 #include "gcasp/pipeline/records_json.h"
 #include "gcasp/qa/render_qa.h"
 #include "gcasp/render/renderer.h"
+#include "gcasp/scene/model_lookup.h"
 #include "gcasp/scene/scene_export.h"
+#include "gcasp/shape/shape_eval.h"
 
 namespace gcasp {
 namespace fs = std::filesystem;
@@ -373,6 +375,7 @@ nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRe
                           {"inlier_share", v.inlier_share},
                           {"used", v.used}};
       if (!v.used) j["reason"] = v.reason;
+      if (v.chamfer_single >= 0) j["chamfer_single_x1e3"] = 1e3 * v.chamfer_single;
       views.push_back(j);
     }
     const Eigen::Vector3d size_m = o.nocs_size * (o.world_from_object.scale / std::max(o.nocs_size.norm(), 1e-12));
@@ -383,6 +386,7 @@ nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRe
                        {"latent", std::vector<float>(o.z.data(), o.z.data() + o.z.size())},
                        {"views", views},
                        {"refine", RefineSummaryJson(o.summary)}});
+    if (o.chamfer >= 0) objects.back()["chamfer_x1e3"] = 1e3 * o.chamfer;
   }
   nlohmann::json frames = nlohmann::json::array();
   for (size_t f = 0; f < fused.frames.size(); ++f) {
@@ -399,6 +403,39 @@ nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRe
   return {{"format", "gcasp-fused-scene/1"}, {"camera_poses", estimated ? "estimated" : "given"},
           {"objects", objects}, {"frames", frames},
           {"problems", fused.problems}, {"seconds", fused.seconds}};
+}
+
+// The chamfer distances of the fused objects and of their views' own
+// shapes to the ground truth's meshes (by the views' instance ids), where
+// the dataset under `data_dir` has them.
+void MeasureShapes(const std::vector<FrameData>& frames, const std::vector<FrameReconstruction>& objects,
+                   const fs::path& data_dir, FusedScene& fused) {
+  if (data_dir.empty()) return;
+  ObjectModelCache meshes;
+  constexpr int kChamferPoints = 2000;
+  const auto mesh_of = [&](const FrameData& data, int32_t id) -> const TriangleMesh* {
+    for (const ObjectPose& gt : data.ground_truth) {
+      if (gt.instance_id != id) continue;
+      const std::optional<fs::path> path = FindObjectModel(data_dir, data.frame.name, gt);
+      return path ? &meshes.Load(*path).mesh_in_object : nullptr;
+    }
+    return nullptr;
+  };
+  for (FusedObject& o : fused.objects) {
+    for (FusedView& v : o.views) {
+      for (size_t f = 0; f < frames.size(); ++f) {
+        if (frames[f].frame.name != v.frame) continue;
+        const TriangleMesh* truth = mesh_of(frames[f], v.instance_id);
+        if (truth == nullptr) continue;
+        if (o.chamfer < 0 && !o.mesh_in_object.Empty()) o.chamfer = SurfaceChamfer(o.mesh_in_object, *truth, kChamferPoints, 0);
+        for (const ObjectReconstruction& single : objects[f].objects) {
+          if (single.instance.instance_id == v.instance_id && single.estimate && !single.estimate->mesh.Empty()) {
+            v.chamfer_single = SurfaceChamfer(single.estimate->mesh, *truth, kChamferPoints, 0);
+          }
+        }
+      }
+    }
+  }
 }
 
 // The shard's frames by the folder of their name ("" for a capture's).
@@ -492,6 +529,7 @@ void FuseSceneFolder(const Dataset& dataset, const std::string& folder, const st
   for (size_t f = 0; f < frames.size(); ++f) inputs.push_back({&frames[f], &objects[f]});
   FusedScene fused = FuseFrames(inputs, models, fuse, options.pipeline.estimate.mesh);
   fused.problems.insert(fused.problems.begin(), problems.begin(), problems.end());
+  MeasureShapes(frames, objects, options.data_dir, fused);
   const fs::path root = options.output_dir / "fused";
   const fs::path dir = folder.empty() ? root : root / FrameOutputPath(folder);
   RenderQaOptions render = options.render;

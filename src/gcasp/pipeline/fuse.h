@@ -105,6 +105,9 @@ struct FusedView {
   // Fitted; false with the reason when left out.
   bool used = true;
   std::string reason;
+  // Chamfer distance of the frame's own shape to the ground truth's mesh
+  // (NOCS frame), where FuseCaptures finds it; -1: not measured.
+  double chamfer_single = -1.0;
 };
 
 struct FusedObject {
@@ -117,6 +120,10 @@ struct FusedObject {
   std::vector<FusedView> views;
   // The refinement over the used views (hypothesis: the start's view).
   DepthRefineSummary summary;
+  // Chamfer distance of the fused shape to the ground truth's mesh (that of
+  // the instance its views see), where FuseCaptures finds it; -1: not
+  // measured.
+  double chamfer = -1.0;
 
   int NumUsedViews() const;
   // The fused pose in frame `frame`'s camera.
@@ -151,7 +158,9 @@ struct FuseRunSummary {
 // grouped by the folder of their name): runs the per-frame pipeline on its
 // frames (as Reconstruct does, with `options`), fuses them and writes the
 // files of the first comment, every file atomically. One folder that fails
-// does not stop the others.
+// does not stop the others. Where the dataset has ground truth with its
+// meshes (options.data_dir), the fused and the frames' own shapes are
+// measured against them (chamfer distances in scene.json).
 FuseRunSummary FuseCaptures(const Dataset& dataset, const ReconstructOptions& options, const FuseOptions& fuse);
 
 }  // namespace gcasp
