@@ -193,6 +193,21 @@ int RunExitStatus(const ReconstructRunSummary& run) {
   return run.num_failed < run.num_frames ? kExitSomeFailed : kExitNothingRan;
 }
 
+// --fuse: every capture's frames fused into one scene (pipeline/fuse.h);
+// false when a scene folder could not be fused.
+bool RunFusion(const Dataset& dataset, const ReconstructOptions& options, const ReconstructFlags& flags) {
+  if (options.shard.count > 1) {
+    std::cout << "--fuse: skipped in a shard (fusion needs all of a capture's frames; run it without --shard)\n";
+    return true;
+  }
+  FuseOptions fusion = flags.fusion;
+  fusion.camera_poses = ParseCameraPoseSource(flags.camera_poses);
+  const FuseRunSummary fused = FuseCaptures(dataset, options, fusion);
+  std::cout << "fused " << fused.num_scenes << " scene(s) (" << fused.num_failed << " failed): " << fused.num_objects
+            << " objects from " << fused.num_frames << " frames -> " << (options.output_dir / "fused").string() << "\n";
+  return fused.num_failed == 0;
+}
+
 int RunReconstruct(const ReconstructFlags& flags) {
   ReconstructOptions options = flags.options;
   options.pipeline.refine = ParseRefineMode(flags.refine);
@@ -218,25 +233,15 @@ int RunReconstruct(const ReconstructFlags& flags) {
     const std::string hint = with_detections->detections().SkippedCategoriesHint();
     if (!hint.empty()) std::cout << "detections left out: " << hint << "\n";
   }
+  // The fusion before the report, which shows the fused scenes too.
+  const bool fusion_failed = flags.fuse && run.stop_signal == 0 && !RunFusion(*dataset, options, flags);
   if (flags.no_report || options.shard.count > 1 || run.num_locked > 0 || run.stop_signal != 0) {
     std::cout << "run `gcasp report " << options.output_dir.string()
               << "` for summary.json, predictions.json and index.html\n";
   } else {
     PrintReport(WriteReconstructionReport(options.output_dir), options.output_dir);
   }
-  if (flags.fuse && run.stop_signal == 0) {
-    if (options.shard.count > 1) {
-      std::cout << "--fuse: skipped in a shard (fusion needs all of a capture's frames; run it without --shard)\n";
-    } else {
-      FuseOptions fusion = flags.fusion;
-      fusion.camera_poses = ParseCameraPoseSource(flags.camera_poses);
-      const FuseRunSummary fused = FuseCaptures(*dataset, options, fusion);
-      std::cout << "fused " << fused.num_scenes << " scene(s) (" << fused.num_failed << " failed): " << fused.num_objects
-                << " objects from " << fused.num_frames << " frames -> " << (options.output_dir / "fused").string()
-                << "\n";
-      if (fused.num_failed > 0 && run.num_failed == 0) return kExitSomeFailed;
-    }
-  }
+  if (fusion_failed && run.num_failed == 0) return kExitSomeFailed;
   return RunExitStatus(run);
 }
 

@@ -94,6 +94,31 @@
     });
   }
 
+  // The fused scenes' frames (reconstruct --fuse): the fused overlay and
+  // residual, the share within 2 cm fused and the frame's own, the camera's
+  // error where the path was estimated against given poses.
+  function fillFused() {
+    const rows = data.fused || [];
+    if (!rows.length) {
+      document.getElementById('fused-section').style.display = 'none';
+      return;
+    }
+    const body = document.getElementById('fused').tBodies[0];
+    rows.forEach((f) => {
+      const row = body.insertRow();
+      row.dataset.fused = f.frame;
+      cell(row, f.scene, f.scene);
+      cell(row, f.frame, f.frame);
+      cell(row, thumb(f.dir + '/overlay.png'), '');
+      cell(row, thumb(f.dir + '/depth_residual.png'), '');
+      cell(row, fixed(f.within_2cm, 0, 100), f.within_2cm);
+      cell(row, fixed(f.own_within_2cm, 0, 100), f.own_within_2cm);
+      const e = f.camera_error;
+      cell(row, e ? fixed(e.translation_m, 1, 1000) + ' / ' + fixed(e.rotation_deg, 2, 1) : '', e ? e.rotation_deg : '');
+      cell(row, f.objects.join(', '), f.objects.length);
+    });
+  }
+
   // Pixels of the 3D view that are not its background (a check that the
   // scene was drawn; the tests read it from the page).
   function countForeground(canvas) {
@@ -143,8 +168,10 @@
   document.getElementById('summary').textContent = data.summary_line;
   fillFrames();
   fillObjects();
+  fillFused();
   sortable(document.getElementById('frames'));
   sortable(document.getElementById('objects'));
+  sortable(document.getElementById('fused'));
   const first = data.frames.findIndex((f) => f.ok && f.has_glb);
   if (first >= 0) select(first);
 })();

@@ -46,6 +46,8 @@ TEST(FrameOutputPath, NamesOfTheRunsOwnFilesAreEscaped) {
   EXPECT_EQ(FrameOutputPath("Summary.JSON"), fs::path("%53ummary.JSON"));
   EXPECT_EQ(FrameOutputPath("a/objects"), fs::path("a/%6Fbjects"));
   EXPECT_EQ(FrameOutputPath("a/result.json"), fs::path("a/%72esult.json"));
+  EXPECT_EQ(FrameOutputPath("fused"), fs::path("%66used"));
+  EXPECT_EQ(FrameOutputPath("a/scene.json"), fs::path("a/%73cene.json"));
 }
 
 TEST(FrameOutputPath, OtherBytesAreWrittenAsHexAndDistinctNamesStayDistinct) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gcasp/eval/eval_input.h"
+#include "gcasp/pipeline/reconstruct_report.h"
 #include "reconstruct_test_support.h"
 #include "support/sdf_scene.h"
 #include "support/test_data.h"
@@ -169,6 +170,22 @@ TEST(FuseCaptures, AnEstimatedPathIsComparedWithTheGivenOne) {
     EXPECT_LT(f.at("camera_error").at("translation_m").get<double>(), 0.01) << f.at("name");
     EXPECT_LT(f.at("camera_error").at("rotation_deg").get<double>(), 1.0) << f.at("name");
   }
+}
+
+// The fused scenes' frames (OUT/fused/<frame>/result.json) are not frames
+// of the run: the report counts each frame once.
+TEST(FuseCaptures, TheReportCountsEachFrameOnce) {
+  const fs::path out = testing::MakeTempDir("fuse_report");
+  ReconstructOptions options = FastOptions(out);
+  options.pipeline.refine = RefineMode::kNone;
+  options.render.write_glb = options.render.write_images = false;
+  const auto dataset = OpenDataset(Example());
+  ASSERT_EQ(Reconstruct(*dataset, options).num_done, 3);
+  ASSERT_EQ(FuseCaptures(*dataset, options, FuseOptions()).num_frames, 3);
+  ASSERT_TRUE(fs::exists(out / "fused/0000/result.json"));
+  const ReconstructionReport report = WriteReconstructionReport(out, testing::ReportOptions());
+  EXPECT_EQ(report.num_frames, 3);
+  EXPECT_TRUE(report.warnings.empty()) << report.warnings.front();
 }
 
 TEST(FuseOptions, CheckNamesTheFieldAndPoseSourcesParse) {

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The reconstruction report in a real browser (Debian's headless Chromium, SwiftShader WebGL).
 
-Runs `gcasp reconstruct` on the bundled example capture, loads OUT/index.html from file:// and checks
+Runs `gcasp reconstruct --fuse` on the bundled example capture, loads OUT/index.html from file:// and checks
 that the page raised no error, that the objects table has one row per estimated object (summary.json),
-that the frames table has one row per frame, worst QA first, and that the 3D view drew the scene
+that the frames table has one row per frame, worst QA first, that the fused scenes' table has one row per
+frame with its share within 2 cm, and that the 3D view drew the scene
 (foreground pixels counted by the page); then frames named "a#b?c d", "%41" and "index.html": the page's links are
 encoded, so their scene still loads. Leaves a screenshot in OUT/report.png to look at.
 Usage: reconstruct_report_browser_test.py GCASP SOURCE_DIR OUT   (exit 77: skipped, no chromium)
@@ -17,12 +18,12 @@ import sys
 
 
 class Page(html.parser.HTMLParser):
-    """Rows of the two tables and the attributes of <body> and the 3D view."""
+    """Rows of the three tables and the attributes of <body> and the 3D view."""
 
     def __init__(self):
         super().__init__()
         self.table = None
-        self.rows = {"frames": [], "objects": []}
+        self.rows = {"frames": [], "objects": [], "fused": []}
         self.cell = None
         self.body = {}
         self.view = {}
@@ -35,7 +36,7 @@ class Page(html.parser.HTMLParser):
             self.view = attrs
         elif tag == "table" and attrs.get("id") in self.rows:
             self.table = attrs["id"]
-        elif tag == "tr" and self.table and "data-frame" in attrs:
+        elif tag == "tr" and self.table and ("data-frame" in attrs or "data-fused" in attrs):
             self.rows[self.table].append([])
         elif tag == "td" and self.table and self.rows[self.table]:
             self.cell = ""
@@ -64,8 +65,8 @@ def main():
         print("SKIP: chromium not installed (apt-get install chromium); the report is not checked in a browser")
         return 77
     shutil.rmtree(out, ignore_errors=True)
-    subprocess.run([gcasp, "reconstruct", "--data", os.path.join(source, "assets/examples/tabletop"), "--out", out],
-                   check=True, env=dict(os.environ, GCASP_ASSETS=os.path.join(source, "assets")))
+    subprocess.run([gcasp, "reconstruct", "--data", os.path.join(source, "assets/examples/tabletop"), "--out", out,
+                    "--fuse"], check=True, env=dict(os.environ, GCASP_ASSETS=os.path.join(source, "assets")))
     summary = json.load(open(os.path.join(out, "summary.json")))
     url = "file://" + os.path.abspath(os.path.join(out, "index.html"))
     dom = chromium("--dump-dom", url)
@@ -84,12 +85,17 @@ def main():
     within_2cm = [float(r[8]) for r in page.rows["frames"] if r[8]]
     if within_2cm != sorted(within_2cm):
         failures.append("frames not worst first by the share within 2 cm: %s" % within_2cm)
+    # The fused scene: one row per frame, the fused share within 2 cm given.
+    if len(page.rows["fused"]) != summary["num_frames"]:
+        failures.append("%d fused rows for %d frames" % (len(page.rows["fused"]), summary["num_frames"]))
+    if not all(r[4] for r in page.rows["fused"]):
+        failures.append("fused rows without their share within 2 cm: %s" % page.rows["fused"])
     pixels = int(page.view.get("data-foreground-pixels", "0"))
     if not page.view.get("data-loaded") or pixels < 5000:
         failures.append("3D view not drawn: %s" % page.view)
     chromium("--window-size=1400,1600", "--screenshot=" + os.path.join(out, "report.png"), url)
-    print("%d frame rows, %d object rows, 3D view of %s with %d foreground pixels; screenshot %s" %
-          (len(page.rows["frames"]), len(page.rows["objects"]), page.view.get("data-loaded"), pixels,
+    print("%d frame rows, %d object rows, %d fused rows, 3D view of %s with %d foreground pixels; screenshot %s" %
+          (len(page.rows["frames"]), len(page.rows["objects"]), len(page.rows["fused"]), page.view.get("data-loaded"), pixels,
            os.path.join(out, "report.png")))
     failures += check_odd_frame_names(gcasp, source, out + "_names")
     for f in failures:

@@ -9,11 +9,12 @@ namespace gcasp {
 namespace {
 
 // The files and folders a run writes itself, in the output folder and in
-// each frame's folder (reconstruct.h, reconstruct_report.h, render_qa.h).
-constexpr std::array<std::string_view, 13> kReservedNames = {
-    "summary.json", "predictions.json",   "index.html",  "report",    "run.json",
-    "objects",      "result.json",        "scene.glb",   "scene.ply", "scene.glb.js",
-    "overlay.png",  "depth_residual.png", "capture.json"};
+// each frame's folder (reconstruct.h, reconstruct_report.h, render_qa.h,
+// fuse.h).
+constexpr std::array<std::string_view, 15> kReservedNames = {
+    "summary.json", "predictions.json",   "index.html",   "report",    "run.json",
+    "objects",      "result.json",        "scene.glb",    "scene.ply", "scene.glb.js",
+    "overlay.png",  "depth_residual.png", "capture.json", "fused",     "scene.json"};
 
 void AppendHex(unsigned char c, std::string& out) {
   static const char* kHex = "0123456789ABCDEF";

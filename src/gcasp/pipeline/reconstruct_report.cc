@@ -63,7 +63,9 @@ std::vector<FrameFile> ReadFrameResults(const fs::path& output_dir) {
   if (!fs::is_directory(output_dir)) throw std::runtime_error(output_dir.string() + ": not a folder");
   std::vector<FrameFile> frames;
   for (auto it = fs::recursive_directory_iterator(output_dir); it != fs::recursive_directory_iterator(); ++it) {
-    if (it->is_directory() && it.depth() == 0 && it->path().filename() == "report") {
+    // The report's scripts, and the fused scenes (fuse.h): not frames.
+    if (it->is_directory() && it.depth() == 0 &&
+        (it->path().filename() == "report" || it->path().filename() == "fused")) {
       it.disable_recursion_pending();
       continue;
     }
@@ -302,7 +304,12 @@ std::string PageHtml(const std::string& title, const json& data) {
          "%</th><th>&le;2 cm %</th>"
          "<th>&le;5 cm %</th><th>silhouette IoU</th><th>ms segment / shape / "
          "pose / refine / mesh</th></tr></thead>"
-         "<tbody></tbody></table>\n<script id=\"report-data\" "
+         "<tbody></tbody></table>\n"
+         "<div id=\"fused-section\"><h2>Fused scenes (reconstruct --fuse; worst agreement first)</h2>\n"
+         "<table id=\"fused\"><thead><tr><th>scene</th><th>frame</th><th>fused overlay</th>"
+         "<th>fused depth residual</th><th>fused &le;2 cm %</th><th>frame's own &le;2 cm %</th>"
+         "<th>camera error mm / &deg;</th><th>objects</th></tr></thead><tbody></tbody></table></div>\n"
+         "<script id=\"report-data\" "
          "type=\"application/json\">" +
          ScriptSafe(data.dump()) +
          "</script>\n<script src=\"report/viewer.js\"></script>\n<script "
@@ -333,6 +340,52 @@ json ObjectPageJson(const json& o, size_t frame_index) {
                  {"timings_ms", o.value("timings_ms", json::object())}};
   CopyAgreement(o, object);
   return object;
+}
+
+// The fused scenes' frames (OUT/fused/**/scene.json, fuse.h), worst
+// agreement with their depth first, each with its frame's own agreement
+// (from `frames`) beside it. A scene.json that cannot be read is a warning.
+json FusedPageData(const fs::path& output_dir, const std::vector<FrameFile>& frames,
+                   std::vector<std::string>& warnings) {
+  json rows = json::array();
+  const fs::path root = output_dir / "fused";
+  if (!fs::is_directory(root)) return rows;
+  std::map<std::string, double> own_within_2cm;
+  for (const FrameFile& f : frames) {
+    const json& agreement = f.result.value("frame", json::object());
+    if (agreement.contains("within_2cm") && agreement["within_2cm"].is_number()) {
+      own_within_2cm[f.result.at("name").get<std::string>()] = agreement["within_2cm"].get<double>();
+    }
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (!entry.is_regular_file() || entry.path().filename() != "scene.json") continue;
+    try {
+      const json scene = ReadJsonFile(entry.path());
+      std::string folder = fs::relative(entry.path().parent_path(), root).generic_string();
+      if (folder == ".") folder = "capture";
+      std::vector<std::string> categories;
+      for (const json& o : scene.at("objects")) categories.push_back(o.at("category").get<std::string>());
+      for (const json& f : scene.at("frames")) {
+        const std::string name = f.at("name").get<std::string>();
+        const json agreement = f.value("agreement", json::object());
+        json row = {{"scene", folder},
+                    {"frame", name},
+                    {"dir", UrlEncodePath(("fused" / FrameOutputPath(name)).generic_string())},
+                    {"within_2cm", agreement.value("within_2cm", json(nullptr))},
+                    {"own_within_2cm", own_within_2cm.count(name) ? json(own_within_2cm[name]) : json(nullptr)},
+                    {"camera_error", f.value("camera_error", json(nullptr))},
+                    {"objects", categories}};
+        rows.push_back(row);
+      }
+    } catch (const std::exception& e) {
+      warnings.push_back(entry.path().string() + ": unreadable fused scene (" + e.what() + "), left out");
+    }
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const json& a, const json& b) {
+    const auto within = [](const json& r) { return r["within_2cm"].is_number() ? r["within_2cm"].get<double>() : 0.0; };
+    return within(a) < within(b);
+  });
+  return rows;
 }
 
 // The page's data: frames worst QA first (with their directory and QA
@@ -443,6 +496,8 @@ ReconstructionReport WriteReconstructionReport(const fs::path& output_dir, const
   CopyScript(options.assets_dir / "viewer.js", output_dir / "report" / "viewer.js");
   CopyScript(options.assets_dir / "report.js", output_dir / "report" / "report.js");
   json data = PageData(frames, output_dir, true);
+  std::vector<std::string> fused_warnings;
+  data["fused"] = FusedPageData(output_dir, frames, fused_warnings);
   char line[256];
   std::snprintf(line, sizeof(line),
                 "%d frames (%d failed), %d objects estimated, %d without an "
@@ -452,6 +507,10 @@ ReconstructionReport WriteReconstructionReport(const fs::path& output_dir, const
   data["summary_line"] = line;
   for (const std::string& w : report.warnings)
     data["summary_line"] = data["summary_line"].get<std::string>() + " " + w + ".";
+  for (const std::string& w : fused_warnings) {
+    LOG(WARNING) << w;
+    data["summary_line"] = data["summary_line"].get<std::string>() + " " + w + ".";
+  }
   const std::string title =
       options.title.empty() ? "gcasp reconstruct: " + fs::absolute(output_dir).lexically_normal().filename().string()
                             : options.title;

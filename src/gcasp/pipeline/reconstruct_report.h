@@ -12,6 +12,8 @@
 //                     bundled, assets/report/MANIFEST.md) and each scene is
 //                     also written as <frame>/scene.glb.js (a script, as
 //                     file:// pages may load scripts but not fetch files).
+//                     With fused scenes (OUT/fused/, fuse.h): their frames,
+//                     worst agreement first, beside the frames' own.
 #pragma once
 
 #include <filesystem>
