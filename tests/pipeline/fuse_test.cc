@@ -194,16 +194,8 @@ TEST(FuseOptions, CheckNamesTheFieldAndPoseSourcesParse) {
   EXPECT_THROW(ParseCameraPoseSource("odometry"), std::invalid_argument);
   FuseOptions o;
   o.min_views = 0;
-  EXPECT_THROW(
-      {
-        try {
-          o.Check();
-        } catch (const std::invalid_argument& e) {
-          EXPECT_THAT(e.what(), HasSubstr("FuseOptions.min_views"));
-          throw;
-        }
-      },
-      std::invalid_argument);
+  EXPECT_THAT([&] { o.Check(); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("FuseOptions.min_views")));
 }
 
 }  // namespace
