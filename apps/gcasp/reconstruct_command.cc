@@ -139,13 +139,12 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
   app.add_flag("--no-ply", flags.no_ply, "Do not write scene.ply and objects/*.ply");
   app.add_flag("--no-images", flags.no_images, "Do not write overlay.png and depth_residual.png");
   app.add_flag("--fuse", flags.fuse,
-               "Also fuse each capture's (each NOCS scene folder's) frames into one scene under OUT/fused/ "
-               "(needs each frame's world_from_camera)");
+               "Also fuse each capture's (each NOCS scene folder's) frames into one scene under OUT/fused/");
   app.add_option("--fuse-min-views", flags.fusion.min_views, "--fuse: objects seen in fewer frames are left out")
       ->capture_default_str();
   app.add_option("--camera-poses", flags.camera_poses,
-                 "--fuse: the frames' camera poses: given (capture.json's world_from_camera), estimated (RGB-D "
-                 "odometry), or auto (given where every frame has one)")
+                 "--fuse: the frames' camera poses: given (capture.json's world_from_camera), estimated (tracked "
+                 "corners and ICP on the depth), or auto (given where every frame has one)")
       ->capture_default_str();
   app.add_flag("--no-report", flags.no_report,
                "Do not rebuild summary.json, predictions.json and index.html "
@@ -195,13 +194,11 @@ int RunExitStatus(const ReconstructRunSummary& run) {
 
 // --fuse: every capture's frames fused into one scene (pipeline/fuse.h);
 // false when a scene folder could not be fused.
-bool RunFusion(const Dataset& dataset, const ReconstructOptions& options, const ReconstructFlags& flags) {
+bool RunFusion(const Dataset& dataset, const ReconstructOptions& options, const FuseOptions& fusion) {
   if (options.shard.count > 1) {
     std::cout << "--fuse: skipped in a shard (fusion needs all of a capture's frames; run it without --shard)\n";
     return true;
   }
-  FuseOptions fusion = flags.fusion;
-  fusion.camera_poses = ParseCameraPoseSource(flags.camera_poses);
   const FuseRunSummary fused = FuseCaptures(dataset, options, fusion);
   std::cout << "fused " << fused.num_scenes << " scene(s) (" << fused.num_failed << " failed): " << fused.num_objects
             << " objects from " << fused.num_frames << " frames -> " << (options.output_dir / "fused").string() << "\n";
@@ -224,6 +221,9 @@ int RunReconstruct(const ReconstructFlags& flags) {
   options.render.write_images = !flags.no_images;
   options.render.residual.range_m = flags.residual_range_cm / 100.0;
   options.Check();
+  FuseOptions fusion = flags.fusion;
+  fusion.camera_poses = ParseCameraPoseSource(flags.camera_poses);
+  fusion.Check();
   const std::unique_ptr<Dataset> dataset = OpenWithDetections(flags.data, flags.detections, flags.category_map);
   LOG(INFO) << dataset->Describe() << "; shard " << options.shard.index << "/" << options.shard.count;
   StopBetweenFramesOnSignals();
@@ -234,7 +234,7 @@ int RunReconstruct(const ReconstructFlags& flags) {
     if (!hint.empty()) std::cout << "detections left out: " << hint << "\n";
   }
   // The fusion before the report, which shows the fused scenes too.
-  const bool fusion_failed = flags.fuse && run.stop_signal == 0 && !RunFusion(*dataset, options, flags);
+  const bool fusion_failed = flags.fuse && run.stop_signal == 0 && !RunFusion(*dataset, options, fusion);
   if (flags.no_report || options.shard.count > 1 || run.num_locked > 0 || run.stop_signal != 0) {
     std::cout << "run `gcasp report " << options.output_dir.string()
               << "` for summary.json, predictions.json and index.html\n";

@@ -30,6 +30,10 @@ expect 1 "data" -- "$gcasp" reconstruct --out "$work/out"
 expect 1 "$work/missing" -- "$gcasp" reconstruct --data "$work/missing" --out "$work/out"
 expect 1 "not K/N" -- "$gcasp" reconstruct --data "$work" --out "$work/out" --shard 3/2
 expect 1 "neither a capture folder" -- "$gcasp" reconstruct --data "$work" --out "$work/out"
+# --fuse's options are checked before any frame is done.
+expect 1 "unknown camera pose source 'odometry'" -- "$gcasp" reconstruct --data "$work" --out "$work/out" --fuse \
+  --camera-poses odometry
+expect 1 "fuse-min-views must be >= 1" -- "$gcasp" reconstruct --data "$work" --out "$work/out" --fuse --fuse-min-views 0
 echo '{"frames": [{"gt_class_ids": [9]}]}' > "$work/bad.json"
 expect 1 "bad.json" -- "$gcasp" eval --input "$work/bad.json"
 mkdir -p "$work/empty"
