@@ -137,7 +137,7 @@ double InlierShare(const ShapeModel& model, const LatentCode& z, const Sim3d& wo
 }
 
 // The refinement over the used views from the starts (the members with the
-// most points first), the lowest cost kept; hypothesis = the start's view.
+// most points first), the lowest cost kept; hypothesis = the start's index.
 ShapeViewsRefineResult RefineOverViews(const std::vector<FuseFrame>& frames, const Track& track,
                                        const std::vector<FusedView>& views, const CategoryModel& cm,
                                        const std::vector<std::pair<LatentCode, Sim3d>>& starts,

@@ -118,7 +118,8 @@ struct FusedObject {
   Eigen::Vector3d nocs_size = Eigen::Vector3d::Zero();
   TriangleMesh mesh_in_object;
   std::vector<FusedView> views;
-  // The refinement over the used views (hypothesis: the start's view).
+  // The refinement over the used views (hypothesis: the start kept, 0 the
+  // frame's answer with the most points, 1 the next).
   DepthRefineSummary summary;
   // Chamfer distance of the fused shape to the ground truth's mesh (that of
   // the instance its views see), where FuseCaptures finds it; -1: not
