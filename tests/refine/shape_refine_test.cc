@@ -83,6 +83,14 @@ double AngleDeg(const Sim3d& a, const Sim3d& b) {
   return Eigen::AngleAxisd(a.rotation.inverse() * b.rotation).angle() * 180.0 / kPi;
 }
 
+// A small frame whose depth is a wall at `depth_m` everywhere.
+RgbdFrame WallFrame(double depth_m) {
+  RgbdFrame frame;
+  frame.intrinsics = {.width = 160, .height = 120, .fx = 150, .fy = 150, .cx = 80, .cy = 60};
+  frame.depth_m = cv::Mat(120, 160, CV_32F, cv::Scalar(static_cast<float>(depth_m)));
+  return frame;
+}
+
 TEST(MakeLatentPrior, OrthonormalDirectionsByDecreasingVariance) {
   const LatentPrior& p = MugPrior();
   ASSERT_EQ(p.mean.size(), Mug().architecture().latent_dim);
@@ -181,9 +189,7 @@ TEST(RefineShapeToDepth, FreeSpacePushesTheShapeBehindTheObservedDepth) {
   const LatentCode z = Can().LatentMean();
   const LatentPrior prior = MakeLatentPrior(Can());
   const Sim3d start = TruePose();
-  RgbdFrame frame;
-  frame.intrinsics = {.width = 160, .height = 120, .fx = 150, .fy = 150, .cx = 80, .cy = 60};
-  frame.depth_m = cv::Mat(120, 160, CV_32F, cv::Scalar(static_cast<float>(start.translation.z())));
+  const RgbdFrame frame = WallFrame(start.translation.z());
   const Eigen::Matrix3Xd far_point = Eigen::Vector3d(0.5, 0.4, 1.2);
   ShapeRefineOptions options;
   options.refine_latent = false;
@@ -223,9 +229,7 @@ TEST(RefineShapeToDepth, FreeSpaceOnTheRaysOfThePointsAlone) {
   const LatentPrior prior = MakeLatentPrior(Can());
   const Sim3d start = TruePose();
   const double wall = start.translation.z();
-  RgbdFrame frame;
-  frame.intrinsics = {.width = 160, .height = 120, .fx = 150, .fy = 150, .cx = 80, .cy = 60};
-  frame.depth_m = cv::Mat(120, 160, CV_32F, cv::Scalar(static_cast<float>(wall)));
+  const RgbdFrame frame = WallFrame(wall);
   Eigen::Matrix3Xd on_wall(3, 400);
   for (int i = 0; i < 400; ++i) {
     on_wall.col(i) = start.translation + Eigen::Vector3d(0.004 * (i % 20) - 0.04, 0.004 * (i / 20) - 0.04, 0.0);
@@ -315,9 +319,7 @@ TEST(RefineShapeToViews, OneViewAtTheOriginIsRefineShapeToDepth) {
   const LatentCode z = Can().LatentMean();
   const LatentPrior prior = MakeLatentPrior(Can());
   const Sim3d start = TruePose();
-  RgbdFrame frame;
-  frame.intrinsics = {.width = 160, .height = 120, .fx = 150, .fy = 150, .cx = 80, .cy = 60};
-  frame.depth_m = cv::Mat(120, 160, CV_32F, cv::Scalar(static_cast<float>(start.translation.z())));
+  const RgbdFrame frame = WallFrame(start.translation.z());
   const Eigen::Matrix3Xd points =
       testing::PosedSurfacePoints(ExtractLatentMesh(Can(), z).mesh, start, 800, 5, /*visible_only=*/true);
   const ShapeRefineResult one = RefineShapeToDepth(Can(), prior, z, start, points, &frame, nullptr);

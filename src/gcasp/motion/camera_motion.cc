@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
@@ -253,14 +254,18 @@ Sim3d Icp(const Cloud& a, const Cloud& b, const Intrinsics& k, const CameraMotio
 
 }  // namespace
 
-std::optional<Sim3d> EstimateCameraStep(const RgbdFrame& from, const RgbdFrame& to, const CameraMotionOptions& options,
-                                        const std::optional<Sim3d>& fallback, std::string* reason) {
-  options.Check();
+namespace {
+
+void CheckPair(const RgbdFrame& from, const RgbdFrame& to) {
   if (from.depth_m.size() != to.depth_m.size() || !(from.intrinsics == to.intrinsics)) {
     throw std::invalid_argument("EstimateCameraStep: frames " + from.name + " and " + to.name +
                                 " differ in size or intrinsics");
   }
-  const Cloud a = MakeCloud(from, options), b = MakeCloud(to, options);
+}
+
+// EstimateCameraStep on the two frames' clouds (a path makes each once).
+std::optional<Sim3d> StepBetween(const Cloud& a, const Cloud& b, const Intrinsics& k, const CameraMotionOptions& options,
+                                 const std::optional<Sim3d>& fallback, std::string* reason) {
   // The start with more inliers of the two; without one, the fallback.
   std::string tracking, matching;
   const std::optional<Start> tracked = TrackedStart(a, b, options, &tracking);
@@ -275,7 +280,7 @@ std::optional<Sim3d> EstimateCameraStep(const RgbdFrame& from, const RgbdFrame& 
     return std::nullopt;
   }
   double matched_share = 0.0;
-  const Sim3d step = Icp(a, b, from.intrinsics, options, *start, &matched_share);
+  const Sim3d step = Icp(a, b, k, options, *start, &matched_share);
   std::string failure;
   if (matched_share < options.min_matched_share) {
     failure = "ICP matched " + std::to_string(static_cast<int>(std::lround(100 * matched_share))) +
@@ -292,6 +297,16 @@ std::optional<Sim3d> EstimateCameraStep(const RgbdFrame& from, const RgbdFrame& 
   return step;
 }
 
+}  // namespace
+
+std::optional<Sim3d> EstimateCameraStep(const RgbdFrame& from, const RgbdFrame& to, const CameraMotionOptions& options,
+                                        const std::optional<Sim3d>& fallback, std::string* reason) {
+  options.Check();
+  CheckPair(from, to);
+  const Cloud a = MakeCloud(from, options), b = MakeCloud(to, options);
+  return StepBetween(a, b, from.intrinsics, options, fallback, reason);
+}
+
 CameraPath EstimateCameraPath(const std::vector<const RgbdFrame*>& frames, const CameraMotionOptions& options) {
   options.Check();
   const auto start = std::chrono::steady_clock::now();
@@ -299,11 +314,16 @@ CameraPath EstimateCameraPath(const std::vector<const RgbdFrame*>& frames, const
   path.world_from_camera.resize(frames.size());
   if (frames.empty()) return path;
   path.world_from_camera[0] = Sim3d();
-  size_t last = 0;                // the last frame placed
-  std::optional<Sim3d> velocity;  // its step from the one placed before it
+  size_t last = 0;                  // the last frame placed
+  std::optional<Cloud> last_cloud;  // its cloud
+  std::optional<Sim3d> velocity;    // its step from the one placed before it
   for (size_t k = 1; k < frames.size(); ++k) {
+    CheckPair(*frames[last], *frames[k]);
+    if (!last_cloud) last_cloud = MakeCloud(*frames[last], options);
+    Cloud cloud = MakeCloud(*frames[k], options);
     std::string reason;
-    const std::optional<Sim3d> step = EstimateCameraStep(*frames[last], *frames[k], options, velocity, &reason);
+    const std::optional<Sim3d> step =
+        StepBetween(*last_cloud, cloud, frames[last]->intrinsics, options, velocity, &reason);
     if (!step) {
       path.problems.push_back(frames[k]->name + ": not placed from " + frames[last]->name + ": " + reason);
       continue;
@@ -312,6 +332,7 @@ CameraPath EstimateCameraPath(const std::vector<const RgbdFrame*>& frames, const
     path.world_from_camera[k] = *path.world_from_camera[last] * step->Inverse();
     velocity = k == last + 1 ? step : std::nullopt;
     last = k;
+    last_cloud = std::move(cloud);
   }
   path.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return path;

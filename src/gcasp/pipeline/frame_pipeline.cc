@@ -364,6 +364,11 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
   return out;
 }
 
+double PredictionScore(const FrameData& data, const ObjectReconstruction& object) {
+  CHECK(object.estimate) << "PredictionScore of an object without an estimate";
+  return data.mask_source == "found" ? object.estimate->score * object.instance.score : object.estimate->score;
+}
+
 FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModels& models,
                                             const FramePipelineOptions& options, const InstanceLabeller& labeller) {
   options.Check();

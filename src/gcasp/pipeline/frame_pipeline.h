@@ -234,6 +234,11 @@ ObjectReconstruction EstimateObservedObject(const InstanceAnnotation& instance, 
                                             PipelineModels& models, const FramePipelineOptions& options,
                                             const LabelledPoints* labels = nullptr, const RgbdFrame* frame = nullptr);
 
+// An estimated object's score as the predictions rank it: the estimate's,
+// times the classifier's probability where the mask was found in the depth
+// (FrameData::mask_source "found").
+double PredictionScore(const FrameData& data, const ObjectReconstruction& object);
+
 struct FrameReconstruction {
   std::string name;
   // One per annotated instance of the frame, by increasing id.

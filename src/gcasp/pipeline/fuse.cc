@@ -185,7 +185,7 @@ FusedObject FuseTrack(const std::vector<FuseFrame>& frames, const Track& track, 
     view.instance_id = o.instance.instance_id;
     view.num_points = static_cast<int>(o.on_object_points_in_camera.cols());
     view.world_from_object_single = m.world_from_object;
-    view.score = data.mask_source == "found" ? o.estimate->score * o.instance.score : o.estimate->score;
+    view.score = PredictionScore(data, o);
     out.views.push_back(view);
     by_points[v] = v;
   }
@@ -291,10 +291,7 @@ Scene FrameScene(const FusedScene& fused, const FrameData& data) {
 // The whole fused scene in the first placed frame's camera, the other
 // cameras as nodes (scene.glb).
 Scene ExportScene(const FusedScene& fused, const std::vector<FrameData>& frames) {
-  const FrameData* first = nullptr;
-  for (const FrameData& f : frames) {
-    if (f.world_from_camera && !first) first = &f;
-  }
+  const FrameData* first = &frames.front();
   Scene scene;
   scene.frame_name = first->frame.name;
   scene.intrinsics = first->frame.intrinsics;
@@ -311,7 +308,7 @@ Scene ExportScene(const FusedScene& fused, const std::vector<FrameData>& frames)
     scene.objects.push_back(std::move(object));
   }
   for (const FrameData& f : frames) {
-    if (!f.world_from_camera || &f == first) continue;
+    if (&f == first) continue;
     scene.more_cameras.push_back({f.frame.name, f.frame.intrinsics, first_from_world * *f.world_from_camera});
   }
   return scene;
@@ -341,8 +338,7 @@ EvalFrame FusedPredictions(const FrameData& data, const FrameReconstruction& obj
   }
   for (const ObjectReconstruction& o : objects.objects) {
     if (!o.estimate || taken.count(o.instance.instance_id)) continue;
-    const double score = data.mask_source == "found" ? o.estimate->score * o.instance.score : o.estimate->score;
-    add(o.instance.category, o.estimate->camera_from_object, o.estimate->size, score);
+    add(o.instance.category, o.estimate->camera_from_object, o.estimate->size, PredictionScore(data, o));
   }
   return frame;
 }
@@ -358,11 +354,13 @@ nlohmann::json CameraErrorJson(const Sim3d& world_from_camera, const Sim3d& firs
           {"rotation_deg", error.rotation.angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI}};
 }
 
-// scene.json; `given`: per placed frame the dataset's pose, `estimated`:
+// scene.json; `renders` and `given`: per placed frame, in fused.frames'
+// order, its render from the fused scene and the dataset's pose; `estimated`:
 // whether the placement is the estimated camera path (the first frame's
 // camera its world).
 nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRenderResult>& renders,
                               const std::vector<std::optional<Sim3d>>& given, bool estimated) {
+  CHECK_EQ(renders.size(), fused.frames.size()) << "a render per placed frame";
   nlohmann::json objects = nlohmann::json::array();
   for (const FusedObject& o : fused.objects) {
     nlohmann::json views = nlohmann::json::array();
@@ -395,9 +393,7 @@ nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRe
       j["given_world_from_camera"] = MatrixJson(given[f]->ToMatrix());
       j["camera_error"] = CameraErrorJson(fused.world_from_camera[f], fused.world_from_camera[0], *given[f], *given[0]);
     }
-    for (const FrameRenderResult& r : renders) {
-      if (r.name == fused.frames[f]) j["agreement"] = nlohmann::json::parse(FrameResultJson(r)).value("frame", nlohmann::json());
-    }
+    j["agreement"] = nlohmann::json::parse(FrameResultJson(renders[f])).value("frame", nlohmann::json());
     frames.push_back(j);
   }
   return {{"format", "gcasp-fused-scene/1"}, {"camera_poses", estimated ? "estimated" : "given"},

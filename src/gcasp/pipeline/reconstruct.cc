@@ -47,9 +47,7 @@ Scene EstimatedScene(const FrameData& data, const FrameReconstruction& objects) 
     object.pose.category = o.instance.category;
     object.pose.camera_from_object = e.camera_from_object;
     object.pose.nocs_size = e.size;
-    // A found object's score also says how sure the classifier is of it
-    // (the mAP ranks predictions by score).
-    object.pose.score = data.mask_source == "found" ? e.score * o.instance.score : e.score;
+    object.pose.score = PredictionScore(data, o);
     object.mesh_in_object = e.mesh.Empty() ? BoxMesh(e.size) : e.mesh;
     object.mesh_source = e.mesh.Empty() ? "box" : "estimate";
     scene.objects.push_back(std::move(object));
