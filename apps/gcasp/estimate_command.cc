@@ -13,6 +13,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
     DatasetEstimateOptions options;
     std::string labels = "network";
     std::string refine = "joint";  // what the measurements say (docs/method.md, "Refinement")
+    std::string instances = "auto";
     std::filesystem::path out;
     bool no_imperfect = false;
     bool no_mesh = false;
@@ -29,6 +30,16 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"none", "pose", "joint"}))
       ->capture_default_str();
   app.add_option("--segmentation", o.segmentation_model, "Segmentation network folder")->capture_default_str();
+  app.add_option("--instances", flags->instances,
+                 "Objects observed through: given (the frames' masks), found (found in the depth; each ground-truth "
+                 "object through the found mask that covers it, found ones that cover none as false objects), "
+                 "auto (found on frames without masks)")
+      ->check(CLI::IsMember({"given", "found", "auto"}))
+      ->capture_default_str();
+  app.add_option("--classifier", o.classifier_model, "Object classifier folder (--instances found)")
+      ->capture_default_str();
+  app.add_option("--min-class-score", o.find.min_score, "Category probability a found instance needs")
+      ->capture_default_str();
   app.add_option("--min-confidence", o.estimate.primitives.min_confidence,
                  "Drop labels of lower confidence (network labels)")
       ->capture_default_str();
@@ -60,6 +71,8 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   app.add_option("--seed", o.seed, "Seed")->capture_default_str();
   const FlagNames names = {{"DatasetEstimateOptions.max_frames", "--max-frames"},
                            {"DatasetEstimateOptions.data_dir", "--data"},
+                           {"DatasetEstimateOptions.instances", "--instances"},
+                           {"FindInstancesOptions.min_score", "--min-class-score"},
                            {"ObserveOptions.max_points_per_object", "--max-points"},
                            {"PrimitiveOptions.min_confidence", "--min-confidence"},
                            {"PrimitiveOptions.outlier_radius_relative", "--outlier-radius"},
@@ -75,6 +88,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
     options.measure_shape = !flags->no_mesh;
     options.labels = flags->labels == "network" ? LabelSource::kNetwork : LabelSource::kOracle;
     options.refine = ParseRefineMode(flags->refine);
+    options.instances = ParseInstanceSource(flags->instances);
     const DatasetEstimateResult result = EstimateDataset(options);
     WriteEvalFrames(flags->out, result.frames);
     std::filesystem::path records = flags->out;

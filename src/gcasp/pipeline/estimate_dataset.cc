@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 #include "gcasp/core/backproject.h"
@@ -15,6 +16,7 @@
 #include "gcasp/core/nocs.h"
 #include "gcasp/core/progress.h"
 #include "gcasp/core/statistics.h"
+#include "gcasp/detect/classifier_examples.h"
 #include "gcasp/eval/box_iou.h"
 #include "gcasp/eval/pose_error.h"
 #include "gcasp/geometry/similarity.h"
@@ -40,6 +42,13 @@ void DatasetEstimateOptions::Check() const {
   if (oracle_surface_points < 100) throw std::invalid_argument("DatasetEstimateOptions.oracle_surface_points must be >= 100");
   if (max_frames < 0) throw std::invalid_argument("DatasetEstimateOptions.max_frames must be >= 0");
   if (chamfer_points < 100) throw std::invalid_argument("DatasetEstimateOptions.chamfer_points must be >= 100");
+  find.Check();
+  if (!(found_match_iou > 0 && found_match_iou <= 1))
+    throw std::invalid_argument("DatasetEstimateOptions.found_match_iou must be in (0, 1]");
+  if (labels == LabelSource::kOracle && instances == InstanceSource::kFound) {
+    throw std::invalid_argument(
+        "DatasetEstimateOptions.instances: oracle labels need given instances (the ground truth's), not found ones");
+  }
 }
 
 namespace {
@@ -285,6 +294,77 @@ LabelledPoints OracleLabelsFor(const ObservedPoints& points, const ObjectPose& g
   return out;
 }
 
+namespace {
+
+// The frame with the instances to observe: its own, or the found ones.
+FrameData ObservedFrame(const FrameData& data, const DatasetEstimateOptions& options, PipelineModels& models) {
+  if (!FindsInstances(options.instances, data.frame)) return data;
+  FrameData found = data;
+  UseFoundInstances(FindInstances(data.frame, models.Classifier(), options.find), found);
+  found.mask_source = "found";
+  return found;
+}
+
+// The objects of a frame to observe: its ground truth through its own
+// instances, or (found instances) each through the found instance that
+// covers it, and the found instances that cover none.
+std::vector<ObservedObject> FrameObjects(const FrameData& data, const FrameData& observed,
+                                         const DatasetEstimateOptions& options) {
+  std::vector<ObservedObject> out;
+  const bool found = FindsInstances(options.instances, data.frame);
+  std::map<int32_t, CandidateMatch> cover;  // ground-truth instance -> the found instance covering it
+  std::set<int32_t> covering;
+  if (found) {
+    CandidateSegmentation as_candidates;
+    as_candidates.ids = observed.frame.instance_ids;
+    for (const InstanceAnnotation& a : observed.frame.instances) {
+      Candidate c;
+      c.id = a.instance_id;
+      as_candidates.candidates.push_back(c);
+    }
+    const std::vector<CandidateMatch> matches = MatchCandidates(as_candidates, data.frame, options.found_match_iou);
+    for (size_t k = 0; k < matches.size(); ++k) {
+      if (matches[k].instance_id == kNoInstance) continue;
+      cover[matches[k].instance_id] = {as_candidates.candidates[k].id, matches[k].iou};
+      covering.insert(as_candidates.candidates[k].id);
+    }
+  }
+  for (const ObjectPose& gt : data.ground_truth) {
+    ObservedObject object;
+    object.ground_truth = gt;
+    object.instance_id = gt.instance_id;
+    object.category = gt.category;
+    if (found) {
+      object.mask_source = "found";
+      const auto it = cover.find(gt.instance_id);
+      if (it == cover.end()) {
+        object.reason = "not found (no found instance covers it at mask IoU >= " +
+                        std::to_string(options.found_match_iou).substr(0, 4) + ")";
+      } else {
+        object.instance_id = it->second.instance_id;
+        const InstanceAnnotation& a = *observed.frame.FindInstance(object.instance_id);
+        object.category = a.category;
+        object.class_probability = a.score;
+        object.found_iou = it->second.iou;
+      }
+    }
+    out.push_back(std::move(object));
+  }
+  for (const InstanceAnnotation& a : found ? observed.frame.instances : std::vector<InstanceAnnotation>{}) {
+    if (covering.count(a.instance_id)) continue;
+    ObservedObject object;
+    object.has_ground_truth = false;
+    object.mask_source = "found";
+    object.instance_id = a.instance_id;
+    object.category = a.category;
+    object.class_probability = a.score;
+    out.push_back(std::move(object));
+  }
+  return out;
+}
+
+}  // namespace
+
 DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& options) {
   options.Check();
   NocsReadOptions read;
@@ -292,7 +372,8 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
   read.read_imperfect_mask = options.observe.use_imperfect_masks;
   const NocsDataset dataset(options.data_dir, read);
   DatasetObservations out;
-  out.models = std::make_shared<PipelineModels>(options.models_root, options.segmentation_model);
+  out.models =
+      std::make_shared<PipelineModels>(options.models_root, options.segmentation_model, options.classifier_model);
   OracleShapes oracle(options, *out.models);
 
   const size_t n_frames = options.max_frames > 0 ? std::min<size_t>(options.max_frames, dataset.NumFrames())
@@ -318,35 +399,39 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       continue;
     }
     const size_t frame_index = out.frames.size();
+    const FrameData observed = ObservedFrame(data, options, *out.models);
     RgbdFrame depth;
     if (options.refine != RefineMode::kNone || options.find_support_planes) {
       depth.name = name;
       depth.intrinsics = data.frame.intrinsics;
       depth.depth_m = data.frame.depth_m;
-      depth.instance_ids = ObservedInstanceIds(data, options.observe);  // the support plane's window
+      depth.instance_ids = ObservedInstanceIds(observed, options.observe);  // the support plane's window
     }
     EvalFrame eval;
     eval.name = name;
-    for (const ObjectPose& gt : data.ground_truth) {
-      eval.gt_categories.push_back(gt.category);
-      eval.gt_camera_from_object.push_back(gt.camera_from_object.ToMatrix());
-      eval.gt_sizes.push_back(gt.nocs_size);
-      eval.gt_handle_visible.push_back(gt.handle_visible);
-
-      ObservedObject object;
+    for (ObservedObject& object : FrameObjects(data, observed, options)) {
       object.frame_index = frame_index;
-      object.ground_truth = gt;
+      const ObjectPose& gt = object.ground_truth;
+      if (object.has_ground_truth) {
+        eval.gt_categories.push_back(gt.category);
+        eval.gt_camera_from_object.push_back(gt.camera_from_object.ToMatrix());
+        eval.gt_sizes.push_back(gt.nocs_size);
+        eval.gt_handle_visible.push_back(gt.handle_visible);
+      }
+      if (!object.reason.empty()) {
+        out.objects.push_back(std::move(object));
+        continue;
+      }
       try {
-        object.oracle_shape = oracle.ShapeFor(name, gt);  // z*, once per mesh
-
-        object.points =
-            ObserveInstance(data, gt.instance_id, options.observe, ObservationSeed(options.seed, name, gt.instance_id));
+        if (object.has_ground_truth) object.oracle_shape = oracle.ShapeFor(name, gt);  // z*, once per mesh
+        object.points = ObserveInstance(observed, object.instance_id, options.observe,
+                                        ObservationSeed(options.seed, name, object.instance_id));
         if (options.find_support_planes) {
-          object.support_plane = FindSupportPlane(depth, gt.instance_id, options.support_plane).plane;
+          object.support_plane = FindSupportPlane(depth, object.instance_id, options.support_plane).plane;
         }
       } catch (const std::exception& e) {
         object.reason = e.what();
-        out.problems.push_back(name + " instance " + std::to_string(gt.instance_id) + ": " + e.what());
+        out.problems.push_back(name + " instance " + std::to_string(object.instance_id) + ": " + e.what());
       }
       out.objects.push_back(std::move(object));
     }
@@ -392,26 +477,30 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
     const ObjectPose& gt = object.ground_truth;
     ObjectRecord record;
     record.frame = observations.frame_names[object.frame_index];
-    record.instance_id = gt.instance_id;
-    record.category = gt.category;
+    record.instance_id = object.has_ground_truth ? gt.instance_id : object.instance_id;
+    record.category = object.category;
+    if (object.has_ground_truth) record.gt_category = gt.category;
     record.model = gt.model;
+    record.mask_source = object.mask_source;
+    record.found_iou = object.found_iou;
     record.num_points = static_cast<int>(object.points.points_in_camera.cols());
-    if (object.oracle_shape < 0) {
+    if (!object.reason.empty() || (object.has_ground_truth && object.oracle_shape < 0)) {
       record.reason = object.reason;
       result.objects.push_back(std::move(record));
       continue;
     }
-    const OracleShape& oracle = observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape));
-    record.oracle_chamfer = oracle.chamfer;
+    const OracleShape* oracle =
+        object.has_ground_truth ? &observations.oracle_shapes.at(static_cast<size_t>(object.oracle_shape)) : nullptr;
+    if (oracle) record.oracle_chamfer = oracle->chamfer;
     std::optional<LabelledPoints> oracle_labels;
     if (options.labels == LabelSource::kOracle) {
       OracleLabelOptions oracle_options = options.oracle;
       oracle_options.seed = options.oracle.seed + i;
-      oracle_labels = OracleLabelsFor(object.points, gt, oracle, oracle_options);
+      oracle_labels = OracleLabelsFor(object.points, gt, *oracle, oracle_options);
     }
     pipeline.estimate.random_shape_seed = options.estimate.random_shape_seed + i;
     const ObjectReconstruction reconstruction = EstimateObservedObject(
-        {gt.instance_id, gt.category, gt.model}, object.points, *observations.models, pipeline,
+        {object.instance_id, object.category, gt.model}, object.points, *observations.models, pipeline,
         oracle_labels ? &*oracle_labels : nullptr,
         observations.depth_frames.empty() ? nullptr : &observations.depth_frames[object.frame_index]);
     if (!reconstruction.estimate) {
@@ -424,20 +513,23 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
     record.refine = reconstruction.refine;
     record.support_plane = reconstruction.support_plane;
     record.support_plane_reason = reconstruction.support_plane_reason;
-    record.score = e.score;
+    record.score = e.score * object.class_probability;
     EvalFrame& eval = result.frames[object.frame_index];
-    eval.pred_categories.push_back(gt.category);
+    eval.pred_categories.push_back(object.category);
     eval.pred_camera_from_object.push_back(e.camera_from_object.ToMatrix());
     eval.pred_sizes.push_back(e.size);
-    eval.pred_scores.push_back(e.score);
-    const PoseError error = ComputePoseError(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(),
-                                             gt.category, gt.handle_visible);
-    record.rotation_error_deg = error.rotation_deg;
-    record.translation_error_cm = error.translation_cm;
-    record.iou_exact = SymmetricNocsBoxIoU(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(), e.size,
-                                           gt.nocs_size, gt.category, gt.category, gt.handle_visible, IouMode::kExact);
-    if (options.measure_shape && !e.mesh.Empty()) {
-      record.chamfer = SurfaceChamfer(e.mesh, oracle.mesh_in_object, options.chamfer_points, options.seed);
+    eval.pred_scores.push_back(record.score);
+    if (object.has_ground_truth && object.category == gt.category) {
+      const PoseError error = ComputePoseError(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(),
+                                               gt.category, gt.handle_visible);
+      record.rotation_error_deg = error.rotation_deg;
+      record.translation_error_cm = error.translation_cm;
+      record.iou_exact =
+          SymmetricNocsBoxIoU(e.camera_from_object.ToMatrix(), gt.camera_from_object.ToMatrix(), e.size, gt.nocs_size,
+                              gt.category, gt.category, gt.handle_visible, IouMode::kExact);
+      if (options.measure_shape && !e.mesh.Empty()) {
+        record.chamfer = SurfaceChamfer(e.mesh, oracle->mesh_in_object, options.chamfer_points, options.seed);
+      }
     }
     result.objects.push_back(std::move(record));
   }
@@ -469,11 +561,14 @@ EstimateTimings SummarizeEstimates(const std::vector<ObjectRecord>& objects) {
 std::string ObjectRecordsJson(const DatasetEstimateResult& result) {
   nlohmann::json objects = nlohmann::json::array();
   for (const ObjectRecord& r : result.objects) {
-    nlohmann::json j = {{"frame", r.frame},
-                        {"instance_id", r.instance_id},
-                        {"category", std::string(Name(r.category))},
-                        {"model", r.model},
-                        {"num_points", r.num_points}};
+    nlohmann::json j = {{"frame", r.frame}, {"instance_id", r.instance_id}, {"category", std::string(Name(r.category))},
+                        {"model", r.model}, {"mask_source", r.mask_source}, {"num_points", r.num_points}};
+    if (r.gt_category) {
+      j["gt_category"] = std::string(Name(*r.gt_category));
+    } else {
+      j["false_object"] = true;
+    }
+    if (r.found_iou >= 0) j["found_iou"] = r.found_iou;
     if (!r.reason.empty()) {
       j["no_answer"] = r.reason;
     } else {

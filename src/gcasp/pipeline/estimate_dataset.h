@@ -18,6 +18,7 @@
 
 #include "gcasp/core/frame.h"
 #include "gcasp/core/resources.h"
+#include "gcasp/detect/find_instances.h"
 #include "gcasp/estimate/object_estimator.h"
 #include "gcasp/estimate/oracle_labels.h"
 #include "gcasp/eval/map.h"
@@ -78,6 +79,18 @@ struct DatasetEstimateOptions {
   // entries (empty: none). z* costs seconds per mesh; the estimate
   // milliseconds.
   std::filesystem::path oracle_cache;
+  // Instances: the frames' own (every ground-truth object observed through
+  // its mask), or found in the depth (find_instances.h, with `find` and the
+  // classifier of classifier_model; kAuto: on frames without masks). Found
+  // ones: each ground-truth object is observed through the found instance
+  // that covers it (exact-mask IoU >= found_match_iou) as the category that
+  // instance was given; an object none covers is recorded as not found; a
+  // found instance that covers none is estimated too (a false object in the
+  // predictions). Oracle labels need given instances.
+  InstanceSource instances = InstanceSource::kAuto;
+  FindInstancesOptions find;
+  std::filesystem::path classifier_model = DefaultClassifierModelDir();
+  double found_match_iou = 0.5;
   // Find each object's support plane while reading (ObservedObject's
   // support_plane), as the pipeline does, without keeping the depth.
   bool find_support_planes = false;
@@ -95,9 +108,17 @@ struct DatasetEstimateOptions {
 
 struct ObjectRecord {
   std::string frame;
+  // The ground truth's instance id (the found instance's for a false object).
   int instance_id = 0;
+  // The category it was estimated as (the ground truth's, or the found
+  // instance's) and the ground truth's.
   Category category = Category::kBottle;
+  std::optional<Category> gt_category;
   std::string model;
+  // "given" or "found"; with found, the found mask's IoU with the ground
+  // truth's (< 0: a false object, or not found).
+  std::string mask_source = "given";
+  double found_iou = -1.0;
   // Empty when estimated; else why not.
   std::string reason;
   int num_points = 0;
@@ -151,7 +172,20 @@ struct OracleShape {
 // most max_points_per_object; frame_pipeline.h, ObserveInstance).
 struct ObservedObject {
   size_t frame_index = 0;  // into DatasetObservations::frames
+  // The ground truth it is (false for a found instance that covers none).
+  bool has_ground_truth = true;
   ObjectPose ground_truth;
+  // What it is estimated as: the ground truth's instance and category, or
+  // the found instance's.
+  int32_t instance_id = 0;
+  Category category = Category::kBottle;
+  // "given" or "found"; found: the found mask's IoU with the ground truth
+  // (< 0: none covers it, or it covers none).
+  std::string mask_source = "given";
+  double found_iou = -1.0;
+  // Found: the classifier's probability of `category`, which scales the
+  // prediction's score as the pipeline's does (PredictionScore); given: 1.
+  double class_probability = 1.0;
   ObservedPoints points;
   int oracle_shape = -1;  // into oracle_shapes; < 0 with `reason`
   std::string reason;     // why it cannot be estimated

@@ -410,4 +410,27 @@ FrameReconstruction ReconstructFrameObjects(const FrameData& data, PipelineModel
   return out;
 }
 
+const char* Name(InstanceSource source) {
+  switch (source) {
+    case InstanceSource::kGiven:
+      return "given";
+    case InstanceSource::kFound:
+      return "found";
+    case InstanceSource::kAuto:
+      return "auto";
+  }
+  return "?";
+}
+
+InstanceSource ParseInstanceSource(const std::string& name) {
+  if (name == "given") return InstanceSource::kGiven;
+  if (name == "found") return InstanceSource::kFound;
+  if (name == "auto") return InstanceSource::kAuto;
+  throw std::invalid_argument("unknown instance source '" + name + "' (given, found or auto)");
+}
+
+bool FindsInstances(InstanceSource source, const RgbdFrame& frame) {
+  return source == InstanceSource::kFound || (source == InstanceSource::kAuto && frame.instances.empty());
+}
+
 }  // namespace gcasp

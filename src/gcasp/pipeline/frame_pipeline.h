@@ -71,6 +71,19 @@ const cv::Mat& ObservedInstanceIds(const FrameData& data, const ObserveOptions& 
 ObservedPoints ObserveInstance(const FrameData& data, int32_t instance_id, const ObserveOptions& options,
                                uint64_t seed);
 
+// Where a frame's instances come from.
+enum class InstanceSource {
+  kGiven,  // the frame's masks (or --detections); a frame without them fails
+  kFound,  // found in the depth and named by the classifier (find_instances.h), masks or not
+  kAuto,   // given where the frame has any, found otherwise
+};
+const char* Name(InstanceSource source);
+// "given", "found" or "auto"; throws std::invalid_argument naming the valid ones.
+InstanceSource ParseInstanceSource(const std::string& name);
+// Whether the instances of `frame` are to be found (kFound, or kAuto on a
+// frame without any).
+bool FindsInstances(InstanceSource source, const RgbdFrame& frame);
+
 // A category's shape model, its Eigen g_c and its latents' Gaussian.
 struct CategoryModel {
   ShapeModel model;

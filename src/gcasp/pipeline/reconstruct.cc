@@ -326,25 +326,6 @@ nlohmann::json InstanceSettings(const ReconstructOptions& o) {
 
 }  // namespace
 
-const char* Name(InstanceSource source) {
-  switch (source) {
-    case InstanceSource::kGiven:
-      return "given";
-    case InstanceSource::kFound:
-      return "found";
-    case InstanceSource::kAuto:
-      return "auto";
-  }
-  return "?";
-}
-
-InstanceSource ParseInstanceSource(const std::string& name) {
-  if (name == "given") return InstanceSource::kGiven;
-  if (name == "found") return InstanceSource::kFound;
-  if (name == "auto") return InstanceSource::kAuto;
-  throw std::invalid_argument("unknown instance source '" + name + "' (given, found or auto)");
-}
-
 std::string ReconstructSettingsKey(const ReconstructOptions& o, const PipelineModels& models) {
   const ObjectEstimateOptions& e = o.pipeline.estimate;
   const SupportPlaneOptions& sp = o.pipeline.support_plane;
@@ -409,9 +390,7 @@ void EstimateAndRender(const FrameData& data, PipelineModels& models, Renderer& 
 
 FrameData FrameWithInstances(const FrameData& data, PipelineModels& models, const ReconstructOptions& options,
                              std::optional<FoundInstances>* found) {
-  const bool find = options.instances == InstanceSource::kFound ||
-                    (options.instances == InstanceSource::kAuto && data.frame.instances.empty());
-  if (find) {
+  if (FindsInstances(options.instances, data.frame)) {
     FrameData found_data = data;
     found_data.problems.clear();  // the dataset's mask problems do not apply to found masks
     FoundInstances instances = FindInstances(data.frame, models.Classifier(), options.find);

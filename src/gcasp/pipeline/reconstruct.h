@@ -52,16 +52,6 @@ struct Shard {
 // malformed or the id is outside the count.
 std::optional<Shard> ShardFromSlurmEnvironment();
 
-// Where a frame's instances come from.
-enum class InstanceSource {
-  kGiven,  // the frame's masks (or --detections); a frame without them fails
-  kFound,  // found in the depth and named by the classifier (find_instances.h), masks or not
-  kAuto,   // given where the frame has any, found otherwise
-};
-const char* Name(InstanceSource source);
-// "given", "found" or "auto"; throws std::invalid_argument naming the valid ones.
-InstanceSource ParseInstanceSource(const std::string& name);
-
 struct ReconstructOptions {
   // Results go to <output_dir>/<frame name>/.
   std::filesystem::path output_dir;

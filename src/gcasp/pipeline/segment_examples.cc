@@ -20,6 +20,7 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
   dataset.measure_shape = false;  // no chamfer distances: only z* is needed
   dataset.refine = RefineMode::kNone;  // nothing is estimated: no depth frames kept
   dataset.find_support_planes = true;   // the up direction of gravity-frame networks
+  dataset.instances = InstanceSource::kGiven;  // labels come from the ground truth's own masks
   const DatasetObservations observations = ReadDatasetObservations(dataset);
   SegmentExampleResult result;
   result.problems = observations.problems;
