@@ -33,7 +33,10 @@ Subcommand AddExamples(CLI::App& app) {
   sub->add_option("--out", f->out, "Examples file to write (safetensors)")->required();
   sub->add_option("--max-frames", f->options.max_frames, "Frames (0: all)")->capture_default_str();
   sub->add_option("--points", f->options.points_per_example, "Points kept per candidate")->capture_default_str();
-  sub->add_option("--seed", f->options.seed, "Seed of the points' draw")->capture_default_str();
+  sub->add_option("--seed", f->options.seed, "Seed of the points' draw and the cuts")->capture_default_str();
+  sub->add_option("--cut-share", f->options.cut_share,
+                  "Share of candidates that also give a copy cut at an image row or column")
+      ->capture_default_str();
   sub->add_option("--data-command", f->data_command, "The command that made the frames (for manifests)");
   return {sub, [f] {
             ClassifierExampleOptions options = f->options;
@@ -69,6 +72,9 @@ Subcommand AddTrain(CLI::App& app) {
   sub->add_option("--lr", o.learning_rate, "Adam's learning rate at the start")->capture_default_str();
   sub->add_option("--width", o.architecture.width, "Base width of the network")->capture_default_str();
   sub->add_option("--points", o.architecture.num_points, "Points per candidate")->capture_default_str();
+  sub->add_option("--border-input", o.architecture.border_input,
+                  "The network sees the share of a candidate's outline on the image border")
+      ->capture_default_str();
   sub->add_option("--seed", o.seed, "Seed")->capture_default_str();
   sub->add_option("--drop-up", o.drop_up_share, "Share of examples trained without the plane's normal")
       ->capture_default_str();

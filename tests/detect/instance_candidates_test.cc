@@ -184,6 +184,30 @@ TEST(InstanceCandidates, TooSmallAndTooLargeAreRejectedWithTheReason) {
   EXPECT_EQ(cv::countNonZero(none.ids != kNoInstance), 0);
 }
 
+// The outline of a 4x3 block: its 10 rim pixels; in a view that ends at
+// the block's left column, that column (3 pixels) is on the border.
+TEST(InstanceCandidates, TheOutlineCountsTheBorderOfTheImageOrOfAView) {
+  cv::Mat mask(20, 20, CV_8U, cv::Scalar(0));
+  std::vector<cv::Point> pixels;
+  for (int v = 5; v < 8; ++v) {
+    for (int u = 6; u < 10; ++u) {
+      mask.at<uchar>(v, u) = 1;
+      pixels.emplace_back(u, v);
+    }
+  }
+  const OutlineCount whole = CountOutline(mask, pixels);
+  EXPECT_EQ(whole.outline_pixels, 10);
+  EXPECT_EQ(whole.border_pixels, 0);
+  EXPECT_EQ(whole.BorderShare(), 0.0);
+  const cv::Rect view(6, 0, 14, 20);
+  std::vector<cv::Point> in_view;
+  for (const cv::Point& p : pixels) in_view.push_back(p - view.tl());
+  const OutlineCount cut = CountOutline(mask(view), in_view);
+  EXPECT_EQ(cut.outline_pixels, 10);
+  EXPECT_EQ(cut.border_pixels, 3);
+  EXPECT_DOUBLE_EQ(cut.BorderShare(), 0.3);
+}
+
 TEST(InstanceCandidates, OptionsNameTheBadField) {
   CandidateOptions o;
   o.max_border_share = 2;

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "gcasp/detect/classifier_training.h"
@@ -99,6 +100,40 @@ TEST(ObjectClassifier, SavedAndLoadedItScoresTheSameAndRefusesDamagedWeights) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("weights.safetensors"), std::string::npos) << e.what();
   }
+}
+
+// A network with border_input hears the border share, one without does not;
+// a manifest without the field (made before it) loads as one without.
+TEST(ObjectClassifier, TheBorderShareIsAnInputWhereTheArchitectureSaysSo) {
+  std::mt19937_64 rng(1);
+  const ClassifierExample e = Shape(1, rng);
+  const Eigen::Matrix3Xd points = e.points_in_camera.cast<double>();
+  const Eigen::Vector3d up(0, -1, 0);
+  for (const bool border_input : {true, false}) {
+    const ObjectClassifier classifier({.num_points = 64, .width = 8, .border_input = border_input}, 3);
+    const ClassScores whole = classifier.Classify({points, up, 0.0});
+    const ClassScores cut = classifier.Classify({points, up, 0.4});
+    double change = 0.0;
+    for (int c = 0; c < kNumClasses; ++c) change += std::abs(whole.probability[c] - cut.probability[c]);
+    if (border_input) {
+      EXPECT_GT(change, 1e-6);
+    } else {
+      EXPECT_EQ(change, 0.0);
+    }
+  }
+  const fs::path dir = TempDir("border");
+  ObjectClassifier({.num_points = 64, .width = 8, .border_input = false}, 3).Save(dir, {.training_command = "test"});
+  std::string manifest;
+  {
+    std::ifstream in(dir / "manifest.json");
+    manifest.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string field = "\"border_input\": false,";
+  const size_t at = manifest.find(field);
+  ASSERT_NE(at, std::string::npos) << manifest;
+  manifest.erase(at, field.size());
+  std::ofstream(dir / "manifest.json") << manifest;
+  EXPECT_FALSE(ObjectClassifier::Load(dir).architecture().border_input);
 }
 
 TEST(ObjectClassifier, ExamplesRoundTripThroughTheirFile) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -20,7 +21,8 @@ void WriteClassifierExamples(const fs::path& path, const ClassifierExamples& exa
   const int64_t m = static_cast<int64_t>(examples.examples.size());
   const int64_t p = m > 0 ? examples.examples.front().points_in_camera.cols() : 0;
   TensorFile file;
-  StoredTensor points{"points", {m, p, 3}, {}}, up{"up", {m, 4}, {}}, labels{"labels", {m}, {}};
+  StoredTensor points{"points", {m, p, 3}, {}}, up{"up", {m, 4}, {}}, labels{"labels", {m}, {}},
+      border{"border", {m}, {}};
   points.values.reserve(static_cast<size_t>(m * p * 3));
   nlohmann::json frames = nlohmann::json::array();
   for (const ClassifierExample& e : examples.examples) {
@@ -31,9 +33,10 @@ void WriteClassifierExamples(const fs::path& path, const ClassifierExamples& exa
     points.values.insert(points.values.end(), e.points_in_camera.data(), e.points_in_camera.data() + 3 * p);
     up.values.insert(up.values.end(), {e.up.x(), e.up.y(), e.up.z(), e.has_up ? 1.0f : 0.0f});
     labels.values.push_back(static_cast<float>(e.label));
+    border.values.push_back(e.border_share);
     frames.push_back(e.frame);
   }
-  file.tensors = {std::move(points), std::move(up), std::move(labels)};
+  file.tensors = {std::move(points), std::move(up), std::move(labels), std::move(border)};
   file.metadata = {
       {"format", "gcasp-classifier-examples"}, {"data_command", examples.data_command}, {"frames", frames.dump()}};
   WriteTensorFileAtomically(path, file);
@@ -52,9 +55,11 @@ ClassifierExamples ReadClassifierExamples(const fs::path& path) {
   for (const char* name : {"points", "up", "labels"})
     if (!by_name.count(name)) fail(std::string("no tensor ") + name);
   const StoredTensor &points = *by_name["points"], &up = *by_name["up"], &labels = *by_name["labels"];
+  const StoredTensor* border = by_name.count("border") ? by_name["border"] : nullptr;
   if (points.shape.size() != 3 || points.shape[2] != 3 || up.shape != std::vector<int64_t>{points.shape[0], 4} ||
-      labels.shape != std::vector<int64_t>{points.shape[0]}) {
-    fail("tensor shapes are not points [M, P, 3], up [M, 4], labels [M]");
+      labels.shape != std::vector<int64_t>{points.shape[0]} ||
+      (border && border->shape != std::vector<int64_t>{points.shape[0]})) {
+    fail("tensor shapes are not points [M, P, 3], up [M, 4], labels [M], border [M]");
   }
   nlohmann::json frames;
   try {
@@ -80,6 +85,11 @@ ClassifierExamples ReadClassifierExamples(const fs::path& path) {
     const float* u = up.values.data() + i * 4;
     e.up = Eigen::Vector3f(u[0], u[1], u[2]);
     e.has_up = u[3] > 0.5f;
+    if (border) {
+      e.border_share = border->values[static_cast<size_t>(i)];
+      if (!(e.border_share >= 0 && e.border_share <= 1))
+        fail("border of example " + std::to_string(i) + " is not in [0, 1]");
+    }
   }
   return out;
 }
@@ -113,9 +123,97 @@ void ClassifierExampleOptions::Check() const {
   if (points_per_example < 16) throw std::invalid_argument("ClassifierExampleOptions.points_per_example must be >= 16");
   if (!(min_iou > 0 && min_iou <= 1)) throw std::invalid_argument("ClassifierExampleOptions.min_iou must be in (0, 1]");
   if (max_frames < 0) throw std::invalid_argument("ClassifierExampleOptions.max_frames must be >= 0");
+  if (!(cut_share >= 0 && cut_share <= 1))
+    throw std::invalid_argument("ClassifierExampleOptions.cut_share must be in [0, 1]");
+  if (!(min_cut_keep > 0 && min_cut_keep <= max_cut_keep && max_cut_keep < 1)) {
+    throw std::invalid_argument(
+        "ClassifierExampleOptions.min_cut_keep and max_cut_keep must satisfy 0 < min <= max < 1");
+  }
 }
 
 namespace {
+
+// One example of the pixels `pixels` (x, y) of the frame, those with depth,
+// drawn to points_per_example points; nullopt when none has depth.
+std::optional<ClassifierExample> PixelsExample(const FrameData& data, const std::vector<cv::Point>& pixels,
+                                               const CandidateSegmentation& found, int label, double border_share,
+                                               const ClassifierExampleOptions& options, std::mt19937_64& rng) {
+  std::vector<Eigen::Vector3f> points;
+  for (const cv::Point& p : pixels) {
+    const float z = data.frame.depth_m.at<float>(p.y, p.x);
+    if (z > 0.0f && std::isfinite(z)) points.push_back(data.frame.intrinsics.Unproject(p.x, p.y, z).cast<float>());
+  }
+  if (points.empty()) return std::nullopt;
+  ClassifierExample e;
+  e.frame = data.frame.name;
+  e.label = label;
+  e.border_share = static_cast<float>(border_share);
+  const std::vector<int> draw = SampleCloudIndices(static_cast<int>(points.size()), options.points_per_example, rng);
+  e.points_in_camera.resize(3, options.points_per_example);
+  for (int i = 0; i < options.points_per_example; ++i)
+    e.points_in_camera.col(i) = points[static_cast<size_t>(draw[static_cast<size_t>(i)])];
+  if (found.plane) {
+    e.up = found.plane->normal_in_camera.cast<float>();
+    e.has_up = true;
+  }
+  return e;
+}
+
+// The candidate's pixels on one side of an image row or column (side and
+// position drawn), as if the image ended there: the rectangle of the
+// image kept, and the pixels in it. Empty when the cut keeps too few.
+struct CutPixels {
+  cv::Rect kept;
+  std::vector<cv::Point> pixels;
+};
+CutPixels CutCandidate(const std::vector<cv::Point>& pixels, const cv::Size& image,
+                       const ClassifierExampleOptions& options, std::mt19937_64& rng) {
+  const int side = std::uniform_int_distribution<int>(0, 3)(rng);  // the side cut away: left, right, top, bottom
+  const double keep = std::uniform_real_distribution<double>(options.min_cut_keep, options.max_cut_keep)(rng);
+  const bool columns = side < 2;
+  std::vector<int> coordinate;
+  for (const cv::Point& p : pixels) coordinate.push_back(columns ? p.x : p.y);
+  std::sort(coordinate.begin(), coordinate.end());
+  const bool keep_high = side % 2 == 0;  // left or top cut away: the high coordinates stay
+  const size_t n = coordinate.size(), k = std::min(n - 1, static_cast<size_t>(keep * static_cast<double>(n)));
+  const int edge = keep_high ? coordinate[n - 1 - k] : coordinate[k];
+  CutPixels out;
+  const int extent = columns ? image.width : image.height;
+  const int first = keep_high ? edge : 0, last = keep_high ? extent - 1 : edge;
+  out.kept =
+      columns ? cv::Rect(first, 0, last - first + 1, image.height) : cv::Rect(0, first, image.width, last - first + 1);
+  for (const cv::Point& p : pixels)
+    if (out.kept.contains(p)) out.pixels.push_back(p);
+  return out;
+}
+
+// The label of pixels cut to `kept`: the instance whose mask within the
+// kept rectangle they overlap most, at IoU >= min_iou (as MatchCandidates),
+// or none (a cut that leaves one of two merged objects names it).
+int CutLabel(const CutPixels& cut, const RgbdFrame& frame, double min_iou) {
+  std::map<int32_t, int> shared, in_kept;
+  for (const cv::Point& p : cut.pixels) {
+    const int32_t instance = frame.instance_ids.at<int32_t>(p);
+    if (instance != kNoInstance) ++shared[instance];
+  }
+  for (int v = cut.kept.y; v < cut.kept.y + cut.kept.height; ++v) {
+    for (int u = cut.kept.x; u < cut.kept.x + cut.kept.width; ++u) {
+      const int32_t instance = frame.instance_ids.at<int32_t>(v, u);
+      if (shared.count(instance)) ++in_kept[instance];
+    }
+  }
+  int label = kNoneClass;
+  double best = 0.0;
+  for (const auto& [instance, n] : shared) {
+    const double iou = static_cast<double>(n) / (static_cast<double>(cut.pixels.size()) + in_kept[instance] - n);
+    const InstanceAnnotation* annotation = frame.FindInstance(instance);
+    if (iou >= min_iou && iou > best && annotation) {
+      best = iou;
+      label = Id(annotation->category) - 1;
+    }
+  }
+  return label;
+}
 
 // The examples of one frame.
 std::vector<ClassifierExample> FrameExamples(const FrameData& data, const ClassifierExampleOptions& options) {
@@ -123,30 +221,32 @@ std::vector<ClassifierExample> FrameExamples(const FrameData& data, const Classi
   const std::vector<CandidateMatch> matches = MatchCandidates(found, data.frame, options.min_iou);
   std::vector<ClassifierExample> out;
   std::mt19937_64 rng(options.seed ^ std::hash<std::string>{}(data.frame.name));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<cv::Point>> pixels(found.candidates.size());
+  for (int v = 0; v < found.ids.rows; ++v) {
+    for (int u = 0; u < found.ids.cols; ++u) {
+      const int32_t id = found.ids.at<int32_t>(v, u);
+      if (id != kNoInstance) pixels[static_cast<size_t>(id - 1)].emplace_back(u, v);
+    }
+  }
   for (size_t k = 0; k < found.candidates.size(); ++k) {
-    ClassifierExample e;
-    e.frame = data.frame.name;
     const InstanceAnnotation* instance =
         matches[k].instance_id == kNoInstance ? nullptr : data.frame.FindInstance(matches[k].instance_id);
-    e.label = instance ? Id(instance->category) - 1 : kNoneClass;
-    const int32_t id = found.candidates[k].id;
-    std::vector<Eigen::Vector3f> points;
-    for (int v = 0; v < found.ids.rows; ++v) {
-      for (int u = 0; u < found.ids.cols; ++u) {
-        const float z = data.frame.depth_m.at<float>(v, u);
-        if (found.ids.at<int32_t>(v, u) != id || !(z > 0.0f) || !std::isfinite(z)) continue;
-        points.push_back(data.frame.intrinsics.Unproject(u, v, z).cast<float>());
-      }
-    }
-    const std::vector<int> draw = SampleCloudIndices(static_cast<int>(points.size()), options.points_per_example, rng);
-    e.points_in_camera.resize(3, options.points_per_example);
-    for (int i = 0; i < options.points_per_example; ++i)
-      e.points_in_camera.col(i) = points[static_cast<size_t>(draw[static_cast<size_t>(i)])];
-    if (found.plane) {
-      e.up = found.plane->normal_in_camera.cast<float>();
-      e.has_up = true;
-    }
-    out.push_back(std::move(e));
+    const int label = instance ? Id(instance->category) - 1 : kNoneClass;
+    const Candidate& candidate = found.candidates[k];
+    if (auto e = PixelsExample(data, pixels[k], found, label, candidate.border_share, options, rng))
+      out.push_back(std::move(*e));
+    if (!(unit(rng) < options.cut_share)) continue;
+    const CutPixels cut = CutCandidate(pixels[k], found.ids.size(), options, rng);
+    if (static_cast<int>(cut.pixels.size()) < options.candidates.min_pixels) continue;
+    cv::Mat mask(found.ids.size(), CV_8U, cv::Scalar(0));
+    for (const cv::Point& p : cut.pixels) mask.at<uchar>(p) = 1;
+    std::vector<cv::Point> in_kept;
+    for (const cv::Point& p : cut.pixels) in_kept.push_back(p - cut.kept.tl());
+    const double share = CountOutline(mask(cut.kept), in_kept).BorderShare();
+    if (share > options.candidates.max_border_share) continue;
+    const int cut_label = CutLabel(cut, data.frame, options.min_iou);
+    if (auto e = PixelsExample(data, cut.pixels, found, cut_label, share, options, rng)) out.push_back(std::move(*e));
   }
   return out;
 }

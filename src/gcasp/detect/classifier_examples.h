@@ -5,8 +5,16 @@
 // meet them. Stored in a safetensors file (core/tensor_file.h): "points"
 // [M, P, 3] camera-frame points (P drawn from each candidate's), "up" [M, 4]
 // (the plane's normal and 1, or zeros), "labels" [M] (class indices of
-// object_classifier.h), with the frames' names and the command in its
-// metadata.
+// object_classifier.h), "border" [M] (the share of the outline on the image
+// border; files without it: 0), with the frames' names and the command in
+// its metadata.
+//
+// Objects cut by the image border are rarer in frames than whole ones, and
+// the classifier must learn that such a cut one is still an object (while
+// a piece the candidates parted from an object is not): a share of the
+// candidates also gives a cut copy, the candidate's pixels on one side of
+// an image row or column as if the image ended there, with its border
+// share counted at that edge, under the candidate's own label.
 //
 // Matching, also what the instance evaluation (find_instances.h) counts: a
 // candidate covers the instance whose exact mask it overlaps most, when
@@ -30,6 +38,8 @@ struct ClassifierExample {
   Eigen::Matrix3Xf points_in_camera;  // 3 x P
   Eigen::Vector3f up = Eigen::Vector3f::Zero();
   bool has_up = false;
+  // Share of the candidate's outline on the image border.
+  float border_share = 0.0f;
 };
 
 struct ClassifierExamples {
@@ -60,7 +70,15 @@ struct ClassifierExampleOptions {
   double min_iou = 0.5;
   // At most this many frames (0: all); >= 0.
   int max_frames = 0;
-  // Seeds the points' draw (with the frame's name).
+  // Share of the candidates that also give a copy cut at an image row or
+  // column (see above), keeping between min_cut_keep and max_cut_keep of
+  // its pixels (drawn uniformly); a copy that FindCandidates would reject
+  // (too small, too much of it on the border) is not made; in [0, 1],
+  // 0 < min_cut_keep <= max_cut_keep < 1.
+  double cut_share = 0.0;
+  double min_cut_keep = 0.35;
+  double max_cut_keep = 0.9;
+  // Seeds the points' draw and the cuts (with the frame's name).
   uint64_t seed = 0;
   // Recorded in the file.
   std::string data_command;

@@ -14,10 +14,12 @@
 namespace gcasp {
 
 // The numbers beside the points: log extent, the plane's normal in the
-// cloud frame, whether there is a plane.
-inline constexpr int kClassifierGlobals = 5;
+// cloud frame, whether there is a plane, and (with border_input) the border
+// share: at most kMaxClassifierGlobals, ClassifierGlobals() of them used.
+inline constexpr int kMaxClassifierGlobals = 6;
+inline int ClassifierGlobals(const ClassifierArchitecture& a) { return a.border_input ? 6 : 5; }
 
-// points [B, N, 3] (cloud frame), globals [B, kClassifierGlobals] -> logits [B, kNumClasses].
+// points [B, N, 3] (cloud frame), globals [B, ClassifierGlobals()] -> logits [B, kNumClasses].
 class ClassifierNetImpl : public torch::nn::Module {
  public:
   explicit ClassifierNetImpl(const ClassifierArchitecture& architecture);
@@ -41,10 +43,9 @@ struct ObjectClassifier::Impl {
 // `scale_factor` multiplies the extent (training's jitter; 1 at inference).
 struct ClassifierTensorInput {
   Eigen::Matrix3Xf cloud;
-  std::array<float, kClassifierGlobals> globals{};
+  std::array<float, kMaxClassifierGlobals> globals{};
 };
-ClassifierTensorInput PrepareClassifierInput(const Eigen::Matrix3Xd& points_in_camera,
-                                             const std::optional<Eigen::Vector3d>& up_in_camera, int num_points,
-                                             std::mt19937_64& rng, double scale_factor = 1.0);
+ClassifierTensorInput PrepareClassifierInput(const ClassifierInput& input, int num_points, std::mt19937_64& rng,
+                                             double scale_factor = 1.0);
 
 }  // namespace gcasp

@@ -37,7 +37,7 @@ std::vector<std::array<float, kNumClasses>> InferenceLogits(const ObjectClassifi
   std::vector<std::array<float, kNumClasses>> logits;
   const auto start = Clock::now();
   for (const ClassifierExample& e : examples.examples) {
-    const ClassScores s = classifier.Classify({e.points_in_camera.cast<double>(), Up(e)});
+    const ClassScores s = classifier.Classify({e.points_in_camera.cast<double>(), Up(e), e.border_share});
     // Back from probabilities to logits at temperature 1: T log p (up to a constant per example).
     std::array<float, kNumClasses> l{};
     for (int c = 0; c < kNumClasses; ++c)
@@ -161,7 +161,7 @@ double FitTemperature(const ObjectClassifier& classifier, const ClassifierExampl
 namespace {
 
 int64_t OptionsKey(const ClassifierTrainingOptions& o, size_t num_examples) {
-  const nlohmann::json j = {{"arch", {o.architecture.num_points, o.architecture.width}},
+  const nlohmann::json j = {{"arch", {o.architecture.num_points, o.architecture.width, o.architecture.border_input}},
                             {"examples", num_examples},
                             {"epochs", o.epochs},
                             {"batch", o.batch},
@@ -186,7 +186,8 @@ double TrainStep(ClassifierNet& network, torch::optim::Adam& optimizer, const Cl
                  std::mt19937_64& rng) {
   const int b = o.batch, n = o.architecture.num_points;
   torch::Tensor points = torch::empty({b, n, 3}, torch::kFloat32);
-  torch::Tensor globals = torch::empty({b, kClassifierGlobals}, torch::kFloat32);
+  const int g = ClassifierGlobals(o.architecture);
+  torch::Tensor globals = torch::empty({b, g}, torch::kFloat32);
   torch::Tensor labels = torch::empty({b}, torch::kInt64);
   std::normal_distribution<float> jitter(0.0f, static_cast<float>(o.point_jitter));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -200,11 +201,12 @@ double TrainStep(ClassifierNet& network, torch::optim::Adam& optimizer, const Cl
     for (int i = 0; i < keep; ++i) kept.col(i) = cloud.col((start + i) % cloud.cols());
     const double scale = 1.0 + o.scale_jitter * (2.0 * unit(rng) - 1.0);
     const bool drop_up = unit(rng) < o.drop_up_share;
-    ClassifierTensorInput input = PrepareClassifierInput(kept, drop_up ? std::nullopt : Up(e), n, rng, scale);
+    ClassifierTensorInput input =
+        PrepareClassifierInput({kept, drop_up ? std::nullopt : Up(e), e.border_share}, n, rng, scale);
     for (int i = 0; i < n; ++i)
       for (int c = 0; c < 3; ++c) input.cloud(c, i) += jitter(rng);
     std::memcpy(points[k].data_ptr<float>(), input.cloud.data(), sizeof(float) * 3 * n);
-    std::memcpy(globals[k].data_ptr<float>(), input.globals.data(), sizeof(float) * kClassifierGlobals);
+    std::memcpy(globals[k].data_ptr<float>(), input.globals.data(), sizeof(float) * g);
     labels[k] = static_cast<int64_t>(e.label);
   }
   for (auto& group : optimizer.param_groups())

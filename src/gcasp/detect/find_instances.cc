@@ -91,17 +91,21 @@ namespace {
 struct Piece {
   std::vector<size_t> parts;  // indices into CandidateSegmentation::candidates
   Eigen::Matrix3Xd points_in_camera;
+  // The parts' outlines summed (a joined piece's counts the pixels where
+  // its parts meet too: its border share is a little low).
+  OutlineCount outline;
   ClassScores scores;
   // Its probability of being the category it would be taken as (0 when it is not taken).
   double taken_probability = 0.0;
 };
 
-Piece ClassifiedPiece(std::vector<size_t> parts, Eigen::Matrix3Xd points, const std::optional<Eigen::Vector3d>& up,
-                      const ObjectClassifier& classifier, double min_score) {
+Piece ClassifiedPiece(std::vector<size_t> parts, Eigen::Matrix3Xd points, const OutlineCount& outline,
+                      const std::optional<Eigen::Vector3d>& up, const ObjectClassifier& classifier, double min_score) {
   Piece p;
   p.parts = std::move(parts);
   p.points_in_camera = std::move(points);
-  p.scores = classifier.Classify({p.points_in_camera, up});
+  p.outline = outline;
+  p.scores = classifier.Classify({p.points_in_camera, up, outline.BorderShare()});
   if (p.scores.best != kNoneClass && p.scores.best_probability >= min_score)
     p.taken_probability = p.scores.best_probability;
   return p;
@@ -167,7 +171,9 @@ void JoinPiecesByClass(const CandidateSegmentation& c, const cv::Mat& depth_m, c
       parts.insert(parts.end(), b.parts.begin(), b.parts.end());
       Eigen::Matrix3Xd points(3, a.points_in_camera.cols() + b.points_in_camera.cols());
       points << a.points_in_camera, b.points_in_camera;
-      Piece joined = ClassifiedPiece(std::move(parts), std::move(points), up, classifier, options.min_score);
+      const OutlineCount outline{a.outline.outline_pixels + b.outline.outline_pixels,
+                                 a.outline.border_pixels + b.outline.border_pixels};
+      Piece joined = ClassifiedPiece(std::move(parts), std::move(points), outline, up, classifier, options.min_score);
       if (joined.taken_probability <= std::max(a.taken_probability, b.taken_probability)) continue;
       if (both_taken && joined.scores.best != a.scores.best) continue;
       if (!best || joined.taken_probability > best->taken_probability) {
@@ -182,16 +188,18 @@ void JoinPiecesByClass(const CandidateSegmentation& c, const cv::Mat& depth_m, c
   }
 }
 
-// The piece as one candidate: its parts' pixels, box and border share (the
-// largest of its parts'), the extent of all its points.
+// The piece as one candidate: its parts' pixels, box and outline, the
+// extent of all its points.
 Candidate PieceCandidate(const Piece& piece, const CandidateSegmentation& c) {
   Candidate out = c.candidates[piece.parts.front()];
   for (size_t i = 1; i < piece.parts.size(); ++i) {
     const Candidate& part = c.candidates[piece.parts[i]];
     out.num_pixels += part.num_pixels;
     out.box |= part.box;
-    out.border_share = std::max(out.border_share, part.border_share);
   }
+  out.outline_pixels = piece.outline.outline_pixels;
+  out.border_pixels = piece.outline.border_pixels;
+  out.border_share = piece.outline.BorderShare();
   if (piece.parts.size() > 1) out.extent_m = CandidateExtent(piece.points_in_camera, c.plane);
   return out;
 }
@@ -227,7 +235,8 @@ FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegment
                               std::nullopt});
       continue;
     }
-    pieces.push_back(ClassifiedPiece({k}, std::move(points[k]), up, classifier, options.min_score));
+    const OutlineCount outline{candidate.outline_pixels, candidate.border_pixels};
+    pieces.push_back(ClassifiedPiece({k}, std::move(points[k]), outline, up, classifier, options.min_score));
   }
   if (options.join_by_class) JoinPiecesByClass(c, frame.depth_m, up, classifier, options, pieces);
   std::vector<int32_t> new_id(c.candidates.size() + 1, kNoInstance);

@@ -619,29 +619,25 @@ std::vector<std::vector<int>> SetPixels(const std::vector<int>& label) {
 struct MeasuredSet {
   Eigen::Matrix3Xd points_in_camera;
   cv::Rect box;
-  double extent_m = 0.0, border_share = 0.0;
+  double extent_m = 0.0;
+  OutlineCount outline;
 };
 
 MeasuredSet MeasureSet(const std::vector<int>& set, const cv::Mat& points, const Eigen::Matrix3d& axes) {
-  const int w = points.cols, h = points.rows;
+  const int w = points.cols;
   MeasuredSet m;
   m.points_in_camera.resize(3, static_cast<Eigen::Index>(set.size()));
   cv::Mat mask(points.size(), CV_8U, cv::Scalar(0));
+  std::vector<cv::Point> pixels;
+  pixels.reserve(set.size());
   for (size_t k = 0; k < set.size(); ++k) {
     const cv::Vec3f& p = points.at<cv::Vec3f>(set[k] / w, set[k] % w);
     m.points_in_camera.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d(p[0], p[1], p[2]);
     mask.at<uchar>(set[k] / w, set[k] % w) = 1;
-  }
-  int outline = 0, on_border = 0;
-  for (const int i : set) {
-    const int u = i % w, v = i / w;
-    const bool border = u == 0 || v == 0 || u == w - 1 || v == h - 1;
-    outline += border || !mask.at<uchar>(v, u - 1) || !mask.at<uchar>(v, u + 1) || !mask.at<uchar>(v - 1, u) ||
-               !mask.at<uchar>(v + 1, u);
-    on_border += border;
+    pixels.emplace_back(set[k] % w, set[k] / w);
   }
   m.extent_m = PercentileExtent(m.points_in_camera, axes);
-  m.border_share = outline > 0 ? static_cast<double>(on_border) / outline : 0.0;
+  m.outline = CountOutline(mask, pixels);
   m.box = cv::boundingRect(mask);
   return m;
 }
@@ -659,8 +655,8 @@ std::string RejectionReason(const MeasuredSet& m, int num_pixels, const std::opt
     return "extent " + Metres(m.extent_m) + " (smaller than " + Metres(o.min_extent_m) + ")";
   if (m.extent_m > o.max_extent_m)
     return "extent " + Metres(m.extent_m) + " (larger than " + Metres(o.max_extent_m) + ")";
-  if (m.border_share > o.max_border_share) {
-    return std::to_string(std::lround(100 * m.border_share)) + " % of the outline on the image border";
+  if (m.outline.BorderShare() > o.max_border_share) {
+    return std::to_string(std::lround(100 * m.outline.BorderShare())) + " % of the outline on the image border";
   }
   if (const double outside = OutsideHull(hull, m.points_in_camera, axes); outside > o.max_off_plane_m) {
     return "not on the plane: " + Metres(outside) + " beyond its visible extent";
@@ -672,6 +668,19 @@ std::string RejectionReason(const MeasuredSet& m, int num_pixels, const std::opt
 }
 
 }  // namespace
+
+OutlineCount CountOutline(const cv::Mat& mask, const std::vector<cv::Point>& pixels) {
+  const int w = mask.cols, h = mask.rows;
+  OutlineCount count;
+  for (const cv::Point& p : pixels) {
+    const int u = p.x, v = p.y;
+    const bool border = u == 0 || v == 0 || u == w - 1 || v == h - 1;
+    count.outline_pixels += border || !mask.at<uchar>(v, u - 1) || !mask.at<uchar>(v, u + 1) ||
+                            !mask.at<uchar>(v - 1, u) || !mask.at<uchar>(v + 1, u);
+    count.border_pixels += border;
+  }
+  return count;
+}
 
 double CandidateExtent(const Eigen::Matrix3Xd& points_in_camera, const std::optional<SupportPlane>& plane) {
   return PercentileExtent(points_in_camera, ExtentAxes(plane));
@@ -708,7 +717,9 @@ CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOpti
     c.num_pixels = n;
     c.box = m.box;
     c.extent_m = m.extent_m;
-    c.border_share = m.border_share;
+    c.border_share = m.outline.BorderShare();
+    c.outline_pixels = m.outline.outline_pixels;
+    c.border_pixels = m.outline.border_pixels;
     for (const int i : set) out.ids.at<int32_t>(i / points.cols, i % points.cols) = c.id;
     out.candidates.push_back(c);
   }

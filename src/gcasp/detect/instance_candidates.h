@@ -119,8 +119,11 @@ struct Candidate {
   // Diagonal of the points' percentile box (in the plane's frame where
   // there is a plane), metres.
   double extent_m = 0.0;
-  // Share of the outline's pixels on the image border.
+  // Share of the outline's pixels on the image border (border_pixels of
+  // outline_pixels): how much of the object the image may have cut off.
   double border_share = 0.0;
+  int outline_pixels = 0;
+  int border_pixels = 0;
 };
 
 struct RejectedCandidate {
@@ -143,6 +146,17 @@ struct CandidateSegmentation {
 
 // The frame's support plane seen from above, or why there is none.
 SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptions& options = {});
+
+// A set's outline: its pixels with a 4-neighbour outside it or on the edge
+// of `mask` (CV_8U, nonzero inside; a view of part of an image counts its
+// own edge as the image border), and how many of them lie on that edge.
+struct OutlineCount {
+  int outline_pixels = 0;
+  int border_pixels = 0;
+  double BorderShare() const { return outline_pixels > 0 ? static_cast<double>(border_pixels) / outline_pixels : 0.0; }
+};
+// `pixels` are the set's (x, y) in `mask`, each nonzero there.
+OutlineCount CountOutline(const cv::Mat& mask, const std::vector<cv::Point>& pixels);
 
 // The extent of a candidate's points (Candidate::extent_m).
 double CandidateExtent(const Eigen::Matrix3Xd& points_in_camera, const std::optional<SupportPlane>& plane);

@@ -50,7 +50,7 @@ ClassifierNetImpl::ClassifierNetImpl(const ClassifierArchitecture& a) {
   norm2 = register_module("norm2", torch::nn::BatchNorm1d(2 * w));
   local3 = register_module("local3", torch::nn::Linear(2 * w, 8 * w));
   norm3 = register_module("norm3", torch::nn::BatchNorm1d(8 * w));
-  head1 = register_module("head1", torch::nn::Linear(8 * w + kClassifierGlobals, 4 * w));
+  head1 = register_module("head1", torch::nn::Linear(8 * w + ClassifierGlobals(a), 4 * w));
   head_norm1 = register_module("head_norm1", torch::nn::BatchNorm1d(4 * w));
   head2 = register_module("head2", torch::nn::Linear(4 * w, 2 * w));
   head_norm2 = register_module("head_norm2", torch::nn::BatchNorm1d(2 * w));
@@ -67,9 +67,9 @@ torch::Tensor ClassifierNetImpl::forward(const torch::Tensor& points, const torc
   return out(h);
 }
 
-ClassifierTensorInput PrepareClassifierInput(const Eigen::Matrix3Xd& points_in_camera,
-                                             const std::optional<Eigen::Vector3d>& up_in_camera, int num_points,
-                                             std::mt19937_64& rng, double scale_factor) {
+ClassifierTensorInput PrepareClassifierInput(const ClassifierInput& in, int num_points, std::mt19937_64& rng,
+                                             double scale_factor) {
+  const Eigen::Matrix3Xd& points_in_camera = in.points_in_camera;
   if (points_in_camera.cols() == 0) throw std::invalid_argument("ObjectClassifier: no points");
   const std::vector<int> index = SampleCloudIndices(static_cast<int>(points_in_camera.cols()), num_points, rng);
   Eigen::Matrix3Xd sampled(3, num_points);
@@ -78,11 +78,12 @@ ClassifierTensorInput PrepareClassifierInput(const Eigen::Matrix3Xd& points_in_c
   ClassifierTensorInput input;
   input.cloud = ToCloudFrame(frame, sampled);
   input.globals[0] = static_cast<float>(std::log(frame.scale * scale_factor / 0.1));
-  if (up_in_camera) {
-    const Eigen::Vector3d up = frame.cloud_from_camera * *up_in_camera;
+  if (in.up_in_camera) {
+    const Eigen::Vector3d up = frame.cloud_from_camera * *in.up_in_camera;
     for (int k = 0; k < 3; ++k) input.globals[static_cast<size_t>(1 + k)] = static_cast<float>(up(k));
     input.globals[4] = 1.0f;
   }
+  input.globals[5] = static_cast<float>(std::clamp(in.border_share, 0.0, 1.0));
   return input;
 }
 
@@ -131,13 +132,13 @@ ClassScores ObjectClassifier::ScoresFromLogits(const float* logits) const {
 
 ClassScores ObjectClassifier::Classify(const ClassifierInput& input) const {
   std::mt19937_64 rng(kInferenceSeed);
-  ClassifierTensorInput prepared =
-      PrepareClassifierInput(input.points_in_camera, input.up_in_camera, impl_->architecture.num_points, rng);
+  ClassifierTensorInput prepared = PrepareClassifierInput(input, impl_->architecture.num_points, rng);
   torch::InferenceMode inference;
   const ScopedTorchThreads one_thread(1);
   const int n = impl_->architecture.num_points;
   const torch::Tensor points = torch::from_blob(prepared.cloud.data(), {1, n, 3}, torch::kFloat32);
-  const torch::Tensor globals = torch::from_blob(prepared.globals.data(), {1, kClassifierGlobals}, torch::kFloat32);
+  const torch::Tensor globals =
+      torch::from_blob(prepared.globals.data(), {1, ClassifierGlobals(impl_->architecture)}, torch::kFloat32);
   const torch::Tensor logits = impl_->network->forward(points, globals).contiguous();
   return ScoresFromLogits(logits.data_ptr<float>());
 }
@@ -148,21 +149,23 @@ void ObjectClassifier::Save(const fs::path& dir, const ClassifierProvenance& pro
   SaveWeights(weights, ModuleWeights(*impl_->network));
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : provenance.metrics) metrics[name] = value;
-  const nlohmann::json manifest = {
-      {"format", kManifestFormat},
-      {"version", kManifestVersion},
-      {"architecture", {{"num_points", impl_->architecture.num_points}, {"width", impl_->architecture.width}}},
-      {"weights", {{"file", kWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
-      {"temperature", impl_->provenance.temperature},
-      {"training",
-       {{"command", provenance.training_command},
-        {"data_command", provenance.data_command},
-        {"seed", provenance.seed},
-        {"epochs", provenance.epochs},
-        {"steps", provenance.steps},
-        {"seconds", provenance.training_seconds},
-        {"held_out", metrics},
-        {"notes", provenance.notes}}}};
+  const nlohmann::json manifest = {{"format", kManifestFormat},
+                                   {"version", kManifestVersion},
+                                   {"architecture",
+                                    {{"num_points", impl_->architecture.num_points},
+                                     {"width", impl_->architecture.width},
+                                     {"border_input", impl_->architecture.border_input}}},
+                                   {"weights", {{"file", kWeightsFile}, {"sha256", Sha256OfFile(weights)}}},
+                                   {"temperature", impl_->provenance.temperature},
+                                   {"training",
+                                    {{"command", provenance.training_command},
+                                     {"data_command", provenance.data_command},
+                                     {"seed", provenance.seed},
+                                     {"epochs", provenance.epochs},
+                                     {"steps", provenance.steps},
+                                     {"seconds", provenance.training_seconds},
+                                     {"held_out", metrics},
+                                     {"notes", provenance.notes}}}};
   WriteTextAtomically(dir / "manifest.json", manifest.dump(2) + "\n");
 }
 
@@ -184,6 +187,7 @@ ObjectClassifier ObjectClassifier::Load(const fs::path& dir) {
     }
     impl->architecture.num_points = JsonInteger<int>(manifest.at("architecture"), "num_points", "architecture");
     impl->architecture.width = JsonInteger<int>(manifest.at("architecture"), "width", "architecture");
+    impl->architecture.border_input = manifest.at("architecture").value("border_input", false);
     impl->architecture.Check();
     const std::string file = manifest.at("weights").at("file").get<std::string>();
     if (file.empty() || file == "." || file == ".." || fs::path(file) != fs::path(file).filename()) {

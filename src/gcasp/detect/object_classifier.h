@@ -6,7 +6,10 @@
 // (segment/segment_input.h: centred, turned to the camera ray, unit
 // extent) and, since that frame takes the size and "up" away, five numbers
 // more: log(extent / 0.1 m) and the support plane's normal in the cloud
-// frame with a flag saying whether there is one. A PointNet (shared
+// frame with a flag saying whether there is one; and, where the
+// architecture has border_input, a sixth: the share of the candidate's
+// outline on the image border (an object the image cuts is a whole object
+// of ours, a piece that the candidates parted is not). A PointNet (shared
 // per-point MLPs 3 → w → 2w → 8w, max-pooled) whose global feature and the
 // five numbers go through a head 4w → 2w → 7. Output: probabilities of the
 // six categories and of "none", softmax of the logits divided by a
@@ -40,6 +43,9 @@ struct ClassifierArchitecture {
   int num_points = 512;
   // Base width w of the MLPs; >= 8.
   int width = 32;
+  // Whether the network sees the candidate's border share (manifests
+  // without the field: false).
+  bool border_input = true;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
@@ -69,6 +75,9 @@ struct ClassifierInput {
   Eigen::Matrix3Xd points_in_camera;
   // The support plane's unit normal in the camera frame, if there is one.
   std::optional<Eigen::Vector3d> up_in_camera;
+  // Share of the candidate's outline on the image border, in [0, 1]
+  // (Candidate::border_share); networks without border_input ignore it.
+  double border_share = 0.0;
 };
 
 struct ClassScores {
