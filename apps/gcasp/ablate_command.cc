@@ -22,9 +22,9 @@ std::function<int()> RegisterAblateCommand(CLI::App& app) {
   app.add_option("--out", o.output_dir, "Output folder: study.md, study.json, <variant>.json")->required();
   app.add_option("--models", o.dataset.models_root, "Shape models root")->capture_default_str();
   app.add_option("--max-frames", o.dataset.max_frames, "Frames (0: all)")->capture_default_str();
-  app.add_option("--heavy-frames", flags->heavy_frames, "Frames for the 1e6-descriptor variants")->capture_default_str();
-  app.add_option("--oracle-cache", o.dataset.oracle_cache,
-                 "z* cache file (default: <out>/oracle_latents.json)");
+  app.add_option("--heavy-frames", flags->heavy_frames, "Frames for the 1e6-descriptor variants")
+      ->capture_default_str();
+  app.add_option("--oracle-cache", o.dataset.oracle_cache, "z* cache file (default: <out>/oracle_latents.json)");
   app.add_option("--only", flags->only, "Comma-separated variant names (default: all)");
   app.add_option("--iterations", flags->base.shape.iterations, "Base variant: shape optimisation steps")
       ->capture_default_str();

@@ -54,8 +54,8 @@ std::vector<double> Time(int runs, F&& fn) {
 
 void Report(const std::string& stage, const std::vector<double>& ms, nlohmann::json extra = {}) {
   const auto [min, max] = std::minmax_element(ms.begin(), ms.end());
-  nlohmann::json line = {{"stage", stage}, {"median_ms", Median(ms)}, {"runs", ms.size()},
-                         {"min_ms", *min}, {"max_ms", *max}};
+  nlohmann::json line = {
+      {"stage", stage}, {"median_ms", Median(ms)}, {"runs", ms.size()}, {"min_ms", *min}, {"max_ms", *max}};
   for (auto& [key, value] : extra.items()) line[key] = value;
   std::cout << line.dump() << std::endl;
 }
@@ -121,8 +121,9 @@ std::vector<RenderObject> RenderBenchObjects() {
     RenderObject o;
     o.mesh = ExtractIsosurface(grid);
     const double angle = 0.7 * k;
-    o.camera_from_mesh = Sim3d(0.25, Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 0.5).normalized())),
-                               Eigen::Vector3d(-0.24 + 0.12 * k, (k % 2 ? 0.08 : -0.08), 0.6 + 0.1 * k));
+    o.camera_from_mesh =
+        Sim3d(0.25, Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 0.5).normalized())),
+              Eigen::Vector3d(-0.24 + 0.12 * k, (k % 2 ? 0.08 : -0.08), 0.6 + 0.1 * k));
     o.id = k;
     o.color = Eigen::Vector3d(0.2 + 0.15 * k, 0.5, 0.8 - 0.15 * k);
     objects.push_back(std::move(o));
@@ -133,89 +134,93 @@ std::vector<RenderObject> RenderBenchObjects() {
 // g_f on the 48^3 grid and marching cubes per object, for every model in
 // `models` (`gcasp bench mesh`).
 void BenchMesh(int runs, const std::filesystem::path& models, const LatentMeshOptions& options) {
-    // g_f on the 48^3 grid (near the surface only) and marching cubes, per
-    // object: each run meshes another training latent of the category.
-    for (const CategoryInfo& info : AllCategories()) {
-      const std::filesystem::path dir = ShapeModelDir(models, info.category);
-      if (!std::filesystem::exists(dir / "manifest.json")) {
-        LOG(WARNING) << "bench mesh: no model in " << dir.string() << "; skipped";
-        continue;
-      }
-      const ShapeModel model = ShapeModel::Load(dir);
-      const int num_latents = static_cast<int>(model.training_shape_ids().size());
-      int next = 0;
-      long evaluations = 0, faces = 0;
-      const int n = runs;
-      const std::vector<double> ms = Time(n, [&] {
-        const LatentMeshResult mesh = ExtractLatentMesh(model, model.TrainingLatent(next++ % num_latents), options);
-        evaluations += mesh.num_evaluations;
-        faces += mesh.mesh.NumFaces();
-      });
-      // The pruning's price: meshes that differ from evaluating g_f at
-      // every grid point, over the same latents.
-      LatentMeshOptions dense = options;  // the same grid, every point evaluated
-      dense.band_scale = 1e9;
-      dense.refinement = SdfGridRefinement::kLevels;
-      dense.finest_band_scale = -1.0;
-      int differ = 0;
-      for (int i = 0; i <= n; ++i) {
-        const LatentCode z = model.TrainingLatent(i % num_latents);
-        differ += ExtractLatentMesh(model, z, options).mesh.faces != ExtractLatentMesh(model, z, dense).mesh.faces;
-      }
-      Report("mesh_" + std::string(info.name), ms,
-             {{"resolution", options.resolution},
-              {"coarse_factor", options.coarse_factor},
-              {"band_scale", options.band_scale},
-              {"sphere_margin", options.sphere_margin},
-              {"finest_band_scale", options.finest_band_scale},
-              {"refinement", options.refinement == SdfGridRefinement::kLevelsTrackingSurface ? "track" : "levels"},
-              {"sdf_evaluations_per_object", evaluations / (n + 1)},
-              {"faces_per_object", faces / (n + 1)},
-              {"meshes_differing_from_dense", differ},
-              {"meshes_compared", n + 1},
-              {"architecture",
-               {{"fine_depth", model.architecture().fine_depth}, {"fine_width", model.architecture().fine_width}}}});
+  // g_f on the 48^3 grid (near the surface only) and marching cubes, per
+  // object: each run meshes another training latent of the category.
+  for (const CategoryInfo& info : AllCategories()) {
+    const std::filesystem::path dir = ShapeModelDir(models, info.category);
+    if (!std::filesystem::exists(dir / "manifest.json")) {
+      LOG(WARNING) << "bench mesh: no model in " << dir.string() << "; skipped";
+      continue;
     }
+    const ShapeModel model = ShapeModel::Load(dir);
+    const int num_latents = static_cast<int>(model.training_shape_ids().size());
+    int next = 0;
+    long evaluations = 0, faces = 0;
+    const int n = runs;
+    const std::vector<double> ms = Time(n, [&] {
+      const LatentMeshResult mesh = ExtractLatentMesh(model, model.TrainingLatent(next++ % num_latents), options);
+      evaluations += mesh.num_evaluations;
+      faces += mesh.mesh.NumFaces();
+    });
+    // The pruning's price: meshes that differ from evaluating g_f at
+    // every grid point, over the same latents.
+    LatentMeshOptions dense = options;  // the same grid, every point evaluated
+    dense.band_scale = 1e9;
+    dense.refinement = SdfGridRefinement::kLevels;
+    dense.finest_band_scale = -1.0;
+    int differ = 0;
+    for (int i = 0; i <= n; ++i) {
+      const LatentCode z = model.TrainingLatent(i % num_latents);
+      differ += ExtractLatentMesh(model, z, options).mesh.faces != ExtractLatentMesh(model, z, dense).mesh.faces;
+    }
+    Report("mesh_" + std::string(info.name), ms,
+           {{"resolution", options.resolution},
+            {"coarse_factor", options.coarse_factor},
+            {"band_scale", options.band_scale},
+            {"sphere_margin", options.sphere_margin},
+            {"finest_band_scale", options.finest_band_scale},
+            {"refinement", options.refinement == SdfGridRefinement::kLevelsTrackingSurface ? "track" : "levels"},
+            {"sdf_evaluations_per_object", evaluations / (n + 1)},
+            {"faces_per_object", faces / (n + 1)},
+            {"meshes_differing_from_dense", differ},
+            {"meshes_compared", n + 1},
+            {"architecture",
+             {{"fine_depth", model.architecture().fine_depth}, {"fine_width", model.architecture().fine_width}}}});
+  }
 }
 
 // Shape + pose per object from oracle labels, for every model in `models`
 // (`gcasp bench estimate`).
 void BenchEstimate(int runs, const std::filesystem::path& models) {
-    // Descriptor shape optimisation + RANSAC-Umeyama pose per object (no
-    // mesh), on oracle-labelled surface points of training shapes decoded
-    // by each model, placed 0.8 m in front of the camera.
-    for (const CategoryInfo& info : AllCategories()) {
-      const std::filesystem::path dir = ShapeModelDir(models, info.category);
-      if (!std::filesystem::exists(dir / "manifest.json")) {
-        LOG(WARNING) << dir.string() << ": no shape model; " << info.name << " skipped";
-        continue;
-      }
-      const ShapeModel model = ShapeModel::Load(dir);
-      const SphereDecoder decoder = SphereDecoder::FromModel(model);
-      std::vector<Eigen::Matrix3Xd> clouds;
-      std::vector<std::vector<int>> labels;
-      std::mt19937_64 sample_rng(3);
-      for (int i = 0; i < 8; ++i) {
-        const LatentCode z = model.TrainingLatent(i);
-        const TriangleMesh mesh = ExtractLatentMesh(model, z).mesh;
-        const Sim3d camera_from_object(0.25, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.8));
-        Eigen::Matrix3Xd points = mesh.SampleSurface(2000, sample_rng);
-        for (Eigen::Index c = 0; c < points.cols(); ++c) points.col(c) = camera_from_object * Eigen::Vector3d(points.col(c));
-        labels.push_back(OracleLabels(points, std::vector<char>(points.cols(), 1), camera_from_object, decoder.Spheres(z)));
-        clouds.push_back(std::move(points));
-      }
-      ObjectEstimateOptions options;
-      options.decode_mesh = false;
-      int next = 0;
-      const std::vector<double> ms = Time(runs, [&] {
-        const int i = next++ % static_cast<int>(clouds.size());
-        EstimateObject(info.category, decoder, nullptr, clouds[static_cast<size_t>(i)], labels[static_cast<size_t>(i)], options);
-      });
-      Report("estimate_" + std::string(info.name), ms,
-             {{"points", 2000}, {"descriptors", options.shape.num_descriptors},
-              {"iterations", options.shape.iterations},
-              {"note", "descriptor optimisation + RANSAC-Umeyama pose per object, no mesh"}});
+  // Descriptor shape optimisation + RANSAC-Umeyama pose per object (no
+  // mesh), on oracle-labelled surface points of training shapes decoded
+  // by each model, placed 0.8 m in front of the camera.
+  for (const CategoryInfo& info : AllCategories()) {
+    const std::filesystem::path dir = ShapeModelDir(models, info.category);
+    if (!std::filesystem::exists(dir / "manifest.json")) {
+      LOG(WARNING) << dir.string() << ": no shape model; " << info.name << " skipped";
+      continue;
     }
+    const ShapeModel model = ShapeModel::Load(dir);
+    const SphereDecoder decoder = SphereDecoder::FromModel(model);
+    std::vector<Eigen::Matrix3Xd> clouds;
+    std::vector<std::vector<int>> labels;
+    std::mt19937_64 sample_rng(3);
+    for (int i = 0; i < 8; ++i) {
+      const LatentCode z = model.TrainingLatent(i);
+      const TriangleMesh mesh = ExtractLatentMesh(model, z).mesh;
+      const Sim3d camera_from_object(0.25, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.8));
+      Eigen::Matrix3Xd points = mesh.SampleSurface(2000, sample_rng);
+      for (Eigen::Index c = 0; c < points.cols(); ++c)
+        points.col(c) = camera_from_object * Eigen::Vector3d(points.col(c));
+      labels.push_back(
+          OracleLabels(points, std::vector<char>(points.cols(), 1), camera_from_object, decoder.Spheres(z)));
+      clouds.push_back(std::move(points));
+    }
+    ObjectEstimateOptions options;
+    options.decode_mesh = false;
+    int next = 0;
+    const std::vector<double> ms = Time(runs, [&] {
+      const int i = next++ % static_cast<int>(clouds.size());
+      EstimateObject(info.category, decoder, nullptr, clouds[static_cast<size_t>(i)], labels[static_cast<size_t>(i)],
+                     options);
+    });
+    Report("estimate_" + std::string(info.name), ms,
+           {{"points", 2000},
+            {"descriptors", options.shape.num_descriptors},
+            {"iterations", options.shape.iterations},
+            {"note", "descriptor optimisation + RANSAC-Umeyama pose per object, no mesh"}});
+  }
 }
 // A random object cloud for timing: `n` points on an ellipsoid 0.8 m away.
 Eigen::Matrix3Xd TimingCloud(int n, std::mt19937_64& rng) {
@@ -443,9 +448,10 @@ void BenchFuse(int runs, const std::filesystem::path& models, const std::filesys
           {"frames_per_scene", 10},
           {"goal_ms", 1000},
           {"torch_threads", TorchDefaultThreads()},
-          {"note", "FuseFrames per fused object of a 10-frame sequence: association, RefineShapeToViews from 2 "
-                   "starts over every view (300 points and 300 free-space samples each), the views' check, "
-                   "the 48^3 mesh; the per-frame pipeline before it is not timed"}});
+          {"note",
+           "FuseFrames per fused object of a 10-frame sequence: association, RefineShapeToViews from 2 "
+           "starts over every view (300 points and 300 free-space samples each), the views' check, "
+           "the 48^3 mesh; the per-frame pipeline before it is not timed"}});
   std::filesystem::remove_all(dir);
 }
 

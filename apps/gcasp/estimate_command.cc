@@ -49,9 +49,11 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
   app.add_option("--out", flags->out, "Predictions for gcasp eval (PRED.json; per-object records in PRED.objects.json)")
       ->required();
   app.add_option("--models", o.models_root, "Shape models root")->capture_default_str();
-  app.add_option("--flip", o.oracle.flip_fraction, "Share of labels flipped to another primitive")->capture_default_str();
+  app.add_option("--flip", o.oracle.flip_fraction, "Share of labels flipped to another primitive")
+      ->capture_default_str();
   app.add_option("--dust", o.oracle.dust_fraction, "Share of object points labelled dust")->capture_default_str();
-  app.add_option("--descriptors", o.estimate.shape.num_descriptors, "Atomic descriptors (10..1e6)")->capture_default_str();
+  app.add_option("--descriptors", o.estimate.shape.num_descriptors, "Atomic descriptors (10..1e6)")
+      ->capture_default_str();
   app.add_option("--iterations", o.estimate.shape.iterations, "Shape optimisation steps")->capture_default_str();
   app.add_option("--lr", o.estimate.shape.learning_rate, "Shape optimisation learning rate")->capture_default_str();
   app.add_option("--descriptor-ransac", o.estimate.shape.ransac_hypotheses,
@@ -95,10 +97,9 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
     records.replace_extension(".objects.json");
     WriteTextAtomically(records, ObjectRecordsJson(result));
     const EstimateTimings timings = SummarizeEstimates(result.objects);
-    LOG(INFO) << "estimated " << timings.num_estimated << " of " << result.objects.size() << " objects in " << result.frames.size()
-              << " frames (median " << timings.median_ms
-              << " ms shape + pose per object); " << result.problems.size() << " problems; wrote "
-              << flags->out.string() << " and " << records.string();
+    LOG(INFO) << "estimated " << timings.num_estimated << " of " << result.objects.size() << " objects in "
+              << result.frames.size() << " frames (median " << timings.median_ms << " ms shape + pose per object); "
+              << result.problems.size() << " problems; wrote " << flags->out.string() << " and " << records.string();
     return 0;
   });
 }

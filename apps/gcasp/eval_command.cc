@@ -21,8 +21,7 @@ std::function<int()> RegisterEvalCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--json", flags->json, "Write the table as JSON here");
-  app.add_option("--iou", flags->iou,
-                 "3D IoU formula: legacy (the reference's, as published tables) or exact")
+  app.add_option("--iou", flags->iou, "3D IoU formula: legacy (the reference's, as published tables) or exact")
       ->check(CLI::IsMember({"legacy", "exact"}));
   return [flags]() {
     MapOptions options;
@@ -37,8 +36,7 @@ std::function<int()> RegisterEvalCommand(CLI::App& app) {
       return kExitNothingRan;
     }
     const MapResult result = ComputeMap(frames, options);
-    std::cout << "NOCS benchmark, " << frames.size() << " frames, " << flags->iou
-              << " 3D IoU (AP in %)\n"
+    std::cout << "NOCS benchmark, " << frames.size() << " frames, " << flags->iou << " 3D IoU (AP in %)\n"
               << MapResultToTable(result);
     if (!flags->json.empty()) {
       WriteTextAtomically(flags->json, MapResultToJson(result));

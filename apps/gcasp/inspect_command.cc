@@ -23,8 +23,7 @@ std::function<int()> RegisterInspectCommand(CLI::App& app) {
   app.add_option("--out", flags->options.output_dir, "Output folder")->capture_default_str();
   app.add_option("--max-frames", flags->options.max_frames, "Inspect at most this many frames (0 = all)")
       ->capture_default_str();
-  app.add_option("--min-points", flags->options.min_valid_points,
-                 "Flag instances with fewer valid depth points")
+  app.add_option("--min-points", flags->options.min_valid_points, "Flag instances with fewer valid depth points")
       ->capture_default_str();
   app.add_flag("--no-point-clouds", flags->no_point_clouds, "Do not write per-object PLY files");
   app.add_flag("--no-overlay", flags->no_overlay, "Do not write overlay.png");
@@ -42,17 +41,14 @@ std::function<int()> RegisterInspectCommand(CLI::App& app) {
         std::cout << frame.name << ": FAILED: " << frame.error << "\n";
         continue;
       }
-      std::cout << frame.name << ": " << frame.instances.size() << " instances, "
-                << frame.num_ground_truth << " with ground truth, valid depth "
-                << static_cast<int>(100 * frame.valid_depth_fraction) << "%\n";
+      std::cout << frame.name << ": " << frame.instances.size() << " instances, " << frame.num_ground_truth
+                << " with ground truth, valid depth " << static_cast<int>(100 * frame.valid_depth_fraction) << "%\n";
       for (const InstanceReport& r : frame.instances) {
-        std::cout << "  " << r.instance_id << " " << Name(r.category) << ": " << r.num_valid_points
-                  << "/" << r.num_mask_pixels << " valid points, depth " << r.depth_min_m << ".."
-                  << r.depth_max_m << " m";
+        std::cout << "  " << r.instance_id << " " << Name(r.category) << ": " << r.num_valid_points << "/"
+                  << r.num_mask_pixels << " valid points, depth " << r.depth_min_m << ".." << r.depth_max_m << " m";
         if (r.gt_coord_depth_median_m) {
           constexpr double kMillimetresPerMetre = 1000.0;
-          std::cout << ", GT vs depth median " << kMillimetresPerMetre * *r.gt_coord_depth_median_m
-                    << " mm";
+          std::cout << ", GT vs depth median " << kMillimetresPerMetre * *r.gt_coord_depth_median_m << " mm";
         }
         std::cout << "\n";
       }

@@ -222,8 +222,7 @@ Subcommand AddShow(CLI::App& app) {
   sub->add_option("--out", f->out, "Folder for the pictures")->required();
   sub->add_option("--max-frames", f->max_frames, "Frames (0: all)")->capture_default_str();
   sub->add_flag("--candidates-only", f->candidates_only, "No classifier: candidates named by the true masks");
-  sub->add_option("--min-score", f->options.min_score, "Category probability an instance needs")
-      ->capture_default_str();
+  sub->add_option("--min-score", f->options.min_score, "Category probability an instance needs")->capture_default_str();
   sub->add_option("--join-by-class", f->options.join_by_class,
                   "Join neighbouring candidates the classifier takes together")
       ->capture_default_str();

@@ -64,8 +64,7 @@ int main(int argc, char** argv) {
       gcasp::RegisterReconstructCommand);
   add("report", "Rebuild summary.json, predictions.json and index.html of a reconstruct output (after shards)",
       gcasp::RegisterReportCommand);
-  add("eval", "Score predictions against ground truth with the NOCS benchmark (mAP)",
-      gcasp::RegisterEvalCommand);
+  add("eval", "Score predictions against ground truth with the NOCS benchmark (mAP)", gcasp::RegisterEvalCommand);
   add("inspect", "Read a dataset (NOCS layout or capture folder) and report/visualise each object",
       gcasp::RegisterInspectCommand);
   add("bench", "Time a stage; prints one JSON object per line", gcasp::RegisterBenchCommand);

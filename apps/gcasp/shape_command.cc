@@ -1,8 +1,8 @@
 // gcasp shape report: measures a trained shape model and draws it.
 #include "commands.h"
-#include "gcasp/core/resources.h"
 #include "gcasp/core/category.h"
 #include "gcasp/core/logging.h"
+#include "gcasp/core/resources.h"
 #include "gcasp/qa/shape_report.h"
 
 namespace gcasp {
@@ -47,9 +47,9 @@ std::function<int()> RegisterShapeCommand(CLI::App& app) {
       return n ? sum / n : 0.0;
     };
     LOG(INFO) << flags->category << ": CD x1e3 training " << mean(result.training) << " (" << result.training.size()
-              << "), held-out " << mean(result.held_out) << " (" << result.held_out.size() << "), mean shape vs held-out "
-              << mean(result.mean_vs_held_out) << ", real " << mean(result.real) << " (" << result.real.size()
-              << "); spheres: median spread " << result.consistency.median_spread << ", identity "
+              << "), held-out " << mean(result.held_out) << " (" << result.held_out.size()
+              << "), mean shape vs held-out " << mean(result.mean_vs_held_out) << ", real " << mean(result.real) << " ("
+              << result.real.size() << "); spheres: median spread " << result.consistency.median_spread << ", identity "
               << result.consistency.identity_share << "; written to " << options.output_dir.string();
     return 0;
   };

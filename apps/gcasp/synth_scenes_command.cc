@@ -48,8 +48,9 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
   scenes->add_flag("--sequences", f->options.sequences,
                    "Each scene folder one static scene seen from a camera moving along an arc (with "
                    "camera_from_world per frame)");
-  scenes->add_option("--arc-step", f->options.scene.arc.step_deg,
-                     "With --sequences: the azimuth step between frames, degrees (each scene 0.5-1 times it)")
+  scenes
+      ->add_option("--arc-step", f->options.scene.arc.step_deg,
+                   "With --sequences: the azimuth step between frames, degrees (each scene 0.5-1 times it)")
       ->capture_default_str();
   scenes->add_flag("--no-sensor-noise", f->no_noise, "Noise-free, unquantised depth");
   scenes->add_flag("--clean-depth", f->options.write_clean_depth, "Also write <frame>_depth_clean.png (noise-free)");
@@ -59,8 +60,9 @@ std::function<int()> RegisterSynthScenesCommand(CLI::App& synth) {
     f->options.Check();
     ShapeMeshOptions mesh;
     mesh.resolution = f->pool_resolution;
-    const ShapePool pool = f->shapes.empty() ? ShapePool::Generate(f->pool, f->pool_seed.value_or(f->options.seed * 1000), mesh)
-                                             : ShapePool::Load(f->shapes);
+    const ShapePool pool = f->shapes.empty()
+                               ? ShapePool::Generate(f->pool, f->pool_seed.value_or(f->options.seed * 1000), mesh)
+                               : ShapePool::Load(f->shapes);
     const SceneDatasetSummary summary = GenerateSceneDataset(pool, f->options);
     std::cout << summary.num_frames << " frames (" << summary.num_failed << " failed";
     if (summary.num_locked > 0) std::cout << ", " << summary.num_locked << " left to another process that holds them";

@@ -39,8 +39,8 @@ int RunTrainShape(const TrainShapeFlags& flags) {
   provenance.training_seconds = result.seconds;
   if (!result.epochs.empty()) {
     const auto& last = result.epochs.back();
-    provenance.final_losses = {{"fine", last.fine_loss}, {"coarse", last.coarse_loss},
-                               {"center", last.center_loss}, {"kl", last.kl}};
+    provenance.final_losses = {
+        {"fine", last.fine_loss}, {"coarse", last.coarse_loss}, {"center", last.center_loss}, {"kl", last.kl}};
   }
   std::ostringstream notes;
   notes << flags.notes;
@@ -133,11 +133,13 @@ void AddTrainSegmentFlags(CLI::App& segment, TrainSegmentFlags& flags) {
                      "Checkpoint, resumed if present (default outputs/train/segment_<arch>.ckpt)");
   segment.add_option("--arch", flags.kind, "pointnet or edgeconv")->capture_default_str();
   segment.add_option("--width", o.architecture.width, "Base width")->capture_default_str();
-  segment.add_option("--axes", flags.axes,
-                     "Cloud axes: view (along the camera ray) or gravity (up from each object's support plane)")
+  segment
+      .add_option("--axes", flags.axes,
+                  "Cloud axes: view (along the camera ray) or gravity (up from each object's support plane)")
       ->capture_default_str();
-  segment.add_option("--assumed-up-share", o.assumed_up_share,
-                     "Gravity axes: share of examples trained with the camera's up instead of their plane's")
+  segment
+      .add_option("--assumed-up-share", o.assumed_up_share,
+                  "Gravity axes: share of examples trained with the camera's up instead of their plane's")
       ->capture_default_str();
   segment.add_option("--points", o.architecture.num_points, "Points per object")->capture_default_str();
   segment.add_option("--neighbours", o.architecture.neighbours, "edgeconv: neighbours per point")
@@ -176,12 +178,16 @@ std::function<int()> RegisterTrainCommand(CLI::App& app) {
   shape->add_option("--max-shapes", o.max_shapes, "Train on the shapes with the smallest seeds (0: all)")
       ->capture_default_str();
   shape->add_option("--epochs", o.epochs, "Epochs")->capture_default_str();
-  shape->add_option("--max-epochs-this-run", o.max_epochs_this_run, "Stop after this many epochs (0: none); resume later")
+  shape
+      ->add_option("--max-epochs-this-run", o.max_epochs_this_run,
+                   "Stop after this many epochs (0: none); resume later")
       ->capture_default_str();
-  shape->add_option("--checkpoint-every", o.checkpoint_every_epochs, "Epochs between checkpoints")->capture_default_str();
+  shape->add_option("--checkpoint-every", o.checkpoint_every_epochs, "Epochs between checkpoints")
+      ->capture_default_str();
   shape->add_option("--batch", o.shapes_per_batch, "Shapes per step")->capture_default_str();
   shape->add_option("--fine-points", o.fine_points_per_shape, "g_f samples per shape and step")->capture_default_str();
-  shape->add_option("--coarse-points", o.coarse_points_per_shape, "g_c samples per shape and step")->capture_default_str();
+  shape->add_option("--coarse-points", o.coarse_points_per_shape, "g_c samples per shape and step")
+      ->capture_default_str();
   shape->add_option("--lr", o.network_learning_rate, "Networks' learning rate")->capture_default_str();
   shape->add_option("--latent-lr", o.latent_learning_rate, "Latents' learning rate")->capture_default_str();
   shape->add_option("--kl-weight", o.kl_weight, "KL weight")->capture_default_str();

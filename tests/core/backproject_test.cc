@@ -82,8 +82,7 @@ TEST(BackprojectTest, MaskSelectsPixelsAndCountsOnlySelectedInvalidOnes) {
   ExpectOnThePlane(result, k);
 
   // An all-zero mask selects nothing.
-  const BackprojectedPoints none =
-      BackprojectDepth(PlaneDepth(), k, cv::Mat(kHeight, kWidth, CV_8UC1, cv::Scalar(0)));
+  const BackprojectedPoints none = BackprojectDepth(PlaneDepth(), k, cv::Mat(kHeight, kWidth, CV_8UC1, cv::Scalar(0)));
   EXPECT_EQ(none.points_in_camera.cols(), 0);
   EXPECT_TRUE(none.pixels.empty());
   EXPECT_EQ(none.num_invalid, 0);
@@ -101,8 +100,7 @@ TEST(BackprojectTest, VaryingDepthScalesTheRays) {
   for (size_t i = 0; i < result.pixels.size(); ++i) {
     const int u = result.pixels[i].x(), v = result.pixels[i].y();
     const double z = 0.5 + 0.25 * (u + v);  // exact in float
-    EXPECT_LT((result.points_in_camera.col(static_cast<Eigen::Index>(i)) - k.Unproject(u, v, z)).norm(),
-              1e-15);
+    EXPECT_LT((result.points_in_camera.col(static_cast<Eigen::Index>(i)) - k.Unproject(u, v, z)).norm(), 1e-15);
   }
 }
 

@@ -16,9 +16,7 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Intrinsics Valid() {
-  return {.width = 64, .height = 48, .fx = 500.0, .fy = 450.0, .cx = 31.5, .cy = 23.5};
-}
+Intrinsics Valid() { return {.width = 64, .height = 48, .fx = 500.0, .fy = 450.0, .cx = 31.5, .cy = 23.5}; }
 
 // The message of the std::invalid_argument thrown by Check(), or "" if none.
 std::string CheckMessage(const Intrinsics& intrinsics) {
@@ -47,22 +45,14 @@ TEST(IntrinsicsTest, CheckThrowsNamingTheOffendingField) {
     std::function<void(Intrinsics&)> mutate;
   };
   const std::vector<Case> cases = {
-      {"width", [](Intrinsics& k) { k.width = 0; }},
-      {"width", [](Intrinsics& k) { k.width = -640; }},
-      {"height", [](Intrinsics& k) { k.height = 0; }},
-      {"height", [](Intrinsics& k) { k.height = -1; }},
-      {"fx", [](Intrinsics& k) { k.fx = 0.0; }},
-      {"fx", [](Intrinsics& k) { k.fx = -500.0; }},
-      {"fx", [](Intrinsics& k) { k.fx = kNan; }},
-      {"fx", [](Intrinsics& k) { k.fx = kInf; }},
-      {"fy", [](Intrinsics& k) { k.fy = 0.0; }},
-      {"fy", [](Intrinsics& k) { k.fy = -1e-9; }},
-      {"fy", [](Intrinsics& k) { k.fy = kNan; }},
-      {"fy", [](Intrinsics& k) { k.fy = -kInf; }},
-      {"cx", [](Intrinsics& k) { k.cx = kNan; }},
-      {"cx", [](Intrinsics& k) { k.cx = kInf; }},
-      {"cy", [](Intrinsics& k) { k.cy = kNan; }},
-      {"cy", [](Intrinsics& k) { k.cy = -kInf; }},
+      {"width", [](Intrinsics& k) { k.width = 0; }},   {"width", [](Intrinsics& k) { k.width = -640; }},
+      {"height", [](Intrinsics& k) { k.height = 0; }}, {"height", [](Intrinsics& k) { k.height = -1; }},
+      {"fx", [](Intrinsics& k) { k.fx = 0.0; }},       {"fx", [](Intrinsics& k) { k.fx = -500.0; }},
+      {"fx", [](Intrinsics& k) { k.fx = kNan; }},      {"fx", [](Intrinsics& k) { k.fx = kInf; }},
+      {"fy", [](Intrinsics& k) { k.fy = 0.0; }},       {"fy", [](Intrinsics& k) { k.fy = -1e-9; }},
+      {"fy", [](Intrinsics& k) { k.fy = kNan; }},      {"fy", [](Intrinsics& k) { k.fy = -kInf; }},
+      {"cx", [](Intrinsics& k) { k.cx = kNan; }},      {"cx", [](Intrinsics& k) { k.cx = kInf; }},
+      {"cy", [](Intrinsics& k) { k.cy = kNan; }},      {"cy", [](Intrinsics& k) { k.cy = -kInf; }},
   };
   for (const Case& c : cases) {
     Intrinsics k = Valid();
@@ -163,8 +153,8 @@ TEST(CameraLookAtTest, LookingAlongWorldZ) {
   const Sim3d camera_from_world = CameraLookAt(eye, Eigen::Vector3d(1.0, 2.0, 5.0));
   EXPECT_EQ(camera_from_world.scale, 1.0);
   Eigen::Matrix3d expected_rotation;  // rows: camera axes in world coordinates
-  expected_rotation << -1, 0, 0,  //
-      0, -1, 0,                   //
+  expected_rotation << -1, 0, 0,      //
+      0, -1, 0,                       //
       0, 0, 1;
   EXPECT_LT((camera_from_world.RotationMatrix() - expected_rotation).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT((camera_from_world * eye).norm(), 1e-15);

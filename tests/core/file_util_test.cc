@@ -173,9 +173,7 @@ TEST_F(FileUtilTest, ReadTextFileOfAMissingFileNamesIt) {
 // directory without error on Linux and reading it yields nothing, so
 // ReadTextFile(a folder) returns "" instead of throwing as documented.
 // Disabled so that the suite stays green until the fix.
-TEST_F(FileUtilTest, ReadTextFileOfADirectoryThrows) {
-  EXPECT_THROW(ReadTextFile(dir_), std::runtime_error);
-}
+TEST_F(FileUtilTest, ReadTextFileOfADirectoryThrows) { EXPECT_THROW(ReadTextFile(dir_), std::runtime_error); }
 
 TEST_F(FileUtilTest, FileSinkNamesTheFileAndTheReasonOfAFullDisk) {
   // /dev/full accepts the open and fails every write with ENOSPC.

@@ -64,8 +64,8 @@ TEST(RgbdFrameTest, CheckThrowsNamingTheImageWithTheWrongTypeOrSize) {
     RgbdFrame frame = ValidFrame();
     frame.*c.member = c.image;
     const std::string message = CheckMessage(frame);
-    ASSERT_FALSE(message.empty()) << c.field << " " << c.image.rows << "x" << c.image.cols
-                                  << " type " << c.image.type() << " accepted";
+    ASSERT_FALSE(message.empty()) << c.field << " " << c.image.rows << "x" << c.image.cols << " type " << c.image.type()
+                                  << " accepted";
     EXPECT_NE(message.find(c.field), std::string::npos) << message;
   }
 }

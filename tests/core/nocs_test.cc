@@ -77,12 +77,9 @@ TEST(NocsTest, NocsFromModelMapsTheBoxCornersToHalfTheNocsSize) {
 TEST(NocsTest, ThrowsOnEmptyDegenerateOrNonFiniteInput) {
   EXPECT_THROW(ComputeNocsNormalization(Eigen::Matrix3Xd(3, 0)), std::invalid_argument);
   // A single vertex, or many copies of one, span no box.
-  EXPECT_THROW(ComputeNocsNormalization(Eigen::Matrix3Xd::Constant(3, 1, 0.5)),
-               std::invalid_argument);
-  EXPECT_THROW(ComputeNocsNormalization(Eigen::Matrix3Xd::Constant(3, 7, -2.0)),
-               std::invalid_argument);
-  for (double bad : {std::numeric_limits<double>::quiet_NaN(),
-                     std::numeric_limits<double>::infinity()}) {
+  EXPECT_THROW(ComputeNocsNormalization(Eigen::Matrix3Xd::Constant(3, 1, 0.5)), std::invalid_argument);
+  EXPECT_THROW(ComputeNocsNormalization(Eigen::Matrix3Xd::Constant(3, 7, -2.0)), std::invalid_argument);
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     Eigen::Matrix3Xd v = BoxModel();
     v(1, 4) = bad;
     EXPECT_THROW(ComputeNocsNormalization(v), std::invalid_argument) << bad;

@@ -4,9 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
 namespace gcasp {
 namespace {
@@ -15,17 +15,11 @@ Eigen::Matrix3d AxisAngle(double angle, const Eigen::Vector3d& axis) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
 }
 
-Sim3d ExampleA() {
-  return Sim3d(2.5, AxisAngle(0.7, {1.0, -2.0, 0.5}), Eigen::Vector3d(0.3, -1.2, 4.0));
-}
-Sim3d ExampleB() {
-  return Sim3d(0.37, AxisAngle(-2.1, {0.2, 0.9, -0.4}), Eigen::Vector3d(-0.8, 0.05, 1.5));
-}
+Sim3d ExampleA() { return Sim3d(2.5, AxisAngle(0.7, {1.0, -2.0, 0.5}), Eigen::Vector3d(0.3, -1.2, 4.0)); }
+Sim3d ExampleB() { return Sim3d(0.37, AxisAngle(-2.1, {0.2, 0.9, -0.4}), Eigen::Vector3d(-0.8, 0.05, 1.5)); }
 
 // Max-abs difference of two matrices.
-double MaxDiff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff();
-}
+double MaxDiff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
 TEST(Sim3Test, DefaultIsIdentity) {
   const Sim3d identity;
@@ -96,8 +90,7 @@ TEST(Sim3Test, FromMatrixRejectsNonSimilarities) {
   anisotropic.diagonal().head<3>() << 1.0, 2.0, 1.0;
   EXPECT_THROW(Sim3d::FromMatrix(anisotropic), std::invalid_argument);
 
-  for (double bad : {std::numeric_limits<double>::quiet_NaN(),
-                     std::numeric_limits<double>::infinity()}) {
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     for (int entry : {0, 5, 12, 15}) {  // rotation, rotation, translation, bottom row
       Eigen::Matrix4d m = good;
       m(entry % 4, entry / 4) = bad;
@@ -115,8 +108,7 @@ TEST(Sim3Test, FromMatrixToleranceAndProjectionOntoSo3) {
   EXPECT_THROW(Sim3d::FromMatrix(m), std::invalid_argument);  // default 1e-4
   const Sim3d t = Sim3d::FromMatrix(m, 1e-2);
   // The result is an exact rotation, near the true one.
-  EXPECT_LT(MaxDiff(t.RotationMatrix().transpose() * t.RotationMatrix(), Eigen::Matrix3d::Identity()),
-            1e-14);
+  EXPECT_LT(MaxDiff(t.RotationMatrix().transpose() * t.RotationMatrix(), Eigen::Matrix3d::Identity()), 1e-14);
   EXPECT_NEAR(t.RotationMatrix().determinant(), 1.0, 1e-14);
   EXPECT_LT(MaxDiff(t.RotationMatrix(), ExampleB().RotationMatrix()), 1e-5);
   EXPECT_NEAR(t.scale, 0.37, 1e-6);
@@ -170,8 +162,7 @@ TEST(Sim3Test, ApplyingToPointColumns) {
   // An empty set stays empty.
   EXPECT_EQ((t * Eigen::Matrix3Xd(3, 0)).cols(), 0);
   // Distances scale by `scale`.
-  EXPECT_NEAR((transformed.col(1) - transformed.col(2)).norm(),
-              2.5 * (points.col(1) - points.col(2)).norm(), 1e-13);
+  EXPECT_NEAR((transformed.col(1) - transformed.col(2)).norm(), 2.5 * (points.col(1) - points.col(2)).norm(), 1e-13);
 }
 
 }  // namespace

@@ -12,8 +12,8 @@
 #include "gcasp/io/dataset.h"
 #include "gcasp/synth/sdf_primitives.h"
 #include "support/scene_dataset.h"
-#include "support/test_data.h"
 #include "support/sdf_scene.h"
+#include "support/test_data.h"
 
 namespace gcasp {
 namespace {

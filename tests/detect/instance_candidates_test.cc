@@ -27,8 +27,8 @@ RgbdFrame Frame(const SdfScene& scene, double distance, double elevation_deg, do
   RgbdFrame f;
   f.name = "test";
   f.intrinsics = NocsRealIntrinsics();
-  const RenderedFrame r = scene.Render(f.intrinsics, LookAtTable(distance, elevation_deg, azimuth_deg),
-                                       table_half_extent, floor_below_m);
+  const RenderedFrame r =
+      scene.Render(f.intrinsics, LookAtTable(distance, elevation_deg, azimuth_deg), table_half_extent, floor_below_m);
   f.depth_m = r.depth_m;
   f.instance_ids = r.instance_ids;
   f.color = r.color;
@@ -162,7 +162,7 @@ TEST(InstanceCandidates, AThinObjectIsWholeWithThePixelsJustAboveTheTable) {
   const CandidateSegmentation found = FindCandidates(frame);
   ASSERT_EQ(found.candidates.size(), 1u) << Describe(found);
   const double iou = CoveredInstances(found, frame).at(1);
-  EXPECT_GT(iou, 0.97);  // 0.984 when written
+  EXPECT_GT(iou, 0.97);               // 0.984 when written
   EXPECT_LT(iou_strong, iou - 0.03);  // 0.937
 }
 

@@ -150,7 +150,7 @@ TEST(Primitives, ConfidencesWeightCentresAndLowOnesAreDropped) {
   ASSERT_TRUE(result.primitives) << result.reason;
   const double w_near = 0.9f, w_far = 0.3f;  // the float confidences as doubles
   EXPECT_NEAR(result.primitives->centers(0, 0), w_far / (w_near + w_far), 1e-12);
-  EXPECT_NEAR(result.primitives->centers(0, 1), 10.0, 1e-12);       // x = 12 dropped
+  EXPECT_NEAR(result.primitives->centers(0, 1), 10.0, 1e-12);  // x = 12 dropped
   EXPECT_EQ(result.primitives->counts, (std::vector<int>{4, 2, 2}));
   EXPECT_THROW(CentralizePrimitives(more, more_labels, options, {0.5f}), std::invalid_argument);
 }

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "support/poses.h"
 
@@ -21,10 +21,10 @@ Eigen::Matrix3d RotY(double angle) { return Eigen::AngleAxisd(angle, Eigen::Vect
 //   bbox = get_3d_bbox(scale) (3x8), transform_coordinates_3d(bbox, RT),
 //   np.amax / np.amin over axis 0 (per corner, over x, y, z), overlap per
 //   corner, intersection = prod(overlap) unless amin(overlap) < 0.
-double ReferenceLegacyIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2,
-                          const Eigen::Vector3d& s_1, const Eigen::Vector3d& s_2) {
+double ReferenceLegacyIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2, const Eigen::Vector3d& s_1,
+                          const Eigen::Vector3d& s_2) {
   auto corners = [](const Eigen::Matrix4d& rt, const Eigen::Vector3d& s) {
-    const double sign[8][3] = {{1, 1, 1}, {1, 1, -1}, {-1, 1, 1}, {-1, 1, -1},
+    const double sign[8][3] = {{1, 1, 1},  {1, 1, -1},  {-1, 1, 1},  {-1, 1, -1},
                                {1, -1, 1}, {1, -1, -1}, {-1, -1, 1}, {-1, -1, -1}};
     Eigen::Matrix<double, 3, 8> out;
     for (int c = 0; c < 8; ++c) {
@@ -151,8 +151,8 @@ TEST(SymmetricNocsBoxIoUTest, BottleTurnedAboutY) {
   for (IouMode mode : {IouMode::kLegacy, IouMode::kExact}) {
     SCOPED_TRACE(mode == IouMode::kLegacy ? "legacy" : "exact");
     const double plain = NocsBoxIoU(p.pred, p.gt, p.size, p.size, mode);
-    const double symmetric = SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle,
-                                                 Category::kBottle, /*handle_visible=*/true, mode);
+    const double symmetric = SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kBottle,
+                                                 /*handle_visible=*/true, mode);
     EXPECT_GT(symmetric, plain);  // strictly: the 37° turn costs overlap
     if (mode == IouMode::kLegacy) {
       EXPECT_EQ(symmetric, MaxOverTwentyTurns(p, mode));
@@ -174,9 +174,9 @@ TEST(SymmetricNocsBoxIoUTest, ExactModeFindsTheBestTurnBetweenTheTwenty) {
   // 9° is half a step: the farthest from the 20 turns.
   for (double degrees : {9.0, 27.0, 171.0, -81.0}) {
     const SymmetricPair p = TurnedAboutY(degrees);
-    EXPECT_NEAR(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBowl, Category::kBowl, true,
-                                    IouMode::kExact),
-                1.0, 1e-7)
+    EXPECT_NEAR(
+        SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBowl, Category::kBowl, true, IouMode::kExact), 1.0,
+        1e-7)
         << degrees;
     EXPECT_LT(MaxOverTwentyTurns(p, IouMode::kExact), 0.95) << degrees;
   }
@@ -187,8 +187,7 @@ TEST(SymmetricNocsBoxIoUTest, TurnByAMultipleOf18DegreesIsUndone) {
   const SymmetricPair p = TurnedAboutY(36.0);
   for (IouMode mode : {IouMode::kLegacy, IouMode::kExact}) {
     EXPECT_LT(NocsBoxIoU(p.pred, p.gt, p.size, p.size, mode), 0.95);
-    EXPECT_NEAR(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kBottle,
-                                    true, mode),
+    EXPECT_NEAR(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kBottle, true, mode),
                 1.0, 1e-9);
   }
 }
@@ -202,14 +201,12 @@ TEST(SymmetricNocsBoxIoUTest, AsymmetricCasesAreThePlainIoU) {
               plain);
     EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kCamera, Category::kCamera, false, mode),
               plain);
-    EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kMug, Category::kMug, true, mode),
-              plain);
+    EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kMug, Category::kMug, true, mode), plain);
     // A mug with its handle hidden is symmetric.
     EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kMug, Category::kMug, false, mode),
               SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kBottle, true, mode));
     // Different categories: no symmetry is used.
-    EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kCan, true, mode),
-              plain);
+    EXPECT_EQ(SymmetricNocsBoxIoU(p.pred, p.gt, p.size, p.size, Category::kBottle, Category::kCan, true, mode), plain);
   }
 }
 

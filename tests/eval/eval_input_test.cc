@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "support/test_data.h"
@@ -96,15 +96,15 @@ TEST_F(EvalInputTest, TopLevelArrayAndOptionalHandleVisibility) {
   const std::vector<EvalFrame> frames = ReadEvalFrames(Write("array.json", json::array({frame}).dump()));
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0].gt_handle_visible, (std::vector<bool>{true, true}));  // visible by default
-  frame["gt_handle_visibility"] = {true, false};  // booleans work too
+  frame["gt_handle_visibility"] = {true, false};                            // booleans work too
   EXPECT_EQ(ReadEvalFrames(Write("bool.json", json::array({frame}).dump()))[0].gt_handle_visible,
             (std::vector<bool>{true, false}));
   EXPECT_TRUE(ReadEvalFrames(Write("empty.json", R"({"frames": []})")).empty());
 }
 
 TEST_F(EvalInputTest, MissingField) {
-  for (const char* field : {"gt_class_ids", "gt_RTs", "gt_scales", "pred_class_ids", "pred_RTs",
-                            "pred_scales", "pred_scores"}) {
+  for (const char* field :
+       {"gt_class_ids", "gt_RTs", "gt_scales", "pred_class_ids", "pred_RTs", "pred_scales", "pred_scores"}) {
     json frame = ValidFrame();
     frame.erase(field);
     ExpectError(frame, {field, "missing"});
@@ -186,9 +186,10 @@ TEST_F(EvalInputTest, LengthMismatch) {
 }
 
 TEST_F(EvalInputTest, FileLevelErrorsNameTheFile) {
-  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
-           {"invalid.json", "{\"frames\": [ {"}, {"noframes.json", "{\"other\": 1}"},
-           {"notarray.json", "{\"frames\": 3}"}}) {
+  for (const auto& [name, text] :
+       std::vector<std::pair<std::string, std::string>>{{"invalid.json", "{\"frames\": [ {"},
+                                                        {"noframes.json", "{\"other\": 1}"},
+                                                        {"notarray.json", "{\"frames\": 3}"}}) {
     const fs::path path = Write(name, text);
     try {
       ReadEvalFrames(path);
@@ -287,8 +288,8 @@ TEST_F(EvalInputTest, MapResultToJsonHoldsTheStandardMetrics) {
   const char* keys[] = {"IoU25", "IoU50", "IoU75", "5deg2cm", "5deg5cm", "10deg2cm", "10deg5cm"};
   for (const std::string name : {"bottle", "bowl", "camera", "can", "laptop", "mug", "mean"}) {
     ASSERT_TRUE(table.contains(name)) << name;
-    const StandardMetrics m = GetStandardMetrics(
-        result, name == "mean" ? std::nullopt : std::optional<Category>(*CategoryFromName(name)));
+    const StandardMetrics m =
+        GetStandardMetrics(result, name == "mean" ? std::nullopt : std::optional<Category>(*CategoryFromName(name)));
     const double values[] = {m.iou25, m.iou50, m.iou75, m.deg5_cm2, m.deg5_cm5, m.deg10_cm2, m.deg10_cm5};
     for (int k = 0; k < 7; ++k) EXPECT_EQ(table[name][keys[k]].get<double>(), values[k]) << name << " " << keys[k];
   }

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
-#include "support/poses.h"
 #include <nlohmann/json.hpp>
+#include "support/poses.h"
 
 #include "gcasp/eval/eval_input.h"
 #include "support/test_data.h"
@@ -20,8 +20,7 @@ namespace gcasp {
 namespace {
 using nlohmann::json;
 
-const char* const kCategoryKeys[kNumCategories + 1] = {"bottle", "bowl", "camera", "can",
-                                                       "laptop", "mug",  "mean"};
+const char* const kCategoryKeys[kNumCategories + 1] = {"bottle", "bowl", "camera", "can", "laptop", "mug", "mean"};
 
 std::optional<Category> CategoryOfIndex(int c) {
   return c < kNumCategories ? std::optional<Category>(static_cast<Category>(c + 1)) : std::nullopt;
@@ -124,8 +123,7 @@ void AddGt(EvalFrame* f, Category category, const Eigen::Matrix4d& pose, const E
   f->gt_handle_visible.push_back(handle_visible);
 }
 
-void AddPred(EvalFrame* f, Category category, const Eigen::Matrix4d& pose, const Eigen::Vector3d& size,
-             double score) {
+void AddPred(EvalFrame* f, Category category, const Eigen::Matrix4d& pose, const Eigen::Vector3d& size, double score) {
   f->pred_categories.push_back(category);
   f->pred_camera_from_object.push_back(pose);
   f->pred_sizes.push_back(size);
@@ -289,8 +287,8 @@ TEST(ComputeMapTest, PoseThresholds) {
   const Eigen::Matrix3d r = Rot(30.0, {0.0, 1.0, 0.2});
   const Eigen::Vector3d t(0.0, 0.0, 1.0);
   AddGt(&frame, Category::kCamera, Pose(0.3, r, t), kSize);
-  AddPred(&frame, Category::kCamera, Pose(0.3, r * Rot(7.0, Eigen::Vector3d::UnitX()), t + Eigen::Vector3d(0.0, 0.03, 0.0)),
-          kSize, 0.8);
+  AddPred(&frame, Category::kCamera,
+          Pose(0.3, r * Rot(7.0, Eigen::Vector3d::UnitX()), t + Eigen::Vector3d(0.0, 0.03, 0.0)), kSize, 0.8);
   const MapResult result = ComputeMap({frame});
   ASSERT_EQ(result.IouAp(Category::kCamera, 0.1), 1.0);  // matched at the pose IoU threshold
   const StandardMetrics m = GetStandardMetrics(result, Category::kCamera);
@@ -358,9 +356,9 @@ TEST(ComputeMapTest, IouApSwitchesAtTheBoxIou) {
   EvalFrame frame;
   AddGt(&frame, Category::kCamera, Pose(scale, Eigen::Matrix3d::Identity(), {0.0, 0.0, 1.0}), kSize);
   AddPred(&frame, Category::kCamera, Pose(scale, Eigen::Matrix3d::Identity(), {d, 0.0, 1.0}), kSize, 0.5);
-  ASSERT_NEAR(NocsBoxIoU(frame.pred_camera_from_object[0], frame.gt_camera_from_object[0], kSize, kSize,
-                         IouMode::kExact),
-              kIou, 1e-12);
+  ASSERT_NEAR(
+      NocsBoxIoU(frame.pred_camera_from_object[0], frame.gt_camera_from_object[0], kSize, kSize, IouMode::kExact), kIou,
+      1e-12);
   MapOptions exact;
   exact.iou_mode = IouMode::kExact;
   const MapResult result = ComputeMap({frame}, exact);
@@ -368,9 +366,8 @@ TEST(ComputeMapTest, IouApSwitchesAtTheBoxIou) {
     EXPECT_EQ(result.iou_ap[Id(Category::kCamera) - 1][t], t <= 55 ? 1.0 : 0.0) << t;
   }
   // In legacy mode the switch is at the legacy formula's value (as float).
-  const float legacy = static_cast<float>(NocsBoxIoU(frame.pred_camera_from_object[0],
-                                                     frame.gt_camera_from_object[0], kSize, kSize,
-                                                     IouMode::kLegacy));
+  const float legacy = static_cast<float>(
+      NocsBoxIoU(frame.pred_camera_from_object[0], frame.gt_camera_from_object[0], kSize, kSize, IouMode::kLegacy));
   const MapResult legacy_result = ComputeMap({frame});
   for (size_t t = 0; t < legacy_result.iou_thresholds.size(); ++t) {
     const double threshold = legacy_result.iou_thresholds[t];

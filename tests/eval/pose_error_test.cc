@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "support/poses.h"
 
@@ -56,8 +56,7 @@ TEST(PoseErrorTest, MugHandleVisibilityDecidesTheSymmetry) {
   const Eigen::Matrix4d gt = Pose(0.2, Base(), t);
   const Eigen::Matrix4d pred = Pose(0.2, Base() * Rot(90.0, Eigen::Vector3d::UnitY()), t);
   EXPECT_NEAR(ComputePoseError(pred, gt, Category::kMug, /*handle_visible=*/true).rotation_deg, 90.0, 1e-9);
-  EXPECT_NEAR(ComputePoseError(pred, gt, Category::kMug, /*handle_visible=*/false).rotation_deg, 0.0,
-              kNearZeroDeg);
+  EXPECT_NEAR(ComputePoseError(pred, gt, Category::kMug, /*handle_visible=*/false).rotation_deg, 0.0, kNearZeroDeg);
 }
 
 TEST(PoseErrorTest, SymmetricErrorIsTheAngleBetweenTheYAxes) {

@@ -16,8 +16,7 @@ using testing::RandomRotation;
 
 Eigen::Matrix3d RotZ(double angle) { return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
-OrientedBox Box(const Eigen::Vector3d& center, const Eigen::Matrix3d& rotation,
-                const Eigen::Vector3d& extents) {
+OrientedBox Box(const Eigen::Vector3d& center, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& extents) {
   OrientedBox box;
   box.center = center;
   box.rotation = rotation;
@@ -35,8 +34,7 @@ TEST(BoxCornersTest, OrderOfTheNocsGet3dBbox) {
   const double signs[8][3] = {{+1, +1, +1}, {+1, +1, -1}, {-1, +1, +1}, {-1, +1, -1},
                               {+1, -1, +1}, {+1, -1, -1}, {-1, -1, +1}, {-1, -1, -1}};
   for (int c = 0; c < 8; ++c) {
-    EXPECT_EQ(Eigen::Vector3d(corners.col(c)),
-              Eigen::Vector3d(signs[c][0] * 1.0, signs[c][1] * 2.0, signs[c][2] * 3.0))
+    EXPECT_EQ(Eigen::Vector3d(corners.col(c)), Eigen::Vector3d(signs[c][0] * 1.0, signs[c][1] * 2.0, signs[c][2] * 3.0))
         << "corner " << c;
   }
 }
@@ -75,10 +73,10 @@ TEST(IntersectionVolumeTest, DisjointAndTouchingBoxes) {
   const double gap_center = 0.5 + 0.5 * std::sqrt(2.0) + 0.01;
   EXPECT_EQ(IntersectionVolume(a, Box({gap_center, 0.0, 0.0}, RotZ(M_PI / 4), Eigen::Vector3d::Ones())), 0.0);
   // Sharing a face: zero volume.
-  EXPECT_NEAR(IntersectionVolume(a, Box({1.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Ones())),
-              0.0, 1e-12);
-  EXPECT_NEAR(IntersectionOverUnion(a, Box({1.0, 0.3, 0.0}, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Ones())),
-              0.0, 1e-12);
+  EXPECT_NEAR(IntersectionVolume(a, Box({1.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Ones())), 0.0,
+              1e-12);
+  EXPECT_NEAR(IntersectionOverUnion(a, Box({1.0, 0.3, 0.0}, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Ones())), 0.0,
+              1e-12);
 }
 
 TEST(IntersectionVolumeTest, AxisAlignedOffsetBoxesGiveTheProductOfOverlaps) {
@@ -222,8 +220,7 @@ TEST(IntersectionVolumeTest, NearlyCoincidentFacesAreCountedOnce) {
   for (double theta : {1e-12, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7}) {
     const OrientedBox turned = Box(Eigen::Vector3d::Zero(), RotZ(theta), Eigen::Vector3d::Ones());
     // Octagon area 2 / (1 + sin θ + cos θ) = 1 - θ + O(θ²), times height 1.
-    EXPECT_NEAR(IntersectionVolume(cube, turned), 2.0 / (1.0 + std::sin(theta) + std::cos(theta)), 1e-9)
-        << theta;
+    EXPECT_NEAR(IntersectionVolume(cube, turned), 2.0 / (1.0 + std::sin(theta) + std::cos(theta)), 1e-9) << theta;
     const OrientedBox tilted =
         Box(Eigen::Vector3d::Zero(), Eigen::AngleAxisd(theta, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(),
             Eigen::Vector3d::Ones());
@@ -277,17 +274,17 @@ TEST(IntersectionVolumeTest, RandomOrientedBoxesAgreeWithMonteCarlo) {
   std::uniform_real_distribution<double> offset(-0.4, 0.4);
   int num_tested = 0;
   for (int attempt = 0; attempt < 50 && num_tested < 6; ++attempt) {
-    const OrientedBox a = Box({offset(rng), offset(rng), offset(rng)}, RandomRotation(&rng),
-                              {extent(rng), extent(rng), extent(rng)});
-    const OrientedBox b = Box({offset(rng), offset(rng), offset(rng)}, RandomRotation(&rng),
-                              {extent(rng), extent(rng), extent(rng)});
+    const OrientedBox a =
+        Box({offset(rng), offset(rng), offset(rng)}, RandomRotation(&rng), {extent(rng), extent(rng), extent(rng)});
+    const OrientedBox b =
+        Box({offset(rng), offset(rng), offset(rng)}, RandomRotation(&rng), {extent(rng), extent(rng), extent(rng)});
     const auto [estimate, standard_error] = MonteCarloIntersection(a, b, kSamples, &rng);
     // Only pairs that clearly overlap (by the independent estimate) are informative.
     if (estimate < 0.2 * a.Volume()) continue;
     ++num_tested;
     const double exact = IntersectionVolume(a, b);
-    SCOPED_TRACE(::testing::Message() << "attempt " << attempt << ": exact " << exact
-                                      << ", Monte Carlo " << estimate << " ± " << standard_error);
+    SCOPED_TRACE(::testing::Message() << "attempt " << attempt << ": exact " << exact << ", Monte Carlo " << estimate
+                                      << " ± " << standard_error);
     // 5 standard errors: about 1 % of the intersection for these overlaps.
     EXPECT_LT(5.0 * standard_error, 0.0125 * estimate);
     EXPECT_NEAR(exact, estimate, 5.0 * standard_error);

@@ -32,14 +32,14 @@ TEST(RunRansacLoop, StopsOnceASampleOfInliersOnlyIsLikelyEnough) {
   // so 6 iterations; all inliers: at once.
   int draws = 0;
   const auto fit = [&]() -> std::optional<int> { return draws++; };
-  const auto most = RunRansacLoop<int, Count>(
-      {.max_iterations = 1000, .confidence = 0.999, .sample_size = 3, .num_data = 100}, fit,
-      [](int) { return Count{90}; });
+  const auto most =
+      RunRansacLoop<int, Count>({.max_iterations = 1000, .confidence = 0.999, .sample_size = 3, .num_data = 100}, fit,
+                                [](int) { return Count{90}; });
   EXPECT_EQ(most.iterations, 6);
   EXPECT_TRUE(most.converged);
-  const auto all = RunRansacLoop<int, Count>(
-      {.max_iterations = 1000, .confidence = 0.999, .sample_size = 3, .num_data = 100}, fit,
-      [](int) { return Count{100}; });
+  const auto all =
+      RunRansacLoop<int, Count>({.max_iterations = 1000, .confidence = 0.999, .sample_size = 3, .num_data = 100}, fit,
+                                [](int) { return Count{100}; });
   EXPECT_EQ(all.iterations, 1);
 }
 

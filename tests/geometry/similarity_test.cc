@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 namespace gcasp {
 namespace {
@@ -112,8 +112,7 @@ TEST(EstimateSim3Test, DegenerateInputGivesNothing) {
   // A non-degenerate source mapped onto a line.
   EXPECT_FALSE(EstimateSim3(random, line).has_value());
 
-  for (double bad : {std::numeric_limits<double>::quiet_NaN(),
-                     std::numeric_limits<double>::infinity()}) {
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     Eigen::Matrix3Xd source = random;
     Eigen::Matrix3Xd target = truth * random;
     source(1, 3) = bad;
@@ -176,8 +175,7 @@ TEST(EstimateSim3RansacTest, RecoversTheSim3Despite40PercentOutliers) {
   EXPECT_EQ(result->num_inliers, 60);
 
   // The model is the least-squares fit to the true inliers...
-  const std::optional<Sim3d> least_squares =
-      EstimateSim3(Select(p.source, p.is_inlier), Select(p.target, p.is_inlier));
+  const std::optional<Sim3d> least_squares = EstimateSim3(Select(p.source, p.is_inlier), Select(p.target, p.is_inlier));
   ASSERT_TRUE(least_squares.has_value());
   ExpectSim3Near(result->target_from_source, *least_squares, 1e-12);
 
@@ -228,8 +226,7 @@ TEST(EstimateSim3RansacTest, WithoutScaleARigidMotion) {
 
 TEST(EstimateSim3RansacTest, NoiseFreeInliersAreFitExactly) {
   const OutlierProblem p = MakeOutlierProblem(0.0);
-  const std::optional<RansacSim3Result> result =
-      EstimateSim3Ransac(p.source, p.target, RansacSim3Options());
+  const std::optional<RansacSim3Result> result = EstimateSim3Ransac(p.source, p.target, RansacSim3Options());
   ASSERT_TRUE(result.has_value());
   EXPECT_EQ(result->inlier_mask, p.is_inlier);
   ExpectSim3Near(result->target_from_source, KnownSim3(), 1e-9);

@@ -65,7 +65,8 @@ TEST_F(CaptureTest, ReadsBackWhatTheSceneRendered) {
     ASSERT_GT(points.points_in_camera.cols(), 100);
     double max_distance = 0.0;
     for (Eigen::Index i = 0; i < points.points_in_camera.cols(); ++i) {
-      const double d = std::abs(scene_.ObjectDistance(k, world_from_camera * Eigen::Vector3d(points.points_in_camera.col(i))));
+      const double d =
+          std::abs(scene_.ObjectDistance(k, world_from_camera * Eigen::Vector3d(points.points_in_camera.col(i))));
       max_distance = std::max(max_distance, d);
     }
     EXPECT_LT(max_distance, 0.0006) << Name(object.category);
@@ -81,7 +82,8 @@ TEST_F(CaptureTest, TheCameraPoseIsReadAndCheckedWhereGiven) {
   EXPECT_LT((data.world_from_camera->ToMatrix() - world_from_camera.ToMatrix()).cwiseAbs().maxCoeff(), 1e-12);
   nlohmann::json j = Index();
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) j["frames"][0]["world_from_camera"][r][c] = 2.0 * j["frames"][0]["world_from_camera"][r][c].get<double>();
+    for (int c = 0; c < 3; ++c)
+      j["frames"][0]["world_from_camera"][r][c] = 2.0 * j["frames"][0]["world_from_camera"][r][c].get<double>();
   WriteIndex(j);
   std::string error = ErrorOf([&] { CaptureDataset{dir_}; });
   EXPECT_NE(error.find("capture.json: frames[0].world_from_camera scales by 2"), std::string::npos) << error;

@@ -108,8 +108,7 @@ TEST(NocsDataset, MissingAndMalformedFilesNameTheFile) {
     dataset.ReadFrame(0);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("0000_depth.png: depth image is 320x240, expected 640x480"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("0000_depth.png: depth image is 320x240, expected 640x480"), std::string::npos)
         << e.what();
   }
   cv::imwrite((dir / "0000_depth.png").string(), cv::Mat(480, 640, CV_8U, cv::Scalar(80)));
@@ -159,8 +158,8 @@ TEST(NocsDataset, RealCameraFrameAgreesWithGroundTruth) {
     ASSERT_GT(distances.size(), 1000u);
     const double median = Median(distances);
     RecordProperty("median_mm_instance_" + std::to_string(gt.instance_id), std::to_string(1e3 * median));
-    std::cout << "instance " << gt.instance_id << ": median coord/depth distance " << 1e3 * median
-              << " mm over " << distances.size() << " pixels\n";
+    std::cout << "instance " << gt.instance_id << ": median coord/depth distance " << 1e3 * median << " mm over "
+              << distances.size() << " pixels\n";
     EXPECT_LT(median, 0.002);  // measured: 0.81 and 0.92 mm (coord maps are 8-bit)
   }
 }
@@ -175,8 +174,8 @@ TEST(NocsDataset, ComposedDepthMatchesObjectDepth) {
   EXPECT_GT(valid_composed, 2 * valid_objects);  // the real background fills in
   // On the annotated instances the two depths agree.
   for (const InstanceAnnotation& instance : objects_only.frame.instances) {
-    const cv::Mat mask = objects_only.frame.InstanceMask(instance.instance_id) &
-                         (objects_only.frame.depth_m > 0) & (composed.frame.depth_m > 0);
+    const cv::Mat mask = objects_only.frame.InstanceMask(instance.instance_id) & (objects_only.frame.depth_m > 0) &
+                         (composed.frame.depth_m > 0);
     if (cv::countNonZero(mask) == 0) continue;
     cv::Mat diff;
     cv::absdiff(objects_only.frame.depth_m, composed.frame.depth_m, diff);

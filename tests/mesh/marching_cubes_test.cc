@@ -139,8 +139,8 @@ TEST(ExtractIsosurface, PlaneNormalFollowsTheGradient) {
 
 TEST(ExtractIsosurface, SurfaceReachingTheBorderIsOpen) {
   // Only the upper half (z >= center) of the sphere's grid.
-  const ScalarGrid grid = SampleGrid(Eigen::Vector3i(65, 65, 33), Eigen::Vector3d(-0.6, -0.6, kCenter.z() + 0.25 * kSpacing),
-                                     kSpacing, SphereSdf);
+  const ScalarGrid grid = SampleGrid(Eigen::Vector3i(65, 65, 33),
+                                     Eigen::Vector3d(-0.6, -0.6, kCenter.z() + 0.25 * kSpacing), kSpacing, SphereSdf);
   const MeshCheck check = CheckMesh(ExtractIsosurface(grid), false);
   EXPECT_TRUE(check.manifold);
   EXPECT_FALSE(check.closed);

@@ -118,7 +118,7 @@ TEST_F(MeshIo, ObjRoundTrip) {
   const TriangleMesh read = ReadMesh(path);
   // 6 decimals: every coordinate within half a unit of the 6th decimal.
   ExpectSameMesh(read, original, 5e-7 + 1e-12);
-  EXPECT_EQ(read.NumVertices(), 8);  // assimp joins the per-corner copies
+  EXPECT_EQ(read.NumVertices(), 8);         // assimp joins the per-corner copies
   EXPECT_EQ(read.vertex_colors.cols(), 0);  // OBJ holds no colours
   EXPECT_TRUE(CheckMesh(read).Watertight());
 }
@@ -133,8 +133,9 @@ TEST_F(MeshIo, ObjTextFormat) {
   mesh.faces << 0, 1, 2;
   const fs::path path = dir_ / "tri.obj";
   WriteMeshObj(path, mesh);
-  EXPECT_EQ(ReadBytes(path), "# written by gcasp\nv 0.123456 -2.500000 0.000000\nv 1.000000 0.000000 0.000000\n"
-                             "v 0.000000 1.000000 0.000000\nf 1 2 3\n");
+  EXPECT_EQ(ReadBytes(path),
+            "# written by gcasp\nv 0.123456 -2.500000 0.000000\nv 1.000000 0.000000 0.000000\n"
+            "v 0.000000 1.000000 0.000000\nf 1 2 3\n");
 }
 
 TEST_F(MeshIo, APointCloudPlyHoldsItsPointsAndColoursAndNoFaces) {
@@ -323,10 +324,8 @@ TEST_F(MeshIo, NonFiniteVertexColourThrowsNamingIt) {
              "property float red\nproperty float green\nproperty float blue\nelement face 1\n"
              "property list uchar int vertex_indices\nend_header\n0 0 0 nan 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n");
   const std::string message = ThrownMessage([&] { ReadMesh(path); });
-  EXPECT_NE(message.find(path.string() + ": vertex 0 of mesh 0 has a non-finite colour"), std::string::npos)
-      << message;
+  EXPECT_NE(message.find(path.string() + ": vertex 0 of mesh 0 has a non-finite colour"), std::string::npos) << message;
 }
-
 
 // Found by tests/fuzz/mesh_fuzzer (its own find, timeout-60730ad4...): assimp 5.2's PLY reader never returns
 // when the header has no line starting with the token end_header ("end_headerq3o0 0 255 0 0", no end_header at

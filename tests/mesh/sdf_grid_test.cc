@@ -241,7 +241,6 @@ TEST(SampleSdfGrid, MeshOfTheSphereIsWatertight) {
   EXPECT_TRUE(CheckMesh(mesh, false).Watertight());
 }
 
-
 // Every grid point has the sign of the full evaluation's, and the meshes
 // are identical.
 void ExpectSameSignsAndMesh(const SdfGridResult& full, const SdfGridResult& pruned) {

@@ -42,8 +42,9 @@ TEST(TriangleMesh, UnitCubeVolumeAreaBoundsNormals) {
     Eigen::Vector3d expected = Eigen::Vector3d::Zero();
     expected(axis) = side ? 1.0 : -1.0;
     EXPECT_EQ(normals.col(f), expected) << "face " << f;
-    const Eigen::Vector3d centroid =
-        (cube.vertices.col(cube.faces(0, f)) + cube.vertices.col(cube.faces(1, f)) + cube.vertices.col(cube.faces(2, f))) / 3.0;
+    const Eigen::Vector3d centroid = (cube.vertices.col(cube.faces(0, f)) + cube.vertices.col(cube.faces(1, f)) +
+                                      cube.vertices.col(cube.faces(2, f))) /
+                                     3.0;
     EXPECT_GT(normals.col(f).dot(centroid - Eigen::Vector3d::Constant(0.5)), 0.0) << "face " << f;
   }
 }

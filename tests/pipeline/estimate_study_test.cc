@@ -86,7 +86,8 @@ TEST(EstimateDataset, OracleEstimatesScoreWellAndTheCacheGivesTheSameResults) {
       ++total;
       for (size_t p = 0; p < f.pred_categories.size(); ++p) {
         if (f.pred_categories[p] != f.gt_categories[g]) continue;
-        const Eigen::Vector3d dt = f.pred_camera_from_object[p].block<3, 1>(0, 3) - f.gt_camera_from_object[g].block<3, 1>(0, 3);
+        const Eigen::Vector3d dt =
+            f.pred_camera_from_object[p].block<3, 1>(0, 3) - f.gt_camera_from_object[g].block<3, 1>(0, 3);
         if (dt.norm() < 0.02) ++good;
       }
     }

@@ -99,7 +99,8 @@ TEST(FuseCaptures, AFrameThatDisagreesIsNotAveragedIn) {
   const fs::path dir = testing::MakeTempDir("fuse_moved") / "capture";
   fs::copy(Example(), dir, fs::copy_options::recursive);
   json capture = ReadJson(dir / "capture.json");
-  capture["frames"][2]["world_from_camera"][0][3] = capture["frames"][2]["world_from_camera"][0][3].get<double>() + 0.15;
+  capture["frames"][2]["world_from_camera"][0][3] =
+      capture["frames"][2]["world_from_camera"][0][3].get<double>() + 0.15;
   std::ofstream(dir / "capture.json") << capture.dump(1);
   FuseOptions fuse;
   fuse.min_views = 2;
@@ -194,8 +195,7 @@ TEST(FuseOptions, CheckNamesTheFieldAndPoseSourcesParse) {
   EXPECT_THROW(ParseCameraPoseSource("odometry"), std::invalid_argument);
   FuseOptions o;
   o.min_views = 0;
-  EXPECT_THAT([&] { o.Check(); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("FuseOptions.min_views")));
+  EXPECT_THAT([&] { o.Check(); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("FuseOptions.min_views")));
 }
 
 }  // namespace

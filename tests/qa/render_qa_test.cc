@@ -139,8 +139,8 @@ TEST(RenderFrameTest, GroundTruthMeshesExplainTheObservation) {
   const nlohmann::json j = ReadJson(dir / "result.json");
   ASSERT_EQ(j["objects"].size(), 4u);
   for (const nlohmann::json& o : j["objects"]) {
-    for (const char* key : {"instance_id", "category", "depth_mae_m", "within_1cm", "within_2cm", "within_5cm",
-                            "silhouette_iou"}) {
+    for (const char* key :
+         {"instance_id", "category", "depth_mae_m", "within_1cm", "within_2cm", "within_5cm", "silhouette_iou"}) {
       EXPECT_TRUE(o.contains(key)) << key;
     }
   }
@@ -311,8 +311,8 @@ TEST(RenderDatasetTest, RealScansNormaliseIntoTheNocsFrame) {
   renderer.SetScene(scene_objects);
   const fs::path overlay = MakeTempDir("real_overlay") / "overlay.png";
   cv::Mat bgr;
-  cv::cvtColor(RenderOverlay(data.frame.color, renderer.Render(data.frame.intrinsics), poses, data.frame.intrinsics), bgr,
-               cv::COLOR_RGB2BGR);
+  cv::cvtColor(RenderOverlay(data.frame.color, renderer.Render(data.frame.intrinsics), poses, data.frame.intrinsics),
+               bgr, cv::COLOR_RGB2BGR);
   WriteImageAtomically(overlay, bgr);
   std::printf("overlay of the fitted REAL scans: %s\n", overlay.c_str());
 }

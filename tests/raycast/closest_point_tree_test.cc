@@ -8,8 +8,8 @@
 #include <random>
 #include <tuple>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "gcasp/mesh/mesh_check.h"
 #include "mesh/mesh_fixtures.h"
@@ -162,7 +162,8 @@ void ExpectClosestMatchesBruteForce(const TriangleMesh& mesh, double offset, uin
   for (int i = 0; i < 300; ++i) {
     const int f = pick_face(rng), k = i % 3;
     const double t = uniform(rng);
-    anchors.push_back((1 - t) * mesh.vertices.col(mesh.faces(k, f)) + t * mesh.vertices.col(mesh.faces((k + 1) % 3, f)));
+    anchors.push_back((1 - t) * mesh.vertices.col(mesh.faces(k, f)) +
+                      t * mesh.vertices.col(mesh.faces((k + 1) % 3, f)));
   }
   int inside = 0, outside = 0;
   for (size_t i = 0; i < anchors.size(); ++i) {
@@ -261,7 +262,6 @@ TEST(ClosestPointTree, ClosestAlongTheDiagonalOfTheConcavePit) {
   }
 }
 
-
 TEST(ClosestPointTree, EmptyTreeFindsNothing) {
   ClosestPointTree tree;
   tree.Build();
@@ -347,12 +347,14 @@ TEST(ClosestPointTree, TranslatedAndFlatMeshesMatchBruteForce) {
   // A 60 x 60 plate of 7200 triangles, tilted about two axes.
   TriangleMesh plate;
   const int cells = 60;
-  const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()) *
-                                Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  const Eigen::Matrix3d tilt =
+      (Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ()))
+          .toRotationMatrix();
   plate.vertices.resize(3, (cells + 1) * (cells + 1));
   for (int j = 0; j <= cells; ++j)
     for (int i = 0; i <= cells; ++i) {
-      plate.vertices.col(j * (cells + 1) + i) = tilt * Eigen::Vector3d(i / double(cells) - 0.5, j / double(cells) - 0.5, 0.0);
+      plate.vertices.col(j * (cells + 1) + i) =
+          tilt * Eigen::Vector3d(i / double(cells) - 0.5, j / double(cells) - 0.5, 0.0);
     }
   plate.faces.resize(3, 2 * cells * cells);
   for (int j = 0, f = 0; j < cells; ++j)
@@ -363,7 +365,8 @@ TEST(ClosestPointTree, TranslatedAndFlatMeshesMatchBruteForce) {
     }
   std::mt19937_64 rng(5);
   std::normal_distribution<double> gaussian;
-  for (const auto& [mesh, center, spread] : {std::tuple{sphere, far_away, 0.5}, std::tuple{plate, Eigen::Vector3d::Zero().eval(), 0.4}}) {
+  for (const auto& [mesh, center, spread] :
+       {std::tuple{sphere, far_away, 0.5}, std::tuple{plate, Eigen::Vector3d::Zero().eval(), 0.4}}) {
     ClosestPointTree tree;
     tree.AddMesh(mesh, 0);
     tree.Build();
@@ -371,7 +374,8 @@ TEST(ClosestPointTree, TranslatedAndFlatMeshesMatchBruteForce) {
       const Eigen::Vector3d query = center + spread * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng));
       const auto closest = tree.Closest(query);
       ASSERT_TRUE(closest);
-      EXPECT_NEAR(closest->distance, BruteForceDistance(mesh, query), 1e-9 * (1.0 + center.norm())) << query.transpose();
+      EXPECT_NEAR(closest->distance, BruteForceDistance(mesh, query), 1e-9 * (1.0 + center.norm()))
+          << query.transpose();
       EXPECT_TRUE(InTriangle(mesh, closest->primitive, closest->point, 1e-9 * (1.0 + center.norm())));
     }
   }

@@ -94,8 +94,8 @@ TEST(RayCaster, IntersectMisses) {
   RayCaster caster;
   caster.AddMesh(UnitCube(), 0);
   caster.Commit();
-  EXPECT_FALSE(caster.Intersect({-2.0, 0.3, 0.6}, -Eigen::Vector3d::UnitX()));  // pointing away
-  EXPECT_FALSE(caster.Intersect({-2.0, 1.5, 0.5}, Eigen::Vector3d::UnitX()));   // passing beside
+  EXPECT_FALSE(caster.Intersect({-2.0, 0.3, 0.6}, -Eigen::Vector3d::UnitX()));           // pointing away
+  EXPECT_FALSE(caster.Intersect({-2.0, 1.5, 0.5}, Eigen::Vector3d::UnitX()));            // passing beside
   EXPECT_FALSE(caster.Intersect({-2.0, 0.3, 0.6}, Eigen::Vector3d::UnitX(), 0.0, 1.9));  // t_far short
   EXPECT_FALSE(caster.Intersect({-2.0, 0.3, 0.6}, Eigen::Vector3d::UnitX(), 3.1));       // t_near past
 }
@@ -115,8 +115,10 @@ TEST(RayCaster, IntersectRandomRaysMatchTheSlabMethod) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const Eigen::Vector3d center = 0.5 * (lo + hi);
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Vector3d origin = center + 3.0 * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng)).normalized();
-    const Eigen::Vector3d target = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)));
+    const Eigen::Vector3d origin =
+        center + 3.0 * Eigen::Vector3d(gaussian(rng), gaussian(rng), gaussian(rng)).normalized();
+    const Eigen::Vector3d target =
+        lo + (hi - lo).cwiseProduct(Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)));
     const Eigen::Vector3d direction = (target - origin).normalized();
     const std::optional<SlabHit> expected = IntersectBox(origin, direction, lo, hi);
     ASSERT_TRUE(expected);
@@ -346,8 +348,7 @@ TEST(RayCasterDeathTest, RenderNeedsARigidCamera) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   RayCaster caster;
   caster.Commit();
-  EXPECT_DEATH(caster.Render(kIntrinsics, Sim3d(2.0, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero())),
-               "rigid");
+  EXPECT_DEATH(caster.Render(kIntrinsics, Sim3d(2.0, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero())), "rigid");
 }
 
 }  // namespace

@@ -323,8 +323,7 @@ TEST(RefineShapeToViews, OneViewAtTheOriginIsRefineShapeToDepth) {
   const Eigen::Matrix3Xd points =
       testing::PosedSurfacePoints(ExtractLatentMesh(Can(), z).mesh, start, 800, 5, /*visible_only=*/true);
   const ShapeRefineResult one = RefineShapeToDepth(Can(), prior, z, start, points, &frame, nullptr);
-  const ShapeViewsRefineResult views =
-      RefineShapeToViews(Can(), prior, z, start, {{points, &frame, Sim3d()}}, nullptr);
+  const ShapeViewsRefineResult views = RefineShapeToViews(Can(), prior, z, start, {{points, &frame, Sim3d()}}, nullptr);
   EXPECT_EQ(views.world_from_object.ToMatrix(), one.camera_from_object.ToMatrix());
   EXPECT_EQ(views.z, one.z);
   EXPECT_EQ(views.summary.final_cost, one.summary.final_cost);
@@ -341,8 +340,7 @@ TEST(RefineShapeToViews, TwoSidesFitTheWholeShape) {
   const Sim3d world_from_object = TruePose();  // the world: camera a's frame
   // Camera b looks at the object's origin from the other side, 0.7 m away.
   const Eigen::Vector3d centre = world_from_object.translation;
-  const Sim3d b_from_world =
-      CameraLookAt(centre + Eigen::Vector3d(0.3, -0.2, 0.6), centre, Eigen::Vector3d(0, -1, 0));
+  const Sim3d b_from_world = CameraLookAt(centre + Eigen::Vector3d(0.3, -0.2, 0.6), centre, Eigen::Vector3d(0, -1, 0));
   const Sim3d world_from_b = b_from_world.Inverse();
   const Eigen::Matrix3Xd points_a = SurfacePoints(z_true, world_from_object, 1500);
   const Eigen::Matrix3Xd points_b = SurfacePoints(z_true, b_from_world * world_from_object, 1500);
@@ -355,9 +353,9 @@ TEST(RefineShapeToViews, TwoSidesFitTheWholeShape) {
   options.max_iterations = 20;
   options.latent_prior_weight = 0.1;
   options.translation_prior_m = options.log_scale_prior = 0;
-  const ShapeViewsRefineResult both = RefineShapeToViews(
-      Mug(), MugPrior(), z_start, start, {{points_a, nullptr, Sim3d()}, {points_b, nullptr, world_from_b}}, nullptr,
-      options);
+  const ShapeViewsRefineResult both =
+      RefineShapeToViews(Mug(), MugPrior(), z_start, start,
+                         {{points_a, nullptr, Sim3d()}, {points_b, nullptr, world_from_b}}, nullptr, options);
   const ShapeViewsRefineResult a_alone =
       RefineShapeToViews(Mug(), MugPrior(), z_start, start, {{points_a, nullptr, Sim3d()}}, nullptr, options);
   EXPECT_EQ(both.summary.num_points, 2 * options.max_points);
@@ -368,7 +366,8 @@ TEST(RefineShapeToViews, TwoSidesFitTheWholeShape) {
   const double rms_a = RmsDistance(a_alone.z, a_alone.world_from_object, all_in_world);
   EXPECT_LT(rms_both, 1e-3);
   EXPECT_LT(rms_both, 0.8 * rms_a);
-  EXPECT_LT((Whitened(both.z, 16) - Whitened(z_true, 16)).norm(), (Whitened(a_alone.z, 16) - Whitened(z_true, 16)).norm());
+  EXPECT_LT((Whitened(both.z, 16) - Whitened(z_true, 16)).norm(),
+            (Whitened(a_alone.z, 16) - Whitened(z_true, 16)).norm());
 }
 
 // A plane moved to another frame keeps every point's height.

@@ -24,8 +24,8 @@ using testing::TabletopView;
 std::vector<RenderObject> ToRenderObjects(const Scene& scene) {
   std::vector<RenderObject> objects;
   for (const SceneObject& o : scene.objects) {
-    objects.push_back({o.mesh_in_object, o.pose.camera_from_object, o.pose.instance_id,
-                       CategoryColor01(o.pose.category)});
+    objects.push_back(
+        {o.mesh_in_object, o.pose.camera_from_object, o.pose.instance_id, CategoryColor01(o.pose.category)});
   }
   return objects;
 }
@@ -100,8 +100,9 @@ TEST(RendererTest, RejectsBadObjects) {
 TEST(RendererTest, BoxFacingTheCamera) {
   Renderer renderer;
   const Intrinsics in = SmallIntrinsics();
-  RenderObject box{BoxMesh(Eigen::Vector3d(0.4, 0.3, 0.2)), Sim3d(1.0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 1.1)),
-                   7, Eigen::Vector3d(1.0, 0.0, 0.0)};
+  RenderObject box{BoxMesh(Eigen::Vector3d(0.4, 0.3, 0.2)),
+                   Sim3d(1.0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 1.1)), 7,
+                   Eigen::Vector3d(1.0, 0.0, 0.0)};
   renderer.SetScene({box});
   RenderOptions options;
   options.light_direction_in_camera = Eigen::Vector3d(0, 0, -1);  // head-on light
@@ -175,11 +176,11 @@ TEST(RendererTest, DepthAgreesWithEmbreeWithinOneMillimetre) {
         }
       }
     }
-    std::printf("%dx%d: both hit %d, only GL %d, only Embree %d; |GL - Embree| max %.3g mm (%.3g mm off depth "
-                "edges), mean %.3g mm; %d pixels beyond 1 mm (%d off depth edges); same id %.5f, normals agree %.4f\n",
-                in.width, in.height, both, only_gl, only_rc, 1000 * max_diff, 1000 * max_diff_off_edges,
-                1000 * sum_diff / both, beyond_1mm, beyond_1mm_off_edges, double(same_id) / both,
-                double(normals_agree) / same_id);
+    std::printf(
+        "%dx%d: both hit %d, only GL %d, only Embree %d; |GL - Embree| max %.3g mm (%.3g mm off depth "
+        "edges), mean %.3g mm; %d pixels beyond 1 mm (%d off depth edges); same id %.5f, normals agree %.4f\n",
+        in.width, in.height, both, only_gl, only_rc, 1000 * max_diff, 1000 * max_diff_off_edges, 1000 * sum_diff / both,
+        beyond_1mm, beyond_1mm_off_edges, double(same_id) / both, double(normals_agree) / same_id);
     ASSERT_GT(both, in.width * in.height / 20);
     EXPECT_LT(max_diff_off_edges, 1e-3);
     EXPECT_EQ(beyond_1mm_off_edges, 0);

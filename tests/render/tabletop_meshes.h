@@ -23,8 +23,7 @@ struct TabletopMeshes {
 const TabletopMeshes& ExampleTabletopMeshes(double spacing_m = 0.003);
 
 // The tabletop seen from camera_from_world as a Scene (ground-truth poses).
-Scene TabletopScene(const Intrinsics& intrinsics, const Sim3d& camera_from_world,
-                    double spacing_m = 0.003);
+Scene TabletopScene(const Intrinsics& intrinsics, const Sim3d& camera_from_world, double spacing_m = 0.003);
 
 // A small camera for fast GL tests: 160x120, fx = fy = 150 (about NOCS's
 // field of view at a quarter of its size).

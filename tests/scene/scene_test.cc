@@ -5,14 +5,14 @@
 #include <fstream>
 #include <set>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
 #include "gcasp/io/dataset.h"
@@ -55,7 +55,8 @@ TEST(BoxMeshTest, ClosedOutwardWithTheRightVolume) {
   EXPECT_NEAR(box.SignedVolume(), 0.5 * 0.3 * 0.2, 1e-12);
   const MeshCheck check = CheckMesh(box);
   EXPECT_TRUE(check.Watertight()) << check.Summary();
-  EXPECT_TRUE(box.Bounds().isApprox(Eigen::AlignedBox3d(Eigen::Vector3d(-0.25, -0.15, -0.1), Eigen::Vector3d(0.25, 0.15, 0.1))));
+  EXPECT_TRUE(box.Bounds().isApprox(
+      Eigen::AlignedBox3d(Eigen::Vector3d(-0.25, -0.15, -0.1), Eigen::Vector3d(0.25, 0.15, 0.1))));
   EXPECT_THROW(BoxMesh(Eigen::Vector3d(0.1, 0.0, 0.1)), std::invalid_argument);
 }
 
@@ -77,7 +78,8 @@ TEST(SceneTest, ObjectsInCameraArePosedAndColoured) {
   const auto c = CategoryColor(Category::kCan);
   EXPECT_EQ(can.vertex_colors(0, 0), c[0]);
   EXPECT_EQ(can.vertex_colors(2, can.NumVertices() - 1), c[2]);
-  EXPECT_TRUE(can.vertices.col(5).isApprox(scene.objects[0].pose.camera_from_object * Eigen::Vector3d(scene.objects[0].mesh_in_object.vertices.col(5))));
+  EXPECT_TRUE(can.vertices.col(5).isApprox(scene.objects[0].pose.camera_from_object *
+                                           Eigen::Vector3d(scene.objects[0].mesh_in_object.vertices.col(5))));
   // The can (radius 3.3 cm, height 12.2 cm) keeps its metric size.
   const Eigen::Vector3d metric = scene.objects[0].pose.MetricSize();
   EXPECT_NEAR(metric.y(), 0.122, 0.004);

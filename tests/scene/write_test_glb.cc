@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
   box.pose.instance_id = -1;
   box.pose.category = Category::kCamera;
   box.pose.nocs_size = Eigen::Vector3d(0.5, 0.6, 0.62);
-  box.pose.camera_from_object = Sim3d(0.2, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY())),
-                                      Eigen::Vector3d(0.05, 0.0, 0.7));
+  box.pose.camera_from_object =
+      Sim3d(0.2, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY())), Eigen::Vector3d(0.05, 0.0, 0.7));
   box.mesh_in_object = BoxMesh(box.pose.nocs_size);
   box.mesh_source = "box";
   boxes.objects = {box, box};

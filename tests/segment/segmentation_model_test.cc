@@ -6,9 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
-#include <Eigen/Geometry>
 #include <random>
 
 #include "gcasp/core/file_util.h"
@@ -215,8 +215,8 @@ TEST(SegmentTraining, MoreExamplesFilesAreAppendedWhenTheyMatch) {
   WriteSegmentExamples(dir / "other.bin", other);
   o.more_examples_paths = {dir / "other.bin"};
   o.checkpoint_path = dir / "other.ckpt";
-  EXPECT_THAT([&] { TrainSegmentationModel(o); },
-              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr((dir / "other.bin").string() + ": its yaw steps")));
+  EXPECT_THAT([&] { TrainSegmentationModel(o); }, ::testing::ThrowsMessage<std::runtime_error>(
+                                                      HasSubstr((dir / "other.bin").string() + ": its yaw steps")));
   fs::remove_all(dir);
 }
 

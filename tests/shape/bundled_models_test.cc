@@ -19,7 +19,8 @@ namespace {
 class BundledModel : public ::testing::TestWithParam<Category> {};
 
 TEST_P(BundledModel, LoadsAndDecodesAWatertightNocsShape) {
-  const std::filesystem::path dir = ShapeModelDir(std::filesystem::path(GCASP_SOURCE_DIR) / "assets/models/shape", GetParam());
+  const std::filesystem::path dir =
+      ShapeModelDir(std::filesystem::path(GCASP_SOURCE_DIR) / "assets/models/shape", GetParam());
   ASSERT_TRUE(std::filesystem::exists(dir / "manifest.json")) << dir << " has no model";
   const ShapeModel model = ShapeModel::Load(dir);
   EXPECT_EQ(model.category(), GetParam());

@@ -246,7 +246,8 @@ TEST_F(TrainedSphereModel, EigenSphereDecoderMatchesTheNetwork) {
   SphereDecoder::State state;
   const Eigen::Matrix3Xf centers = decoder.Centers(z, indices, &state);
   for (size_t q = 0; q < indices.size(); ++q) {
-    EXPECT_LT((centers.col(static_cast<Eigen::Index>(q)) - expected[static_cast<size_t>(indices[q])].center).norm(), 1e-5);
+    EXPECT_LT((centers.col(static_cast<Eigen::Index>(q)) - expected[static_cast<size_t>(indices[q])].center).norm(),
+              1e-5);
   }
   const Eigen::Matrix3Xf w = Eigen::Matrix3Xf::Random(3, 4);
   const LatentCode gradient = decoder.Backward(state, w);
@@ -257,7 +258,8 @@ TEST_F(TrainedSphereModel, EigenSphereDecoderMatchesTheNetwork) {
     minus(d) -= h;
     SphereDecoder::State s2;
     const double numeric = ((decoder.Centers(plus, indices, &s2).cwiseProduct(w)).sum() -
-                            (decoder.Centers(minus, indices, &s2).cwiseProduct(w)).sum()) / (2 * h);
+                            (decoder.Centers(minus, indices, &s2).cwiseProduct(w)).sum()) /
+                           (2 * h);
     EXPECT_NEAR(gradient(d), numeric, 2e-3 + 1e-2 * std::abs(numeric)) << "dimension " << d;
   }
 }
@@ -271,7 +273,8 @@ TEST_F(TrainedSphereModel, SampledLatentsFollowTheTrainingGaussian) {
   for (int i = 0; i < kDraws; ++i) sum += SampleLatent(model, rng);
   const Eigen::VectorXf std_dev = model.LatentCovariance().diagonal().cwiseSqrt();
   // The sample mean within 4 standard errors of the training mean.
-  EXPECT_TRUE(((sum / kDraws - mean).cwiseAbs().array() <= 4.0f * std_dev.array() / std::sqrt(float(kDraws)) + 1e-6f).all());
+  EXPECT_TRUE(
+      ((sum / kDraws - mean).cwiseAbs().array() <= 4.0f * std_dev.array() / std::sqrt(float(kDraws)) + 1e-6f).all());
 }
 
 TEST(ShapeTraining, ResumedTrainingEqualsUninterruptedTraining) {
@@ -305,15 +308,13 @@ TEST(ShapeTraining, ResumedTrainingEqualsUninterruptedTraining) {
 TEST(ShapeTraining, OptionsAndDataErrorsNameTheProblem) {
   ShapeModelArchitecture architecture;
   architecture.num_spheres = 100;
-  EXPECT_THAT([&] { architecture.Check(); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("num_spheres")));
+  EXPECT_THAT([&] { architecture.Check(); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("num_spheres")));
   ShapeTrainingOptions options;
   options.library_dir = testing::MakeTempDir("shape_empty_library");
   EXPECT_THAT([&] { TrainShapeModel(options); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("no shapes with sdf_samples.bin")));
   options.epochs = 0;
-  EXPECT_THAT([&] { TrainShapeModel(options); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("epochs")));
+  EXPECT_THAT([&] { TrainShapeModel(options); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("epochs")));
 }
 
 }  // namespace

@@ -10,8 +10,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: make_example_capture OUTPUT_DIR\n";
     return 2;
   }
-  gcasp::testing::WriteExampleCapture(argv[1], gcasp::testing::ExampleTabletop(),
-                                      gcasp::NocsRealIntrinsics(), 3);
+  gcasp::testing::WriteExampleCapture(argv[1], gcasp::testing::ExampleTabletop(), gcasp::NocsRealIntrinsics(), 3);
   std::cout << "wrote " << argv[1] << "\n";
   return 0;
 }

@@ -58,8 +58,8 @@ double SdfScene::ObjectDistance(size_t k, const Eigen::Vector3d& point_in_world)
   return o.world_from_object.scale * o.sdf(p);
 }
 
-RenderedFrame SdfScene::Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world,
-                               double table_half_extent, double floor_below_m) const {
+RenderedFrame SdfScene::Render(const Intrinsics& intrinsics, const Sim3d& camera_from_world, double table_half_extent,
+                               double floor_below_m) const {
   const Sim3d world_from_camera = camera_from_world.Inverse();
   const Eigen::Matrix3d world_from_camera_rotation = world_from_camera.RotationMatrix();
   const Eigen::Vector3d origin = world_from_camera.translation;
@@ -116,8 +116,8 @@ RenderedFrame SdfScene::Render(const Intrinsics& intrinsics, const Sim3d& camera
       out.depth_m.at<float>(v, u) = static_cast<float>(best_t * ray_in_camera.z());
       Eigen::Vector3d albedo, normal;
       if (best == -1) {
-        const bool checker = (static_cast<int>(std::floor(hit.x() / 0.1)) +
-                              static_cast<int>(std::floor(hit.z() / 0.1))) % 2 == 0;
+        const bool checker =
+            (static_cast<int>(std::floor(hit.x() / 0.1)) + static_cast<int>(std::floor(hit.z() / 0.1))) % 2 == 0;
         albedo = checker ? Eigen::Vector3d(0.62, 0.55, 0.45) : Eigen::Vector3d(0.55, 0.48, 0.40);
         normal = Eigen::Vector3d::UnitY();
       } else {
@@ -166,12 +166,15 @@ SdfScene ExampleTabletop() {
   return scene;
 }
 
-void WriteExampleCapture(const std::filesystem::path& dir, const SdfScene& scene,
-                         const Intrinsics& intrinsics, int num_frames) {
+void WriteExampleCapture(const std::filesystem::path& dir, const SdfScene& scene, const Intrinsics& intrinsics,
+                         int num_frames) {
   nlohmann::json index = {{"intrinsics",
-                           {{"width", intrinsics.width}, {"height", intrinsics.height},
-                            {"fx", intrinsics.fx}, {"fy", intrinsics.fy},
-                            {"cx", intrinsics.cx}, {"cy", intrinsics.cy}}},
+                           {{"width", intrinsics.width},
+                            {"height", intrinsics.height},
+                            {"fx", intrinsics.fx},
+                            {"fy", intrinsics.fy},
+                            {"cx", intrinsics.cx},
+                            {"cy", intrinsics.cy}}},
                           {"depth_scale_m", 1.0 / kMillimetresPerMetre},
                           {"mask_background", 0},
                           {"frames", nlohmann::json::array()}};

@@ -71,7 +71,7 @@ SdfScene ExampleTabletop();
 
 // Writes a capture folder (capture.json, color/, depth/ (uint16 mm),
 // mask/ (uint8, 0 = background)) with `num_frames` views around the table.
-void WriteExampleCapture(const std::filesystem::path& dir, const SdfScene& scene,
-                         const Intrinsics& intrinsics, int num_frames);
+void WriteExampleCapture(const std::filesystem::path& dir, const SdfScene& scene, const Intrinsics& intrinsics,
+                         int num_frames);
 
 }  // namespace gcasp::testing

@@ -17,8 +17,8 @@ std::optional<std::filesystem::path> SharedDir() {
 }
 
 std::filesystem::path MakeTempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("gcasp_test_" + name + "_" + std::to_string(std::random_device{}()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("gcasp_test_" + name + "_" + std::to_string(std::random_device{}()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

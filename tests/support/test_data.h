@@ -19,10 +19,9 @@ std::filesystem::path MakeTempDir(const std::string& name);
 }  // namespace gcasp::testing
 
 // Binds `var` to ../shared/<relative> or skips the test.
-#define GCASP_REQUIRE_SHARED(var, relative)                                         \
-  const auto var##_shared = ::gcasp::testing::SharedDir();                          \
-  if (!var##_shared || !std::filesystem::exists(*var##_shared / (relative))) {      \
-    GTEST_SKIP() << "real data " << (relative)                                      \
-                 << " not found (needs ../shared or GCASP_SHARED_DIR); skipping";   \
-  }                                                                                 \
+#define GCASP_REQUIRE_SHARED(var, relative)                                                                     \
+  const auto var##_shared = ::gcasp::testing::SharedDir();                                                      \
+  if (!var##_shared || !std::filesystem::exists(*var##_shared / (relative))) {                                  \
+    GTEST_SKIP() << "real data " << (relative) << " not found (needs ../shared or GCASP_SHARED_DIR); skipping"; \
+  }                                                                                                             \
   const std::filesystem::path var = *var##_shared / (relative)

@@ -97,7 +97,8 @@ TEST(Coverage, FindsARotatedGeneratedShapeBack) {
   real.name = "mesh/" + target.model_id;
   real.category = Category::kMug;
   real.source = "test";
-  real.mesh = GeneratedMesh(target, options).Transformed(Sim3d(0.2, rotations[7].transpose(), Eigen::Vector3d(1, 2, 3)));
+  real.mesh =
+      GeneratedMesh(target, options).Transformed(Sim3d(0.2, rotations[7].transpose(), Eigen::Vector3d(1, 2, 3)));
   const CoverageMatch match = MatchRealObject(real, generated, options);
   EXPECT_EQ(match.model_id, target.model_id);
   EXPECT_EQ(match.axis_rotation, 7);

@@ -57,7 +57,8 @@ TEST(SceneGenerator, DepthLiesOnTheShapesUnderTheGroundTruth) {
       ClosestPointTree tree;
       tree.AddMesh(shape->shape->mesh(), 0);
       tree.Build();
-      const BackprojectedPoints points = BackprojectDepth(f.depth_clean_m, f.frame.intrinsics, f.frame.InstanceMask(gt.instance_id));
+      const BackprojectedPoints points =
+          BackprojectDepth(f.depth_clean_m, f.frame.intrinsics, f.frame.InstanceMask(gt.instance_id));
       ASSERT_GT(points.points_in_camera.cols(), 0);
       const Sim3d object_from_camera = gt.camera_from_object.Inverse();
       double worst_surface = 0.0, worst_coord = 0.0;
@@ -95,7 +96,8 @@ TEST(SceneGenerator, SequenceFramesShareTheWorldAndMoveTheCamera) {
   SceneOptions options = NoiseFree();
   options.arc.step_deg = 10.0;
   std::vector<SyntheticFrame> frames;
-  for (int k = 0; k < 4; ++k) frames.push_back(GenerateSequenceFrame(TestPool(), options, 9, 2, k, NocsRealIntrinsics()));
+  for (int k = 0; k < 4; ++k)
+    frames.push_back(GenerateSequenceFrame(TestPool(), options, 9, 2, k, NocsRealIntrinsics()));
   // The world poses of the objects a frame sees, by instance id.
   auto world_poses = [](const SyntheticFrame& f) {
     std::map<int, Sim3d> poses;
@@ -124,7 +126,8 @@ TEST(SceneGenerator, SequenceFramesShareTheWorldAndMoveTheCamera) {
     // The same room: the table's top (y = 0 in the world) is where the
     // frame's depth says, through its own camera.
     const SyntheticFrame& f = frames[k];
-    const BackprojectedPoints points = BackprojectDepth(f.depth_clean_m, f.frame.intrinsics, f.frame.instance_ids == kNoInstance);
+    const BackprojectedPoints points =
+        BackprojectDepth(f.depth_clean_m, f.frame.intrinsics, f.frame.instance_ids == kNoInstance);
     const Sim3d world_from_camera = f.camera_from_world.Inverse();
     int on_table = 0;
     for (Eigen::Index i = 0; i < points.points_in_camera.cols(); ++i) {
@@ -245,7 +248,8 @@ TEST(SceneGenerator, SensorModel) {
         }
         const double millimetres = noisy * 1000.0;
         ASSERT_NEAR(millimetres, std::round(millimetres), 1e-3);
-        const double sigma = options.sensor.noise_base_m + options.sensor.noise_quadratic * std::pow(clean - options.sensor.noise_z0_m, 2);
+        const double sigma = options.sensor.noise_base_m +
+                             options.sensor.noise_quadratic * std::pow(clean - options.sensor.noise_z0_m, 2);
         sum_sq += std::pow(noisy - clean, 2);
         sum_expected += sigma * sigma + 1.0 / 12.0 * 1e-6;  // plus quantisation
         ++n;
@@ -339,8 +343,8 @@ TEST(SceneGenerator, WrittenDatasetReadsBack) {
       for (Eigen::Index k = 0; k < points.points_in_camera.cols(); ++k) {
         const cv::Vec3f c = data.nocs_coord.at<cv::Vec3f>(points.pixels[k].y(), points.pixels[k].x());
         if (c == cv::Vec3f(0, 0, 0)) continue;
-        distances.push_back((gt.camera_from_object * ObjectFromNocsColor({c[0], c[1], c[2]}) -
-                             points.points_in_camera.col(k)).norm());
+        distances.push_back(
+            (gt.camera_from_object * ObjectFromNocsColor({c[0], c[1], c[2]}) - points.points_in_camera.col(k)).norm());
       }
       if (distances.size() < 50) continue;
       std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());

@@ -64,7 +64,8 @@ TEST(SdfSampling, PerturbationScalesAndRoundTrip) {
   // |distance| of a Gaussian offset from a locally flat surface has mean
   // sigma * sqrt(2 / pi) (the surface's curvature lowers it a little).
   double coarse = 0, fine = 0;
-  for (int i = 0; i < 20000; ++i) coarse += std::abs(samples.distances(i)), fine += std::abs(samples.distances(20000 + i));
+  for (int i = 0; i < 20000; ++i)
+    coarse += std::abs(samples.distances(i)), fine += std::abs(samples.distances(20000 + i));
   coarse /= 20000;
   fine /= 20000;
   EXPECT_NEAR(fine, options.sigma_fine * std::sqrt(2.0 / M_PI), 0.15 * options.sigma_fine);
@@ -105,7 +106,8 @@ TEST(SdfSampling, TheStreamForASeedIsFixed) {
                                 {-0.338755339f, -0.220318362f, 0.169365376f, 0.0820144266f}};
   ASSERT_EQ(samples.points.cols(), 6);
   for (int i = 0; i < 6; ++i) {
-    for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(samples.points(k, i), expected[i][k]) << "sample " << i << " axis " << k;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_FLOAT_EQ(samples.points(k, i), expected[i][k]) << "sample " << i << " axis " << k;
     EXPECT_FLOAT_EQ(samples.distances(i), expected[i][3]) << "sample " << i;
   }
   // And they are right for this box: e.g. sample 3 lies 0.1127 - 0.1 below its bottom (z).

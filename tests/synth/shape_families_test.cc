@@ -28,7 +28,8 @@ TEST(ShapeFamilies, DeterministicForASeed) {
     const Eigen::Vector3d p(0.01, 0.02, 0.005);
     EXPECT_EQ(a.sdf(p), b.sdf(p));
     bool differs = a.variant != c.variant || a.parameters.size() != c.parameters.size();
-    for (size_t i = 0; !differs && i < a.parameters.size(); ++i) differs = a.parameters[i].value != c.parameters[i].value;
+    for (size_t i = 0; !differs && i < a.parameters.size(); ++i)
+      differs = a.parameters[i].value != c.parameters[i].value;
     EXPECT_TRUE(differs) << info.name;
   }
   EXPECT_THROW(GenerateShape(Category::kMug, 0, "teapot"), std::invalid_argument);
@@ -83,7 +84,8 @@ TEST(ShapeFamilies, CanonicalAxesFollowNocs) {
     // Laptop: the top edge of the screen is at the back (-x) when opened past 90°.
     const ProceduralShape laptop_shape = GenerateShape(Category::kLaptop, seed);
     double angle = 0;
-    for (const ShapeParameter& p : laptop_shape.parameters) if (p.name == "opening_angle_deg") angle = p.value;
+    for (const ShapeParameter& p : laptop_shape.parameters)
+      if (p.name == "opening_angle_deg") angle = p.value;
     const TriangleMesh laptop = MeshShape(laptop_shape, TestMeshOptions()).mesh;
     const Eigen::AlignedBox3d laptop_box = laptop.Bounds();
     EXPECT_GT(laptop_box.sizes().z(), laptop_box.sizes().y()) << "width along z";
@@ -153,7 +155,8 @@ TEST(ShapeFamilies, OrientationMatchesNocsMeanShapes) {
                         {Category::kBottle, 1, true}};
   for (const Case& c : cases) {
     const Eigen::Matrix3Xd mean = ReadPlyPoints(dir / (std::string(Name(c.category)) + ".ply"));
-    const double mean_moment = mean.row(c.axis).mean() - 0.5 * (mean.row(c.axis).maxCoeff() + mean.row(c.axis).minCoeff());
+    const double mean_moment =
+        mean.row(c.axis).mean() - 0.5 * (mean.row(c.axis).maxCoeff() + mean.row(c.axis).minCoeff());
     Eigen::Matrix3Xd flipped = mean;
     flipped.row(c.axis) *= -1.0;
     double best = 1e9, best_flipped = 1e9;
@@ -162,8 +165,8 @@ TEST(ShapeFamilies, OrientationMatchesNocsMeanShapes) {
       const TriangleMesh mesh = MeshShape(GenerateShape(c.category, seed), TestMeshOptions()).mesh;
       const Eigen::Matrix3Xd points = mesh.SampleSurface(2048, rng);
       const double moment = points.row(c.axis).mean();  // the box is centred at 0
-      EXPECT_EQ(moment > 0, mean_moment > 0) << Name(c.category) << " seed " << seed << ": moment " << moment
-                                             << " vs mean shape's " << mean_moment;
+      EXPECT_EQ(moment > 0, mean_moment > 0)
+          << Name(c.category) << " seed " << seed << ": moment " << moment << " vs mean shape's " << mean_moment;
       best = std::min(best, ChamferDistance(mean, points));
       best_flipped = std::min(best_flipped, ChamferDistance(flipped, points));
     }

@@ -8,17 +8,14 @@
 
 namespace gcasp {
 
-BackprojectedPoints BackprojectDepth(const cv::Mat& depth_m,
-                                     const Intrinsics& intrinsics,
-                                     const cv::Mat& mask) {
+BackprojectedPoints BackprojectDepth(const cv::Mat& depth_m, const Intrinsics& intrinsics, const cv::Mat& mask) {
   if (depth_m.type() != CV_32FC1) {
     throw std::invalid_argument("BackprojectDepth: depth must be CV_32FC1 (metres)");
   }
   if (depth_m.cols != intrinsics.width || depth_m.rows != intrinsics.height) {
-    throw std::invalid_argument(
-        "BackprojectDepth: depth is " + std::to_string(depth_m.cols) + "x" +
-        std::to_string(depth_m.rows) + ", intrinsics say " +
-        std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
+    throw std::invalid_argument("BackprojectDepth: depth is " + std::to_string(depth_m.cols) + "x" +
+                                std::to_string(depth_m.rows) + ", intrinsics say " + std::to_string(intrinsics.width) +
+                                "x" + std::to_string(intrinsics.height));
   }
   if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != depth_m.size())) {
     throw std::invalid_argument("BackprojectDepth: mask must be CV_8UC1 of the depth's size");

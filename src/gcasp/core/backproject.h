@@ -23,8 +23,7 @@ struct BackprojectedPoints {
 // Back-projects every pixel of `depth_m` (CV_32FC1, metres) selected by
 // `mask` (CV_8UC1, non-zero selects; empty selects all). Invalid depth is
 // skipped and counted. Throws std::invalid_argument on size/type mismatch.
-BackprojectedPoints BackprojectDepth(const cv::Mat& depth_m,
-                                     const Intrinsics& intrinsics,
+BackprojectedPoints BackprojectDepth(const cv::Mat& depth_m, const Intrinsics& intrinsics,
                                      const cv::Mat& mask = cv::Mat());
 
 // The points of one instance of a frame.

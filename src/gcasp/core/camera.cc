@@ -10,16 +10,14 @@ namespace {
 
 void CheckPositive(double value, const char* field) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("Intrinsics.") + field +
-                                " must be finite and > 0, got " +
+    throw std::invalid_argument(std::string("Intrinsics.") + field + " must be finite and > 0, got " +
                                 std::to_string(value));
   }
 }
 
 void CheckFinite(double value, const char* field) {
   if (!std::isfinite(value)) {
-    throw std::invalid_argument(std::string("Intrinsics.") + field +
-                                " must be finite, got " + std::to_string(value));
+    throw std::invalid_argument(std::string("Intrinsics.") + field + " must be finite, got " + std::to_string(value));
   }
 }
 
@@ -27,12 +25,10 @@ void CheckFinite(double value, const char* field) {
 
 void Intrinsics::Check() const {
   if (width <= 0) {
-    throw std::invalid_argument("Intrinsics.width must be > 0, got " +
-                                std::to_string(width));
+    throw std::invalid_argument("Intrinsics.width must be > 0, got " + std::to_string(width));
   }
   if (height <= 0) {
-    throw std::invalid_argument("Intrinsics.height must be > 0, got " +
-                                std::to_string(height));
+    throw std::invalid_argument("Intrinsics.height must be > 0, got " + std::to_string(height));
   }
   CheckPositive(fx, "fx");
   CheckPositive(fy, "fy");
@@ -62,8 +58,7 @@ Eigen::Matrix3d Intrinsics::K() const {
   return k;
 }
 
-Sim3d CameraLookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                   const Eigen::Vector3d& world_up) {
+Sim3d CameraLookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& world_up) {
   const Eigen::Vector3d forward = target - eye;
   if (!(forward.norm() > 0.0)) throw std::invalid_argument("CameraLookAt: eye and target coincide");
   const Eigen::Vector3d z = forward.normalized();
@@ -83,12 +78,7 @@ Intrinsics NocsCameraIntrinsics() {
 }
 
 Intrinsics NocsRealIntrinsics() {
-  return {.width = 640,
-          .height = 480,
-          .fx = 591.0125,
-          .fy = 590.16775,
-          .cx = 322.525,
-          .cy = 244.11084};
+  return {.width = 640, .height = 480, .fx = 591.0125, .fy = 590.16775, .cx = 322.525, .cy = 244.11084};
 }
 
 }  // namespace gcasp

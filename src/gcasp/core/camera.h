@@ -28,17 +28,14 @@ struct Intrinsics {
   Eigen::Matrix3d K() const;
 
   // The point at depth z (metres, along the optical axis) seen at pixel (u, v).
-  Eigen::Vector3d Unproject(double u, double v, double z) const {
-    return {(u - cx) * z / fx, (v - cy) * z / fy, z};
-  }
+  Eigen::Vector3d Unproject(double u, double v, double z) const { return {(u - cx) * z / fx, (v - cy) * z / fy, z}; }
   // The unit direction of the ray through every pixel, Unproject(u, v, 1)
   // normalised (the same doubles), in column v * width + u. Throws as
   // Check.
   Eigen::Matrix3Xd UnitRays() const;
   // The pixel where a point in the camera frame projects (z must be > 0).
   Eigen::Vector2d Project(const Eigen::Vector3d& point_in_camera) const {
-    return {fx * point_in_camera.x() / point_in_camera.z() + cx,
-            fy * point_in_camera.y() / point_in_camera.z() + cy};
+    return {fx * point_in_camera.x() / point_in_camera.z() + cx, fy * point_in_camera.y() / point_in_camera.z() + cy};
   }
 
   bool operator==(const Intrinsics&) const = default;

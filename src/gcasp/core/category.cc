@@ -13,16 +13,14 @@ const std::array<CategoryInfo, kNumCategories>& AllCategories() {
       {Category::kCamera, 3, "camera", "02942699", Symmetry::kNone},
       {Category::kCan, 4, "can", "02946921", Symmetry::kContinuousY},
       {Category::kLaptop, 5, "laptop", "03642806", Symmetry::kNone},
-      {Category::kMug, 6, "mug", "03797390",
-       Symmetry::kContinuousYUnlessHandleVisible},
+      {Category::kMug, 6, "mug", "03797390", Symmetry::kContinuousYUnlessHandleVisible},
   }};
   return kTable;
 }
 
 const CategoryInfo& Info(Category category) {
   const int index = static_cast<int>(category) - 1;
-  CHECK(index >= 0 && index < kNumCategories)
-      << "invalid category value " << static_cast<int>(category);
+  CHECK(index >= 0 && index < kNumCategories) << "invalid category value " << static_cast<int>(category);
   return AllCategories()[index];
 }
 
@@ -52,8 +50,7 @@ Category ParseCategory(std::string_view name) {
     if (!valid.empty()) valid += ", ";
     valid += info.name;
   }
-  throw std::invalid_argument("unknown category '" + std::string(name) +
-                              "' (valid: " + valid + ")");
+  throw std::invalid_argument("unknown category '" + std::string(name) + "' (valid: " + valid + ")");
 }
 
 bool IsSymmetricAboutY(Category category, bool handle_visible) {

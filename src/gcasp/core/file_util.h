@@ -60,8 +60,7 @@ class FileSink {
 // The temporary path keeps `path`'s extension (writers that pick the format
 // by extension work). Creates missing parent folders. If `write` throws or
 // leaves no file, the temporary is removed and the exception propagates.
-void WriteAtomically(const std::filesystem::path& path,
-                     const std::function<void(const std::filesystem::path&)>& write);
+void WriteAtomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write);
 
 // Removes the temporaries that WriteAtomically leaves in `dir` (not its
 // subfolders) when its process is killed while writing: the files named
@@ -78,8 +77,7 @@ void WriteTextAtomically(const std::filesystem::path& path, std::string_view con
 // Writes an image with OpenCV (format from the extension, cv::imwrite
 // `params` such as {cv::IMWRITE_PNG_COMPRESSION, 1}) atomically: encoded in
 // memory (cv::imwrite does not report a short write), then written as above.
-void WriteImageAtomically(const std::filesystem::path& path, const cv::Mat& image,
-                          const std::vector<int>& params = {});
+void WriteImageAtomically(const std::filesystem::path& path, const cv::Mat& image, const std::vector<int>& params = {});
 
 // Reads a whole file. Throws std::runtime_error naming the file.
 std::string ReadTextFile(const std::filesystem::path& path);

@@ -6,18 +6,15 @@
 namespace gcasp {
 namespace {
 
-void CheckImage(const cv::Mat& image, const char* field, int type,
-                const Intrinsics& intrinsics) {
+void CheckImage(const cv::Mat& image, const char* field, int type, const Intrinsics& intrinsics) {
   if (image.type() != type) {
-    throw std::invalid_argument(std::string("RgbdFrame.") + field +
-                                " has OpenCV type " + std::to_string(image.type()) +
+    throw std::invalid_argument(std::string("RgbdFrame.") + field + " has OpenCV type " + std::to_string(image.type()) +
                                 ", expected " + std::to_string(type));
   }
   if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
-    throw std::invalid_argument(
-        std::string("RgbdFrame.") + field + " is " + std::to_string(image.cols) +
-        "x" + std::to_string(image.rows) + " but the intrinsics say " +
-        std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
+    throw std::invalid_argument(std::string("RgbdFrame.") + field + " is " + std::to_string(image.cols) + "x" +
+                                std::to_string(image.rows) + " but the intrinsics say " +
+                                std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
   }
 }
 
@@ -37,8 +34,6 @@ const InstanceAnnotation* RgbdFrame::FindInstance(int32_t instance_id) const {
   return nullptr;
 }
 
-cv::Mat RgbdFrame::InstanceMask(int32_t instance_id) const {
-  return instance_ids == instance_id;
-}
+cv::Mat RgbdFrame::InstanceMask(int32_t instance_id) const { return instance_ids == instance_id; }
 
 }  // namespace gcasp

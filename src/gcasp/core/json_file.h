@@ -17,7 +17,9 @@ namespace gcasp {
 // (a number beyond a double's range included), or ReadTextFile's error naming the file where it cannot be read.
 inline nlohmann::json ParseJsonFile(const std::filesystem::path& path, const std::string& text);
 
-inline nlohmann::json ReadJsonFile(const std::filesystem::path& path) { return ParseJsonFile(path, ReadTextFile(path)); }
+inline nlohmann::json ReadJsonFile(const std::filesystem::path& path) {
+  return ParseJsonFile(path, ReadTextFile(path));
+}
 
 // The JSON value of `text`, the contents of the file at `path` (for a reader that keeps the text too). Throws as
 // ReadJsonFile does.

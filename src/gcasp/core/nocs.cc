@@ -5,8 +5,7 @@
 namespace gcasp {
 
 Sim3d NocsNormalization::nocs_from_model() const {
-  return Sim3d(1.0 / box_diagonal, Eigen::Quaterniond::Identity(),
-               -box_center / box_diagonal);
+  return Sim3d(1.0 / box_diagonal, Eigen::Quaterniond::Identity(), -box_center / box_diagonal);
 }
 
 NocsNormalization ComputeNocsNormalization(const Eigen::Matrix3Xd& vertices_in_model) {

@@ -43,13 +43,13 @@ void Progress::Draw(bool final) {
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(filled, '#');
     bar.resize(kWidth, '.');
-    std::fprintf(stderr, "\r%s [%s] %zu/%zu %.0fs eta %.0fs %s\033[K", label_.c_str(),
-                 bar.c_str(), done_, total_, elapsed, eta, status_.c_str());
+    std::fprintf(stderr, "\r%s [%s] %zu/%zu %.0fs eta %.0fs %s\033[K", label_.c_str(), bar.c_str(), done_, total_,
+                 elapsed, eta, status_.c_str());
     if (final) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   } else {
-    LOG(INFO) << label_ << ": " << done_ << "/" << total_ << " (" << elapsed
-              << " s elapsed, eta " << eta << " s) " << status_;
+    LOG(INFO) << label_ << ": " << done_ << "/" << total_ << " (" << elapsed << " s elapsed, eta " << eta << " s) "
+              << status_;
   }
   if (final) finished_ = true;
 }

@@ -17,10 +17,8 @@ struct Sim3d {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 
   Sim3d() = default;
-  Sim3d(double scale, const Eigen::Quaterniond& rotation,
-        const Eigen::Vector3d& translation);
-  Sim3d(double scale, const Eigen::Matrix3d& rotation,
-        const Eigen::Vector3d& translation);
+  Sim3d(double scale, const Eigen::Quaterniond& rotation, const Eigen::Vector3d& translation);
+  Sim3d(double scale, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation);
 
   // [sR | t; 0 0 0 1].
   Eigen::Matrix4d ToMatrix() const;
@@ -35,8 +33,7 @@ struct Sim3d {
   // Applies the transform to a point or to each column of a 3xN matrix
   // (any Eigen expression).
   template <typename Derived>
-  Eigen::Matrix<double, 3, Derived::ColsAtCompileTime> operator*(
-      const Eigen::MatrixBase<Derived>& points) const {
+  Eigen::Matrix<double, 3, Derived::ColsAtCompileTime> operator*(const Eigen::MatrixBase<Derived>& points) const {
     static_assert(Derived::RowsAtCompileTime == 3, "Sim3d applies to 3-row matrices");
     return ((scale * rotation.toRotationMatrix()) * points.template cast<double>()).colwise() + translation;
   }

@@ -69,10 +69,14 @@ MissReason WhyMissed(int32_t instance_id, const CandidateSegmentation& c, const 
 
 const char* Name(MissReason reason) {
   switch (reason) {
-    case MissReason::kUncovered: return "uncovered";
-    case MissReason::kMerged: return "merged";
-    case MissReason::kSplit: return "split";
-    case MissReason::kByClassifier: return "by_classifier";
+    case MissReason::kUncovered:
+      return "uncovered";
+    case MissReason::kMerged:
+      return "merged";
+    case MissReason::kSplit:
+      return "split";
+    case MissReason::kByClassifier:
+      return "by_classifier";
   }
   return "?";
 }
@@ -243,9 +247,9 @@ FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegment
   for (const Piece& piece : pieces) {
     const Candidate candidate = PieceCandidate(piece, c);
     if (piece.taken_probability == 0) {
-      out.rejected.push_back({{candidate.num_pixels, candidate.box, candidate.extent_m,
-                               RejectionByClass(piece.scores, options.min_score)},
-                              piece.scores});
+      out.rejected.push_back(
+          {{candidate.num_pixels, candidate.box, candidate.extent_m, RejectionByClass(piece.scores, options.min_score)},
+           piece.scores});
       continue;
     }
     FoundInstance found{.candidate = candidate,

@@ -10,8 +10,10 @@
 namespace gcasp {
 
 void OracleLabelOptions::Check() const {
-  if (!(flip_fraction >= 0 && flip_fraction <= 1)) throw std::invalid_argument("OracleLabelOptions.flip_fraction must be in [0, 1]");
-  if (!(dust_fraction >= 0 && dust_fraction < 1)) throw std::invalid_argument("OracleLabelOptions.dust_fraction must be in [0, 1)");
+  if (!(flip_fraction >= 0 && flip_fraction <= 1))
+    throw std::invalid_argument("OracleLabelOptions.flip_fraction must be in [0, 1]");
+  if (!(dust_fraction >= 0 && dust_fraction < 1))
+    throw std::invalid_argument("OracleLabelOptions.dust_fraction must be in [0, 1)");
 }
 
 std::vector<int> OracleLabels(const Eigen::Matrix3Xd& points_in_camera, const std::vector<char>& on_object,

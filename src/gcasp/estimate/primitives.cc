@@ -94,7 +94,8 @@ PrimitivesOrReason CentralizePrimitives(const Eigen::Matrix3Xd& points, const st
     centers.push_back(sum / total);
   }
   if (static_cast<int>(p.labels.size()) < options.min_labels) {
-    result.reason = std::to_string(p.labels.size()) + " labels with >= " + std::to_string(options.min_points_per_label) +
+    result.reason = std::to_string(p.labels.size()) +
+                    " labels with >= " + std::to_string(options.min_points_per_label) +
                     " points, fewer than min_labels " + std::to_string(options.min_labels);
     return result;
   }

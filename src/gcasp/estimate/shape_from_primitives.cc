@@ -74,8 +74,10 @@ AdamResult OptimiseDescriptor(const SphereDecoder& decoder, const std::vector<in
     if (options.latent_weight > 0 && z_norm > 1e-12f) g += static_cast<float>(options.latent_weight) * z / z_norm;
     m = beta1 * m + (1 - beta1) * g;
     v = beta2 * v + (1 - beta2) * g.cwiseProduct(g);
-    const float c1 = 1 - std::pow(beta1, static_cast<float>(it + 1)), c2 = 1 - std::pow(beta2, static_cast<float>(it + 1));
-    z -= static_cast<float>(options.learning_rate) * (m / c1).cwiseQuotient(((v / c2).cwiseSqrt().array() + eps).matrix());
+    const float c1 = 1 - std::pow(beta1, static_cast<float>(it + 1)),
+                c2 = 1 - std::pow(beta2, static_cast<float>(it + 1));
+    z -= static_cast<float>(options.learning_rate) *
+         (m / c1).cwiseQuotient(((v / c2).cwiseSqrt().array() + eps).matrix());
   }
   if (result.summary.stop_reason.empty()) result.summary.stop_reason = "iterations";
   result.z = best_z;
@@ -107,7 +109,8 @@ DescriptorShapeResult FitLatentToPrimitives(const SphereDecoder& decoder, const 
   const Eigen::VectorXd target = ComputeDescriptor(observed.centers, index);
 
   const LatentCode z0 = initial ? *initial : LatentCode::Zero(decoder.latent_dim());
-  if (z0.size() != decoder.latent_dim()) throw std::invalid_argument("FitLatentToPrimitives: initial latent of wrong size");
+  if (z0.size() != decoder.latent_dim())
+    throw std::invalid_argument("FitLatentToPrimitives: initial latent of wrong size");
   DescriptorShapeResult result;
   if (options.ransac_hypotheses == 0) {
     AdamResult fit = OptimiseDescriptor(decoder, observed.labels, index, target, options, z0);
@@ -117,8 +120,7 @@ DescriptorShapeResult FitLatentToPrimitives(const SphereDecoder& decoder, const 
     // Hypotheses on descriptors among random label subsets, scored by the
     // atomic descriptors of all labels that agree.
     std::mt19937_64 rng(options.seed ^ 0x9e3779b97f4a7c15ULL);
-    const int subset_size =
-        std::min(k, std::max(4, static_cast<int>(std::lround(options.ransac_label_fraction * k))));
+    const int subset_size = std::min(k, std::max(4, static_cast<int>(std::lround(options.ransac_label_fraction * k))));
     std::vector<int> positions(static_cast<size_t>(k));
     std::iota(positions.begin(), positions.end(), 0);
     SphereDecoder::State state;
@@ -157,10 +159,10 @@ DescriptorShapeResult FitLatentToPrimitives(const SphereDecoder& decoder, const 
     }
     AdamResult fit;
     if (inlier_index.size() >= 10) {
-      fit = OptimiseDescriptor(decoder, observed.labels, inlier_index,
-                               Eigen::Map<const Eigen::VectorXd>(inlier_target.data(),
-                                                                 static_cast<Eigen::Index>(inlier_target.size())),
-                               options, best_z);
+      fit = OptimiseDescriptor(
+          decoder, observed.labels, inlier_index,
+          Eigen::Map<const Eigen::VectorXd>(inlier_target.data(), static_cast<Eigen::Index>(inlier_target.size())),
+          options, best_z);
     } else {
       fit = OptimiseDescriptor(decoder, observed.labels, index, target, options, best_z);
     }

@@ -10,8 +10,8 @@
 namespace gcasp {
 namespace {
 
-double LegacyIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2,
-                 const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2) {
+double LegacyIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2, const Eigen::Vector3d& size_1,
+                 const Eigen::Vector3d& size_2) {
   auto transformed = [](const Eigen::Matrix4d& rt, const Eigen::Vector3d& size) {
     Eigen::Matrix<double, 4, 8> homogeneous;
     homogeneous.topRows<3>() = BoxCorners(size);
@@ -28,8 +28,7 @@ double LegacyIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2,
   const Eigen::Matrix<double, 1, 8> min_1 = box_1.colwise().minCoeff();
   const Eigen::Matrix<double, 1, 8> max_2 = box_2.colwise().maxCoeff();
   const Eigen::Matrix<double, 1, 8> min_2 = box_2.colwise().minCoeff();
-  const Eigen::Matrix<double, 1, 8> overlap =
-      max_1.cwiseMin(max_2) - min_1.cwiseMax(min_2);
+  const Eigen::Matrix<double, 1, 8> overlap = max_1.cwiseMin(max_2) - min_1.cwiseMax(min_2);
   double intersection = 0.0;
   if (overlap.minCoeff() >= 0.0) {
     intersection = 1.0;
@@ -43,8 +42,8 @@ double LegacyIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2,
   return intersection / (volume_1 + volume_2 - intersection);
 }
 
-double ExactIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2,
-                const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2) {
+double ExactIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2, const Eigen::Vector3d& size_1,
+                const Eigen::Vector3d& size_2) {
   constexpr double kAnyDeviation = std::numeric_limits<double>::infinity();
   const OrientedBox box_1 = OrientedBox::FromPose(Sim3d::FromMatrix(rt_1, kAnyDeviation), size_1);
   const OrientedBox box_2 = OrientedBox::FromPose(Sim3d::FromMatrix(rt_2, kAnyDeviation), size_2);
@@ -53,10 +52,8 @@ double ExactIoU(const Eigen::Matrix4d& rt_1, const Eigen::Matrix4d& rt_2,
 
 }  // namespace
 
-double NocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
-                  const Eigen::Matrix4d& camera_from_object_2,
-                  const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2,
-                  IouMode mode) {
+double NocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1, const Eigen::Matrix4d& camera_from_object_2,
+                  const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2, IouMode mode) {
   switch (mode) {
     case IouMode::kLegacy:
       return LegacyIoU(camera_from_object_1, camera_from_object_2, size_1, size_2);
@@ -66,11 +63,9 @@ double NocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
   return 0.0;
 }
 
-double SymmetricNocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
-                           const Eigen::Matrix4d& camera_from_object_2,
-                           const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2,
-                           Category category_1, Category category_2,
-                           bool handle_visible, IouMode mode) {
+double SymmetricNocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1, const Eigen::Matrix4d& camera_from_object_2,
+                           const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2, Category category_1,
+                           Category category_2, bool handle_visible, IouMode mode) {
   if (category_1 != category_2 || !IsSymmetricAboutY(category_1, handle_visible)) {
     return NocsBoxIoU(camera_from_object_1, camera_from_object_2, size_1, size_2, mode);
   }

@@ -20,10 +20,8 @@ enum class IouMode {
 // IoU of the box `size_1` placed by the 4x4 [sR | t] `camera_from_object_1`
 // and likewise box 2. Matrices are used as given (legacy) or as the nearest
 // similarity (exact).
-double NocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
-                  const Eigen::Matrix4d& camera_from_object_2,
-                  const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2,
-                  IouMode mode);
+double NocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1, const Eigen::Matrix4d& camera_from_object_2,
+                  const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2, IouMode mode);
 
 // When both are the same y-symmetric category (bottle, bowl, can; mug with
 // invisible handle): legacy, as the reference, the maximum over 20
@@ -31,10 +29,8 @@ double NocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
 // over every angle (the 20, then refined around the best: a symmetric
 // object's yaw is arbitrary, and 18° steps can leave 9° between square
 // footprints). Else NocsBoxIoU.
-double SymmetricNocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1,
-                           const Eigen::Matrix4d& camera_from_object_2,
-                           const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2,
-                           Category category_1, Category category_2,
-                           bool handle_visible, IouMode mode);
+double SymmetricNocsBoxIoU(const Eigen::Matrix4d& camera_from_object_1, const Eigen::Matrix4d& camera_from_object_2,
+                           const Eigen::Vector3d& size_1, const Eigen::Vector3d& size_2, Category category_1,
+                           Category category_2, bool handle_visible, IouMode mode);
 
 }  // namespace gcasp

@@ -21,8 +21,7 @@ Eigen::VectorXd NearestDistances(const Eigen::Matrix3Xd& queries, const Eigen::M
   cloud->resize(points.cols());
   for (Eigen::Index i = 0; i < points.cols(); ++i) {
     const Eigen::Vector3d p = points.col(i) - origin;
-    (*cloud)[i] = pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                static_cast<float>(p.z()));
+    (*cloud)[i] = pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
   }
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(cloud);
@@ -31,8 +30,7 @@ Eigen::VectorXd NearestDistances(const Eigen::Matrix3Xd& queries, const Eigen::M
   Eigen::VectorXd distances(queries.cols());
   for (Eigen::Index i = 0; i < queries.cols(); ++i) {
     const Eigen::Vector3d p = queries.col(i) - origin;
-    const pcl::PointXYZ query(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                              static_cast<float>(p.z()));
+    const pcl::PointXYZ query(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
     tree.nearestKSearch(query, 1, index, squared_distance);
     // Recompute in double from the original points.
     distances(i) = (queries.col(i) - points.col(index[0])).norm();

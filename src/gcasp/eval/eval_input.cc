@@ -132,9 +132,8 @@ json MatrixToJson(const Eigen::Matrix4d& m) {
 }
 
 json StandardToJson(const StandardMetrics& m) {
-  return {{"IoU25", m.iou25},       {"IoU50", m.iou50},       {"IoU75", m.iou75},
-          {"5deg2cm", m.deg5_cm2},  {"5deg5cm", m.deg5_cm5},  {"10deg2cm", m.deg10_cm2},
-          {"10deg5cm", m.deg10_cm5}};
+  return {{"IoU25", m.iou25},      {"IoU50", m.iou50},        {"IoU75", m.iou75},       {"5deg2cm", m.deg5_cm2},
+          {"5deg5cm", m.deg5_cm5}, {"10deg2cm", m.deg10_cm2}, {"10deg5cm", m.deg10_cm5}};
 }
 
 }  // namespace
@@ -204,8 +203,8 @@ std::string MapResultToJson(const MapResult& result) {
 std::string MapResultToTable(const MapResult& result) {
   std::ostringstream table;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-8s %5s %5s %7s %7s %7s %7s %7s %8s %8s\n", "class",
-                "#gt", "#pred", "IoU25", "IoU50", "IoU75", "5°2cm", "5°5cm", "10°2cm", "10°5cm");
+  std::snprintf(line, sizeof(line), "%-8s %5s %5s %7s %7s %7s %7s %7s %8s %8s\n", "class", "#gt", "#pred", "IoU25",
+                "IoU50", "IoU75", "5°2cm", "5°5cm", "10°2cm", "10°5cm");
   table << line;
   // A category without ground truth has no AP (NaN): "n/a", not "-nan".
   auto cell = [](double ap, int width) {

@@ -85,8 +85,8 @@ void CheckThresholds(const std::vector<double>& values, const char* field) {
   if (values.empty()) throw std::invalid_argument(std::string("MapOptions.") + field + " is empty");
   for (double v : values) {
     if (!std::isfinite(v) || v < 0.0) {
-      throw std::invalid_argument(std::string("MapOptions.") + field +
-                                  " must hold finite values >= 0, got " + std::to_string(v));
+      throw std::invalid_argument(std::string("MapOptions.") + field + " must hold finite values >= 0, got " +
+                                  std::to_string(v));
     }
   }
 }
@@ -95,13 +95,25 @@ void CheckThresholds(const std::vector<double>& values, const char* field) {
 
 void EvalFrame::Check() const {
   const size_t num_gt = gt_categories.size();
-  if (gt_camera_from_object.size() != num_gt) throw std::invalid_argument("gt_RTs has " + std::to_string(gt_camera_from_object.size()) + " entries, gt_class_ids " + std::to_string(num_gt));
-  if (gt_sizes.size() != num_gt) throw std::invalid_argument("gt_scales has " + std::to_string(gt_sizes.size()) + " entries, gt_class_ids " + std::to_string(num_gt));
-  if (gt_handle_visible.size() != num_gt) throw std::invalid_argument("gt_handle_visibility has " + std::to_string(gt_handle_visible.size()) + " entries, gt_class_ids " + std::to_string(num_gt));
+  if (gt_camera_from_object.size() != num_gt)
+    throw std::invalid_argument("gt_RTs has " + std::to_string(gt_camera_from_object.size()) +
+                                " entries, gt_class_ids " + std::to_string(num_gt));
+  if (gt_sizes.size() != num_gt)
+    throw std::invalid_argument("gt_scales has " + std::to_string(gt_sizes.size()) + " entries, gt_class_ids " +
+                                std::to_string(num_gt));
+  if (gt_handle_visible.size() != num_gt)
+    throw std::invalid_argument("gt_handle_visibility has " + std::to_string(gt_handle_visible.size()) +
+                                " entries, gt_class_ids " + std::to_string(num_gt));
   const size_t num_pred = pred_categories.size();
-  if (pred_camera_from_object.size() != num_pred) throw std::invalid_argument("pred_RTs has " + std::to_string(pred_camera_from_object.size()) + " entries, pred_class_ids " + std::to_string(num_pred));
-  if (pred_sizes.size() != num_pred) throw std::invalid_argument("pred_scales has " + std::to_string(pred_sizes.size()) + " entries, pred_class_ids " + std::to_string(num_pred));
-  if (pred_scores.size() != num_pred) throw std::invalid_argument("pred_scores has " + std::to_string(pred_scores.size()) + " entries, pred_class_ids " + std::to_string(num_pred));
+  if (pred_camera_from_object.size() != num_pred)
+    throw std::invalid_argument("pred_RTs has " + std::to_string(pred_camera_from_object.size()) +
+                                " entries, pred_class_ids " + std::to_string(num_pred));
+  if (pred_sizes.size() != num_pred)
+    throw std::invalid_argument("pred_scales has " + std::to_string(pred_sizes.size()) + " entries, pred_class_ids " +
+                                std::to_string(num_pred));
+  if (pred_scores.size() != num_pred)
+    throw std::invalid_argument("pred_scores has " + std::to_string(pred_scores.size()) + " entries, pred_class_ids " +
+                                std::to_string(num_pred));
 }
 
 MapOptions::MapOptions() {
@@ -115,10 +127,8 @@ void MapOptions::Check() const {
   CheckThresholds(degree_thresholds, "degree_thresholds");
   CheckThresholds(shift_thresholds_cm, "shift_thresholds_cm");
   if (use_matches_for_pose &&
-      std::find(iou_thresholds.begin(), iou_thresholds.end(), iou_pose_threshold) ==
-          iou_thresholds.end()) {
-    throw std::invalid_argument("MapOptions.iou_pose_threshold " +
-                                std::to_string(iou_pose_threshold) +
+      std::find(iou_thresholds.begin(), iou_thresholds.end(), iou_pose_threshold) == iou_thresholds.end()) {
+    throw std::invalid_argument("MapOptions.iou_pose_threshold " + std::to_string(iou_pose_threshold) +
                                 " must be one of iou_thresholds");
   }
 }

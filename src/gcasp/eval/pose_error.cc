@@ -10,8 +10,7 @@ namespace {
 constexpr double kCentimetresPerMetre = 100.0;
 }  // namespace
 
-PoseError ComputePoseError(const Eigen::Matrix4d& camera_from_object_1,
-                           const Eigen::Matrix4d& camera_from_object_2,
+PoseError ComputePoseError(const Eigen::Matrix4d& camera_from_object_1, const Eigen::Matrix4d& camera_from_object_2,
                            Category category, bool handle_visible) {
   const Eigen::Matrix3d sr_1 = camera_from_object_1.topLeftCorner<3, 3>();
   const Eigen::Matrix3d sr_2 = camera_from_object_2.topLeftCorner<3, 3>();
@@ -28,9 +27,9 @@ PoseError ComputePoseError(const Eigen::Matrix4d& camera_from_object_1,
   PoseError error;
   // Evaluated as the reference does, (acos * 180) / pi, for bit-equal results.
   error.rotation_deg = std::acos(std::clamp(cos_theta, -1.0, 1.0)) * 180.0 / M_PI;
-  error.translation_cm = (camera_from_object_1.topRightCorner<3, 1>() -
-                          camera_from_object_2.topRightCorner<3, 1>()).norm() *
-                         kCentimetresPerMetre;
+  error.translation_cm =
+      (camera_from_object_1.topRightCorner<3, 1>() - camera_from_object_2.topRightCorner<3, 1>()).norm() *
+      kCentimetresPerMetre;
   return error;
 }
 

@@ -19,8 +19,7 @@ struct PoseError {
 // about y (bottle, bowl, can; mug with its handle invisible) the angle
 // between the two y axes, else the angle of R_1 R_2^T; arccos arguments
 // clipped to [-1, 1].
-PoseError ComputePoseError(const Eigen::Matrix4d& camera_from_object_1,
-                           const Eigen::Matrix4d& camera_from_object_2,
+PoseError ComputePoseError(const Eigen::Matrix4d& camera_from_object_1, const Eigen::Matrix4d& camera_from_object_2,
                            Category category, bool handle_visible);
 
 }  // namespace gcasp

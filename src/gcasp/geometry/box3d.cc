@@ -88,9 +88,7 @@ OrientedBox OrientedBox::FromPose(const Sim3d& world_from_object, const Eigen::V
   return box;
 }
 
-Eigen::Matrix<double, 3, 8> OrientedBox::Corners() const {
-  return (rotation * BoxCorners(extents)).colwise() + center;
-}
+Eigen::Matrix<double, 3, 8> OrientedBox::Corners() const { return (rotation * BoxCorners(extents)).colwise() + center; }
 
 double IntersectionVolume(const OrientedBox& a, const OrientedBox& b) {
   if (a.Volume() <= 0.0 || b.Volume() <= 0.0) return 0.0;

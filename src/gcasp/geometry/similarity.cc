@@ -29,13 +29,11 @@ struct Score {
   int num_inliers = 0;
   double sum_squared = std::numeric_limits<double>::infinity();
   bool BetterThan(const Score& other) const {
-    return num_inliers > other.num_inliers ||
-           (num_inliers == other.num_inliers && sum_squared < other.sum_squared);
+    return num_inliers > other.num_inliers || (num_inliers == other.num_inliers && sum_squared < other.sum_squared);
   }
 };
 
-Score Evaluate(const Sim3d& model, const Eigen::Matrix3Xd& source,
-               const Eigen::Matrix3Xd& target, double threshold,
+Score Evaluate(const Sim3d& model, const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target, double threshold,
                std::vector<char>* mask) {
   const Eigen::Matrix3Xd predicted = model * source;
   const Eigen::VectorXd squared = (predicted - target).colwise().squaredNorm();
@@ -64,8 +62,7 @@ Eigen::Matrix3Xd SelectColumns(const Eigen::Matrix3Xd& points, const std::vector
 
 }  // namespace
 
-std::optional<Sim3d> EstimateSim3(const Eigen::Matrix3Xd& source,
-                                  const Eigen::Matrix3Xd& target, bool with_scale) {
+std::optional<Sim3d> EstimateSim3(const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target, bool with_scale) {
   CHECK_EQ(source.cols(), target.cols()) << "EstimateSim3 needs paired points";
   if (source.cols() < 3 || !source.allFinite() || !target.allFinite()) return std::nullopt;
   if (IsDegenerate(source) || IsDegenerate(target)) return std::nullopt;
@@ -92,8 +89,7 @@ void RansacSim3Options::Check() const {
   }
 }
 
-std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& source,
-                                                   const Eigen::Matrix3Xd& target,
+std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target,
                                                    const RansacSim3Options& options) {
   options.Check();
   CHECK_EQ(source.cols(), target.cols()) << "EstimateSim3Ransac needs paired points";
@@ -108,8 +104,10 @@ std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& sourc
   const auto fit_sample = [&]() {
     int idx[3];
     idx[0] = pick(rng);
-    do idx[1] = pick(rng); while (idx[1] == idx[0]);
-    do idx[2] = pick(rng); while (idx[2] == idx[0] || idx[2] == idx[1]);
+    do idx[1] = pick(rng);
+    while (idx[1] == idx[0]);
+    do idx[2] = pick(rng);
+    while (idx[2] == idx[0] || idx[2] == idx[1]);
     for (int k = 0; k < 3; ++k) {
       sample_source.col(k) = source.col(idx[k]);
       sample_target.col(k) = target.col(idx[k]);
@@ -119,10 +117,8 @@ std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& sourc
   const auto score = [&](const Sim3d& model) {
     return Evaluate(model, source, target, options.inlier_threshold, nullptr);
   };
-  const RansacLoopOptions loop = {.max_iterations = options.max_iterations,
-                                  .confidence = options.confidence,
-                                  .sample_size = 3,
-                                  .num_data = n};
+  const RansacLoopOptions loop = {
+      .max_iterations = options.max_iterations, .confidence = options.confidence, .sample_size = 3, .num_data = n};
   const RansacLoopResult<Sim3d, Score> found = RunRansacLoop<Sim3d, Score>(loop, fit_sample, score);
   RansacSim3Result result;
   result.num_iterations = found.iterations;
@@ -143,8 +139,7 @@ std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& sourc
         EstimateSim3(SelectColumns(source, mask), SelectColumns(target, mask), options.with_scale);
     if (!refined) break;
     std::vector<char> refined_mask;
-    const Score refined_score =
-        Evaluate(*refined, source, target, options.inlier_threshold, &refined_mask);
+    const Score refined_score = Evaluate(*refined, source, target, options.inlier_threshold, &refined_mask);
     if (refined_score.num_inliers < options.min_num_inliers) break;
     const bool changed = refined_mask != mask;
     model = *refined;

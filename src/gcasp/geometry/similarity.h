@@ -17,8 +17,8 @@ namespace gcasp {
 // target ≈ s R source + t (Umeyama 1991; s = 1 without `with_scale`: a
 // rigid motion). Needs >= 3 non-collinear pairs; returns nothing for
 // degenerate input (too few, collinear, non-finite).
-std::optional<Sim3d> EstimateSim3(const Eigen::Matrix3Xd& source,
-                                  const Eigen::Matrix3Xd& target, bool with_scale = true);
+std::optional<Sim3d> EstimateSim3(const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target,
+                                  bool with_scale = true);
 
 struct RansacSim3Options {
   // A pair is an inlier when |target - T * source| < inlier_threshold
@@ -51,15 +51,13 @@ struct RansacSim3Result {
   double inlier_rmse = 0.0;
   // Summary of the run.
   int num_iterations = 0;
-  enum class Termination { kConverged, kMaxIterations } termination =
-      Termination::kMaxIterations;
+  enum class Termination { kConverged, kMaxIterations } termination = Termination::kMaxIterations;
 };
 
 // RANSAC over minimal samples of 3 pairs, scored by inlier count (ties by
 // residual), followed by a refit on the inliers. Returns nothing when no
 // model reaches options.min_num_inliers (the reason is logged at VLOG(1)).
-std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& source,
-                                                   const Eigen::Matrix3Xd& target,
+std::optional<RansacSim3Result> EstimateSim3Ransac(const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target,
                                                    const RansacSim3Options& options);
 
 }  // namespace gcasp

@@ -32,8 +32,8 @@ std::string FormatNumber(double v) {
 void CheckIntrinsicsFitImage(const Intrinsics& k, const std::string& where);
 
 const std::vector<std::string> kTopKeys = {"intrinsics", "depth_scale_m", "mask_background", "frames"};
-const std::vector<std::string> kFrameKeys = {"name", "color", "depth", "mask", "instances", "intrinsics",
-                                             "world_from_camera"};
+const std::vector<std::string> kFrameKeys = {
+    "name", "color", "depth", "mask", "instances", "intrinsics", "world_from_camera"};
 const std::vector<std::string> kInstanceKeys = {"id", "category"};
 const std::vector<std::string> kIntrinsicsKeys = {"width", "height", "fx", "fy", "cx", "cy"};
 
@@ -45,7 +45,8 @@ Sim3d ParseRigidPose(const json& j, const std::string& where) {
   for (int r = 0; r < 4; ++r) {
     if (!j[r].is_array() || j[r].size() != 4) throw std::runtime_error(where + " is not 4 rows of 4 numbers");
     for (int c = 0; c < 4; ++c) {
-      if (!j[r][c].is_number()) throw std::runtime_error(where + "[" + std::to_string(r) + "][" + std::to_string(c) + "] is not a number");
+      if (!j[r][c].is_number())
+        throw std::runtime_error(where + "[" + std::to_string(r) + "][" + std::to_string(c) + "] is not a number");
       m(r, c) = j[r][c].get<double>();
     }
   }
@@ -297,21 +298,21 @@ FrameData CaptureDataset::ReadFrame(size_t index) const {
     listed.insert(id);
     const auto category = CategoryFromName(category_name);
     if (!category) {
-      data.problems.push_back(index_path.string() + ": frame '" + entry.name + "' instance " +
-                              std::to_string(id) + ": unknown category '" + category_name + "'");
+      data.problems.push_back(index_path.string() + ": frame '" + entry.name + "' instance " + std::to_string(id) +
+                              ": unknown category '" + category_name + "'");
       continue;
     }
     if (!ids_in_mask.count(id)) {
-      data.problems.push_back(index_path.string() + ": frame '" + entry.name + "' instance " +
-                              std::to_string(id) + " does not occur in " + entry.mask.string());
+      data.problems.push_back(index_path.string() + ": frame '" + entry.name + "' instance " + std::to_string(id) +
+                              " does not occur in " + entry.mask.string());
       continue;
     }
     frame.instances.push_back({id, *category, ""});
   }
   for (int id : ids_in_mask) {
     if (!listed.count(id)) {
-      data.problems.push_back(entry.mask.string() + ": mask id " + std::to_string(id) +
-                              " has no instance entry in " + index_path.string());
+      data.problems.push_back(entry.mask.string() + ": mask id " + std::to_string(id) + " has no instance entry in " +
+                              index_path.string());
     }
   }
   std::sort(frame.instances.begin(), frame.instances.end(),

@@ -35,8 +35,7 @@ std::unique_ptr<Dataset> OpenDataset(const std::filesystem::path& root, const No
   if (std::filesystem::is_directory(root / "CAMERA") || std::filesystem::is_directory(root / "Real")) {
     return std::make_unique<NocsDataset>(root, nocs);
   }
-  throw std::runtime_error(root.string() + ": neither a capture folder (no " +
-                           CaptureDataset::kIndexFile +
+  throw std::runtime_error(root.string() + ": neither a capture folder (no " + CaptureDataset::kIndexFile +
                            ") nor a NOCS-layout root (no CAMERA/ or Real/)");
 }
 

@@ -34,8 +34,7 @@ FrameNameParts SplitFrameName(const std::string& name) {
   std::vector<std::string> parts;
   for (const auto& component : p) parts.push_back(component.string());
   if (parts.size() != 4) {
-    throw std::runtime_error("NOCS frame name '" + name +
-                             "' is not <CAMERA|Real>/<split>/<scene>/<frame>");
+    throw std::runtime_error("NOCS frame name '" + name + "' is not <CAMERA|Real>/<split>/<scene>/<frame>");
   }
   return {parts[0], parts[1], parts[2], parts[3]};
 }
@@ -48,8 +47,7 @@ cv::Mat ToMetres(const cv::Mat& millimetres_u16) {
 
 // Assigns each ground-truth entry of `gt` the instance id it describes.
 std::vector<int> GroundTruthInstanceIds(const nlohmann::json& gt, size_t num_entries,
-                                        const std::vector<NocsMetaEntry>& meta,
-                                        const std::set<int>& ids_in_mask,
+                                        const std::vector<NocsMetaEntry>& meta, const std::set<int>& ids_in_mask,
                                         const fs::path& gt_path) {
   std::vector<int> ids(num_entries, kNoInstance);
   if (gt.contains("instance_ids")) {
@@ -98,15 +96,14 @@ std::vector<NocsMetaEntry> ReadNocsMeta(const fs::path& path, std::vector<std::s
     NocsMetaEntry entry;
     std::string first, second;
     if (!(fields >> entry.instance_id >> entry.class_id >> first)) {
-      problems->push_back(path.string() + ":" + std::to_string(line_number) +
-                          ": cannot parse meta line '" + line + "'");
+      problems->push_back(path.string() + ":" + std::to_string(line_number) + ": cannot parse meta line '" + line +
+                          "'");
       continue;
     }
     entry.model = (fields >> second) ? first + "/" + second : first;
     if (entry.class_id < 0 || entry.class_id > kNumCategories) {
-      problems->push_back(path.string() + ":" + std::to_string(line_number) +
-                          ": unknown class id " + std::to_string(entry.class_id) +
-                          " for instance " + std::to_string(entry.instance_id));
+      problems->push_back(path.string() + ":" + std::to_string(line_number) + ": unknown class id " +
+                          std::to_string(entry.class_id) + " for instance " + std::to_string(entry.instance_id));
       continue;
     }
     entries.push_back(entry);
@@ -205,8 +202,8 @@ std::vector<ObjectPose> ReadNocsGroundTruth(const fs::path& gt_path, const std::
         problems->push_back(where + ": gt_RTs: " + e.what());
         continue;
       }
-      pose.nocs_size = Eigen::Vector3d(scales[k].at(0).get<double>(), scales[k].at(1).get<double>(),
-                                       scales[k].at(2).get<double>());
+      pose.nocs_size =
+          Eigen::Vector3d(scales[k].at(0).get<double>(), scales[k].at(1).get<double>(), scales[k].at(2).get<double>());
       if (handles != nullptr) pose.handle_visible = (*handles)[k].get<double>() != 0.0;
       if (const InstanceAnnotation* instance = frame.FindInstance(ids[k])) pose.model = instance->model;
       ground_truth.push_back(pose);
@@ -234,8 +231,7 @@ std::optional<Sim3d> ReadNocsWorldFromCamera(const fs::path& gt_path) {
   }
 }
 
-NocsDataset::NocsDataset(fs::path root, NocsReadOptions options)
-    : root_(std::move(root)), options_(options) {
+NocsDataset::NocsDataset(fs::path root, NocsReadOptions options) : root_(std::move(root)), options_(options) {
   bool any_part = false;
   for (const char* part : {"CAMERA", "Real"}) {
     const fs::path dir = root_ / part;
@@ -249,8 +245,8 @@ NocsDataset::NocsDataset(fs::path root, NocsReadOptions options)
         continue;
       }
       const fs::path relative = fs::relative(entry.path(), root_);
-      const std::string name = (relative.parent_path() /
-                                filename.substr(0, filename.size() - suffix.size())).generic_string();
+      const std::string name =
+          (relative.parent_path() / filename.substr(0, filename.size() - suffix.size())).generic_string();
       frames_.push_back(name);
     }
   }
@@ -306,9 +302,9 @@ cv::Mat EncodeNocsCoord(const cv::Mat& nocs_coord) {
       const cv::Vec3f c = nocs_coord.at<cv::Vec3f>(v, u);
       if (c == cv::Vec3f(0, 0, 0)) continue;
       // BGR on disk: B = (1 - z), G = y, R = x, each * 255.
-      coord.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uint8_t>((1.0f - c[2]) * 255.0f + 0.5f),
-                                            cv::saturate_cast<uint8_t>(c[1] * 255.0f + 0.5f),
-                                            cv::saturate_cast<uint8_t>(c[0] * 255.0f + 0.5f));
+      coord.at<cv::Vec3b>(v, u) =
+          cv::Vec3b(cv::saturate_cast<uint8_t>((1.0f - c[2]) * 255.0f + 0.5f),
+                    cv::saturate_cast<uint8_t>(c[1] * 255.0f + 0.5f), cv::saturate_cast<uint8_t>(c[0] * 255.0f + 0.5f));
     }
   }
   return coord;
@@ -343,10 +339,9 @@ FrameData NocsDataset::ReadFrame(const std::string& name) const {
   const int w = frame.intrinsics.width, h = frame.intrinsics.height;
 
   frame.color = ReadColorRgb(file("_color.png"), cv::Size(w, h));
-  const fs::path depth_path =
-      options_.use_composed_depth
-          ? root_ / "camera_full_depths" / parts.split / parts.scene / (parts.frame + "_composed.png")
-          : file("_depth.png");
+  const fs::path depth_path = options_.use_composed_depth ? root_ / "camera_full_depths" / parts.split / parts.scene /
+                                                                (parts.frame + "_composed.png")
+                                                          : file("_depth.png");
   frame.depth_m = ReadNocsDepth(depth_path, w, h);
   frame.instance_ids = ReadNocsMask(file("_mask.png"), w, h);
   if (options_.read_imperfect_mask && fs::exists(file("_mask_imperfect.png"))) {
@@ -368,11 +363,10 @@ FrameData NocsDataset::ReadFrame(const std::string& name) const {
     }
   }
   for (int id : ids_in_mask) {
-    const auto it = std::find_if(meta.begin(), meta.end(),
-                                 [&](const NocsMetaEntry& e) { return e.instance_id == id; });
+    const auto it = std::find_if(meta.begin(), meta.end(), [&](const NocsMetaEntry& e) { return e.instance_id == id; });
     if (it == meta.end()) {
-      data.problems.push_back(file("_mask.png").string() + ": mask id " + std::to_string(id) +
-                              " has no line in " + meta_path.filename().string());
+      data.problems.push_back(file("_mask.png").string() + ": mask id " + std::to_string(id) + " has no line in " +
+                              meta_path.filename().string());
       continue;
     }
     if (it->class_id == 0) continue;  // distractor

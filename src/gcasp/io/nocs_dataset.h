@@ -32,8 +32,7 @@ struct NocsMetaEntry {
 // Reads a meta file. Lines that cannot be parsed, and lines with a class id
 // outside 0..6, are skipped with a message in `problems` naming the file and
 // line. Throws std::runtime_error when the file cannot be read.
-std::vector<NocsMetaEntry> ReadNocsMeta(const std::filesystem::path& path,
-                                        std::vector<std::string>* problems);
+std::vector<NocsMetaEntry> ReadNocsMeta(const std::filesystem::path& path, std::vector<std::string>* problems);
 
 // Depth in metres (CV_32FC1, 0 = invalid) from either encoding: 16-bit
 // single channel millimetres (REAL, composed CAMERA depth), or CAMERA's

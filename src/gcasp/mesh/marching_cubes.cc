@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include <vtkCellArray.h>
-#include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
+#include <vtkFlyingEdges3D.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -20,8 +20,7 @@
 namespace gcasp {
 
 ScalarGrid::ScalarGrid(const Eigen::Vector3i& size, const Eigen::Vector3d& origin, double spacing, float fill)
-    : size(size), origin(origin), spacing(spacing),
-      values(static_cast<size_t>(size.x()) * size.y() * size.z(), fill) {}
+    : size(size), origin(origin), spacing(spacing), values(static_cast<size_t>(size.x()) * size.y() * size.z(), fill) {}
 
 namespace {
 

@@ -198,8 +198,9 @@ void RefineLevelPointwise(const BatchSdf& sdf, const SdfGridOptions& options, in
     signed char& answer = guard[ci + cells.x() * (cj + cells.y() * static_cast<size_t>(ck))];
     if (answer < 0) {
       const Eigen::Vector3d grow = Eigen::Vector3d::Constant(last ? grid.spacing : 0.0);
-      answer = options.must_refine(Eigen::AlignedBox3d(grid.Point(ci * cell, cj * cell, ck * cell) - grow,
-                                                       grid.Point((ci + 1) * cell, (cj + 1) * cell, (ck + 1) * cell) + grow));
+      answer = options.must_refine(
+          Eigen::AlignedBox3d(grid.Point(ci * cell, cj * cell, ck * cell) - grow,
+                              grid.Point((ci + 1) * cell, (cj + 1) * cell, (ck + 1) * cell) + grow));
     }
     return answer != 0;
   };
@@ -308,7 +309,8 @@ void RefineHierarchically(const BatchSdf& sdf, const SdfGridOptions& options, Sd
         for (int i = 0; i + cell < size.x(); i += cell) {
           bool positive = false, negative = false;
           for (int corner = 0; corner < 8; ++corner) {
-            const float v = grid.at(i + cell * (corner & 1), j + cell * ((corner >> 1) & 1), k + cell * ((corner >> 2) & 1));
+            const float v =
+                grid.at(i + cell * (corner & 1), j + cell * ((corner >> 1) & 1), k + cell * ((corner >> 2) & 1));
             positive |= v > 0;
             negative |= v <= 0;
           }
@@ -352,8 +354,7 @@ double SdfGridSpacing(const Eigen::AlignedBox3d& bounds, const SdfGridOptions& o
   return bounds.sizes().maxCoeff() / (options.resolution - 1);
 }
 
-SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds,
-                            const SdfGridOptions& options) {
+SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds, const SdfGridOptions& options) {
   options.Check();
   if (bounds.isEmpty()) throw std::invalid_argument("SampleSdfGrid: empty bounds");
   const int c = options.coarse_factor;
@@ -397,9 +398,10 @@ SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& boun
   for (int k = 0; k < size.z(); ++k)
     for (int j = 0; j < size.y(); ++j)
       for (int i = 0; i < size.x(); ++i) {
-        grid.at(i, j, k) = static_cast<float>(coarse((i + c / 2) / c < coarse_size.x() ? (i + c / 2) / c : coarse_size.x() - 1,
-                                                     (j + c / 2) / c < coarse_size.y() ? (j + c / 2) / c : coarse_size.y() - 1,
-                                                     (k + c / 2) / c < coarse_size.z() ? (k + c / 2) / c : coarse_size.z() - 1));
+        grid.at(i, j, k) =
+            static_cast<float>(coarse((i + c / 2) / c < coarse_size.x() ? (i + c / 2) / c : coarse_size.x() - 1,
+                                      (j + c / 2) / c < coarse_size.y() ? (j + c / 2) / c : coarse_size.y() - 1,
+                                      (k + c / 2) / c < coarse_size.z() ? (k + c / 2) / c : coarse_size.z() - 1));
       }
   if (c == 1) return result;
 

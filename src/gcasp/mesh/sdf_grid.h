@@ -90,7 +90,6 @@ double SdfGridSpacing(const Eigen::AlignedBox3d& bounds, const SdfGridOptions& o
 
 // Samples `sdf` over `bounds` (grown by the margin). Points not evaluated
 // finely hold a value with the coarse sign and magnitude >= the band.
-SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds,
-                            const SdfGridOptions& options = {});
+SdfGridResult SampleSdfGrid(const BatchSdf& sdf, const Eigen::AlignedBox3d& bounds, const SdfGridOptions& options = {});
 
 }  // namespace gcasp

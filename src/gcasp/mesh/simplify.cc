@@ -24,7 +24,8 @@ TriangleMesh SimplifyMesh(const TriangleMesh& mesh, int target_faces) {
   if (mesh.NumFaces() <= target_faces) return mesh;
   std::vector<Kernel::Point_3> points;
   points.reserve(mesh.NumVertices());
-  for (int v = 0; v < mesh.NumVertices(); ++v) points.emplace_back(mesh.vertices(0, v), mesh.vertices(1, v), mesh.vertices(2, v));
+  for (int v = 0; v < mesh.NumVertices(); ++v)
+    points.emplace_back(mesh.vertices(0, v), mesh.vertices(1, v), mesh.vertices(2, v));
   std::vector<std::array<std::size_t, 3>> polygons;
   polygons.reserve(mesh.NumFaces());
   for (int f = 0; f < mesh.NumFaces(); ++f) {

@@ -10,8 +10,7 @@ namespace gcasp {
 void TriangleMesh::Check() const {
   if (!vertices.allFinite()) throw std::invalid_argument("TriangleMesh.vertices are not all finite");
   if (faces.size() > 0 && (faces.minCoeff() < 0 || faces.maxCoeff() >= vertices.cols())) {
-    throw std::invalid_argument("TriangleMesh.faces index outside 0.." +
-                                std::to_string(vertices.cols() - 1));
+    throw std::invalid_argument("TriangleMesh.faces index outside 0.." + std::to_string(vertices.cols() - 1));
   }
   if (vertex_colors.cols() != 0 && vertex_colors.cols() != vertices.cols()) {
     throw std::invalid_argument("TriangleMesh.vertex_colors has " + std::to_string(vertex_colors.cols()) +
@@ -28,8 +27,7 @@ Eigen::AlignedBox3d TriangleMesh::Bounds() const {
 double TriangleMesh::SignedVolume() const {
   double volume = 0.0;
   for (Eigen::Index f = 0; f < faces.cols(); ++f) {
-    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
-                          c = vertices.col(faces(2, f));
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)), c = vertices.col(faces(2, f));
     volume += a.dot(b.cross(c));
   }
   return volume / 6.0;
@@ -38,8 +36,7 @@ double TriangleMesh::SignedVolume() const {
 double TriangleMesh::SurfaceArea() const {
   double area = 0.0;
   for (Eigen::Index f = 0; f < faces.cols(); ++f) {
-    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
-                          c = vertices.col(faces(2, f));
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)), c = vertices.col(faces(2, f));
     area += 0.5 * (b - a).cross(c - a).norm();
   }
   return area;
@@ -48,8 +45,7 @@ double TriangleMesh::SurfaceArea() const {
 Eigen::Matrix3Xd TriangleMesh::FaceNormals() const {
   Eigen::Matrix3Xd normals(3, faces.cols());
   for (Eigen::Index f = 0; f < faces.cols(); ++f) {
-    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
-                          c = vertices.col(faces(2, f));
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)), c = vertices.col(faces(2, f));
     const Eigen::Vector3d n = (b - a).cross(c - a);
     const double length = n.norm();
     normals.col(f) = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
@@ -86,8 +82,7 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng, std::v
   std::vector<double> cumulative(faces.cols());
   double total = 0.0;
   for (Eigen::Index f = 0; f < faces.cols(); ++f) {
-    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
-                          c = vertices.col(faces(2, f));
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)), c = vertices.col(faces(2, f));
     total += 0.5 * (b - a).cross(c - a).norm();
     cumulative[f] = total;
   }
@@ -106,7 +101,9 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng, std::v
   // entries of lower buckets are below the draw and of higher ones above).
   const Eigen::Index num_faces = faces.cols();
   const double scale = static_cast<double>(num_faces) / total;
-  auto bucket = [&](double value) { return std::min<Eigen::Index>(static_cast<Eigen::Index>(value * scale), num_faces); };
+  auto bucket = [&](double value) {
+    return std::min<Eigen::Index>(static_cast<Eigen::Index>(value * scale), num_faces);
+  };
   std::vector<Eigen::Index> bucket_start(static_cast<size_t>(num_faces) + 2, num_faces);
   for (Eigen::Index f = num_faces - 1; f >= 0; --f) bucket_start[bucket(cumulative[f])] = f;
   for (Eigen::Index k = num_faces; k >= 0; --k) bucket_start[k] = std::min(bucket_start[k], bucket_start[k + 1]);
@@ -117,11 +114,11 @@ Eigen::Matrix3Xd TriangleMesh::SampleSurface(int n, std::mt19937_64& rng, std::v
     const Eigen::Index k = bucket(draws(0, i));
     const auto first = cumulative.begin() + bucket_start[k];
     const auto last = cumulative.begin() + std::min(bucket_start[k + 1] + 1, num_faces);
-    const Eigen::Index f = std::min<Eigen::Index>(std::lower_bound(first, last, draws(0, i)) - cumulative.begin(), num_faces - 1);
+    const Eigen::Index f =
+        std::min<Eigen::Index>(std::lower_bound(first, last, draws(0, i)) - cumulative.begin(), num_faces - 1);
     double u = draws(1, i), v = draws(2, i);
     if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
-    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)),
-                          c = vertices.col(faces(2, f));
+    const Eigen::Vector3d a = vertices.col(faces(0, f)), b = vertices.col(faces(1, f)), c = vertices.col(faces(2, f));
     points.col(i) = a + u * (b - a) + v * (c - a);
     if (face_of_point) (*face_of_point)[static_cast<size_t>(i)] = static_cast<int>(f);
   }

@@ -33,7 +33,8 @@ void CameraMotionOptions::Check() const {
   require(icp_stride_px >= 1, "icp_stride_px must be >= 1");
   require(icp_end_distance_m > 0 && icp_start_distance_m >= icp_end_distance_m,
           "icp_start_distance_m and icp_end_distance_m must satisfy start >= end > 0");
-  require(icp_max_normal_angle_deg > 0 && icp_max_normal_angle_deg <= 90, "icp_max_normal_angle_deg must be in (0, 90]");
+  require(icp_max_normal_angle_deg > 0 && icp_max_normal_angle_deg <= 90,
+          "icp_max_normal_angle_deg must be in (0, 90]");
   require(min_matched_share > 0 && min_matched_share <= 1, "min_matched_share must be in (0, 1]");
   require(max_step_translation_m > 0, "max_step_translation_m must be > 0");
   require(max_step_rotation_deg > 0, "max_step_rotation_deg must be > 0");
@@ -192,8 +193,8 @@ std::optional<Start> MatchedStart(const Cloud& a, const Cloud& b, const CameraMo
 // points moved by `b_from_a`, matched to b's point and normal at the pixel
 // they project to within `distance`; the step left-multiplies b_from_a.
 // Returns the number of matches.
-int IcpStep(const Cloud& a, const Cloud& b, const Intrinsics& k, const CameraMotionOptions& options,
-            double distance, Sim3d& b_from_a) {
+int IcpStep(const Cloud& a, const Cloud& b, const Intrinsics& k, const CameraMotionOptions& options, double distance,
+            Sim3d& b_from_a) {
   const Eigen::Matrix3f rotation = b_from_a.RotationMatrix().cast<float>();
   const Eigen::Vector3f translation = b_from_a.translation.cast<float>();
   const float max_cos = static_cast<float>(std::cos(options.icp_max_normal_angle_deg * std::numbers::pi / 180.0));
@@ -224,8 +225,9 @@ int IcpStep(const Cloud& a, const Cloud& b, const Intrinsics& k, const CameraMot
   if (matches < 6) return matches;
   const Eigen::Matrix<double, 6, 1> step = -h.ldlt().solve(g);
   const Eigen::Vector3d omega = step.head<3>();
-  const Eigen::Quaterniond turn = omega.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm(), omega.normalized()))
-                                                    : Eigen::Quaterniond::Identity();
+  const Eigen::Quaterniond turn = omega.norm() > 0
+                                      ? Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm(), omega.normalized()))
+                                      : Eigen::Quaterniond::Identity();
   b_from_a = Sim3d(1.0, turn, step.tail<3>()) * b_from_a;
   return matches;
 }
@@ -239,7 +241,8 @@ Sim3d Icp(const Cloud& a, const Cloud& b, const Intrinsics& k, const CameraMotio
   for (int i = 0; i < n; ++i) {
     // The distance shrinks over the first half of the steps, then stays.
     const double t = n > 1 ? std::min(1.0, 2.0 * i / (n - 1)) : 1.0;
-    IcpStep(a, b, k, options, options.icp_start_distance_m * std::pow(options.icp_end_distance_m / options.icp_start_distance_m, t),
+    IcpStep(a, b, k, options,
+            options.icp_start_distance_m * std::pow(options.icp_end_distance_m / options.icp_start_distance_m, t),
             b_from_a);
   }
   int sampled = 0;
@@ -264,8 +267,9 @@ void CheckPair(const RgbdFrame& from, const RgbdFrame& to) {
 }
 
 // EstimateCameraStep on the two frames' clouds (a path makes each once).
-std::optional<Sim3d> StepBetween(const Cloud& a, const Cloud& b, const Intrinsics& k, const CameraMotionOptions& options,
-                                 const std::optional<Sim3d>& fallback, std::string* reason) {
+std::optional<Sim3d> StepBetween(const Cloud& a, const Cloud& b, const Intrinsics& k,
+                                 const CameraMotionOptions& options, const std::optional<Sim3d>& fallback,
+                                 std::string* reason) {
   // The start with more inliers of the two; without one, the fallback.
   std::string tracking, matching;
   const std::optional<Start> tracked = TrackedStart(a, b, options, &tracking);

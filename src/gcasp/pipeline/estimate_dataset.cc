@@ -39,7 +39,8 @@ void DatasetEstimateOptions::Check() const {
   shape_refine.Check();
   support_plane.Check();
   if (min_points < 1) throw std::invalid_argument("DatasetEstimateOptions.min_points must be >= 1");
-  if (oracle_surface_points < 100) throw std::invalid_argument("DatasetEstimateOptions.oracle_surface_points must be >= 100");
+  if (oracle_surface_points < 100)
+    throw std::invalid_argument("DatasetEstimateOptions.oracle_surface_points must be >= 100");
   if (max_frames < 0) throw std::invalid_argument("DatasetEstimateOptions.max_frames must be >= 0");
   if (chamfer_points < 100) throw std::invalid_argument("DatasetEstimateOptions.chamfer_points must be >= 100");
   find.Check();
@@ -376,8 +377,8 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       std::make_shared<PipelineModels>(options.models_root, options.segmentation_model, options.classifier_model);
   OracleShapes oracle(options, *out.models);
 
-  const size_t n_frames = options.max_frames > 0 ? std::min<size_t>(options.max_frames, dataset.NumFrames())
-                                                 : dataset.NumFrames();
+  const size_t n_frames =
+      options.max_frames > 0 ? std::min<size_t>(options.max_frames, dataset.NumFrames()) : dataset.NumFrames();
   Progress progress("frames", n_frames);
   for (size_t f = 0; f < n_frames; ++f) {
     const std::string& name = dataset.FrameName(f);
@@ -449,8 +450,8 @@ DatasetEstimateResult EstimateObservations(const DatasetObservations& observatio
                                            const DatasetEstimateOptions& options, int max_frames) {
   options.Check();
   if (max_frames < 0) throw std::invalid_argument("EstimateObservations: max_frames must be >= 0");
-  const size_t n_frames = max_frames > 0 ? std::min<size_t>(max_frames, observations.frames.size())
-                                         : observations.frames.size();
+  const size_t n_frames =
+      max_frames > 0 ? std::min<size_t>(max_frames, observations.frames.size()) : observations.frames.size();
   DatasetEstimateResult result;
   result.frames.assign(observations.frames.begin(), observations.frames.begin() + static_cast<long>(n_frames));
   result.frame_names.assign(observations.frame_names.begin(),
@@ -573,16 +574,12 @@ std::string ObjectRecordsJson(const DatasetEstimateResult& result) {
       j["no_answer"] = r.reason;
     } else {
       j["score"] = r.score;
-      j["summary"] = {{"shape_iterations", r.summary.shape.iterations},
-                      {"shape_initial_loss", r.summary.shape.initial_loss},
-                      {"shape_final_loss", r.summary.shape.final_loss},
-                      {"shape_stop_reason", r.summary.shape.stop_reason},
-                      {"ransac_iterations", r.summary.ransac_iterations},
-                      {"inliers", r.summary.num_inliers},
-                      {"inlier_rmse_m", r.summary.inlier_rmse_m},
-                      {"shape_seconds", r.summary.shape_seconds},
-                      {"pose_seconds", r.summary.pose_seconds},
-                      {"mesh_seconds", r.summary.mesh_seconds}};
+      j["summary"] = {
+          {"shape_iterations", r.summary.shape.iterations},   {"shape_initial_loss", r.summary.shape.initial_loss},
+          {"shape_final_loss", r.summary.shape.final_loss},   {"shape_stop_reason", r.summary.shape.stop_reason},
+          {"ransac_iterations", r.summary.ransac_iterations}, {"inliers", r.summary.num_inliers},
+          {"inlier_rmse_m", r.summary.inlier_rmse_m},         {"shape_seconds", r.summary.shape_seconds},
+          {"pose_seconds", r.summary.pose_seconds},           {"mesh_seconds", r.summary.mesh_seconds}};
       if (r.refine) j["refine"] = RefineSummaryJson(*r.refine);
       AddSupportPlaneJson(r.support_plane, r.support_plane_reason, j);
     }

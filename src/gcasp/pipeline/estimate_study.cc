@@ -22,7 +22,8 @@ namespace {
 constexpr int kRansacHypotheses = 8;
 
 // A variant with the rest of its fields at their defaults.
-EstimateVariant Variant(std::string name, std::string group, LabelSource labels, const ObjectEstimateOptions& estimate) {
+EstimateVariant Variant(std::string name, std::string group, LabelSource labels,
+                        const ObjectEstimateOptions& estimate) {
   EstimateVariant v;
   v.name = std::move(name);
   v.group = std::move(group);
@@ -247,7 +248,7 @@ std::array<double, kNumCategories + 1> MeanChamferX1e3(const std::vector<std::pa
 }
 
 nlohmann::json MetricsJson(const StandardMetrics& m) {
-  return {{"iou25", m.iou25},       {"iou50", m.iou50},         {"iou75", m.iou75},         {"5deg2cm", m.deg5_cm2},
+  return {{"iou25", m.iou25},      {"iou50", m.iou50},        {"iou75", m.iou75},       {"5deg2cm", m.deg5_cm2},
           {"5deg5cm", m.deg5_cm5}, {"10deg2cm", m.deg10_cm2}, {"10deg5cm", m.deg10_cm5}};
 }
 
@@ -334,10 +335,9 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
     WriteTextAtomically(options.output_dir / (variant.name + ".objects.json"), ObjectRecordsJson(r));
 
     VariantOutcome out = Outcome(variant, r);
-    LOG(INFO) << "variant " << out.name << ": " << out.num_estimated << "/" << out.num_objects
-              << " objects, IoU75 " << out.legacy[kNumCategories].iou75 * 100 << ", 5deg2cm "
-              << out.legacy[kNumCategories].deg5_cm2 * 100 << ", CD " << out.chamfer_x1e3[kNumCategories]
-              << "e-3, " << out.median_ms << " ms";
+    LOG(INFO) << "variant " << out.name << ": " << out.num_estimated << "/" << out.num_objects << " objects, IoU75 "
+              << out.legacy[kNumCategories].iou75 * 100 << ", 5deg2cm " << out.legacy[kNumCategories].deg5_cm2 * 100
+              << ", CD " << out.chamfer_x1e3[kNumCategories] << "e-3, " << out.median_ms << " ms";
     nlohmann::json j = OutcomeJson(out);
     j["predictions"] = variant.name + ".json";
     variants_json.push_back(j);
@@ -347,7 +347,8 @@ EstimateStudyResult RunEstimateStudy(const EstimateStudyOptions& options) {
                           {"objects", study.num_objects},
                           {"variants", variants_json},
                           {"problems", study.problems}};
-    for (int c = 0; c <= kNumCategories; ++c) all["oracle_chamfer_x1e3"][CategoryLabel(c)] = study.oracle_chamfer_x1e3[c];
+    for (int c = 0; c <= kNumCategories; ++c)
+      all["oracle_chamfer_x1e3"][CategoryLabel(c)] = study.oracle_chamfer_x1e3[c];
     WriteTextAtomically(options.output_dir / "study.json", all.dump(1) + "\n");
     WriteTextAtomically(options.output_dir / "study.md", EstimateStudyMarkdown(study));
   }
@@ -365,11 +366,13 @@ std::string EstimateStudyMarkdown(const EstimateStudyResult& result) {
   for (const VariantOutcome& v : result.variants) {
     if (v.group != group) {
       group = v.group;
-      md << "\n## " << group << "\n\n| variant | objects | IoU25 | IoU50 | IoU75 | IoU75 exact | 5°2cm | 5°5cm | 10°2cm "
+      md << "\n## " << group
+         << "\n\n| variant | objects | IoU25 | IoU50 | IoU75 | IoU75 exact | 5°2cm | 5°5cm | 10°2cm "
             "| 10°5cm | CD | steps | ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
     const StandardMetrics& m = v.legacy[kNumCategories];
-    std::snprintf(buf, sizeof(buf), "| %s | %d/%d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.3f | %.0f | %.1f |\n",
+    std::snprintf(buf, sizeof(buf),
+                  "| %s | %d/%d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.3f | %.0f | %.1f |\n",
                   v.name.c_str(), v.num_estimated, v.num_objects, pct(m.iou25), pct(m.iou50), pct(m.iou75),
                   pct(v.exact[kNumCategories].iou75), pct(m.deg5_cm2), pct(m.deg5_cm5), pct(m.deg10_cm2),
                   pct(m.deg10_cm5), v.chamfer_x1e3[kNumCategories], v.mean_iterations, v.median_ms);
@@ -377,11 +380,13 @@ std::string EstimateStudyMarkdown(const EstimateStudyResult& result) {
   }
   if (!result.variants.empty()) {
     const VariantOutcome& v = result.variants.front();
-    md << "\n## per category: " << v.name << "\n\n| category | IoU25 | IoU50 | IoU75 | IoU75 exact | IoU50 exact | 5°2cm "
+    md << "\n## per category: " << v.name
+       << "\n\n| category | IoU25 | IoU50 | IoU75 | IoU75 exact | IoU50 exact | 5°2cm "
           "| 5°5cm | 10°2cm | 10°5cm | CD | CD of z* |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (int c = 0; c <= kNumCategories; ++c) {
       const StandardMetrics& m = v.legacy[c];
-      std::snprintf(buf, sizeof(buf), "| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.3f | %.3f |\n",
+      std::snprintf(buf, sizeof(buf),
+                    "| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.3f | %.3f |\n",
                     CategoryLabel(c).c_str(), pct(m.iou25), pct(m.iou50), pct(m.iou75), pct(v.exact[c].iou75),
                     pct(v.exact[c].iou50), pct(m.deg5_cm2), pct(m.deg5_cm5), pct(m.deg10_cm2), pct(m.deg10_cm5),
                     v.chamfer_x1e3[c], result.oracle_chamfer_x1e3[c]);

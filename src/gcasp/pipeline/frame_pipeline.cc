@@ -191,8 +191,9 @@ std::vector<std::pair<int, Sim3d>> PoseStarts(const Sim3d& camera_from_object, C
                                        -Eigen::Vector3d::UnitZ()};
       for (int k = 0; k < 4; ++k) {
         Sim3d lying = camera_from_object;
-        lying.rotation = (camera_from_object.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, axes[k])))
-                             .normalized();
+        lying.rotation =
+            (camera_from_object.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, axes[k])))
+                .normalized();
         starts.emplace_back(4 + 2 * k, lying);
       }
     }
@@ -279,9 +280,8 @@ void RefineAgainstDepth(const CategoryModel& cm, const RgbdFrame* frame, const F
   if (options.refine == RefineMode::kPose && !e.mesh.Empty()) {
     DepthRefineOptions refine = options.depth_refine;
     refine.seed ^= object_seed;
-    const DepthRefineResult refined =
-        RefinePoseToDepth(e.mesh, e.camera_from_object, out.instance.category, out.on_object_points_in_camera, frame,
-                          refine);
+    const DepthRefineResult refined = RefinePoseToDepth(e.mesh, e.camera_from_object, out.instance.category,
+                                                        out.on_object_points_in_camera, frame, refine);
     e.camera_from_object = refined.camera_from_object;
     out.refine = refined.summary;
   } else if (options.refine == RefineMode::kJoint) {
@@ -299,8 +299,9 @@ void RefineAgainstDepth(const CategoryModel& cm, const RgbdFrame* frame, const F
       ShapeRefineResult refined =
           RefineShapeToDepth(cm.model, cm.prior, e.z, camera_from_object, on_object, frame, plane, refine);
       refined.summary.hypothesis = index;
-      const double bar = !best ? INFINITY
-                               : best->summary.final_cost * (best->summary.hypothesis == 0 ? options.starts.cost_ratio : 1.0);
+      const double bar =
+          !best ? INFINITY
+                : best->summary.final_cost * (best->summary.hypothesis == 0 ? options.starts.cost_ratio : 1.0);
       if (refined.summary.final_cost < bar) best = std::move(refined);
     }
     e.z = best->z;

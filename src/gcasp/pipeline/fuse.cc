@@ -48,7 +48,8 @@ CameraPoseSource ParseCameraPoseSource(const std::string& name) {
 
 void FuseOptions::Check() const {
   motion.Check();
-  if (!(max_centre_distance_share > 0)) throw std::invalid_argument("FuseOptions.max_centre_distance_share must be > 0");
+  if (!(max_centre_distance_share > 0))
+    throw std::invalid_argument("FuseOptions.max_centre_distance_share must be > 0");
   if (min_views < 1) throw std::invalid_argument("FuseOptions.min_views must be >= 1");
   if (max_starts < 1) throw std::invalid_argument("FuseOptions.max_starts must be >= 1");
   if (!(min_view_inlier_share >= 0 && min_view_inlier_share <= 1)) {
@@ -202,11 +203,13 @@ FusedObject FuseTrack(const std::vector<FuseFrame>& frames, const Track& track, 
   for (size_t v = 0; v < track.members.size(); ++v) {
     const Member& m = track.members[v];
     FusedView& view = out.views[v];
-    view.inlier_share = InlierShare(cm.model, fused.z, fused.world_from_object, *frames[m.frame].data->world_from_camera,
-                                    ObjectOf(frames, m).on_object_points_in_camera, options.inlier_distance_m);
+    view.inlier_share =
+        InlierShare(cm.model, fused.z, fused.world_from_object, *frames[m.frame].data->world_from_camera,
+                    ObjectOf(frames, m).on_object_points_in_camera, options.inlier_distance_m);
     if (out.views.size() > 1 && view.inlier_share < options.min_view_inlier_share) {
       view.used = false;
-      view.reason = "the fused shape explains " + std::to_string(static_cast<int>(std::lround(100 * view.inlier_share))) +
+      view.reason = "the fused shape explains " +
+                    std::to_string(static_cast<int>(std::lround(100 * view.inlier_share))) +
                     " % of its points (the object moved, or this frame's answer is of something else)";
       dropped = true;
     }
@@ -246,8 +249,8 @@ FusedScene FuseFrames(const std::vector<FuseFrame>& frames, PipelineModels& mode
   const std::vector<Track> tracks = Associate(frames, options);
   for (size_t t = 0; t < tracks.size(); ++t) {
     const Track& track = tracks[t];
-    const std::string what = "fused object " + std::to_string(t) + " (" + std::string(Name(track.category)) + ", first in " +
-                             frames[track.members.front().frame].data->frame.name + ")";
+    const std::string what = "fused object " + std::to_string(t) + " (" + std::string(Name(track.category)) +
+                             ", first in " + frames[track.members.front().frame].data->frame.name + ")";
     if (static_cast<int>(track.members.size()) < options.min_views) {
       scene.problems.push_back(what + ": seen in " + std::to_string(track.members.size()) + " frame(s), fewer than " +
                                std::to_string(options.min_views) + ": left out");
@@ -255,7 +258,9 @@ FusedScene FuseFrames(const std::vector<FuseFrame>& frames, PipelineModels& mode
     }
     FusedObject object = FuseTrack(frames, track, models.Shape(track.category), options, mesh, t);
     for (const FusedView& v : object.views) {
-      if (!v.used) scene.problems.push_back(what + ": " + v.frame + " instance " + std::to_string(v.instance_id) + " left out: " + v.reason);
+      if (!v.used)
+        scene.problems.push_back(what + ": " + v.frame + " instance " + std::to_string(v.instance_id) +
+                                 " left out: " + v.reason);
     }
     scene.objects.push_back(std::move(object));
   }
@@ -345,8 +350,8 @@ EvalFrame FusedPredictions(const FrameData& data, const FrameReconstruction& obj
 
 // How far an estimated camera path is from the poses the dataset gave, each
 // frame relative to the first (the estimated world is the first camera).
-nlohmann::json CameraErrorJson(const Sim3d& world_from_camera, const Sim3d& first_world_from_camera,
-                               const Sim3d& given, const Sim3d& first_given) {
+nlohmann::json CameraErrorJson(const Sim3d& world_from_camera, const Sim3d& first_world_from_camera, const Sim3d& given,
+                               const Sim3d& first_given) {
   const Sim3d truth = first_given.Inverse() * given;
   const Sim3d estimate = first_world_from_camera.Inverse() * world_from_camera;
   const Sim3d error = truth.Inverse() * estimate;
@@ -388,7 +393,8 @@ nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRe
   }
   nlohmann::json frames = nlohmann::json::array();
   for (size_t f = 0; f < fused.frames.size(); ++f) {
-    nlohmann::json j = {{"name", fused.frames[f]}, {"world_from_camera", MatrixJson(fused.world_from_camera[f].ToMatrix())}};
+    nlohmann::json j = {{"name", fused.frames[f]},
+                        {"world_from_camera", MatrixJson(fused.world_from_camera[f].ToMatrix())}};
     if (estimated && given[f] && given[0]) {
       j["given_world_from_camera"] = MatrixJson(given[f]->ToMatrix());
       j["camera_error"] = CameraErrorJson(fused.world_from_camera[f], fused.world_from_camera[0], *given[f], *given[0]);
@@ -396,9 +402,12 @@ nlohmann::json FusedSceneJson(const FusedScene& fused, const std::vector<FrameRe
     j["agreement"] = nlohmann::json::parse(FrameResultJson(renders[f])).value("frame", nlohmann::json());
     frames.push_back(j);
   }
-  return {{"format", "gcasp-fused-scene/1"}, {"camera_poses", estimated ? "estimated" : "given"},
-          {"objects", objects}, {"frames", frames},
-          {"problems", fused.problems}, {"seconds", fused.seconds}};
+  return {{"format", "gcasp-fused-scene/1"},
+          {"camera_poses", estimated ? "estimated" : "given"},
+          {"objects", objects},
+          {"frames", frames},
+          {"problems", fused.problems},
+          {"seconds", fused.seconds}};
 }
 
 // The chamfer distances of the fused objects and of their views' own
@@ -423,7 +432,8 @@ void MeasureShapes(const std::vector<FrameData>& frames, const std::vector<Frame
         if (frames[f].frame.name != v.frame) continue;
         const TriangleMesh* truth = mesh_of(frames[f], v.instance_id);
         if (truth == nullptr) continue;
-        if (o.chamfer < 0 && !o.mesh_in_object.Empty()) o.chamfer = SurfaceChamfer(o.mesh_in_object, *truth, kChamferPoints, 0);
+        if (o.chamfer < 0 && !o.mesh_in_object.Empty())
+          o.chamfer = SurfaceChamfer(o.mesh_in_object, *truth, kChamferPoints, 0);
         for (const ObjectReconstruction& single : objects[f].objects) {
           if (single.instance.instance_id == v.instance_id && single.estimate && !single.estimate->mesh.Empty()) {
             v.chamfer_single = SurfaceChamfer(single.estimate->mesh, *truth, kChamferPoints, 0);
@@ -538,12 +548,13 @@ void FuseSceneFolder(const Dataset& dataset, const std::string& folder, const st
   }
   fs::create_directories(dir);
   if (options.render.write_glb) WriteSceneGlb(dir / "scene.glb", ExportScene(fused, frames), options.render.glb);
-  WriteTextAtomically(dir / "scene.json", FusedSceneJson(fused, renders, given_of_placed, placement.estimated).dump(1) + "\n");
+  WriteTextAtomically(dir / "scene.json",
+                      FusedSceneJson(fused, renders, given_of_placed, placement.estimated).dump(1) + "\n");
   ++summary.num_scenes;
   summary.num_frames += static_cast<int>(fused.frames.size());
   summary.num_objects += static_cast<int>(fused.objects.size());
-  LOG(INFO) << (dir / "scene.json").string() << ": " << fused.objects.size() << " objects from "
-            << fused.frames.size() << " frames in " << fused.seconds << " s";
+  LOG(INFO) << (dir / "scene.json").string() << ": " << fused.objects.size() << " objects from " << fused.frames.size()
+            << " frames in " << fused.seconds << " s";
 }
 
 }  // namespace

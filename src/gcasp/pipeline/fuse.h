@@ -128,7 +128,9 @@ struct FusedObject {
 
   int NumUsedViews() const;
   // The fused pose in frame `frame`'s camera.
-  Sim3d CameraFromObject(const Sim3d& world_from_camera) const { return world_from_camera.Inverse() * world_from_object; }
+  Sim3d CameraFromObject(const Sim3d& world_from_camera) const {
+    return world_from_camera.Inverse() * world_from_object;
+  }
 };
 
 struct FusedScene {

@@ -128,12 +128,8 @@ std::string ReconstructionResultJson(const FrameData& data, const FrameReconstru
       out["class_scores"] = ClassScoresJson(f->scores);
       out["box_px"] = BoxJson(f->candidate.box);
     }
-    out["timings_ms"] = {{"observe", o.observe_ms},
-                         {"segment", o.segment_ms},
-                         {"shape", o.shape_ms},
-                         {"pose", o.pose_ms},
-                         {"refine", o.refine_ms},
-                         {"mesh", o.mesh_ms}};
+    out["timings_ms"] = {{"observe", o.observe_ms}, {"segment", o.segment_ms}, {"shape", o.shape_ms},
+                         {"pose", o.pose_ms},       {"refine", o.refine_ms},   {"mesh", o.mesh_ms}};
     if (o.refine) out["refine"] = RefineSummaryJson(*o.refine);
     AddSupportPlaneJson(o.support_plane, o.support_plane_reason, out);
     out["summary"] = {{"shape_iterations", e.summary.shape.iterations},

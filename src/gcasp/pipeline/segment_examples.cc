@@ -17,9 +17,9 @@ void SegmentExampleOptions::Check() const {
 SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
   options.Check();
   DatasetEstimateOptions dataset = options.dataset;
-  dataset.measure_shape = false;  // no chamfer distances: only z* is needed
-  dataset.refine = RefineMode::kNone;  // nothing is estimated: no depth frames kept
-  dataset.find_support_planes = true;   // the up direction of gravity-frame networks
+  dataset.measure_shape = false;               // no chamfer distances: only z* is needed
+  dataset.refine = RefineMode::kNone;          // nothing is estimated: no depth frames kept
+  dataset.find_support_planes = true;          // the up direction of gravity-frame networks
   dataset.instances = InstanceSource::kGiven;  // labels come from the ground truth's own masks
   const DatasetObservations observations = ReadDatasetObservations(dataset);
   SegmentExampleResult result;
@@ -59,8 +59,8 @@ SegmentExampleResult MakeSegmentExamples(const SegmentExampleOptions& options) {
     e.labels.resize(options.yaw_steps, object.points.points_in_camera.cols());
     for (int k = 0; k < options.yaw_steps; ++k) {
       const double yaw = 2.0 * std::numbers::pi * k / options.yaw_steps;
-      const std::vector<int> labels =
-          NearestPrimitiveLabels(object.points.points_in_camera, object.points.on_object, gt.camera_from_object, centers, yaw);
+      const std::vector<int> labels = NearestPrimitiveLabels(object.points.points_in_camera, object.points.on_object,
+                                                             gt.camera_from_object, centers, yaw);
       for (size_t p = 0; p < labels.size(); ++p)
         e.labels(k, static_cast<Eigen::Index>(p)) = static_cast<int16_t>(labels[p]);
     }

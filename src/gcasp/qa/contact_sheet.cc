@@ -20,12 +20,16 @@ ThumbnailView MakeThumbnailView(const ThumbnailOptions& options) {
   options.Check();
   const double el = options.elevation_deg * M_PI / 180.0, az = options.azimuth_deg * M_PI / 180.0;
   const double distance = 2.2;
-  const Eigen::Vector3d eye = distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::sin(el),
-                                                         std::cos(el) * std::sin(az));
+  const Eigen::Vector3d eye =
+      distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::sin(el), std::cos(el) * std::sin(az));
   // Field of view so that the unit-diagonal box fills the image.
   const double focal = options.size * distance / 1.15;
-  return {.intrinsics = {.width = options.size, .height = options.size, .fx = focal, .fy = focal,
-                         .cx = 0.5 * (options.size - 1), .cy = 0.5 * (options.size - 1)},
+  return {.intrinsics = {.width = options.size,
+                         .height = options.size,
+                         .fx = focal,
+                         .fy = focal,
+                         .cx = 0.5 * (options.size - 1),
+                         .cy = 0.5 * (options.size - 1)},
           .camera_from_world = CameraLookAt(eye, Eigen::Vector3d::Zero())};
 }
 
@@ -73,15 +77,15 @@ cv::Mat MakeContactSheet(const std::vector<cv::Mat>& tiles, const std::vector<st
     const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
     tiles[i].copyTo(sheet(cv::Rect(c * w, r * (h + label_height), w, h)));
     if (i < labels.size()) {
-      cv::putText(sheet, labels[i], cv::Point(c * w + 3, r * (h + label_height) + h + 12),
-                  cv::FONT_HERSHEY_SIMPLEX, 0.38, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+      cv::putText(sheet, labels[i], cv::Point(c * w + 3, r * (h + label_height) + h + 12), cv::FONT_HERSHEY_SIMPLEX,
+                  0.38, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
     }
   }
   return sheet;
 }
 
-cv::Mat MakeShapeLibrarySheet(const std::filesystem::path& library_dir, Category category, int max_shapes,
-                              int columns, const ThumbnailOptions& options) {
+cv::Mat MakeShapeLibrarySheet(const std::filesystem::path& library_dir, Category category, int max_shapes, int columns,
+                              const ThumbnailOptions& options) {
   const std::filesystem::path dir = library_dir / std::string(Info(category).shapenet_synset);
   if (!std::filesystem::is_directory(dir)) {
     throw std::runtime_error(dir.string() + ": no shapes of category " + std::string(Name(category)));

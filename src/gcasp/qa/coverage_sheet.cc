@@ -26,8 +26,10 @@ TriangleMesh PointsAsMesh(const Eigen::Matrix3Xd& points, double radius) {
           const int x = static_cast<int>(6 * i) + sx, y = static_cast<int>(6 * i) + 2 + sy,
                     z = static_cast<int>(6 * i) + 4 + sz;
           // Outward when the number of negative axes is even.
-          if ((sx + sy + sz) % 2 == 0) mesh.faces.col(8 * i + f) << x, y, z;
-          else mesh.faces.col(8 * i + f) << x, z, y;
+          if ((sx + sy + sz) % 2 == 0)
+            mesh.faces.col(8 * i + f) << x, y, z;
+          else
+            mesh.faces.col(8 * i + f) << x, z, y;
           ++f;
         }
   }

@@ -26,7 +26,8 @@ cv::Vec3b Diverging(double t) {
   t = std::clamp(t, 0.0, 1.0);
   const cv::Vec3d blue(33, 102, 172), white(247, 247, 247), red(178, 24, 43);
   const cv::Vec3d c = t < 0.5 ? blue + (white - blue) * (t / 0.5) : white + (red - white) * ((t - 0.5) / 0.5);
-  return cv::Vec3b(cv::saturate_cast<uint8_t>(c[0]), cv::saturate_cast<uint8_t>(c[1]), cv::saturate_cast<uint8_t>(c[2]));
+  return cv::Vec3b(cv::saturate_cast<uint8_t>(c[0]), cv::saturate_cast<uint8_t>(c[1]),
+                   cv::saturate_cast<uint8_t>(c[2]));
 }
 
 const cv::Vec3b kMagenta(230, 0, 230);
@@ -174,7 +175,8 @@ cv::Mat DepthResidualImage(const cv::Mat& rendered_depth_m, const cv::Mat& obser
       if (!outline.empty() && outline.at<uint8_t>(v, u) != 0) out[u] = kYellow;
     }
   }
-  if (options.legend_height > 0) Legend(w, options.legend_height, options.range_m).copyTo(image.rowRange(h, h + options.legend_height));
+  if (options.legend_height > 0)
+    Legend(w, options.legend_height, options.range_m).copyTo(image.rowRange(h, h + options.legend_height));
   return image;
 }
 

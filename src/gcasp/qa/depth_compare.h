@@ -49,8 +49,8 @@ struct DepthAgreementSums {
 // shows it, `mask` (CV_8UC1, non-zero) where the observation does.
 // rendered_depth_m / observed_depth_m: CV_32FC1 metres, 0 = invalid.
 // Throws std::invalid_argument on size or type mismatch.
-DepthAgreementSums CountDepthAgreement(const cv::Mat& rendered_depth_m, const cv::Mat& rendered_ids,
-                                       int render_id, const cv::Mat& observed_depth_m, const cv::Mat& mask);
+DepthAgreementSums CountDepthAgreement(const cv::Mat& rendered_depth_m, const cv::Mat& rendered_ids, int render_id,
+                                       const cv::Mat& observed_depth_m, const cv::Mat& mask);
 
 struct ResidualMapOptions {
   // Residuals are coloured from -range (blue: render in front of the

@@ -22,10 +22,8 @@ using nlohmann::json;
 
 // A distinct colour per instance index (RGB).
 cv::Vec3b InstanceColor(size_t index) {
-  static const cv::Vec3b kPalette[] = {{230, 25, 75},  {60, 180, 75},  {255, 225, 25},
-                                       {0, 130, 200},  {245, 130, 48}, {145, 30, 180},
-                                       {70, 240, 240}, {240, 50, 230}, {210, 245, 60},
-                                       {250, 190, 212}};
+  static const cv::Vec3b kPalette[] = {{230, 25, 75},  {60, 180, 75},  {255, 225, 25}, {0, 130, 200},  {245, 130, 48},
+                                       {145, 30, 180}, {70, 240, 240}, {240, 50, 230}, {210, 245, 60}, {250, 190, 212}};
   return kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
 }
 
@@ -41,8 +39,7 @@ void WritePointCloud(const fs::path& path, const BackprojectedPoints& points, co
 }
 
 cv::Mat MakeOverlay(const RgbdFrame& frame, const std::vector<InstanceReport>& reports) {
-  cv::Mat rgb = frame.color.empty() ? cv::Mat(frame.depth_m.size(), CV_8UC3, cv::Scalar::all(64))
-                                    : frame.color.clone();
+  cv::Mat rgb = frame.color.empty() ? cv::Mat(frame.depth_m.size(), CV_8UC3, cv::Scalar::all(64)) : frame.color.clone();
   cv::Mat tinted = rgb.clone();
   for (size_t k = 0; k < frame.instances.size(); ++k) {
     const cv::Vec3b c = InstanceColor(k);
@@ -103,8 +100,7 @@ FrameReport InspectFrame(const FrameData& data, const InspectOptions& options) {
   report.ok = true;
   report.problems = data.problems;
   report.num_ground_truth = static_cast<int>(data.ground_truth.size());
-  report.valid_depth_fraction =
-      static_cast<double>(cv::countNonZero(frame.depth_m > 0.0f)) / frame.depth_m.total();
+  report.valid_depth_fraction = static_cast<double>(cv::countNonZero(frame.depth_m > 0.0f)) / frame.depth_m.total();
   const fs::path frame_dir = options.output_dir / FrameOutputPath(frame.name);
   for (const InstanceAnnotation& instance : frame.instances) {
     InstanceReport r;
@@ -120,13 +116,12 @@ FrameReport InspectFrame(const FrameData& data, const InspectOptions& options) {
       r.depth_max_m = z.maxCoeff();
       r.depth_median_m = Median(std::vector<double>(z.data(), z.data() + z.size()));
       r.centroid_in_camera = points.points_in_camera.rowwise().mean();
-      r.extent_in_camera = points.points_in_camera.rowwise().maxCoeff() -
-                           points.points_in_camera.rowwise().minCoeff();
+      r.extent_in_camera = points.points_in_camera.rowwise().maxCoeff() - points.points_in_camera.rowwise().minCoeff();
       if (options.write_point_clouds) {
-        WritePointCloud(frame_dir / "objects" /
-                            (std::to_string(instance.instance_id) + "_" +
-                             std::string(Name(instance.category)) + ".ply"),
-                        points, frame.color);
+        WritePointCloud(
+            frame_dir / "objects" /
+                (std::to_string(instance.instance_id) + "_" + std::string(Name(instance.category)) + ".ply"),
+            points, frame.color);
       }
     }
     for (const ObjectPose& gt : data.ground_truth) {
@@ -135,9 +130,8 @@ FrameReport InspectFrame(const FrameData& data, const InspectOptions& options) {
       if (!residuals.empty()) r.gt_coord_depth_median_m = Median(residuals);
     }
     if (r.too_few_points) {
-      report.problems.push_back("instance " + std::to_string(r.instance_id) + " (" +
-                                std::string(Name(r.category)) + ") has only " +
-                                std::to_string(r.num_valid_points) + " valid depth points");
+      report.problems.push_back("instance " + std::to_string(r.instance_id) + " (" + std::string(Name(r.category)) +
+                                ") has only " + std::to_string(r.num_valid_points) + " valid depth points");
     }
     report.instances.push_back(r);
   }

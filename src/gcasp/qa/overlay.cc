@@ -42,7 +42,8 @@ void DrawSegment(cv::Mat& image, const Intrinsics& in, const Eigen::Vector3d& a,
   }
   constexpr int kShift = 4;  // sub-pixel precision
   auto fixed = [](const Eigen::Vector2d& p) {
-    return cv::Point(static_cast<int>(std::lround(p.x() * (1 << kShift))), static_cast<int>(std::lround(p.y() * (1 << kShift))));
+    return cv::Point(static_cast<int>(std::lround(p.x() * (1 << kShift))),
+                     static_cast<int>(std::lround(p.y() * (1 << kShift))));
   };
   cv::line(image, fixed(pa), fixed(pb), color, thickness, cv::LINE_AA, kShift);
 }
@@ -94,12 +95,13 @@ cv::Mat RenderOverlay(const cv::Mat& color_rgb, const RenderedImages& rendered, 
     if (options.draw_boxes && (o.nocs_size.array() > 0.0).all()) {
       Eigen::Vector3d corners[8];
       for (int i = 0; i < 8; ++i) {
-        corners[i] = T * (0.5 * o.nocs_size.cwiseProduct(
-                                    Eigen::Vector3d((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1)));
+        corners[i] =
+            T * (0.5 * o.nocs_size.cwiseProduct(Eigen::Vector3d((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1)));
       }
       for (int i = 0; i < 8; ++i) {
         for (int bit : {1, 2, 4}) {
-          if (!(i & bit)) DrawSegment(image, intrinsics, corners[i], corners[i | bit], options.near_m, color, thickness);
+          if (!(i & bit))
+            DrawSegment(image, intrinsics, corners[i], corners[i | bit], options.near_m, color, thickness);
         }
       }
     }
@@ -115,8 +117,8 @@ cv::Mat RenderOverlay(const cv::Mat& color_rgb, const RenderedImages& rendered, 
       // Above the box's highest projected corner (or its centre).
       Eigen::Vector2d anchor = intrinsics.Project(T.translation);
       for (int i = 0; i < 8; ++i) {
-        const Eigen::Vector3d c = T * (0.5 * o.nocs_size.cwiseProduct(Eigen::Vector3d(
-                                                 (i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1)));
+        const Eigen::Vector3d c =
+            T * (0.5 * o.nocs_size.cwiseProduct(Eigen::Vector3d((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1)));
         if (c.z() > options.near_m) {
           const Eigen::Vector2d p = intrinsics.Project(c);
           if (p.y() < anchor.y()) anchor = p;

@@ -33,9 +33,8 @@ struct OverlayOptions {
 // `color_rgb`: CV_8UC3 RGB of the intrinsics' size, or empty (black
 // background). `rendered`: the render of `objects` at `intrinsics` (its
 // color and ids are used). Returns CV_8UC3 RGB.
-cv::Mat RenderOverlay(const cv::Mat& color_rgb, const RenderedImages& rendered,
-                      const std::vector<ObjectPose>& objects, const Intrinsics& intrinsics,
-                      const OverlayOptions& options = {});
+cv::Mat RenderOverlay(const cv::Mat& color_rgb, const RenderedImages& rendered, const std::vector<ObjectPose>& objects,
+                      const Intrinsics& intrinsics, const OverlayOptions& options = {});
 
 // Projects the segment a-b (camera frame) clipped to z >= near_m; false when
 // it lies wholly behind.

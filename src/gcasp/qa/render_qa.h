@@ -92,9 +92,8 @@ struct RenderQaSummary {
 // The frame's ground-truth objects with their meshes (FindObjectModel under
 // `dataset_root`, NOCS-normalised), or their boxes where no mesh is found
 // (then a problem is added; left out when !box_when_mesh_missing).
-Scene GroundTruthScene(const FrameData& data, const std::filesystem::path& dataset_root,
-                       ObjectModelCache& models, bool box_when_mesh_missing,
-                       std::vector<std::string>* problems);
+Scene GroundTruthScene(const FrameData& data, const std::filesystem::path& dataset_root, ObjectModelCache& models,
+                       bool box_when_mesh_missing, std::vector<std::string>* problems);
 
 // The predicted objects of one frame (`predictions`: its pred_* lists) as
 // boxes. Each is compared with the mask of the instance of its category

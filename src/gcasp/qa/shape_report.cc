@@ -16,8 +16,8 @@
 #include "gcasp/mesh/mesh_io.h"
 #include "gcasp/qa/contact_sheet.h"
 #include "gcasp/raycast/ray_caster.h"
-#include "gcasp/synth/coverage.h"
 #include "gcasp/shape/shape_training.h"
+#include "gcasp/synth/coverage.h"
 #include "gcasp/synth/sdf_sampling.h"
 
 namespace gcasp {
@@ -31,7 +31,8 @@ void ShapeReportOptions::Check() const {
   if (num_held_out < 0) throw std::invalid_argument("ShapeReportOptions.num_held_out must be >= 0");
   if (num_consistency < 2) throw std::invalid_argument("ShapeReportOptions.num_consistency must be >= 2");
   if (num_random < 0) throw std::invalid_argument("ShapeReportOptions.num_random must be >= 0");
-  if (real_orientation_shapes < 1) throw std::invalid_argument("ShapeReportOptions.real_orientation_shapes must be >= 1");
+  if (real_orientation_shapes < 1)
+    throw std::invalid_argument("ShapeReportOptions.real_orientation_shapes must be >= 1");
   eval.Check();
 }
 
@@ -77,8 +78,10 @@ cv::Vec3b IndexColor(int index) {
 nlohmann::json ReconstructionJson(const ShapeReconstruction& r) {
   nlohmann::json j = {{"name", r.name}, {"chamfer_x1e3", r.chamfer * 1e3}};
   if (r.fit.iterations > 0) {
-    j["fit"] = {{"iterations", r.fit.iterations},     {"initial_loss", r.fit.initial_loss},
-                {"final_loss", r.fit.final_loss},     {"seconds", r.fit.seconds},
+    j["fit"] = {{"iterations", r.fit.iterations},
+                {"initial_loss", r.fit.initial_loss},
+                {"final_loss", r.fit.final_loss},
+                {"seconds", r.fit.seconds},
                 {"stop_reason", r.fit.stop_reason}};
   }
   if (!r.error.empty()) j["error"] = r.error;
@@ -134,8 +137,9 @@ cv::Mat RenderSpheresThumbnail(const std::vector<Sphere>& spheres, int size) {
       const cv::Vec3f n = images.normals_in_camera.at<cv::Vec3f>(v, u);
       const double shade = 0.35 + 0.65 * std::abs(Eigen::Vector3d(n[0], n[1], n[2]).dot(light));
       const cv::Vec3b c = IndexColor(id);
-      bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uint8_t>(shade * c[0]), cv::saturate_cast<uint8_t>(shade * c[1]),
-                                          cv::saturate_cast<uint8_t>(shade * c[2]));
+      bgr.at<cv::Vec3b>(v, u) =
+          cv::Vec3b(cv::saturate_cast<uint8_t>(shade * c[0]), cv::saturate_cast<uint8_t>(shade * c[1]),
+                    cv::saturate_cast<uint8_t>(shade * c[2]));
     }
   }
   return bgr;
@@ -253,7 +257,8 @@ void WriteReportJson(const ShapeModel& model, const ShapeReportOptions& options,
   j["model"] = options.model_dir.string();
   j["mesh_resolution"] = eval.mesh.resolution;
   j["chamfer_points"] = eval.chamfer_points;
-  j["fit"] = {{"iterations", eval.fit.iterations}, {"learning_rate", eval.fit.learning_rate},
+  j["fit"] = {{"iterations", eval.fit.iterations},
+              {"learning_rate", eval.fit.learning_rate},
               {"points_per_iteration", eval.fit.points_per_iteration}};
   auto list = [](const std::vector<ShapeReconstruction>& v) {
     nlohmann::json a = nlohmann::json::array();
@@ -262,7 +267,8 @@ void WriteReportJson(const ShapeModel& model, const ShapeReportOptions& options,
   };
   j["training"] = {{"summary", Summary(report.training)}, {"shapes", list(report.training)}};
   j["held_out"] = {{"summary", Summary(report.held_out)}, {"shapes", list(report.held_out)}};
-  j["mean_shape_vs_held_out"] = {{"summary", Summary(report.mean_vs_held_out)}, {"shapes", list(report.mean_vs_held_out)}};
+  j["mean_shape_vs_held_out"] = {{"summary", Summary(report.mean_vs_held_out)},
+                                 {"shapes", list(report.mean_vs_held_out)}};
   j["real"] = {{"summary", Summary(report.real)}, {"objects", list(report.real)}};
   const SphereConsistency& c = report.consistency;
   j["sphere_consistency"] = {{"num_shapes", c.num_shapes},

@@ -174,8 +174,8 @@ template <typename V>
   std::memcpy(&lower, &a, sizeof(lower));
   std::memcpy(&upper, reinterpret_cast<const char*>(&a) + sizeof(lower), sizeof(upper));
   const __m128 bound = _mm_set1_ps(b);
-  return static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(lower, bound)) |
-                               _mm_movemask_ps(_mm_cmple_ps(upper, bound)) << 4);
+  return static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(lower, bound)) | _mm_movemask_ps(_mm_cmple_ps(upper, bound))
+                                                                                 << 4);
 #else
   uint32_t mask = 0;
   for (int l = 0; l < 8; ++l) mask |= static_cast<uint32_t>(a[l] <= b) << l;
@@ -268,8 +268,8 @@ float RoundUp(double x) {
 // and rounded outwards.
 OrientedBox OrientedBoxAround(const Eigen::Vector3d& area_normal, const Eigen::Vector3d* points, int num_points,
                               double pad) {
-  const Eigen::Vector3d normal = area_normal.norm() > 0.0 ? Eigen::Vector3d(area_normal.normalized())
-                                                          : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d normal =
+      area_normal.norm() > 0.0 ? Eigen::Vector3d(area_normal.normalized()) : Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d helper = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d across = normal.cross(helper).normalized();
   const Eigen::Vector3d frame[3] = {normal, across, normal.cross(across)};
@@ -324,8 +324,8 @@ void OrientedBoxCorners(const OrientedBox& box, Eigen::Vector3d corners[8]) {
   const Float8 d0x = abx * t0 - pax, d0y = aby * t0 - pay, d0z = abz * t0 - paz;
   const Float8 d1x = bcx * t1 - pbx, d1y = bcy * t1 - pby, d1z = bcz * t1 - pbz;
   const Float8 d2x = cax * t2 - pcx, d2y = cay * t2 - pcy, d2z = caz * t2 - pcz;
-  const Float8 edge = Min(Min(d0x * d0x + d0y * d0y + d0z * d0z, d1x * d1x + d1y * d1y + d1z * d1z),
-                          d2x * d2x + d2y * d2y + d2z * d2z);
+  const Float8 edge =
+      Min(Min(d0x * d0x + d0y * d0y + d0z * d0z, d1x * d1x + d1y * d1y + d1z * d1z), d2x * d2x + d2y * d2y + d2z * d2z);
   // The normal n = ab x ac; inside the prism over the triangle: on the
   // inner side of each edge, (n x edge) . (p - edge start) >= 0. Slivers
   // take the edges only.
@@ -377,7 +377,8 @@ constexpr uint32_t kNoChild = 0xffffffffu;
   const Float8 aligned = dx * dx + dy * dy + dz * dz;
   Float8 oriented = zero;
   for (int a = 0; a < 3; ++a) {
-    const Float8 t = Load<Float8>(node.axis_x[a]) * px + Load<Float8>(node.axis_y[a]) * py + Load<Float8>(node.axis_z[a]) * pz;
+    const Float8 t =
+        Load<Float8>(node.axis_x[a]) * px + Load<Float8>(node.axis_y[a]) * py + Load<Float8>(node.axis_z[a]) * pz;
     const Float8 excess = Max(Max(Load<Float8>(node.axis_lower[a]) - t, t - Load<Float8>(node.axis_upper[a])), zero);
     oriented += excess * excess;
   }
@@ -500,8 +501,8 @@ struct ClosestPointTree::Impl {
   static constexpr size_t kNoSlot = std::numeric_limits<size_t>::max();
   struct Best {
     double squared = std::numeric_limits<double>::infinity();  // exact (Ericson)
-    double area = -1.0;          // twice the triangle's area; negative: not computed yet (needed for ties only)
-    size_t slot = kNoSlot;       // its block lane; kNoSlot: none yet
+    double area = -1.0;     // twice the triangle's area; negative: not computed yet (needed for ties only)
+    size_t slot = kNoSlot;  // its block lane; kNoSlot: none yet
     Feature feature = Feature::kFace;
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
   };
@@ -721,7 +722,8 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
   const Eigen::Vector3d origin = box.center();
   for (int a = 0; a < 3; ++a) block.origin[a] = origin(a);
   block.has_sliver = 0;
-  float* fields[3][3] = {{block.ax, block.ay, block.az}, {block.bx, block.by, block.bz}, {block.cx, block.cy, block.cz}};
+  float* fields[3][3] = {
+      {block.ax, block.ay, block.az}, {block.bx, block.by, block.bz}, {block.cx, block.cy, block.cz}};
   for (int l = 0; l < kLeafSize; ++l) {
     // Rotate (keeping the orientation) so that a is opposite the longest edge.
     const Eigen::Vector3d* c = corners[l];
@@ -739,9 +741,9 @@ ClosestPointTree::Impl::Subtree ClosestPointTree::Impl::MakeLeaf(
     const double twice_area = area_normal.norm();
     // |vb - va| and |vc - va| (the same roundings as these edges' lengths).
     const bool sliver = !(twice_area >= 1e-2 * lengths[(a + 2) % 3] * lengths[(a + 1) % 3]);
-    block.slack[l] =
-        sliver ? std::max(static_cast<float>(twice_area / std::max(lengths[a], 1e-300)), std::numeric_limits<float>::min())
-               : 0.0f;
+    block.slack[l] = sliver ? std::max(static_cast<float>(twice_area / std::max(lengths[a], 1e-300)),
+                                       std::numeric_limits<float>::min())
+                            : 0.0f;
     block.has_sliver |= sliver;
     ExactTriangle& t = exact.emplace_back();
     t.triangle = triangles[l];
@@ -847,13 +849,27 @@ ClosestPoint ClosestPointTree::Impl::ResultOf(const Best& best) const {
   result.id = m->id;
   result.primitive = f;
   switch (best.feature) {
-    case Feature::kFace: result.pseudo_normal = UnitOrZero(exact[best.slot].AreaNormal()); break;
-    case Feature::kEdge01: result.pseudo_normal = m->EdgeNormal(3 * f + 0); break;
-    case Feature::kEdge12: result.pseudo_normal = m->EdgeNormal(3 * f + 1); break;
-    case Feature::kEdge20: result.pseudo_normal = m->EdgeNormal(3 * f + 2); break;
-    case Feature::kVertex0: result.pseudo_normal = m->VertexNormal(m->mesh.faces(0, f)); break;
-    case Feature::kVertex1: result.pseudo_normal = m->VertexNormal(m->mesh.faces(1, f)); break;
-    case Feature::kVertex2: result.pseudo_normal = m->VertexNormal(m->mesh.faces(2, f)); break;
+    case Feature::kFace:
+      result.pseudo_normal = UnitOrZero(exact[best.slot].AreaNormal());
+      break;
+    case Feature::kEdge01:
+      result.pseudo_normal = m->EdgeNormal(3 * f + 0);
+      break;
+    case Feature::kEdge12:
+      result.pseudo_normal = m->EdgeNormal(3 * f + 1);
+      break;
+    case Feature::kEdge20:
+      result.pseudo_normal = m->EdgeNormal(3 * f + 2);
+      break;
+    case Feature::kVertex0:
+      result.pseudo_normal = m->VertexNormal(m->mesh.faces(0, f));
+      break;
+    case Feature::kVertex1:
+      result.pseudo_normal = m->VertexNormal(m->mesh.faces(1, f));
+      break;
+    case Feature::kVertex2:
+      result.pseudo_normal = m->VertexNormal(m->mesh.faces(2, f));
+      break;
   }
   return result;
 }

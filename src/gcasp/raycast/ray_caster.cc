@@ -32,8 +32,8 @@ std::shared_ptr<const ShapeData> MakeShapeData(const TriangleMesh& mesh) {
 // A triangle geometry of `mesh` attached to `scene`; returns its id.
 unsigned AttachTriangles(RTCScene scene, const TriangleMesh& mesh) {
   RTCGeometry geometry = rtcNewGeometry(EmbreeDevice(), RTC_GEOMETRY_TYPE_TRIANGLE);
-  float* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.NumVertices()));
+  float* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                3 * sizeof(float), mesh.NumVertices()));
   for (int v = 0; v < mesh.NumVertices(); ++v) {
     for (int a = 0; a < 3; ++a) vertices[3 * v + a] = static_cast<float>(mesh.vertices(a, v));
   }
@@ -251,9 +251,9 @@ DepthImages RayCaster::Render(const Intrinsics& intrinsics, const Sim3d& camera_
       // Embree's geometric normal (in the instanced shape's frame): no
       // lookup into the mesh's face normals, whose cache misses cost more
       // than the normalisation.
-      const Eigen::Vector3d n =
-          camera_from_world_rotation *
-          (m.world_from_shape_rotation * Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized());
+      const Eigen::Vector3d n = camera_from_world_rotation *
+                                (m.world_from_shape_rotation *
+                                 Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized());
       out.normals_in_camera.ptr<cv::Vec3f>(v)[u] = cv::Vec3f(n.x(), n.y(), n.z());
     }
   }

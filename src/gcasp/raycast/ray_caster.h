@@ -70,8 +70,7 @@ class RayCaster {
   // Builds the acceleration structure; required before queries.
   void Commit();
 
-  std::optional<RayHit> Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                                  double t_near = 0.0,
+  std::optional<RayHit> Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_near = 0.0,
                                   double t_far = std::numeric_limits<double>::infinity()) const;
   // Number of surface crossings along the whole ray (for parity tests).
   int CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;

@@ -8,7 +8,8 @@
 
 // OSMesa exports every OpenGL entry point itself: prototypes, no loader.
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
+#include <GL/osmesa.h>  // before glext.h: it defines the GL types glext.h uses
+
 #include <GL/glext.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -25,12 +26,18 @@ constexpr int kFloatsPerVertex = 12;
 
 std::string GlErrorName(GLenum error) {
   switch (error) {
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "GL error " + std::to_string(error);
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+      return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    default:
+      return "GL error " + std::to_string(error);
   }
 }
 
@@ -139,8 +146,7 @@ struct Renderer::Impl {
   std::vector<Uploaded> objects;
 
   void MakeCurrent() {
-    CHECK(OSMesaMakeCurrent(context, default_buffer.data(), GL_UNSIGNED_BYTE, 4, 4))
-        << "OSMesaMakeCurrent failed";
+    CHECK(OSMesaMakeCurrent(context, default_buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) << "OSMesaMakeCurrent failed";
   }
 
   void DeleteObjects() {
@@ -192,13 +198,20 @@ struct Renderer::Impl {
 };
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS, 24,
-                            OSMESA_STENCIL_BITS, 0,
-                            OSMESA_ACCUM_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                            OSMESA_CONTEXT_MINOR_VERSION, 3,
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
                             0};
   impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (impl_->context == nullptr) {
@@ -300,8 +313,7 @@ void Renderer::SetScene(const std::vector<RenderObject>& objects) {
     glBindVertexArray(up.vertex_array);
     glGenBuffers(1, &up.vertex_buffer);
     glBindBuffer(GL_ARRAY_BUFFER, up.vertex_buffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                 GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
     for (GLuint attribute = 0; attribute < 4; ++attribute) {
       glEnableVertexAttribArray(attribute);
       glVertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, kFloatsPerVertex * sizeof(float),

@@ -27,8 +27,7 @@ namespace gcasp {
 // obj_models/ folder. Nothing when the object has no model name or no file
 // exists.
 std::optional<std::filesystem::path> FindObjectModel(const std::filesystem::path& dataset_root,
-                                                     const std::string& frame_name,
-                                                     const ObjectPose& object);
+                                                     const std::string& frame_name, const ObjectPose& object);
 
 struct ObjectModel {
   std::filesystem::path path;

@@ -71,12 +71,18 @@ TriangleMesh Scene::MergedInCamera() const {
 std::array<uint8_t, 3> CategoryColor(Category category) {
   // Tableau 10, one hue per category, readable over photos.
   switch (category) {
-    case Category::kBottle: return {31, 119, 180};   // blue
-    case Category::kBowl: return {255, 127, 14};     // orange
-    case Category::kCamera: return {44, 160, 44};    // green
-    case Category::kCan: return {214, 39, 40};       // red
-    case Category::kLaptop: return {148, 103, 189};  // purple
-    case Category::kMug: return {23, 190, 207};      // cyan
+    case Category::kBottle:
+      return {31, 119, 180};  // blue
+    case Category::kBowl:
+      return {255, 127, 14};  // orange
+    case Category::kCamera:
+      return {44, 160, 44};  // green
+    case Category::kCan:
+      return {214, 39, 40};  // red
+    case Category::kLaptop:
+      return {148, 103, 189};  // purple
+    case Category::kMug:
+      return {23, 190, 207};  // cyan
   }
   return {127, 127, 127};
 }

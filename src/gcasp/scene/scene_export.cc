@@ -7,9 +7,9 @@
 #include <set>
 #include <stdexcept>
 
-#include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
 #include <nlohmann/json.hpp>
 
 #include "gcasp/core/file_util.h"
@@ -20,7 +20,7 @@ namespace gcasp {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr uint32_t kGlbMagic = 0x46546C67;   // "glTF"
 constexpr uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
 constexpr uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 constexpr char kCameraFrameNode[] = "camera_frame";
@@ -110,9 +110,9 @@ std::unique_ptr<aiScene> BuildAssimpScene(const Scene& scene) {
     m->mFaces = new aiFace[m->mNumFaces];
     for (int f = 0; f < mesh.NumFaces(); ++f) {
       m->mFaces[f].mNumIndices = 3;
-      m->mFaces[f].mIndices = new unsigned[3]{static_cast<unsigned>(mesh.faces(0, f)),
-                                              static_cast<unsigned>(mesh.faces(1, f)),
-                                              static_cast<unsigned>(mesh.faces(2, f))};
+      m->mFaces[f].mIndices =
+          new unsigned[3]{static_cast<unsigned>(mesh.faces(0, f)), static_cast<unsigned>(mesh.faces(1, f)),
+                          static_cast<unsigned>(mesh.faces(2, f))};
     }
     ai->mMeshes[k] = m;
     auto* node = new aiNode(scene.ObjectName(k));
@@ -146,9 +146,7 @@ uint32_t ReadU32(const std::string& data, size_t offset) {
   return value;
 }
 
-void AppendU32(std::string& out, uint32_t value) {
-  out.append(reinterpret_cast<const char*>(&value), 4);
-}
+void AppendU32(std::string& out, uint32_t value) { out.append(reinterpret_cast<const char*>(&value), 4); }
 
 Glb ParseGlb(const std::string& data, const fs::path& path) {
   auto fail = [&](const std::string& what) { return std::runtime_error(path.string() + ": " + what); };
@@ -178,7 +176,8 @@ std::string SerializeGlb(const Glb& glb) {
   std::string bin = glb.bin;
   while (bin.size() % 4 != 0) bin.push_back('\0');
   std::string out;
-  const uint32_t total = 12 + 8 + static_cast<uint32_t>(json.size()) + (bin.empty() ? 0 : 8 + static_cast<uint32_t>(bin.size()));
+  const uint32_t total =
+      12 + 8 + static_cast<uint32_t>(json.size()) + (bin.empty() ? 0 : 8 + static_cast<uint32_t>(bin.size()));
   AppendU32(out, kGlbMagic);
   AppendU32(out, 2);
   AppendU32(out, total);
@@ -212,10 +211,12 @@ void CollectExtensions(const nlohmann::json& j, std::set<std::string>& used) {
 nlohmann::json GltfCamera(const std::string& name, const Intrinsics& in, const GlbExportOptions& options) {
   const double yfov = 2.0 * std::atan(0.5 * in.height / in.fy);
   const double aspect = (in.width / in.fx) / (in.height / in.fy);  // tan(xfov/2) / tan(yfov/2)
-  return {{"name", name},
-          {"type", "perspective"},
-          {"perspective", {{"yfov", yfov}, {"aspectRatio", aspect}, {"znear", options.znear_m}, {"zfar", options.zfar_m}}},
-          {"extras", {{"fx", in.fx}, {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy}, {"width", in.width}, {"height", in.height}}}};
+  return {
+      {"name", name},
+      {"type", "perspective"},
+      {"perspective", {{"yfov", yfov}, {"aspectRatio", aspect}, {"znear", options.znear_m}, {"zfar", options.zfar_m}}},
+      {"extras",
+       {{"fx", in.fx}, {"fy", in.fy}, {"cx", in.cx}, {"cy", in.cy}, {"width", in.width}, {"height", in.height}}}};
 }
 
 // Adds what assimp 5.2's glTF 2 exporter leaves out: node extras, the

@@ -37,8 +37,7 @@ struct GlbExportOptions {
 //     scene_from_camera (4x4 row-major).
 // Throws std::runtime_error naming the file when writing fails, and
 // std::invalid_argument for an invalid scene (Scene::Check).
-void WriteSceneGlb(const std::filesystem::path& path, const Scene& scene,
-                   const GlbExportOptions& options = {});
+void WriteSceneGlb(const std::filesystem::path& path, const Scene& scene, const GlbExportOptions& options = {});
 
 struct ScenePlyFiles {
   std::filesystem::path merged;
@@ -49,7 +48,7 @@ struct ScenePlyFiles {
 // Writes binary PLY meshes with vertex colours, in the camera frame
 // (metres): all objects merged into `merged_path`, and each object into
 // `objects_dir`/<ObjectName>.ply. Atomically; throws naming the file.
-ScenePlyFiles WriteScenePly(const std::filesystem::path& merged_path,
-                            const std::filesystem::path& objects_dir, const Scene& scene);
+ScenePlyFiles WriteScenePly(const std::filesystem::path& merged_path, const std::filesystem::path& objects_dir,
+                            const Scene& scene);
 
 }  // namespace gcasp

@@ -12,7 +12,6 @@
 namespace gcasp {
 namespace fs = std::filesystem;
 
-
 const char* Name(SegmentationKind kind) { return kind == SegmentationKind::kPointNet ? "pointnet" : "edgeconv"; }
 
 SegmentationKind ParseSegmentationKind(const std::string& name) {

@@ -144,7 +144,8 @@ PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd
   Eigen::Matrix3Xd sampled(3, n);
   for (int i = 0; i < n; ++i) sampled.col(i) = points_in_camera.col(result.source_index[static_cast<size_t>(i)]);
   const Eigen::Matrix3Xf cloud = ToCloudFrame(
-      ComputeCloudFrame(sampled, impl_->architecture.axes, up_in_camera ? *up_in_camera : AssumedUpInCamera()), sampled);
+      ComputeCloudFrame(sampled, impl_->architecture.axes, up_in_camera ? *up_in_camera : AssumedUpInCamera()),
+      sampled);
 
   torch::InferenceMode inference;
   // The network on one libtorch thread: its probabilities, which weight the
@@ -172,12 +173,8 @@ PointLabels SegmentationModel::Segment(Category category, const Eigen::Matrix3Xd
 namespace {
 
 nlohmann::json ArchitectureJson(const SegmentationArchitecture& a) {
-  return {{"kind", Name(a.kind)},
-          {"num_points", a.num_points},
-          {"num_primitives", a.num_primitives},
-          {"width", a.width},
-          {"neighbours", a.neighbours},
-          {"axes", Name(a.axes)}};
+  return {{"kind", Name(a.kind)}, {"num_points", a.num_points}, {"num_primitives", a.num_primitives},
+          {"width", a.width},     {"neighbours", a.neighbours}, {"axes", Name(a.axes)}};
 }
 
 }  // namespace

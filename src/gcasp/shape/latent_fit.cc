@@ -22,10 +22,12 @@ LatentFitResult FitLatentToSdf(const ShapeModel& model, const Eigen::Matrix3Xf& 
                                const LatentCode* initial) {
   options.Check();
   if (points.cols() == 0) throw std::invalid_argument("FitLatentToSdf: no points");
-  if (distances.size() != points.cols()) throw std::invalid_argument("FitLatentToSdf: points and distances differ in count");
+  if (distances.size() != points.cols())
+    throw std::invalid_argument("FitLatentToSdf: points and distances differ in count");
   const auto start = std::chrono::steady_clock::now();
   const LatentCode z0 = initial ? *initial : model.LatentMean();
-  if (z0.size() != model.architecture().latent_dim) throw std::invalid_argument("FitLatentToSdf: initial latent of wrong size");
+  if (z0.size() != model.architecture().latent_dim)
+    throw std::invalid_argument("FitLatentToSdf: initial latent of wrong size");
 
   const torch::Tensor all_points = ToTensor(points) * kNetworkFromNocs;
   const torch::Tensor all_distances =

@@ -90,7 +90,6 @@ struct ShapeModel::Impl {
   std::vector<torch::Tensor> NetworkParameters() const;
 };
 
-
 // Converts between Eigen and torch (copies).
 torch::Tensor ToTensor(const LatentCode& z);
 torch::Tensor ToTensor(const Eigen::Matrix3Xf& points);  // [N, 3]

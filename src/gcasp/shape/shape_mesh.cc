@@ -77,8 +77,8 @@ LatentMeshResult ExtractLatentMesh(const ShapeModel& model, const LatentCode& z,
     Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, mesh.NumVertices());
     for (int f = 0; f < mesh.NumFaces(); ++f) {
       const Eigen::Vector3i t = mesh.faces.col(f);
-      const Eigen::Vector3d n = (mesh.vertices.col(t[1]) - mesh.vertices.col(t[0]))
-                                    .cross(mesh.vertices.col(t[2]) - mesh.vertices.col(t[0]));
+      const Eigen::Vector3d n =
+          (mesh.vertices.col(t[1]) - mesh.vertices.col(t[0])).cross(mesh.vertices.col(t[2]) - mesh.vertices.col(t[0]));
       for (int c = 0; c < 3; ++c) normals.col(t[c]) += n;
     }
     for (int v = 0; v < mesh.NumVertices(); ++v) {

@@ -1,12 +1,12 @@
 #include "gcasp/shape/shape_model.h"
 
+#include <omp.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <numbers>
-#include <omp.h>
 #include <stdexcept>
 #include <thread>
 
@@ -176,7 +176,7 @@ torch::Tensor CoarseDecoderImpl::forward(const torch::Tensor& z) {
 
 torch::Tensor SphereUnionSdf(const torch::Tensor& points, const torch::Tensor& spheres, double sharpness) {
   const torch::Tensor centers = spheres.narrow(2, 0, 3);
-  const torch::Tensor radii = spheres.select(2, 3).unsqueeze(1);           // [B, 1, N]
+  const torch::Tensor radii = spheres.select(2, 3).unsqueeze(1);          // [B, 1, N]
   const torch::Tensor distances = torch::cdist(points, centers) - radii;  // [B, P, N]
   return -torch::logsumexp(-sharpness * distances, 2) / sharpness;
 }
@@ -436,8 +436,8 @@ Eigen::MatrixXf ShapeModel::LatentCovariance() const {
 namespace {
 
 nlohmann::json ArchitectureJson(const ShapeModelArchitecture& a) {
-  return {{"latent_dim", a.latent_dim},   {"num_spheres", a.num_spheres},   {"fine_depth", a.fine_depth},
-          {"fine_width", a.fine_width},   {"coarse_depth", a.coarse_depth}, {"coarse_width", a.coarse_width}};
+  return {{"latent_dim", a.latent_dim}, {"num_spheres", a.num_spheres},   {"fine_depth", a.fine_depth},
+          {"fine_width", a.fine_width}, {"coarse_depth", a.coarse_depth}, {"coarse_width", a.coarse_width}};
 }
 
 }  // namespace

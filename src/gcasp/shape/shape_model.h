@@ -8,9 +8,9 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -67,8 +67,8 @@ class ShapeModel {
  public:
   // A freshly initialised model (deterministic for `seed`) with one
   // trainable latent per training shape id.
-  ShapeModel(Category category, const ShapeModelArchitecture& architecture,
-             std::vector<std::string> training_shape_ids, uint64_t seed);
+  ShapeModel(Category category, const ShapeModelArchitecture& architecture, std::vector<std::string> training_shape_ids,
+             uint64_t seed);
   ~ShapeModel();
   ShapeModel(ShapeModel&&) noexcept;
   ShapeModel& operator=(ShapeModel&&) noexcept;

@@ -23,11 +23,13 @@ void ShapeTrainingOptions::Check() const {
   architecture.Check();
   if (epochs < 1) throw std::invalid_argument("ShapeTrainingOptions.epochs must be >= 1");
   if (shapes_per_batch < 1) throw std::invalid_argument("ShapeTrainingOptions.shapes_per_batch must be >= 1");
-  if (fine_points_per_shape < 10) throw std::invalid_argument("ShapeTrainingOptions.fine_points_per_shape must be >= 10");
+  if (fine_points_per_shape < 10)
+    throw std::invalid_argument("ShapeTrainingOptions.fine_points_per_shape must be >= 10");
   if (coarse_points_per_shape < 2) {
     throw std::invalid_argument("ShapeTrainingOptions.coarse_points_per_shape must be >= 2");
   }
-  if (!(network_learning_rate > 0)) throw std::invalid_argument("ShapeTrainingOptions.network_learning_rate must be > 0");
+  if (!(network_learning_rate > 0))
+    throw std::invalid_argument("ShapeTrainingOptions.network_learning_rate must be > 0");
   if (!(latent_learning_rate > 0)) throw std::invalid_argument("ShapeTrainingOptions.latent_learning_rate must be > 0");
   if (!(lr_decay > 0 && lr_decay <= 1)) throw std::invalid_argument("ShapeTrainingOptions.lr_decay must be in (0, 1]");
   if (!(truncation > 0)) throw std::invalid_argument("ShapeTrainingOptions.truncation must be > 0");
@@ -35,7 +37,8 @@ void ShapeTrainingOptions::Check() const {
   if (!(coarse_weight >= 0)) throw std::invalid_argument("ShapeTrainingOptions.coarse_weight must be >= 0");
   if (!(center_weight >= 0)) throw std::invalid_argument("ShapeTrainingOptions.center_weight must be >= 0");
   if (!(kl_weight >= 0)) throw std::invalid_argument("ShapeTrainingOptions.kl_weight must be >= 0");
-  if (checkpoint_every_epochs < 1) throw std::invalid_argument("ShapeTrainingOptions.checkpoint_every_epochs must be >= 1");
+  if (checkpoint_every_epochs < 1)
+    throw std::invalid_argument("ShapeTrainingOptions.checkpoint_every_epochs must be >= 1");
 }
 
 namespace {
@@ -98,9 +101,9 @@ TrainingData LoadTrainingData(const fs::path& library_dir, Category category, co
 int64_t OptionsKey(const ShapeTrainingOptions& o, const std::vector<std::string>& ids) {
   const nlohmann::json j = {{"category", std::string(Name(o.category))},
                             {"shapes", ids},
-                            {"arch", {o.architecture.latent_dim, o.architecture.num_spheres, o.architecture.fine_depth,
-                                      o.architecture.fine_width, o.architecture.coarse_depth,
-                                      o.architecture.coarse_width}},
+                            {"arch",
+                             {o.architecture.latent_dim, o.architecture.num_spheres, o.architecture.fine_depth,
+                              o.architecture.fine_width, o.architecture.coarse_depth, o.architecture.coarse_width}},
                             {"epochs", o.epochs},
                             {"batch", o.shapes_per_batch},
                             {"points", {o.fine_points_per_shape, o.coarse_points_per_shape}},

@@ -80,9 +80,9 @@ struct ShapeTrainingResult {
   ShapeModel model;
   // Every epoch of this call (resumed epochs are not repeated).
   std::vector<ShapeTrainingEpoch> epochs;
-  int epochs_done = 0;     // in total, including resumed ones
-  bool finished = false;   // epochs_done == options.epochs
-  double seconds = 0.0;    // total training wall time, including resumed runs
+  int epochs_done = 0;    // in total, including resumed ones
+  bool finished = false;  // epochs_done == options.epochs
+  double seconds = 0.0;   // total training wall time, including resumed runs
   int resumed_from_epoch = 0;
   // Points through g_f per second in this call.
   double fine_points_per_second = 0.0;
@@ -94,8 +94,8 @@ using EpochCallback = std::function<void(const ShapeTrainingEpoch&, int total_ep
 // The shape ids of a category in a library that have every file of
 // `required` (e.g. sdf_samples.bin, model.obj), ordered by seed (the id's
 // last "-<seed>"), at most `max_shapes` (<= 0: all); empty when none.
-std::vector<std::string> ListLibraryShapes(const std::filesystem::path& library_dir, Category category,
-                                           int max_shapes, const std::vector<std::string>& required);
+std::vector<std::string> ListLibraryShapes(const std::filesystem::path& library_dir, Category category, int max_shapes,
+                                           const std::vector<std::string>& required);
 
 // The training shape ids of a category in a library, by seed (throws
 // std::runtime_error naming the folder when there are none).

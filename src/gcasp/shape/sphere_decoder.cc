@@ -34,7 +34,8 @@ SphereDecoder::Layer CopyLinear(const torch::nn::LinearImpl& linear) {
 SphereDecoder SphereDecoder::FromModel(const ShapeModel& model) {
   std::vector<Layer> linears;
   for (const auto& module : model.impl().coarse->mlp->children()) {
-    if (const auto linear = std::dynamic_pointer_cast<torch::nn::LinearImpl>(module)) linears.push_back(CopyLinear(*linear));
+    if (const auto linear = std::dynamic_pointer_cast<torch::nn::LinearImpl>(module))
+      linears.push_back(CopyLinear(*linear));
   }
   CHECK_GE(linears.size(), 2u);
   Layer output = std::move(linears.back());

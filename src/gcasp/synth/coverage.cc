@@ -210,7 +210,10 @@ std::vector<RealObject> ReadRealObjects(const CoverageOptions& options) {
       if (!wanted(*category, name)) continue;
       fs::path obj;
       for (const fs::path& file : SortedEntries(dir)) {
-        if (file.extension() == ".obj") { obj = file; break; }
+        if (file.extension() == ".obj") {
+          obj = file;
+          break;
+        }
       }
       if (obj.empty()) throw std::runtime_error(dir.string() + ": no .obj mesh");
       objects.push_back({name, *category, "ycb", obj, ReadMesh(obj), {}});
@@ -554,10 +557,10 @@ std::string CoverageReportJson(const CoverageResult& result, const CoverageOptio
       if (m.chamfer >= worst) worst = m.chamfer, worst_name = m.name;
     }
     categories[std::string(Name(category))] = {{"num_generated", count},
-                                              {"num_real", n},
-                                              {"mean_chamfer_x1e3", n > 0 ? 1e3 * sum / n : 0.0},
-                                              {"max_chamfer_x1e3", 1e3 * worst},
-                                              {"worst", worst_name}};
+                                               {"num_real", n},
+                                               {"mean_chamfer_x1e3", n > 0 ? 1e3 * sum / n : 0.0},
+                                               {"max_chamfer_x1e3", 1e3 * worst},
+                                               {"worst", worst_name}};
   }
   report["categories"] = categories;
   nlohmann::json objects = nlohmann::json::array();
@@ -566,21 +569,22 @@ std::string CoverageReportJson(const CoverageResult& result, const CoverageOptio
     r = ((r.array() * 1e9).round() / 1e9).matrix() + Eigen::Matrix3d::Zero();  // no 1e-16 noise, no -0
     nlohmann::json per_variant = nlohmann::json::object();
     for (const auto& [variant, cd] : m.chamfer_per_variant) per_variant[variant.empty() ? "?" : variant] = 1e3 * cd;
-    objects.push_back({{"name", m.name},
-                       {"category", std::string(Name(m.category))},
-                       {"source", m.source},
-                       {"path", m.path.string()},
-                       {"chamfer_x1e3", 1e3 * m.chamfer},
-                       {"real_to_generated_x1e3", 1e3 * m.real_to_generated},
-                       {"generated_to_real_x1e3", 1e3 * m.generated_to_real},
-                       {"nearest_model_id", m.model_id},
-                       {"nearest_variant", m.variant},
-                       {"nearest_seed", m.seed},
-                       {"rotation", {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
-                       {"axis_rotation_index", m.axis_rotation},
-                       {"yaw_deg", m.yaw_deg},
-                       {"nocs_from_file_scale", m.nocs_from_file.scale},
-                       {"chamfer_per_variant_x1e3", per_variant}});
+    objects.push_back(
+        {{"name", m.name},
+         {"category", std::string(Name(m.category))},
+         {"source", m.source},
+         {"path", m.path.string()},
+         {"chamfer_x1e3", 1e3 * m.chamfer},
+         {"real_to_generated_x1e3", 1e3 * m.real_to_generated},
+         {"generated_to_real_x1e3", 1e3 * m.generated_to_real},
+         {"nearest_model_id", m.model_id},
+         {"nearest_variant", m.variant},
+         {"nearest_seed", m.seed},
+         {"rotation", {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
+         {"axis_rotation_index", m.axis_rotation},
+         {"yaw_deg", m.yaw_deg},
+         {"nocs_from_file_scale", m.nocs_from_file.scale},
+         {"chamfer_per_variant_x1e3", per_variant}});
   }
   report["objects"] = objects;
   report["skipped"] = result.skipped;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <fstream>
 #include <mutex>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <set>
@@ -40,7 +40,8 @@ TriangleMesh GridMesh(int nu, int nv, const std::function<Eigen::Vector3d(double
   TriangleMesh m;
   m.vertices.resize(3, (nu + 1) * (nv + 1));
   for (int j = 0; j <= nv; ++j)
-    for (int i = 0; i <= nu; ++i) m.vertices.col(j * (nu + 1) + i) = f(static_cast<double>(i) / nu, static_cast<double>(j) / nv);
+    for (int i = 0; i <= nu; ++i)
+      m.vertices.col(j * (nu + 1) + i) = f(static_cast<double>(i) / nu, static_cast<double>(j) / nv);
   m.faces.resize(3, 2 * nu * nv);
   int k = 0;
   for (int j = 0; j < nv; ++j)
@@ -73,9 +74,12 @@ TriangleMesh CylinderMesh(double radius, double height) {
   return GridMesh(32, 4, [&](double u, double v) {
     const double phi = 2 * M_PI * u;
     double r = radius, y;
-    if (v < 0.25) r = radius * v / 0.25, y = 0.0;
-    else if (v > 0.75) r = radius * (1.0 - v) / 0.25, y = height;
-    else y = height * (v - 0.25) / 0.5;
+    if (v < 0.25)
+      r = radius * v / 0.25, y = 0.0;
+    else if (v > 0.75)
+      r = radius * (1.0 - v) / 0.25, y = height;
+    else
+      y = height * (v - 0.25) / 0.5;
     return Eigen::Vector3d(r * std::cos(phi), y - 0.5 * height, r * std::sin(phi));
   });
 }
@@ -85,7 +89,9 @@ TriangleMesh CylinderMesh(double radius, double height) {
 // order of a call's arguments unspecified, so a frame would depend on the
 // compiler. They run last argument first, the order GCC chose when they were
 // arguments, so that datasets written before stay the same.
-double Uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 int UniformInt(std::mt19937_64& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 // Three uniform draws in [lo, hi) as a vector, z drawn first (see above).
 Eigen::Vector3d UniformVector(std::mt19937_64& rng, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -98,23 +104,35 @@ Eigen::Vector3d UniformVector(std::mt19937_64& rng, const Eigen::Vector3d& lo, c
 Eigen::Vector3d CategoryColor(Category category, std::mt19937_64& rng) {
   // Plausible palettes: glass greens/browns, ceramics, metals, plastics.
   static const std::vector<Eigen::Vector3d> bottle = {{0.15, 0.35, 0.15}, {0.35, 0.2, 0.08}, {0.75, 0.85, 0.9},
-                                                       {0.9, 0.9, 0.85}, {0.8, 0.2, 0.15}, {0.2, 0.35, 0.7}};
-  static const std::vector<Eigen::Vector3d> bowl = {{0.92, 0.9, 0.85}, {0.2, 0.35, 0.6}, {0.55, 0.35, 0.25},
-                                                     {0.85, 0.75, 0.55}, {0.3, 0.3, 0.32}};
+                                                      {0.9, 0.9, 0.85},   {0.8, 0.2, 0.15},  {0.2, 0.35, 0.7}};
+  static const std::vector<Eigen::Vector3d> bowl = {
+      {0.92, 0.9, 0.85}, {0.2, 0.35, 0.6}, {0.55, 0.35, 0.25}, {0.85, 0.75, 0.55}, {0.3, 0.3, 0.32}};
   static const std::vector<Eigen::Vector3d> camera = {{0.08, 0.08, 0.09}, {0.15, 0.15, 0.16}, {0.65, 0.65, 0.68}};
-  static const std::vector<Eigen::Vector3d> can = {{0.8, 0.1, 0.1}, {0.85, 0.8, 0.2}, {0.7, 0.72, 0.75},
-                                                    {0.1, 0.3, 0.7}, {0.15, 0.55, 0.25}};
+  static const std::vector<Eigen::Vector3d> can = {
+      {0.8, 0.1, 0.1}, {0.85, 0.8, 0.2}, {0.7, 0.72, 0.75}, {0.1, 0.3, 0.7}, {0.15, 0.55, 0.25}};
   static const std::vector<Eigen::Vector3d> laptop = {{0.7, 0.72, 0.75}, {0.2, 0.2, 0.22}, {0.1, 0.1, 0.12}};
-  static const std::vector<Eigen::Vector3d> mug = {{0.95, 0.95, 0.93}, {0.1, 0.3, 0.6}, {0.7, 0.15, 0.15},
-                                                    {0.2, 0.5, 0.3}, {0.9, 0.75, 0.3}, {0.15, 0.15, 0.15}};
+  static const std::vector<Eigen::Vector3d> mug = {{0.95, 0.95, 0.93}, {0.1, 0.3, 0.6},  {0.7, 0.15, 0.15},
+                                                   {0.2, 0.5, 0.3},    {0.9, 0.75, 0.3}, {0.15, 0.15, 0.15}};
   const std::vector<Eigen::Vector3d>* palette = &bottle;
   switch (category) {
-    case Category::kBottle: palette = &bottle; break;
-    case Category::kBowl: palette = &bowl; break;
-    case Category::kCamera: palette = &camera; break;
-    case Category::kCan: palette = &can; break;
-    case Category::kLaptop: palette = &laptop; break;
-    case Category::kMug: palette = &mug; break;
+    case Category::kBottle:
+      palette = &bottle;
+      break;
+    case Category::kBowl:
+      palette = &bowl;
+      break;
+    case Category::kCamera:
+      palette = &camera;
+      break;
+    case Category::kCan:
+      palette = &can;
+      break;
+    case Category::kLaptop:
+      palette = &laptop;
+      break;
+    case Category::kMug:
+      palette = &mug;
+      break;
   }
   const Eigen::Vector3d base = (*palette)[UniformInt(rng, 0, static_cast<int>(palette->size()) - 1)];
   return (base + UniformVector(rng, Eigen::Vector3d::Constant(-0.05), Eigen::Vector3d::Constant(0.05)))
@@ -137,17 +155,22 @@ struct Placed {
 }  // namespace
 
 void SensorModelOptions::Check() const {
-  if (noise_base_m < 0 || noise_quadratic < 0) throw std::invalid_argument("SensorModelOptions noise terms must be >= 0");
-  if (!(grazing_end_deg > grazing_start_deg)) throw std::invalid_argument("SensorModelOptions.grazing_end_deg must exceed grazing_start_deg");
-  if (edge_dropout < 0 || edge_dropout > 1) throw std::invalid_argument("SensorModelOptions.edge_dropout must be in [0, 1]");
+  if (noise_base_m < 0 || noise_quadratic < 0)
+    throw std::invalid_argument("SensorModelOptions noise terms must be >= 0");
+  if (!(grazing_end_deg > grazing_start_deg))
+    throw std::invalid_argument("SensorModelOptions.grazing_end_deg must exceed grazing_start_deg");
+  if (edge_dropout < 0 || edge_dropout > 1)
+    throw std::invalid_argument("SensorModelOptions.edge_dropout must be in [0, 1]");
   if (max_holes < 0) throw std::invalid_argument("SensorModelOptions.max_holes must be >= 0");
-  if (!(max_depth_m > min_depth_m)) throw std::invalid_argument("SensorModelOptions.max_depth_m must exceed min_depth_m");
+  if (!(max_depth_m > min_depth_m))
+    throw std::invalid_argument("SensorModelOptions.max_depth_m must exceed min_depth_m");
 }
 
 void MaskNoiseOptions::Check() const {
   if (max_dilation_px < 0) throw std::invalid_argument("MaskNoiseOptions.max_dilation_px must be >= 0");
   if (max_box_crop_px < 0) throw std::invalid_argument("MaskNoiseOptions.max_box_crop_px must be >= 0");
-  if (box_probability < 0 || box_probability > 1) throw std::invalid_argument("MaskNoiseOptions.box_probability must be in [0, 1]");
+  if (box_probability < 0 || box_probability > 1)
+    throw std::invalid_argument("MaskNoiseOptions.box_probability must be in [0, 1]");
 }
 
 void CameraArcOptions::Check() const {
@@ -178,7 +201,8 @@ void SceneOptions::Check() const {
 
 void SceneDatasetOptions::Check() const {
   if (output_dir.empty()) throw std::invalid_argument("SceneDatasetOptions.output_dir is empty");
-  if (split.empty() || split.find('/') != std::string::npos) throw std::invalid_argument("SceneDatasetOptions.split must be a plain name");
+  if (split.empty() || split.find('/') != std::string::npos)
+    throw std::invalid_argument("SceneDatasetOptions.split must be a plain name");
   if (count < 1) throw std::invalid_argument("SceneDatasetOptions.count must be >= 1");
   if (frames_per_scene < 1) throw std::invalid_argument("SceneDatasetOptions.frames_per_scene must be >= 1");
   scene.Check();
@@ -241,7 +265,8 @@ ShapePool ShapePool::Load(const fs::path& library_dir) {
     if (!fs::is_directory(dir)) continue;
     std::vector<fs::path> models;
     for (const auto& entry : fs::directory_iterator(dir)) {
-      if (fs::exists(entry.path() / "model.obj") && fs::exists(entry.path() / "params.json")) models.push_back(entry.path());
+      if (fs::exists(entry.path() / "model.obj") && fs::exists(entry.path() / "params.json"))
+        models.push_back(entry.path());
     }
     std::sort(models.begin(), models.end());
     for (const fs::path& model : models) {
@@ -461,9 +486,9 @@ struct CameraPose {
   Eigen::Vector3d target;
 
   Sim3d CameraFromWorld() const {
-    const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::cos(elevation) * std::sin(azimuth),
-                                                                    std::sin(elevation),
-                                                                    std::cos(elevation) * std::cos(azimuth));
+    const Eigen::Vector3d eye =
+        target + distance * Eigen::Vector3d(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                                            std::cos(elevation) * std::cos(azimuth));
     const Sim3d rolled(1.0, Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())),
                        Eigen::Vector3d::Zero());
     return rolled * CameraLookAt(eye, target);
@@ -521,8 +546,8 @@ CameraPose ArcPose(const CameraArc& arc, const SceneOptions& options, int frame,
                              options.max_camera_distance_m);
   const CameraArcOptions& a = options.arc;
   pose.roll += Uniform(rng, -a.roll_jitter_deg, a.roll_jitter_deg) * kDegrees;
-  pose.target += UniformVector(rng, Eigen::Vector3d::Constant(-a.target_jitter_m),
-                               Eigen::Vector3d::Constant(a.target_jitter_m));
+  pose.target +=
+      UniformVector(rng, Eigen::Vector3d::Constant(-a.target_jitter_m), Eigen::Vector3d::Constant(a.target_jitter_m));
   return pose;
 }
 
@@ -762,7 +787,8 @@ cv::Mat MakeImperfectMasks(const cv::Mat& instance_ids, const std::vector<Placed
       const cv::Mat exact = instance_ids(roi) == p.instance_id;
       cv::Mat dilated = exact;
       if (radius > 0) {
-        cv::dilate(exact, dilated, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)));
+        cv::dilate(exact, dilated,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)));
       }
       cv::Mat target = imperfect(roi);
       target.setTo(p.instance_id, dilated);
@@ -981,8 +1007,10 @@ void WriteFrameShapes(const ShapePool& pool, const fs::path& root, const std::st
       for (const PooledShape& p : pool.Of(gt.category)) {
         if (std::string(Info(p.category).shapenet_synset) + "/" + p.model_id != gt.model) continue;
         WriteMeshObj(dir / "model.obj", p.shape->mesh());
-        const nlohmann::json params = {{"category", std::string(Name(p.category))}, {"variant", p.variant},
-                                       {"model_id", p.model_id}, {"metric_diagonal_m", p.metric_diagonal_m},
+        const nlohmann::json params = {{"category", std::string(Name(p.category))},
+                                       {"variant", p.variant},
+                                       {"model_id", p.model_id},
+                                       {"metric_diagonal_m", p.metric_diagonal_m},
                                        {"nocs_size", {p.nocs_size.x(), p.nocs_size.y(), p.nocs_size.z()}}};
         WriteTextAtomically(dir / "params.json", params.dump(2) + "\n");
       }
@@ -1013,20 +1041,20 @@ void WriteSceneManifest(const SceneDatasetOptions& options, const SceneDatasetSu
     complete += SceneFrameComplete(options.output_dir, SceneFrameName(intrinsics, options.split, scene, frame));
   }
   nlohmann::json manifest = {{"generator", "gcasp synth scenes"},
-                                   {"split", options.split},
-                                   {"count", options.count},
-                                   {"seed", options.seed},
-                                   {"frames_per_scene", options.frames_per_scene},
-                                   {"sequences", options.sequences},
-                                   {"num_frames", complete},
-                                   {"num_failed", summary.num_failed},
-                                   {"scene",
-                                    {{"max_objects", options.scene.max_objects},
-                                     {"max_distractors", options.scene.max_distractors},
-                                     {"household_distractors", options.scene.household_distractors},
-                                     {"touching_probability", options.scene.touching_probability},
-                                     {"lying_probability", options.scene.lying_probability},
-                                     {"tilted_probability", options.scene.tilted_probability}}}};
+                             {"split", options.split},
+                             {"count", options.count},
+                             {"seed", options.seed},
+                             {"frames_per_scene", options.frames_per_scene},
+                             {"sequences", options.sequences},
+                             {"num_frames", complete},
+                             {"num_failed", summary.num_failed},
+                             {"scene",
+                              {{"max_objects", options.scene.max_objects},
+                               {"max_distractors", options.scene.max_distractors},
+                               {"household_distractors", options.scene.household_distractors},
+                               {"touching_probability", options.scene.touching_probability},
+                               {"lying_probability", options.scene.lying_probability},
+                               {"tilted_probability", options.scene.tilted_probability}}}};
   if (options.sequences) {
     const CameraArcOptions& a = options.scene.arc;
     manifest["arc"] = {{"step_deg", a.step_deg},
@@ -1065,9 +1093,9 @@ SceneFrameOutcome GenerateOneSceneFrame(const ShapePool& pool, const SceneDatase
   }
   if (SceneFrameComplete(root, out.name)) return {SceneFrameOutcome::kKept, out.name, 0};
   RemoveFrameTemporaries(root, out.name);
-  const SyntheticFrame data =
-      options.sequences ? GenerateSequenceFrame(pool, options.scene, options.seed, scene, frame, intrinsics)
-                        : GenerateSceneFrame(pool, options.scene, options.seed, i, intrinsics);
+  const SyntheticFrame data = options.sequences
+                                  ? GenerateSequenceFrame(pool, options.scene, options.seed, scene, frame, intrinsics)
+                                  : GenerateSceneFrame(pool, options.scene, options.seed, i, intrinsics);
   // The shapes first, so that a complete frame always has its shapes.
   WriteFrameShapes(pool, root, out.name, data, written_models, mutex);
   WriteSceneFrame(root, options.split, scene, frame, data, options.write_clean_depth);

@@ -160,10 +160,10 @@ class ShapePool {
 
 // One generated frame, before writing.
 struct SyntheticFrame {
-  RgbdFrame frame;         // colour, depth (sensor model applied), exact instance ids
-  cv::Mat depth_clean_m;   // CV_32FC1 noise-free depth
-  cv::Mat nocs_coord;      // CV_32FC3 object coordinates + 0.5, 0 elsewhere
-  cv::Mat imperfect_ids;   // CV_32SC1 augmented instance masks
+  RgbdFrame frame;                       // colour, depth (sensor model applied), exact instance ids
+  cv::Mat depth_clean_m;                 // CV_32FC1 noise-free depth
+  cv::Mat nocs_coord;                    // CV_32FC3 object coordinates + 0.5, 0 elsewhere
+  cv::Mat imperfect_ids;                 // CV_32SC1 augmented instance masks
   std::vector<ObjectPose> ground_truth;  // category objects only
   std::vector<int> distractor_ids;       // mask ids of distractors
   std::vector<std::string> variants;     // per ground-truth entry

@@ -15,7 +15,7 @@ double PolygonDistance(const Profile& v, const Eigen::Vector2d& p) {
     const Eigen::Vector2d w = p - v[i];
     const Eigen::Vector2d b = w - e * std::clamp(w.dot(e) / e.dot(e), 0.0, 1.0);
     d = std::min(d, b.squaredNorm());
-    const bool c1 = p.y() >= v[i].y(), c2 = p.y() < v[j].y(), c3 = e.x() * w.y() > e.y() * w.x();
+    const bool c1 = p.y() >= v[i].y(), c2 = p.y()<v[j].y(), c3 = e.x() * w.y()> e.y() * w.x();
     if ((c1 && c2 && c3) || (!c1 && !c2 && !c3)) s = -s;
   }
   return s * std::sqrt(d);
@@ -41,8 +41,7 @@ Sdf Revolve(Profile profile, double radius_scale_x, double radius_scale_z) {
     for (size_t i = n - 2; i >= 1; --i) profile.push_back({-profile[i].x(), profile[i].y()});
   }
   const double lipschitz_scale = std::min({1.0, radius_scale_x, radius_scale_z});
-  return [profile = std::move(profile), radius_scale_x, radius_scale_z,
-          lipschitz_scale](const Eigen::Vector3d& p) {
+  return [profile = std::move(profile), radius_scale_x, radius_scale_z, lipschitz_scale](const Eigen::Vector3d& p) {
     const double r = std::hypot(p.x() / radius_scale_x, p.z() / radius_scale_z);
     return lipschitz_scale * PolygonDistance(profile, {r, p.y()});
   };
@@ -59,8 +58,8 @@ Sdf RoundedBox(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, doubl
   return [=](const Eigen::Vector3d& p) { return RoundedBoxLocal(p - centre, half, radius); };
 }
 
-Sdf OrientedRoundedBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-                       const Eigen::Vector3d& half, double radius) {
+Sdf OrientedRoundedBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half,
+                       double radius) {
   const Eigen::Matrix3d box_from_model = rotation.transpose();
   return [=](const Eigen::Vector3d& p) { return RoundedBoxLocal(box_from_model * (p - centre), half, radius); };
 }

@@ -29,8 +29,8 @@ Sdf Revolve(Profile profile, double radius_scale_x = 1.0, double radius_scale_z 
 // (radius <= min(half)).
 Sdf RoundedBox(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, double radius);
 // A box rotated by `rotation` (box frame -> model frame) about its centre.
-Sdf OrientedRoundedBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-                       const Eigen::Vector3d& half, double radius);
+Sdf OrientedRoundedBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half,
+                       double radius);
 // A capped cylinder along `axis` (unit) from `base` over `length`.
 Sdf Cylinder(const Eigen::Vector3d& base, const Eigen::Vector3d& axis, double radius, double length);
 // A tube around a polyline lying in the z = 0 plane, with a rounded

@@ -57,12 +57,18 @@ void MakeBottle(Draw& d, const std::string& variant, ProceduralShape* s) {
   };
   // Body radius, body height, shoulder height, neck radius, neck length (m).
   Range g;
-  if (variant == "wine") g = {0.035, 0.043, 0.15, 0.21, 0.04, 0.08, 0.0125, 0.015, 0.07, 0.10};
-  else if (variant == "beer") g = {0.028, 0.035, 0.10, 0.14, 0.04, 0.07, 0.0115, 0.014, 0.04, 0.07};
-  else if (variant == "water") g = {0.03, 0.045, 0.13, 0.22, 0.025, 0.06, 0.0125, 0.017, 0.012, 0.03};
-  else if (variant == "soda") g = {0.04, 0.052, 0.17, 0.26, 0.05, 0.09, 0.012, 0.015, 0.015, 0.03};
-  else if (variant == "sauce") g = {0.028, 0.042, 0.07, 0.13, 0.015, 0.045, 0.011, 0.019, 0.015, 0.045};
-  else g = {0.03, 0.05, 0.11, 0.19, 0.008, 0.03, 0.011, 0.016, 0.006, 0.02};  // shampoo
+  if (variant == "wine")
+    g = {0.035, 0.043, 0.15, 0.21, 0.04, 0.08, 0.0125, 0.015, 0.07, 0.10};
+  else if (variant == "beer")
+    g = {0.028, 0.035, 0.10, 0.14, 0.04, 0.07, 0.0115, 0.014, 0.04, 0.07};
+  else if (variant == "water")
+    g = {0.03, 0.045, 0.13, 0.22, 0.025, 0.06, 0.0125, 0.017, 0.012, 0.03};
+  else if (variant == "soda")
+    g = {0.04, 0.052, 0.17, 0.26, 0.05, 0.09, 0.012, 0.015, 0.015, 0.03};
+  else if (variant == "sauce")
+    g = {0.028, 0.042, 0.07, 0.13, 0.015, 0.045, 0.011, 0.019, 0.015, 0.045};
+  else
+    g = {0.03, 0.05, 0.11, 0.19, 0.008, 0.03, 0.011, 0.016, 0.006, 0.02};  // shampoo
   const double radius = d.Uniform("body_radius_m", g.r0, g.r1);
   const double body_height = d.Uniform("body_height_m", g.hb0, g.hb1);
   const double shoulder = d.Uniform("shoulder_height_m", g.hs0, g.hs1);
@@ -73,8 +79,9 @@ void MakeBottle(Draw& d, const std::string& variant, ProceduralShape* s) {
   const double bevel = d.Uniform("bottom_bevel_m", 0.002, 0.25 * radius);
   const double shoulder_power = d.Uniform("shoulder_shape", 0.6, 1.8);
   const bool cap = variant != "wine" ? true : d.Chance("has_capsule", 0.5);
-  const double cap_radius = std::min(neck_radius + d.Uniform("cap_extra_radius_m", 0.0005, variant == "shampoo" || variant == "sauce" ? 0.012 : 0.003),
-                                      0.7 * radius * oval_guess(variant));
+  const double cap_radius = std::min(
+      neck_radius + d.Uniform("cap_extra_radius_m", 0.0005, variant == "shampoo" || variant == "sauce" ? 0.012 : 0.003),
+      0.7 * radius * oval_guess(variant));
   const double cap_height = d.Uniform("cap_height_m", 0.008, variant == "shampoo" || variant == "sauce" ? 0.04 : 0.022);
   const double lip = d.Uniform("lip_m", 0.0008, 0.003);
   const double oval = variant == "shampoo" ? d.Uniform("oval_ratio", 0.45, 0.8) : 1.0;
@@ -85,20 +92,26 @@ void MakeBottle(Draw& d, const std::string& variant, ProceduralShape* s) {
     return radius * (1.0 + taper * (t - 0.5)) * (1.0 - waist * std::sin(M_PI * std::clamp((t - 0.3) / 0.4, 0.0, 1.0)));
   };
   p.push_back({0.0, 0.0});
-  Append(&p, SampleCurve([&](double t) {
-           const double a = 0.5 * M_PI * t;
-           return Eigen::Vector2d(body_r(0.0) - bevel + bevel * std::sin(a), bevel - bevel * std::cos(a));
-         }, 8));
-  Append(&p, SampleCurve([&](double t) {
-           const double y = bevel + t * (body_height - bevel);
-           return Eigen::Vector2d(body_r(y), y);
-         }, 24));
+  Append(&p, SampleCurve(
+                 [&](double t) {
+                   const double a = 0.5 * M_PI * t;
+                   return Eigen::Vector2d(body_r(0.0) - bevel + bevel * std::sin(a), bevel - bevel * std::cos(a));
+                 },
+                 8));
+  Append(&p, SampleCurve(
+                 [&](double t) {
+                   const double y = bevel + t * (body_height - bevel);
+                   return Eigen::Vector2d(body_r(y), y);
+                 },
+                 24));
   const double top_r = body_r(body_height);
-  Append(&p, SampleCurve([&](double t) {
-           // From the body to the neck: a blend whose shape varies from round to conical.
-           const double blend = std::pow(SmoothStep(t), shoulder_power);
-           return Eigen::Vector2d(top_r + (neck_radius - top_r) * blend, body_height + t * shoulder);
-         }, 24));
+  Append(&p, SampleCurve(
+                 [&](double t) {
+                   // From the body to the neck: a blend whose shape varies from round to conical.
+                   const double blend = std::pow(SmoothStep(t), shoulder_power);
+                   return Eigen::Vector2d(top_r + (neck_radius - top_r) * blend, body_height + t * shoulder);
+                 },
+                 24));
   const double neck_top = body_height + shoulder + neck_length;
   if (cap) {
     p.push_back({neck_radius, neck_top - cap_height});
@@ -114,21 +127,22 @@ void MakeBottle(Draw& d, const std::string& variant, ProceduralShape* s) {
   d.Record("height_m", neck_top);
   s->sdf = Revolve(std::move(p), 1.0, oval);
   const double r_max = radius * 1.1 + 0.012;
-  s->bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-r_max, -0.01, -r_max), Eigen::Vector3d(r_max, neck_top + 0.01, r_max));
+  s->bounds =
+      Eigen::AlignedBox3d(Eigen::Vector3d(-r_max, -0.01, -r_max), Eigen::Vector3d(r_max, neck_top + 0.01, r_max));
 }
 
 // ---------------------------------------------------------------- bowls
 void MakeBowl(Draw& d, const std::string& variant, ProceduralShape* s) {
   const bool straight = variant == "straight";
   const double radius = d.Uniform("rim_radius_m", 0.05, 0.13);
-  const double depth = radius * (variant == "deep"       ? d.Uniform("depth_ratio", 0.6, 0.95)
-                                 : straight             ? d.Uniform("depth_ratio", 0.25, 0.9)
-                                                        : d.Uniform("depth_ratio", 0.3, 0.65));
+  const double depth = radius * (variant == "deep" ? d.Uniform("depth_ratio", 0.6, 0.95)
+                                 : straight        ? d.Uniform("depth_ratio", 0.25, 0.9)
+                                                   : d.Uniform("depth_ratio", 0.3, 0.65));
   // Outer wall: r(u) = R u, y(u) = D u^p; p ~ 1.3 conical, 2 round, 4 flat-bottomed.
   const double power = variant == "conical" ? d.Uniform("wall_power", 1.15, 1.6)
-                       : variant == "flat" ? d.Uniform("wall_power", 3.0, 6.0)
-                       : straight          ? 0.0
-                                           : d.Uniform("wall_power", 1.7, 3.0);
+                       : variant == "flat"  ? d.Uniform("wall_power", 3.0, 6.0)
+                       : straight           ? 0.0
+                                            : d.Uniform("wall_power", 1.7, 3.0);
   const double thickness = d.Uniform("wall_thickness_m", 0.0035, 0.009);
   const double flare = straight ? 0.0 : d.Uniform("rim_flare_m", 0.0, 0.012);
   // Straight (dishes, ramekins, pie plates): a flat bottom and near-vertical
@@ -169,14 +183,19 @@ void MakeBowl(Draw& d, const std::string& variant, ProceduralShape* s) {
   // Rounded rim: a half circle from the outer to the inner surface.
   const Eigen::Vector2d rim = outer(1.0), n_rim = normal_in(1.0);
   const Eigen::Vector2d wall_up = (outer(1.0) - outer(1.0 - 1e-4)).normalized();
-  Append(&p, SampleCurve([&](double t) {
-           const double a = M_PI * t;
-           return Eigen::Vector2d(rim + 0.5 * thickness * (n_rim * (1.0 - std::cos(a)) + wall_up * std::sin(a)));
-         }, 8));
-  Append(&p, SampleCurve([&](double t) {
-           const double u = 1.0 - t;
-           return straight ? inner_straight(u) : Eigen::Vector2d(outer(u) + thickness * normal_in(u));
-         }, straight ? 96 : 64));
+  Append(&p,
+         SampleCurve(
+             [&](double t) {
+               const double a = M_PI * t;
+               return Eigen::Vector2d(rim + 0.5 * thickness * (n_rim * (1.0 - std::cos(a)) + wall_up * std::sin(a)));
+             },
+             8));
+  Append(&p, SampleCurve(
+                 [&](double t) {
+                   const double u = 1.0 - t;
+                   return straight ? inner_straight(u) : Eigen::Vector2d(outer(u) + thickness * normal_in(u));
+                 },
+                 straight ? 96 : 64));
   p.back().x() = 0.0;
   Sdf bowl = Revolve(std::move(p));
   if (foot) {
@@ -198,7 +217,7 @@ void MakeBowl(Draw& d, const std::string& variant, ProceduralShape* s) {
 // ---------------------------------------------------------------- cans
 void MakeCan(Draw& d, const std::string& variant, ProceduralShape* s) {
   const double radius = d.Uniform("radius_m", 0.026, 0.05);
-  const double ratio = variant == "short" ? d.Uniform("height_to_diameter", 0.45, 1.0)
+  const double ratio = variant == "short"  ? d.Uniform("height_to_diameter", 0.45, 1.0)
                        : variant == "tall" ? d.Uniform("height_to_diameter", 1.9, 3.2)
                                            : d.Uniform("height_to_diameter", 1.0, 1.9);
   const double height = 2.0 * radius * ratio;
@@ -214,9 +233,12 @@ void MakeCan(Draw& d, const std::string& variant, ProceduralShape* s) {
   p.push_back({radius - bottom_taper, 0.0});
   p.push_back({radius, bottom_taper * 1.5});
   p.push_back({radius, height - rim - taper_height});
-  Append(&p, SampleCurve([&](double t) {
-           return Eigen::Vector2d(radius + (top_radius - radius) * SmoothStep(t), height - rim - taper_height + t * taper_height);
-         }, 10));
+  Append(&p, SampleCurve(
+                 [&](double t) {
+                   return Eigen::Vector2d(radius + (top_radius - radius) * SmoothStep(t),
+                                          height - rim - taper_height + t * taper_height);
+                 },
+                 10));
   p.push_back({top_radius + rim_out, height - 0.6 * rim});
   p.push_back({top_radius + rim_out, height});
   p.push_back({top_radius - 0.002, height});
@@ -238,27 +260,33 @@ void MakeMug(Draw& d, const std::string& variant, ProceduralShape* s) {
   const double bulge = variant == "barrel" ? d.Uniform("bulge", 0.06, 0.16) : 0.0;
   auto outer_r = [&](double y) {
     const double t = y / height;
-    return radius * (1.0 - taper * (0.5 - t)) * (1.0 + bulge * std::sin(M_PI * t)) /
-           (1.0 + 0.5 * bulge);
+    return radius * (1.0 - taper * (0.5 - t)) * (1.0 + bulge * std::sin(M_PI * t)) / (1.0 + 0.5 * bulge);
   };
   Profile p;
   p.push_back({0.0, 0.0});
   Append(&p, SampleCurve([&](double t) { return Eigen::Vector2d(outer_r(t * height), t * height); }, 32));
-  Append(&p, SampleCurve([&](double t) {  // rounded rim
-           const double a = M_PI * t;
-           return Eigen::Vector2d(outer_r(height) - 0.5 * wall * (1.0 - std::cos(a)), height + 0.5 * wall * std::sin(a));
-         }, 6));
-  Append(&p, SampleCurve([&](double t) {
-           const double y = height - t * (height - bottom);
-           return Eigen::Vector2d(outer_r(y) - wall, y);
-         }, 32));
+  Append(&p, SampleCurve(
+                 [&](double t) {  // rounded rim
+                   const double a = M_PI * t;
+                   return Eigen::Vector2d(outer_r(height) - 0.5 * wall * (1.0 - std::cos(a)),
+                                          height + 0.5 * wall * std::sin(a));
+                 },
+                 6));
+  Append(&p, SampleCurve(
+                 [&](double t) {
+                   const double y = height - t * (height - bottom);
+                   return Eigen::Vector2d(outer_r(y) - wall, y);
+                 },
+                 32));
   p.push_back({0.0, bottom});
   Sdf body = Revolve(std::move(p));
   Profile cavity_profile = {{0.0, bottom}};
-  Append(&cavity_profile, SampleCurve([&](double t) {
-           const double y = bottom + t * (height + 0.05 - bottom);
-           return Eigen::Vector2d(outer_r(std::min(y, height)) - wall, y);
-         }, 32));
+  Append(&cavity_profile, SampleCurve(
+                              [&](double t) {
+                                const double y = bottom + t * (height + 0.05 - bottom);
+                                return Eigen::Vector2d(outer_r(std::min(y, height)) - wall, y);
+                              },
+                              32));
   cavity_profile.push_back({0.0, height + 0.05});
   Sdf cavity = Revolve(std::move(cavity_profile));
 
@@ -276,12 +304,14 @@ void MakeMug(Draw& d, const std::string& variant, ProceduralShape* s) {
   std::vector<Eigen::Vector2d> path;
   if (kind == 0) {
     // A C-shaped arc through the two attachment points and the reach.
-    path = SampleCurve([&](double t) {
-      const double a = M_PI * (0.5 - t);
-      const double x0 = 0.5 * (x_top + x_bot);
-      return Eigen::Vector2d(x0 + (reach + 0.5 * wall) * std::cos(a) * 1.0,
-                             0.5 * (y_top + y_bot) + 0.5 * (y_top - y_bot) * std::sin(a));
-    }, 24);
+    path = SampleCurve(
+        [&](double t) {
+          const double a = M_PI * (0.5 - t);
+          const double x0 = 0.5 * (x_top + x_bot);
+          return Eigen::Vector2d(x0 + (reach + 0.5 * wall) * std::cos(a) * 1.0,
+                                 0.5 * (y_top + y_bot) + 0.5 * (y_top - y_bot) * std::sin(a));
+        },
+        24);
     path.front() = {x_top, y_top};
     path.back() = {x_bot, y_bot};
   } else {
@@ -289,15 +319,20 @@ void MakeMug(Draw& d, const std::string& variant, ProceduralShape* s) {
     const double x_out = std::max(x_top, x_bot) + reach;
     // Out, down (rounded corners; D: one big round bottom), back in.
     path.push_back({x_top, y_top});
-    Append(&path, SampleCurve([&](double t) {
-             const double a = 0.5 * M_PI * t;
-             return Eigen::Vector2d(x_out - corner + corner * std::sin(a), y_top - corner + corner * std::cos(a));
-           }, 8));
-    Append(&path, SampleCurve([&](double t) {
-             const double a = 0.5 * M_PI * t;
-             const double r = kind == 2 ? std::min(corner, 0.6 * reach) : corner;
-             return Eigen::Vector2d(x_out - r + r * std::cos(a), y_bot + r - r * std::sin(a));
-           }, 8));
+    Append(&path, SampleCurve(
+                      [&](double t) {
+                        const double a = 0.5 * M_PI * t;
+                        return Eigen::Vector2d(x_out - corner + corner * std::sin(a),
+                                               y_top - corner + corner * std::cos(a));
+                      },
+                      8));
+    Append(&path, SampleCurve(
+                      [&](double t) {
+                        const double a = 0.5 * M_PI * t;
+                        const double r = kind == 2 ? std::min(corner, 0.6 * reach) : corner;
+                        return Eigen::Vector2d(x_out - r + r * std::cos(a), y_bot + r - r * std::sin(a));
+                      },
+                      8));
     path.push_back({x_bot, y_bot});
   }
   Sdf handle = Subtract(PlanarTube(path, half_width, half_z, std::min(half_width, half_z) * 0.8), cavity);
@@ -329,15 +364,16 @@ void MakeLaptop(Draw& d, const std::string& variant, ProceduralShape* s) {
   const Eigen::Vector3d hinge(-0.5 * depth, base_thickness, 0.0);
   const Eigen::Vector3d up(std::cos(angle), std::sin(angle), 0.0);     // along the screen
   const Eigen::Vector3d back(-std::sin(angle), std::cos(angle), 0.0);  // towards the lid's outside
-  Eigen::Matrix3d rotation;  // box frame (thickness, height, width) -> model
+  Eigen::Matrix3d rotation;                                            // box frame (thickness, height, width) -> model
   rotation << -back, up, Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d centre = hinge + 0.5 * screen_height * up + 0.5 * screen_thickness * back;
-  Sdf screen = OrientedRoundedBox(centre, rotation,
-                                  Eigen::Vector3d(0.5 * screen_thickness, 0.5 * screen_height, 0.5 * width),
-                                  std::min(rounding, 0.49 * screen_thickness));
+  Sdf screen =
+      OrientedRoundedBox(centre, rotation, Eigen::Vector3d(0.5 * screen_thickness, 0.5 * screen_height, 0.5 * width),
+                         std::min(rounding, 0.49 * screen_thickness));
   s->sdf = SmoothUnion(base, screen, 0.003);
   const double r = depth + screen_height + 0.05;
-  s->bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-r, -r, -0.5 * width - 0.02), Eigen::Vector3d(r, r, 0.5 * width + 0.02));
+  s->bounds =
+      Eigen::AlignedBox3d(Eigen::Vector3d(-r, -r, -0.5 * width - 0.02), Eigen::Vector3d(r, r, 0.5 * width + 0.02));
 }
 
 // ---------------------------------------------------------------- cameras
@@ -361,10 +397,10 @@ void MakeCamera(Draw& d, const std::string& variant, ProceduralShape* s) {
   parts.push_back(RoundedBox(Eigen::Vector3d(0.0, 0.5 * height, 0.0),
                              Eigen::Vector3d(0.5 * depth, 0.5 * height, 0.5 * width), rounding));
   // Grip on the +z side, protruding forwards (+x).
-  parts.push_back(RoundedBox(Eigen::Vector3d(0.5 * depth + 0.5 * grip_depth - rounding, 0.47 * height,
-                                             0.5 * width - 0.5 * grip_width),
-                             Eigen::Vector3d(0.5 * grip_depth + rounding, 0.46 * height, 0.5 * grip_width),
-                             std::min(0.5 * grip_width, 0.5 * grip_depth + rounding) * 0.9));
+  parts.push_back(RoundedBox(
+      Eigen::Vector3d(0.5 * depth + 0.5 * grip_depth - rounding, 0.47 * height, 0.5 * width - 0.5 * grip_width),
+      Eigen::Vector3d(0.5 * grip_depth + rounding, 0.46 * height, 0.5 * grip_width),
+      std::min(0.5 * grip_width, 0.5 * grip_depth + rounding) * 0.9));
   if (dslr) {
     const double hump_height = d.Uniform("viewfinder_height_m", 0.012, 0.028);
     const double hump_width = d.Uniform("viewfinder_width_m", 0.035, 0.06);
@@ -395,12 +431,18 @@ void MakeCamera(Draw& d, const std::string& variant, ProceduralShape* s) {
 
 std::vector<std::string> ShapeVariants(Category category) {
   switch (category) {
-    case Category::kBottle: return {"wine", "beer", "water", "soda", "sauce", "shampoo"};
-    case Category::kBowl: return {"round", "conical", "flat", "deep", "straight"};
-    case Category::kCamera: return {"dslr", "compact"};
-    case Category::kCan: return {"short", "regular", "tall"};
-    case Category::kLaptop: return {"regular", "compact"};
-    case Category::kMug: return {"straight", "tapered", "barrel"};
+    case Category::kBottle:
+      return {"wine", "beer", "water", "soda", "sauce", "shampoo"};
+    case Category::kBowl:
+      return {"round", "conical", "flat", "deep", "straight"};
+    case Category::kCamera:
+      return {"dslr", "compact"};
+    case Category::kCan:
+      return {"short", "regular", "tall"};
+    case Category::kLaptop:
+      return {"regular", "compact"};
+    case Category::kMug:
+      return {"straight", "tapered", "barrel"};
   }
   return {};
 }
@@ -421,12 +463,24 @@ ProceduralShape GenerateShape(Category category, uint64_t seed, const std::strin
     shape.variant = variant_name;
   }
   switch (category) {
-    case Category::kBottle: MakeBottle(draw, shape.variant, &shape); break;
-    case Category::kBowl: MakeBowl(draw, shape.variant, &shape); break;
-    case Category::kCamera: MakeCamera(draw, shape.variant, &shape); break;
-    case Category::kCan: MakeCan(draw, shape.variant, &shape); break;
-    case Category::kLaptop: MakeLaptop(draw, shape.variant, &shape); break;
-    case Category::kMug: MakeMug(draw, shape.variant, &shape); break;
+    case Category::kBottle:
+      MakeBottle(draw, shape.variant, &shape);
+      break;
+    case Category::kBowl:
+      MakeBowl(draw, shape.variant, &shape);
+      break;
+    case Category::kCamera:
+      MakeCamera(draw, shape.variant, &shape);
+      break;
+    case Category::kCan:
+      MakeCan(draw, shape.variant, &shape);
+      break;
+    case Category::kLaptop:
+      MakeLaptop(draw, shape.variant, &shape);
+      break;
+    case Category::kMug:
+      MakeMug(draw, shape.variant, &shape);
+      break;
   }
   return shape;
 }

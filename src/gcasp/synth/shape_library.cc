@@ -72,8 +72,9 @@ std::vector<ShapeRecord> GenerateShapeLibrary(const ShapeLibraryOptions& options
                                  {"seed", seed},
                                  {"model_id", record.model_id},
                                  {"metric_diagonal_m", record.metric_diagonal_m},
-                                 {"nocs_size", {canonical.normalization.nocs_size.x(), canonical.normalization.nocs_size.y(),
-                                                canonical.normalization.nocs_size.z()}},
+                                 {"nocs_size",
+                                  {canonical.normalization.nocs_size.x(), canonical.normalization.nocs_size.y(),
+                                   canonical.normalization.nocs_size.z()}},
                                  {"num_faces", record.num_faces},
                                  {"watertight", !options.check_meshes || record.check.Watertight()},
                                  {"mesh_check", options.check_meshes ? record.check.Summary() : "not checked"},
@@ -90,8 +91,11 @@ std::vector<ShapeRecord> GenerateShapeLibrary(const ShapeLibraryOptions& options
   }
   nlohmann::json index = nlohmann::json::array();
   for (const ShapeRecord& r : records) {
-    nlohmann::json entry = {{"category", std::string(Name(r.category))}, {"model_id", r.model_id},
-                            {"variant", r.variant}, {"seed", r.seed}, {"metric_diagonal_m", r.metric_diagonal_m}};
+    nlohmann::json entry = {{"category", std::string(Name(r.category))},
+                            {"model_id", r.model_id},
+                            {"variant", r.variant},
+                            {"seed", r.seed},
+                            {"metric_diagonal_m", r.metric_diagonal_m}};
     if (!r.error.empty()) entry["error"] = r.error;
     index.push_back(entry);
   }

@@ -24,7 +24,7 @@ namespace gcasp {
 struct ShapeLibraryOptions {
   std::filesystem::path output_dir = "outputs/shapes";
   // Categories to generate (default: all six).
-  std::vector<Category> categories = {Category::kBottle, Category::kBowl, Category::kCamera,
+  std::vector<Category> categories = {Category::kBottle, Category::kBowl,   Category::kCamera,
                                       Category::kCan,    Category::kLaptop, Category::kMug};
   // Shapes per category; >= 1.
   int count_per_category = 300;
