@@ -146,6 +146,12 @@ Subcommand AddEval(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--max-extent", f->options.find.candidates.max_extent_m, "Candidates: largest extent (m)")
       ->capture_default_str();
+  sub->add_option("--plane-region-share", f->options.find.candidates.plane_region_share,
+                  "Candidates: regions of the plane in its visible extent (share of the largest)")
+      ->capture_default_str();
+  sub->add_option("--max-base-height", f->options.find.candidates.max_base_height_m,
+                  "Candidates: height of the lowest points above the plane (m)")
+      ->capture_default_str();
   sub->add_option("--min-height", f->options.find.candidates.min_height_m, "Candidates: height above the plane (m)")
       ->capture_default_str();
   sub->add_option("--min-iou", f->options.min_iou, "Matching: mask IoU")->capture_default_str();

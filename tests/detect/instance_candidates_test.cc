@@ -166,6 +166,38 @@ TEST(InstanceCandidates, AThinObjectIsWholeWithThePixelsJustAboveTheTable) {
   EXPECT_LT(iou_strong, iou - 0.03);  // 0.937
 }
 
+// A long box lying across the table parts the table's visible pixels in
+// two: the can on the smaller side is on the table too, where only the
+// largest region made the table's extent it was "not on the plane".
+TEST(InstanceCandidates, ATablePartedByALyingObjectKeepsBothPartsInItsExtent) {
+  SdfScene scene;
+  for (int k = -6; k <= 6; ++k) {  // the box in pieces: the scene bounds each object by 0.25 m
+    scene.Add({.instance_id = 10 + k,
+               .category = Category::kLaptop,
+               .sdf = RoundedBox({0, 0.04, 0}, {0.2, 0.04, 0.03}, 0.002),
+               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {0.4 * k, 0, 0})});
+  }
+  for (const int side : {-1, 1}) {
+    scene.Add({.instance_id = side < 0 ? 2 : 3,
+               .category = Category::kCan,
+               .sdf = testing::CappedCylinderSdf(0.035, 0.12),
+               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {0.1 * side, 0, 0.3 * side})});
+  }
+  const RgbdFrame frame = Frame(scene, 1.2, 45.0, 0.0, /*table_half_extent=*/1.5);
+  const CandidateSegmentation found = FindCandidates(frame);
+  ASSERT_TRUE(found.plane) << found.plane_reason;
+  const std::map<int32_t, double> covered = CoveredInstances(found, frame);
+  EXPECT_GT(covered.count(2) ? covered.at(2) : 0.0, 0.85) << Describe(found);
+  EXPECT_GT(covered.count(3) ? covered.at(3) : 0.0, 0.85) << Describe(found);
+  CandidateOptions largest_only;
+  largest_only.plane_region_share = 1.0;
+  const CandidateSegmentation before = FindCandidates(frame, largest_only);
+  EXPECT_EQ(before.candidates.size(), 1u) << Describe(before);
+  int off_plane = 0;
+  for (const RejectedCandidate& r : before.rejected) off_plane += r.reason.rfind("not on the plane", 0) == 0;
+  EXPECT_EQ(off_plane, 1) << Describe(before);
+}
+
 TEST(InstanceCandidates, TooSmallAndTooLargeAreRejectedWithTheReason) {
   SdfScene scene;
   scene.Add({.instance_id = 1, .category = Category::kCan, .sdf = testing::CappedCylinderSdf(0.035, 0.12)});

@@ -23,7 +23,7 @@ struct FindInstancesOptions {
   CandidateOptions candidates;
   // A candidate becomes an instance when its most probable class is a
   // category with at least this probability; in [0, 1].
-  double min_score = 0.45;
+  double min_score = 0.35;
   // Join neighbouring candidates by the classifier (above), where they lie
   // within two pixels of each other, at depths at most max_join_gap_m
   // apart, along at least min_join_border_px pixels; >= 1, > 0.

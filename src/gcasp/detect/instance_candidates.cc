@@ -188,6 +188,7 @@ void CandidateOptions::Check() const {
   Require(min_extent_m > 0, "min_extent_m", "> 0");
   Require(max_extent_m > min_extent_m, "max_extent_m", "> min_extent_m");
   Require(max_border_share >= 0 && max_border_share <= 1, "max_border_share", "in [0, 1]");
+  Require(plane_region_share > 0 && plane_region_share <= 1, "plane_region_share", "in (0, 1]");
   Require(max_off_plane_m >= 0, "max_off_plane_m", ">= 0");
   Require(max_base_height_m > 0, "max_base_height_m", "> 0");
 }
@@ -530,10 +531,17 @@ std::vector<cv::Point2f> PlaneHull(const cv::Mat& points, const SupportPlane& pl
   int largest = 0;
   for (int k = 1; k < n; ++k)
     if (largest == 0 || stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = k;
+  // Regions nearly as large as the largest are the table too (parted by an
+  // object lying across it).
+  std::vector<char> in_hull(static_cast<size_t>(n), 0);
+  for (int k = 1; k < n && largest > 0; ++k) {
+    in_hull[static_cast<size_t>(k)] =
+        stats.at<int>(k, cv::CC_STAT_AREA) >= o.plane_region_share * stats.at<int>(largest, cv::CC_STAT_AREA);
+  }
   std::vector<cv::Point2f> region, hull;
   for (int v = 0; v < labels.rows && largest > 0; ++v) {
     for (int u = 0; u < labels.cols; ++u) {
-      if (labels.at<int32_t>(v, u) != largest) continue;
+      if (!in_hull[static_cast<size_t>(labels.at<int32_t>(v, u))]) continue;
       const cv::Vec3f& p = points.at<cv::Vec3f>(v * stride, u * stride);
       const Eigen::Vector3d local = axes * Eigen::Vector3d(p[0], p[1], p[2]);
       region.emplace_back(static_cast<float>(local.x()), static_cast<float>(local.y()));

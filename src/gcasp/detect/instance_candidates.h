@@ -102,6 +102,10 @@ struct CandidateOptions {
   // beyond the plane's visible extent (the convex hull of the largest
   // connected region of its pixels): the room behind a table; >= 0.
   double max_off_plane_m = 0.2;
+  // The visible extent holds the largest region and every region of plane
+  // pixels at least plane_region_share as large (a table parted by a
+  // laptop or a lying bottle); in (0, 1].
+  double plane_region_share = 0.1;
   // ... or whose lowest points (2nd percentile) stand higher above the
   // plane than this: things behind the table seen over its edge (objects
   // stacked on others too); > 0.
