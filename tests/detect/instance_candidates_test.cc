@@ -2,8 +2,9 @@
 // tests/support/sdf_scene.h (exact depth, known instance masks): the
 // example's four objects come out as four candidates (the mug with its
 // handle), two cans standing side by side in contact are split at their
-// seam, a frame without a table has no plane and says why, and what is too
-// small or too large is rejected with the reason.
+// seam, a frame without a table has no plane and says why, a table parted
+// by a box lying across it keeps both parts, and what is too small or too
+// large is rejected with the reason.
 #include "gcasp/detect/instance_candidates.h"
 
 #include <gtest/gtest.h>

@@ -513,8 +513,9 @@ Eigen::Matrix3d ExtentAxes(const std::optional<SupportPlane>& plane) {
 
 // The outline of the plane's visible extent in its own 2D frame (the rows
 // 0 and 1 of `axes`): the convex hull of the largest connected region of
-// its pixels (every plane_stride_px-th), not of the lines where walls and
-// cupboards far behind cross the plane's height.
+// its pixels (every plane_stride_px-th) and of the regions at least
+// plane_region_share as large, not of the lines where walls and cupboards
+// far behind cross the plane's height.
 std::vector<cv::Point2f> PlaneHull(const cv::Mat& points, const SupportPlane& plane, const Eigen::Matrix3d& axes,
                                    const CandidateOptions& o) {
   const int stride = o.plane_stride_px;
@@ -531,8 +532,7 @@ std::vector<cv::Point2f> PlaneHull(const cv::Mat& points, const SupportPlane& pl
   int largest = 0;
   for (int k = 1; k < n; ++k)
     if (largest == 0 || stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = k;
-  // Regions nearly as large as the largest are the table too (parted by an
-  // object lying across it).
+  // Other large regions are the table too, parted by an object lying across it.
   std::vector<char> in_hull(static_cast<size_t>(n), 0);
   for (int k = 1; k < n && largest > 0; ++k) {
     in_hull[static_cast<size_t>(k)] =

@@ -99,17 +99,18 @@ struct CandidateOptions {
   double max_extent_m = 0.75;
   double max_border_share = 0.5;
   // ... or whose median point, seen from above, lies farther than this
-  // beyond the plane's visible extent (the convex hull of the largest
-  // connected region of its pixels): the room behind a table; >= 0.
+  // beyond the plane's visible extent (below): the room behind a table; >= 0.
   double max_off_plane_m = 0.2;
-  // The visible extent holds the largest region and every region of plane
-  // pixels at least plane_region_share as large (a table parted by a
-  // laptop or a lying bottle); in (0, 1].
-  double plane_region_share = 0.1;
   // ... or whose lowest points (2nd percentile) stand higher above the
   // plane than this: things behind the table seen over its edge (objects
   // stacked on others too); > 0.
   double max_base_height_m = 0.3;
+  // The plane's visible extent is the convex hull of the largest connected
+  // region of its pixels and of every other region at least
+  // plane_region_share as large (a table parted by a laptop or a bottle
+  // lying across it), not of the thin lines where walls behind cross the
+  // plane's height; in (0, 1].
+  double plane_region_share = 0.1;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
