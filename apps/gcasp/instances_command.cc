@@ -149,6 +149,9 @@ Subcommand AddEval(CLI::App& app) {
   sub->add_option("--plane-region-share", f->options.find.candidates.plane_region_share,
                   "Candidates: regions of the plane in its visible extent (share of the largest)")
       ->capture_default_str();
+  sub->add_option("--max-off-plane", f->options.find.candidates.max_off_plane_m,
+                  "Candidates: how far beyond the plane's visible extent (m)")
+      ->capture_default_str();
   sub->add_option("--max-base-height", f->options.find.candidates.max_base_height_m,
                   "Candidates: height of the lowest points above the plane (m)")
       ->capture_default_str();

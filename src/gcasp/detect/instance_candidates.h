@@ -99,8 +99,9 @@ struct CandidateOptions {
   double max_extent_m = 0.75;
   double max_border_share = 0.5;
   // ... or whose median point, seen from above, lies farther than this
-  // beyond the plane's visible extent (below): the room behind a table; >= 0.
-  double max_off_plane_m = 0.2;
+  // beyond the plane's visible extent (below): the room behind a table,
+  // chairs seen over its far edge; >= 0.
+  double max_off_plane_m = 0.1;
   // ... or whose lowest points (2nd percentile) stand higher above the
   // plane than this: things behind the table seen over its edge (objects
   // stacked on others too); > 0.
