@@ -297,9 +297,15 @@ LabelledPoints OracleLabelsFor(const ObservedPoints& points, const ObjectPose& g
 
 namespace {
 
+// Whether the frame's objects are observed through found instances (never
+// with oracle labels: they need each object's own ground truth).
+bool ObservesFound(const DatasetEstimateOptions& options, const RgbdFrame& frame) {
+  return options.labels != LabelSource::kOracle && FindsInstances(options.instances, frame);
+}
+
 // The frame with the instances to observe: its own, or the found ones.
 FrameData ObservedFrame(const FrameData& data, const DatasetEstimateOptions& options, PipelineModels& models) {
-  if (!FindsInstances(options.instances, data.frame)) return data;
+  if (!ObservesFound(options, data.frame)) return data;
   FrameData found = data;
   UseFoundInstances(FindInstances(data.frame, models.Classifier(), options.find), found);
   found.mask_source = "found";
@@ -312,7 +318,7 @@ FrameData ObservedFrame(const FrameData& data, const DatasetEstimateOptions& opt
 std::vector<ObservedObject> FrameObjects(const FrameData& data, const FrameData& observed,
                                          const DatasetEstimateOptions& options) {
   std::vector<ObservedObject> out;
-  const bool found = FindsInstances(options.instances, data.frame);
+  const bool found = ObservesFound(options, data.frame);
   std::map<int32_t, CandidateMatch> cover;  // ground-truth instance -> the found instance covering it
   std::set<int32_t> covering;
   if (found) {

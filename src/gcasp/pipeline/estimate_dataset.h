@@ -86,7 +86,8 @@ struct DatasetEstimateOptions {
   // that covers it (exact-mask IoU >= found_match_iou) as the category that
   // instance was given; an object none covers is recorded as not found; a
   // found instance that covers none is estimated too (a false object in the
-  // predictions). Oracle labels need given instances.
+  // predictions). Oracle labels need given instances (kFound is refused,
+  // kAuto keeps every frame's own).
   InstanceSource instances = InstanceSource::kAuto;
   FindInstancesOptions find;
   std::filesystem::path classifier_model = DefaultClassifierModelDir();
