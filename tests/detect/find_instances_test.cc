@@ -37,12 +37,9 @@ const ObjectClassifier& Classifier() {
   return classifier;
 }
 
-// The found instances as candidates, matched against the frame's masks.
+// The found instances matched against the frame's masks.
 std::vector<CandidateMatch> Matches(const FoundInstances& found, const RgbdFrame& frame) {
-  CandidateSegmentation as_candidates;
-  as_candidates.ids = found.ids;
-  for (const FoundInstance& f : found.instances) as_candidates.candidates.push_back(f.candidate);
-  return MatchCandidates(as_candidates, frame, 0.5);
+  return MatchFoundInstances(found, frame, 0.5);
 }
 
 TEST(FindInstances, TheExampleTabletopsObjectsAreFoundWithTheirCategories) {

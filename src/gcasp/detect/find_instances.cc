@@ -293,6 +293,14 @@ void UseFoundInstances(const FoundInstances& found, FrameData& data) {
     data.frame.instances.push_back(a);
   }
   data.imperfect_instance_ids = cv::Mat();
+  data.mask_source = "found";
+}
+
+std::vector<CandidateMatch> MatchFoundInstances(const FoundInstances& found, const RgbdFrame& frame, double min_iou) {
+  CandidateSegmentation as_candidates;
+  as_candidates.ids = found.ids;
+  for (const FoundInstance& f : found.instances) as_candidates.candidates.push_back(f.candidate);
+  return MatchCandidates(as_candidates, frame, min_iou);
 }
 
 void InstanceFindingOptions::Check() const {
@@ -358,11 +366,7 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
     s.num_without_plane += !found.plane;
     s.candidates_ms += found.candidates_ms;
     s.classify_ms += found.classify_ms;
-    // The found instances as candidates, to match them as the examples are.
-    CandidateSegmentation as_candidates;
-    as_candidates.ids = found.ids;
-    for (const FoundInstance& f : found.instances) as_candidates.candidates.push_back(f.candidate);
-    const std::vector<CandidateMatch> matches = MatchCandidates(as_candidates, data.frame, options.min_iou);
+    const std::vector<CandidateMatch> matches = MatchFoundInstances(found, data.frame, options.min_iou);
     std::map<int32_t, int> visible;
     for (int v = 0; v < data.frame.instance_ids.rows; ++v)
       for (int u = 0; u < data.frame.instance_ids.cols; ++u) ++visible[data.frame.instance_ids.at<int32_t>(v, u)];

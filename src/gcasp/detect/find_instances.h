@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "gcasp/detect/classifier_examples.h"
 #include "gcasp/detect/instance_candidates.h"
 #include "gcasp/detect/object_classifier.h"
 #include "gcasp/io/dataset.h"
@@ -70,9 +71,14 @@ FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegment
 FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
                              const FindInstancesOptions& options);
 
-// The frame's instance masks and instances replaced by the found ones (the
-// ground truth, where the data has it, is kept; imperfect masks dropped).
+// The frame's instance masks and instances replaced by the found ones, its
+// mask_source "found" (the ground truth, where the data has it, is kept;
+// imperfect masks dropped).
 void UseFoundInstances(const FoundInstances& found, FrameData& data);
+
+// What each found instance covers in `frame`'s masks (by index into
+// found.instances), matched as MatchCandidates matches candidates.
+std::vector<CandidateMatch> MatchFoundInstances(const FoundInstances& found, const RgbdFrame& frame, double min_iou);
 
 // Every candidate as an instance named by the object of `frame`'s masks it
 // covers at min_iou (a bottle where it covers none): the candidates alone,

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
-#include <set>
 #include <stdexcept>
 
 #include "gcasp/core/backproject.h"
@@ -303,39 +302,33 @@ bool ObservesFound(const DatasetEstimateOptions& options, const RgbdFrame& frame
   return options.labels != LabelSource::kOracle && FindsInstances(options.instances, frame);
 }
 
-// The frame with the instances to observe: its own, or the found ones.
-FrameData ObservedFrame(const FrameData& data, const DatasetEstimateOptions& options, PipelineModels& models) {
+// The frame with the instances to observe: its own, or (`found` set) the
+// found ones.
+FrameData ObservedFrame(const FrameData& data, const DatasetEstimateOptions& options, PipelineModels& models,
+                        std::optional<FoundInstances>& found) {
   if (!ObservesFound(options, data.frame)) return data;
-  FrameData found = data;
-  UseFoundInstances(FindInstances(data.frame, models.Classifier(), options.find), found);
-  found.mask_source = "found";
-  return found;
+  found = FindInstances(data.frame, models.Classifier(), options.find);
+  FrameData observed = data;
+  UseFoundInstances(*found, observed);
+  return observed;
+}
+
+// A found instance as the object observed through it.
+void ObserveAsFound(const FoundInstance& f, ObservedObject& object) {
+  object.mask_source = "found";
+  object.instance_id = f.candidate.id;
+  object.category = f.category;
+  object.class_probability = f.score;
 }
 
 // The objects of a frame to observe: its ground truth through its own
-// instances, or (found instances) each through the found instance that
+// instances, or (`found` not null) each through the found instance that
 // covers it, and the found instances that cover none.
-std::vector<ObservedObject> FrameObjects(const FrameData& data, const FrameData& observed,
+std::vector<ObservedObject> FrameObjects(const FrameData& data, const FoundInstances* found,
                                          const DatasetEstimateOptions& options) {
+  std::vector<CandidateMatch> matches;  // by found instance: the ground truth it covers
+  if (found) matches = MatchFoundInstances(*found, data.frame, options.found_match_iou);
   std::vector<ObservedObject> out;
-  const bool found = ObservesFound(options, data.frame);
-  std::map<int32_t, CandidateMatch> cover;  // ground-truth instance -> the found instance covering it
-  std::set<int32_t> covering;
-  if (found) {
-    CandidateSegmentation as_candidates;
-    as_candidates.ids = observed.frame.instance_ids;
-    for (const InstanceAnnotation& a : observed.frame.instances) {
-      Candidate c;
-      c.id = a.instance_id;
-      as_candidates.candidates.push_back(c);
-    }
-    const std::vector<CandidateMatch> matches = MatchCandidates(as_candidates, data.frame, options.found_match_iou);
-    for (size_t k = 0; k < matches.size(); ++k) {
-      if (matches[k].instance_id == kNoInstance) continue;
-      cover[matches[k].instance_id] = {as_candidates.candidates[k].id, matches[k].iou};
-      covering.insert(as_candidates.candidates[k].id);
-    }
-  }
   for (const ObjectPose& gt : data.ground_truth) {
     ObservedObject object;
     object.ground_truth = gt;
@@ -343,28 +336,23 @@ std::vector<ObservedObject> FrameObjects(const FrameData& data, const FrameData&
     object.category = gt.category;
     if (found) {
       object.mask_source = "found";
-      const auto it = cover.find(gt.instance_id);
-      if (it == cover.end()) {
+      const auto it = std::find_if(matches.begin(), matches.end(),
+                                   [&](const CandidateMatch& m) { return m.instance_id == gt.instance_id; });
+      if (it == matches.end()) {
         object.reason = "not found (no found instance covers it at mask IoU >= " +
                         std::to_string(options.found_match_iou).substr(0, 4) + ")";
       } else {
-        object.instance_id = it->second.instance_id;
-        const InstanceAnnotation& a = *observed.frame.FindInstance(object.instance_id);
-        object.category = a.category;
-        object.class_probability = a.score;
-        object.found_iou = it->second.iou;
+        ObserveAsFound(found->instances[static_cast<size_t>(it - matches.begin())], object);
+        object.found_iou = it->iou;
       }
     }
     out.push_back(std::move(object));
   }
-  for (const InstanceAnnotation& a : found ? observed.frame.instances : std::vector<InstanceAnnotation>{}) {
-    if (covering.count(a.instance_id)) continue;
+  for (size_t k = 0; found && k < found->instances.size(); ++k) {
+    if (matches[k].instance_id != kNoInstance) continue;
     ObservedObject object;
     object.has_ground_truth = false;
-    object.mask_source = "found";
-    object.instance_id = a.instance_id;
-    object.category = a.category;
-    object.class_probability = a.score;
+    ObserveAsFound(found->instances[k], object);
     out.push_back(std::move(object));
   }
   return out;
@@ -406,7 +394,8 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
       continue;
     }
     const size_t frame_index = out.frames.size();
-    const FrameData observed = ObservedFrame(data, options, *out.models);
+    std::optional<FoundInstances> found;
+    const FrameData observed = ObservedFrame(data, options, *out.models, found);
     RgbdFrame depth;
     if (options.refine != RefineMode::kNone || options.find_support_planes) {
       depth.name = name;
@@ -416,7 +405,7 @@ DatasetObservations ReadDatasetObservations(const DatasetEstimateOptions& option
     }
     EvalFrame eval;
     eval.name = name;
-    for (ObservedObject& object : FrameObjects(data, observed, options)) {
+    for (ObservedObject& object : FrameObjects(data, found ? &*found : nullptr, options)) {
       object.frame_index = frame_index;
       const ObjectPose& gt = object.ground_truth;
       if (object.has_ground_truth) {

@@ -393,7 +393,6 @@ FrameData FrameWithInstances(const FrameData& data, PipelineModels& models, cons
     found_data.problems.clear();  // the dataset's mask problems do not apply to found masks
     FoundInstances instances = FindInstances(data.frame, models.Classifier(), options.find);
     UseFoundInstances(instances, found_data);
-    found_data.mask_source = "found";
     if (!instances.plane) {
       found_data.problems.push_back(data.frame.name + ": no support plane (" + instances.plane_reason +
                                     "); candidates from depth jumps alone");
