@@ -40,6 +40,9 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--min-class-score", o.find.min_score, "Category probability a found instance needs")
       ->capture_default_str();
+  app.add_option("--colour-split", o.find.colour_split_edge,
+                 "Finding: a second segmentation at colour edges of this chromaticity change (0: none)")
+      ->capture_default_str();
   app.add_option("--min-confidence", o.estimate.primitives.min_confidence,
                  "Drop labels of lower confidence (network labels)")
       ->capture_default_str();
@@ -75,6 +78,7 @@ std::function<int()> RegisterEstimateCommand(CLI::App& app) {
                            {"DatasetEstimateOptions.data_dir", "--data"},
                            {"DatasetEstimateOptions.instances", "--instances"},
                            {"FindInstancesOptions.min_score", "--min-class-score"},
+                           {"FindInstancesOptions.colour_split_edge", "--colour-split"},
                            {"ObserveOptions.max_points_per_object", "--max-points"},
                            {"PrimitiveOptions.min_confidence", "--min-confidence"},
                            {"PrimitiveOptions.outlier_radius_relative", "--outlier-radius"},

@@ -136,6 +136,9 @@ Subcommand AddEval(CLI::App& app) {
   sub->add_flag("--list-missed", f->list_missed, "Print every missed object: frame, instance, category, why");
   sub->add_option("--seam-angle", f->options.find.candidates.seam_angle_deg, "Candidates: seam angle (0: no seams)")
       ->capture_default_str();
+  sub->add_option("--colour-split", f->options.find.colour_split_edge,
+                  "Second segmentation at colour edges of this chromaticity change (0: none)")
+      ->capture_default_str();
   sub->add_option("--min-joined-border", f->options.find.candidates.min_joined_border,
                   "Candidates: joined links that keep two pieces one")
       ->capture_default_str();
@@ -234,6 +237,9 @@ Subcommand AddShow(CLI::App& app) {
   sub->add_option("--min-score", f->options.min_score, "Category probability an instance needs")->capture_default_str();
   sub->add_option("--join-by-class", f->options.join_by_class,
                   "Join neighbouring candidates the classifier takes together")
+      ->capture_default_str();
+  sub->add_option("--colour-split", f->options.colour_split_edge,
+                  "Second segmentation at colour edges of this chromaticity change (0: none)")
       ->capture_default_str();
   return {sub, [f] {
             std::optional<ObjectClassifier> classifier;

@@ -100,6 +100,9 @@ void AddReconstructFlags(CLI::App& app, ReconstructFlags& flags) {
   app.add_option("--min-class-score", o.find.min_score,
                  "Found candidates need this category probability to become objects")
       ->capture_default_str();
+  app.add_option("--colour-split", o.find.colour_split_edge,
+                 "Finding: a second segmentation at colour edges of this chromaticity change (0: none)")
+      ->capture_default_str();
   app.add_option("--shard", flags.shard,
                  "Only frames K, K+N, ... (K/N); default: "
                  "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set");
@@ -167,6 +170,7 @@ const FlagNames kReconstructFlagNames = {
     {"DetectionOptions.category_map", "--category-map"},
     {"DetectionOptions.path", "--detections"},
     {"FindInstancesOptions.min_score", "--min-class-score"},
+    {"FindInstancesOptions.colour_split_edge", "--colour-split"},
     {"ResidualMapOptions::range_m", "--residual-range-cm"},
     {"FramePipelineOptions.refine", "--refine"},
     {"FuseOptions.min_views", "--fuse-min-views"},

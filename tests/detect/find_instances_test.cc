@@ -1,8 +1,8 @@
 // The instances of frames without masks, with the bundled classifier, on the
 // analytic tabletop of tests/support/sdf_scene.h: the example's four objects
 // are found with their categories, a book beside a can is rejected as none
-// of them, and an object the candidates parted in two is joined back by the
-// classifier.
+// of them, an object the candidates parted in two is joined back by the
+// classifier, and two touching objects of other colours are parted.
 #include "gcasp/detect/find_instances.h"
 
 #include <gtest/gtest.h>
@@ -132,6 +132,54 @@ TEST(FindInstances, AnObjectThatTheCandidatesPartedIsJoinedByItsClass) {
     EXPECT_EQ(joined.instances[k].candidate.num_pixels, upper.num_pixels + lower.num_pixels);
   }
   EXPECT_TRUE(found_mug);
+}
+
+// Two cans of other colours standing in contact, seen where their seam is
+// hidden: the candidates without colour edges hold both in one (at most one
+// instance, covering neither can well); the second segmentation at colour
+// edges parts them and finds both.
+TEST(FindInstances, TwoObjectsOfOtherColoursTouchingArePartedByTheColourSplit) {
+  testing::SdfScene scene;
+  const double r = 0.035;
+  for (int k = 0; k < 2; ++k) {
+    scene.Add({.instance_id = k + 1,
+               .category = Category::kCan,
+               .sdf = testing::CappedCylinderSdf(r, 0.12),
+               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {(k == 0 ? -1.0 : 1.0) * r, 0, 0}),
+               .color = k == 0 ? Eigen::Vector3d(0.8, 0.2, 0.2) : Eigen::Vector3d(0.2, 0.6, 0.3)});
+  }
+  RgbdFrame frame;
+  frame.name = "test";
+  frame.intrinsics = NocsRealIntrinsics();
+  const testing::RenderedFrame rendered = scene.Render(frame.intrinsics, testing::LookAtTable(0.6, 35.0, 20.0));
+  frame.depth_m = rendered.depth_m;
+  frame.instance_ids = rendered.instance_ids;
+  frame.color = rendered.color;
+  for (const auto& o : scene.objects())
+    frame.instances.push_back({.instance_id = o.instance_id, .category = o.category});
+
+  const CandidatePair pair = FindCandidatesAndColourSplit(frame, {}, 12.0);
+  ASSERT_EQ(pair.plain.candidates.size(), 1u);
+  ASSERT_TRUE(pair.colour_split);
+  ASSERT_EQ(pair.colour_split->candidates.size(), 2u);
+  FindInstancesOptions plain;
+  plain.colour_split_edge = 0;
+  const FoundInstances merged = FindInstances(frame, Classifier(), plain);
+  EXPECT_LE(merged.instances.size(), 1u);
+  for (const CandidateMatch& m : Matches(merged, frame)) EXPECT_LT(m.iou, 0.6) << "the pair as one";
+
+  const FoundInstances found = FindInstances(frame, Classifier(), {});
+  ASSERT_EQ(found.instances.size(), 2u);
+  const std::vector<CandidateMatch> matches = Matches(found, frame);
+  EXPECT_NE(matches[0].instance_id, matches[1].instance_id);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_NE(matches[k].instance_id, kNoInstance);
+    EXPECT_EQ(found.instances[k].category, Category::kCan);
+    EXPECT_GT(matches[k].iou, 0.85);
+  }
+  // Without colour there is no second segmentation.
+  frame.color = cv::Mat();
+  EXPECT_FALSE(FindCandidatesAndColourSplit(frame, {}, 12.0).colour_split);
 }
 
 // The evaluation on frames of the data engine (4 objects and up to 2

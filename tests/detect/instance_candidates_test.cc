@@ -2,9 +2,10 @@
 // tests/support/sdf_scene.h (exact depth, known instance masks): the
 // example's four objects come out as four candidates (the mug with its
 // handle), two cans standing side by side in contact are split at their
-// seam, a frame without a table has no plane and says why, a table parted
-// by a box lying across it keeps both parts, and what is too small or too
-// large is rejected with the reason.
+// seam (or, of other colours, at the colour edge), a frame without a
+// table has no plane and says why, a table parted by a box lying across it
+// keeps both parts, and what is too small or too large is rejected with the
+// reason.
 #include "gcasp/detect/instance_candidates.h"
 
 #include <gtest/gtest.h>
@@ -101,6 +102,37 @@ TEST(InstanceCandidates, TwoCansStandingInContactAreSplitAtTheSeam) {
     EXPECT_GT(covered.at(1), 0.85) << "azimuth " << azimuth;
     EXPECT_GT(covered.at(2), 0.85) << "azimuth " << azimuth;
   }
+}
+
+// Seen at 20 degrees two cans in contact hide their seam; of other colours
+// they come apart at the colour edge where colour edges are on.
+TEST(InstanceCandidates, TwoCansOfOtherColoursInContactAreSplitAtTheColourEdge) {
+  SdfScene scene;
+  const double r = 0.035;
+  for (int k = 0; k < 2; ++k) {
+    scene.Add({.instance_id = k + 1,
+               .category = Category::kCan,
+               .sdf = testing::CappedCylinderSdf(r, 0.12),
+               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {(k == 0 ? -1.0 : 1.0) * r, 0, 0}),
+               .color = k == 0 ? Eigen::Vector3d(0.8, 0.2, 0.2) : Eigen::Vector3d(0.2, 0.6, 0.3)});
+  }
+  const RgbdFrame frame = Frame(scene, 0.6, 35.0, 20.0);
+  ASSERT_EQ(FindCandidates(frame).candidates.size(), 1u) << "the seam is hidden: colour edges are off by default";
+  CandidateOptions colour;
+  colour.colour_edge = 12;
+  const CandidateSegmentation found = FindCandidates(frame, colour);
+  ASSERT_EQ(found.candidates.size(), 2u) << Describe(found);
+  const std::map<int32_t, double> covered = CoveredInstances(found, frame);
+  EXPECT_GT(covered.at(1), 0.9);
+  EXPECT_GT(covered.at(2), 0.9);
+  // One colour: the colour edge finds nothing to part.
+  SdfScene same;
+  for (const auto& o : scene.objects()) {
+    testing::SceneObject copy = o;
+    copy.color = Eigen::Vector3d(0.8, 0.2, 0.2);
+    same.Add(copy);
+  }
+  EXPECT_EQ(FindCandidates(Frame(same, 0.6, 35.0, 20.0), colour).candidates.size(), 1u);
 }
 
 TEST(InstanceCandidates, AFrameWithoutATableSaysSoAndSplitsByDepthJumps) {

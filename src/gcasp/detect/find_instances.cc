@@ -87,6 +87,7 @@ void FindInstancesOptions::Check() const {
     throw std::invalid_argument("FindInstancesOptions.min_score must be in [0, 1]");
   if (min_join_border_px < 1) throw std::invalid_argument("FindInstancesOptions.min_join_border_px must be >= 1");
   if (!(max_join_gap_m > 0)) throw std::invalid_argument("FindInstancesOptions.max_join_gap_m must be > 0");
+  if (!(colour_split_edge >= 0)) throw std::invalid_argument("FindInstancesOptions.colour_split_edge must be >= 0");
 }
 
 namespace {
@@ -271,13 +272,79 @@ FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegment
   return out;
 }
 
+namespace {
+
+// Each instance's candidate in `c` (index), the one that holds most of its pixels.
+std::vector<int> RegionOfInstances(const FoundInstances& found, const CandidateSegmentation& c) {
+  std::vector<std::map<int32_t, int>> count(found.instances.size());
+  for (int v = 0; v < found.ids.rows; ++v) {
+    for (int u = 0; u < found.ids.cols; ++u) {
+      const int32_t id = found.ids.at<int32_t>(v, u), k = c.ids.at<int32_t>(v, u);
+      if (id != kNoInstance && k != kNoInstance) ++count[static_cast<size_t>(id - 1)][k];
+    }
+  }
+  std::vector<int> region;
+  for (const auto& histogram : count) {
+    int best = kNoInstance, most = 0;
+    for (const auto& [k, n] : histogram) {
+      if (n > most) {
+        most = n;
+        best = k;
+      }
+    }
+    region.push_back(best);
+  }
+  return region;
+}
+
+// The instances of `plain` (candidates without colour edges, `c`), except
+// where, in one of c's candidates, `colour` (the same frame's candidates
+// split at colour edges too) finds more instances: there colour's. Colour
+// edges part objects that touch (a mug against a box), but also an
+// object's parts of other colours (a camera's lens), which the classifier
+// then takes as one object or none.
+FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstances& colour,
+                                  const CandidateSegmentation& c) {
+  const std::vector<int> plain_region = RegionOfInstances(plain, c), colour_region = RegionOfInstances(colour, c);
+  std::map<int, int> plain_count, colour_count;
+  for (const int r : plain_region) ++plain_count[r];
+  for (const int r : colour_region) ++colour_count[r];
+  const auto use_colour = [&](int r) { return r != kNoInstance && colour_count[r] > plain_count[r]; };
+  FoundInstances out;
+  out.plane = plain.plane;
+  out.plane_reason = plain.plane_reason;
+  out.rejected = plain.rejected;
+  out.classify_ms = plain.classify_ms + colour.classify_ms;
+  out.ids = cv::Mat(plain.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
+  const auto take = [&](const FoundInstances& from, size_t k) {
+    FoundInstance f = from.instances[k];
+    f.candidate.id = static_cast<int32_t>(out.instances.size()) + 1;
+    out.ids.setTo(f.candidate.id, from.ids == from.instances[k].candidate.id);
+    out.instances.push_back(f);
+  };
+  for (size_t k = 0; k < plain.instances.size(); ++k)
+    if (!use_colour(plain_region[k])) take(plain, k);
+  for (size_t k = 0; k < colour.instances.size(); ++k)
+    if (use_colour(colour_region[k])) take(colour, k);
+  return out;
+}
+
+}  // namespace
+
+FoundInstances ClassifyCandidatePair(const RgbdFrame& frame, const CandidatePair& pair,
+                                     const ObjectClassifier& classifier, const FindInstancesOptions& options) {
+  FoundInstances out = ClassifyCandidates(frame, pair.plain, classifier, options);
+  if (!pair.colour_split) return out;
+  return PreferColourSplits(out, ClassifyCandidates(frame, *pair.colour_split, classifier, options), pair.plain);
+}
+
 FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
                              const FindInstancesOptions& options) {
   options.Check();
   const auto start = Clock::now();
-  const CandidateSegmentation c = FindCandidates(frame, options.candidates);
+  const CandidatePair pair = FindCandidatesAndColourSplit(frame, options.candidates, options.colour_split_edge);
   const double candidates_ms = MsSince(start);
-  FoundInstances out = ClassifyCandidates(frame, c, classifier, options);
+  FoundInstances out = ClassifyCandidatePair(frame, pair, classifier, options);
   out.candidates_ms = candidates_ms;
   return out;
 }
@@ -357,9 +424,11 @@ InstanceFindingSummary EvaluateInstanceFinding(const Dataset& dataset, const Obj
     }
     // One segmentation for the instances and for saying why an object was missed.
     const auto start = Clock::now();
-    const CandidateSegmentation candidates = FindCandidates(data.frame, options.find.candidates);
+    const CandidatePair pair = FindCandidatesAndColourSplit(data.frame, options.find.candidates,
+                                                            classifier ? options.find.colour_split_edge : 0.0);
+    const CandidateSegmentation& candidates = pair.plain;
     const double candidates_ms = MsSince(start);
-    FoundInstances found = classifier ? ClassifyCandidates(data.frame, candidates, *classifier, options.find)
+    FoundInstances found = classifier ? ClassifyCandidatePair(data.frame, pair, *classifier, options.find)
                                       : NamedByTruth(candidates, data.frame, options.min_iou);
     found.candidates_ms = candidates_ms;
     ++s.num_frames;

@@ -6,7 +6,10 @@
 // neighbouring candidates, at most one of them taken or both taken as the
 // same category, are joined where the classifier takes their union with
 // more probability than either part (an object the candidates parted: a
-// laptop's lid and base at the hinge).
+// laptop's lid and base at the hinge). Objects of other colours touching
+// where the depth runs on (a mug against a box) are parted by a second
+// segmentation with colour edges, kept where the classifier takes more
+// objects in it.
 #pragma once
 
 #include <array>
@@ -31,6 +34,13 @@ struct FindInstancesOptions {
   bool join_by_class = true;
   int min_join_border_px = 20;
   double max_join_gap_m = 0.1;
+  // The frame is segmented a second time with colour edges of this
+  // strength (CandidateOptions::colour_edge; candidates.colour_edge is
+  // for the first), and in each first candidate the segmentation whose
+  // candidates the classifier takes more of is kept: objects of other
+  // colours touching come apart, an object's parts of other colours (a
+  // camera's lens) stay together; 0: one segmentation only; >= 0.
+  double colour_split_edge = 12.0;
 
   // Throws std::invalid_argument naming the field.
   void Check() const;
@@ -67,6 +77,12 @@ struct FoundInstances {
 FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegmentation& candidates,
                                   const ObjectClassifier& classifier, const FindInstancesOptions& options);
 
+// The instances of the frame's candidates (pair.plain) and, where the pair
+// has them, of its candidates split at colour edges too: in each plain
+// candidate the answer with more instances. Throws std::invalid_argument
+// for bad options.
+FoundInstances ClassifyCandidatePair(const RgbdFrame& frame, const CandidatePair& pair,
+                                     const ObjectClassifier& classifier, const FindInstancesOptions& options);
 // Throws std::invalid_argument for bad options or a frame that fails Check().
 FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
                              const FindInstancesOptions& options);

@@ -52,6 +52,22 @@ class PixelSets {
   std::vector<int> parent_, size_;
 };
 
+// The chromaticity of the frame's colour, 100 (r, g) / (r + g + b)
+// (CV_32FC2; shading scales r, g and b alike and leaves it), or empty where
+// the frame has no colour or colour edges are off.
+cv::Mat ChromaImage(const RgbdFrame& frame, double colour_edge) {
+  if (frame.color.empty() || colour_edge <= 0) return {};
+  cv::Mat chroma(frame.color.size(), CV_32FC2);
+  for (int v = 0; v < chroma.rows; ++v) {
+    for (int u = 0; u < chroma.cols; ++u) {
+      const cv::Vec3b c = frame.color.at<cv::Vec3b>(v, u);
+      const float sum = std::max(1.0f, static_cast<float>(c[0]) + c[1] + c[2]);
+      chroma.at<cv::Vec2f>(v, u) = cv::Vec2f(100.0f * c[0] / sum, 100.0f * c[1] / sum);
+    }
+  }
+  return chroma;
+}
+
 // The points of `depth_m` (CV_32FC3, camera frame; NaN where the depth is invalid).
 cv::Mat PointImage(const RgbdFrame& frame, const cv::Mat& depth_m) {
   cv::Mat points(depth_m.size(), CV_32FC3, cv::Scalar::all(std::nanf("")));
@@ -180,6 +196,7 @@ void CandidateOptions::Check() const {
   Require(depth_jump_relative > 0, "depth_jump_relative", "> 0");
   Require(seam_offset_px >= 1, "seam_offset_px", ">= 1");
   Require(seam_angle_deg >= 0 && seam_angle_deg < 180, "seam_angle_deg", "in [0, 180)");
+  Require(colour_edge >= 0, "colour_edge", ">= 0");
   Require(merge_below_px >= 0, "merge_below_px", ">= 0");
   Require(seam_zone_px >= 0, "seam_zone_px", ">= 0");
   Require(min_joined_border >= 0, "min_joined_border", ">= 0");
@@ -266,6 +283,16 @@ SupportPlaneOrReason FindFramePlane(const RgbdFrame& frame, const CandidateOptio
 
 namespace {
 
+// Whether object pixels run from pa to pb (along `step`) without a depth jump.
+bool OneSurface(const cv::Mat& points, const cv::Mat& object, cv::Point pa, cv::Point pb, cv::Point step, double jump_m,
+                double jump_relative) {
+  for (cv::Point p = pa; p != pb; p += step) {
+    const float z = points.at<cv::Vec3f>(p)[2], z_next = points.at<cv::Vec3f>(p + step)[2];
+    if (!object.at<uchar>(p + step) || std::abs(z_next - z) > std::max(jump_m, jump_relative * z)) return false;
+  }
+  return true;
+}
+
 // Whether a concave vertical seam runs between pixel a and its neighbour b
 // (one step along `step`): the normals `offset` pixels out on either side,
 // on object pixels reached without a depth jump, turn towards each other by
@@ -282,19 +309,49 @@ bool ConcaveSeam(const cv::Mat& points, const cv::Mat& object, const cv::Mat& no
   const double length = cv::norm(d);
   if (!(length > 0)) return false;
   if (std::abs(up.dot(Eigen::Vector3d(d[0], d[1], d[2])) / length) > 0.5) return false;  // a horizontal seam
-  if ((nb - na).dot(d) >= 0) return false;      // convex surfaces turn away from each other, concave ones towards
-  for (cv::Point p = pa; p != pb; p += step) {  // one surface from pa to pb: no depth jump on the way
-    const float z = points.at<cv::Vec3f>(p)[2], z_next = points.at<cv::Vec3f>(p + step)[2];
-    if (!object.at<uchar>(p + step) || std::abs(z_next - z) > std::max(jump_m, jump_relative * z)) return false;
-  }
-  return true;
+  if ((nb - na).dot(d) >= 0) return false;  // convex surfaces turn away from each other, concave ones towards
+  return OneSurface(points, object, pa, pb, step, jump_m, jump_relative);
 }
 
-// How two neighbouring object pixels relate.
-enum class Link { kJoined, kDepthJump, kSeam };
+// The chromaticity (ChromaImage) change across the link from pixel a to
+// a + step: between the pixels `offset` out on either side, past the
+// blended pixels of an edge; -1 where either is no object pixel or a depth
+// jump lies between them.
+double ChromaChange(const cv::Mat& points, const cv::Mat& object, const cv::Mat& chroma, cv::Point a, cv::Point step,
+                    int offset, double jump_m, double jump_relative) {
+  const cv::Point pa = a - offset * step, pb = a + (offset + 1) * step;
+  const cv::Rect image(0, 0, points.cols, points.rows);
+  if (!image.contains(pa) || !image.contains(pb) || !object.at<uchar>(pa) || !object.at<uchar>(pb)) return -1;
+  if (!OneSurface(points, object, pa, pb, step, jump_m, jump_relative)) return -1;
+  return cv::norm(chroma.at<cv::Vec2f>(pa) - chroma.at<cv::Vec2f>(pb));
+}
+
+// Whether a colour edge runs between pixel a and a + step: the
+// chromaticity changes by more than min_change across the link (two pixels
+// out on either side), and changes more between a and a + step than between the
+// pixels just before and just after (the edge is one link thick, where the
+// colour changes fastest).
+bool ColourEdge(const cv::Mat& points, const cv::Mat& object, const cv::Mat& chroma, cv::Point a, cv::Point step,
+                double min_change, double jump_m, double jump_relative) {
+  constexpr int kOffset = 2;
+  if (ChromaChange(points, object, chroma, a, step, kOffset, jump_m, jump_relative) <= min_change) return false;
+  const auto change = [&](cv::Point p) {  // between p and p + step, 0 off the object
+    const cv::Point q = p + step;
+    const cv::Rect image(0, 0, object.cols, object.rows);
+    if (!image.contains(p) || !image.contains(q) || !object.at<uchar>(p) || !object.at<uchar>(q)) return 0.0;
+    return cv::norm(chroma.at<cv::Vec2f>(p) - chroma.at<cv::Vec2f>(q));
+  };
+  const double here = change(a);
+  return here >= change(a - step) && here > change(a + step);
+}
+
+// How two neighbouring object pixels relate. A colour edge parts as a seam
+// does, but makes no seam zone (LabelObjectPixels): it is one link thick.
+enum class Link { kJoined, kDepthJump, kSeam, kColourEdge };
 
 // The links between neighbouring object pixels: joined where depth is
-// continuous and no concave vertical seam runs between them.
+// continuous and neither a concave vertical seam nor a colour edge runs
+// between them.
 class PixelLinks {
  public:
   PixelLinks(const cv::Mat& points, const cv::Mat& object, const cv::Mat& normals,
@@ -310,27 +367,44 @@ class PixelLinks {
     // times: they are computed once.
     right_ = cv::Mat(object.size(), CV_8U, cv::Scalar(0));
     down_ = cv::Mat(object.size(), CV_8U, cv::Scalar(0));
-    for (int v = 0; v < object.rows; ++v) {
-      for (int u = 0; u < object.cols; ++u) {
-        if (!object.at<uchar>(v, u)) continue;
-        if (u + 1 < object.cols && object.at<uchar>(v, u + 1)) {
-          right_.at<uchar>(v, u) = static_cast<uchar>(Compute({u, v}, {1, 0}));
-        }
-        if (v + 1 < object.rows && object.at<uchar>(v + 1, u)) {
-          down_.at<uchar>(v, u) = static_cast<uchar>(Compute({u, v}, {0, 1}));
-        }
+    ForEachLink([&](cv::Point a, cv::Point step, uchar& link) { link = static_cast<uchar>(Compute(a, step)); });
+  }
+
+  // Joined links across which a colour edge runs (ColourEdge; `chroma`
+  // as ChromaImage) become colour edges.
+  void AddColourEdges(const cv::Mat& chroma, double min_change) {
+    ForEachLink([&](cv::Point a, cv::Point step, uchar& link) {
+      if (static_cast<Link>(link) == Link::kJoined &&
+          ColourEdge(points_, object_, chroma, a, step, min_change, o_.min_depth_jump_m, o_.depth_jump_relative)) {
+        link = static_cast<uchar>(Link::kColourEdge);
+      }
+    });
+  }
+
+  // a and b = a + step (one of the four neighbours) are object pixels.
+  Link Between(cv::Point a, cv::Point step) const {
+    if (step == cv::Point(1, 0)) return static_cast<Link>(right_.at<uchar>(a));
+    if (step == cv::Point(0, 1)) return static_cast<Link>(down_.at<uchar>(a));
+    if (step == cv::Point(-1, 0)) return static_cast<Link>(right_.at<uchar>(a + step));
+    return static_cast<Link>(down_.at<uchar>(a + step));
+  }
+
+ private:
+  // Calls f(a, step, link) for the link from every object pixel a to its
+  // object neighbour to the right and below.
+  template <typename F>
+  void ForEachLink(const F& f) {
+    for (int v = 0; v < object_.rows; ++v) {
+      for (int u = 0; u < object_.cols; ++u) {
+        if (!object_.at<uchar>(v, u)) continue;
+        if (u + 1 < object_.cols && object_.at<uchar>(v, u + 1))
+          f(cv::Point(u, v), cv::Point(1, 0), right_.at<uchar>(v, u));
+        if (v + 1 < object_.rows && object_.at<uchar>(v + 1, u))
+          f(cv::Point(u, v), cv::Point(0, 1), down_.at<uchar>(v, u));
       }
     }
   }
 
-  // a and b = a + step are object pixels.
-  Link Between(cv::Point a, cv::Point step) const {
-    if (step == cv::Point(1, 0)) return static_cast<Link>(right_.at<uchar>(a));
-    if (step == cv::Point(0, 1)) return static_cast<Link>(down_.at<uchar>(a));
-    return Compute(a, step);
-  }
-
- private:
   Link Compute(cv::Point a, cv::Point step) const {
     const cv::Point b = a + step;
     const float z = points_.at<cv::Vec3f>(a)[2];
@@ -694,28 +768,45 @@ double CandidateExtent(const Eigen::Matrix3Xd& points_in_camera, const std::opti
   return PercentileExtent(points_in_camera, ExtentAxes(plane));
 }
 
-CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options) {
+namespace {
+
+// What both of FindCandidatesAndColourSplit's segmentations share.
+struct PreparedFrame {
+  std::optional<SupportPlane> plane;
+  std::string plane_reason;
+  cv::Mat points, object, normals;
+  Eigen::Matrix3d axes;
+  std::vector<cv::Point2f> hull;
+};
+
+PreparedFrame PrepareFrame(const RgbdFrame& frame, const CandidateOptions& options) {
   options.Check();
   frame.Check();
-  CandidateSegmentation out;
+  PreparedFrame f;
   SupportPlaneOrReason plane = FindFramePlane(frame, options);
-  out.plane = plane.plane;
-  out.plane_reason = plane.reason;
+  f.plane = plane.plane;
+  f.plane_reason = plane.reason;
   // Holes filled for the segmentation only: the masks keep the filled
   // pixels, which have no depth for the estimator (it skips them).
-  const cv::Mat points = PointImage(frame, options.fill_holes ? FillSmallHoles(frame.depth_m, 2, 16) : frame.depth_m);
-  const cv::Mat object = ObjectPixels(points, out.plane, options);
-  const cv::Mat normals = out.plane && options.seam_angle_deg > 0 ? NormalImage(points) : cv::Mat();
-  const PixelLinks links(points, object, normals, out.plane, options);
-  const std::vector<std::vector<int>> pixels = SetPixels(LabelObjectPixels(object, normals, links, options));
-  out.ids = cv::Mat(points.size(), CV_32SC1, cv::Scalar(kNoInstance));
-  const Eigen::Matrix3d axes = ExtentAxes(out.plane);
-  const std::vector<cv::Point2f> hull =
-      out.plane ? PlaneHull(points, *out.plane, axes, options) : std::vector<cv::Point2f>{};
+  f.points = PointImage(frame, options.fill_holes ? FillSmallHoles(frame.depth_m, 2, 16) : frame.depth_m);
+  f.object = ObjectPixels(f.points, f.plane, options);
+  if (f.plane && options.seam_angle_deg > 0) f.normals = NormalImage(f.points);
+  f.axes = ExtentAxes(f.plane);
+  if (f.plane) f.hull = PlaneHull(f.points, *f.plane, f.axes, options);
+  return f;
+}
+
+// The candidates of the object pixels joined by `links`.
+CandidateSegmentation Segment(const PreparedFrame& f, const PixelLinks& links, const CandidateOptions& options) {
+  CandidateSegmentation out;
+  out.plane = f.plane;
+  out.plane_reason = f.plane_reason;
+  const std::vector<std::vector<int>> pixels = SetPixels(LabelObjectPixels(f.object, f.normals, links, options));
+  out.ids = cv::Mat(f.points.size(), CV_32SC1, cv::Scalar(kNoInstance));
   for (const std::vector<int>& set : pixels) {
-    const MeasuredSet m = MeasureSet(set, points, axes);
+    const MeasuredSet m = MeasureSet(set, f.points, f.axes);
     const int n = static_cast<int>(set.size());
-    const std::string reason = RejectionReason(m, n, out.plane, hull, axes, options);
+    const std::string reason = RejectionReason(m, n, f.plane, f.hull, f.axes, options);
     if (!reason.empty()) {
       out.rejected.push_back({n, m.box, m.extent_m, reason});
       continue;
@@ -728,10 +819,32 @@ CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOpti
     c.border_share = m.outline.BorderShare();
     c.outline_pixels = m.outline.outline_pixels;
     c.border_pixels = m.outline.border_pixels;
-    for (const int i : set) out.ids.at<int32_t>(i / points.cols, i % points.cols) = c.id;
+    for (const int i : set) out.ids.at<int32_t>(i / f.points.cols, i % f.points.cols) = c.id;
     out.candidates.push_back(c);
   }
   return out;
+}
+
+}  // namespace
+
+CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options) {
+  return FindCandidatesAndColourSplit(frame, options, 0.0).plain;
+}
+
+CandidatePair FindCandidatesAndColourSplit(const RgbdFrame& frame, const CandidateOptions& options,
+                                           double colour_edge) {
+  if (!(colour_edge >= 0)) throw std::invalid_argument("FindCandidatesAndColourSplit: colour_edge must be >= 0");
+  const PreparedFrame f = PrepareFrame(frame, options);
+  PixelLinks links(f.points, f.object, f.normals, f.plane, options);
+  const cv::Mat chroma = ChromaImage(frame, options.colour_edge);
+  if (!chroma.empty()) links.AddColourEdges(chroma, options.colour_edge);
+  CandidatePair pair;
+  pair.plain = Segment(f, links, options);
+  const cv::Mat split_chroma = ChromaImage(frame, colour_edge);
+  if (split_chroma.empty()) return pair;
+  links.AddColourEdges(split_chroma, colour_edge);
+  pair.colour_split = Segment(f, links, options);
+  return pair;
 }
 
 }  // namespace gcasp

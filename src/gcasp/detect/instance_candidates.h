@@ -1,6 +1,7 @@
 // Object candidates of a frame without instance masks: the pixels above the
-// frame's support plane, split where the depth jumps and where two surfaces
-// meet in a concave vertical seam (objects standing side by side).
+// frame's support plane, split where the depth jumps, where two surfaces
+// meet in a concave vertical seam (objects standing side by side) and, where
+// asked, where the colour changes (objects of other colours touching).
 //
 // The plane is the largest of a few RANSAC planes (PCL) of the frame's
 // depth that the camera sees from above (its normal has an image-up
@@ -78,6 +79,15 @@ struct CandidateOptions {
   // 0 turns seams off); seam_offset_px >= 1, seam_angle_deg in [0, 180).
   int seam_offset_px = 4;
   double seam_angle_deg = 40.0;
+  // A colour edge splits like a seam: where the chromaticity
+  // 100 (r, g) / (r + g + b) two pixels out on either side, on object
+  // pixels reached without a depth jump, differs by more than colour_edge
+  // (shading scales r, g and b alike: one object's shaded sides keep their
+  // chromaticity), and by more than one pixel before and after; 0 turns
+  // colour edges off, as does a frame without colour; >= 0.
+  // (FindInstancesOptions::colour_split_edge turns them on for its second
+  // segmentation.)
+  double colour_edge = 0.0;
   // Sets are first made of the object pixels farther than seam_zone_px
   // from a seam, then grown into the rest: objects that also touch where
   // their seam ends (two cans' lids) come apart; >= 0.
@@ -170,5 +180,15 @@ double CandidateExtent(const Eigen::Matrix3Xd& points_in_camera, const std::opti
 // Candidates of the frame (its masks, if any, are not looked at). Throws
 // std::invalid_argument for bad options or a frame that fails Check().
 CandidateSegmentation FindCandidates(const RgbdFrame& frame, const CandidateOptions& options = {});
+
+// The frame's candidates (FindCandidates with `options`) and, where the
+// frame has colour and colour_edge > 0, its candidates with colour edges of
+// that strength as well (empty otherwise): one plane and one set of depth
+// links for both. Throws as FindCandidates, and for colour_edge < 0.
+struct CandidatePair {
+  CandidateSegmentation plain;
+  std::optional<CandidateSegmentation> colour_split;
+};
+CandidatePair FindCandidatesAndColourSplit(const RgbdFrame& frame, const CandidateOptions& options, double colour_edge);
 
 }  // namespace gcasp

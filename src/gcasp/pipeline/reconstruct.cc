@@ -308,17 +308,18 @@ nlohmann::json InstanceSettings(const ReconstructOptions& o) {
   nlohmann::json settings = {Name(o.instances)};
   if (o.instances == InstanceSource::kGiven) return settings;
   const CandidateOptions& c = o.find.candidates;
-  settings.push_back({o.find.min_score,       c.plane_stride_px,    c.plane_inlier_distance_m,
-                      c.plane_max_iterations, c.max_planes,         c.min_plane_share,
-                      c.min_plane_up,         c.fill_holes,         c.min_height_m,
-                      c.height_quadratic,     c.max_height_m,       c.min_depth_jump_m,
-                      c.depth_jump_relative,  c.seam_offset_px,     c.seam_angle_deg,
-                      c.merge_below_px,       c.seam_zone_px,       c.min_joined_border,
-                      c.min_joined_share,     c.min_pixels,         c.min_extent_m,
-                      c.max_extent_m,         c.max_border_share,   c.max_off_plane_m,
-                      c.max_base_height_m,    c.min_table_rise_m,   c.weak_height_share,
-                      c.weak_reach_px,        o.find.join_by_class, o.find.min_join_border_px,
-                      o.find.max_join_gap_m,  c.plane_region_share});
+  settings.push_back({o.find.min_score,        c.plane_stride_px,    c.plane_inlier_distance_m,
+                      c.plane_max_iterations,  c.max_planes,         c.min_plane_share,
+                      c.min_plane_up,          c.fill_holes,         c.min_height_m,
+                      c.height_quadratic,      c.max_height_m,       c.min_depth_jump_m,
+                      c.depth_jump_relative,   c.seam_offset_px,     c.seam_angle_deg,
+                      c.merge_below_px,        c.seam_zone_px,       c.min_joined_border,
+                      c.min_joined_share,      c.min_pixels,         c.min_extent_m,
+                      c.max_extent_m,          c.max_border_share,   c.max_off_plane_m,
+                      c.max_base_height_m,     c.min_table_rise_m,   c.weak_height_share,
+                      c.weak_reach_px,         o.find.join_by_class, o.find.min_join_border_px,
+                      o.find.max_join_gap_m,   c.plane_region_share, c.colour_edge,
+                      o.find.colour_split_edge});
   return settings;
 }
 
