@@ -329,13 +329,53 @@ FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstan
   return out;
 }
 
+// The candidates of `split` that differ from the plain ones (`c`): those
+// in a plain candidate the split parted or trimmed. The others would be
+// classified as the plain ones were.
+CandidateSegmentation ChangedCandidates(const CandidateSegmentation& split, const CandidateSegmentation& c) {
+  std::vector<std::map<int32_t, int>> in_plain(c.candidates.size());  // split ids and pixels in each plain candidate
+  for (int v = 0; v < c.ids.rows; ++v) {
+    for (int u = 0; u < c.ids.cols; ++u) {
+      const int32_t k = c.ids.at<int32_t>(v, u);
+      if (k != kNoInstance) ++in_plain[static_cast<size_t>(k - 1)][split.ids.at<int32_t>(v, u)];
+    }
+  }
+  std::vector<bool> same(split.candidates.size() + 1, false);
+  for (size_t k = 0; k < c.candidates.size(); ++k) {
+    const auto& ids = in_plain[k];
+    if (ids.size() != 1 || ids.begin()->first == kNoInstance) continue;
+    const int32_t id = ids.begin()->first;
+    same[static_cast<size_t>(id)] =
+        split.candidates[static_cast<size_t>(id - 1)].num_pixels == c.candidates[k].num_pixels;
+  }
+  CandidateSegmentation out;
+  out.plane = split.plane;
+  out.plane_reason = split.plane_reason;
+  std::vector<int32_t> new_id(split.candidates.size() + 1, kNoInstance);
+  for (const Candidate& candidate : split.candidates) {
+    if (same[static_cast<size_t>(candidate.id)]) continue;
+    out.candidates.push_back(candidate);
+    out.candidates.back().id = new_id[static_cast<size_t>(candidate.id)] = static_cast<int32_t>(out.candidates.size());
+  }
+  out.ids = cv::Mat(split.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
+  for (int v = 0; v < split.ids.rows; ++v) {
+    for (int u = 0; u < split.ids.cols; ++u) {
+      const int32_t id = split.ids.at<int32_t>(v, u);
+      if (id != kNoInstance) out.ids.at<int32_t>(v, u) = new_id[static_cast<size_t>(id)];
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 FoundInstances ClassifyCandidatePair(const RgbdFrame& frame, const CandidatePair& pair,
                                      const ObjectClassifier& classifier, const FindInstancesOptions& options) {
   FoundInstances out = ClassifyCandidates(frame, pair.plain, classifier, options);
   if (!pair.colour_split) return out;
-  return PreferColourSplits(out, ClassifyCandidates(frame, *pair.colour_split, classifier, options), pair.plain);
+  const CandidateSegmentation changed = ChangedCandidates(*pair.colour_split, pair.plain);
+  if (changed.candidates.empty()) return out;
+  return PreferColourSplits(out, ClassifyCandidates(frame, changed, classifier, options), pair.plain);
 }
 
 FoundInstances FindInstances(const RgbdFrame& frame, const ObjectClassifier& classifier,
