@@ -177,6 +177,8 @@ TEST(FindInstances, TwoObjectsOfOtherColoursTouchingArePartedByTheColourSplit) {
     EXPECT_EQ(found.instances[k].category, Category::kCan);
     EXPECT_GT(matches[k].iou, 0.85);
   }
+  for (const ClassifiedCandidate& r : found.rejected)
+    EXPECT_NE(r.candidate.box, pair.plain.candidates[0].box) << "the merged pair is no rejected candidate";
   // Without colour there is no second segmentation.
   frame.color = cv::Mat();
   EXPECT_FALSE(FindCandidatesAndColourSplit(frame, {}, 12.0).colour_split);

@@ -302,7 +302,8 @@ std::vector<int> RegionOfInstances(const FoundInstances& found, const CandidateS
 // split at colour edges too) finds more instances: there colour's. Colour
 // edges part objects that touch (a mug against a box), but also an
 // object's parts of other colours (a camera's lens), which the classifier
-// then takes as one object or none.
+// then takes as one object or none. The rejected candidates are the plain
+// ones, and colour's inside the regions where colour's answer is kept.
 FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstances& colour,
                                   const CandidateSegmentation& c) {
   const std::vector<int> plain_region = RegionOfInstances(plain, c), colour_region = RegionOfInstances(colour, c);
@@ -313,7 +314,20 @@ FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstan
   FoundInstances out;
   out.plane = plain.plane;
   out.plane_reason = plain.plane_reason;
-  out.rejected = plain.rejected;
+  // Rejected: the plain ones, except in a region colour's answer took: its
+  // pieces rejected there instead.
+  std::vector<cv::Rect> taken_regions;
+  for (const int r : colour_region)
+    if (use_colour(r)) taken_regions.push_back(c.candidates[static_cast<size_t>(r - 1)].box);
+  const auto in_taken_region = [&](const cv::Rect& box) {
+    for (const cv::Rect& region : taken_regions)
+      if ((box & region) == box) return true;
+    return false;
+  };
+  for (const ClassifiedCandidate& r : plain.rejected)
+    if (!in_taken_region(r.candidate.box)) out.rejected.push_back(r);
+  for (const ClassifiedCandidate& r : colour.rejected)
+    if (in_taken_region(r.candidate.box)) out.rejected.push_back(r);
   out.classify_ms = plain.classify_ms + colour.classify_ms;
   out.ids = cv::Mat(plain.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
   const auto take = [&](const FoundInstances& from, size_t k) {
