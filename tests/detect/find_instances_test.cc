@@ -19,15 +19,7 @@ namespace gcasp {
 namespace {
 
 RgbdFrame Frame(const testing::SdfScene& scene) {
-  RgbdFrame f;
-  f.name = "test";
-  f.intrinsics = NocsRealIntrinsics();
-  const testing::RenderedFrame r = scene.Render(f.intrinsics, testing::LookAtTable(0.75, 40.0, 20.0));
-  f.depth_m = r.depth_m;
-  f.instance_ids = r.instance_ids;
-  f.color = r.color;
-  for (const auto& o : scene.objects()) f.instances.push_back({.instance_id = o.instance_id, .category = o.category});
-  return f;
+  return testing::RenderTestFrame(scene, testing::LookAtTable(0.75, 40.0, 20.0));
 }
 
 RgbdFrame ExampleFrame() { return Frame(testing::ExampleTabletop()); }
@@ -139,24 +131,8 @@ TEST(FindInstances, AnObjectThatTheCandidatesPartedIsJoinedByItsClass) {
 // instance, covering neither can well); the second segmentation at colour
 // edges parts them and finds both.
 TEST(FindInstances, TwoObjectsOfOtherColoursTouchingArePartedByTheColourSplit) {
-  testing::SdfScene scene;
-  const double r = 0.035;
-  for (int k = 0; k < 2; ++k) {
-    scene.Add({.instance_id = k + 1,
-               .category = Category::kCan,
-               .sdf = testing::CappedCylinderSdf(r, 0.12),
-               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {(k == 0 ? -1.0 : 1.0) * r, 0, 0}),
-               .color = k == 0 ? Eigen::Vector3d(0.8, 0.2, 0.2) : Eigen::Vector3d(0.2, 0.6, 0.3)});
-  }
-  RgbdFrame frame;
-  frame.name = "test";
-  frame.intrinsics = NocsRealIntrinsics();
-  const testing::RenderedFrame rendered = scene.Render(frame.intrinsics, testing::LookAtTable(0.6, 35.0, 20.0));
-  frame.depth_m = rendered.depth_m;
-  frame.instance_ids = rendered.instance_ids;
-  frame.color = rendered.color;
-  for (const auto& o : scene.objects())
-    frame.instances.push_back({.instance_id = o.instance_id, .category = o.category});
+  RgbdFrame frame = testing::RenderTestFrame(testing::TwoCansInContact({0.8, 0.2, 0.2}, {0.2, 0.6, 0.3}),
+                                             testing::LookAtTable(0.6, 35.0, 20.0));
 
   const CandidatePair pair = FindCandidatesAndColourSplit(frame, {}, 12.0);
   ASSERT_EQ(pair.plain.candidates.size(), 1u);

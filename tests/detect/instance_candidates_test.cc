@@ -81,15 +81,9 @@ TEST(InstanceCandidates, TheExampleTabletopsObjectsAreOneCandidateEach) {
 }
 
 TEST(InstanceCandidates, TwoCansStandingInContactAreSplitAtTheSeam) {
-  SdfScene scene;
-  const double r = 0.035;
-  for (int k = 0; k < 2; ++k) {
-    scene.Add({.instance_id = k + 1,
-               .category = Category::kCan,
-               .sdf = testing::CappedCylinderSdf(r, 0.12),
-               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {(k == 0 ? -1.0 : 1.0) * r, 0, 0})});
-  }
-  // Seen at 20 degrees the groove is half hidden and the pair stays one (a known gap).
+  const SdfScene scene = testing::TwoCansInContact();
+  // Seen at 20 degrees the groove is half hidden and the pair stays one (of
+  // other colours, the colour edge parts it: the next test).
   for (const double azimuth : {0.0}) {
     const RgbdFrame frame = Frame(scene, 0.6, 35.0, azimuth);  // side by side as the camera sees them
     CandidateOptions seams_off;
@@ -107,15 +101,7 @@ TEST(InstanceCandidates, TwoCansStandingInContactAreSplitAtTheSeam) {
 // Seen at 20 degrees two cans in contact hide their seam; of other colours
 // they come apart at the colour edge where colour edges are on.
 TEST(InstanceCandidates, TwoCansOfOtherColoursInContactAreSplitAtTheColourEdge) {
-  SdfScene scene;
-  const double r = 0.035;
-  for (int k = 0; k < 2; ++k) {
-    scene.Add({.instance_id = k + 1,
-               .category = Category::kCan,
-               .sdf = testing::CappedCylinderSdf(r, 0.12),
-               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {(k == 0 ? -1.0 : 1.0) * r, 0, 0}),
-               .color = k == 0 ? Eigen::Vector3d(0.8, 0.2, 0.2) : Eigen::Vector3d(0.2, 0.6, 0.3)});
-  }
+  const SdfScene scene = testing::TwoCansInContact({0.8, 0.2, 0.2}, {0.2, 0.6, 0.3});
   const RgbdFrame frame = Frame(scene, 0.6, 35.0, 20.0);
   ASSERT_EQ(FindCandidates(frame).candidates.size(), 1u) << "the seam is hidden: colour edges are off by default";
   CandidateOptions colour;
@@ -126,13 +112,7 @@ TEST(InstanceCandidates, TwoCansOfOtherColoursInContactAreSplitAtTheColourEdge) 
   EXPECT_GT(covered.at(1), 0.9);
   EXPECT_GT(covered.at(2), 0.9);
   // One colour: the colour edge finds nothing to part.
-  SdfScene same;
-  for (const auto& o : scene.objects()) {
-    testing::SceneObject copy = o;
-    copy.color = Eigen::Vector3d(0.8, 0.2, 0.2);
-    same.Add(copy);
-  }
-  EXPECT_EQ(FindCandidates(Frame(same, 0.6, 35.0, 20.0), colour).candidates.size(), 1u);
+  EXPECT_EQ(FindCandidates(Frame(testing::TwoCansInContact(), 0.6, 35.0, 20.0), colour).candidates.size(), 1u);
 }
 
 TEST(InstanceCandidates, AFrameWithoutATableSaysSoAndSplitsByDepthJumps) {

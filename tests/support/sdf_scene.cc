@@ -166,6 +166,31 @@ SdfScene ExampleTabletop() {
   return scene;
 }
 
+SdfScene TwoCansInContact(const Eigen::Vector3d& color_1, const Eigen::Vector3d& color_2) {
+  SdfScene scene;
+  const double r = 0.035;
+  for (int k = 0; k < 2; ++k) {
+    scene.Add({.instance_id = k + 1,
+               .category = Category::kCan,
+               .sdf = CappedCylinderSdf(r, 0.12),
+               .world_from_object = Sim3d(1.0, Eigen::Matrix3d::Identity(), {(k == 0 ? -1.0 : 1.0) * r, 0, 0}),
+               .color = k == 0 ? color_1 : color_2});
+  }
+  return scene;
+}
+
+RgbdFrame RenderTestFrame(const SdfScene& scene, const Sim3d& camera_from_world) {
+  RgbdFrame f;
+  f.name = "test";
+  f.intrinsics = NocsRealIntrinsics();
+  const RenderedFrame r = scene.Render(f.intrinsics, camera_from_world);
+  f.depth_m = r.depth_m;
+  f.instance_ids = r.instance_ids;
+  f.color = r.color;
+  for (const auto& o : scene.objects()) f.instances.push_back({.instance_id = o.instance_id, .category = o.category});
+  return f;
+}
+
 void WriteExampleCapture(const std::filesystem::path& dir, const SdfScene& scene, const Intrinsics& intrinsics,
                          int num_frames) {
   nlohmann::json index = {{"intrinsics",

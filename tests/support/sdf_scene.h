@@ -15,6 +15,7 @@
 
 #include "gcasp/core/camera.h"
 #include "gcasp/core/category.h"
+#include "gcasp/core/frame.h"
 #include "gcasp/core/sim3.h"
 #include "gcasp/synth/sdf_primitives.h"
 
@@ -68,6 +69,15 @@ Sim3d LookAtTable(double distance, double elevation_deg, double azimuth_deg);
 
 // The example tabletop: a can, a bottle, a bowl and a mug.
 SdfScene ExampleTabletop();
+
+// Two cans of radius 0.035 m standing in contact side by side along x
+// (instances 1 and 2), of the given colours.
+SdfScene TwoCansInContact(const Eigen::Vector3d& color_1 = {0.8, 0.2, 0.2},
+                          const Eigen::Vector3d& color_2 = {0.8, 0.2, 0.2});
+
+// The scene rendered as a frame named "test" (NOCS Real intrinsics) with
+// every object of the scene as an annotated instance.
+RgbdFrame RenderTestFrame(const SdfScene& scene, const Sim3d& camera_from_world);
 
 // Writes a capture folder (capture.json, color/, depth/ (uint16 mm),
 // mask/ (uint8, 0 = background)) with `num_frames` views around the table.
