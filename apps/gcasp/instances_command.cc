@@ -37,6 +37,12 @@ Subcommand AddExamples(CLI::App& app) {
   sub->add_option("--cut-share", f->options.cut_share,
                   "Share of candidates that also give a copy cut at an image row or column")
       ->capture_default_str();
+  sub->add_option("--union-share", f->options.union_share,
+                  "Share of neighbouring candidate pairs that also give their union")
+      ->capture_default_str();
+  sub->add_option("--colour-split", f->options.colour_split_edge,
+                  "Also the candidates of a second segmentation at colour edges of this strength (0: none)")
+      ->capture_default_str();
   sub->add_option("--data-command", f->data_command, "The command that made the frames (for manifests)");
   return {sub, [f] {
             ClassifierExampleOptions options = f->options;

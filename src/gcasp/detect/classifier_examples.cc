@@ -129,6 +129,11 @@ void ClassifierExampleOptions::Check() const {
     throw std::invalid_argument(
         "ClassifierExampleOptions.min_cut_keep and max_cut_keep must satisfy 0 < min <= max < 1");
   }
+  if (!(union_share >= 0 && union_share <= 1))
+    throw std::invalid_argument("ClassifierExampleOptions.union_share must be in [0, 1]");
+  if (!(union_max_gap_m > 0)) throw std::invalid_argument("ClassifierExampleOptions.union_max_gap_m must be > 0");
+  if (union_min_border_px < 1) throw std::invalid_argument("ClassifierExampleOptions.union_min_border_px must be >= 1");
+  if (!(colour_split_edge >= 0)) throw std::invalid_argument("ClassifierExampleOptions.colour_split_edge must be >= 0");
 }
 
 namespace {
@@ -187,10 +192,11 @@ CutPixels CutCandidate(const std::vector<cv::Point>& pixels, const cv::Size& ima
   return out;
 }
 
-// The label of pixels cut to `kept`: the instance whose mask within the
-// kept rectangle they overlap most, at IoU >= min_iou (as MatchCandidates),
-// or none (a cut that leaves one of two merged objects names it).
-int CutLabel(const CutPixels& cut, const RgbdFrame& frame, double min_iou) {
+// The label of pixels within `kept` (the whole image, or the rectangle a
+// cut keeps): the instance whose mask within `kept` they overlap most, at
+// IoU >= min_iou (as MatchCandidates), or none (a cut that leaves one of
+// two merged objects names it; a union of two objects is none).
+int PixelsLabel(const CutPixels& cut, const RgbdFrame& frame, double min_iou) {
   std::map<int32_t, int> shared, in_kept;
   for (const cv::Point& p : cut.pixels) {
     const int32_t instance = frame.instance_ids.at<int32_t>(p);
@@ -215,13 +221,8 @@ int CutLabel(const CutPixels& cut, const RgbdFrame& frame, double min_iou) {
   return label;
 }
 
-// The examples of one frame.
-std::vector<ClassifierExample> FrameExamples(const FrameData& data, const ClassifierExampleOptions& options) {
-  const CandidateSegmentation found = FindCandidates(data.frame, options.candidates);
-  const std::vector<CandidateMatch> matches = MatchCandidates(found, data.frame, options.min_iou);
-  std::vector<ClassifierExample> out;
-  std::mt19937_64 rng(options.seed ^ std::hash<std::string>{}(data.frame.name));
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+// Each candidate's pixels (x, y), by candidate index.
+std::vector<std::vector<cv::Point>> CandidatePixels(const CandidateSegmentation& found) {
   std::vector<std::vector<cv::Point>> pixels(found.candidates.size());
   for (int v = 0; v < found.ids.rows; ++v) {
     for (int u = 0; u < found.ids.cols; ++u) {
@@ -229,24 +230,73 @@ std::vector<ClassifierExample> FrameExamples(const FrameData& data, const Classi
       if (id != kNoInstance) pixels[static_cast<size_t>(id - 1)].emplace_back(u, v);
     }
   }
+  return pixels;
+}
+
+// A copy of the candidate cut at an image row or column (CutCandidate),
+// labelled; nullopt where FindCandidates would reject it.
+std::optional<ClassifierExample> CutExample(const FrameData& data, const std::vector<cv::Point>& pixels,
+                                            const CandidateSegmentation& found, const ClassifierExampleOptions& options,
+                                            std::mt19937_64& rng) {
+  const CutPixels cut = CutCandidate(pixels, found.ids.size(), options, rng);
+  if (static_cast<int>(cut.pixels.size()) < options.candidates.min_pixels) return std::nullopt;
+  cv::Mat mask(found.ids.size(), CV_8U, cv::Scalar(0));
+  for (const cv::Point& p : cut.pixels) mask.at<uchar>(p) = 1;
+  std::vector<cv::Point> in_kept;
+  for (const cv::Point& p : cut.pixels) in_kept.push_back(p - cut.kept.tl());
+  const double share = CountOutline(mask(cut.kept), in_kept).BorderShare();
+  if (share > options.candidates.max_border_share) return std::nullopt;
+  return PixelsExample(data, cut.pixels, found, PixelsLabel(cut, data.frame, options.min_iou), share, options, rng);
+}
+
+// The examples of a segmentation's candidates, and (with `cuts`) of a
+// share of them cut.
+void AddCandidateExamples(const FrameData& data, const CandidateSegmentation& found, bool cuts,
+                          const ClassifierExampleOptions& options, std::mt19937_64& rng,
+                          std::vector<ClassifierExample>& out) {
+  const std::vector<CandidateMatch> matches = MatchCandidates(found, data.frame, options.min_iou);
+  const std::vector<std::vector<cv::Point>> pixels = CandidatePixels(found);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (size_t k = 0; k < found.candidates.size(); ++k) {
     const InstanceAnnotation* instance =
         matches[k].instance_id == kNoInstance ? nullptr : data.frame.FindInstance(matches[k].instance_id);
     const int label = instance ? Id(instance->category) - 1 : kNoneClass;
-    const Candidate& candidate = found.candidates[k];
-    if (auto e = PixelsExample(data, pixels[k], found, label, candidate.border_share, options, rng))
+    if (auto e = PixelsExample(data, pixels[k], found, label, found.candidates[k].border_share, options, rng))
       out.push_back(std::move(*e));
-    if (!(unit(rng) < options.cut_share)) continue;
-    const CutPixels cut = CutCandidate(pixels[k], found.ids.size(), options, rng);
-    if (static_cast<int>(cut.pixels.size()) < options.candidates.min_pixels) continue;
-    cv::Mat mask(found.ids.size(), CV_8U, cv::Scalar(0));
-    for (const cv::Point& p : cut.pixels) mask.at<uchar>(p) = 1;
-    std::vector<cv::Point> in_kept;
-    for (const cv::Point& p : cut.pixels) in_kept.push_back(p - cut.kept.tl());
-    const double share = CountOutline(mask(cut.kept), in_kept).BorderShare();
-    if (share > options.candidates.max_border_share) continue;
-    const int cut_label = CutLabel(cut, data.frame, options.min_iou);
-    if (auto e = PixelsExample(data, cut.pixels, found, cut_label, share, options, rng)) out.push_back(std::move(*e));
+    if (!cuts || !(unit(rng) < options.cut_share)) continue;
+    if (auto e = CutExample(data, pixels[k], found, options, rng)) out.push_back(std::move(*e));
+  }
+}
+
+// The unions of a share of the neighbouring candidate pairs, labelled.
+void AddUnionExamples(const FrameData& data, const CandidateSegmentation& found,
+                      const ClassifierExampleOptions& options, std::mt19937_64& rng,
+                      std::vector<ClassifierExample>& out) {
+  if (options.union_share <= 0) return;
+  const std::vector<std::vector<cv::Point>> pixels = CandidatePixels(found);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const auto& [pair, border] : NeighbouringCandidates(found.ids, data.frame.depth_m, options.union_max_gap_m)) {
+    if (border < options.union_min_border_px || !(unit(rng) < options.union_share)) continue;
+    const Candidate &a = found.candidates[pair.first], &b = found.candidates[pair.second];
+    CutPixels both{cv::Rect(0, 0, found.ids.cols, found.ids.rows), pixels[pair.first]};
+    both.pixels.insert(both.pixels.end(), pixels[pair.second].begin(), pixels[pair.second].end());
+    const OutlineCount outline{a.outline_pixels + b.outline_pixels, a.border_pixels + b.border_pixels};
+    if (auto e = PixelsExample(data, both.pixels, found, PixelsLabel(both, data.frame, options.min_iou),
+                               outline.BorderShare(), options, rng)) {
+      out.push_back(std::move(*e));
+    }
+  }
+}
+
+// The examples of one frame.
+std::vector<ClassifierExample> FrameExamples(const FrameData& data, const ClassifierExampleOptions& options) {
+  const CandidatePair pair = FindCandidatesAndColourSplit(data.frame, options.candidates, options.colour_split_edge);
+  std::vector<ClassifierExample> out;
+  std::mt19937_64 rng(options.seed ^ std::hash<std::string>{}(data.frame.name));
+  AddCandidateExamples(data, pair.plain, /*cuts=*/true, options, rng, out);
+  AddUnionExamples(data, pair.plain, options, rng, out);
+  if (pair.colour_split) {
+    AddCandidateExamples(data, CandidatesChangedBy(*pair.colour_split, pair.plain), /*cuts=*/false, options, rng, out);
   }
   return out;
 }

@@ -9,6 +9,11 @@
 // border; files without it: 0), with the frames' names and the command in
 // its metadata.
 //
+// The instance finding also classifies unions of neighbouring candidates and
+// the candidates of a second segmentation at colour edges: a share of the
+// neighbouring pairs and the colour split's own candidates can be examples
+// too (options below).
+//
 // Objects cut by the image border are rarer in frames than whole ones, and
 // the classifier must learn that such a cut one is still an object (while
 // a piece the candidates parted from an object is not): a share of the
@@ -78,6 +83,19 @@ struct ClassifierExampleOptions {
   double cut_share = 0.0;
   double min_cut_keep = 0.35;
   double max_cut_keep = 0.9;
+  // Share of the pairs of neighbouring candidates (as the instance finding
+  // joins them: NeighbouringCandidates within union_max_gap_m along at
+  // least union_min_border_px pixels) that also give their union, labelled
+  // as a candidate is (a laptop's lid and base: a laptop; two objects:
+  // none); in [0, 1], > 0, >= 1.
+  double union_share = 0.0;
+  double union_max_gap_m = 0.1;
+  int union_min_border_px = 20;
+  // The frame is also segmented with colour edges of this strength, and
+  // the candidates that differ from the plain ones give examples too (as
+  // FindInstancesOptions::colour_split_edge has the classifier meet them);
+  // 0: none; >= 0.
+  double colour_split_edge = 0.0;
   // Seeds the points' draw and the cuts (with the frame's name).
   uint64_t seed = 0;
   // Recorded in the file.

@@ -116,31 +116,6 @@ Piece ClassifiedPiece(std::vector<size_t> parts, Eigen::Matrix3Xd points, const 
   return p;
 }
 
-// Pairs of candidate indices whose pixels lie within two pixels of each
-// other along a row or a column, with the number of such pixel pairs whose
-// depths differ by at most max_gap_m (the parts of one object touch in 3D;
-// an object and what stands behind it do not).
-std::map<std::pair<size_t, size_t>, int> Neighbours(const cv::Mat& ids, const cv::Mat& depth_m, double max_gap_m) {
-  std::map<std::pair<size_t, size_t>, int> shared;
-  const auto add = [&](int32_t a, int32_t b, float za, float zb) {
-    if (a == kNoInstance || b == kNoInstance || a == b || !(std::abs(za - zb) <= max_gap_m)) return;
-    const size_t i = static_cast<size_t>(std::min(a, b) - 1), j = static_cast<size_t>(std::max(a, b) - 1);
-    ++shared[{i, j}];
-  };
-  for (int v = 0; v < ids.rows; ++v) {
-    for (int u = 0; u < ids.cols; ++u) {
-      const int32_t a = ids.at<int32_t>(v, u);
-      if (a == kNoInstance) continue;
-      const float z = depth_m.at<float>(v, u);
-      for (int d = 1; d <= 2; ++d) {
-        if (u + d < ids.cols) add(a, ids.at<int32_t>(v, u + d), z, depth_m.at<float>(v, u + d));
-        if (v + d < ids.rows) add(a, ids.at<int32_t>(v + d, u), z, depth_m.at<float>(v + d, u));
-      }
-    }
-  }
-  return shared;
-}
-
 // Joins neighbouring pieces whose union the classifier takes with more
 // probability than either part, where at most one part is taken or both
 // are taken as the union's category: an object the candidates parted (a
@@ -158,7 +133,8 @@ void JoinPiecesByClass(const CandidateSegmentation& c, const cv::Mat& depth_m, c
       for (const size_t k : pieces[p].parts) piece_of[k] = static_cast<int>(p);
   };
   index_parts();
-  const std::map<std::pair<size_t, size_t>, int> borders = Neighbours(c.ids, depth_m, options.max_join_gap_m);
+  const std::map<std::pair<size_t, size_t>, int> borders =
+      NeighbouringCandidates(c.ids, depth_m, options.max_join_gap_m);
   for (;;) {
     std::map<std::pair<int, int>, int> shared;
     for (const auto& [key, n] : borders) {
@@ -343,51 +319,13 @@ FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstan
   return out;
 }
 
-// The candidates of `split` that differ from the plain ones (`c`): those
-// in a plain candidate the split parted or trimmed. The others would be
-// classified as the plain ones were.
-CandidateSegmentation ChangedCandidates(const CandidateSegmentation& split, const CandidateSegmentation& c) {
-  std::vector<std::map<int32_t, int>> in_plain(c.candidates.size());  // split ids and pixels in each plain candidate
-  for (int v = 0; v < c.ids.rows; ++v) {
-    for (int u = 0; u < c.ids.cols; ++u) {
-      const int32_t k = c.ids.at<int32_t>(v, u);
-      if (k != kNoInstance) ++in_plain[static_cast<size_t>(k - 1)][split.ids.at<int32_t>(v, u)];
-    }
-  }
-  std::vector<bool> same(split.candidates.size() + 1, false);
-  for (size_t k = 0; k < c.candidates.size(); ++k) {
-    const auto& ids = in_plain[k];
-    if (ids.size() != 1 || ids.begin()->first == kNoInstance) continue;
-    const int32_t id = ids.begin()->first;
-    same[static_cast<size_t>(id)] =
-        split.candidates[static_cast<size_t>(id - 1)].num_pixels == c.candidates[k].num_pixels;
-  }
-  CandidateSegmentation out;
-  out.plane = split.plane;
-  out.plane_reason = split.plane_reason;
-  std::vector<int32_t> new_id(split.candidates.size() + 1, kNoInstance);
-  for (const Candidate& candidate : split.candidates) {
-    if (same[static_cast<size_t>(candidate.id)]) continue;
-    out.candidates.push_back(candidate);
-    out.candidates.back().id = new_id[static_cast<size_t>(candidate.id)] = static_cast<int32_t>(out.candidates.size());
-  }
-  out.ids = cv::Mat(split.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
-  for (int v = 0; v < split.ids.rows; ++v) {
-    for (int u = 0; u < split.ids.cols; ++u) {
-      const int32_t id = split.ids.at<int32_t>(v, u);
-      if (id != kNoInstance) out.ids.at<int32_t>(v, u) = new_id[static_cast<size_t>(id)];
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 FoundInstances ClassifyCandidatePair(const RgbdFrame& frame, const CandidatePair& pair,
                                      const ObjectClassifier& classifier, const FindInstancesOptions& options) {
   FoundInstances out = ClassifyCandidates(frame, pair.plain, classifier, options);
   if (!pair.colour_split) return out;
-  const CandidateSegmentation changed = ChangedCandidates(*pair.colour_split, pair.plain);
+  const CandidateSegmentation changed = CandidatesChangedBy(*pair.colour_split, pair.plain);
   if (changed.candidates.empty()) return out;
   return PreferColourSplits(out, ClassifyCandidates(frame, changed, classifier, options), pair.plain);
 }

@@ -847,4 +847,61 @@ CandidatePair FindCandidatesAndColourSplit(const RgbdFrame& frame, const Candida
   return pair;
 }
 
+std::map<std::pair<size_t, size_t>, int> NeighbouringCandidates(const cv::Mat& ids, const cv::Mat& depth_m,
+                                                                double max_gap_m) {
+  std::map<std::pair<size_t, size_t>, int> shared;
+  const auto add = [&](int32_t a, int32_t b, float za, float zb) {
+    if (a == kNoInstance || b == kNoInstance || a == b || !(std::abs(za - zb) <= max_gap_m)) return;
+    const size_t i = static_cast<size_t>(std::min(a, b) - 1), j = static_cast<size_t>(std::max(a, b) - 1);
+    ++shared[{i, j}];
+  };
+  for (int v = 0; v < ids.rows; ++v) {
+    for (int u = 0; u < ids.cols; ++u) {
+      const int32_t a = ids.at<int32_t>(v, u);
+      if (a == kNoInstance) continue;
+      const float z = depth_m.at<float>(v, u);
+      for (int d = 1; d <= 2; ++d) {
+        if (u + d < ids.cols) add(a, ids.at<int32_t>(v, u + d), z, depth_m.at<float>(v, u + d));
+        if (v + d < ids.rows) add(a, ids.at<int32_t>(v + d, u), z, depth_m.at<float>(v + d, u));
+      }
+    }
+  }
+  return shared;
+}
+
+CandidateSegmentation CandidatesChangedBy(const CandidateSegmentation& split, const CandidateSegmentation& c) {
+  std::vector<std::map<int32_t, int>> in_plain(c.candidates.size());  // split ids and pixels in each plain candidate
+  for (int v = 0; v < c.ids.rows; ++v) {
+    for (int u = 0; u < c.ids.cols; ++u) {
+      const int32_t k = c.ids.at<int32_t>(v, u);
+      if (k != kNoInstance) ++in_plain[static_cast<size_t>(k - 1)][split.ids.at<int32_t>(v, u)];
+    }
+  }
+  std::vector<bool> same(split.candidates.size() + 1, false);
+  for (size_t k = 0; k < c.candidates.size(); ++k) {
+    const auto& ids = in_plain[k];
+    if (ids.size() != 1 || ids.begin()->first == kNoInstance) continue;
+    const int32_t id = ids.begin()->first;
+    same[static_cast<size_t>(id)] =
+        split.candidates[static_cast<size_t>(id - 1)].num_pixels == c.candidates[k].num_pixels;
+  }
+  CandidateSegmentation out;
+  out.plane = split.plane;
+  out.plane_reason = split.plane_reason;
+  std::vector<int32_t> new_id(split.candidates.size() + 1, kNoInstance);
+  for (const Candidate& candidate : split.candidates) {
+    if (same[static_cast<size_t>(candidate.id)]) continue;
+    out.candidates.push_back(candidate);
+    out.candidates.back().id = new_id[static_cast<size_t>(candidate.id)] = static_cast<int32_t>(out.candidates.size());
+  }
+  out.ids = cv::Mat(split.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
+  for (int v = 0; v < split.ids.rows; ++v) {
+    for (int u = 0; u < split.ids.cols; ++u) {
+      const int32_t id = split.ids.at<int32_t>(v, u);
+      if (id != kNoInstance) out.ids.at<int32_t>(v, u) = new_id[static_cast<size_t>(id)];
+    }
+  }
+  return out;
+}
+
 }  // namespace gcasp

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -190,5 +191,19 @@ struct CandidatePair {
   std::optional<CandidateSegmentation> colour_split;
 };
 CandidatePair FindCandidatesAndColourSplit(const RgbdFrame& frame, const CandidateOptions& options, double colour_edge);
+
+// Pairs of candidate indices (of `ids`, CV_32SC1 candidate ids) whose
+// pixels lie within two pixels of each other along a row or a column, with
+// the number of such pixel pairs whose depths differ by at most max_gap_m
+// (the parts of one object touch in 3D; an object and what stands behind
+// it do not).
+std::map<std::pair<size_t, size_t>, int> NeighbouringCandidates(const cv::Mat& ids, const cv::Mat& depth_m,
+                                                                double max_gap_m);
+
+// The candidates of `split` (CandidatePair::colour_split) that differ from
+// those of `plain`: the ones in a plain candidate the split parted or
+// trimmed, renumbered from 1 (their pixels only in ids). The others would
+// be classified as the plain ones are.
+CandidateSegmentation CandidatesChangedBy(const CandidateSegmentation& split, const CandidateSegmentation& plain);
 
 }  // namespace gcasp
