@@ -119,7 +119,7 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
   options.refine = RefineMode::kJoint;
   const FrameReconstruction joint = ReconstructFrameObjects(data, models, options);
   ASSERT_EQ(joint.objects.size(), plain.objects.size());
-  size_t resting = 0, unrefined_refused = 0;
+  size_t resting = 0;
   for (size_t i = 0; i < joint.objects.size(); ++i) {
     const ObjectReconstruction& o = joint.objects[i];
     ASSERT_TRUE(o.estimate) << o.reason;
@@ -137,13 +137,8 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
       EXPECT_LT(std::abs(o.refine->final_support_gap_m), 0.005);
     }
     // The same estimate before the refinement (same draw, same labels),
-    // and the mesh and box are those of the refined z. Unrefined, one
-    // estimate may be refused as implausible (a laptop's size) where the
-    // refinement mends it.
-    if (!plain.objects[i].estimate) {
-      ++unrefined_refused;
-      continue;
-    }
+    // and the mesh and box are those of the refined z.
+    ASSERT_TRUE(plain.objects[i].estimate) << plain.objects[i].reason;
     const ObjectEstimate& before = *plain.objects[i].estimate;
     EXPECT_NE(o.estimate->z, before.z);
     ASSERT_FALSE(o.estimate->mesh.Empty());
@@ -152,7 +147,6 @@ TEST(ReconstructFrameObjects, JointRefinementDecodesTheRefinedShape) {
                 o.estimate->mesh.vertices != before.mesh.vertices);
   }
   EXPECT_GE(resting + 1, joint.objects.size()) << "more than one object without its contact";
-  EXPECT_LE(unrefined_refused, 1u);
   EXPECT_EQ(ParseRefineMode("joint"), RefineMode::kJoint);
   EXPECT_STREQ(Name(ParseRefineMode("joint")), "joint");
   EXPECT_THROW(ParseRefineMode("shape"), std::invalid_argument);
@@ -162,9 +156,9 @@ TEST(ReconstructFrameObjects, AGravityNetworkTakesEachObjectsSupportPlaneAsUp) {
   const fs::path dir = testing::MakeTempDir("frame_pipeline_gravity");
   testing::WriteSmallSceneDataset(dir / "data", {.frames = 1, .seed = 11});
   const FrameData data = OpenDataset(dir / "data")->ReadFrame(0);
-  // The bundled network's weights read as a gravity network's (as
-  // trained) and as a view network's (the same tensors): the first's input
-  // is the cloud turned by the plane's normal.
+  // The bundled network's weights read as a view and as a gravity
+  // network's (the same tensors): the second's input is the cloud turned by
+  // the plane's normal.
   for (const std::string axes : {"view", "gravity"}) {
     fs::copy(kSegmentation, dir / axes, fs::copy_options::recursive);
     nlohmann::json manifest = nlohmann::json::parse(ReadTextFile(dir / axes / "manifest.json"));
@@ -178,18 +172,15 @@ TEST(ReconstructFrameObjects, AGravityNetworkTakesEachObjectsSupportPlaneAsUp) {
   const FrameReconstruction gravity = ReconstructFrameObjects(data, gravity_models, options);
   ASSERT_EQ(gravity.objects.size(), view.objects.size());
   ASSERT_FALSE(view.objects.empty());
-  size_t estimated = 0;
   for (size_t i = 0; i < view.objects.size(); ++i) {
+    ASSERT_TRUE(view.objects[i].estimate) << view.objects[i].reason;
     EXPECT_FALSE(view.objects[i].support_plane) << "a view network without refinement looks for no plane";
     ASSERT_TRUE(gravity.objects[i].support_plane) << gravity.objects[i].support_plane_reason;
     EXPECT_LT(gravity.objects[i].support_plane->inlier_rmse_m, 0.003);
-    if (!gravity.objects[i].estimate) continue;
-    ++estimated;
     // Other input, other labels: another shape, or (weights trained for
-    // the gravity axes) none.
-    EXPECT_TRUE(!view.objects[i].estimate || gravity.objects[i].estimate->z != view.objects[i].estimate->z);
+    // the view axes) none.
+    EXPECT_TRUE(!gravity.objects[i].estimate || gravity.objects[i].estimate->z != view.objects[i].estimate->z);
   }
-  EXPECT_GE(estimated + 1, gravity.objects.size()) << "unrefined, at most one estimate refused";
 }
 
 TEST(PoseStarts, SetTheEstimateUprightAndTurnItAboutItsUp) {
