@@ -36,8 +36,8 @@ struct FindInstancesOptions {
   double max_join_gap_m = 0.1;
   // The frame is segmented a second time with colour edges of this
   // strength (CandidateOptions::colour_edge; candidates.colour_edge is
-  // for the first), and in each first candidate the segmentation whose
-  // candidates the classifier takes more of is kept: objects of other
+  // for the first), and in each candidate of the first the segmentation
+  // whose candidates the classifier takes more of is kept: objects of other
   // colours touching come apart, an object's parts of other colours (a
   // camera's lens) stay together; 0: one segmentation only; >= 0.
   double colour_split_edge = 12.0;

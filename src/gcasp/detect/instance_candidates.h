@@ -84,8 +84,8 @@ struct CandidateOptions {
   // 100 (r, g) / (r + g + b) two pixels out on either side, on object
   // pixels reached without a depth jump, differs by more than colour_edge
   // (shading scales r, g and b alike: one object's shaded sides keep their
-  // chromaticity), and by more than one pixel before and after; 0 turns
-  // colour edges off, as does a frame without colour; >= 0.
+  // chromaticity), at the link where it changes fastest (one link thick);
+  // 0 turns colour edges off, as does a frame without colour; >= 0.
   // (FindInstancesOptions::colour_split_edge turns them on for its second
   // segmentation.)
   double colour_edge = 0.0;
