@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "gcasp/core/logging.h"
@@ -275,7 +276,9 @@ std::vector<int> RegionOfInstances(const FoundInstances& found, const CandidateS
 
 // The instances of `plain` (candidates without colour edges, `c`), except
 // where, in one of c's candidates, `colour` (the same frame's candidates
-// split at colour edges too) finds more instances: there colour's. Colour
+// split at colour edges too) finds more instances: there colour's (a plain
+// instance is dropped where colour's answer is kept in the candidate that
+// holds most of it). Colour
 // edges part objects that touch (a mug against a box), but also an
 // object's parts of other colours (a camera's lens), which the classifier
 // then takes as one object or none. The rejected candidates are the plain
@@ -283,8 +286,18 @@ std::vector<int> RegionOfInstances(const FoundInstances& found, const CandidateS
 FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstances& colour,
                                   const CandidateSegmentation& c) {
   const std::vector<int> plain_region = RegionOfInstances(plain, c), colour_region = RegionOfInstances(colour, c);
+  // A plain instance counts in every candidate it holds pixels of (one
+  // joined from a laptop's lid and base counts in both), a colour one in
+  // the candidate that holds most of it.
   std::map<int, int> plain_count, colour_count;
-  for (const int r : plain_region) ++plain_count[r];
+  std::set<std::pair<int32_t, int32_t>> plain_in;  // (instance id, candidate id)
+  for (int v = 0; v < plain.ids.rows; ++v) {
+    for (int u = 0; u < plain.ids.cols; ++u) {
+      const int32_t id = plain.ids.at<int32_t>(v, u), k = c.ids.at<int32_t>(v, u);
+      if (id != kNoInstance && k != kNoInstance) plain_in.insert({id, k});
+    }
+  }
+  for (const auto& [id, k] : plain_in) ++plain_count[k];
   for (const int r : colour_region) ++colour_count[r];
   const auto use_colour = [&](int r) { return r != kNoInstance && colour_count[r] > plain_count[r]; };
   FoundInstances out;
