@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <set>
 #include <stdexcept>
 
 #include "gcasp/core/logging.h"
@@ -251,8 +250,10 @@ FoundInstances ClassifyCandidates(const RgbdFrame& frame, const CandidateSegment
 
 namespace {
 
-// Each instance's candidate in `c` (index), the one that holds most of its pixels.
-std::vector<int> RegionOfInstances(const FoundInstances& found, const CandidateSegmentation& c) {
+// For each instance of `found`, how many of its pixels lie in each
+// candidate of `c` (by candidate id).
+std::vector<std::map<int32_t, int>> InstancePixelsByCandidate(const FoundInstances& found,
+                                                              const CandidateSegmentation& c) {
   std::vector<std::map<int32_t, int>> count(found.instances.size());
   for (int v = 0; v < found.ids.rows; ++v) {
     for (int u = 0; u < found.ids.cols; ++u) {
@@ -260,6 +261,11 @@ std::vector<int> RegionOfInstances(const FoundInstances& found, const CandidateS
       if (id != kNoInstance && k != kNoInstance) ++count[static_cast<size_t>(id - 1)][k];
     }
   }
+  return count;
+}
+
+// The candidate id holding most of each instance's pixels (kNoInstance for none).
+std::vector<int> MostPixels(const std::vector<std::map<int32_t, int>>& count) {
   std::vector<int> region;
   for (const auto& histogram : count) {
     int best = kNoInstance, most = 0;
@@ -278,26 +284,22 @@ std::vector<int> RegionOfInstances(const FoundInstances& found, const CandidateS
 // where, in one of c's candidates, `colour` (the same frame's candidates
 // split at colour edges too) finds more instances: there colour's (a plain
 // instance is dropped where colour's answer is kept in the candidate that
-// holds most of it). Colour
-// edges part objects that touch (a mug against a box), but also an
-// object's parts of other colours (a camera's lens), which the classifier
-// then takes as one object or none. The rejected candidates are the plain
-// ones, and colour's inside the regions where colour's answer is kept.
+// holds most of it). Colour edges part objects that touch (a mug against a
+// box), but also an object's parts of other colours (a camera's lens),
+// which the classifier then takes as one object or none. The rejected
+// candidates are the plain ones, and colour's inside the regions where
+// colour's answer is kept.
 FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstances& colour,
                                   const CandidateSegmentation& c) {
-  const std::vector<int> plain_region = RegionOfInstances(plain, c), colour_region = RegionOfInstances(colour, c);
+  const std::vector<std::map<int32_t, int>> plain_pixels = InstancePixelsByCandidate(plain, c);
+  const std::vector<int> plain_region = MostPixels(plain_pixels);
+  const std::vector<int> colour_region = MostPixels(InstancePixelsByCandidate(colour, c));
   // A plain instance counts in every candidate it holds pixels of (one
   // joined from a laptop's lid and base counts in both), a colour one in
   // the candidate that holds most of it.
   std::map<int, int> plain_count, colour_count;
-  std::set<std::pair<int32_t, int32_t>> plain_in;  // (instance id, candidate id)
-  for (int v = 0; v < plain.ids.rows; ++v) {
-    for (int u = 0; u < plain.ids.cols; ++u) {
-      const int32_t id = plain.ids.at<int32_t>(v, u), k = c.ids.at<int32_t>(v, u);
-      if (id != kNoInstance && k != kNoInstance) plain_in.insert({id, k});
-    }
-  }
-  for (const auto& [id, k] : plain_in) ++plain_count[k];
+  for (const auto& histogram : plain_pixels)
+    for (const auto& [k, n] : histogram) ++plain_count[k];
   for (const int r : colour_region) ++colour_count[r];
   const auto use_colour = [&](int r) { return r != kNoInstance && colour_count[r] > plain_count[r]; };
   FoundInstances out;
@@ -318,17 +320,28 @@ FoundInstances PreferColourSplits(const FoundInstances& plain, const FoundInstan
   for (const ClassifiedCandidate& r : colour.rejected)
     if (in_taken_region(r.candidate.box)) out.rejected.push_back(r);
   out.classify_ms = plain.classify_ms + colour.classify_ms;
-  out.ids = cv::Mat(plain.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
-  const auto take = [&](const FoundInstances& from, size_t k) {
-    FoundInstance f = from.instances[k];
-    f.candidate.id = static_cast<int32_t>(out.instances.size()) + 1;
-    out.ids.setTo(f.candidate.id, from.ids == from.instances[k].candidate.id);
+  // The kept instances renumbered, then their pixels in one pass (colour's
+  // over plain's where both hold a pixel).
+  std::vector<int32_t> plain_id(plain.instances.size() + 1, kNoInstance),
+      colour_id(colour.instances.size() + 1, kNoInstance);
+  const auto take = [&](const FoundInstance& f, std::vector<int32_t>& new_id) {
     out.instances.push_back(f);
+    out.instances.back().candidate.id = new_id[static_cast<size_t>(f.candidate.id)] =
+        static_cast<int32_t>(out.instances.size());
   };
   for (size_t k = 0; k < plain.instances.size(); ++k)
-    if (!use_colour(plain_region[k])) take(plain, k);
+    if (!use_colour(plain_region[k])) take(plain.instances[k], plain_id);
   for (size_t k = 0; k < colour.instances.size(); ++k)
-    if (use_colour(colour_region[k])) take(colour, k);
+    if (use_colour(colour_region[k])) take(colour.instances[k], colour_id);
+  out.ids = cv::Mat(plain.ids.size(), CV_32SC1, cv::Scalar(kNoInstance));
+  for (int v = 0; v < out.ids.rows; ++v) {
+    for (int u = 0; u < out.ids.cols; ++u) {
+      const int32_t p = plain.ids.at<int32_t>(v, u), q = colour.ids.at<int32_t>(v, u);
+      const int32_t from_colour = q == kNoInstance ? kNoInstance : colour_id[static_cast<size_t>(q)];
+      const int32_t from_plain = p == kNoInstance ? kNoInstance : plain_id[static_cast<size_t>(p)];
+      out.ids.at<int32_t>(v, u) = from_colour != kNoInstance ? from_colour : from_plain;
+    }
+  }
   return out;
 }
 

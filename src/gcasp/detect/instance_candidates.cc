@@ -836,13 +836,13 @@ CandidatePair FindCandidatesAndColourSplit(const RgbdFrame& frame, const Candida
   if (!(colour_edge >= 0)) throw std::invalid_argument("FindCandidatesAndColourSplit: colour_edge must be >= 0");
   const PreparedFrame f = PrepareFrame(frame, options);
   PixelLinks links(f.points, f.object, f.normals, f.plane, options);
-  const cv::Mat chroma = ChromaImage(frame, options.colour_edge);
-  if (!chroma.empty()) links.AddColourEdges(chroma, options.colour_edge);
+  // The chromaticity does not depend on the threshold: one image for both.
+  const cv::Mat chroma = ChromaImage(frame, std::max(options.colour_edge, colour_edge));
+  if (options.colour_edge > 0 && !chroma.empty()) links.AddColourEdges(chroma, options.colour_edge);
   CandidatePair pair;
   pair.plain = Segment(f, links, options);
-  const cv::Mat split_chroma = ChromaImage(frame, colour_edge);
-  if (split_chroma.empty()) return pair;
-  links.AddColourEdges(split_chroma, colour_edge);
+  if (colour_edge <= 0 || chroma.empty()) return pair;
+  links.AddColourEdges(chroma, colour_edge);
   pair.colour_split = Segment(f, links, options);
   return pair;
 }
